@@ -1,0 +1,51 @@
+#include "dof.h"
+
+namespace hc {
+namespace {
+
+constexpr std::array<DofInfo, kDofCount> kTable = {{
+    {'a', Digit::Thumb, DofKind::Bend, 0, 10, "thumb CMC bend"},
+    {'b', Digit::Thumb, DofKind::Bend, 1, 10, "thumb MCP bend"},
+    {'c', Digit::Thumb, DofKind::Bend, 2, 10, "thumb IP bend"},
+    {'d', Digit::Thumb, DofKind::Spread, 0, 5, "thumb CMC sideways"},
+    {'e', Digit::Index, DofKind::Bend, 0, 10, "index MCP bend"},
+    {'f', Digit::Index, DofKind::Bend, 1, 10, "index PIP bend"},
+    {'g', Digit::Index, DofKind::Bend, 2, 10, "index DIP bend"},
+    {'h', Digit::Index, DofKind::Spread, 0, 5, "index MCP sideways"},
+    {'i', Digit::Middle, DofKind::Bend, 0, 10, "middle MCP bend"},
+    {'j', Digit::Middle, DofKind::Bend, 1, 10, "middle PIP bend"},
+    {'k', Digit::Middle, DofKind::Bend, 2, 10, "middle DIP bend"},
+    {'l', Digit::Middle, DofKind::Spread, 0, 5, "middle MCP sideways"},
+    {'m', Digit::Ring, DofKind::Bend, 0, 10, "ring MCP bend"},
+    {'n', Digit::Ring, DofKind::Bend, 1, 10, "ring PIP bend"},
+    {'o', Digit::Ring, DofKind::Bend, 2, 10, "ring DIP bend"},
+    {'p', Digit::Ring, DofKind::Spread, 0, 5, "ring MCP sideways"},
+    {'q', Digit::Pinky, DofKind::Bend, 0, 10, "little MCP bend"},
+    {'r', Digit::Pinky, DofKind::Bend, 1, 10, "little PIP bend"},
+    {'s', Digit::Pinky, DofKind::Bend, 2, 10, "little DIP bend"},
+    {'t', Digit::Pinky, DofKind::Spread, 0, 5, "little MCP sideways"},
+    {'u', Digit::Wrist, DofKind::WristRoll, 0, 20, "wrist roll"},
+    {'v', Digit::Wrist, DofKind::WristPitch, 0, 20, "wrist pitch"},
+    {'w', Digit::Wrist, DofKind::WristYaw, 0, 20, "wrist yaw"},
+    {'x', Digit::Wrist, DofKind::Translation, 0, 10, "wrist x translation"},
+    {'y', Digit::Wrist, DofKind::Translation, 1, 10, "wrist y translation"},
+    {'z', Digit::Wrist, DofKind::Translation, 2, 10, "wrist z translation"},
+}};
+
+} // namespace
+
+const DofInfo& dofInfo(int i) { return kTable[static_cast<std::size_t>(i)]; }
+
+std::string_view digitName(Digit d) {
+    switch (d) {
+    case Digit::Thumb: return "thumb";
+    case Digit::Index: return "index";
+    case Digit::Middle: return "middle";
+    case Digit::Ring: return "ring";
+    case Digit::Pinky: return "pinky";
+    case Digit::Wrist: return "wrist";
+    }
+    return "?";
+}
+
+} // namespace hc

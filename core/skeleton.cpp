@@ -1,0 +1,151 @@
+#include "skeleton.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hc {
+namespace {
+
+constexpr int W = idx(JointId::Wrist);
+
+const std::array<JointDef, kJointCount> kJoints = {{
+    {"forearm", -1, Digit::Wrist, false},
+    {"wrist", 0, Digit::Wrist, true},
+    {"index_cmc", W, Digit::Index, false},
+    {"middle_cmc", W, Digit::Middle, false},
+    {"ring_cmc", W, Digit::Ring, false},
+    {"pinky_cmc", W, Digit::Pinky, false},
+    {"thumb_cmc", W, Digit::Thumb, true},
+    {"thumb_mcp", 6, Digit::Thumb, true},
+    {"thumb_ip", 7, Digit::Thumb, true},
+    {"thumb_tip", 8, Digit::Thumb, false},
+    {"index_mcp", 2, Digit::Index, true},
+    {"index_pip", 10, Digit::Index, true},
+    {"index_dip", 11, Digit::Index, true},
+    {"index_tip", 12, Digit::Index, false},
+    {"middle_mcp", 3, Digit::Middle, true},
+    {"middle_pip", 14, Digit::Middle, true},
+    {"middle_dip", 15, Digit::Middle, true},
+    {"middle_tip", 16, Digit::Middle, false},
+    {"ring_mcp", 4, Digit::Ring, true},
+    {"ring_pip", 18, Digit::Ring, true},
+    {"ring_dip", 19, Digit::Ring, true},
+    {"ring_tip", 20, Digit::Ring, false},
+    {"pinky_mcp", 5, Digit::Pinky, true},
+    {"pinky_pip", 22, Digit::Pinky, true},
+    {"pinky_dip", 23, Digit::Pinky, true},
+    {"pinky_tip", 24, Digit::Pinky, false},
+}};
+
+// Neutral geometry of the default right hand, in the wrist frame (mm).
+// Lengths follow adult means (hand length ~188 mm, breadth ~82 mm).
+struct FingerGeometry {
+    glm::vec3 cmc;          // carpometacarpal joint
+    glm::vec3 mcp;          // knuckle
+    float fanDegrees;       // neutral direction of the finger, + = radial (SPEC: slightly fanned)
+    float phalanx[3];       // proximal, middle, distal (+ pulp) lengths
+    float radius[3];        // radii of the three phalanges
+};
+
+const FingerGeometry kFingers[4] = {
+    {{12, 24, 0}, {27, 86, 0}, 5, {40, 23, 20}, {9.5f, 8.5f, 7.5f}},
+    {{3, 26, 0}, {6, 90, 1}, 0, {45, 27, 21}, {10, 9, 8}},
+    {{-6, 25, 0}, {-13, 83, 0}, -5, {42, 26, 21}, {9.5f, 8.5f, 7.5f}},
+    {{-15, 22, 0}, {-31, 74, -3}, -10, {33, 19, 19}, {8.5f, 7.5f, 6.5f}},
+};
+
+// Thumb: CMC position, neutral direction in the palm plane (degrees from +y toward +x),
+// and the twist of its flexion axes about the bone (the thumb pad faces the fingers).
+constexpr glm::vec3 kThumbCmc{20, 20, 8};
+constexpr float kThumbAbduction = 50;
+constexpr float kThumbTwist = -55;
+constexpr float kThumbLength[3] = {46, 32, 28};
+constexpr float kThumbRadius[3] = {12.5f, 11, 10};
+constexpr float kForearmLength = 60;
+
+// Rotation whose local y points along `dir` and whose local z stays as close to `up` as possible.
+glm::quat frameAlong(glm::vec3 dir, glm::vec3 up) {
+    glm::vec3 y = glm::normalize(dir);
+    glm::vec3 x = glm::normalize(glm::cross(y, up));
+    glm::vec3 z = glm::cross(x, y);
+    return glm::quat_cast(glm::mat3(x, y, z));
+}
+
+} // namespace
+
+const JointDef& jointDef(int joint) { return kJoints[static_cast<std::size_t>(joint)]; }
+
+std::vector<int> rigJoints(RigSetup setup) {
+    std::vector<int> out;
+    for (int j = 0; j < kJointCount; ++j) {
+        const JointDef& d = kJoints[static_cast<std::size_t>(j)];
+        bool keep = true;
+        if (setup == RigSetup::Joints16)
+            keep = d.movable;
+        else if (setup == RigSetup::Joints24)
+            keep = j != idx(JointId::IndexCmc) && j != idx(JointId::MiddleCmc);
+        if (keep)
+            out.push_back(j);
+    }
+    return out;
+}
+
+HandModel HandModel::standard() {
+    HandModel m;
+    auto set = [&m](int j, glm::vec3 dir, float len, glm::quat rot, float radius) {
+        m.m_direction[j] = glm::normalize(dir);
+        m.m_length[j] = len;
+        m.m_rotation[j] = rot;
+        m.m_radius[j] = radius;
+    };
+    const glm::quat id(1, 0, 0, 0);
+    const glm::vec3 up(0, 1, 0);
+    set(idx(JointId::Forearm), up, 0, id, 30);
+    set(idx(JointId::Wrist), up, kForearmLength, id, 28);
+
+    for (int f = 0; f < 4; ++f) {
+        const FingerGeometry& g = kFingers[f];
+        const int cmc = idx(JointId::IndexCmc) + f;
+        const int mcp = idx(JointId::IndexMcp) + 4 * f;
+        // The CMC frame points along the metacarpal; the MCP frame along the neutral finger.
+        const glm::quat metacarpal = frameAlong(g.mcp - g.cmc, glm::vec3(0, 0, 1));
+        set(cmc, g.cmc, glm::length(g.cmc), metacarpal, g.radius[0]);
+        const float fan = glm::radians(g.fanDegrees);
+        const glm::quat finger = frameAlong(glm::vec3(-std::sin(fan), std::cos(fan), 0), {0, 0, 1});
+        set(mcp, up, glm::length(g.mcp - g.cmc), glm::inverse(metacarpal) * finger, g.radius[0]);
+        // The bone ending at PIP is the proximal phalanx, and so on.
+        for (int k = 0; k < 3; ++k)
+            set(mcp + 1 + k, up, g.phalanx[k], id, g.radius[k]);
+    }
+
+    const float ab = glm::radians(kThumbAbduction);
+    const glm::quat thumb = frameAlong(glm::vec3(std::sin(ab), std::cos(ab), 0), {0, 0, 1}) *
+                            glm::angleAxis(glm::radians(kThumbTwist), glm::vec3(0, 1, 0));
+    set(idx(JointId::ThumbCmc), kThumbCmc, glm::length(kThumbCmc), thumb, kThumbRadius[0]);
+    set(idx(JointId::ThumbMcp), up, kThumbLength[0], id, kThumbRadius[0]);
+    set(idx(JointId::ThumbIp), up, kThumbLength[1], id, kThumbRadius[1]);
+    set(idx(JointId::ThumbTip), up, kThumbLength[2], id, kThumbRadius[2]);
+    return m;
+}
+
+void HandModel::setBoneLength(int joint, float mm) {
+    if (joint > 0 && joint < kJointCount && std::isfinite(mm) && mm >= 0)
+        m_length[static_cast<std::size_t>(joint)] = mm;
+}
+
+void HandModel::scaleBone(int joint, float factor) {
+    if (joint > 0 && joint < kJointCount && std::isfinite(factor) && factor > 0)
+        m_length[static_cast<std::size_t>(joint)] *= factor;
+}
+
+void HandModel::scale(float factor) {
+    if (!std::isfinite(factor) || factor <= 0)
+        return;
+    for (float& l : m_length)
+        l *= factor;
+    m_scale *= factor;
+}
+
+} // namespace hc

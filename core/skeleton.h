@@ -1,0 +1,92 @@
+#pragma once
+// The kinematic hand: joints, bone lengths, neutral pose and rig setups.
+
+#include "dof.h"
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+namespace hc {
+
+/// Every joint of the full 26-joint setup. Tips are end sites (0 DOF).
+enum class JointId : int {
+    Forearm, Wrist,
+    IndexCmc, MiddleCmc, RingCmc, PinkyCmc, // carpometacarpal joints of the fingers, 0 DOF
+    ThumbCmc, ThumbMcp, ThumbIp, ThumbTip,
+    IndexMcp, IndexPip, IndexDip, IndexTip,
+    MiddleMcp, MiddlePip, MiddleDip, MiddleTip,
+    RingMcp, RingPip, RingDip, RingTip,
+    PinkyMcp, PinkyPip, PinkyDip, PinkyTip,
+};
+constexpr int kJointCount = 26;
+constexpr int idx(JointId j) { return static_cast<int>(j); }
+
+struct JointDef {
+    std::string_view name; ///< e.g. "index_mcp"
+    int parent;            ///< parent joint index, -1 for the root
+    Digit digit;           ///< digit the joint belongs to (Wrist for forearm/wrist)
+    bool movable;          ///< carries DOF (16 joints do)
+};
+const JointDef& jointDef(int joint);
+
+/// The paper's standard setups: the 16 movable joints only, or with the fixed ones.
+/// 24: forearm, wrist, ring/little CMC (the mobile ones), 15 digit joints, 5 tips.
+/// 26: as 24 plus the index and middle CMC joints.
+enum class RigSetup { Joints16, Joints24, Joints26 };
+std::vector<int> rigJoints(RigSetup setup);
+
+enum class Handedness { Right, Left };
+/// Which finger joint the first of a digit's three bend letters drives (SPEC §2 open point).
+enum class BendOrder { BaseToTip, TipToBase };
+
+/// Joint values: degrees for rotations, millimetres for translations, indexed like PoseVector.
+using JointAngles = std::array<double, kDofCount>;
+
+/// A parameterised hand: bone lengths, neutral orientations, handedness, bend order.
+/// Units are millimetres. Frame of the neutral right hand: origin at the wrist joint,
+/// +y toward the fingers, +z out of the palm (toward the viewer), +x toward the thumb.
+class HandModel {
+public:
+    /// The default adult hand (anthropometric mean lengths), right-handed.
+    static HandModel standard();
+
+    /// Length of the bone that ends at `joint` (from its parent), in mm.
+    float boneLength(int joint) const { return m_length[static_cast<std::size_t>(joint)]; }
+    void setBoneLength(int joint, float mm);
+    /// Multiplies one bone's length.
+    void scaleBone(int joint, float factor);
+    /// Multiplies every bone (a bigger or smaller hand).
+    void scale(float factor);
+
+    /// Unit direction of the bone ending at `joint`, in its parent's frame (neutral pose).
+    glm::vec3 restDirection(int joint) const { return m_direction[static_cast<std::size_t>(joint)]; }
+    /// Orientation of the joint's frame relative to its parent in the neutral pose.
+    glm::quat restRotation(int joint) const { return m_rotation[static_cast<std::size_t>(joint)]; }
+    /// Offset of the joint from its parent, in the parent's frame.
+    glm::vec3 restOffset(int joint) const { return restDirection(joint) * boneLength(joint); }
+
+    Handedness handedness() const { return m_handedness; }
+    void setHandedness(Handedness h) { m_handedness = h; }
+    BendOrder bendOrder() const { return m_bendOrder; }
+    void setBendOrder(BendOrder o) { m_bendOrder = o; }
+
+    /// Radius of the digit/palm segment ending at `joint`, for meshes and contact tests (mm).
+    float boneRadius(int joint) const { return m_radius[static_cast<std::size_t>(joint)] * m_scale; }
+    /// Overall scale factor applied through scale().
+    float overallScale() const { return m_scale; }
+
+private:
+    std::array<float, kJointCount> m_length{};
+    std::array<float, kJointCount> m_radius{};
+    std::array<glm::vec3, kJointCount> m_direction{};
+    std::array<glm::quat, kJointCount> m_rotation{};
+    Handedness m_handedness = Handedness::Right;
+    BendOrder m_bendOrder = BendOrder::TipToBase;
+    float m_scale = 1.0f;
+};
+
+} // namespace hc

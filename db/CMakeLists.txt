@@ -1,0 +1,1 @@
+# Placeholder: the SQLite library lands with issue 4.

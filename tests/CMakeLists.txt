@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per module: every *_test.cpp of tests/<module>/.
+function(handcode_add_test_suite module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${module}_tests ${sources})
+  target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${module}_tests PRIVATE
+    HANDCODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HANDCODE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${module})
+endfunction()
+
+handcode_add_test_suite(core handcode_core)
+if(TARGET handcode_db)
+  handcode_add_test_suite(db handcode_db handcode_core)
+endif()
+if(TARGET handcode_view)
+  handcode_add_test_suite(app handcode_view handcode_core)
+endif()
+add_subdirectory(fuzz)
