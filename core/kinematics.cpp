@@ -63,7 +63,8 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
     // Thumb: the sideways turn is about the palm normal, before the thumb's own twisted frame.
     {
         const int cmc = idx(JointId::ThumbCmc);
-        glm::mat4 t = glm::translate(glm::mat4(1), m.restOffset(cmc)) * rotZ(-a[3]) *
+        glm::mat4 t = glm::translate(glm::mat4(1), m.restOffset(cmc)) *
+                      glm::rotate(glm::mat4(1), glm::radians(float(-a[3])), m.thumbSpreadAxis()) *
                       glm::mat4_cast(m.restRotation(cmc)) * rotX(a[0]);
         w[cmc] = wrist * t;
         w[cmc + 1] = w[cmc] * rest(m, cmc + 1) * rotX(a[1]);

@@ -56,11 +56,18 @@ const FingerGeometry kFingers[4] = {
     {{-15, 22, 0}, {-31, 74, -3}, -10, {33, 19, 19}, {8.5f, 7.5f, 6.5f}},
 };
 
-// Thumb: CMC position, neutral direction in the palm plane (degrees from +y toward +x),
-// and the twist of its flexion axes about the bone (the thumb pad faces the fingers).
+// Thumb: CMC position; neutral direction of the metacarpal (degrees from +y toward +x in the
+// palm plane, then out of it toward +z); the twist of the CMC flexion axis about the bone, and
+// the further twist of the MCP/IP axes (the thumb pad faces the fingers, not the viewer).
 constexpr glm::vec3 kThumbCmc{20, 20, 8};
 constexpr float kThumbAbduction = 50;
+constexpr float kThumbElevation = 0;
 constexpr float kThumbTwist = -55;
+constexpr float kThumbDistalTwist = 0;
+// Axis of the sideways turn 'd': tilted from the palm normal by kThumbSpreadTilt toward the
+// palm-plane direction at kThumbSpreadAzimuth (degrees from +x toward +y).
+constexpr float kThumbSpreadTilt = 0;
+constexpr float kThumbSpreadAzimuth = 0;
 constexpr float kThumbLength[3] = {46, 32, 28};
 constexpr float kThumbRadius[3] = {12.5f, 11, 10};
 constexpr float kForearmLength = 60;
@@ -121,12 +128,19 @@ HandModel HandModel::standard() {
     }
 
     const float ab = glm::radians(kThumbAbduction);
-    const glm::quat thumb = frameAlong(glm::vec3(std::sin(ab), std::cos(ab), 0), {0, 0, 1}) *
+    const float el = glm::radians(kThumbElevation);
+    const glm::vec3 thumbDir(std::sin(ab) * std::cos(el), std::cos(ab) * std::cos(el), std::sin(el));
+    const glm::quat thumb = frameAlong(thumbDir, {0, 0, 1}) *
                             glm::angleAxis(glm::radians(kThumbTwist), glm::vec3(0, 1, 0));
     set(idx(JointId::ThumbCmc), kThumbCmc, glm::length(kThumbCmc), thumb, kThumbRadius[0]);
-    set(idx(JointId::ThumbMcp), up, kThumbLength[0], id, kThumbRadius[0]);
+    set(idx(JointId::ThumbMcp), up, kThumbLength[0],
+        glm::angleAxis(glm::radians(kThumbDistalTwist), glm::vec3(0, 1, 0)), kThumbRadius[0]);
     set(idx(JointId::ThumbIp), up, kThumbLength[1], id, kThumbRadius[1]);
     set(idx(JointId::ThumbTip), up, kThumbLength[2], id, kThumbRadius[2]);
+    const float tilt = glm::radians(kThumbSpreadTilt);
+    const float azimuth = glm::radians(kThumbSpreadAzimuth);
+    m.m_thumbSpreadAxis = glm::vec3(std::sin(tilt) * std::cos(azimuth),
+                                    std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
     return m;
 }
 

@@ -78,6 +78,8 @@ public:
     float boneRadius(int joint) const { return m_radius[static_cast<std::size_t>(joint)] * m_scale; }
     /// Overall scale factor applied through scale().
     float overallScale() const { return m_scale; }
+    /// Axis (wrist frame) of the thumb's sideways turn 'd'; + turns away from the index.
+    glm::vec3 thumbSpreadAxis() const { return m_thumbSpreadAxis; }
 
 private:
     std::array<float, kJointCount> m_length{};
@@ -87,6 +89,7 @@ private:
     Handedness m_handedness = Handedness::Right;
     BendOrder m_bendOrder = BendOrder::TipToBase;
     float m_scale = 1.0f;
+    glm::vec3 m_thumbSpreadAxis{0, 0, 1};
 };
 
 } // namespace hc

@@ -1,14 +1,107 @@
-// Placeholder until this subcommand lands.
+// handcode-cli pose CODE: the pose as JSON (SPEC §4.2).
+
 #include "args.h"
+#include "cli_common.h"
 #include "commands.h"
 
+#include "code.h"
+#include "kinematics.h"
+#include "joint_limits.h"
+
 #include <cstdio>
+#include <string>
 
 namespace hc::cli {
+namespace {
 
-int runPose(int, char** argv) {
-    std::fprintf(stderr, "handcode-cli %s: not available in this build yet\n", argv[1]);
-    return kExitFailure;
+constexpr const char* kUsage =
+    "usage: handcode-cli pose CODE [--left] [--clamp] [--profile NAME] [--db FILE]\n"
+    "\n"
+    "Prints the pose of CODE as JSON: the compact code, the 26-integer vector, the joint\n"
+    "values per letter (degrees, millimetres for x y z) and the world positions (mm) of the\n"
+    "wrist and of base, mid, end and tip of every digit. Frame: neutral right hand, origin at\n"
+    "the wrist joint, +y toward the fingers, +z out of the palm, +x toward the thumb.\n"
+    "\n"
+    "  --left          a left hand (mirror image; the code is unchanged)\n"
+    "  --clamp         clamp every joint into its anatomical range first\n"
+    "  --profile NAME  quantization profile: paper (default) or fine\n"
+    "  --db FILE       library used to resolve ASL references such as 0B0\n";
+
+std::string num(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", v);
+    // Trim trailing zeros so that integers print as integers.
+    std::string s = buf;
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.')
+        s.pop_back();
+    if (s == "-0")
+        s = "0";
+    return s;
+}
+
+std::string point(const JointTransforms& t, int joint) {
+    const glm::vec3 p(t[static_cast<std::size_t>(joint)][3]);
+    return "[" + num(p.x) + "," + num(p.y) + "," + num(p.z) + "]";
+}
+
+} // namespace
+
+int runPose(int argc, char** argv) {
+    Args args;
+    if (auto err = parseArgs(argc, argv, 2, {"profile", "db"}, {"left", "clamp"}, args))
+        return usageError("pose", *err, kUsage);
+    if (args.help) {
+        std::fputs(kUsage, stdout);
+        return kExitOk;
+    }
+    if (args.positional.size() != 1)
+        return usageError("pose", "expects exactly one CODE (quote codes with spaces)", kUsage);
+
+    const Profile* profile = builtinProfile(args.get("profile").value_or("paper"));
+    if (!profile)
+        return usageError("pose", "unknown profile '" + *args.get("profile") + "'", kUsage);
+
+    auto resolver = openResolver(args);
+    if (!resolver)
+        return reportError("pose", resolver.error());
+    ParseOptions options;
+    options.line = 1;
+    options.resolver = &*resolver;
+    auto parsed = parseCode(args.positional[0], options);
+    if (!parsed)
+        return reportError("pose", parsed.error(), kExitBadInput);
+
+    HandModel model = HandModel::standard();
+    if (args.has("left"))
+        model.setHandedness(Handedness::Left);
+    PoseVector v = *parsed;
+    if (args.has("clamp"))
+        v = clampToLimits(v, *profile, model.bendOrder());
+    const JointAngles angles = toAngles(v, *profile);
+    const JointTransforms t = forwardKinematics(model, angles);
+
+    std::string out = "{\n  \"code\": \"" + compact(v) + "\",\n  \"profile\": \"" + profile->name +
+                      "\",\n  \"hand\": \"" + (args.has("left") ? "left" : "right") +
+                      "\",\n  \"vector\": " + formatVector(v) + ",\n  \"angles\": {";
+    for (int i = 0; i < kDofCount; ++i)
+        out += std::string(i ? ", " : "") + "\"" + dofInfo(i).letter + "\": " + num(angles[i]);
+    out += "},\n  \"outside_range\": [";
+    const auto violations = checkLimits(angles, model.bendOrder());
+    for (std::size_t i = 0; i < violations.size(); ++i)
+        out += std::string(i ? ", " : "") + "\"" + dofInfo(violations[i].dof).letter + "\"";
+    out += "],\n  \"joints\": {\n    \"wrist\": " + point(t, idx(JointId::Wrist));
+    constexpr const char* kDigits[5] = {"thumb", "index", "middle", "ring", "pinky"};
+    constexpr const char* kPoints[4] = {"base", "mid", "end", "tip"};
+    for (int d = 0; d < 5; ++d) {
+        const int first = d == 0 ? idx(JointId::ThumbCmc) : idx(JointId::IndexMcp) + 4 * (d - 1);
+        for (int k = 0; k < 4; ++k)
+            out += ",\n    \"" + std::string(kDigits[d]) + "_" + kPoints[k] + "\": " +
+                   point(t, first + k);
+    }
+    out += "\n  }\n}\n";
+    std::fputs(out.c_str(), stdout);
+    return kExitOk;
 }
 
 } // namespace hc::cli

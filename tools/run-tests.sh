@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, and runs the whole test suite:
+#  1. the full build (app, CLI, libraries) and every ctest suite, under Xvfb for the renders;
+#  2. the core tests again with AddressSanitizer + UndefinedBehaviorSanitizer (clang), with the
+#     libFuzzer code-parser target replaying its corpus as a test.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/tools/install-deps.sh"
+
+build=${HANDCODE_BUILD_DIR:-$root/build}
+HANDCODE_BUILD_DIR=$build "$root/tools/build.sh"
+xvfb-run -a -s "-screen 0 1280x1024x24" \
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300
+
+asan=${HANDCODE_ASAN_DIR:-$root/build-asan}
+CC=clang CXX=clang++ cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+  -DHANDCODE_APP=OFF -DHANDCODE_BENCH=OFF -DHANDCODE_SANITIZE=ON -DHANDCODE_FUZZ=ON >/dev/null
+cmake --build "$asan" -j "$(nproc)"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 300 -L "core|fuzz"
