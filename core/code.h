@@ -25,6 +25,8 @@ struct ParseOptions {
 Result<PoseVector> parseCode(std::string_view text, const ParseOptions& options = {});
 /// The standard compact form of a vector ("" for neutral).
 std::string compact(const PoseVector& v);
+/// Appends compact(v) to out (no allocation when out has the capacity; for streaming).
+void appendCompact(std::string& out, const PoseVector& v);
 /// parseCode + compact in one step.
 Result<std::string> compactCode(std::string_view text, const ParseOptions& options = {});
 /// "[v0,v1,...,v25]".

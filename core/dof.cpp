@@ -34,16 +34,24 @@ constexpr std::array<DofInfo, kDofCount> kTable = {{
 
 } // namespace
 
-const DofInfo& dofInfo(int i) { return kTable[static_cast<std::size_t>(i)]; }
+const DofInfo& dofInfo(int i) {
+    return kTable[static_cast<std::size_t>(i)];
+}
 
 std::string_view digitName(Digit d) {
     switch (d) {
-    case Digit::Thumb: return "thumb";
-    case Digit::Index: return "index";
-    case Digit::Middle: return "middle";
-    case Digit::Ring: return "ring";
-    case Digit::Pinky: return "pinky";
-    case Digit::Wrist: return "wrist";
+    case Digit::Thumb:
+        return "thumb";
+    case Digit::Index:
+        return "index";
+    case Digit::Middle:
+        return "middle";
+    case Digit::Ring:
+        return "ring";
+    case Digit::Pinky:
+        return "pinky";
+    case Digit::Wrist:
+        return "wrist";
     }
     return "?";
 }

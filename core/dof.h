@@ -45,7 +45,9 @@ constexpr int dofIndex(char c) {
     return -1;
 }
 /// True for the DOFs measured in millimetres rather than degrees.
-inline bool isTranslation(int i) { return i >= 23; }
+inline bool isTranslation(int i) {
+    return i >= 23;
+}
 /// Lower-case name of a digit ("thumb", "index", ...; "wrist").
 std::string_view digitName(Digit d);
 

@@ -25,17 +25,26 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 DofRange dofRange(int dof, BendOrder order) {
     switch (dof) {
-    case 0: return {-30, 60, "thumb CMC flexion"};
-    case 1: return {-10, 60, "thumb MCP flexion"};
-    case 2: return {-20, 80, "thumb IP flexion"};
-    case 3: return {-30, 45, "thumb CMC abduction"};
-    case 20: return {-90, 90, "forearm supination/pronation"};
-    case 21: return {-70, 80, "wrist flexion/extension"};
-    case 22: return {-30, 20, "wrist radial/ulnar deviation"};
+    case 0:
+        return {-30, 60, "thumb CMC flexion"};
+    case 1:
+        return {-10, 60, "thumb MCP flexion"};
+    case 2:
+        return {-20, 80, "thumb IP flexion"};
+    case 3:
+        return {-30, 45, "thumb CMC abduction"};
+    case 20:
+        return {-90, 90, "forearm supination/pronation"};
+    case 21:
+        return {-70, 80, "wrist flexion/extension"};
+    case 22:
+        return {-30, 20, "wrist radial/ulnar deviation"};
     case 23:
     case 24:
-    case 25: return {-kInf, kInf, "wrist translation"};
-    default: break;
+    case 25:
+        return {-kInf, kInf, "wrist translation"};
+    default:
+        break;
     }
     const int k = (dof - 4) % 4;
     if (k == 3)

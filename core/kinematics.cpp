@@ -17,6 +17,11 @@ inline glm::mat4 rotZ(double deg) {
     return glm::rotate(glm::mat4(1), glm::radians(float(deg)), glm::vec3(0, 0, 1));
 }
 
+// Flexion about the joint's own (possibly oblique) axis.
+inline glm::mat4 flex(const HandModel& m, int j, double deg) {
+    return glm::rotate(glm::mat4(1), glm::radians(float(deg)), m.flexionAxis(j));
+}
+
 inline glm::mat4 rest(const HandModel& m, int j) {
     glm::mat4 t = glm::mat4_cast(m.restRotation(j));
     t[3] = glm::vec4(m.restOffset(j), 1);
@@ -65,10 +70,10 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
         const int cmc = idx(JointId::ThumbCmc);
         glm::mat4 t = glm::translate(glm::mat4(1), m.restOffset(cmc)) *
                       glm::rotate(glm::mat4(1), glm::radians(float(-a[3])), m.thumbSpreadAxis()) *
-                      glm::mat4_cast(m.restRotation(cmc)) * rotX(a[0]);
+                      glm::mat4_cast(m.restRotation(cmc)) * flex(m, cmc, a[0]);
         w[cmc] = wrist * t;
-        w[cmc + 1] = w[cmc] * rest(m, cmc + 1) * rotX(a[1]);
-        w[cmc + 2] = w[cmc + 1] * rest(m, cmc + 2) * rotX(a[2]);
+        w[cmc + 1] = w[cmc] * rest(m, cmc + 1) * flex(m, cmc + 1, a[1]);
+        w[cmc + 2] = w[cmc + 1] * rest(m, cmc + 2) * flex(m, cmc + 2, a[2]);
         w[cmc + 3] = w[cmc + 2] * rest(m, cmc + 3);
     }
 
@@ -77,9 +82,9 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
         const int mcp = idx(JointId::IndexMcp) + 4 * f;
         const int spread = 7 + 4 * f; // h, l, p, t
         w[cmc] = wrist * rest(m, cmc);
-        w[mcp] = w[cmc] * rest(m, mcp) * rotZ(-a[spread]) * rotX(a[fingerBend(f, 0, order)]);
-        w[mcp + 1] = w[mcp] * rest(m, mcp + 1) * rotX(a[fingerBend(f, 1, order)]);
-        w[mcp + 2] = w[mcp + 1] * rest(m, mcp + 2) * rotX(a[fingerBend(f, 2, order)]);
+        w[mcp] = w[cmc] * rest(m, mcp) * rotZ(-a[spread]) * flex(m, mcp, a[fingerBend(f, 0, order)]);
+        w[mcp + 1] = w[mcp] * rest(m, mcp + 1) * flex(m, mcp + 1, a[fingerBend(f, 1, order)]);
+        w[mcp + 2] = w[mcp + 1] * rest(m, mcp + 2) * flex(m, mcp + 2, a[fingerBend(f, 2, order)]);
         w[mcp + 3] = w[mcp + 2] * rest(m, mcp + 3);
     }
 

@@ -11,10 +11,18 @@ Profile makeProfile(std::string name, double bend, double spread, double wrist, 
     p.name = std::move(name);
     for (int i = 0; i < kDofCount; ++i) {
         switch (dofInfo(i).kind) {
-        case DofKind::Bend: p.step[i] = bend; break;
-        case DofKind::Spread: p.step[i] = spread; break;
-        case DofKind::Translation: p.step[i] = mm; break;
-        default: p.step[i] = wrist; break;
+        case DofKind::Bend:
+            p.step[i] = bend;
+            break;
+        case DofKind::Spread:
+            p.step[i] = spread;
+            break;
+        case DofKind::Translation:
+            p.step[i] = mm;
+            break;
+        default:
+            p.step[i] = wrist;
+            break;
         }
     }
     return p;
@@ -72,8 +80,8 @@ Result<Conversion> convert(const PoseVector& v, const Profile& from, const Profi
         const double nearest = std::round(steps);
         if (std::abs(nearest) > kMaxSteps)
             return Error{std::string("'") + dofInfo(i).letter + "' would need " +
-                         std::to_string(static_cast<long long>(nearest)) + " steps of " +
-                         to.name + " (limit " + std::to_string(kMaxSteps) + ")"};
+                         std::to_string(static_cast<long long>(nearest)) + " steps of " + to.name +
+                         " (limit " + std::to_string(kMaxSteps) + ")"};
         c.vector[i] = static_cast<int>(nearest);
         // Relative tolerance: steps like 2.5 are exact in binary only up to rounding.
         if (std::abs(steps - nearest) > 1e-9 * std::max(1.0, std::abs(steps))) {

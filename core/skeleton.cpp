@@ -47,13 +47,15 @@ struct FingerGeometry {
     float fanDegrees;       // neutral direction of the finger, + = radial (SPEC: slightly fanned)
     float phalanx[3];       // proximal, middle, distal (+ pulp) lengths
     float radius[3];        // radii of the three phalanges
+    float convergence;      // obliquity of the flexion axes (deg): + lets the flexed finger drift
+                            // radially, so that curled fingertips converge toward the thumb
 };
 
 const FingerGeometry kFingers[4] = {
-    {{12, 24, 0}, {27, 86, 0}, 5, {40, 23, 20}, {9.5f, 8.5f, 7.5f}},
-    {{3, 26, 0}, {6, 90, 1}, 0, {45, 27, 21}, {10, 9, 8}},
-    {{-6, 25, 0}, {-13, 83, 0}, -5, {42, 26, 21}, {9.5f, 8.5f, 7.5f}},
-    {{-15, 22, 0}, {-31, 74, -3}, -10, {33, 19, 19}, {8.5f, 7.5f, 6.5f}},
+    {{12, 24, 0}, {27, 86, 0}, 5, {40, 23, 20}, {9.5f, 8.5f, 7.5f}, 0},
+    {{3, 26, 0}, {6, 90, 1}, 0, {45, 27, 21}, {10, 9, 8}, 0},
+    {{-6, 25, 0}, {-13, 83, 0}, -5, {42, 26, 21}, {9.5f, 8.5f, 7.5f}, 5},
+    {{-15, 22, 0}, {-31, 74, -3}, -10, {33, 19, 19}, {8.5f, 7.5f, 6.5f}, 10},
 };
 
 // Thumb: CMC position; neutral direction of the metacarpal (degrees from +y toward +x in the
@@ -64,6 +66,11 @@ constexpr float kThumbAbduction = 50;
 constexpr float kThumbElevation = 0;
 constexpr float kThumbTwist = -55;
 constexpr float kThumbDistalTwist = 0;
+// Further twist of the IP flexion axis relative to the MCP axis.
+constexpr float kThumbIpTwist = 0;
+// Obliquity of the thumb's MCP and IP flexion axes (as FingerGeometry::convergence).
+constexpr float kThumbMcpObliquity = 0;
+constexpr float kThumbIpObliquity = 0;
 // Axis of the sideways turn 'd': tilted from the palm normal by kThumbSpreadTilt toward the
 // palm-plane direction at kThumbSpreadAzimuth (degrees from +x toward +y).
 constexpr float kThumbSpreadTilt = 0;
@@ -71,6 +78,11 @@ constexpr float kThumbSpreadAzimuth = 0;
 constexpr float kThumbLength[3] = {46, 32, 28};
 constexpr float kThumbRadius[3] = {12.5f, 11, 10};
 constexpr float kForearmLength = 60;
+
+glm::vec3 obliqueAxis(float degrees) {
+    const float t = glm::radians(degrees);
+    return {std::cos(t), std::sin(t), 0};
+}
 
 // Rotation whose local y points along `dir` and whose local z stays as close to `up` as possible.
 glm::quat frameAlong(glm::vec3 dir, glm::vec3 up) {
@@ -109,6 +121,7 @@ HandModel HandModel::standard() {
     };
     const glm::quat id(1, 0, 0, 0);
     const glm::vec3 up(0, 1, 0);
+    m.m_flexAxis.fill(glm::vec3(1, 0, 0));
     set(idx(JointId::Forearm), up, 0, id, 30);
     set(idx(JointId::Wrist), up, kForearmLength, id, 28);
 
@@ -123,8 +136,10 @@ HandModel HandModel::standard() {
         const glm::quat finger = frameAlong(glm::vec3(-std::sin(fan), std::cos(fan), 0), {0, 0, 1});
         set(mcp, up, glm::length(g.mcp - g.cmc), glm::inverse(metacarpal) * finger, g.radius[0]);
         // The bone ending at PIP is the proximal phalanx, and so on.
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < 3; ++k) {
             set(mcp + 1 + k, up, g.phalanx[k], id, g.radius[k]);
+            m.m_flexAxis[mcp + k] = obliqueAxis(g.convergence);
+        }
     }
 
     const float ab = glm::radians(kThumbAbduction);
@@ -135,8 +150,11 @@ HandModel HandModel::standard() {
     set(idx(JointId::ThumbCmc), kThumbCmc, glm::length(kThumbCmc), thumb, kThumbRadius[0]);
     set(idx(JointId::ThumbMcp), up, kThumbLength[0],
         glm::angleAxis(glm::radians(kThumbDistalTwist), glm::vec3(0, 1, 0)), kThumbRadius[0]);
-    set(idx(JointId::ThumbIp), up, kThumbLength[1], id, kThumbRadius[1]);
+    set(idx(JointId::ThumbIp), up, kThumbLength[1],
+        glm::angleAxis(glm::radians(kThumbIpTwist), glm::vec3(0, 1, 0)), kThumbRadius[1]);
     set(idx(JointId::ThumbTip), up, kThumbLength[2], id, kThumbRadius[2]);
+    m.m_flexAxis[idx(JointId::ThumbMcp)] = obliqueAxis(kThumbMcpObliquity);
+    m.m_flexAxis[idx(JointId::ThumbIp)] = obliqueAxis(kThumbIpObliquity);
     const float tilt = glm::radians(kThumbSpreadTilt);
     const float azimuth = glm::radians(kThumbSpreadAzimuth);
     m.m_thumbSpreadAxis = glm::vec3(std::sin(tilt) * std::cos(azimuth),

@@ -80,6 +80,9 @@ public:
     float overallScale() const { return m_scale; }
     /// Axis (wrist frame) of the thumb's sideways turn 'd'; + turns away from the index.
     glm::vec3 thumbSpreadAxis() const { return m_thumbSpreadAxis; }
+    /// Unit flexion axis of a movable digit joint in its own frame: near +x, tilted toward +y
+    /// where the joint's axis is oblique (flexed fingers converge toward the thumb's base).
+    glm::vec3 flexionAxis(int joint) const { return m_flexAxis[static_cast<std::size_t>(joint)]; }
 
 private:
     std::array<float, kJointCount> m_length{};
@@ -90,6 +93,7 @@ private:
     BendOrder m_bendOrder = BendOrder::TipToBase;
     float m_scale = 1.0f;
     glm::vec3 m_thumbSpreadAxis{0, 0, 1};
+    std::array<glm::vec3, kJointCount> m_flexAxis{};
 };
 
 } // namespace hc

@@ -1,19 +1,155 @@
-// Placeholder until this subcommand lands.
+// `compact` and `vector` (SPEC §4.2): the code algebra on the command line.
 #include "args.h"
 #include "commands.h"
 
+#include "code.h"
+
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <string_view>
 
 namespace hc::cli {
+namespace {
 
-int runCompact(int, char** argv) {
-    std::fprintf(stderr, "handcode-cli %s: not available in this build yet\n", argv[1]);
-    return kExitFailure;
+constexpr const char* kCompactUsage =
+    "usage: handcode-cli compact [--strict] [CODE...]\n"
+    "\n"
+    "Prints the compact code of each CODE, one per line. With no CODE, reads stdin and\n"
+    "prints one line per input line (an empty line for a line in error). Codes may be raw\n"
+    "keystrokes, compact, unsorted or mixed, with ASL references such as 0B0.\n"
+    "\n"
+    "options:\n"
+    "  --strict   white space inside a code is an error (as in files), not ignored\n"
+    "  --help     show this help\n"
+    "\n"
+    "Exit status: 0 ok, 2 when any code is bad (reported on stderr with its position).\n";
+
+constexpr const char* kVectorUsage =
+    "usage: handcode-cli vector [--strict] CODE\n"
+    "\n"
+    "Prints the 26 signed step counts of CODE as [v0,v1,...,v25] (a..z).\n"
+    "\n"
+    "options:\n"
+    "  --strict   white space inside the code is an error, not ignored\n"
+    "  --help     show this help\n";
+
+// Reads stdin line by line into one reused buffer and writes through a large output
+// buffer, so a file of millions of codes streams in constant memory.
+int compactStdin(const ParseOptions& base) {
+    constexpr std::size_t kFlushAt = 1 << 16;
+    static char inBuffer[1 << 16];
+    std::setvbuf(stdin, inBuffer, _IOFBF, sizeof inBuffer);
+    std::string out;
+    out.reserve(kFlushAt + 512);
+    char* line = nullptr;
+    std::size_t capacity = 0;
+    long long lineNumber = 0;
+    bool anyBad = false, writeFailed = false;
+    ParseOptions options = base;
+    for (;;) {
+        const auto length = getline(&line, &capacity, stdin);
+        if (length < 0)
+            break;
+        ++lineNumber;
+        std::size_t n = static_cast<std::size_t>(length);
+        if (n > 0 && line[n - 1] == '\n')
+            --n;
+        if (n > 0 && line[n - 1] == '\r')
+            --n;
+        options.line = lineNumber < 0x7fffffff ? static_cast<int>(lineNumber) : 0x7fffffff;
+        if (auto v = parseCode(std::string_view(line, n), options)) {
+            appendCompact(out, *v);
+        } else {
+            anyBad = true;
+            std::fprintf(stderr, "handcode-cli compact: %s\n", v.error().describe().c_str());
+        }
+        out += '\n';
+        if (out.size() >= kFlushAt) {
+            writeFailed |= std::fwrite(out.data(), 1, out.size(), stdout) != out.size();
+            out.clear();
+            if (writeFailed)
+                break;
+        }
+    }
+    std::free(line);
+    const bool readFailed = std::ferror(stdin) != 0;
+    if (!writeFailed)
+        writeFailed = std::fwrite(out.data(), 1, out.size(), stdout) != out.size();
+    writeFailed |= std::fflush(stdout) != 0;
+    if (readFailed || writeFailed) {
+        std::fprintf(stderr, "handcode-cli compact: cannot %s\n",
+                     readFailed ? "read stdin" : "write stdout");
+        return kExitFailure;
+    }
+    return anyBad ? kExitBadInput : kExitOk;
 }
 
-int runVector(int, char** argv) {
-    std::fprintf(stderr, "handcode-cli %s: not available in this build yet\n", argv[1]);
-    return kExitFailure;
+// Parses the options; returns an exit status to stop with (help, bad option) or -1 to go on.
+int parseOrExit(int argc, char** argv, const char* usage, Args& args) {
+    if (auto problem = parseArgs(argc, argv, 2, {}, {"strict"}, args)) {
+        std::fprintf(stderr, "handcode-cli %s: %s\n%s", argv[1], problem->c_str(), usage);
+        return kExitBadInput;
+    }
+    if (args.help) {
+        std::fputs(usage, stdout);
+        return kExitOk;
+    }
+    return -1;
+}
+
+ParseOptions optionsOf(const Args& args) {
+    ParseOptions options;
+    options.ignoreWhitespace = !args.has("strict");
+    return options;
+}
+
+} // namespace
+
+int runCompact(int argc, char** argv) {
+    Args args;
+    if (int status = parseOrExit(argc, argv, kCompactUsage, args); status >= 0)
+        return status;
+    const ParseOptions options = optionsOf(args);
+    if (args.positional.empty())
+        return compactStdin(options);
+    bool anyBad = false;
+    std::string out;
+    for (std::size_t i = 0; i < args.positional.size(); ++i) {
+        if (auto v = parseCode(args.positional[i], options)) {
+            appendCompact(out, *v);
+        } else {
+            anyBad = true;
+            std::fprintf(stderr, "handcode-cli compact: argument %zu, %s\n", i + 1,
+                         v.error().describe().c_str());
+        }
+        out += '\n';
+    }
+    const bool written =
+        std::fwrite(out.data(), 1, out.size(), stdout) == out.size() && std::fflush(stdout) == 0;
+    if (!written) {
+        std::fprintf(stderr, "handcode-cli compact: cannot write stdout\n");
+        return kExitFailure;
+    }
+    return anyBad ? kExitBadInput : kExitOk;
+}
+
+int runVector(int argc, char** argv) {
+    Args args;
+    if (int status = parseOrExit(argc, argv, kVectorUsage, args); status >= 0)
+        return status;
+    if (args.positional.size() != 1) {
+        std::fprintf(stderr, "handcode-cli vector: expected one CODE, got %zu\n%s",
+                     args.positional.size(), kVectorUsage);
+        return kExitBadInput;
+    }
+    const auto v = parseCode(args.positional[0], optionsOf(args));
+    if (!v) {
+        std::fprintf(stderr, "handcode-cli vector: %s\n", v.error().describe().c_str());
+        return kExitBadInput;
+    }
+    std::printf("%s\n", formatVector(*v).c_str());
+    return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
 }
 
 } // namespace hc::cli

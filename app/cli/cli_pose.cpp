@@ -5,8 +5,8 @@
 #include "commands.h"
 
 #include "code.h"
-#include "kinematics.h"
 #include "joint_limits.h"
+#include "kinematics.h"
 
 #include <cstdio>
 #include <string>
@@ -96,8 +96,8 @@ int runPose(int argc, char** argv) {
     for (int d = 0; d < 5; ++d) {
         const int first = d == 0 ? idx(JointId::ThumbCmc) : idx(JointId::IndexMcp) + 4 * (d - 1);
         for (int k = 0; k < 4; ++k)
-            out += ",\n    \"" + std::string(kDigits[d]) + "_" + kPoints[k] + "\": " +
-                   point(t, first + k);
+            out += ",\n    \"" + std::string(kDigits[d]) + "_" + kPoints[k] +
+                   "\": " + point(t, first + k);
     }
     out += "\n  }\n}\n";
     std::fputs(out.c_str(), stdout);

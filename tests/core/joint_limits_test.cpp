@@ -34,17 +34,17 @@ TEST(Limits, ReportsEveryDofOutsideItsRangeInLetterOrder) {
 TEST(Limits, BendOrderDecidesWhichJointALetterBends) {
     // DIP flexion stops at 90 and MCP hyperextension at -30: 'e' is MCP or DIP by order.
     const auto angles = toAngles(pose({{'e', -2}}), paperProfile()); // -20 degrees
-    EXPECT_TRUE(checkLimits(angles, BendOrder::BaseToTip).empty());   // MCP may hyperextend
-    EXPECT_EQ(checkLimits(angles, BendOrder::TipToBase).size(), 1u);  // DIP only -10
+    EXPECT_TRUE(checkLimits(angles, BendOrder::BaseToTip).empty());  // MCP may hyperextend
+    EXPECT_EQ(checkLimits(angles, BendOrder::TipToBase).size(), 1u); // DIP only -10
 }
 
 TEST(Limits, ClampingKeepsWholeStepsInsideTheRange) {
     const PoseVector v = pose({{'f', 30}, {'u', -9}, {'a', 2}, {'x', 50}});
     const PoseVector c = clampToLimits(v, paperProfile(), BendOrder::BaseToTip);
-    EXPECT_EQ(c[dofIndex('f')], 11);  // PIP 110
-    EXPECT_EQ(c[dofIndex('u')], -4);  // roll -80, a whole step inside -90
-    EXPECT_EQ(c[dofIndex('a')], 2);   // inside: unchanged
-    EXPECT_EQ(c[dofIndex('x')], 50);  // translations are unbounded
+    EXPECT_EQ(c[dofIndex('f')], 11); // PIP 110
+    EXPECT_EQ(c[dofIndex('u')], -4); // roll -80, a whole step inside -90
+    EXPECT_EQ(c[dofIndex('a')], 2);  // inside: unchanged
+    EXPECT_EQ(c[dofIndex('x')], 50); // translations are unbounded
     EXPECT_TRUE(checkLimits(toAngles(c, paperProfile()), BendOrder::BaseToTip).empty());
 }
 

@@ -1,1 +1,26 @@
-# fuzz targets: see issue 2
+# Fuzz targets (issue 2). Each target also builds as a plain program that replays its saved
+# corpus, registered as a test, so every input ever found keeps being checked.
+
+set(HANDCODE_CODE_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/code_parser)
+
+add_executable(fuzz_code_parser_replay fuzz_code_parser.cpp replay_main.cpp)
+target_link_libraries(fuzz_code_parser_replay PRIVATE handcode_core)
+target_compile_definitions(fuzz_code_parser_replay PRIVATE
+  HANDCODE_FUZZ_CORPUS="${HANDCODE_CODE_CORPUS}")
+add_test(NAME fuzz_code_parser_replay COMMAND fuzz_code_parser_replay ${HANDCODE_CODE_CORPUS})
+set_tests_properties(fuzz_code_parser_replay PROPERTIES LABELS "core;fuzz")
+
+if(HANDCODE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(WARNING "HANDCODE_FUZZ needs clang (CXX=clang++); libFuzzer targets skipped")
+  else()
+    # The parser sources are compiled into the target again so that libFuzzer's coverage
+    # instrumentation sees them; the rest of core comes from the library as usual.
+    set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+    add_executable(fuzz_code_parser fuzz_code_parser.cpp
+      ${PROJECT_SOURCE_DIR}/core/code.cpp ${PROJECT_SOURCE_DIR}/core/asl_builtin.cpp)
+    target_link_libraries(fuzz_code_parser PRIVATE handcode_core)
+    target_compile_options(fuzz_code_parser PRIVATE ${fuzz_flags})
+    target_link_options(fuzz_code_parser PRIVATE ${fuzz_flags})
+  endif()
+endif()

@@ -1,0 +1,296 @@
+#include "animation_text.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace hc {
+
+namespace {
+
+bool isBlank(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+bool isDigit(char c) {
+    return c >= '0' && c <= '9';
+}
+bool isIdentStart(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+bool isIdentChar(char c) {
+    return isIdentStart(c) || isDigit(c);
+}
+
+// A character as shown in a message: 'x' when printable ASCII, '\xNN' otherwise.
+std::string quoted(char c) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x21 && u < 0x7f)
+        return std::string("'") + c + "'";
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "'\\x%02X'", u);
+    return buf;
+}
+
+// 1-based column of a byte offset, counting UTF-8 characters as parseCode does.
+int columnOf(std::string_view line, std::size_t offset) {
+    int column = 1;
+    for (std::size_t i = 0; i < offset && i < line.size(); ++i) {
+        if ((static_cast<unsigned char>(line[i]) & 0xC0) != 0x80)
+            ++column;
+    }
+    return column;
+}
+
+struct Word {
+    std::string_view text;
+    int column; // 1-based
+};
+
+// The white-space separated words of `line` from byte `from` on.
+std::vector<Word> splitWords(std::string_view line, std::size_t from) {
+    std::vector<Word> words;
+    std::size_t i = from;
+    // Columns are counted as we go, so a long line costs linear time.
+    int column = columnOf(line, from);
+    const auto step = [&] {
+        if ((static_cast<unsigned char>(line[i]) & 0xC0) != 0x80)
+            ++column;
+        ++i;
+    };
+    while (i < line.size()) {
+        while (i < line.size() && isBlank(line[i]))
+            step();
+        const std::size_t start = i;
+        const int startColumn = column;
+        while (i < line.size() && !isBlank(line[i]))
+            step();
+        if (i > start)
+            words.push_back({line.substr(start, i - start), startColumn});
+    }
+    return words;
+}
+
+// key=value with an identifier key and a non-empty value.
+bool isSetting(std::string_view word) {
+    const std::size_t eq = word.find('=');
+    if (eq == std::string_view::npos || eq == 0 || eq + 1 == word.size())
+        return false;
+    if (!isIdentStart(word[0]))
+        return false;
+    for (std::size_t i = 1; i < eq; ++i) {
+        if (!isIdentChar(word[i]))
+            return false;
+    }
+    return true;
+}
+
+// A plain positive decimal: digits, optionally '.' and more digits (no sign, no exponent).
+std::optional<double> parseDecimal(std::string_view s) {
+    std::size_t i = 0;
+    while (i < s.size() && isDigit(s[i]))
+        ++i;
+    if (i == 0)
+        return std::nullopt;
+    if (i < s.size()) {
+        if (s[i] != '.' || i + 1 == s.size())
+            return std::nullopt;
+        for (std::size_t j = i + 1; j < s.size(); ++j) {
+            if (!isDigit(s[j]))
+                return std::nullopt;
+        }
+    }
+    double v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::fixed);
+    if (r.ec != std::errc() || r.ptr != s.data() + s.size())
+        return std::nullopt;
+    return v;
+}
+
+std::string formatNumber(double v) {
+    char buf[512];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+    if (r.ec != std::errc())
+        return std::to_string(v);
+    return std::string(buf, r.ptr);
+}
+
+class Parser {
+public:
+    explicit Parser(const AslResolver* resolver) : m_resolver(resolver) {}
+
+    Result<Animation> run(std::string_view text) {
+        int lineNo = 0;
+        std::size_t pos = 0;
+        while (pos <= text.size()) {
+            const std::size_t end = std::min(text.find('\n', pos), text.size());
+            ++lineNo;
+            if (Status s = parseLine(text.substr(pos, end - pos), lineNo); !s)
+                return s.error();
+            pos = end + 1;
+        }
+        return Animation::fromKeys(std::move(m_keys), m_fps, m_mode);
+    }
+
+private:
+    static Error at(int line, int column, std::string message) {
+        return Error{std::move(message), line, column};
+    }
+
+    Status parseLine(std::string_view line, int lineNo) {
+        std::size_t first = 0;
+        while (first < line.size() && isBlank(line[first]))
+            ++first;
+        if (first < line.size() && line[first] == '#')
+            return parseCommentOrHeader(line, first, lineNo);
+        for (const Word& w : splitWords(line, first)) {
+            if (Status s = parseKey(w, lineNo); !s)
+                return s;
+        }
+        return Ok{};
+    }
+
+    Status parseCommentOrHeader(std::string_view line, std::size_t hash, int lineNo) {
+        const std::vector<Word> words = splitWords(line, hash + 1);
+        if (words.empty())
+            return Ok{};
+        for (const Word& w : words) {
+            if (!isSetting(w.text))
+                return Ok{}; // an ordinary comment
+        }
+        const int hashColumn = columnOf(line, hash);
+        if (m_headerSeen)
+            return at(lineNo, hashColumn, "only one header line is allowed");
+        if (!m_keys.empty())
+            return at(lineNo, hashColumn, "the header must come before the first key");
+        m_headerSeen = true;
+
+        bool fpsSeen = false;
+        bool modeSeen = false;
+        for (const Word& w : words) {
+            const std::size_t eq = w.text.find('=');
+            const std::string_view key = w.text.substr(0, eq);
+            const std::string_view value = w.text.substr(eq + 1);
+            const int valueColumn = w.column + static_cast<int>(eq) + 1;
+            if (key == "fps") {
+                if (fpsSeen)
+                    return at(lineNo, w.column, "repeated header key 'fps'");
+                fpsSeen = true;
+                const std::optional<double> fps = parseDecimal(value);
+                if (!fps || !(*fps > 0) || *fps > kMaxFps)
+                    return at(lineNo, valueColumn,
+                              "bad fps '" + std::string(value) +
+                                  "' (expected a number above 0 and at most " +
+                                  formatNumber(kMaxFps) + ")");
+                m_fps = *fps;
+            } else if (key == "interpolation") {
+                if (modeSeen)
+                    return at(lineNo, w.column, "repeated header key 'interpolation'");
+                modeSeen = true;
+                const std::optional<Interpolation> mode = interpolationFromName(value);
+                if (!mode)
+                    return at(lineNo, valueColumn,
+                              "unknown interpolation '" + std::string(value) +
+                                  "' (expected flat, linear, stepped or smooth)");
+                m_mode = *mode;
+            } else {
+                return at(lineNo, w.column,
+                          "unknown header key '" + std::string(key) +
+                              "' (expected fps or interpolation)");
+            }
+        }
+        return Ok{};
+    }
+
+    Status parseKey(const Word& w, int lineNo) {
+        const std::string_view t = w.text;
+        std::size_t i = 0;
+        double frame = 0;
+        bool tooLarge = false;
+        while (i < t.size() && isDigit(t[i])) {
+            frame = frame * 10 + (t[i] - '0');
+            if (frame > kMaxFrame)
+                tooLarge = true; // keep scanning so the message can be exact about why
+            ++i;
+        }
+        if (i == 0) {
+            if (t[0] == ':')
+                return at(lineNo, w.column, "expected a frame number before ':'");
+            if (t[0] == '-')
+                return at(lineNo, w.column, "frames must be non-negative");
+            return at(lineNo, w.column, "expected a frame number, found " + quoted(t[0]));
+        }
+        const int afterDigits = w.column + static_cast<int>(i);
+        if (i < t.size() && t[i] == '.')
+            return at(lineNo, afterDigits, "frames must be whole numbers");
+        if (i == t.size())
+            return at(lineNo, afterDigits,
+                      "expected ':' after frame " + std::string(t.substr(0, i)));
+        if (t[i] != ':')
+            return at(lineNo, afterDigits,
+                      "expected ':' after the frame number, found " + quoted(t[i]));
+        if (tooLarge)
+            return at(lineNo, w.column,
+                      "frame " + std::string(t.substr(0, std::min<std::size_t>(i, 20))) +
+                          (i > 20 ? "..." : "") + " is beyond the last allowed frame " +
+                          formatNumber(kMaxFrame));
+        if (!m_keys.empty()) {
+            const double previous = m_keys.back().frame;
+            if (frame == previous)
+                return at(lineNo, w.column, "frame " + formatNumber(frame) + " appears twice");
+            if (frame < previous)
+                return at(lineNo, w.column,
+                          "frames must ascend (" + formatNumber(frame) + " after " +
+                              formatNumber(previous) + ")");
+        }
+
+        const int codeColumn = afterDigits + 1;
+        ParseOptions options;
+        options.line = lineNo;
+        options.ignoreWhitespace = false;
+        options.resolver = m_resolver;
+        Result<PoseVector> pose = parseCode(t.substr(i + 1), options);
+        if (!pose) {
+            Error e = pose.error();
+            e.line = lineNo;
+            e.column = e.column > 0 ? codeColumn + e.column - 1 : codeColumn;
+            return e;
+        }
+        m_keys.push_back({frame, pose.value()});
+        return Ok{};
+    }
+
+    const AslResolver* m_resolver;
+    std::vector<Keyframe> m_keys;
+    double m_fps = kDefaultFps;
+    Interpolation m_mode = Interpolation::Flat;
+    bool m_headerSeen = false;
+};
+
+} // namespace
+
+Result<Animation> parseAnimation(std::string_view text, const AslResolver* resolver) {
+    return Parser(resolver).run(text);
+}
+
+std::string formatAnimation(const Animation& animation) {
+    std::string out = "# fps=" + formatNumber(animation.fps()) + " interpolation=" +
+                      std::string(interpolationName(animation.interpolation())) + "\n";
+    // Round fractional frames; a later key that lands on the same whole frame replaces it.
+    std::vector<std::pair<long long, const PoseVector*>> lines;
+    for (const Keyframe& k : animation.keys()) {
+        const long long frame = std::llround(k.frame);
+        if (!lines.empty() && lines.back().first == frame)
+            lines.back().second = &k.pose;
+        else
+            lines.emplace_back(frame, &k.pose);
+    }
+    for (const auto& [frame, pose] : lines)
+        out += std::to_string(frame) + ":" + compact(*pose) + "\n";
+    return out;
+}
+
+} // namespace hc

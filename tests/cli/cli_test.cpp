@@ -1,0 +1,121 @@
+// handcode-cli as a process: exit statuses, output contracts, and no crash on any input.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Run {
+    int status = -1; ///< exit status, or 128 + signal
+    std::string out;
+};
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s)
+        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// Runs handcode-cli with arguments, optional stdin file; stdout captured, stderr to a file.
+Run cli(const std::vector<std::string>& args, const std::string& stdinFile = "",
+        std::string* err = nullptr) {
+    std::string cmd = quote(HANDCODE_CLI);
+    for (const auto& a : args)
+        cmd += " " + quote(a);
+    const std::string errFile = testing::TempDir() + "cli_stderr.txt";
+    cmd += " 2>" + quote(errFile);
+    cmd += stdinFile.empty() ? " </dev/null" : " <" + quote(stdinFile);
+    Run r;
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p)
+        return r;
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0)
+        r.out.append(buf, n);
+    const int st = pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    if (err) {
+        std::ifstream f(errFile);
+        err->assign(std::istreambuf_iterator<char>(f), {});
+    }
+    return r;
+}
+
+TEST(Cli, CompactsThePapersVictoryKeystrokes) {
+    Run r = cli({"compact", "SsssssrrssrrrrrrRrrqqQqqqqToNNnnnooooonnnnnnpnnmmccmmcDDdbbaabaahL"});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.out, "a4b3c3DhLm4n9o6pq5r9s6T\n");
+}
+
+TEST(Cli, VectorPrintsTwentySixIntegers) {
+    Run r = cli({"vector", "a4b3c3DhLm4n9o6pq5r9s6T"});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.out, "[4,3,3,-1,0,0,0,1,0,0,0,-1,4,9,6,1,5,9,6,-1,0,0,0,0,0,0]\n");
+}
+
+TEST(Cli, PoseJsonHasCodeVectorAnglesAndAllTwentyOneJoints) {
+    Run r = cli({"pose", "a3b5c3hq4r9s4t3"});
+    ASSERT_EQ(r.status, 0);
+    EXPECT_NE(r.out.find("\"code\": \"a3b5c3hq4r9s4t3\""), std::string::npos);
+    EXPECT_NE(r.out.find("\"vector\": [3,5,3,0,0,0,0,1,"), std::string::npos);
+    EXPECT_NE(r.out.find("\"q\": 40"), std::string::npos);
+    EXPECT_NE(r.out.find("\"wrist\": [0,0,0]"), std::string::npos);
+    for (const char* digit : {"thumb", "index", "middle", "ring", "pinky"})
+        for (const char* point : {"base", "mid", "end", "tip"})
+            EXPECT_NE(r.out.find("\"" + std::string(digit) + "_" + point + "\": ["),
+                      std::string::npos)
+                << digit << "_" << point;
+}
+
+TEST(Cli, BadCodeExitsTwoWithLineAndColumn) {
+    std::string err;
+    Run r = cli({"vector", "a4b3#"}, "", &err);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(err.find("line 1, column 5"), std::string::npos) << err;
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+    for (const char* sub : {"compact", "vector", "pose"}) {
+        Run r = cli({sub, "--help"});
+        EXPECT_EQ(r.status, 0) << sub;
+        EXPECT_NE(r.out.find("usage: handcode-cli"), std::string::npos) << sub;
+    }
+}
+
+TEST(Cli, UnknownCommandOrOptionExitsTwo) {
+    EXPECT_EQ(cli({"frobnicate"}).status, 2);
+    EXPECT_EQ(cli({"pose", "--frobnicate", "a"}).status, 2);
+    EXPECT_EQ(cli({}).status, 2);
+}
+
+TEST(Cli, NeverCrashesOnArbitraryBytes) {
+    // given: random byte strings as arguments and as stdin
+    std::mt19937 rng(20261213);
+    std::uniform_int_distribution<int> byte(1, 255), len(0, 40);
+    const std::string input = testing::TempDir() + "cli_random_input.bin";
+    for (int round = 0; round < 40; ++round) {
+        std::string arg;
+        for (int i = len(rng); i > 0; --i)
+            arg += static_cast<char>(byte(rng));
+        {
+            std::ofstream f(input, std::ios::binary);
+            for (int i = 0; i < 2000; ++i)
+                f.put(static_cast<char>(byte(rng) % 256));
+        }
+        // when / then: any status but a signal (>= 128)
+        for (const char* sub : {"compact", "vector", "pose"}) {
+            EXPECT_LT(cli({sub, arg}).status, 128) << sub;
+        }
+        EXPECT_LT(cli({"compact"}, input).status, 128);
+    }
+}
+
+} // namespace
