@@ -143,7 +143,9 @@ int runVector(int argc, char** argv) {
                      args.positional.size(), kVectorUsage);
         return kExitBadInput;
     }
-    const auto v = parseCode(args.positional[0], optionsOf(args));
+    ParseOptions options = optionsOf(args);
+    options.line = 1; // one code: report it as line 1 like every other code error
+    const auto v = parseCode(args.positional[0], options);
     if (!v) {
         std::fprintf(stderr, "handcode-cli vector: %s\n", v.error().describe().c_str());
         return kExitBadInput;

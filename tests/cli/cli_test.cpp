@@ -11,7 +11,7 @@
 
 namespace {
 
-struct Run {
+struct CliRun {
     int status = -1; ///< exit status, or 128 + signal
     std::string out;
 };
@@ -24,7 +24,7 @@ std::string quote(const std::string& s) {
 }
 
 // Runs handcode-cli with arguments, optional stdin file; stdout captured, stderr to a file.
-Run cli(const std::vector<std::string>& args, const std::string& stdinFile = "",
+CliRun cli(const std::vector<std::string>& args, const std::string& stdinFile = "",
         std::string* err = nullptr) {
     std::string cmd = quote(HANDCODE_CLI);
     for (const auto& a : args)
@@ -32,7 +32,7 @@ Run cli(const std::vector<std::string>& args, const std::string& stdinFile = "",
     const std::string errFile = testing::TempDir() + "cli_stderr.txt";
     cmd += " 2>" + quote(errFile);
     cmd += stdinFile.empty() ? " </dev/null" : " <" + quote(stdinFile);
-    Run r;
+    CliRun r;
     FILE* p = popen(cmd.c_str(), "r");
     if (!p)
         return r;
@@ -50,19 +50,19 @@ Run cli(const std::vector<std::string>& args, const std::string& stdinFile = "",
 }
 
 TEST(Cli, CompactsThePapersVictoryKeystrokes) {
-    Run r = cli({"compact", "SsssssrrssrrrrrrRrrqqQqqqqToNNnnnooooonnnnnnpnnmmccmmcDDdbbaabaahL"});
+    CliRun r = cli({"compact", "SsssssrrssrrrrrrRrrqqQqqqqToNNnnnooooonnnnnnpnnmmccmmcDDdbbaabaahL"});
     EXPECT_EQ(r.status, 0);
     EXPECT_EQ(r.out, "a4b3c3DhLm4n9o6pq5r9s6T\n");
 }
 
 TEST(Cli, VectorPrintsTwentySixIntegers) {
-    Run r = cli({"vector", "a4b3c3DhLm4n9o6pq5r9s6T"});
+    CliRun r = cli({"vector", "a4b3c3DhLm4n9o6pq5r9s6T"});
     EXPECT_EQ(r.status, 0);
     EXPECT_EQ(r.out, "[4,3,3,-1,0,0,0,1,0,0,0,-1,4,9,6,1,5,9,6,-1,0,0,0,0,0,0]\n");
 }
 
 TEST(Cli, PoseJsonHasCodeVectorAnglesAndAllTwentyOneJoints) {
-    Run r = cli({"pose", "a3b5c3hq4r9s4t3"});
+    CliRun r = cli({"pose", "a3b5c3hq4r9s4t3"});
     ASSERT_EQ(r.status, 0);
     EXPECT_NE(r.out.find("\"code\": \"a3b5c3hq4r9s4t3\""), std::string::npos);
     EXPECT_NE(r.out.find("\"vector\": [3,5,3,0,0,0,0,1,"), std::string::npos);
@@ -77,14 +77,14 @@ TEST(Cli, PoseJsonHasCodeVectorAnglesAndAllTwentyOneJoints) {
 
 TEST(Cli, BadCodeExitsTwoWithLineAndColumn) {
     std::string err;
-    Run r = cli({"vector", "a4b3#"}, "", &err);
+    CliRun r = cli({"vector", "a4b3#"}, "", &err);
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(err.find("line 1, column 5"), std::string::npos) << err;
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
     for (const char* sub : {"compact", "vector", "pose"}) {
-        Run r = cli({sub, "--help"});
+        CliRun r = cli({sub, "--help"});
         EXPECT_EQ(r.status, 0) << sub;
         EXPECT_NE(r.out.find("usage: handcode-cli"), std::string::npos) << sub;
     }
