@@ -22,5 +22,16 @@ if(HANDCODE_FUZZ)
     target_link_libraries(fuzz_code_parser PRIVATE handcode_core)
     target_compile_options(fuzz_code_parser PRIVATE ${fuzz_flags})
     target_link_options(fuzz_code_parser PRIVATE ${fuzz_flags})
+    # The libFuzzer binary itself: replay the corpus, then a short fuzzing run whose new
+    # inputs go to the build tree (the first corpus directory), never into the sources.
+    add_test(NAME fuzz_code_parser_libfuzzer_replay
+      COMMAND fuzz_code_parser -runs=0 ${HANDCODE_CODE_CORPUS})
+    set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/corpus_new)
+    file(MAKE_DIRECTORY ${fuzz_work})
+    add_test(NAME fuzz_code_parser_libfuzzer_run
+      COMMAND fuzz_code_parser -max_total_time=20 -dict=${CMAKE_CURRENT_SOURCE_DIR}/code_parser.dict
+              -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ ${fuzz_work} ${HANDCODE_CODE_CORPUS})
+    set_tests_properties(fuzz_code_parser_libfuzzer_replay fuzz_code_parser_libfuzzer_run
+      PROPERTIES LABELS "fuzz")
   endif()
 endif()
