@@ -61,7 +61,8 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
     // order so that the pose depends on the values only.
     const int u = 20, v = 21, wy = 22;
     glm::mat4 root = glm::translate(glm::mat4(1), glm::vec3(a[23], a[24], a[25])) * rotY(a[u]);
-    w[idx(JointId::Forearm)] = glm::translate(root, glm::vec3(0, -m.boneLength(idx(JointId::Wrist)), 0));
+    w[idx(JointId::Forearm)] =
+        glm::translate(root, glm::vec3(0, -m.boneLength(idx(JointId::Wrist)), 0));
     w[idx(JointId::Wrist)] = root * rotX(a[v]) * rotZ(-a[wy]);
     const glm::mat4& wrist = w[idx(JointId::Wrist)];
 
@@ -82,7 +83,8 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
         const int mcp = idx(JointId::IndexMcp) + 4 * f;
         const int spread = 7 + 4 * f; // h, l, p, t
         w[cmc] = wrist * rest(m, cmc);
-        w[mcp] = w[cmc] * rest(m, mcp) * rotZ(-a[spread]) * flex(m, mcp, a[fingerBend(f, 0, order)]);
+        w[mcp] =
+            w[cmc] * rest(m, mcp) * rotZ(-a[spread]) * flex(m, mcp, a[fingerBend(f, 0, order)]);
         w[mcp + 1] = w[mcp] * rest(m, mcp + 1) * flex(m, mcp + 1, a[fingerBend(f, 1, order)]);
         w[mcp + 2] = w[mcp + 1] * rest(m, mcp + 2) * flex(m, mcp + 2, a[fingerBend(f, 2, order)]);
         w[mcp + 3] = w[mcp + 2] * rest(m, mcp + 3);

@@ -11,71 +11,62 @@ namespace {
 constexpr int W = idx(JointId::Wrist);
 
 const std::array<JointDef, kJointCount> kJoints = {{
-    {"forearm", -1, Digit::Wrist, false},
-    {"wrist", 0, Digit::Wrist, true},
-    {"index_cmc", W, Digit::Index, false},
-    {"middle_cmc", W, Digit::Middle, false},
-    {"ring_cmc", W, Digit::Ring, false},
-    {"pinky_cmc", W, Digit::Pinky, false},
-    {"thumb_cmc", W, Digit::Thumb, true},
-    {"thumb_mcp", 6, Digit::Thumb, true},
-    {"thumb_ip", 7, Digit::Thumb, true},
-    {"thumb_tip", 8, Digit::Thumb, false},
-    {"index_mcp", 2, Digit::Index, true},
-    {"index_pip", 10, Digit::Index, true},
-    {"index_dip", 11, Digit::Index, true},
-    {"index_tip", 12, Digit::Index, false},
-    {"middle_mcp", 3, Digit::Middle, true},
-    {"middle_pip", 14, Digit::Middle, true},
-    {"middle_dip", 15, Digit::Middle, true},
-    {"middle_tip", 16, Digit::Middle, false},
-    {"ring_mcp", 4, Digit::Ring, true},
-    {"ring_pip", 18, Digit::Ring, true},
-    {"ring_dip", 19, Digit::Ring, true},
-    {"ring_tip", 20, Digit::Ring, false},
-    {"pinky_mcp", 5, Digit::Pinky, true},
-    {"pinky_pip", 22, Digit::Pinky, true},
-    {"pinky_dip", 23, Digit::Pinky, true},
-    {"pinky_tip", 24, Digit::Pinky, false},
+    {"forearm", -1, Digit::Wrist, false},    {"wrist", 0, Digit::Wrist, true},
+    {"index_cmc", W, Digit::Index, false},   {"middle_cmc", W, Digit::Middle, false},
+    {"ring_cmc", W, Digit::Ring, false},     {"pinky_cmc", W, Digit::Pinky, false},
+    {"thumb_cmc", W, Digit::Thumb, true},    {"thumb_mcp", 6, Digit::Thumb, true},
+    {"thumb_ip", 7, Digit::Thumb, true},     {"thumb_tip", 8, Digit::Thumb, false},
+    {"index_mcp", 2, Digit::Index, true},    {"index_pip", 10, Digit::Index, true},
+    {"index_dip", 11, Digit::Index, true},   {"index_tip", 12, Digit::Index, false},
+    {"middle_mcp", 3, Digit::Middle, true},  {"middle_pip", 14, Digit::Middle, true},
+    {"middle_dip", 15, Digit::Middle, true}, {"middle_tip", 16, Digit::Middle, false},
+    {"ring_mcp", 4, Digit::Ring, true},      {"ring_pip", 18, Digit::Ring, true},
+    {"ring_dip", 19, Digit::Ring, true},     {"ring_tip", 20, Digit::Ring, false},
+    {"pinky_mcp", 5, Digit::Pinky, true},    {"pinky_pip", 22, Digit::Pinky, true},
+    {"pinky_dip", 23, Digit::Pinky, true},   {"pinky_tip", 24, Digit::Pinky, false},
 }};
 
 // Neutral geometry of the default right hand, in the wrist frame (mm).
 // Lengths follow adult means (hand length ~188 mm, breadth ~82 mm).
 struct FingerGeometry {
-    glm::vec3 cmc;          // carpometacarpal joint
-    glm::vec3 mcp;          // knuckle
-    float fanDegrees;       // neutral direction of the finger, + = radial (SPEC: slightly fanned)
-    float phalanx[3];       // proximal, middle, distal (+ pulp) lengths
-    float radius[3];        // radii of the three phalanges
-    float convergence;      // obliquity of the flexion axes (deg): + lets the flexed finger drift
-                            // radially, so that curled fingertips converge toward the thumb
+    glm::vec3 cmc;     // carpometacarpal joint
+    glm::vec3 mcp;     // knuckle
+    float fanDegrees;  // neutral direction of the finger, + = radial (SPEC: slightly fanned)
+    float phalanx[3];  // proximal, middle, distal (+ pulp) lengths
+    float radius[3];   // radii of the three phalanges
+    float convergence; // obliquity of the flexion axes (deg): + lets the flexed finger drift
+                       // radially, so that curled fingertips converge toward the thumb
 };
 
 const FingerGeometry kFingers[4] = {
-    {{12, 24, 0}, {27, 86, 0}, 5, {40, 23, 20}, {9.5f, 8.5f, 7.5f}, 0},
-    {{3, 26, 0}, {6, 90, 1}, 0, {45, 27, 21}, {10, 9, 8}, 0},
-    {{-6, 25, 0}, {-13, 83, 0}, -5, {42, 26, 21}, {9.5f, 8.5f, 7.5f}, 5},
-    {{-15, 22, 0}, {-31, 74, -3}, -10, {33, 19, 19}, {8.5f, 7.5f, 6.5f}, 10},
+    {{12, 24, 0}, {27, 86, 0}, 5, {40, 23, 20}, {9.5f, 8.5f, 7.5f}, -5},
+    {{3, 26, 0}, {6, 90, -2}, 0, {45, 27, 21}, {10, 9, 8}, -1},
+    {{-6, 25, 0}, {-13, 83, 8}, -5, {42, 26, 21}, {9.5f, 8.5f, 7.5f}, 12},
+    {{-15, 22, 0}, {-31, 74, 0}, -10, {33, 19, 19}, {8.5f, 7.5f, 6.5f}, 20},
 };
 
-// Thumb: CMC position; neutral direction of the metacarpal (degrees from +y toward +x in the
-// palm plane, then out of it toward +z); the twist of the CMC flexion axis about the bone, and
-// the further twist of the MCP/IP axes (the thumb pad faces the fingers, not the viewer).
-constexpr glm::vec3 kThumbCmc{20, 20, 8};
-constexpr float kThumbAbduction = 50;
-constexpr float kThumbElevation = 0;
-constexpr float kThumbTwist = -55;
-constexpr float kThumbDistalTwist = 0;
+// Thumb (tuned against the paper's codes, docs/handmodel.md): the CMC sits at the base of the
+// thenar eminence; the metacarpal points kThumbAbduction degrees from +y toward +x and
+// kThumbElevation out of the palm toward +z (a relaxed thumb is never quite in the palm plane,
+// and this is what lets 'a' bring it in front of the fingers). kThumbTwist turns the CMC
+// flexion axis ('a') about the metacarpal so that +a sweeps the thumb ulnarly and in front of
+// the palm (opposition); kThumbDistalTwist/kThumbIpTwist pronate the MCP/IP axes ('b', 'c')
+// so the pad curls toward the fingertips rather than straight at the palm.
+constexpr glm::vec3 kThumbCmc{32, 11, 1};
+constexpr float kThumbAbduction = 42;
+constexpr float kThumbElevation = 17;
+constexpr float kThumbTwist = -57;
+constexpr float kThumbDistalTwist = -57;
 // Further twist of the IP flexion axis relative to the MCP axis.
-constexpr float kThumbIpTwist = 0;
+constexpr float kThumbIpTwist = 33;
 // Obliquity of the thumb's MCP and IP flexion axes (as FingerGeometry::convergence).
-constexpr float kThumbMcpObliquity = 0;
-constexpr float kThumbIpObliquity = 0;
+constexpr float kThumbMcpObliquity = 25;
+constexpr float kThumbIpObliquity = 1;
 // Axis of the sideways turn 'd': tilted from the palm normal by kThumbSpreadTilt toward the
 // palm-plane direction at kThumbSpreadAzimuth (degrees from +x toward +y).
-constexpr float kThumbSpreadTilt = 0;
-constexpr float kThumbSpreadAzimuth = 0;
-constexpr float kThumbLength[3] = {46, 32, 28};
+constexpr float kThumbSpreadTilt = 28;
+constexpr float kThumbSpreadAzimuth = 103;
+constexpr float kThumbLength[3] = {44, 30, 25};
 constexpr float kThumbRadius[3] = {12.5f, 11, 10};
 constexpr float kForearmLength = 60;
 
@@ -94,7 +85,9 @@ glm::quat frameAlong(glm::vec3 dir, glm::vec3 up) {
 
 } // namespace
 
-const JointDef& jointDef(int joint) { return kJoints[static_cast<std::size_t>(joint)]; }
+const JointDef& jointDef(int joint) {
+    return kJoints[static_cast<std::size_t>(joint)];
+}
 
 std::vector<int> rigJoints(RigSetup setup) {
     std::vector<int> out;
@@ -133,7 +126,7 @@ HandModel HandModel::standard() {
         const glm::quat metacarpal = frameAlong(g.mcp - g.cmc, glm::vec3(0, 0, 1));
         set(cmc, g.cmc, glm::length(g.cmc), metacarpal, g.radius[0]);
         const float fan = glm::radians(g.fanDegrees);
-        const glm::quat finger = frameAlong(glm::vec3(-std::sin(fan), std::cos(fan), 0), {0, 0, 1});
+        const glm::quat finger = frameAlong(glm::vec3(std::sin(fan), std::cos(fan), 0), {0, 0, 1});
         set(mcp, up, glm::length(g.mcp - g.cmc), glm::inverse(metacarpal) * finger, g.radius[0]);
         // The bone ending at PIP is the proximal phalanx, and so on.
         for (int k = 0; k < 3; ++k) {
@@ -144,7 +137,8 @@ HandModel HandModel::standard() {
 
     const float ab = glm::radians(kThumbAbduction);
     const float el = glm::radians(kThumbElevation);
-    const glm::vec3 thumbDir(std::sin(ab) * std::cos(el), std::cos(ab) * std::cos(el), std::sin(el));
+    const glm::vec3 thumbDir(std::sin(ab) * std::cos(el), std::cos(ab) * std::cos(el),
+                             std::sin(el));
     const glm::quat thumb = frameAlong(thumbDir, {0, 0, 1}) *
                             glm::angleAxis(glm::radians(kThumbTwist), glm::vec3(0, 1, 0));
     set(idx(JointId::ThumbCmc), kThumbCmc, glm::length(kThumbCmc), thumb, kThumbRadius[0]);

@@ -1,0 +1,194 @@
+#include "skinning.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hc {
+namespace {
+
+HandModel baseToTip(Handedness h = Handedness::Right) {
+    HandModel m = HandModel::standard();
+    m.setBendOrder(BendOrder::BaseToTip);
+    m.setHandedness(h);
+    return m;
+}
+
+const HandMesh& mesh(Handedness h) {
+    static const HandMesh right = buildHandMesh(baseToTip());
+    static const HandMesh left = buildHandMesh(baseToTip(Handedness::Left));
+    return h == Handedness::Right ? right : left;
+}
+
+// Joint angles (degrees) of a pose that bends every finger by the same three angles.
+JointAngles fingers(double mcp, double pip, double dip) {
+    JointAngles a{};
+    for (int f = 0; f < 4; ++f) {
+        a[static_cast<std::size_t>(4 + 4 * f)] = mcp; // e, i, m, q under base-to-tip
+        a[static_cast<std::size_t>(5 + 4 * f)] = pip;
+        a[static_cast<std::size_t>(6 + 4 * f)] = dip;
+    }
+    return a;
+}
+
+struct Skinned {
+    std::vector<glm::vec3> positions, normals;
+};
+
+Skinned skin(const JointAngles& a, Handedness h = Handedness::Right) {
+    const HandModel model = baseToTip(h);
+    const Skinner skinner(model, mesh(h));
+    Skinned s;
+    skinner.skin(forwardKinematics(model, a), s.positions, s.normals);
+    return s;
+}
+
+// Largest ratio of a skinned edge to its bind length (bind lengths under 1 mm count as 1 mm:
+// stretching at the scale of the mesh, not of its smallest edges).
+float edgeStretch(const HandMesh& m, const std::vector<glm::vec3>& p) {
+    float hi = 0;
+    for (std::size_t i = 0; i < m.indices.size(); ++i) {
+        const std::uint32_t a = m.indices[i], b = m.indices[i % 3 == 2 ? i - 2 : i + 1];
+        const float bind = std::max(1.0f, glm::length(m.positions[a] - m.positions[b]));
+        hi = std::max(hi, glm::length(p[a] - p[b]) / bind);
+    }
+    return hi;
+}
+
+// Nearest skin of the two bones at a joint to the joint centre, over the bone radius: the skin
+// never pinches into the bone (other parts of the hand may touch it, as in a fist).
+float skinClearance(const HandModel& model, const HandMesh& m, const std::vector<glm::vec3>& p,
+                    const JointTransforms& fk, int joint) {
+    const glm::vec3 c(fk[static_cast<std::size_t>(joint)][3]);
+    float best = 1e30f;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const int j = m.joints[i][0]; // the largest influence comes first
+        if (j == joint || j == jointDef(joint).parent)
+            best = std::min(best, glm::length(p[i] - c));
+    }
+    return best / model.boneRadius(joint + 1);
+}
+
+void expectSaneDeformation(const JointAngles& a, const char* name) {
+    const Skinned s = skin(a);
+    const HandMesh& m = mesh(Handedness::Right);
+    for (std::size_t i = 0; i < s.positions.size(); ++i) {
+        for (int k = 0; k < 3; ++k)
+            ASSERT_TRUE(std::isfinite(s.positions[i][k]) && std::isfinite(s.normals[i][k])) << name;
+        ASSERT_NEAR(glm::length(s.normals[i]), 1.0f, 1e-4f) << name;
+    }
+    const float stretch = edgeStretch(m, s.positions);
+    EXPECT_LT(stretch, 3.5f) << name << ": an edge is stretched " << stretch << " times";
+    const HandModel model = baseToTip();
+    const JointTransforms fk = forwardKinematics(model, a);
+    for (int j = idx(JointId::ThumbMcp); j < kJointCount; ++j) {
+        if (jointDef(j).movable && jointDef(jointDef(j).parent).digit == jointDef(j).digit) {
+            EXPECT_GT(skinClearance(model, m, s.positions, fk, j), 0.4f)
+                << name << " " << jointDef(j).name;
+        }
+    }
+}
+
+TEST(Skinner, NeutralPoseReproducesTheBindMesh) {
+    const HandMesh& m = mesh(Handedness::Right);
+    const Skinned s = skin(JointAngles{});
+    ASSERT_EQ(s.positions.size(), m.positions.size());
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+        ASSERT_NEAR(glm::length(s.positions[i] - m.positions[i]), 0.0f, 1e-3f);
+        ASSERT_GT(glm::dot(s.normals[i], m.normals[i]), 0.9999f);
+    }
+}
+
+TEST(Skinner, FingertipVerticesFollowTheTipJoint) {
+    const HandModel model = baseToTip();
+    const HandMesh& m = mesh(Handedness::Right);
+    const JointTransforms bind = forwardKinematics(model, JointAngles{});
+    JointAngles a = fingers(0, 0, 0);
+    a[4] = 45, a[5] = 60, a[6] = 30;             // index bent
+    a[0] = 30, a[1] = 20, a[2] = 30, a[3] = -10; // thumb across
+    const JointTransforms pose = forwardKinematics(model, a);
+    const Skinned s = skin(a);
+    for (JointId tip : {JointId::IndexTip, JointId::ThumbTip, JointId::PinkyTip}) {
+        const glm::vec3 before = jointPosition(bind, tip), after = jointPosition(pose, tip);
+        // The 20 bind vertices nearest the tip end up near the moved tip.
+        std::vector<std::pair<float, std::size_t>> nearest;
+        for (std::size_t i = 0; i < m.positions.size(); ++i)
+            nearest.push_back({glm::length(m.positions[i] - before), i});
+        std::partial_sort(nearest.begin(), nearest.begin() + 20, nearest.end());
+        const float r = model.boneRadius(idx(tip));
+        for (int k = 0; k < 20; ++k)
+            EXPECT_LT(glm::length(s.positions[nearest[static_cast<std::size_t>(k)].second] - after),
+                      r)
+                << jointDef(idx(tip)).name;
+    }
+}
+
+TEST(Skinner, MovesTheWholeHandRigidlyWithTheWristTranslation) {
+    JointAngles a{};
+    a[23] = 12, a[24] = -30, a[25] = 7;
+    const Skinned s = skin(a);
+    const HandMesh& m = mesh(Handedness::Right);
+    for (std::size_t i = 0; i < m.positions.size(); ++i)
+        ASSERT_NEAR(glm::length(s.positions[i] - m.positions[i] - glm::vec3(12, -30, 7)), 0.0f,
+                    1e-3f);
+}
+
+TEST(Skinner, WristPitchLeavesTheForearmAlone) {
+    JointAngles a{};
+    a[21] = 60;
+    const Skinned s = skin(a);
+    const HandMesh& m = mesh(Handedness::Right);
+    std::size_t forearm = 0;
+    for (std::size_t i = 0; i < m.positions.size(); ++i)
+        if (m.joints[i][0] == idx(JointId::Forearm) && m.weights[i][0] == 1.0f) {
+            ++forearm;
+            ASSERT_NEAR(glm::length(s.positions[i] - m.positions[i]), 0.0f, 1e-3f);
+        }
+    EXPECT_GT(forearm, 500u);
+    expectSaneDeformation(a, "wrist pitch");
+}
+
+TEST(Skinner, FistBendsWithoutTearingOrNaN) {
+    expectSaneDeformation(fingers(90, 100, 70), "fist");
+}
+
+TEST(Skinner, ClawOAndFlatShapesDeformSanely) {
+    expectSaneDeformation(fingers(0, 90, 70), "claw");
+    JointAngles o = fingers(40, 60, 40);
+    o[0] = 40, o[1] = 20, o[2] = 20, o[3] = 10;
+    expectSaneDeformation(o, "O");
+    JointAngles flat{};
+    flat[3] = -20, flat[7] = -5, flat[15] = 5, flat[19] = 10; // fingers together, thumb in
+    expectSaneDeformation(flat, "flat");
+    JointAngles spread{};
+    spread[7] = 15, spread[15] = -15, spread[19] = -25, spread[3] = 20;
+    expectSaneDeformation(spread, "spread");
+}
+
+TEST(Skinner, LeftHandSkinsToTheMirrorOfTheRight) {
+    JointAngles a = fingers(50, 70, 20);
+    a[0] = 20, a[3] = 10, a[20] = 40, a[21] = 20, a[22] = -20, a[23] = 15;
+    const Skinned r = skin(a, Handedness::Right);
+    const Skinned l = skin(a, Handedness::Left);
+    ASSERT_EQ(l.positions.size(), r.positions.size());
+    for (std::size_t i = 0; i < r.positions.size(); ++i) {
+        ASSERT_NEAR(glm::length(l.positions[i] - r.positions[i] * glm::vec3(-1, 1, 1)), 0.0f,
+                    1e-3f);
+        ASSERT_NEAR(glm::length(l.normals[i] - r.normals[i] * glm::vec3(-1, 1, 1)), 0.0f, 1e-3f);
+    }
+}
+
+TEST(Skinner, ReusesTheOutputBuffers) {
+    const HandModel model = baseToTip();
+    const Skinner skinner(model, mesh(Handedness::Right));
+    std::vector<glm::vec3> p, n;
+    skinner.skin(forwardKinematics(model, fingers(10, 10, 10)), p, n);
+    const glm::vec3* before = p.data();
+    skinner.skin(forwardKinematics(model, fingers(80, 90, 60)), p, n);
+    EXPECT_EQ(p.data(), before);
+    EXPECT_EQ(&skinner.mesh(), &mesh(Handedness::Right));
+}
+
+} // namespace
+} // namespace hc
