@@ -1,19 +1,332 @@
-// Placeholder until this subcommand lands.
+// `render` and `sheet` (SPEC §4.2): pictures of poses. Both need an OpenGL display
+// (a desktop session, or Xvfb: `xvfb-run -a -s "-screen 0 1280x1024x24" handcode-cli ...`).
 #include "args.h"
+#include "cli_common.h"
 #include "commands.h"
 
+#include "code.h"
+#include "contactsheet.h"
+#include "handview.h"
+#include "offscreenrender.h"
+
+#include <QColor>
+#include <QFile>
+#include <QGuiApplication>
+#include <QString>
+
 #include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace hc::cli {
+namespace {
 
-int runRender(int, char** argv) {
-    std::fprintf(stderr, "handcode-cli %s: not available in this build yet\n", argv[1]);
-    return kExitFailure;
+constexpr const char* kRenderUsage =
+    "usage: handcode-cli render CODE -o FILE.png [--size WxH] [--view front|back|side|top]\n"
+    "                           [--background COLOR|studio|transparent] [--tone NAME]\n"
+    "                           [--left] [--joints] [--db FILE]\n"
+    "\n"
+    "Renders the default hand in the pose of CODE (any typed form, white space ignored)\n"
+    "to a PNG image.\n"
+    "\n"
+    "options:\n"
+    "  -o, --output FILE   the PNG file to write (required)\n"
+    "  --size WxH          image size in pixels, or N for N x N (default 512x512)\n"
+    "  --view NAME         front (the signer seen by the viewer, default), back (the\n"
+    "                      signer's own view), side (from the thumb side), top\n"
+    "  --background B      studio (soft grey gradient, default), transparent, or a colour\n"
+    "                      such as white or #rrggbb\n"
+    "  --tone NAME         skin tone: light, medium (default), tan, dark, deep\n"
+    "  --left              a left hand (the mirror image)\n"
+    "  --joints            teaching overlay: skeleton and DOF letters, see-through hand\n"
+    "  --db FILE           library used to resolve ASL references such as 0B0\n"
+    "  --help              show this help\n"
+    "\n"
+    "Needs an OpenGL display; on a server run it under Xvfb:\n"
+    "  xvfb-run -a -s \"-screen 0 1280x1024x24\" handcode-cli render a4b3c3DhLm4n9o6pq5r9s6T -o "
+    "v.png\n"
+    "\n"
+    "Exit status: 0 ok, 1 no display or the file cannot be written, 2 bad code or option.\n";
+
+constexpr const char* kSheetUsage =
+    "usage: handcode-cli sheet -o FILE.png [--columns N] [--size WxH] [--title TEXT]\n"
+    "                          [--input FILE] [--category C] [--view NAME] [--tone NAME]\n"
+    "                          [--left] [--joints] [--db FILE] [NAME=CODE...]\n"
+    "\n"
+    "Renders a printable contact sheet: a titled grid with one picture per pose, its name\n"
+    "below it and its compact code in small type, on white.\n"
+    "\n"
+    "options:\n"
+    "  -o, --output FILE   the PNG file to write (required)\n"
+    "  --columns N         pictures per row (default 4)\n"
+    "  --size WxH          size of each picture, or N for N x N (default 256x256)\n"
+    "  --title TEXT        the heading (default \"Handshapes\")\n"
+    "  --input FILE        entries from a file: one `name<TAB>code` per line, or library\n"
+    "                      export lines `name<TAB>category<TAB>code<TAB>notes`; blank lines\n"
+    "                      and lines starting with # are skipped\n"
+    "  --category C        with a library export file: only the entries of category C\n"
+    "  --view, --tone, --left, --joints, --db   as for `render`\n"
+    "  --help              show this help\n"
+    "\n"
+    "Entries from --input come first, then the NAME=CODE arguments. An animation\n"
+    "(FRAME:CODE tokens) is shown by its first key. Needs an OpenGL display, like `render`.\n"
+    "\n"
+    "Exit status: 0 ok, 1 no display or the file cannot be written, 2 bad input.\n";
+
+const std::vector<std::string> kAppearanceValued = {"view", "tone", "db"};
+const std::vector<std::string> kAppearanceFlags = {"left", "joints"};
+
+std::optional<QSize> parseSize(const std::string& text) {
+    const auto x = text.find_first_of("xX");
+    auto number = [](const std::string& s) -> int {
+        if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos)
+            return -1;
+        return std::stoi(s);
+    };
+    const int w = number(x == std::string::npos ? text : text.substr(0, x));
+    const int h = x == std::string::npos ? w : number(text.substr(x + 1));
+    if (w <= 0 || h <= 0)
+        return std::nullopt;
+    return QSize(w, h);
 }
 
-int runSheet(int, char** argv) {
-    std::fprintf(stderr, "handcode-cli %s: not available in this build yet\n", argv[1]);
-    return kExitFailure;
+// Reads --view/--tone/--left/--joints; an error message on a bad value.
+std::optional<std::string> parseAppearance(const Args& args, Appearance& out) {
+    if (auto v = args.get("view")) {
+        auto view = viewPresetFromName(*v);
+        if (!view)
+            return "unknown view '" + *v + "' (front, back, side, top)";
+        out.view = *view;
+    }
+    if (auto t = args.get("tone")) {
+        auto tone = skinToneFromName(*t);
+        if (!tone)
+            return "unknown tone '" + *t + "' (light, medium, tan, dark, deep)";
+        out.tone = *tone;
+    }
+    if (args.has("left"))
+        out.handedness = Handedness::Left;
+    out.joints = args.has("joints");
+    return std::nullopt;
+}
+
+// A QGuiApplication for rendering; a missing display is reported, not fatal.
+std::unique_ptr<QGuiApplication> makeApplication(char* program) {
+    useOffscreenFallback();
+    static int argc = 1;
+    static char* argv[] = {program, nullptr};
+    return std::make_unique<QGuiApplication>(argc, argv);
+}
+
+int writePng(const char* command, const QImage& image, const std::string& file) {
+    if (!image.save(QString::fromStdString(file), "PNG")) {
+        std::fprintf(stderr, "handcode-cli %s: cannot write '%s'\n", command, file.c_str());
+        return kExitFailure;
+    }
+    return kExitOk;
+}
+
+} // namespace
+
+int runRender(int argc, char** argv) {
+    Args args;
+    std::vector<std::string> valued = kAppearanceValued;
+    valued.insert(valued.end(), {"output", "size", "background"});
+    if (auto err = parseArgs(argc, argv, 2, valued, kAppearanceFlags, args))
+        return usageError("render", *err, kRenderUsage);
+    if (args.help) {
+        std::fputs(kRenderUsage, stdout);
+        return kExitOk;
+    }
+    if (args.positional.size() != 1)
+        return usageError("render", "expects exactly one CODE (quote codes with spaces)",
+                          kRenderUsage);
+    if (!args.has("output"))
+        return usageError("render", "missing -o FILE.png", kRenderUsage);
+
+    RenderOptions options;
+    if (auto s = args.get("size")) {
+        auto size = parseSize(*s);
+        if (!size || size->width() < 16 || size->height() < 16 || size->width() > 4096 ||
+            size->height() > 4096)
+            return usageError("render", "bad --size '" + *s + "' (WxH, 16..4096)", kRenderUsage);
+        options.size = *size;
+    }
+    if (auto err = parseAppearance(args, options.appearance))
+        return usageError("render", *err, kRenderUsage);
+    if (auto b = args.get("background")) {
+        if (*b == "transparent") {
+            options.appearance.background = {Background::Kind::Transparent, {}};
+        } else if (*b != "studio") {
+            const QColor color = QColor::fromString(QString::fromStdString(*b));
+            if (!color.isValid())
+                return usageError("render", "bad --background '" + *b + "'", kRenderUsage);
+            options.appearance.background = {Background::Kind::Solid, color};
+        }
+    }
+
+    auto resolver = openResolver(args);
+    if (!resolver)
+        return reportError("render", resolver.error());
+    ParseOptions parse;
+    parse.line = 1;
+    parse.resolver = &*resolver;
+    auto pose = parseCode(args.positional[0], parse);
+    if (!pose)
+        return reportError("render", pose.error(), kExitBadInput);
+
+    prefetchHandMesh();
+    auto app = makeApplication(argv[0]);
+    auto image = renderPoseToImage(*pose, options);
+    if (!image)
+        return reportError("render", image.error());
+    return writePng("render", *image, *args.get("output"));
+}
+
+namespace {
+
+// The code of a library field: a plain code, or the first key of an animation.
+std::string firstKeyCode(const std::string& field, std::size_t& offset) {
+    const auto colon = field.find(':');
+    if (colon == std::string::npos)
+        return field;
+    const auto end = field.find_first_of(" \t", colon);
+    offset = colon + 1;
+    return field.substr(colon + 1, end == std::string::npos ? std::string::npos : end - colon - 1);
+}
+
+std::vector<std::string> splitTabs(const std::string& line) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    for (;;) {
+        const auto tab = line.find('\t', start);
+        out.push_back(
+            line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
+        if (tab == std::string::npos)
+            return out;
+        start = tab + 1;
+    }
+}
+
+struct SheetInput {
+    std::vector<SheetEntry> entries;
+    const AslResolver* resolver = nullptr;
+};
+
+// Parses `code` (starting at 0-based `column0` of line `line`) into an entry.
+std::optional<Error> addEntry(SheetInput& in, const std::string& name, const std::string& field,
+                              int line, int column0) {
+    std::size_t offset = 0;
+    const std::string code = firstKeyCode(field, offset);
+    ParseOptions options;
+    options.line = line;
+    options.resolver = in.resolver;
+    auto pose = parseCode(code, options);
+    if (!pose) {
+        Error e = pose.error();
+        if (e.column > 0)
+            e.column += column0 + int(offset);
+        e.message = "entry '" + name + "': " + e.message;
+        return e;
+    }
+    in.entries.push_back(
+        {QString::fromStdString(name), QString::fromStdString(compact(*pose)), *pose});
+    return std::nullopt;
+}
+
+std::optional<Error> readSheetFile(SheetInput& in, const std::string& file,
+                                   const std::optional<std::string>& category) {
+    std::ifstream stream(file);
+    if (!stream)
+        return Error{"cannot read '" + file + "'"};
+    std::string line;
+    int number = 0;
+    while (std::getline(stream, line)) {
+        ++number;
+        if (!line.empty() && line.back() == '\r')
+            line.pop_back();
+        if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t") == std::string::npos)
+            continue;
+        const std::vector<std::string> fields = splitTabs(line);
+        if (fields.size() < 2)
+            return Error{"expected name<TAB>code", number, int(line.size()) + 1};
+        // name<TAB>code, or a library export line name<TAB>category<TAB>code<TAB>notes.
+        const bool library = fields.size() >= 3;
+        if (category && (!library || fields[1] != *category))
+            continue;
+        const std::string& code = library ? fields[2] : fields[1];
+        const int column0 = int(fields[0].size() + 1 + (library ? fields[1].size() + 1 : 0));
+        if (auto err = addEntry(in, fields[0], code, number, column0))
+            return err;
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+int runSheet(int argc, char** argv) {
+    Args args;
+    std::vector<std::string> valued = kAppearanceValued;
+    valued.insert(valued.end(), {"output", "size", "columns", "title", "input", "category"});
+    if (auto err = parseArgs(argc, argv, 2, valued, kAppearanceFlags, args))
+        return usageError("sheet", *err, kSheetUsage);
+    if (args.help) {
+        std::fputs(kSheetUsage, stdout);
+        return kExitOk;
+    }
+    if (!args.has("output"))
+        return usageError("sheet", "missing -o FILE.png", kSheetUsage);
+
+    SheetOptions options;
+    if (auto s = args.get("size")) {
+        auto size = parseSize(*s);
+        if (!size || size->width() < 32 || size->height() < 32 || size->width() > 2048 ||
+            size->height() > 2048)
+            return usageError("sheet", "bad --size '" + *s + "' (WxH, 32..2048)", kSheetUsage);
+        options.cellSize = *size;
+    }
+    if (auto c = args.get("columns")) {
+        const auto size = parseSize(*c);
+        if (!size || c->find_first_of("xX") != std::string::npos || size->width() > 64)
+            return usageError("sheet", "bad --columns '" + *c + "' (1..64)", kSheetUsage);
+        options.columns = size->width();
+    }
+    if (auto t = args.get("title"))
+        options.title = QString::fromStdString(*t);
+    if (auto err = parseAppearance(args, options.appearance))
+        return usageError("sheet", *err, kSheetUsage);
+
+    auto resolver = openResolver(args);
+    if (!resolver)
+        return reportError("sheet", resolver.error());
+    SheetInput in;
+    in.resolver = &*resolver;
+    if (auto file = args.get("input")) {
+        if (auto err = readSheetFile(in, *file, args.get("category")))
+            return reportError("sheet", *err, kExitBadInput);
+    } else if (args.has("category")) {
+        return usageError("sheet", "--category needs --input FILE (a library export)", kSheetUsage);
+    }
+    for (std::size_t i = 0; i < args.positional.size(); ++i) {
+        const std::string& a = args.positional[i];
+        const auto eq = a.find('=');
+        if (eq == std::string::npos || eq == 0)
+            return usageError("sheet", "expected NAME=CODE, got '" + a + "'", kSheetUsage);
+        if (auto err = addEntry(in, a.substr(0, eq), a.substr(eq + 1), 0, int(eq + 1)))
+            return reportError("sheet", *err, kExitBadInput);
+    }
+    if (in.entries.empty())
+        return usageError("sheet", "no entries (give NAME=CODE arguments or --input FILE)",
+                          kSheetUsage);
+
+    prefetchHandMesh();
+    auto app = makeApplication(argv[0]);
+    auto image = renderContactSheet(in.entries, options);
+    if (!image)
+        return reportError("sheet", image.error());
+    return writePng("sheet", *image, *args.get("output"));
 }
 
 } // namespace hc::cli

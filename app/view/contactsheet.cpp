@@ -1,0 +1,101 @@
+#include "contactsheet.h"
+
+#include "offscreenrender.h"
+
+#include <QFont>
+#include <QFontMetrics>
+#include <QPainter>
+
+#include <algorithm>
+
+namespace hc {
+namespace {
+
+QFont font(int pixels, bool bold, bool mono = false) {
+    QFont f(mono ? QStringLiteral("DejaVu Sans Mono") : QStringLiteral("DejaVu Sans"));
+    f.setPixelSize(std::max(6, pixels));
+    f.setBold(bold);
+    return f;
+}
+
+} // namespace
+
+QImage composeSheet(const std::vector<SheetEntry>& entries, const std::vector<QImage>& pictures,
+                    const SheetOptions& options) {
+    const int columns = std::clamp(options.columns, 1, 64);
+    const int count = int(entries.size());
+    const int rows = std::max(1, (count + columns - 1) / columns);
+    const QSize cell = options.cellSize;
+    const int margin = std::max(16, cell.width() / 8);
+    const int gap = std::max(8, cell.width() / 16);
+    const int nameSize = std::max(11, cell.width() / 14);
+    const int codeSize = std::max(8, cell.width() / 22);
+    const int captionHeight = nameSize + codeSize + nameSize / 2 + 6;
+    const int titleSize = std::max(18, cell.width() / 7);
+    const int titleHeight = titleSize * 2;
+
+    const int width = 2 * margin + columns * cell.width() + (columns - 1) * gap;
+    const int height =
+        2 * margin + titleHeight + rows * (cell.height() + captionHeight) + (rows - 1) * gap;
+    QImage page(width, height, QImage::Format_RGB32);
+    page.fill(Qt::white);
+    QPainter p(&page);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setRenderHint(QPainter::TextAntialiasing);
+    p.setRenderHint(QPainter::SmoothPixmapTransform);
+
+    p.setPen(QColor(30, 30, 34));
+    p.setFont(font(titleSize, true));
+    p.drawText(QRect(margin, margin, width - 2 * margin, titleHeight), Qt::AlignLeft | Qt::AlignTop,
+               options.title);
+    p.setPen(QPen(QColor(200, 200, 205), 2));
+    p.drawLine(margin, margin + titleSize * 3 / 2, width - margin, margin + titleSize * 3 / 2);
+
+    for (int i = 0; i < count; ++i) {
+        const int x = margin + (i % columns) * (cell.width() + gap);
+        const int y = margin + titleHeight + (i / columns) * (cell.height() + captionHeight + gap);
+        const QRect picture(QPoint(x, y), cell);
+        if (std::size_t(i) < pictures.size() && !pictures[std::size_t(i)].isNull())
+            p.drawImage(picture, pictures[std::size_t(i)]);
+        p.setPen(QPen(QColor(215, 215, 220), 1));
+        p.setBrush(Qt::NoBrush);
+        p.drawRect(picture.adjusted(0, 0, -1, -1));
+
+        const SheetEntry& e = entries[std::size_t(i)];
+        const QRect nameBox(x, y + cell.height() + 4, cell.width(), nameSize + 4);
+        p.setPen(QColor(25, 25, 30));
+        p.setFont(font(nameSize, true));
+        p.drawText(nameBox, Qt::AlignHCenter | Qt::AlignTop,
+                   QFontMetrics(p.font()).elidedText(e.name, Qt::ElideRight, cell.width()));
+        const QRect codeBox(x, nameBox.bottom() + 2, cell.width(), codeSize + 4);
+        p.setPen(QColor(95, 95, 105));
+        p.setFont(font(codeSize, false, true));
+        p.drawText(codeBox, Qt::AlignHCenter | Qt::AlignTop,
+                   QFontMetrics(p.font()).elidedText(e.code, Qt::ElideMiddle, cell.width()));
+    }
+    return page;
+}
+
+Result<QImage> renderContactSheet(const std::vector<SheetEntry>& entries,
+                                  const SheetOptions& options) {
+    if (entries.empty())
+        return Error{"a sheet needs at least one NAME=CODE entry"};
+    if (options.cellSize.width() < 32 || options.cellSize.height() < 32 ||
+        options.cellSize.width() > 2048 || options.cellSize.height() > 2048)
+        return Error{"cell size must be between 32 and 2048 pixels a side"};
+    if (Status s = checkRenderingAvailable(); !s)
+        return s.error();
+    PoseRenderer renderer(options.cellSize);
+    Appearance appearance = options.appearance;
+    appearance.background = {Background::Kind::Solid, Qt::white};
+    std::vector<QImage> pictures;
+    for (const SheetEntry& e : entries) {
+        Result<QImage> image = renderer.render(e.pose, appearance);
+        if (!image)
+            return image.error();
+        pictures.push_back(*image);
+    }
+    return composeSheet(entries, pictures, options);
+}
+
+} // namespace hc

@@ -1,0 +1,35 @@
+#pragma once
+// A printable chart of many handshapes: a titled grid of labelled renders.
+
+#include "dof.h"
+#include "result.h"
+#include "viewtypes.h"
+
+#include <QImage>
+#include <QString>
+
+#include <vector>
+
+namespace hc {
+
+struct SheetEntry {
+    QString name;
+    QString code; ///< shown in small type under the name
+    PoseVector pose{};
+};
+
+struct SheetOptions {
+    QString title = QStringLiteral("Handshapes");
+    int columns = 4;
+    QSize cellSize{256, 256}; ///< of each hand picture
+    Appearance appearance;    ///< the background is ignored: sheets are printed on white
+};
+
+/// Lays out already rendered pictures (one per entry) on a white page with a title.
+QImage composeSheet(const std::vector<SheetEntry>& entries, const std::vector<QImage>& pictures,
+                    const SheetOptions& options);
+/// Renders every entry and composes the sheet.
+Result<QImage> renderContactSheet(const std::vector<SheetEntry>& entries,
+                                  const SheetOptions& options);
+
+} // namespace hc

@@ -1,0 +1,551 @@
+#include "handview.h"
+
+#include "handmesh.h"
+#include "kinematics.h"
+#include "labelatlas.h"
+#include "scenegeometry.h"
+#include "scenematerials.h"
+#include "scenemesh.h"
+#include "skinning.h"
+
+#include <Qt3DCore/QEntity>
+#include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DRender/QCamera>
+#include <Qt3DRender/QCameraSelector>
+#include <Qt3DRender/QClearBuffers>
+#include <Qt3DRender/QLayer>
+#include <Qt3DRender/QLayerFilter>
+#include <Qt3DRender/QMaterial>
+#include <Qt3DRender/QNoDraw>
+#include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderSettings>
+#include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QTexture>
+#include <Qt3DRender/QViewport>
+
+#include <QEventLoop>
+#include <QMouseEvent>
+#include <QPointer>
+#include <QTimer>
+#include <QVector3D>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+#include <future>
+#include <mutex>
+
+namespace hc {
+namespace {
+
+QVector3D qvec(glm::vec3 v) {
+    return QVector3D(v.x, v.y, v.z);
+}
+glm::vec3 rgb(const QColor& c) {
+    return {float(c.redF()), float(c.greenF()), float(c.blueF())};
+}
+QVector3D qrgb(const QColor& c) {
+    return qvec(rgb(c));
+}
+
+// The soft grey sweep of a photo studio.
+const QColor kStudioTop(236, 237, 240);
+const QColor kStudioBottom(178, 181, 188);
+
+// Key, fill and rim light in view space (directions toward the light) and their colours
+// (linear, warm key, cool fill, bright neutral rim from behind).
+void setLights(Qt3DRender::QMaterial* m) {
+    scene::setParameter(m, "keyDirection", QVector3D(-0.50f, 0.62f, 0.60f));
+    scene::setParameter(m, "keyColor", QVector3D(2.05f, 1.92f, 1.76f));
+    scene::setParameter(m, "fillDirection", QVector3D(0.80f, -0.05f, 0.45f));
+    scene::setParameter(m, "fillColor", QVector3D(0.30f, 0.34f, 0.42f));
+    scene::setParameter(m, "rimDirection", QVector3D(0.35f, 0.50f, -0.80f));
+    scene::setParameter(m, "rimColor", QVector3D(1.7f, 1.7f, 1.8f));
+    scene::setParameter(m, "skyColor", QVector3D(0.17f, 0.18f, 0.20f));
+    scene::setParameter(m, "groundColor", QVector3D(0.08f, 0.07f, 0.06f));
+}
+
+bool isUniform(const QImage& image) {
+    const QImage img = image.convertToFormat(QImage::Format_ARGB32);
+    const QRgb first = img.pixel(0, 0);
+    for (int y = 0; y < img.height(); ++y) {
+        const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+        for (int x = 0; x < img.width(); ++x)
+            if (line[x] != first)
+                return false;
+    }
+    return true;
+}
+
+// Building the hand surface takes about a second, so it is built once per process, on a
+// worker thread started as early as possible; the left hand is its mirror image, exactly as
+// buildHandMesh() makes it, without building it again.
+std::shared_future<std::shared_ptr<const HandMesh>> rightHandMesh() {
+    static std::once_flag once;
+    static std::shared_future<std::shared_ptr<const HandMesh>> future;
+    std::call_once(once, [] {
+        future = std::async(std::launch::async, [] {
+                     return std::shared_ptr<const HandMesh>(
+                         std::make_shared<HandMesh>(buildHandMesh(HandModel::standard())));
+                 }).share();
+    });
+    return future;
+}
+
+std::shared_ptr<const HandMesh> handMesh(Handedness hand) {
+    std::shared_ptr<const HandMesh> right = rightHandMesh().get();
+    if (hand == Handedness::Right)
+        return right;
+    static std::mutex mutex;
+    static std::shared_ptr<const HandMesh> left;
+    std::lock_guard lock(mutex);
+    if (!left) {
+        auto m = std::make_shared<HandMesh>(*right);
+        for (glm::vec3& p : m->positions)
+            p.x = -p.x;
+        for (glm::vec3& n : m->normals)
+            n.x = -n.x;
+        for (std::size_t i = 0; i + 2 < m->indices.size(); i += 3)
+            std::swap(m->indices[i + 1], m->indices[i + 2]);
+        left = std::move(m);
+    }
+    return left;
+}
+
+// Qt 6.4's RHI renderer returns OpenGL captures bottom row first.
+bool captureIsBottomUp() {
+    return qgetenv("QT3D_RENDERER") == "rhi" && qgetenv("QSG_RHI_BACKEND") == "opengl";
+}
+
+} // namespace
+
+void prefetchHandMesh() {
+    rightHandMesh();
+}
+
+struct HandView::Scene {
+    QPointer<Qt3DExtras::Qt3DWindow> window;
+    Qt3DCore::QEntity* root = nullptr;
+    Qt3DRender::QCamera* camera = nullptr;
+    Qt3DRender::QRenderCapture* capture = nullptr;
+    Qt3DRender::QClearBuffers* clear = nullptr;
+    Qt3DRender::QLayer* backgroundLayer = nullptr;
+    Qt3DRender::QLayer* opaqueLayer = nullptr;
+    Qt3DRender::QLayer* ghostLayer = nullptr;
+    Qt3DRender::QLayer* labelLayer = nullptr;
+    scene::DynamicMesh* background = nullptr;
+    scene::DynamicMesh* hand = nullptr;
+    scene::DynamicMesh* skeleton = nullptr;
+    scene::DynamicMesh* labels = nullptr;
+    Qt3DRender::QMaterial* backgroundMaterial = nullptr;
+    Qt3DRender::QMaterial* skinMaterial = nullptr;
+    Qt3DRender::QMaterial* ghostMaterial = nullptr;
+    Qt3DRender::QMaterial* skeletonMaterial = nullptr;
+    Qt3DRender::QMaterial* labelMaterial = nullptr;
+    scene::LabelAtlas* atlas = nullptr;
+    bool ghostAttached = false;
+    bool bottomUp = false;
+    bool cameraMoved = false; ///< by the user: keep their view when the mesh arrives
+
+    HandModel model = HandModel::standard();
+    std::shared_ptr<const HandMesh> mesh;
+    std::unique_ptr<Skinner> skinner;
+    std::vector<JointLabel> jointLabels;
+    bool indicesUploaded = false;
+    std::vector<glm::vec3> positions, normals;
+    std::vector<ShadedVertex> vertices;
+    glm::vec3 centre{0, 80, 0};
+    float radius = 140;        ///< bounding sphere of the posed hand
+    float neutralRadius = 140; ///< of the neutral hand: keeps the scale of renders comparable
+
+    QPoint lastMouse;
+    Qt::MouseButtons dragButtons;
+};
+
+HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<Scene>()) {
+    using namespace Qt3DRender;
+    Scene& s = *m_scene;
+    s.window = new Qt3DExtras::Qt3DWindow;
+    s.window->installEventFilter(this);
+    s.window->renderSettings()->setRenderPolicy(QRenderSettings::OnDemand);
+    s.camera = s.window->camera();
+
+    s.root = new Qt3DCore::QEntity;
+    s.backgroundLayer = new QLayer(s.root);
+    s.opaqueLayer = new QLayer(s.root);
+    s.ghostLayer = new QLayer(s.root);
+    s.labelLayer = new QLayer(s.root);
+
+    // Frame graph. The capture node is the root, so a capture sees the complete frame.
+    s.capture = new QRenderCapture;
+    auto* surface = new QRenderSurfaceSelector(s.capture);
+    surface->setSurface(s.window);
+    auto* viewport = new QViewport(surface);
+    viewport->setNormalizedRect(QRectF(0, 0, 1, 1));
+    auto* cameraSelector = new QCameraSelector(viewport);
+    cameraSelector->setCamera(s.camera);
+    s.clear = new QClearBuffers(cameraSelector);
+    s.clear->setBuffers(QClearBuffers::ColorDepthBuffer);
+    new QNoDraw(s.clear);
+    // Draw order: background, opaque hand or skeleton, see-through hand, labels on top.
+    for (QLayer* layer : {s.backgroundLayer, s.opaqueLayer, s.ghostLayer, s.labelLayer}) {
+        auto* filter = new QLayerFilter(cameraSelector);
+        filter->addLayer(layer);
+    }
+    s.window->setActiveFrameGraph(s.capture);
+
+    s.backgroundMaterial = scene::makeBackgroundMaterial(s.root);
+    s.skinMaterial = scene::makeShadedMaterial(s.root, false);
+    s.ghostMaterial = scene::makeShadedMaterial(s.root, true);
+    s.skeletonMaterial = scene::makeShadedMaterial(s.root, false);
+    for (auto* m : {s.skinMaterial, s.ghostMaterial, s.skeletonMaterial})
+        setLights(m);
+
+    s.background = new scene::DynamicMesh(s.root, {{"vertexPosition", 3}});
+    const float triangle[] = {-1, -1, 0, 3, -1, 0, -1, 3, 0};
+    s.background->setGeometry(triangle, sizeof(triangle), {0, 1, 2});
+    s.background->addComponent(s.backgroundMaterial);
+    s.background->addComponent(s.backgroundLayer);
+
+    const std::vector<scene::AttributeSpec> shaded = {
+        {"vertexPosition", 3}, {"vertexNormal", 3}, {"vertexColor", 4}};
+    s.hand = new scene::DynamicMesh(s.root, shaded);
+    s.hand->addComponent(s.skinMaterial);
+    s.hand->addComponent(s.opaqueLayer);
+    s.skeleton = new scene::DynamicMesh(s.root, shaded);
+    s.skeleton->addComponent(s.skeletonMaterial);
+    s.skeleton->addComponent(s.opaqueLayer);
+
+    auto* texture = new QTexture2D(s.root);
+    texture->setMinificationFilter(QAbstractTexture::LinearMipMapLinear);
+    texture->setMagnificationFilter(QAbstractTexture::Linear);
+    texture->setGenerateMipMaps(true);
+    s.atlas = new scene::LabelAtlas(texture);
+    texture->addTextureImage(s.atlas);
+    s.labelMaterial = scene::makeLabelMaterial(s.root, texture);
+    s.labels = new scene::DynamicMesh(
+        s.root, {{"vertexPosition", 3}, {"vertexTexCoord", 2}, {"vertexOffset", 2}});
+    s.labels->addComponent(s.labelMaterial);
+    s.labels->addComponent(s.labelLayer);
+
+    s.window->setRootEntity(s.root);
+    s.bottomUp = captureIsBottomUp();
+
+    prefetchHandMesh();
+    applyBackground();
+    applyOverlay();
+    setViewPreset(m_appearance.view);
+    // Let the window come up while the mesh is still being built.
+    QTimer::singleShot(0, this, [this] { ensureModel(); });
+}
+
+HandView::~HandView() {
+    // An embedding container may already have deleted the window (and the scene with it).
+    delete m_scene->window.data();
+}
+
+QWindow* HandView::window() const {
+    return m_scene->window;
+}
+
+void HandView::ensureModel() {
+    if (m_scene->skinner)
+        return;
+    rebuildModel();
+    if (!m_scene->cameraMoved)
+        setViewPreset(m_appearance.view);
+}
+
+void HandView::rebuildModel() {
+    Scene& s = *m_scene;
+    s.model.setHandedness(m_appearance.handedness);
+    s.skinner.reset();
+    s.mesh = handMesh(m_appearance.handedness);
+    s.skinner = std::make_unique<Skinner>(s.model, *s.mesh);
+    s.indicesUploaded = false;
+    s.jointLabels = jointLabels(s.model);
+    std::vector<scene::LabelAtlas::Entry> entries;
+    for (const JointLabel& l : s.jointLabels) {
+        const glm::vec3 c = digitColor(l.digit);
+        entries.push_back({QString::fromStdString(l.text), QColor::fromRgbF(c.r, c.g, c.b)});
+    }
+    s.atlas->setEntries(std::move(entries));
+
+    // The neutral hand's size fixes the framing, so every pose is shown at the same scale.
+    const PoseVector pose = m_pose;
+    m_pose = PoseVector{};
+    applyPose();
+    s.neutralRadius = s.radius;
+    m_pose = pose;
+    applyPose();
+}
+
+void HandView::setPose(const PoseVector& pose) {
+    m_pose = pose;
+    applyPose();
+}
+
+void HandView::applyPose() {
+    Scene& s = *m_scene;
+    if (!s.skinner)
+        return; // applied by ensureModel() once the mesh is ready
+    const JointTransforms t = forwardKinematics(s.model, m_pose);
+    s.skinner->skin(t, s.positions, s.normals);
+    const SkinColors colors{rgb(skinToneColor(m_appearance.tone)),
+                            rgb(palmColor(m_appearance.tone)), rgb(nailColor(m_appearance.tone))};
+    fillHandVertices(*s.mesh, s.positions, s.normals, colors, s.vertices);
+    const std::size_t bytes = s.vertices.size() * sizeof(ShadedVertex);
+    if (s.indicesUploaded) {
+        s.hand->setVertices(s.vertices.data(), bytes);
+    } else {
+        s.hand->setGeometry(s.vertices.data(), bytes, s.mesh->indices);
+        s.indicesUploaded = true;
+    }
+
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const glm::vec3& p : s.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    if (!s.positions.empty()) {
+        s.centre = (lo + hi) * 0.5f;
+        s.radius = 0;
+        for (const glm::vec3& p : s.positions)
+            s.radius = std::max(s.radius, glm::length(p - s.centre));
+    }
+
+    if (m_appearance.joints) {
+        const ShadedMesh overlay = buildSkeletonOverlay(s.model, t);
+        s.skeleton->setGeometry(overlay.vertices.data(),
+                                overlay.vertices.size() * sizeof(ShadedVertex), overlay.indices);
+        // Billboards: anchor (3), texture coordinate (2), view-space corner offset in mm (2).
+        std::vector<float> v;
+        std::vector<std::uint32_t> idx;
+        const float h = 10.5f * s.model.overallScale();
+        const float gap = 5.0f * s.model.overallScale();
+        for (std::size_t i = 0; i < s.jointLabels.size(); ++i) {
+            const glm::vec3 a = jointPosition(t, s.jointLabels[i].joint);
+            const QRectF uv = s.atlas->cell(int(i));
+            const float fraction = s.atlas->pillWidth(int(i));
+            const float w = h * float(scene::LabelAtlas::kCellWidth) /
+                            float(scene::LabelAtlas::kCellHeight) * fraction;
+            const float u0 = float(uv.left()), u1 = float(uv.left() + uv.width() * fraction);
+            const float v0 = float(uv.top()), v1 = float(uv.bottom());
+            const float corners[4][4] = {{gap, -h / 2, u0, v1},
+                                         {gap + w, -h / 2, u1, v1},
+                                         {gap + w, h / 2, u1, v0},
+                                         {gap, h / 2, u0, v0}};
+            const auto base = std::uint32_t(i * 4);
+            for (const auto& c : corners)
+                v.insert(v.end(), {a.x, a.y, a.z, c[2], c[3], c[0], c[1]});
+            idx.insert(idx.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+        }
+        s.labels->setGeometry(v.data(), v.size() * sizeof(float), idx);
+    }
+    emit poseApplied();
+}
+
+void HandView::setAppearance(const Appearance& appearance) {
+    const bool newHand = appearance.handedness != m_appearance.handedness;
+    m_appearance = appearance;
+    if (newHand && m_scene->skinner)
+        rebuildModel();
+    applyBackground();
+    applyOverlay(); // also re-applies the pose (tone, overlay geometry)
+    setViewPreset(appearance.view);
+}
+
+void HandView::setViewPreset(ViewPreset view) {
+    Scene& s = *m_scene;
+    m_appearance.view = view;
+    const QSize size = s.window->size();
+    const float aspect = float(size.width()) / float(std::max(1, size.height()));
+    OrbitCamera c = OrbitCamera::preset(view, m_appearance.handedness, s.centre, 1);
+    // Poses share the neutral hand's scale, but a closed hand is allowed to fill a little more.
+    c.distance = c.fitDistance(std::max(s.radius, 0.85f * s.neutralRadius) * 1.04f, aspect);
+    setCamera(c);
+}
+
+void HandView::setSkinTone(SkinTone tone) {
+    m_appearance.tone = tone;
+    applyPose();
+}
+
+void HandView::setHandedness(Handedness hand) {
+    if (hand == m_appearance.handedness)
+        return;
+    m_appearance.handedness = hand;
+    if (m_scene->skinner)
+        rebuildModel();
+    // Mirror the camera too, so the picture is the mirror image of the right hand's.
+    m_camera.azimuth = -m_camera.azimuth;
+    m_camera.target.x = -m_camera.target.x;
+    applyCamera();
+}
+
+void HandView::setJointsOverlay(bool on) {
+    m_appearance.joints = on;
+    applyOverlay();
+}
+
+void HandView::applyOverlay() {
+    Scene& s = *m_scene;
+    const bool ghost = m_appearance.joints;
+    if (ghost != s.ghostAttached) {
+        s.hand->removeComponent(ghost ? s.skinMaterial : s.ghostMaterial);
+        s.hand->removeComponent(ghost ? s.opaqueLayer : s.ghostLayer);
+        s.hand->addComponent(ghost ? s.ghostMaterial : s.skinMaterial);
+        s.hand->addComponent(ghost ? s.ghostLayer : s.opaqueLayer);
+        s.ghostAttached = ghost;
+    }
+    s.skeleton->setEnabled(ghost);
+    s.labels->setEnabled(ghost);
+    applyPose();
+}
+
+void HandView::setBackground(const Background& background) {
+    m_appearance.background = background;
+    applyBackground();
+}
+
+void HandView::applyBackground() {
+    Scene& s = *m_scene;
+    const Background& b = m_appearance.background;
+    s.background->setEnabled(b.kind != Background::Kind::Transparent);
+    switch (b.kind) {
+    case Background::Kind::Studio:
+        scene::setParameter(s.backgroundMaterial, "topColor", qrgb(kStudioTop));
+        scene::setParameter(s.backgroundMaterial, "bottomColor", qrgb(kStudioBottom));
+        scene::setParameter(s.backgroundMaterial, "vignette", 0.22f);
+        s.clear->setClearColor(kStudioBottom);
+        break;
+    case Background::Kind::Solid:
+        scene::setParameter(s.backgroundMaterial, "topColor", qrgb(b.color));
+        scene::setParameter(s.backgroundMaterial, "bottomColor", qrgb(b.color));
+        scene::setParameter(s.backgroundMaterial, "vignette", 0.0f);
+        s.clear->setClearColor(b.color);
+        break;
+    case Background::Kind::Transparent:
+        s.clear->setClearColor(QColor(0, 0, 0, 0));
+        break;
+    }
+}
+
+void HandView::setCamera(const OrbitCamera& camera) {
+    m_camera = camera;
+    m_scene->cameraMoved = false;
+    applyCamera();
+}
+
+void HandView::applyCamera() {
+    Scene& s = *m_scene;
+    const QSize size = s.window->size();
+    const float aspect = float(size.width()) / float(std::max(1, size.height()));
+    s.camera->lens()->setPerspectiveProjection(m_camera.fieldOfView, aspect,
+                                               std::max(5.0f, m_camera.distance - 600),
+                                               m_camera.distance + 900);
+    s.camera->setPosition(qvec(m_camera.eye()));
+    s.camera->setViewCenter(qvec(m_camera.target));
+    s.camera->setUpVector(qvec(m_camera.up()));
+}
+
+bool HandView::eventFilter(QObject* watched, QEvent* event) {
+    Scene& s = *m_scene;
+    if (watched != s.window)
+        return QObject::eventFilter(watched, event);
+    switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+        auto* e = static_cast<QMouseEvent*>(event);
+        s.lastMouse = e->position().toPoint();
+        s.dragButtons = e->buttons();
+        return true;
+    }
+    case QEvent::MouseMove: {
+        auto* e = static_cast<QMouseEvent*>(event);
+        const QPoint p = e->position().toPoint();
+        const QPoint d = p - s.lastMouse;
+        s.lastMouse = p;
+        if (e->buttons() & Qt::LeftButton) {
+            m_camera.orbit(-0.4f * float(d.x()), 0.4f * float(d.y()));
+        } else if (e->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
+            // Millimetres per pixel at the target's depth, so the hand follows the pointer.
+            const float mmPerPixel = 2 * m_camera.distance *
+                                     std::tan(glm::radians(m_camera.fieldOfView) / 2) /
+                                     float(std::max(1, s.window->height()));
+            m_camera.pan(-mmPerPixel * float(d.x()), mmPerPixel * float(d.y()));
+        } else {
+            return false;
+        }
+        s.cameraMoved = true;
+        applyCamera();
+        return true;
+    }
+    case QEvent::MouseButtonDblClick:
+        setViewPreset(m_appearance.view);
+        return true;
+    case QEvent::Wheel: {
+        auto* e = static_cast<QWheelEvent*>(event);
+        m_camera.zoom(std::pow(0.9985f, float(e->angleDelta().y())));
+        s.cameraMoved = true;
+        applyCamera();
+        return true;
+    }
+    case QEvent::Resize:
+        applyCamera();
+        break;
+    default:
+        break;
+    }
+    return QObject::eventFilter(watched, event);
+}
+
+QImage HandView::grabFrame(int timeoutMs) {
+    Scene& s = *m_scene;
+    ensureModel();
+    QImage previous;
+    QTimer deadline;
+    deadline.setSingleShot(true);
+    deadline.start(timeoutMs);
+    // The first frames after a change may still show older buffers (or only the clear
+    // colour): keep capturing until two consecutive frames agree.
+    for (int attempt = 0; attempt < 20 && deadline.isActive(); ++attempt) {
+        Qt3DRender::QRenderCaptureReply* reply = s.capture->requestCapture();
+        QEventLoop loop;
+        connect(reply, &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
+        connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
+        if (!reply->isComplete())
+            loop.exec();
+        if (!reply->isComplete()) {
+            delete reply;
+            break;
+        }
+        QImage image = reply->image();
+        delete reply;
+        if (s.bottomUp)
+            image = image.mirrored(false, true);
+
+        if (!image.isNull() && image == previous && (attempt >= 6 || !isUniform(image)))
+            return image;
+        previous = std::move(image);
+    }
+    return {};
+}
+
+void HandView::notifyFirstFrame(std::function<void()> done) {
+    ensureModel();
+    probeFrame(std::make_shared<std::function<void()>>(std::move(done)), 0);
+}
+
+void HandView::probeFrame(std::shared_ptr<std::function<void()>> done, int attempt) {
+    Qt3DRender::QRenderCaptureReply* reply = m_scene->capture->requestCapture();
+    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply, done, attempt] {
+        const bool shown = !isUniform(reply->image());
+        reply->deleteLater();
+        if (shown || attempt > 200)
+            (*done)();
+        else
+            probeFrame(done, attempt + 1);
+    });
+}
+
+} // namespace hc

@@ -1,0 +1,82 @@
+#pragma once
+// The 3D view of the hand. All Qt 3D code of the application lives behind this class, so the
+// renderer can be replaced without touching the rest: the view reads a pose computed by core/
+// and applies it ("controller computes, scene applies").
+
+#include "dof.h"
+#include "orbitcamera.h"
+#include "viewtypes.h"
+
+#include <QImage>
+#include <QObject>
+
+#include <functional>
+#include <memory>
+
+class QWindow;
+
+namespace hc {
+
+/// Starts building the default hand mesh on a worker thread (call early; it takes a while).
+void prefetchHandMesh();
+
+class HandView : public QObject {
+    Q_OBJECT
+public:
+    explicit HandView(QObject* parent = nullptr);
+    ~HandView() override;
+
+    /// The native window the view draws into: show it, or embed it with
+    /// QWidget::createWindowContainer (which then owns it).
+    QWindow* window() const;
+
+    /// Poses the hand: forward kinematics, CPU skinning and one vertex-buffer upload.
+    void setPose(const PoseVector& pose);
+    const PoseVector& pose() const { return m_pose; }
+
+    /// Applies every appearance setting at once; resets the camera to the preset view.
+    void setAppearance(const Appearance& appearance);
+    const Appearance& appearance() const { return m_appearance; }
+    /// Moves the camera to a preset, framing the current pose.
+    void setViewPreset(ViewPreset view);
+    void setSkinTone(SkinTone tone);
+    /// Right hand, or its mirror image (a left hand).
+    void setHandedness(Handedness hand);
+    /// Teaching overlay: skeleton and DOF letters over a see-through hand.
+    void setJointsOverlay(bool on);
+    void setBackground(const Background& background);
+
+    const OrbitCamera& camera() const { return m_camera; }
+    void setCamera(const OrbitCamera& camera);
+
+    /// Renders until a complete, settled frame is available and returns it (blocks in a
+    /// local event loop; the window must be shown). Null image on timeout.
+    QImage grabFrame(int timeoutMs = 10000);
+    /// Calls `done` once, when the first frame showing the hand has been rendered.
+    void notifyFirstFrame(std::function<void()> done);
+
+signals:
+    /// Emitted after a new pose has been uploaded.
+    void poseApplied();
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    struct Scene;
+    void ensureModel();
+    void rebuildModel();
+    void applyPose();
+    void applyCamera();
+    void applyBackground();
+    void applyTone();
+    void applyOverlay();
+    void probeFrame(std::shared_ptr<std::function<void()>> done, int attempt);
+
+    std::unique_ptr<Scene> m_scene;
+    PoseVector m_pose{};
+    Appearance m_appearance;
+    OrbitCamera m_camera;
+};
+
+} // namespace hc

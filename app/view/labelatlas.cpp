@@ -1,0 +1,72 @@
+#include "labelatlas.h"
+
+#include <QFont>
+#include <QFontMetricsF>
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+
+namespace hc::scene {
+namespace {
+
+constexpr int kRows = 16;
+
+QFont labelFont() {
+    QFont f(QStringLiteral("DejaVu Sans"));
+    f.setPixelSize(40);
+    f.setBold(true);
+    return f;
+}
+
+} // namespace
+
+LabelAtlas::LabelAtlas(Qt3DCore::QNode* parent) : Qt3DRender::QPaintedTextureImage(parent) {
+    setSize(QSize(kCellWidth * kColumns, kCellHeight * kRows));
+}
+
+void LabelAtlas::setEntries(std::vector<Entry> entries) {
+    if (entries.size() > std::size_t(kColumns * kRows))
+        entries.resize(std::size_t(kColumns * kRows));
+    m_entries = std::move(entries);
+    const QFontMetricsF metrics(labelFont());
+    m_widths.clear();
+    for (const Entry& e : m_entries) {
+        const double w = metrics.horizontalAdvance(e.text) + 24;
+        m_widths.push_back(float(std::min(w, double(kCellWidth)) / kCellWidth));
+    }
+    update();
+}
+
+QRectF LabelAtlas::cell(int i) const {
+    const double w = 1.0 / kColumns, h = 1.0 / kRows;
+    return QRectF((i % kColumns) * w, (i / kColumns) * h, w, h);
+}
+
+float LabelAtlas::pillWidth(int i) const {
+    return i >= 0 && std::size_t(i) < m_widths.size() ? m_widths[std::size_t(i)] : 1.0f;
+}
+
+void LabelAtlas::paint(QPainter* painter) {
+    painter->setCompositionMode(QPainter::CompositionMode_Source);
+    painter->fillRect(QRect(QPoint(0, 0), size()), Qt::transparent);
+    painter->setCompositionMode(QPainter::CompositionMode_SourceOver);
+    painter->setRenderHint(QPainter::Antialiasing);
+    painter->setRenderHint(QPainter::TextAntialiasing);
+    painter->setFont(labelFont());
+    for (std::size_t i = 0; i < m_entries.size(); ++i) {
+        const int x = int(i % kColumns) * kCellWidth, y = int(i / kColumns) * kCellHeight;
+        const QRectF pill(x + 2, y + 4, m_widths[i] * kCellWidth - 4, kCellHeight - 8);
+        QPainterPath path;
+        path.addRoundedRect(pill, pill.height() / 2, pill.height() / 2);
+        QColor fill = m_entries[i].color.darker(135);
+        fill.setAlpha(225);
+        painter->fillPath(path, fill);
+        painter->setPen(QPen(QColor(255, 255, 255, 200), 2));
+        painter->drawPath(path);
+        painter->setPen(Qt::white);
+        painter->drawText(pill, Qt::AlignCenter, m_entries[i].text);
+    }
+}
+
+} // namespace hc::scene

@@ -1,0 +1,125 @@
+#include "offscreenrender.h"
+
+#include "handview.h"
+
+#include <QGuiApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QWindow>
+
+#include <algorithm>
+
+namespace hc {
+namespace {
+
+constexpr int kMaxSide = 4096;
+
+// Straight-alpha image from the same frame over black and over white: where the two differ,
+// the background shows through (alpha = 1 - (white - black)).
+QImage matte(const QImage& overBlack, const QImage& overWhite) {
+    const QImage b = overBlack.convertToFormat(QImage::Format_RGB32);
+    const QImage w = overWhite.convertToFormat(QImage::Format_RGB32);
+    QImage out(b.size(), QImage::Format_ARGB32);
+    for (int y = 0; y < b.height(); ++y) {
+        const auto* lb = reinterpret_cast<const QRgb*>(b.constScanLine(y));
+        const auto* lw = reinterpret_cast<const QRgb*>(w.constScanLine(y));
+        auto* lo = reinterpret_cast<QRgb*>(out.scanLine(y));
+        for (int x = 0; x < b.width(); ++x) {
+            const int d = ((qRed(lw[x]) - qRed(lb[x])) + (qGreen(lw[x]) - qGreen(lb[x])) +
+                           (qBlue(lw[x]) - qBlue(lb[x]))) /
+                          3;
+            const int a = std::clamp(255 - d, 0, 255);
+            if (a == 0) {
+                lo[x] = qRgba(0, 0, 0, 0);
+                continue;
+            }
+            auto un = [a](int c) { return std::clamp(c * 255 / a, 0, 255); };
+            lo[x] = qRgba(un(qRed(lb[x])), un(qGreen(lb[x])), un(qBlue(lb[x])), a);
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+void useOffscreenFallback() {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")
+                                       ? "xcb;offscreen"
+                                       : "wayland;xcb;offscreen");
+}
+
+Status checkRenderingAvailable() {
+    if (!QGuiApplication::instance())
+        return Error{"rendering needs a QGuiApplication"};
+    const QString platform = QGuiApplication::platformName();
+    if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
+        return Error{"the '" + platform.toStdString() +
+                     "' platform has no OpenGL; run under a display, e.g. xvfb-run -a"};
+    QOffscreenSurface surface;
+    surface.create();
+    QOpenGLContext context;
+    if (!context.create() || !context.makeCurrent(&surface))
+        return Error{"no OpenGL context could be created on this display"};
+    context.doneCurrent();
+    return Ok{};
+}
+
+PoseRenderer::PoseRenderer(QSize size, int supersample)
+    : m_view(std::make_unique<HandView>()), m_size(size),
+      m_supersample(std::clamp(supersample, 1, 4)) {
+    while (m_supersample > 1 && std::max(size.width(), size.height()) * m_supersample > kMaxSide)
+        --m_supersample;
+    QWindow* w = m_view->window();
+    w->setFlags(Qt::Tool | Qt::FramelessWindowHint | Qt::WindowDoesNotAcceptFocus);
+    w->resize(size * m_supersample);
+    w->setPosition(0, 0);
+    w->show();
+}
+
+PoseRenderer::~PoseRenderer() = default;
+
+Result<QImage> PoseRenderer::grab() {
+    QImage frame = m_view->grabFrame();
+    if (frame.isNull())
+        return Error{"the renderer produced no frame (is an OpenGL display available?)"};
+    frame = frame.convertToFormat(QImage::Format_ARGB32);
+    if (frame.size() != m_size)
+        frame = frame.scaled(m_size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+    return frame;
+}
+
+Result<QImage> PoseRenderer::render(const PoseVector& pose, const Appearance& appearance) {
+    m_view->setPose(pose);
+    if (appearance.background.kind != Background::Kind::Transparent) {
+        m_view->setAppearance(appearance);
+        return grab();
+    }
+    // Window surfaces carry no reliable alpha channel, so transparency is recovered by
+    // rendering the same frame over black and over white.
+    Appearance a = appearance;
+    a.background = {Background::Kind::Solid, Qt::black};
+    m_view->setAppearance(a);
+    Result<QImage> black = grab();
+    if (!black)
+        return black;
+    a.background.color = Qt::white;
+    m_view->setBackground(a.background);
+    Result<QImage> white = grab();
+    if (!white)
+        return white;
+    m_view->setBackground(appearance.background);
+    return matte(*black, *white);
+}
+
+Result<QImage> renderPoseToImage(const PoseVector& pose, const RenderOptions& options) {
+    if (options.size.width() < 16 || options.size.height() < 16 ||
+        options.size.width() > kMaxSide || options.size.height() > kMaxSide)
+        return Error{"image size must be between 16 and 4096 pixels a side"};
+    if (Status s = checkRenderingAvailable(); !s)
+        return s.error();
+    PoseRenderer renderer(options.size, options.supersample);
+    return renderer.render(pose, options.appearance);
+}
+
+} // namespace hc

@@ -1,0 +1,49 @@
+#pragma once
+// Rendering poses to images (PNG files, contact sheets, golden-image tests).
+// Needs a QGuiApplication on a platform with OpenGL: a desktop session or Xvfb
+// (`xvfb-run -a -s "-screen 0 1280x1024x24" handcode-cli render ...`), see docs/rendering.md.
+
+#include "dof.h"
+#include "result.h"
+#include "viewtypes.h"
+
+#include <QImage>
+
+#include <memory>
+
+namespace hc {
+
+class HandView;
+
+/// Call before constructing the QGuiApplication of a rendering tool: without a usable display
+/// Qt would abort, so the offscreen platform is kept as a fallback and reported cleanly by
+/// checkRenderingAvailable(). Does nothing when QT_QPA_PLATFORM is set.
+void useOffscreenFallback();
+/// Ok when a QGuiApplication exists and can create an OpenGL context; else why not.
+Status checkRenderingAvailable();
+
+/// Renders many poses at one size through one view window (cheaper than one view per pose).
+class PoseRenderer {
+public:
+    /// `size`: output size in pixels; `supersample`: rendering scale before downsizing (1..4).
+    explicit PoseRenderer(QSize size, int supersample = 2);
+    ~PoseRenderer();
+    PoseRenderer(const PoseRenderer&) = delete;
+    PoseRenderer& operator=(const PoseRenderer&) = delete;
+
+    /// One image of the pose; an error when nothing could be rendered.
+    Result<QImage> render(const PoseVector& pose, const Appearance& appearance);
+    QSize size() const { return m_size; }
+
+private:
+    Result<QImage> grab();
+
+    std::unique_ptr<HandView> m_view;
+    QSize m_size;
+    int m_supersample;
+};
+
+/// Renders one pose to an image of options.size.
+Result<QImage> renderPoseToImage(const PoseVector& pose, const RenderOptions& options);
+
+} // namespace hc

@@ -1,0 +1,134 @@
+// Golden-image and consistency tests of the offscreen renderer. They need OpenGL (run under
+// xvfb-run) and skip otherwise. HANDCODE_UPDATE_GOLDEN=1 rewrites the golden files instead
+// of comparing (look at them before committing: docs/rendering.md).
+#include "gui_fixture.h"
+
+#include "code.h"
+#include "offscreenrender.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+namespace hc {
+namespace {
+
+constexpr const char* kVictory = "a4b3c3DhLm4n9o6pq5r9s6T";
+constexpr const char* kFist = "a2b4c3D2e7f9g8i7j9k8m7n9o8q7r9s8";
+const QSize kSize(256, 256);
+
+PoseVector pose(const char* code) {
+    auto v = parseCode(code);
+    EXPECT_TRUE(v.ok()) << code;
+    return v.ok() ? *v : PoseVector{};
+}
+
+// One renderer per test process: the window and shaders are set up once.
+PoseRenderer& renderer() {
+    static PoseRenderer* r = [] {
+        auto* p = new PoseRenderer(kSize);
+        test::atTearDown([p] { delete p; });
+        return p;
+    }();
+    return *r;
+}
+
+QImage render(const char* code, ViewPreset view, bool joints = false, Background background = {}) {
+    Appearance a;
+    a.view = view;
+    a.joints = joints;
+    a.background = background;
+    auto image = renderer().render(pose(code), a);
+    EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error().describe());
+    return image.ok() ? *image : QImage();
+}
+
+void expectMatchesGolden(const QImage& image, const QString& name) {
+    const QString path = QStringLiteral(HANDCODE_TEST_DATA "/golden/") + name + ".png";
+    if (qEnvironmentVariableIntValue("HANDCODE_UPDATE_GOLDEN") == 1) {
+        QDir().mkpath(QFileInfo(path).path());
+        ASSERT_TRUE(image.save(path, "PNG")) << path.toStdString();
+        return;
+    }
+    const QImage golden(path);
+    ASSERT_FALSE(golden.isNull()) << "missing golden image " << path.toStdString();
+    ASSERT_EQ(golden.size(), image.size());
+    const test::ImageDifference d = test::compareImages(image, golden);
+    // Loose enough for another CPU's software rasteriser, tight enough to catch a wrong
+    // pose, view, framing or material.
+    EXPECT_LT(d.meanAbsolute, 2.5) << name.toStdString();
+    EXPECT_LT(d.fractionLarge, 0.01) << name.toStdString();
+    if (d.meanAbsolute >= 2.5 || d.fractionLarge >= 0.01)
+        image.save(QDir::temp().filePath(name + "-actual.png"), "PNG");
+}
+
+TEST(RenderGolden, NeutralHandFromTheFront) {
+    HC_REQUIRE_RENDERING();
+    expectMatchesGolden(render("", ViewPreset::Front), "neutral-front");
+}
+
+TEST(RenderGolden, VictorySignFromTheSide) {
+    HC_REQUIRE_RENDERING();
+    expectMatchesGolden(render(kVictory, ViewPreset::Side), "victory-side");
+}
+
+TEST(RenderGolden, FistFromTheTop) {
+    HC_REQUIRE_RENDERING();
+    expectMatchesGolden(render(kFist, ViewPreset::Top), "fist-top");
+}
+
+TEST(RenderGolden, JointsOverlayOfTheVictorySign) {
+    HC_REQUIRE_RENDERING();
+    expectMatchesGolden(render(kVictory, ViewPreset::Front, true), "victory-front-joints");
+}
+
+TEST(Render, DifferentCodesGiveDifferentPictures) {
+    HC_REQUIRE_RENDERING();
+    const QImage a = render("", ViewPreset::Front);
+    const QImage b = render(kVictory, ViewPreset::Front);
+    EXPECT_GT(test::compareImages(a, b).fractionLarge, 0.02);
+}
+
+TEST(Render, SameCodeTwiceGivesTheSamePicture) {
+    HC_REQUIRE_RENDERING();
+    const QImage a = render(kVictory, ViewPreset::Front);
+    (void)render(kFist, ViewPreset::Top); // something else in between
+    const QImage b = render(kVictory, ViewPreset::Front);
+    const test::ImageDifference d = test::compareImages(a, b);
+    EXPECT_LT(d.meanAbsolute, 0.05);
+    EXPECT_EQ(d.fractionLarge, 0.0);
+}
+
+TEST(Render, TransparentBackgroundLeavesOnlyTheHandOpaque) {
+    HC_REQUIRE_RENDERING();
+    const QImage image = render("", ViewPreset::Front, false, {Background::Kind::Transparent, {}});
+    ASSERT_FALSE(image.isNull());
+    EXPECT_EQ(qAlpha(image.pixel(2, 2)), 0);
+    EXPECT_EQ(qAlpha(image.pixel(image.width() - 3, 2)), 0);
+    // The palm is at the centre of the neutral hand.
+    EXPECT_EQ(qAlpha(image.pixel(image.width() / 2, image.height() / 2)), 255);
+}
+
+TEST(Render, SolidBackgroundFillsTheCorners) {
+    HC_REQUIRE_RENDERING();
+    const QImage image = render("", ViewPreset::Front, false, {Background::Kind::Solid, Qt::white});
+    ASSERT_FALSE(image.isNull());
+    EXPECT_EQ(image.pixel(1, 1) & 0xffffff, 0xffffffu);
+}
+
+TEST(Render, RenderPoseToImageHasTheRequestedSize) {
+    HC_REQUIRE_RENDERING();
+    RenderOptions options;
+    options.size = QSize(160, 120);
+    auto image = renderPoseToImage(pose(kVictory), options);
+    ASSERT_TRUE(image.ok()) << image.error().describe();
+    EXPECT_EQ(image->size(), QSize(160, 120));
+}
+
+TEST(Render, RejectsAbsurdSizes) {
+    RenderOptions options;
+    options.size = QSize(0, 100);
+    EXPECT_FALSE(renderPoseToImage(PoseVector{}, options).ok());
+}
+
+} // namespace
+} // namespace hc
