@@ -1,14 +1,95 @@
-// Placeholder until this subcommand lands.
+// handcode-cli spell WORD: the keyframe animation that fingerspells a word (SPEC §4.2).
+
 #include "args.h"
+#include "cli_common.h"
 #include "commands.h"
 
+#include "animation_text.h"
+#include "fingerspelling.h"
+
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
 
 namespace hc::cli {
+namespace {
 
-int runSpell(int, char** argv) {
-    std::fprintf(stderr, "handcode-cli %s: not available in this build yet\n", argv[1]);
-    return kExitFailure;
+constexpr const char* kUsage =
+    "usage: handcode-cli spell WORD... [--lps N] [--fps N] [--db FILE]\n"
+    "\n"
+    "Prints the keyframe animation that fingerspells WORD in the animation text format:\n"
+    "a header line such as '# fps=30 interpolation=flat', then one FRAME:CODE key per line.\n"
+    "Several WORD arguments are joined with spaces. Letters A-Z (any case) and digits 0-9 are\n"
+    "spelled; a space or hyphen between words holds the last letter for one more letter's\n"
+    "time; a repeated letter slides sideways. The hand starts and ends at the neutral pose.\n"
+    "\n"
+    "  --lps N     letters per second, 0.25 to 10 (default 2)\n"
+    "  --fps N     frames per second of the animation (default 30)\n"
+    "  --db FILE   library that supplies the letter shapes\n"
+    "  --help      show this help\n"
+    "\n"
+    "Exit status: 0 ok, 2 for a character that cannot be spelled (reported with its column)\n"
+    "or a bad option.\n";
+
+// A finite decimal number such as 2, 0.5 or 29.97 (no exponent); nullopt for anything else.
+std::optional<double> parseNumber(const std::string& text) {
+    double value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value, std::chars_format::fixed);
+    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
+} // namespace
+
+int runSpell(int argc, char** argv) {
+    Args args;
+    if (auto err = parseArgs(argc, argv, 2, {"lps", "fps", "db"}, {}, args))
+        return usageError("spell", *err, kUsage);
+    if (args.help) {
+        std::fputs(kUsage, stdout);
+        return kExitOk;
+    }
+    if (args.positional.empty())
+        return usageError("spell", "expects a WORD to fingerspell", kUsage);
+
+    SpellOptions options;
+    for (const char* name : {"lps", "fps"}) {
+        const std::optional<std::string> text = args.get(name);
+        if (!text)
+            continue;
+        const std::optional<double> value = parseNumber(*text);
+        if (!value)
+            return usageError("spell",
+                              "--" + std::string(name) + " expects a number, not '" + *text + "'",
+                              kUsage);
+        (name == std::string("lps") ? options.lettersPerSecond : options.fps) = *value;
+    }
+    if (Status s = checkSpellOptions(options); !s)
+        return reportError("spell", s.error(), kExitBadInput);
+
+    std::string word;
+    for (std::size_t i = 0; i < args.positional.size(); ++i)
+        word += (i > 0 ? " " : "") + args.positional[i];
+
+    auto resolver = openResolver(args);
+    if (!resolver)
+        return reportError("spell", resolver.error());
+    const LetterProvider provider = letterProviderFrom(std::move(resolver).value());
+    auto spelling = fingerspell(word, provider, options);
+    if (!spelling)
+        return reportError("spell", spelling.error(), kExitBadInput);
+
+    const std::string text = formatAnimation(spelling->animation);
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() ||
+        std::fflush(stdout) != 0) {
+        std::fprintf(stderr, "handcode-cli spell: cannot write stdout\n");
+        return kExitFailure;
+    }
+    return kExitOk;
 }
 
 } // namespace hc::cli

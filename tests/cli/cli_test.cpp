@@ -83,11 +83,20 @@ TEST(Cli, BadCodeExitsTwoWithLineAndColumn) {
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-    for (const char* sub : {"compact", "vector", "pose"}) {
+    for (const char* sub : {"compact", "vector", "pose", "spell", "render", "sheet"}) {
         CliRun r = cli({sub, "--help"});
         EXPECT_EQ(r.status, 0) << sub;
         EXPECT_NE(r.out.find("usage: handcode-cli"), std::string::npos) << sub;
     }
+}
+
+TEST(Cli, SpellPrintsAnAnimationAndRejectsWhatCannotBeSpelled) {
+    CliRun r = cli({"spell", "HELLO", "--lps", "2"});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.out.rfind("# fps=30 interpolation=flat\n", 0), 0u) << r.out;
+    std::string err;
+    EXPECT_EQ(cli({"spell", "HE!LO"}, "", &err).status, 2);
+    EXPECT_NE(err.find("column 3"), std::string::npos) << err;
 }
 
 TEST(Cli, UnknownCommandOrOptionExitsTwo) {
@@ -111,7 +120,7 @@ TEST(Cli, NeverCrashesOnArbitraryBytes) {
                 f.put(static_cast<char>(byte(rng) % 256));
         }
         // when / then: any status but a signal (>= 128)
-        for (const char* sub : {"compact", "vector", "pose"}) {
+        for (const char* sub : {"compact", "vector", "pose", "spell"}) {
             EXPECT_LT(cli({sub, arg}).status, 128) << sub;
         }
         EXPECT_LT(cli({"compact"}, input).status, 128);

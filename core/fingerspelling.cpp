@@ -1,0 +1,323 @@
+#include "fingerspelling.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+namespace hc {
+namespace {
+
+constexpr int kU = dofIndex('u'); // wrist roll
+constexpr int kX = dofIndex('x'); // wrist translations
+constexpr int kY = dofIndex('y');
+
+constexpr std::array<std::string_view, 10> kDigitNames = {"Zero", "One", "Two",   "Three", "Four",
+                                                          "Five", "Six", "Seven", "Eight", "Nine"};
+
+bool equalsIgnoringCase(std::string_view a, std::string_view b) {
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; };
+        if (lower(a[i]) != lower(b[i]))
+            return false;
+    }
+    return true;
+}
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+// Length in bytes of the UTF-8 character at text[pos]; 1 for a byte that starts no valid one,
+// so columns advance by one per character, as in the other text formats.
+std::size_t charLength(std::string_view text, std::size_t pos) {
+    const auto c = static_cast<unsigned char>(text[pos]);
+    const std::size_t n = c < 0x80             ? 1
+                          : (c & 0xE0) == 0xC0 ? 2
+                          : (c & 0xF0) == 0xE0 ? 3
+                          : (c & 0xF8) == 0xF0 ? 4
+                                               : 0;
+    if (n == 0 || pos + n > text.size())
+        return 1;
+    for (std::size_t i = 1; i < n; ++i)
+        if ((static_cast<unsigned char>(text[pos + i]) & 0xC0) != 0x80)
+            return 1;
+    return n;
+}
+
+// A character as it may be quoted in a message: control characters and stray bytes escaped.
+std::string quoted(std::string_view ch) {
+    const auto c = static_cast<unsigned char>(ch[0]);
+    if (ch.size() == 1 && (c < 0x20 || c >= 0x7F)) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\x%02X", c);
+        return std::string("'") + buf + "'";
+    }
+    return "'" + std::string(ch) + "'";
+}
+
+Error cannotSpell(std::string_view ch, int column, std::string_view why = {}) {
+    std::string message = "cannot fingerspell " + quoted(ch);
+    if (!why.empty())
+        message += " (" + std::string(why) + ")";
+    return Error{std::move(message), 0, column};
+}
+
+// Index of a name in the provider cache: 0..25 letters, 26..35 digits.
+int cacheSlot(char c) {
+    if (c >= '0' && c <= '9')
+        return 26 + (c - '0');
+    return dofIndex(c); // the same a..z / A..Z mapping
+}
+
+bool samePoses(const Animation& a, const Animation& b) {
+    return std::equal(a.keys().begin(), a.keys().end(), b.keys().begin(), b.keys().end(),
+                      [](const Keyframe& x, const Keyframe& y) { return x.pose == y.pose; });
+}
+
+// One symbol of the word, resolved, before it is laid out.
+struct Item {
+    std::string name;
+    std::string_view text; // the character as typed
+    int column;
+    const LetterShape* shape;
+    bool pauseBefore;
+};
+
+// Collects keys at rounded frames. Letters never share a frame (every transition keeps a
+// frame); within a letter a collapsed hold or a crowded motion lets the later key win.
+class KeyWriter {
+public:
+    void add(double frame, const PoseVector& pose) {
+        const double f = std::round(frame);
+        if (!m_keys.empty() && f <= m_keys.back().frame)
+            m_keys.back().pose = pose;
+        else
+            m_keys.push_back({f, pose});
+    }
+    const Keyframe& last() const { return m_keys.back(); }
+    std::vector<Keyframe> take() { return std::move(m_keys); }
+
+private:
+    std::vector<Keyframe> m_keys;
+};
+
+// Adds `delta` (x, y, u steps) to the start pose; nullopt when that leaves the step range.
+std::optional<PoseVector> moved(const PoseVector& start, int dx, int dy, int du) {
+    PoseVector delta{};
+    delta[kX] = dx;
+    delta[kY] = dy;
+    delta[kU] = du;
+    auto r = add(start, delta);
+    return r ? std::optional<PoseVector>(*r) : std::nullopt;
+}
+
+} // namespace
+
+LetterShape LetterShape::fromPose(const PoseVector& pose) {
+    LetterShape shape;
+    // An out-of-range pose leaves the shape empty, which fingerspell() reports.
+    (void)shape.motion.setKey(0, pose);
+    return shape;
+}
+
+std::optional<std::string> letterName(char c) {
+    if (c >= 'a' && c <= 'z')
+        return std::string(1, char(c - 'a' + 'A'));
+    if (c >= 'A' && c <= 'Z')
+        return std::string(1, c);
+    if (c >= '0' && c <= '9')
+        return std::string(kDigitNames[static_cast<std::size_t>(c - '0')]);
+    return std::nullopt;
+}
+
+std::optional<Animation> synthesizedMotion(std::string_view name, const PoseVector& start) {
+    // Offsets in steps (1 cm translations, 20 degree roll) from the static start pose, one key
+    // per stroke end; flat interpolation stops at each, like a pen at a corner. -x is away from
+    // the thumb: the signer's right for a right hand with the palm toward the viewer.
+    struct Offset {
+        int dx, dy, du;
+    };
+    std::vector<Offset> path;
+    if (equalsIgnoringCase(name, "J"))
+        // Drop, then hook toward the thumb side while the palm rolls over: the little
+        // finger, held out from the roll axis, draws the J's curve.
+        path = {{0, 2, 0}, {0, -2, 1}, {2, -1, 3}};
+    else if (equalsIgnoringCase(name, "Z"))
+        // Centred on the pose: top stroke, diagonal back, bottom stroke.
+        path = {{2, 2, 0}, {-2, 2, 0}, {2, -2, 0}, {-2, -2, 0}};
+    else
+        return std::nullopt;
+    std::vector<Keyframe> keys;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        auto pose = moved(start, path[i].dx, path[i].dy, path[i].du);
+        if (!pose)
+            return std::nullopt;
+        keys.push_back({static_cast<double>(i), *pose});
+    }
+    auto motion = Animation::fromKeys(std::move(keys));
+    return motion ? std::optional<Animation>(std::move(motion).value()) : std::nullopt;
+}
+
+LetterProvider letterProviderFrom(AslResolver resolver) {
+    return [resolver = std::move(resolver)](std::string_view name) -> std::optional<LetterShape> {
+        if (!resolver)
+            return std::nullopt;
+        std::optional<PoseVector> pose = resolver(name);
+        // The motion letters start from the hands they are traced with.
+        if (!pose && equalsIgnoringCase(name, "J"))
+            pose = resolver("I");
+        if (!pose && equalsIgnoringCase(name, "Z"))
+            pose = resolver("One");
+        if (!pose)
+            return std::nullopt;
+        if (auto motion = synthesizedMotion(name, *pose))
+            return LetterShape{std::move(*motion)};
+        return LetterShape::fromPose(*pose);
+    };
+}
+
+const LetterProvider& builtinLetterProvider() {
+    static const LetterProvider provider = letterProviderFrom(builtinAslResolver());
+    return provider;
+}
+
+Status checkSpellOptions(const SpellOptions& o) {
+    if (!(o.lettersPerSecond >= kMinLettersPerSecond && o.lettersPerSecond <= kMaxLettersPerSecond))
+        return Error{"letters per second must be between " + number(kMinLettersPerSecond) +
+                     " and " + number(kMaxLettersPerSecond) + " (got " +
+                     number(o.lettersPerSecond) + ")"};
+    if (!(o.fps > 0 && o.fps <= kMaxFps))
+        return Error{"fps must be above 0 and at most " + number(kMaxFps) + " (got " +
+                     number(o.fps) + ")"};
+    if (!(o.holdFraction >= 0 && o.holdFraction <= 0.5))
+        return Error{"the hold fraction must be between 0 and 0.5 (got " + number(o.holdFraction) +
+                     ")"};
+    if (!(o.motionFraction >= 0 && o.motionFraction <= 1))
+        return Error{"the motion fraction must be between 0 and 1 (got " +
+                     number(o.motionFraction) + ")"};
+    if (o.doubleLetterSlide < -kMaxSteps || o.doubleLetterSlide > kMaxSteps)
+        return Error{"the double-letter slide must be within ±" + std::to_string(kMaxSteps) +
+                     " steps"};
+    if (o.fps / o.lettersPerSecond < kMinFramesPerLetter)
+        return Error{"at " + number(o.lettersPerSecond) + " letters per second, " + number(o.fps) +
+                     " fps leaves fewer than " + number(kMinFramesPerLetter) +
+                     " frames per letter (use at least " +
+                     number(kMinFramesPerLetter * o.lettersPerSecond) + " fps)"};
+    return Ok{};
+}
+
+Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provider,
+                             const SpellOptions& options) {
+    if (Status s = checkSpellOptions(options); !s)
+        return s.error();
+    const double slot = options.fps / options.lettersPerSecond;
+    const double hold = options.holdFraction * slot;
+    const double transition = slot - hold;
+    const double motionSpan = std::clamp(options.motionFraction * slot, hold, slot - 1.0);
+    const double lead = options.restAtEnds ? transition : 0.0;
+    // Slots (letters plus pauses) that fit below kMaxFrame: checked while reading, so a huge
+    // input fails early instead of allocating a timeline for it.
+    const double maxSlots = std::floor((kMaxFrame - 2 * transition) / slot);
+
+    // Read the word: resolve each symbol once per name (a library lookup may be slow).
+    std::array<std::optional<std::optional<LetterShape>>, 36> cache;
+    std::vector<Item> items;
+    bool pause = false;
+    double slots = 0;
+    int column = 0;
+    for (std::size_t pos = 0; pos < word.size();) {
+        const std::size_t n = charLength(word, pos);
+        const std::string_view ch = word.substr(pos, n);
+        pos += n;
+        ++column;
+        if (ch == " " || ch == "\t" || ch == "-") {
+            pause = !items.empty();
+            continue;
+        }
+        const std::optional<std::string> name = n == 1 ? letterName(ch[0]) : std::nullopt;
+        if (!name)
+            return cannotSpell(ch, column);
+        auto& cached = cache[static_cast<std::size_t>(cacheSlot(ch[0]))];
+        if (!cached)
+            cached = provider ? provider(*name) : std::nullopt;
+        if (!*cached)
+            return cannotSpell(ch, column, "no shape named '" + *name + "'");
+        if ((*cached)->motion.empty())
+            return cannotSpell(ch, column, "the shape '" + *name + "' has no keys");
+        slots += pause ? 2 : 1;
+        if (slots > maxSlots)
+            return Error{"too long to fingerspell at " + number(options.lettersPerSecond) +
+                             " letters per second: the animation would pass frame " +
+                             number(kMaxFrame),
+                         0, column};
+        items.push_back({*name, ch, column, &**cached, pause});
+        pause = false;
+    }
+    if (items.empty())
+        return Error{"nothing to fingerspell: the word has no letters or digits"};
+
+    Spelling out;
+    out.letters.reserve(items.size());
+    KeyWriter writer;
+    if (options.restAtEnds)
+        writer.add(0, neutralPose());
+    double slotIndex = 0;
+    double previousEnd = 0;
+    int repeat = 0;
+    PoseVector slide{};
+    slide[kX] = options.doubleLetterSlide;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const Item& item = items[i];
+        const Animation& motion = item.shape->motion;
+        if (item.pauseBefore) {
+            // Hold the last letter of the word through the pause, then move on.
+            writer.add(previousEnd + slot, writer.last().pose);
+            slotIndex += 1;
+        }
+        const bool again =
+            i > 0 && !item.pauseBefore && samePoses(motion, items[i - 1].shape->motion);
+        repeat = again ? repeat + 1 : 0;
+        const bool slid = repeat % 2 == 1;
+
+        const double start = lead + slotIndex * slot;
+        const double span = item.shape->isMotion() ? motionSpan : hold;
+        SpelledLetter letter{item.name, item.column, 0, 0, item.shape->isMotion(), slid};
+        const double first = motion.firstFrame();
+        const double length = motion.lastFrame() - first;
+        for (const Keyframe& key : motion.keys()) {
+            PoseVector pose = key.pose;
+            if (slid) {
+                auto shifted = add(pose, slide);
+                if (!shifted)
+                    return cannotSpell(item.text, item.column,
+                                       "sliding the repeat: " + shifted.error().message);
+                pose = *shifted;
+            }
+            const double at = length > 0 ? (key.frame - first) / length : 0.0;
+            writer.add(start + at * span, pose);
+            if (&key == &motion.keys().front())
+                letter.firstFrame = static_cast<int>(writer.last().frame);
+        }
+        if (!item.shape->isMotion())
+            writer.add(start + span, writer.last().pose);
+        letter.lastFrame = static_cast<int>(writer.last().frame);
+        out.letters.push_back(std::move(letter));
+        previousEnd = start + span;
+        slotIndex += 1;
+    }
+    if (options.restAtEnds)
+        writer.add(previousEnd + transition, neutralPose());
+
+    auto animation = Animation::fromKeys(writer.take(), options.fps, Interpolation::Flat);
+    if (!animation)
+        return animation.error();
+    out.animation = std::move(animation).value();
+    return out;
+}
+
+} // namespace hc

@@ -1,0 +1,104 @@
+#pragma once
+// The fingerspelling sequencer: a word becomes a keyframe animation of manual-alphabet shapes.
+//
+// Timeline. With S = fps / lettersPerSecond frames per letter, H = holdFraction * S and the
+// transition T = S - H, letter i (counting a word pause as one extra slot) is reached at
+// frame T + i * S and held for H frames: two keys with the same pose, which flat
+// interpolation eases into and out of. A motion letter (J, Z) plays its keys, time-scaled,
+// over M = motionFraction * S frames instead (at least H, at most S - 1). Every transition
+// keeps at least one frame, so the keys, rounded to whole frames for the text format, stay
+// strictly ascending.
+//
+// Choices a viewer sees:
+// * The hand starts at the neutral pose at frame 0 and returns to it T frames after the last
+//   letter (restAtEnds), so a looping player shows where the word begins and ends.
+// * The second of two equal consecutive shapes ("LL" in HELLO, or V then 2 when both have
+//   the same pose) slides sideways by doubleLetterSlide wrist-x steps, as signers do; in a
+//   run of three or more the slide alternates, so a run of any length stays in range.
+// * A space or hyphen (a run of them counts once; leading and trailing ones are ignored)
+//   holds the last letter of the word for one more slot before the next word begins.
+// * Letters A..Z match in any case; digits 0..9 use the number shapes "Zero".."Nine".
+//   Any other character is an error naming its 1-based column (in UTF-8 characters).
+
+#include "animation.h"
+#include "code.h"
+#include "dof.h"
+#include "result.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hc {
+
+/// The shape of one fingerspelled symbol: a static pose is a one-key animation; a motion
+/// letter has several keys whose frames give only their relative timing.
+struct LetterShape {
+    Animation motion;
+
+    /// A static pose as a one-key shape.
+    static LetterShape fromPose(const PoseVector& pose);
+    /// True when the shape moves (more than one key).
+    bool isMotion() const { return motion.size() > 1; }
+};
+
+/// Looks up the shape of a symbol name ("A".."Z", "Zero".."Nine"; any case); nullopt if unknown.
+using LetterProvider = std::function<std::optional<LetterShape>(std::string_view name)>;
+
+constexpr double kDefaultLettersPerSecond = 2.0;
+constexpr double kMinLettersPerSecond = 0.25;
+constexpr double kMaxLettersPerSecond = 10.0;
+/// Fewest frames a letter's slot may have (a hold and a transition of at least one frame).
+constexpr double kMinFramesPerLetter = 2.0;
+
+struct SpellOptions {
+    double lettersPerSecond = kDefaultLettersPerSecond; ///< 0.25..10
+    double fps = kDefaultFps;                           ///< frame rate of the animation
+    double holdFraction = 0.4;   ///< share of a slot a static letter is held (0..0.5)
+    double motionFraction = 0.7; ///< share of a slot a motion letter moves (0..1)
+    int doubleLetterSlide = -2;  ///< wrist-x steps of a repeated letter (-x: away from the thumb)
+    bool restAtEnds = true; ///< start and end at neutral (false: first key is the first letter)
+};
+
+/// Where one symbol of the word sits on the timeline (whole frames).
+struct SpelledLetter {
+    std::string name;   ///< the shape name looked up: "H", "Zero"
+    int column = 0;     ///< 1-based column of the character in the word
+    int firstFrame = 0; ///< frame the shape is reached
+    int lastFrame = 0;  ///< frame its hold or motion ends and the next transition begins
+    bool motion = false;
+    bool slid = false; ///< shifted sideways as the repeat of the previous letter
+};
+
+/// A fingerspelled word: the animation and the timeline of its letters (for captions, tests).
+struct Spelling {
+    Animation animation;
+    std::vector<SpelledLetter> letters;
+};
+
+/// The shape name of a character: "A".."Z" for a letter in either case, "Zero".."Nine" for
+/// a digit, nullopt for anything else.
+std::optional<std::string> letterName(char c);
+
+/// The core's stand-in motion of J or Z from a static start pose (J: I hand whose wrist drops,
+/// then rolls and moves to the thumb side so the little finger hooks; Z: index hand whose wrist
+/// translates in x/y along the three strokes of a Z); nullopt for any other name or when the
+/// motion would leave the step range.
+std::optional<Animation> synthesizedMotion(std::string_view name, const PoseVector& start);
+
+/// A provider over an ASL resolver: static poses, and synthesized motion for J and Z (a
+/// resolver holds poses only; J falls back to the pose of I when "J" is unknown).
+LetterProvider letterProviderFrom(AslResolver resolver);
+/// letterProviderFrom(builtinAslResolver()).
+const LetterProvider& builtinLetterProvider();
+
+/// Checks the rates and fractions of options (errors have no position).
+Status checkSpellOptions(const SpellOptions& options);
+
+/// Builds the animation that fingerspells `word`; errors name the column of a bad character.
+Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provider,
+                             const SpellOptions& options = {});
+
+} // namespace hc

@@ -1,0 +1,426 @@
+#include "fingerspelling.h"
+
+#include "animation_text.h"
+#include "asl_builtin.h"
+#include "code.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace hc {
+namespace {
+
+constexpr int kU = dofIndex('u');
+constexpr int kX = dofIndex('x');
+
+Spelling spell(std::string_view word, const SpellOptions& options = {},
+               const LetterProvider& provider = builtinLetterProvider()) {
+    Result<Spelling> r = fingerspell(word, provider, options);
+    EXPECT_TRUE(r.ok()) << word << ": " << (r.ok() ? "" : r.error().describe());
+    return r.ok() ? r.value() : Spelling{};
+}
+
+std::string errorOf(std::string_view word, const SpellOptions& options = {},
+                    const LetterProvider& provider = builtinLetterProvider()) {
+    Result<Spelling> r = fingerspell(word, provider, options);
+    return r.ok() ? "(no error)" : r.error().describe();
+}
+
+PoseVector builtin(std::string_view name) {
+    std::optional<PoseVector> pose = builtinAslPose(name);
+    EXPECT_TRUE(pose.has_value()) << name;
+    return pose.value_or(PoseVector{});
+}
+
+// The pose sampled at a frame, rounded back to whole steps (exact at and between equal keys).
+PoseVector poseAt(const Animation& a, double frame) {
+    const StepValues steps = a.sampleSteps(frame);
+    PoseVector out{};
+    for (int d = 0; d < kDofCount; ++d)
+        out[d] = static_cast<int>(std::lround(steps[d]));
+    return out;
+}
+
+double middle(const SpelledLetter& l) {
+    return (l.firstFrame + l.lastFrame) / 2.0;
+}
+
+PoseVector slid(PoseVector pose, int steps) {
+    pose[kX] += steps;
+    return pose;
+}
+
+// Range of one DOF over every frame of a letter's window.
+int rangeOver(const Animation& a, const SpelledLetter& l, int dof) {
+    double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
+    for (int f = l.firstFrame; f <= l.lastFrame; ++f) {
+        lo = std::min(lo, a.sampleSteps(f)[dof]);
+        hi = std::max(hi, a.sampleSteps(f)[dof]);
+    }
+    return static_cast<int>(std::lround(hi - lo));
+}
+
+// ---- letters in order --------------------------------------------------------------------
+
+TEST(Fingerspell, HelloHoldsEachLetterInOrder) {
+    // when
+    const Spelling s = spell("HELLO");
+    // then: five holds, each at its letter's pose in the middle, the repeated L slid sideways
+    ASSERT_EQ(s.letters.size(), 5u);
+    const char* names[] = {"H", "E", "L", "L", "O"};
+    for (std::size_t i = 0; i < 5; ++i) {
+        const SpelledLetter& l = s.letters[i];
+        EXPECT_EQ(l.name, names[i]);
+        EXPECT_EQ(l.column, static_cast<int>(i) + 1);
+        EXPECT_LT(l.firstFrame, l.lastFrame) << i;
+        const PoseVector expected =
+            l.slid ? slid(builtin(names[i]), SpellOptions{}.doubleLetterSlide) : builtin(names[i]);
+        EXPECT_EQ(poseAt(s.animation, middle(l)), expected) << names[i];
+        EXPECT_EQ(poseAt(s.animation, l.firstFrame), expected) << names[i];
+        EXPECT_EQ(poseAt(s.animation, l.lastFrame), expected) << names[i];
+        if (i > 0) {
+            EXPECT_LT(s.letters[i - 1].lastFrame, l.firstFrame);
+        }
+    }
+}
+
+TEST(Fingerspell, IsCaseInsensitive) {
+    EXPECT_EQ(spell("hello").animation, spell("HELLO").animation);
+    EXPECT_EQ(spell("HeLlO").animation, spell("HELLO").animation);
+}
+
+TEST(Fingerspell, StartsAndEndsAtNeutral) {
+    const Spelling s = spell("HI");
+    ASSERT_FALSE(s.animation.empty());
+    EXPECT_EQ(s.animation.keys().front().frame, 0);
+    EXPECT_EQ(s.animation.keys().front().pose, neutralPose());
+    EXPECT_EQ(s.animation.keys().back().pose, neutralPose());
+    EXPECT_GT(s.animation.keys().back().frame, s.letters.back().lastFrame);
+}
+
+TEST(Fingerspell, WithoutRestAtEndsTheFirstKeyIsTheFirstLetter) {
+    SpellOptions options;
+    options.restAtEnds = false;
+    const Spelling s = spell("HI", options);
+    EXPECT_EQ(s.letters.front().firstFrame, 0);
+    EXPECT_EQ(s.animation.keys().front().pose, builtin("H"));
+    EXPECT_EQ(s.animation.keys().back().pose, builtin("I"));
+    EXPECT_EQ(s.animation.lastFrame(), s.letters.back().lastFrame);
+}
+
+TEST(Fingerspell, UsesFlatInterpolationAtTheRequestedFps) {
+    SpellOptions options;
+    options.fps = 24;
+    const Spelling s = spell("AB", options);
+    EXPECT_EQ(s.animation.interpolation(), Interpolation::Flat);
+    EXPECT_EQ(s.animation.fps(), 24);
+}
+
+// ---- timing ------------------------------------------------------------------------------
+
+TEST(Fingerspell, DefaultIsTwoLettersPerSecondAtThirtyFps) {
+    // 15 frames a letter: every letter starts 15 frames after the previous one.
+    const Spelling s = spell("ABCD");
+    for (std::size_t i = 1; i < s.letters.size(); ++i)
+        EXPECT_EQ(s.letters[i].firstFrame - s.letters[i - 1].firstFrame, 15) << i;
+    EXPECT_EQ(s.animation.fps(), 30);
+}
+
+TEST(Fingerspell, TimingScalesWithLettersPerSecond) {
+    SpellOptions slow, fast;
+    slow.lettersPerSecond = 1;
+    fast.lettersPerSecond = 3;
+    const Spelling a = spell("WORLD", slow), b = spell("WORLD", fast);
+    ASSERT_EQ(a.letters.size(), b.letters.size());
+    for (std::size_t i = 0; i < a.letters.size(); ++i) {
+        EXPECT_EQ(a.letters[i].firstFrame, 3 * b.letters[i].firstFrame) << i;
+        EXPECT_EQ(a.letters[i].lastFrame, 3 * b.letters[i].lastFrame) << i;
+    }
+    EXPECT_EQ(a.animation.lastFrame(), 3 * b.animation.lastFrame());
+    // Five letters at 1 per second take five seconds plus the way back to neutral.
+    EXPECT_GE(a.animation.duration(), 5.0);
+    EXPECT_LT(a.animation.duration(), 6.0);
+}
+
+TEST(Fingerspell, HoldsTakeTheHoldFractionOfASlot) {
+    SpellOptions options;
+    options.lettersPerSecond = 1; // 30-frame slots
+    options.holdFraction = 0.5;
+    const Spelling s = spell("AB", options);
+    EXPECT_EQ(s.letters[0].lastFrame - s.letters[0].firstFrame, 15);
+    EXPECT_EQ(s.letters[1].firstFrame - s.letters[0].lastFrame, 15);
+}
+
+TEST(Fingerspell, FramesAreWholeAndAscendAtEverySpeed) {
+    for (double fps : {20.0, 24.0, 29.97, 30.0, 60.0}) {
+        for (double lps : {0.25, 1.0, 2.5, 3.7, 7.0, 10.0}) {
+            SpellOptions options;
+            options.fps = fps;
+            options.lettersPerSecond = lps;
+            const Spelling s = spell("JAZZ HELLO-ZIP 42", options);
+            ASSERT_EQ(s.letters.size(), 14u) << fps << " " << lps;
+            for (const Keyframe& k : s.animation.keys())
+                EXPECT_EQ(k.frame, std::floor(k.frame)) << fps << " " << lps;
+            for (std::size_t i = 1; i < s.letters.size(); ++i)
+                EXPECT_LT(s.letters[i - 1].lastFrame, s.letters[i].firstFrame);
+        }
+    }
+}
+
+// ---- repeated letters, pauses ------------------------------------------------------------
+
+TEST(Fingerspell, DoubleLetterIsDistinguishableBySlide) {
+    const Spelling s = spell("HELLO");
+    const SpelledLetter& first = s.letters[2];
+    const SpelledLetter& second = s.letters[3];
+    EXPECT_FALSE(first.slid);
+    EXPECT_TRUE(second.slid);
+    const PoseVector a = poseAt(s.animation, middle(first));
+    const PoseVector b = poseAt(s.animation, middle(second));
+    EXPECT_NE(a, b);
+    EXPECT_EQ(b[kX] - a[kX], SpellOptions{}.doubleLetterSlide);
+    // Everything but the wrist translation stays the L.
+    PoseVector unslid = b;
+    unslid[kX] = a[kX];
+    EXPECT_EQ(unslid, a);
+}
+
+TEST(Fingerspell, LongRunsAlternateTheSlide) {
+    const Spelling s = spell("AAAA");
+    ASSERT_EQ(s.letters.size(), 4u);
+    EXPECT_FALSE(s.letters[0].slid);
+    EXPECT_TRUE(s.letters[1].slid);
+    EXPECT_FALSE(s.letters[2].slid);
+    EXPECT_TRUE(s.letters[3].slid);
+    for (std::size_t i = 1; i < 4; ++i)
+        EXPECT_NE(poseAt(s.animation, middle(s.letters[i - 1])),
+                  poseAt(s.animation, middle(s.letters[i])));
+}
+
+TEST(Fingerspell, DifferentLettersWithTheSamePoseAlsoSlide) {
+    // given: a library where V and Two share a pose, so "V2" could look like one long hold
+    const LetterProvider provider = letterProviderFrom(
+        [](std::string_view name) { return builtinAslPose(name == "Two" ? "V" : name); });
+    // when
+    const Spelling s = spell("V2", {}, provider);
+    // then
+    EXPECT_TRUE(s.letters[1].slid);
+    EXPECT_NE(poseAt(s.animation, middle(s.letters[0])), poseAt(s.animation, middle(s.letters[1])));
+}
+
+TEST(Fingerspell, NoSlideWithoutARepeat) {
+    for (const Spelling& s : {spell("ALA"), spell("L L"), spell("HELO")})
+        for (const SpelledLetter& l : s.letters)
+            EXPECT_FALSE(l.slid) << l.name;
+}
+
+TEST(Fingerspell, SpaceBetweenWordsHoldsTheLastLetterForOneSlot) {
+    const Spelling joined = spell("ABC");
+    const Spelling spaced = spell("AB C");
+    ASSERT_EQ(spaced.letters.size(), 3u);
+    // C starts one slot (15 frames) later than without the space...
+    EXPECT_EQ(spaced.letters[2].firstFrame, joined.letters[2].firstFrame + 15);
+    // ...and the B is still held well into the pause.
+    EXPECT_EQ(poseAt(spaced.animation, spaced.letters[1].lastFrame + 10), builtin("B"));
+    EXPECT_NE(poseAt(joined.animation, joined.letters[1].lastFrame + 10), builtin("B"));
+}
+
+TEST(Fingerspell, SeparatorRunsCountOnceAndEndsAreIgnored) {
+    const Animation one = spell("AB C").animation;
+    EXPECT_EQ(spell("AB   C").animation, one);
+    EXPECT_EQ(spell("AB-C").animation, one);
+    EXPECT_EQ(spell("AB - C").animation, one);
+    EXPECT_EQ(spell("  AB C  ").animation, one);
+    EXPECT_EQ(spell("-AB C-").animation, one);
+}
+
+// ---- motion letters ----------------------------------------------------------------------
+
+TEST(Fingerspell, JAndZMoveTheWristDuringTheirSlot) {
+    const Spelling s = spell("AJZ");
+    ASSERT_EQ(s.letters.size(), 3u);
+    EXPECT_FALSE(s.letters[0].motion);
+    const SpelledLetter& j = s.letters[1];
+    const SpelledLetter& z = s.letters[2];
+    EXPECT_TRUE(j.motion);
+    EXPECT_TRUE(z.motion);
+    // J rolls the wrist and moves it; Z traces its strokes in x and y.
+    EXPECT_GT(rangeOver(s.animation, j, kU), 0);
+    EXPECT_GT(rangeOver(s.animation, j, dofIndex('y')), 0);
+    EXPECT_GT(rangeOver(s.animation, z, kX), 0);
+    EXPECT_GT(rangeOver(s.animation, z, dofIndex('y')), 0);
+    // A static letter does not move during its hold.
+    for (int d = 0; d < kDofCount; ++d)
+        EXPECT_EQ(rangeOver(s.animation, s.letters[0], d), 0) << d;
+}
+
+TEST(Fingerspell, SynthesizedMotionKeepsTheHandshape) {
+    // Only the wrist moves: every finger DOF stays at the resolver's pose.
+    const PoseVector start = builtin("Z");
+    const std::optional<Animation> z = synthesizedMotion("z", start);
+    ASSERT_TRUE(z.has_value());
+    EXPECT_GE(z->size(), 4u);
+    for (const Keyframe& k : z->keys())
+        for (int d = 0; d < kU; ++d)
+            EXPECT_EQ(k.pose[d], start[d]) << d;
+    EXPECT_FALSE(synthesizedMotion("A", start).has_value());
+}
+
+TEST(Fingerspell, SynthesizedJStartsFromTheIHandWhenJIsUnknown) {
+    const LetterProvider provider = letterProviderFrom(
+        [](std::string_view name) { return name == "J" ? std::nullopt : builtinAslPose(name); });
+    const std::optional<LetterShape> j = provider("J");
+    ASSERT_TRUE(j.has_value());
+    EXPECT_TRUE(j->isMotion());
+    for (int d = 0; d < kU; ++d)
+        EXPECT_EQ(j->motion.keys().front().pose[d], builtin("I")[d]) << d;
+}
+
+TEST(Fingerspell, ProviderMotionIsTimeScaledIntoTheSlot) {
+    // given: a provider whose W is a three-key motion at frames 0, 100 and 400
+    PoseVector p0{}, p1{}, p2{};
+    p0[kU] = 1;
+    p1[kU] = 2;
+    p2[kU] = 3;
+    const Animation wave = Animation::fromKeys({{0, p0}, {100, p1}, {400, p2}}).value();
+    const LetterProvider provider = [&](std::string_view name) -> std::optional<LetterShape> {
+        if (name == "W")
+            return LetterShape{wave};
+        return LetterShape::fromPose(builtin(name));
+    };
+    SpellOptions options;
+    options.lettersPerSecond = 1; // 30-frame slots; the motion takes 70 % = 21 frames
+    // when
+    const Spelling s = spell("AW", options, provider);
+    // then: the keys keep their relative timing inside the letter's window
+    const SpelledLetter& w = s.letters[1];
+    EXPECT_TRUE(w.motion);
+    EXPECT_EQ(w.lastFrame - w.firstFrame, 21);
+    EXPECT_EQ(poseAt(s.animation, w.firstFrame), p0);
+    EXPECT_EQ(poseAt(s.animation, w.firstFrame + std::lround(21 * 0.25)), p1);
+    EXPECT_EQ(poseAt(s.animation, w.lastFrame), p2);
+}
+
+TEST(Fingerspell, RepeatedMotionLetterSlidesEveryKey) {
+    const Spelling s = spell("JAZZ");
+    ASSERT_EQ(s.letters.size(), 4u);
+    EXPECT_TRUE(s.letters[3].slid);
+    const int shift = SpellOptions{}.doubleLetterSlide;
+    const int span = s.letters[2].lastFrame - s.letters[2].firstFrame;
+    ASSERT_EQ(s.letters[3].lastFrame - s.letters[3].firstFrame, span);
+    for (int f = 0; f <= span; ++f)
+        EXPECT_EQ(poseAt(s.animation, s.letters[3].firstFrame + f),
+                  slid(poseAt(s.animation, s.letters[2].firstFrame + f), shift))
+            << f;
+}
+
+// ---- digits ------------------------------------------------------------------------------
+
+TEST(Fingerspell, DigitsUseTheNumberShapes) {
+    const Spelling s = spell("R2D2");
+    ASSERT_EQ(s.letters.size(), 4u);
+    EXPECT_EQ(s.letters[1].name, "Two");
+    EXPECT_EQ(poseAt(s.animation, middle(s.letters[1])), builtin("Two"));
+    EXPECT_EQ(poseAt(s.animation, middle(s.letters[3])), builtin("Two"));
+    const char* names[] = {"Zero", "One", "Two",   "Three", "Four",
+                           "Five", "Six", "Seven", "Eight", "Nine"};
+    const Spelling all = spell("0123456789");
+    for (std::size_t i = 0; i < 10; ++i) {
+        EXPECT_EQ(all.letters[i].name, names[i]);
+        EXPECT_EQ(poseAt(all.animation, middle(all.letters[i])), builtin(names[i])) << i;
+    }
+}
+
+TEST(Fingerspell, LetterNameMapsLettersAndDigitsOnly) {
+    EXPECT_EQ(letterName('q'), "Q");
+    EXPECT_EQ(letterName('Q'), "Q");
+    EXPECT_EQ(letterName('7'), "Seven");
+    EXPECT_FALSE(letterName('!').has_value());
+    EXPECT_FALSE(letterName(' ').has_value());
+}
+
+// ---- errors ------------------------------------------------------------------------------
+
+TEST(Fingerspell, PunctuationIsAnErrorWithItsColumn) {
+    EXPECT_EQ(errorOf("HE!LO"), "column 3: cannot fingerspell '!'");
+    EXPECT_EQ(errorOf("DON'T"), "column 4: cannot fingerspell '''");
+    EXPECT_EQ(errorOf("A.B"), "column 2: cannot fingerspell '.'");
+}
+
+TEST(Fingerspell, NonAsciiIsAnErrorCountingCharactersNotBytes) {
+    EXPECT_EQ(errorOf("CAFÉ"), "column 4: cannot fingerspell 'É'");
+    EXPECT_EQ(errorOf("ÉÉX!"), "column 1: cannot fingerspell 'É'");
+    EXPECT_EQ(errorOf("\xC3\xA9\xA9"), "column 1: cannot fingerspell 'é'");
+    // A stray byte or a control character is shown escaped, never raw.
+    EXPECT_EQ(errorOf("AB\xFF"), "column 3: cannot fingerspell '\\xFF'");
+    EXPECT_EQ(errorOf("A\nB"), "column 2: cannot fingerspell '\\x0A'");
+    EXPECT_EQ(errorOf(std::string_view("A\0B", 3)), "column 2: cannot fingerspell '\\x00'");
+}
+
+TEST(Fingerspell, UnknownLetterNameIsAnErrorWithItsColumn) {
+    const LetterProvider noQ = letterProviderFrom(
+        [](std::string_view name) { return name == "Q" ? std::nullopt : builtinAslPose(name); });
+    EXPECT_EQ(errorOf("QUIZ", {}, noQ), "column 1: cannot fingerspell 'Q' (no shape named 'Q')");
+    EXPECT_EQ(errorOf("a q", {}, noQ), "column 3: cannot fingerspell 'q' (no shape named 'Q')");
+    EXPECT_EQ(errorOf("AB", {}, LetterProvider{}),
+              "column 1: cannot fingerspell 'A' (no shape named 'A')");
+}
+
+TEST(Fingerspell, NothingToSpellIsAnError) {
+    EXPECT_NE(errorOf("").find("nothing to fingerspell"), std::string::npos);
+    EXPECT_NE(errorOf("  - ").find("nothing to fingerspell"), std::string::npos);
+}
+
+TEST(Fingerspell, LettersPerSecondOutOfRangeIsAnError) {
+    for (double lps :
+         {0.0, 0.2, 10.5, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+        SpellOptions options;
+        options.lettersPerSecond = lps;
+        EXPECT_NE(errorOf("HELLO", options).find("letters per second must be between 0.25 and 10"),
+                  std::string::npos)
+            << lps;
+    }
+    SpellOptions edge;
+    edge.lettersPerSecond = 0.25;
+    EXPECT_EQ(errorOf("A", edge), "(no error)");
+    edge.lettersPerSecond = 10;
+    EXPECT_EQ(errorOf("A", edge), "(no error)");
+}
+
+TEST(Fingerspell, TooFewFramesPerLetterIsAnError) {
+    SpellOptions options;
+    options.lettersPerSecond = 10;
+    options.fps = 15; // 1.5 frames a letter
+    EXPECT_NE(errorOf("A", options).find("fewer than 2 frames per letter"), std::string::npos);
+    options.fps = 0;
+    EXPECT_NE(errorOf("A", options).find("fps must be above 0"), std::string::npos);
+}
+
+TEST(Fingerspell, TooLongAWordIsAnErrorNotAHugeTimeline) {
+    SpellOptions options;
+    options.lettersPerSecond = 0.25; // 120 frames a letter: 8334 letters pass kMaxFrame
+    const std::string word(20000, 'A');
+    const std::string error = errorOf(word, options);
+    EXPECT_NE(error.find("too long to fingerspell"), std::string::npos) << error;
+}
+
+// ---- text format -------------------------------------------------------------------------
+
+TEST(Fingerspell, TextParsesBackToTheSameKeys) {
+    for (const char* word : {"HELLO", "JAZZ", "R2D2 C3PO", "quiz-whiz"}) {
+        const Animation a = spell(word).animation;
+        const std::string text = formatAnimation(a);
+        EXPECT_EQ(text.rfind("# fps=30 interpolation=flat\n", 0), 0u) << text;
+        Result<Animation> back = parseAnimation(text);
+        ASSERT_TRUE(back.ok()) << back.error().describe() << "\n" << text;
+        EXPECT_EQ(back->keys(), a.keys()) << word;
+        EXPECT_EQ(*back, a) << word;
+    }
+}
+
+} // namespace
+} // namespace hc
