@@ -1,0 +1,411 @@
+#include "library_format.h"
+
+#include "profile.h"
+
+#include <algorithm>
+
+namespace hc::db {
+namespace {
+
+constexpr std::string_view kMagic = "handcode-library";
+constexpr int kMaxContentVersion = 1'000'000'000;
+
+bool isBlank(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// Byte offset of the first invalid UTF-8 sequence, or npos.
+std::size_t invalidUtf8At(std::string_view s) {
+    std::size_t i = 0;
+    while (i < s.size()) {
+        auto c = static_cast<unsigned char>(s[i]);
+        std::size_t len = c < 0x80                 ? 1
+                          : c >= 0xc2 && c <= 0xdf ? 2
+                          : c >= 0xe0 && c <= 0xef ? 3
+                          : c >= 0xf0 && c <= 0xf4 ? 4
+                                                   : 0;
+        if (len == 0 || i + len > s.size())
+            return i;
+        for (std::size_t k = 1; k < len; ++k)
+            if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80)
+                return i;
+        auto c1 = static_cast<unsigned char>(len > 1 ? s[i + 1] : 0);
+        if ((c == 0xe0 && c1 < 0xa0) || (c == 0xed && c1 > 0x9f) || (c == 0xf0 && c1 < 0x90) ||
+            (c == 0xf4 && c1 > 0x8f))
+            return i; // overlong form, surrogate or beyond U+10FFFF
+        i += len;
+    }
+    return std::string_view::npos;
+}
+
+// 1-based column, in characters, of a byte offset.
+int columnOf(std::string_view line, std::size_t offset) {
+    int column = 1;
+    for (std::size_t i = 0; i < offset && i < line.size(); ++i)
+        column += (static_cast<unsigned char>(line[i]) & 0xc0) != 0x80;
+    return column;
+}
+
+struct Word {
+    std::string_view text;
+    std::size_t offset;
+};
+
+std::vector<Word> splitWords(std::string_view line) {
+    std::vector<Word> words;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && isBlank(line[i]))
+            ++i;
+        std::size_t start = i;
+        while (i < line.size() && !isBlank(line[i]))
+            ++i;
+        if (i > start)
+            words.push_back({line.substr(start, i - start), start});
+    }
+    return words;
+}
+
+std::vector<std::string_view> splitFields(std::string_view line) {
+    std::vector<std::string_view> fields;
+    std::size_t start = 0;
+    for (;;) {
+        std::size_t tab = line.find('\t', start);
+        fields.push_back(line.substr(start, tab == std::string_view::npos ? tab : tab - start));
+        if (tab == std::string_view::npos)
+            return fields;
+        start = tab + 1;
+    }
+}
+
+Status checkProfile(std::string_view name) {
+    if (!builtinProfile(name))
+        return Error{"unknown quantization profile '" + std::string(name) +
+                     "' (known: paper, fine)"};
+    return Ok{};
+}
+
+// The name stem bookmark entries get: the file name without folder and extension.
+std::string bookmarkStem(std::string_view source) {
+    if (auto slash = source.find_last_of('/'); slash != std::string_view::npos)
+        source.remove_prefix(slash + 1);
+    if (auto dot = source.rfind('.'); dot != std::string_view::npos && dot > 0)
+        source = source.substr(0, dot);
+    std::string stem;
+    for (char c : source)
+        stem += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? '_' : c;
+    while (!stem.empty() && (stem.front() == ' ' || stem.front() == '#'))
+        stem.erase(stem.begin());
+    while (!stem.empty() && stem.back() == ' ')
+        stem.pop_back();
+    if (stem.size() > 80 || stem.empty() || invalidUtf8At(stem) != std::string_view::npos)
+        stem = "bookmark";
+    return stem;
+}
+
+class Reader {
+public:
+    Reader(std::string_view source) : m_source(source) {}
+
+    ParsedText run(std::string_view text) {
+        if (text.substr(0, 3) == "\xef\xbb\xbf") // a byte-order mark some editors write
+            text.remove_prefix(3);
+        std::vector<std::string_view> lines;
+        for (std::size_t pos = 0; pos <= text.size();) {
+            std::size_t end = text.find('\n', pos);
+            if (end == std::string_view::npos)
+                end = text.size();
+            std::string_view line = text.substr(pos, end - pos);
+            if (!line.empty() && line.back() == '\r')
+                line.remove_suffix(1);
+            lines.push_back(line);
+            pos = end + 1;
+        }
+        m_out.entries.reserve(lines.size());
+        m_out.format = TextFormat::Bookmarks;
+        for (std::string_view line : lines) {
+            auto words = splitWords(line);
+            if (words.empty())
+                continue;
+            if (words[0].text == "#" && words.size() > 1 && words[1].text == kMagic)
+                m_out.format = TextFormat::Library;
+            break;
+        }
+        bool headerSeen = false;
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            m_line = static_cast<int>(i) + 1;
+            std::string_view line = lines[i];
+            if (auto bad = invalidUtf8At(line); bad != std::string_view::npos) {
+                fail(columnOf(line, bad), "the text is not valid UTF-8");
+                continue;
+            }
+            std::size_t first = 0;
+            while (first < line.size() && isBlank(line[first]))
+                ++first;
+            if (first == line.size())
+                continue;
+            if (line[first] == '#') {
+                if (m_out.format == TextFormat::Library && !headerSeen) {
+                    headerSeen = true;
+                    header(line, splitWords(line));
+                } else if (m_out.format == TextFormat::Library) {
+                    directive(line, splitWords(line));
+                }
+                continue;
+            }
+            if (m_out.format == TextFormat::Library)
+                libraryLine(line);
+            else
+                bookmarkLine(line, splitWords(line));
+        }
+        orderByName();
+        return std::move(m_out);
+    }
+
+private:
+    void fail(int column, std::string message) {
+        m_out.errors.push_back(Error{std::move(message), m_line, column});
+    }
+
+    void header(std::string_view line, const std::vector<Word>& words) {
+        if (words[0].text != "#" || words.size() < 3) {
+            fail(1, "the header must read '# handcode-library 1 profile=NAME'");
+            return;
+        }
+        const Word& version = words[2];
+        if (version.text != std::to_string(kLibraryFormatVersion)) {
+            bool digits = version.text.find_first_not_of("0123456789") == std::string::npos;
+            fail(columnOf(line, version.offset),
+                 digits ? "library format version " + std::string(version.text) +
+                              " is not supported (this program reads version " +
+                              std::to_string(kLibraryFormatVersion) + ")"
+                        : "expected the format version after 'handcode-library'");
+            return;
+        }
+        for (std::size_t i = 3; i < words.size(); ++i) {
+            std::string_view w = words[i].text;
+            int column = columnOf(line, words[i].offset);
+            auto eq = w.find('=');
+            std::string_view key = w.substr(0, eq);
+            std::string_view value = eq == std::string_view::npos ? "" : w.substr(eq + 1);
+            if (key == "profile" && eq != std::string_view::npos) {
+                if (auto s = checkProfile(value); !s)
+                    fail(column, s.error().message);
+                else
+                    m_profile = std::string(value);
+            } else if (key == "content" && eq != std::string_view::npos) {
+                int v = 0;
+                bool okDigits = !value.empty() && value.size() <= 9 &&
+                                value.find_first_not_of("0123456789") == std::string::npos;
+                if (okDigits)
+                    v = std::stoi(std::string(value));
+                if (!okDigits || v > kMaxContentVersion)
+                    fail(column,
+                         "content version '" + std::string(value) + "' is not a whole number");
+                else
+                    m_out.contentVersion = v;
+            } else {
+                fail(column, "unknown header setting '" + std::string(w) +
+                                 "' (expected profile=NAME or content=N)");
+            }
+        }
+    }
+
+    // "# profile=NAME" switches the profile; any other comment is ignored.
+    void directive(std::string_view line, const std::vector<Word>& words) {
+        if (words.size() != 2 || words[0].text != "#" || words[1].text.substr(0, 8) != "profile=")
+            return;
+        std::string_view value = words[1].text.substr(8);
+        if (auto s = checkProfile(value); !s)
+            fail(columnOf(line, words[1].offset), s.error().message);
+        else
+            m_profile = std::string(value);
+    }
+
+    void libraryLine(std::string_view line) {
+        auto fields = splitFields(line);
+        if (fields.size() < 4 || fields.size() > 5) {
+            fail(0, "expected 4 or 5 tab-separated fields (name, category, code, notes[, tags]), "
+                    "found " +
+                        std::to_string(fields.size()));
+            return;
+        }
+        ParsedEntry p;
+        p.line = m_line;
+        Entry& e = p.entry;
+        e.name = std::string(fields[0]);
+        if (auto s = validateName(e.name); !s) {
+            fail(1, s.error().message);
+            return;
+        }
+        std::size_t categoryAt = fields[0].size() + 1;
+        auto category = categoryFromName(fields[1]);
+        if (!category) {
+            fail(columnOf(line, categoryAt), "unknown category '" + std::string(fields[1]) +
+                                                 "' (expected one of: " + categoryList() + ")");
+            return;
+        }
+        e.category = *category;
+        std::size_t codeAt = categoryAt + fields[1].size() + 1;
+        p.codeColumn = columnOf(line, codeAt);
+        e.code = std::string(fields[2]);
+        e.notes = unescapeNotes(fields[3]);
+        if (fields.size() == 5)
+            e.tags = parseTags(fields[4]);
+        e.profile = m_profile;
+        add(std::move(p));
+    }
+
+    void bookmarkLine(std::string_view line, const std::vector<Word>& words) {
+        if (std::count(line.begin(), line.end(), '\t') >= 3) {
+            fail(0, "this looks like a library export without its header line "
+                    "'# handcode-library 1 profile=paper'");
+            return;
+        }
+        for (const Word& w : words) {
+            ParsedEntry p;
+            p.line = m_line;
+            p.codeColumn = columnOf(line, w.offset);
+            p.nameColumn = p.codeColumn;
+            p.entry.name = bookmarkStem(m_source) + " " + std::to_string(++m_bookmarks);
+            p.entry.category = Category::Custom;
+            p.entry.code = std::string(w.text);
+            p.entry.notes = "Bookmark from " + bookmarkStem(m_source) + ".";
+            add(std::move(p));
+        }
+    }
+
+    void add(ParsedEntry p) { m_out.entries.push_back(std::move(p)); }
+
+    // Sorts the entries by name once, for both the duplicate check and the importer (which
+    // inserts in name order); a repeated name is reported on its later lines and left out.
+    void orderByName() {
+        auto& entries = m_out.entries;
+        // Folded names in one buffer, compared with memcmp: several times faster than folding
+        // inside the comparator.
+        std::string folded;
+        std::vector<std::size_t> offsets(entries.size() + 1, 0);
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            folded += foldCase(entries[i].entry.name);
+            offsets[i + 1] = folded.size();
+        }
+        auto key = [&](std::size_t i) {
+            return std::string_view(folded).substr(offsets[i], offsets[i + 1] - offsets[i]);
+        };
+        std::vector<std::size_t> order(entries.size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+            order[i] = i;
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+        std::vector<char> repeated(entries.size(), 0);
+        std::size_t groupStart = 0;
+        for (std::size_t k = 1; k < order.size(); ++k) {
+            const ParsedEntry& first = entries[order[groupStart]];
+            const ParsedEntry& p = entries[order[k]];
+            if (key(order[groupStart]) != key(order[k])) {
+                groupStart = k;
+                continue;
+            }
+            repeated[order[k]] = 1;
+            m_out.errors.push_back(Error{"duplicate name '" + p.entry.name + "' (first on line " +
+                                             std::to_string(first.line) + ")",
+                                         p.line, p.nameColumn});
+        }
+        std::vector<std::size_t> newIndex(entries.size());
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            newIndex[i] = kept;
+            if (repeated[i])
+                continue;
+            if (kept != i) // self-move-assignment would empty the strings
+                entries[kept] = std::move(entries[i]);
+            ++kept;
+        }
+        entries.resize(kept);
+        m_out.byName.clear();
+        m_out.byName.reserve(kept);
+        for (std::size_t i : order)
+            if (!repeated[i])
+                m_out.byName.push_back(newIndex[i]);
+        std::stable_sort(m_out.errors.begin(), m_out.errors.end(),
+                         [](const Error& a, const Error& b) { return a.line < b.line; });
+    }
+
+    std::string_view m_source;
+    ParsedText m_out;
+    std::string m_profile = "paper";
+    int m_line = 0;
+    int m_bookmarks = 0;
+};
+
+} // namespace
+
+ParsedText parseLibraryText(std::string_view text, std::string_view sourceName) {
+    return Reader(sourceName).run(text);
+}
+
+std::string formatLibraryText(const std::vector<Entry>& entries) {
+    std::string profile = entries.empty() ? "paper" : entries.front().profile;
+    std::string out = "# " + std::string(kMagic) + " " + std::to_string(kLibraryFormatVersion) +
+                      " profile=" + profile + "\n# name\tcategory\tcode\tnotes\ttags\n";
+    for (const Entry& e : entries) {
+        if (e.profile != profile) {
+            profile = e.profile;
+            out += "# profile=" + profile + "\n";
+        }
+        out += e.name;
+        out += '\t';
+        out += categoryName(e.category);
+        out += '\t';
+        out += e.code;
+        out += '\t';
+        out += escapeNotes(e.notes);
+        if (!e.tags.empty())
+            out += "\t" + joinTags(e.tags);
+        out += '\n';
+    }
+    return out;
+}
+
+std::string escapeNotes(std::string_view notes) {
+    std::string out;
+    out.reserve(notes.size());
+    for (char c : notes) {
+        switch (c) {
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\r':
+            break; // line ends are normalised to \n
+        default:
+            out += c;
+        }
+    }
+    return out;
+}
+
+std::string unescapeNotes(std::string_view field) {
+    std::string out;
+    out.reserve(field.size());
+    for (std::size_t i = 0; i < field.size(); ++i) {
+        char c = field[i];
+        if (c == '\\' && i + 1 < field.size()) {
+            char n = field[i + 1];
+            if (n == '\\' || n == 't' || n == 'n') {
+                out += n == 't' ? '\t' : n == 'n' ? '\n' : '\\';
+                ++i;
+                continue;
+            }
+        }
+        out += c;
+    }
+    return out;
+}
+
+} // namespace hc::db
