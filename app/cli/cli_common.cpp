@@ -1,6 +1,9 @@
 #include "cli_common.h"
 
+#include "library.h"
+
 #include <cstdio>
+#include <memory>
 
 namespace hc::cli {
 
@@ -14,9 +17,51 @@ int reportError(const char* command, const Error& error, int status) {
     return status;
 }
 
-Result<AslResolver> openResolver(const Args&) {
-    // The SQLite library replaces this once db/ provides a resolver (issue 4).
-    return builtinAslResolver();
+namespace {
+
+// The library stays open for the rest of the process: resolvers point into it.
+struct LazyLibrary {
+    std::optional<std::string> path;
+    bool tried = false;
+    std::unique_ptr<db::Library> library;
+    AslResolver resolver;
+    Error error;
+
+    const AslResolver* get(bool quiet = false) {
+        if (!tried) {
+            tried = true;
+            auto opened = db::openLibrary(path);
+            if (opened) {
+                library = std::move(opened).value();
+                resolver = library->resolver();
+            } else {
+                error = opened.error();
+                if (!quiet)
+                    std::fprintf(stderr, "handcode-cli: %s (using the built-in shapes)\n",
+                                 error.describe().c_str());
+            }
+        }
+        return library ? &resolver : nullptr;
+    }
+};
+
+} // namespace
+
+Result<AslResolver> openResolver(const Args& args) {
+    // SPEC §4.2: the library is opened (created and seeded on first use) only when a code
+    // actually refers to it, so plain codes work without touching any file.
+    auto lazy = std::make_shared<LazyLibrary>();
+    lazy->path = args.get("db");
+    if (lazy->path) {
+        // An explicit --db is checked at once so that a broken file is reported clearly.
+        if (!lazy->get(true))
+            return lazy->error;
+    }
+    return AslResolver([lazy](std::string_view name) -> std::optional<PoseVector> {
+        if (const AslResolver* r = lazy->get())
+            return (*r)(name);
+        return builtinAslResolver()(name);
+    });
 }
 
 } // namespace hc::cli

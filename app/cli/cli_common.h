@@ -15,7 +15,7 @@ int usageError(const char* command, const std::string& message, const char* usag
 /// Prints "handcode-cli CMD: line L, column C: MESSAGE" to stderr; returns `status`.
 int reportError(const char* command, const Error& error, int status = kExitFailure);
 /// The ASL resolver for a subcommand: the library of --db (or the user's default library)
-/// when the library is built in, else the built-in fingerspelling table.
+/// opened lazily on the first ASL reference (at once, and checked, when --db is given).
 Result<AslResolver> openResolver(const Args& args);
 
 } // namespace hc::cli

@@ -64,7 +64,7 @@ int runPose(int argc, char** argv) {
 
     auto resolver = openResolver(args);
     if (!resolver)
-        return reportError("pose", resolver.error());
+        return reportError("pose", resolver.error(), kExitBadInput);
     ParseOptions options;
     options.line = 1;
     options.resolver = &*resolver;

@@ -169,7 +169,7 @@ int runRender(int argc, char** argv) {
 
     auto resolver = openResolver(args);
     if (!resolver)
-        return reportError("render", resolver.error());
+        return reportError("render", resolver.error(), kExitBadInput);
     ParseOptions parse;
     parse.line = 1;
     parse.resolver = &*resolver;
@@ -300,7 +300,7 @@ int runSheet(int argc, char** argv) {
 
     auto resolver = openResolver(args);
     if (!resolver)
-        return reportError("sheet", resolver.error());
+        return reportError("sheet", resolver.error(), kExitBadInput);
     SheetInput in;
     in.resolver = &*resolver;
     if (auto file = args.get("input")) {

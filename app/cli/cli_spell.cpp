@@ -77,7 +77,7 @@ int runSpell(int argc, char** argv) {
 
     auto resolver = openResolver(args);
     if (!resolver)
-        return reportError("spell", resolver.error());
+        return reportError("spell", resolver.error(), kExitBadInput);
     const LetterProvider provider = letterProviderFrom(std::move(resolver).value());
     auto spelling = fingerspell(word, provider, options);
     if (!spelling)
