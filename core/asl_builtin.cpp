@@ -32,35 +32,9 @@ const std::vector<std::pair<std::string_view, std::string_view>> kTable = {
     // Ten is animated (wrist roll u4, u6, u2); this is its first key.
     {"Ten", "A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu4w3"},
 
-    // PROVISIONAL: first guesses for the manual alphabet, written from the binding table
-    // and the paper's shapes without visual checking. The lead tunes them by rendering and
-    // will overwrite every entry below. J and Z are motion letters: their start shape only.
-    {"A", "A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6T"},       // fist, thumb beside: Ten without the wrist
-    {"B", "a5b2c2D4Hpt2"},                          // Open, thumb folded across the palm
-    {"C", "a2bcD2e3f3g3Hi3j3k3m3n3o3pq3r3s3tu2"},   // Curved, bent further
-    {"D", "a3b3c2Di4j8k5m4n8o5pq4r8s5T"},           // index up, others meet the thumb
-    {"E", "a5b3c3D4e2f9g7Hi2j9k7m2n9o7pq2r9s7T"},   // fingertips folded onto the thumb
-    {"F", "a5b2ce7f8g2PT3"},                        // as Nine
-    {"G", "a2b2Di6j9k6m6n9o6pq6r8s6Tu4v2"},         // index sideways, thumb parallel
-    {"H", "a3b3c3DHlm6n9o6pq6r8s6Tu4"},             // U turned sideways
-    {"I", "a4b3c2D3e5f9g6Hi5j9k6m5n9o6"},           // little finger up
-    {"J", "a4b3c2D3e5f9g6Hi5j9k6m5n9o6u3"},         // I, start of the hook
-    {"K", "a3b2Dhi3Lm6n9o6pq6r8s6T"},               // index up, middle out, thumb between
-    {"L", "d4i6j9k6m6n9o6pq6r8s6T"},                // thumb and index at a right angle
-    {"M", "a5b2c2D4e5f6g3i5j6k3m5n6o3q6r8s6T"},     // three fingers over the thumb
-    {"N", "a5b2c2D4e5f6g3i5j6k3m6n9o6pq6r8s6T"},    // two fingers over the thumb
-    {"O", "a4b2c2d2e4f6g4Hi4j6k4m4n6o4pq4r6s4tu2"}, // rounder Flattened O
-    {"P", "a3b2Dhi3Lm6n9o6pq6r8s6Tv4"},             // K pointing down
-    {"Q", "a2b2Di6j9k6m6n9o6pq6r8s6Tu4v6"},         // G pointing down
-    {"R", "a3b3c3DH2l2m6n9o6pq6r8s6T"},             // index and middle crossed
-    {"S", "a5b2c2D4e5f9g6Hi5j9k6m5n9o6pq5r9s6T"},   // fist, thumb across the fingers
-    {"T", "a4b3c2D3e6f7g5Hi5j9k6m5n9o6pq5r9s6T"},   // thumb between index and middle
-    {"U", "a3b3c3DHlm6n9o6pq6r8s6T"},               // index and middle up together
-    {"V", "a3b3c3DhLm6n9o6pq6r8s6T"},               // as Two
-    {"W", "a3b5c3hq4r9s4t3"},                       // as Six
-    {"X", "a3b3c2D2f6g6i5j9k6m5n9o6pq5r9s6T"},      // index hooked
-    {"Y", "d4e6f9g6Hi6j9k6m6n9o6pT2"},              // thumb and little finger out
-    {"Z", "a3b2c2D2i4j10k5m6n9o6pq6r8s6"},          // as One, start of the stroke
+    // The manual alphabet A..Z, generated from db/seed/fingerspelling.tsv (the library's
+    // seed content, tuned by rendering); J and Z contribute the first key of their motion.
+#include "builtin_letters.inc"
 };
 
 bool equalsIgnoringCase(std::string_view a, std::string_view b) {
