@@ -231,7 +231,7 @@ TEST(Export, CategoryFilterAndHeader) {
     EXPECT_EQ(text->rfind("# handcode-library 1 profile=paper\n", 0), 0u);
     ParsedText parsed = parseLibraryText(*text, "n.tsv");
     EXPECT_TRUE(parsed.errors.empty());
-    EXPECT_EQ(parsed.entries.size(), 11u);
+    EXPECT_EQ(parsed.entries.size(), 21u);
     for (const auto& p : parsed.entries)
         EXPECT_EQ(p.entry.category, Category::Number);
 }

@@ -1,0 +1,473 @@
+// The shipped manual alphabet (db/seed/fingerspelling.tsv) must produce the named handshapes on
+// the default hand. Every check is on forward-kinematics joint positions, never on the code
+// text: finger shapes in the wrist frame (so wrist turns do not matter), orientations in the
+// world frame. The letters the 26-DOF hand can only approximate (their seed notes say so) are
+// tested for what the model can do; the comments say what is missing.
+
+#include "animation_text.h"
+#include "code.h"
+#include "kinematics.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hc {
+namespace {
+
+// Digit numbering of these tests: 0..3 = index..little, 4 = thumb.
+enum Digit5 { Index, Middle, Ring, Little, Thumb };
+
+int baseJoint(int d) {
+    return d == Thumb ? idx(JointId::ThumbCmc) : idx(JointId::IndexMcp) + 4 * d;
+}
+int tipJoint(int d) {
+    return baseJoint(d) + 3;
+}
+
+// The code field (field 3) of every entry of the seed file, by name.
+std::map<std::string, std::string> readSeedCodes() {
+    std::map<std::string, std::string> out;
+    std::ifstream in(HANDCODE_SOURCE_DIR "/db/seed/fingerspelling.tsv");
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#')
+            continue;
+        std::vector<std::string> fields;
+        std::stringstream s(line);
+        std::string field;
+        while (std::getline(s, field, '\t'))
+            fields.push_back(field);
+        if (fields.size() >= 3)
+            out[fields[0]] = fields[2];
+    }
+    return out;
+}
+
+const std::map<std::string, std::string>& seedCodes() {
+    static const std::map<std::string, std::string> codes = readSeedCodes();
+    return codes;
+}
+
+// The keys of a letter: one key for a static code, every key for an animation.
+std::vector<PoseVector> letterKeys(const std::string& letter) {
+    const auto it = seedCodes().find(letter);
+    if (it == seedCodes().end()) {
+        ADD_FAILURE() << "no letter " << letter << " in fingerspelling.tsv";
+        return {PoseVector{}};
+    }
+    const std::string& code = it->second;
+    if (code.find(':') == std::string::npos) {
+        auto pose = parseCode(code);
+        EXPECT_TRUE(pose.ok()) << letter << ": " << code;
+        return {pose.ok() ? pose.value() : PoseVector{}};
+    }
+    auto animation = parseAnimation(code);
+    EXPECT_TRUE(animation.ok()) << letter << ": "
+                                << (animation.ok() ? "" : animation.error().describe());
+    std::vector<PoseVector> keys;
+    if (animation.ok())
+        for (const Keyframe& k : animation.value().keys())
+            keys.push_back(k.pose);
+    if (keys.empty())
+        keys.push_back(PoseVector{});
+    return keys;
+}
+
+// A posed hand: joint positions in the wrist frame (mm), plus world directions.
+class Hand {
+public:
+    explicit Hand(const PoseVector& pose) : m_model(HandModel::standard()) {
+        m_frames = forwardKinematics(m_model, pose);
+        m_toWrist = glm::inverse(m_frames[static_cast<std::size_t>(idx(JointId::Wrist))]);
+    }
+    explicit Hand(const std::string& letter) : Hand(letterKeys(letter).front()) {}
+
+    glm::vec3 at(int joint) const {
+        return glm::vec3(m_toWrist * m_frames[static_cast<std::size_t>(joint)][3]);
+    }
+    glm::vec3 at(JointId j) const { return at(idx(j)); }
+    glm::vec3 tip(int d) const { return at(tipJoint(d)); }
+    glm::vec3 base(int d) const { return at(baseJoint(d)); }
+    // Chord from the digit's base to its tip over the sum of its bone lengths: 1 = straight.
+    float straightness(int d) const {
+        float length = 0;
+        for (int k = 1; k <= 3; ++k)
+            length += m_model.boneLength(baseJoint(d) + k);
+        return glm::length(tip(d) - base(d)) / length;
+    }
+    float tipDistance(int a, int b) const { return glm::length(tip(a) - tip(b)); }
+    // Distance from the thumb tip to the nearest point of finger d's three bones.
+    float thumbTipToFinger(int d) const {
+        float best = 1e9f;
+        for (int k = 0; k < 3; ++k)
+            best =
+                std::min(best, segment(tip(Thumb), at(baseJoint(d) + k), at(baseJoint(d) + k + 1)));
+        return best;
+    }
+    // Base-to-tip direction of a digit (wrist frame); for the thumb from its MCP, the part a
+    // viewer sees sticking out (the CMC sits deep in the palm).
+    glm::vec3 direction(int d) const {
+        const glm::vec3 from = d == Thumb ? at(JointId::ThumbMcp) : base(d);
+        return glm::normalize(tip(d) - from);
+    }
+    float angleBetween(int a, int b) const { return angle(direction(a), direction(b)); }
+    // Base-to-tip direction of a digit in the world (scene) frame: +y up, +z to the viewer.
+    glm::vec3 worldDirection(int d) const {
+        const glm::vec3 from = d == Thumb ? world(idx(JointId::ThumbMcp)) : world(baseJoint(d));
+        return glm::normalize(world(tipJoint(d)) - from);
+    }
+    // Direction the palm faces in the world frame.
+    glm::vec3 worldPalmNormal() const {
+        return glm::normalize(
+            glm::vec3(m_frames[static_cast<std::size_t>(idx(JointId::Wrist))][2]));
+    }
+    // Flexion (degrees) of a finger's knuckle: its first bone against the neutral direction.
+    float knuckleBend(int d) const {
+        const Hand neutral{PoseVector{}};
+        return angle(at(baseJoint(d) + 1) - base(d),
+                     neutral.at(baseJoint(d) + 1) - neutral.base(d));
+    }
+    static float angle(glm::vec3 a, glm::vec3 b) {
+        const float c = glm::dot(glm::normalize(a), glm::normalize(b));
+        return glm::degrees(std::acos(std::clamp(c, -1.0f, 1.0f)));
+    }
+
+private:
+    glm::vec3 world(int joint) const {
+        return glm::vec3(m_frames[static_cast<std::size_t>(joint)][3]);
+    }
+    static float segment(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
+        const glm::vec3 ab = b - a;
+        const float t = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0f, 1.0f);
+        return glm::length(p - (a + t * ab));
+    }
+    HandModel m_model;
+    JointTransforms m_frames{};
+    glm::mat4 m_toWrist{1};
+};
+
+// A digit reads as extended when its chord is at least 90% of its length (about 40° of total
+// bend spread over its joints); as curled below 60% (a fist measures 0.38-0.47 on this hand,
+// a hook like X about 0.75).
+constexpr float kExtended = 0.9f;
+constexpr float kCurled = 0.6f;
+// Fingertip pulps are 7-10 mm in radius and the tip points sit at the end of the pulp, so two
+// pads in contact put the tip points 8-20 mm apart.
+constexpr float kTouch = 20.0f;
+// A thumb pad resting on a finger: pulp radius ~10 mm plus finger radius ~9 mm plus slack.
+constexpr float kRestsOn = 27.0f;
+
+void expectExtended(const Hand& h, std::initializer_list<int> digits) {
+    for (int d : digits)
+        EXPECT_GT(h.straightness(d), kExtended) << "digit " << d;
+}
+void expectCurled(const Hand& h, std::initializer_list<int> digits) {
+    for (int d : digits)
+        EXPECT_LT(h.straightness(d), kCurled) << "digit " << d;
+}
+// The most forward (palm-side) point of the curled fingers' middle joints.
+float frontOfFist(const Hand& h, std::initializer_list<int> digits) {
+    float z = -1e9f;
+    for (int d : digits)
+        z = std::max(z, h.at(baseJoint(d) + 1).z);
+    return z;
+}
+
+TEST(FingerspellingSeed, HoldsAllTwentySixLetters) {
+    for (char c = 'A'; c <= 'Z'; ++c)
+        EXPECT_TRUE(seedCodes().count(std::string(1, c))) << c;
+}
+
+TEST(LetterShape, AIsAFistWithTheThumbUpAgainstTheIndex) {
+    const Hand h("A");
+    expectCurled(h, {Index, Middle, Ring, Little});
+    expectExtended(h, {Thumb});
+    const glm::vec3 t = h.tip(Thumb);
+    EXPECT_GT(t.x, h.base(Index).x);                // on the thumb side of the fist, not across it
+    EXPECT_GT(t.y, h.base(Index).y);                // standing up to the top of the fist
+    EXPECT_LT(h.thumbTipToFinger(Index), kRestsOn); // against the index
+    EXPECT_LT(Hand::angle(h.direction(Thumb), {0, 1, 0}), 25.0f); // pointing up
+}
+
+TEST(LetterShape, BHasStraightClosedFingersAndTheThumbAcrossThePalm) {
+    const Hand h("B");
+    expectExtended(h, {Index, Middle, Ring, Little});
+    for (int d : {Index, Middle, Ring}) {
+        EXPECT_LT(h.angleBetween(d, d + 1), 8.0f) << d; // parallel or converging:
+        // the fingertips no farther apart sideways than the knuckles (~20 mm, finger width)
+        EXPECT_LE(std::abs(h.tip(d).x - h.tip(d + 1).x), std::abs(h.base(d).x - h.base(d + 1).x))
+            << d;
+    }
+    const glm::vec3 t = h.tip(Thumb);
+    EXPECT_GT(t.z, 10.0f);            // in front of the palm ...
+    EXPECT_LT(t.x, h.base(Middle).x); // ... across it, past the middle finger's line ...
+    EXPECT_LT(t.y, h.base(Middle).y); // ... below the knuckles
+}
+
+TEST(LetterShape, CCurvesFingersAndThumbWithAGapAndFacesSideways) {
+    const Hand h("C");
+    for (int d : {Index, Middle, Ring, Little}) {
+        EXPECT_LT(h.straightness(d), kExtended) << d; // curved ...
+        EXPECT_GT(h.straightness(d), kCurled) << d;   // ... but not a fist
+        EXPECT_GT(h.tip(d).z, 40.0f) << d;            // curving out over the palm
+    }
+    EXPECT_GT(h.tip(Thumb).z, 15.0f); // the thumb curves forward too
+    // The C's opening: a gap between thumb and index, neither closed (O) nor flat.
+    EXPECT_GT(h.tipDistance(Thumb, Index), 25.0f);
+    EXPECT_LT(h.tipDistance(Thumb, Index), 70.0f);
+    EXPECT_GT(std::abs(h.worldPalmNormal().x), 0.9f); // palm to the side: the C is seen edge-on
+}
+
+TEST(LetterShape, DRaisesTheIndexAndClosesTheOtherFingertipsOnTheThumb) {
+    const Hand h("D");
+    expectExtended(h, {Index});
+    EXPECT_LT(h.tipDistance(Thumb, Middle), kTouch);
+    EXPECT_LT(h.tipDistance(Thumb, Ring), kTouch + 5.0f);
+    EXPECT_LT(h.straightness(Little), kExtended);
+    EXPECT_LT(h.tipDistance(Thumb, Little), 45.0f); // the little finger follows, a step behind
+}
+
+TEST(LetterShape, EBendsTheFingertipsDownOntoTheTuckedThumb) {
+    const Hand h("E");
+    expectCurled(h, {Index, Middle, Ring, Little});
+    const glm::vec3 t = h.tip(Thumb);
+    EXPECT_LT(t.x, h.base(Index).x); // across the palm
+    EXPECT_GT(t.z, 10.0f);
+    for (int d : {Index, Middle, Ring}) {
+        EXPECT_GT(h.tip(d).y, t.y) << d;         // fingertips above the thumb ...
+        EXPECT_LT(h.tip(d).y - t.y, 25.0f) << d; // ... resting on it
+    }
+}
+
+TEST(LetterShape, FTouchesThumbAndIndexAndSpreadsTheOthers) {
+    const Hand h("F");
+    EXPECT_LT(h.tipDistance(Thumb, Index), kTouch);
+    expectExtended(h, {Middle, Ring, Little});
+    EXPECT_GT(h.angleBetween(Middle, Little), 20.0f); // spread, not together
+}
+
+TEST(LetterShape, GPointsIndexAndThumbSidewaysInParallel) {
+    const Hand h("G");
+    expectExtended(h, {Index, Thumb});
+    expectCurled(h, {Middle, Ring, Little});
+    EXPECT_LT(h.angleBetween(Thumb, Index), 30.0f);
+    // Sideways: nearly horizontal in the world (the forearm stays upright, the wrist bends).
+    EXPECT_LT(std::abs(h.worldDirection(Index).y), 0.3f);
+    EXPECT_GT(std::abs(h.worldDirection(Index).x), 0.9f);
+}
+
+TEST(LetterShape, HPointsIndexAndMiddleSidewaysTogether) {
+    const Hand h("H");
+    expectExtended(h, {Index, Middle});
+    expectCurled(h, {Ring, Little});
+    EXPECT_LT(h.angleBetween(Index, Middle), 8.0f);
+    EXPECT_LT(h.tipDistance(Index, Middle), 30.0f);
+    EXPECT_LT(std::abs(h.worldDirection(Index).y), 0.3f);
+    EXPECT_LT(std::abs(h.worldDirection(Middle).y), 0.3f);
+}
+
+TEST(LetterShape, IRaisesOnlyTheLittleFinger) {
+    const Hand h("I");
+    expectExtended(h, {Little});
+    expectCurled(h, {Index, Middle, Ring});
+    EXPECT_GT(h.tip(Thumb).z, frontOfFist(h, {Index, Middle})); // thumb across the front
+}
+
+TEST(LetterShape, JIsTheIHandTurningAndMovingDown) {
+    const auto keys = letterKeys("J");
+    ASSERT_GE(keys.size(), 4u);
+    for (const PoseVector& k : keys) { // the I shape is held throughout
+        const Hand h(k);
+        expectExtended(h, {Little});
+        expectCurled(h, {Index, Middle, Ring});
+    }
+    // The wrist rolls and moves: the little fingertip travels down and round.
+    EXPECT_NE(keys.front()[dofIndex('u')], keys.back()[dofIndex('u')]);
+    EXPECT_LT(keys.back()[dofIndex('y')], keys.front()[dofIndex('y')]);
+    EXPECT_NE(keys.back()[dofIndex('x')], keys.front()[dofIndex('x')]);
+}
+
+TEST(LetterShape, KRaisesTheIndexAnglesTheMiddleAndPutsTheThumbBetween) {
+    const Hand h("K");
+    expectExtended(h, {Index, Middle});
+    expectCurled(h, {Ring, Little});
+    EXPECT_GT(h.knuckleBend(Middle), 35.0f); // the middle finger angled forward
+    EXPECT_LT(h.knuckleBend(Index), 10.0f);  // the index straight up
+    EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
+    const glm::vec3 t = h.tip(Thumb);
+    EXPECT_GT(t.x, h.base(Middle).x); // between the index and middle finger
+    EXPECT_LT(t.x, h.base(Index).x + 10.0f);
+}
+
+TEST(LetterShape, LHasTheIndexUpAndTheThumbOutAtARightAngle) {
+    const Hand h("L");
+    expectExtended(h, {Index, Thumb});
+    expectCurled(h, {Middle, Ring, Little});
+    EXPECT_GT(h.angleBetween(Thumb, Index), 70.0f);
+    EXPECT_LT(h.angleBetween(Thumb, Index), 100.0f);
+    EXPECT_LT(std::abs(h.direction(Thumb).z), 0.4f); // out to the side, in the palm plane
+}
+
+TEST(LetterShape, MFoldsThreeFingersOverTheThumb) {
+    const Hand h("M");
+    expectCurled(h, {Little});
+    const glm::vec3 t = h.tip(Thumb);
+    for (int d : {Index, Middle, Ring}) {
+        EXPECT_GT(h.knuckleBend(d), 60.0f) << d; // folded forward at the knuckle
+        EXPECT_GT(h.tip(d).z, t.z + 15.0f) << d; // the thumb lies under the fingers
+        EXPECT_GT(h.at(baseJoint(d) + 1).z, t.z + 10.0f) << d;
+    }
+    EXPECT_LT(t.x, h.base(Middle).x); // tip reaching to the ring/little side
+}
+
+TEST(LetterShape, NFoldsTwoFingersOverTheThumb) {
+    const Hand h("N");
+    expectCurled(h, {Ring, Little});
+    const glm::vec3 t = h.tip(Thumb);
+    for (int d : {Index, Middle}) {
+        EXPECT_GT(h.knuckleBend(d), 60.0f) << d;
+        EXPECT_GT(h.tip(d).z, t.z + 15.0f) << d;
+    }
+    EXPECT_LT(t.x, h.base(Index).x); // under the index and middle, toward the ring finger
+    EXPECT_GT(t.x, h.base(Ring).x);
+}
+
+TEST(LetterShape, OClosesEveryFingertipOnTheThumbTip) {
+    const Hand h("O");
+    for (int d : {Index, Middle})
+        EXPECT_LT(h.tipDistance(Thumb, d), kTouch) << d;
+    EXPECT_LT(h.tipDistance(Thumb, Ring), kTouch + 5.0f);
+    EXPECT_LT(h.tipDistance(Thumb, Little), 35.0f); // the little finger is shorter and lags
+    for (int d : {Index, Middle, Ring, Little}) {
+        EXPECT_LT(h.straightness(d), kExtended) << d; // round, not a pinch of straight fingers
+        EXPECT_GT(h.straightness(d), 0.5f) << d;      // nor a fist
+    }
+    EXPECT_GT(std::abs(h.worldPalmNormal().x), 0.9f); // seen from the side
+}
+
+TEST(LetterShape, PIsTheKPointingDown) {
+    const Hand h("P");
+    expectExtended(h, {Index, Middle});
+    expectCurled(h, {Ring, Little});
+    EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
+    EXPECT_LT(h.worldDirection(Index).y, 0.3f);   // index forward, no longer up
+    EXPECT_LT(h.worldDirection(Middle).y, -0.4f); // middle finger down
+}
+
+TEST(LetterShape, QIsTheGPointingDown) {
+    const Hand h("Q");
+    expectExtended(h, {Index, Thumb});
+    expectCurled(h, {Middle, Ring, Little});
+    EXPECT_LT(h.angleBetween(Thumb, Index), 30.0f);
+    EXPECT_LT(h.worldDirection(Index).y, -0.5f);
+    EXPECT_LT(h.worldDirection(Thumb).y, -0.3f);
+}
+
+TEST(LetterShape, RCrossesTheIndexInFrontOfTheMiddle) {
+    const Hand h("R");
+    expectExtended(h, {Index, Middle});
+    expectCurled(h, {Ring, Little});
+    // The index starts on the thumb side of the middle finger and ends on its far side.
+    EXPECT_GT(h.base(Index).x, h.base(Middle).x);
+    EXPECT_LT(h.tip(Index).x, h.tip(Middle).x - 10.0f);
+    EXPECT_GT(h.tip(Index).z, h.tip(Middle).z + 15.0f); // in front: no interpenetration
+}
+
+TEST(LetterShape, SIsAFistWithTheThumbAcrossTheFingers) {
+    const Hand h("S");
+    expectCurled(h, {Index, Middle, Ring, Little});
+    const glm::vec3 t = h.tip(Thumb);
+    EXPECT_GT(t.z, frontOfFist(h, {Index, Middle})); // in front of the curled fingers
+    EXPECT_LT(t.x, h.base(Index).x);                 // across them, not beside them (A)
+    EXPECT_LT(h.thumbTipToFinger(Middle), 35.0f);
+}
+
+TEST(LetterShape, TPutsTheThumbTipUnderTheIndexBesideTheMiddle) {
+    const Hand h("T");
+    expectCurled(h, {Middle, Ring, Little});
+    // The index folds over the thumb: bent hard at the knuckle, less tightly than a fist.
+    EXPECT_GT(h.knuckleBend(Index), 60.0f);
+    EXPECT_LT(h.straightness(Index), 0.8f);
+    const glm::vec3 t = h.tip(Thumb);
+    // Between the index and middle knuckles, under the folded index (approximate: it does
+    // not poke out between them).
+    EXPECT_GT(t.x, h.base(Middle).x);
+    EXPECT_LT(t.x, h.base(Index).x);
+    EXPECT_LT(t.z, h.at(JointId::IndexPip).z);
+    EXPECT_LT(h.thumbTipToFinger(Index), kRestsOn);
+}
+
+TEST(LetterShape, UHoldsIndexAndMiddleUpTogether) {
+    const Hand h("U");
+    expectExtended(h, {Index, Middle});
+    expectCurled(h, {Ring, Little});
+    EXPECT_LT(h.angleBetween(Index, Middle), 8.0f);
+    EXPECT_LT(h.tipDistance(Index, Middle), 24.0f);
+    EXPECT_LT(h.thumbTipToFinger(Ring), kRestsOn);
+}
+
+TEST(LetterShape, VSpreadsIndexAndMiddle) {
+    const Hand h("V");
+    expectExtended(h, {Index, Middle});
+    expectCurled(h, {Ring, Little});
+    EXPECT_GT(h.angleBetween(Index, Middle), 18.0f);
+    EXPECT_GT(h.tipDistance(Index, Middle), 45.0f);
+}
+
+TEST(LetterShape, WSpreadsThreeFingersAndHoldsTheLittleWithTheThumb) {
+    const Hand h("W");
+    expectExtended(h, {Index, Middle, Ring});
+    EXPECT_LT(h.straightness(Little), 0.75f);
+    EXPECT_LT(h.tipDistance(Thumb, Little), kTouch);
+    EXPECT_GT(h.angleBetween(Index, Middle), 8.0f);
+    EXPECT_GT(h.angleBetween(Middle, Ring), 8.0f);
+}
+
+TEST(LetterShape, XHooksTheIndex) {
+    const Hand h("X");
+    expectCurled(h, {Middle, Ring, Little});
+    // Hooked (about 140° over the two finger joints) but not folded into the fist, which
+    // measures 0.38-0.47.
+    EXPECT_LT(h.straightness(Index), 0.85f);
+    EXPECT_GT(h.straightness(Index), 0.5f);
+    EXPECT_LT(h.knuckleBend(Index), 20.0f); // the bend is in the finger, not the knuckle
+    EXPECT_GT(h.tip(Index).y, h.tip(Middle).y + 30.0f); // raised above the fist
+}
+
+TEST(LetterShape, YStretchesThumbAndLittleFinger) {
+    const Hand h("Y");
+    expectExtended(h, {Thumb, Little});
+    expectCurled(h, {Index, Middle, Ring});
+    EXPECT_GT(h.angleBetween(Thumb, Little), 90.0f); // pointing apart
+}
+
+TEST(LetterShape, ZIsTheIndexHandMovingAcrossAndDown) {
+    const auto keys = letterKeys("Z");
+    ASSERT_GE(keys.size(), 4u);
+    for (const PoseVector& k : keys) {
+        const Hand h(k);
+        expectExtended(h, {Index});
+        expectCurled(h, {Middle, Ring, Little});
+    }
+    const int x = dofIndex('x'), y = dofIndex('y');
+    // Across (x changes, y holds), diagonal (both change), across again.
+    EXPECT_NE(keys[0][x], keys[1][x]);
+    EXPECT_EQ(keys[0][y], keys[1][y]);
+    EXPECT_NE(keys[1][x], keys[2][x]);
+    EXPECT_LT(keys[2][y], keys[1][y]);
+    EXPECT_NE(keys[2][x], keys[3][x]);
+    EXPECT_EQ(keys[2][y], keys[3][y]);
+    EXPECT_EQ(keys[0][x], keys[2][x]); // the strokes line up: a Z, not a zigzag drift
+}
+
+} // namespace
+} // namespace hc
