@@ -14,11 +14,11 @@ if(HANDCODE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(WARNING "HANDCODE_FUZZ needs clang (CXX=clang++); libFuzzer targets skipped")
   else()
-    # The parser sources are compiled into the target again so that libFuzzer's coverage
-    # instrumentation sees them; the rest of core comes from the library as usual.
+    # The parser is compiled into the target again so that libFuzzer's coverage
+    # instrumentation sees it; the rest of core (the built-in ASL table too) comes from the
+    # library as usual.
     set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
-    add_executable(fuzz_code_parser fuzz_code_parser.cpp
-      ${PROJECT_SOURCE_DIR}/core/code.cpp ${PROJECT_SOURCE_DIR}/core/asl_builtin.cpp)
+    add_executable(fuzz_code_parser fuzz_code_parser.cpp ${PROJECT_SOURCE_DIR}/core/code.cpp)
     target_link_libraries(fuzz_code_parser PRIVATE handcode_core)
     target_compile_options(fuzz_code_parser PRIVATE ${fuzz_flags})
     target_link_options(fuzz_code_parser PRIVATE ${fuzz_flags})
