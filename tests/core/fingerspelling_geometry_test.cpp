@@ -6,6 +6,7 @@
 
 #include "animation_text.h"
 #include "code.h"
+#include "hand_metrics.h"
 #include "kinematics.h"
 
 #include <gtest/gtest.h>
@@ -23,15 +24,7 @@
 namespace hc {
 namespace {
 
-// Digit numbering of these tests: 0..3 = index..little, 4 = thumb.
-enum Digit5 { Index, Middle, Ring, Little, Thumb };
-
-int baseJoint(int d) {
-    return d == Thumb ? idx(JointId::ThumbCmc) : idx(JointId::IndexMcp) + 4 * d;
-}
-int tipJoint(int d) {
-    return baseJoint(d) + 3;
-}
+using namespace test;
 
 // The code field (field 3) of every entry of the seed file, by name.
 std::map<std::string, std::string> readSeedCodes() {
@@ -82,77 +75,11 @@ std::vector<PoseVector> letterKeys(const std::string& letter) {
     return keys;
 }
 
-// A posed hand: joint positions in the wrist frame (mm), plus world directions.
-class Hand {
+// A posed hand of a letter's first key.
+class Hand : public PosedHand {
 public:
-    explicit Hand(const PoseVector& pose) : m_model(HandModel::standard()) {
-        m_frames = forwardKinematics(m_model, pose);
-        m_toWrist = glm::inverse(m_frames[static_cast<std::size_t>(idx(JointId::Wrist))]);
-    }
-    explicit Hand(const std::string& letter) : Hand(letterKeys(letter).front()) {}
-
-    glm::vec3 at(int joint) const {
-        return glm::vec3(m_toWrist * m_frames[static_cast<std::size_t>(joint)][3]);
-    }
-    glm::vec3 at(JointId j) const { return at(idx(j)); }
-    glm::vec3 tip(int d) const { return at(tipJoint(d)); }
-    glm::vec3 base(int d) const { return at(baseJoint(d)); }
-    // Chord from the digit's base to its tip over the sum of its bone lengths: 1 = straight.
-    float straightness(int d) const {
-        float length = 0;
-        for (int k = 1; k <= 3; ++k)
-            length += m_model.boneLength(baseJoint(d) + k);
-        return glm::length(tip(d) - base(d)) / length;
-    }
-    float tipDistance(int a, int b) const { return glm::length(tip(a) - tip(b)); }
-    // Distance from the thumb tip to the nearest point of finger d's three bones.
-    float thumbTipToFinger(int d) const {
-        float best = 1e9f;
-        for (int k = 0; k < 3; ++k)
-            best =
-                std::min(best, segment(tip(Thumb), at(baseJoint(d) + k), at(baseJoint(d) + k + 1)));
-        return best;
-    }
-    // Base-to-tip direction of a digit (wrist frame); for the thumb from its MCP, the part a
-    // viewer sees sticking out (the CMC sits deep in the palm).
-    glm::vec3 direction(int d) const {
-        const glm::vec3 from = d == Thumb ? at(JointId::ThumbMcp) : base(d);
-        return glm::normalize(tip(d) - from);
-    }
-    float angleBetween(int a, int b) const { return angle(direction(a), direction(b)); }
-    // Base-to-tip direction of a digit in the world (scene) frame: +y up, +z to the viewer.
-    glm::vec3 worldDirection(int d) const {
-        const glm::vec3 from = d == Thumb ? world(idx(JointId::ThumbMcp)) : world(baseJoint(d));
-        return glm::normalize(world(tipJoint(d)) - from);
-    }
-    // Direction the palm faces in the world frame.
-    glm::vec3 worldPalmNormal() const {
-        return glm::normalize(
-            glm::vec3(m_frames[static_cast<std::size_t>(idx(JointId::Wrist))][2]));
-    }
-    // Flexion (degrees) of a finger's knuckle: its first bone against the neutral direction.
-    float knuckleBend(int d) const {
-        const Hand neutral{PoseVector{}};
-        return angle(at(baseJoint(d) + 1) - base(d),
-                     neutral.at(baseJoint(d) + 1) - neutral.base(d));
-    }
-    static float angle(glm::vec3 a, glm::vec3 b) {
-        const float c = glm::dot(glm::normalize(a), glm::normalize(b));
-        return glm::degrees(std::acos(std::clamp(c, -1.0f, 1.0f)));
-    }
-
-private:
-    glm::vec3 world(int joint) const {
-        return glm::vec3(m_frames[static_cast<std::size_t>(joint)][3]);
-    }
-    static float segment(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
-        const glm::vec3 ab = b - a;
-        const float t = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0f, 1.0f);
-        return glm::length(p - (a + t * ab));
-    }
-    HandModel m_model;
-    JointTransforms m_frames{};
-    glm::mat4 m_toWrist{1};
+    explicit Hand(const PoseVector& pose) : PosedHand(pose) {}
+    explicit Hand(const std::string& letter) : PosedHand(letterKeys(letter).front()) {}
 };
 
 // A digit reads as extended when its chord is at least 90% of its length (about 40° of total

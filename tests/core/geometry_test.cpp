@@ -4,6 +4,7 @@
 // are set; docs/handmodel.md lists the measured values and which shapes are approximate.
 
 #include "code.h"
+#include "hand_metrics.h"
 #include "kinematics.h"
 
 #include <gtest/gtest.h>
@@ -17,74 +18,20 @@
 namespace hc {
 namespace {
 
-// Finger indices 0..3 = index..little, 4 = thumb.
-enum Digit5 { Index, Middle, Ring, Little, Thumb };
+using namespace test;
 
-int baseJoint(int d) {
-    return d == Thumb ? idx(JointId::ThumbCmc) : idx(JointId::IndexMcp) + 4 * d;
-}
-int tipJoint(int d) {
-    return baseJoint(d) + 3;
-}
-
-// A posed hand: joint positions in the wrist frame (mm).
-class Hand {
+// A posed hand from code text.
+class Hand : public PosedHand {
 public:
-    explicit Hand(std::string_view code, const HandModel& model = HandModel::standard()) {
-        auto pose = parseCode(code);
-        EXPECT_TRUE(pose.ok()) << code;
-        m_model = model;
-        m_frames = forwardKinematics(model, pose.ok() ? pose.value() : neutralPose());
-        m_toWrist = glm::inverse(m_frames[static_cast<std::size_t>(idx(JointId::Wrist))]);
-    }
-    glm::vec3 at(int joint) const {
-        return glm::vec3(m_toWrist * m_frames[static_cast<std::size_t>(joint)][3]);
-    }
-    glm::vec3 at(JointId j) const { return at(idx(j)); }
-    glm::vec3 tip(int d) const { return at(tipJoint(d)); }
-    // Chord from the digit's base to its tip over the sum of its bone lengths: 1 = straight.
-    float straightness(int d) const {
-        float length = 0;
-        for (int k = 1; k <= 3; ++k)
-            length += m_model.boneLength(baseJoint(d) + k);
-        return glm::length(tip(d) - at(baseJoint(d))) / length;
-    }
-    float tipDistance(int a, int b) const { return glm::length(tip(a) - tip(b)); }
-    // Distance from the thumb tip to the middle and distal phalanges of finger d.
-    float thumbTipToFinger(int d) const {
-        const int mcp = baseJoint(d);
-        return std::min(segment(tip(Thumb), at(mcp + 1), at(mcp + 2)),
-                        segment(tip(Thumb), at(mcp + 2), at(mcp + 3)));
-    }
-    // Angle (degrees) between the base-to-tip directions of two digits.
-    float angleBetween(int a, int b) const {
-        return angle(tip(a) - at(baseJoint(a)), tip(b) - at(baseJoint(b)));
-    }
-    // Bend (degrees) at joint `level` (0 = the base joint) of finger d: angle between the bones.
-    float bendAt(int d, int level) const {
-        const int j = baseJoint(d) + level;
-        const glm::vec3 in = level == 0 ? glm::vec3(0, 1, 0) : at(j) - at(j - 1);
-        return level == 0 ? angle(at(j + 1) - at(j), neutralDirection(d))
-                          : angle(in, at(j + 1) - at(j));
-    }
-    static float angle(glm::vec3 a, glm::vec3 b) {
-        const float c = glm::dot(glm::normalize(a), glm::normalize(b));
-        return glm::degrees(std::acos(std::clamp(c, -1.0f, 1.0f)));
-    }
+    explicit Hand(std::string_view code, const HandModel& model = HandModel::standard())
+        : PosedHand(parsed(code), model) {}
 
 private:
-    static float segment(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
-        const glm::vec3 ab = b - a;
-        const float t = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0f, 1.0f);
-        return glm::length(p - (a + t * ab));
+    static PoseVector parsed(std::string_view code) {
+        auto pose = parseCode(code);
+        EXPECT_TRUE(pose.ok()) << code;
+        return pose.ok() ? pose.value() : neutralPose();
     }
-    glm::vec3 neutralDirection(int d) const {
-        Hand n("", m_model);
-        return n.at(baseJoint(d) + 1) - n.at(baseJoint(d));
-    }
-    HandModel m_model;
-    JointTransforms m_frames{};
-    glm::mat4 m_toWrist{1};
 };
 
 // Fingertip pulps are ~7-10 mm in radius and the tip joints sit at the end of the pulp, so
@@ -124,15 +71,15 @@ TEST(Table2, OneExtendsTheIndexAndTheThumbHoldsTheCurledMiddle) {
     expectExtended(h, {Index});
     expectCurled(h, {Middle, Ring, Little});
     // Thumb pad on the curled middle finger: radii 10 + 9 mm, plus 8 mm of slack.
-    EXPECT_LT(h.thumbTipToFinger(Middle), 27.0f);
+    EXPECT_LT(h.thumbTipToFingerEnd(Middle), 27.0f);
 }
 
 TEST(Table2, TwoIsAVWithTheThumbOverTheCurledRing) {
     const Hand h("a3b3c3DhLm6n9o6pq6r8s6T");
     expectExtended(h, {Index, Middle});
     expectCurled(h, {Ring, Little});
-    EXPECT_GT(h.angleBetween(Index, Middle), 12.0f); // h + L open the V by 10° beyond neutral
-    EXPECT_LT(h.thumbTipToFinger(Ring), 27.0f);
+    EXPECT_GT(h.chordAngleBetween(Index, Middle), 12.0f); // h + L open the V by 10° beyond neutral
+    EXPECT_LT(h.thumbTipToFingerEnd(Ring), 27.0f);
 }
 
 TEST(Table2, VictoryPoseIsAVWithTheThumbOverTheCurledRing) {
@@ -141,15 +88,15 @@ TEST(Table2, VictoryPoseIsAVWithTheThumbOverTheCurledRing) {
     const Hand h(compact(raw.value()));
     expectExtended(h, {Index, Middle});
     expectCurled(h, {Ring, Little});
-    EXPECT_GT(h.angleBetween(Index, Middle), 12.0f);
-    EXPECT_LT(h.thumbTipToFinger(Ring), 27.0f);
+    EXPECT_GT(h.chordAngleBetween(Index, Middle), 12.0f);
+    EXPECT_LT(h.thumbTipToFingerEnd(Ring), 27.0f);
 }
 
 TEST(Table2, ThreeExtendsThumbIndexAndMiddle) {
     const Hand h("hLm6n9o6pq6r8s6T");
     expectExtended(h, {Thumb, Index, Middle});
     expectCurled(h, {Ring, Little});
-    EXPECT_GT(h.angleBetween(Thumb, Index), 30.0f);
+    EXPECT_GT(h.chordAngleBetween(Thumb, Index), 30.0f);
 }
 
 TEST(Table2, FourExtendsTheFingersWithTheThumbAcrossThePalm) {
@@ -169,8 +116,8 @@ TEST(Table2, FiveSpreadsAllDigits) {
     const Hand h("Ah2PT3");
     const Hand n("");
     expectExtended(h, {Thumb, Index, Middle, Ring, Little});
-    EXPECT_GT(h.angleBetween(Index, Little), n.angleBetween(Index, Little) + 20.0f);
-    EXPECT_GT(h.angleBetween(Thumb, Index), 35.0f);
+    EXPECT_GT(h.chordAngleBetween(Index, Little), n.chordAngleBetween(Index, Little) + 20.0f);
+    EXPECT_GT(h.chordAngleBetween(Thumb, Index), 35.0f);
 }
 
 TEST(Table2, SixThumbTipMeetsLittleFingerTip) {
@@ -226,7 +173,7 @@ TEST(Table1, BentBendsTheFingersAtTheKnuckles) {
 
 TEST(Table1, BentLHasTheThumbOutAndTheIndexBent) {
     const Hand h("ABe5f3i4j9k5m6n8o6pq7r8s6T2U2");
-    EXPECT_GT(h.angleBetween(Thumb, Index), 45.0f);
+    EXPECT_GT(h.chordAngleBetween(Thumb, Index), 45.0f);
     EXPECT_LT(h.straightness(Index), kExtended);
     EXPECT_GT(h.straightness(Index), kCurled);
     expectCurled(h, {Middle, Ring, Little});
@@ -251,7 +198,7 @@ TEST(Table1, BentVHooksIndexAndMiddleOverTheCurledRing) {
         EXPECT_GT(h.straightness(d), kCurled) << d;
     }
     expectCurled(h, {Ring, Little});
-    EXPECT_LT(h.thumbTipToFinger(Ring), 27.0f);
+    EXPECT_LT(h.thumbTipToFingerEnd(Ring), 27.0f);
 }
 
 TEST(Table1, CurvedHoldsFingersAndThumbInFrontOfThePalm) {
@@ -283,7 +230,7 @@ TEST(Table1, OpenIsFlatWithFingersTogetherAndTheThumbAlongside) {
     const Hand h("abcD4Hpt2");
     expectExtended(h, {Index, Middle, Ring, Little});
     for (int d : {Index, Middle, Ring})
-        EXPECT_LT(h.angleBetween(d, d + 1), 4.0f) << d; // Open closes the neutral fan
+        EXPECT_LT(h.chordAngleBetween(d, d + 1), 4.0f) << d; // Open closes the neutral fan
     const glm::vec3 t = h.tip(Thumb);
     EXPECT_GT(t.x, h.at(JointId::IndexMcp).x); // beside the index, on the thumb side
     EXPECT_LT(t.x, h.at(JointId::IndexMcp).x + 30.0f);
@@ -338,7 +285,7 @@ TEST(HandModelGeometry, NeutralIsFlatWithFingersUpAndSlightlyFanned) {
     const glm::vec3 thumb = h.tip(Thumb) - h.at(JointId::ThumbCmc);
     EXPECT_LT(glm::degrees(std::asin(thumb.z / glm::length(thumb))), 20.0f);
     for (int d : {Index, Middle, Ring})
-        EXPECT_GT(h.angleBetween(d, d + 1), 2.0f) << d;
+        EXPECT_GT(h.chordAngleBetween(d, d + 1), 2.0f) << d;
     EXPECT_GT(h.tip(Thumb).x, h.at(JointId::IndexMcp).x + 20.0f); // thumb abducted
 }
 
