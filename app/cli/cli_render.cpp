@@ -7,6 +7,7 @@
 #include "code.h"
 #include "contactsheet.h"
 #include "handview.h"
+#include "library.h"
 #include "offscreenrender.h"
 
 #include <QColor>
@@ -66,12 +67,15 @@ constexpr const char* kSheetUsage =
     "  --input FILE        entries from a file: one `name<TAB>code` per line, or library\n"
     "                      export lines `name<TAB>category<TAB>code<TAB>notes`; blank lines\n"
     "                      and lines starting with # are skipped\n"
-    "  --category C        with a library export file: only the entries of category C\n"
+    "  --category C        the entries of category C of the library (--db FILE, or the\n"
+    "                      user's library): fingerspelling, number, handshape,\n"
+    "                      manipulative, gesture, custom (the default title names it)\n"
     "  --view, --tone, --left, --joints, --db   as for `render`\n"
     "  --help              show this help\n"
     "\n"
-    "Entries from --input come first, then the NAME=CODE arguments. An animation\n"
-    "(FRAME:CODE tokens) is shown by its first key. Needs an OpenGL display, like `render`.\n"
+    "Entries from --input come first, then those of --category, then the NAME=CODE\n"
+    "arguments. An animation (FRAME:CODE tokens) is shown by its first key. Needs an\n"
+    "OpenGL display, like `render`.\n"
     "\n"
     "Exit status: 0 ok, 1 no display or the file cannot be written, 2 bad input.\n";
 
@@ -236,8 +240,7 @@ std::optional<Error> addEntry(SheetInput& in, const std::string& name, const std
     return std::nullopt;
 }
 
-std::optional<Error> readSheetFile(SheetInput& in, const std::string& file,
-                                   const std::optional<std::string>& category) {
+std::optional<Error> readSheetFile(SheetInput& in, const std::string& file) {
     std::ifstream stream(file);
     if (!stream)
         return Error{"cannot read '" + file + "'"};
@@ -254,8 +257,6 @@ std::optional<Error> readSheetFile(SheetInput& in, const std::string& file,
             return Error{"expected name<TAB>code", number, int(line.size()) + 1};
         // name<TAB>code, or a library export line name<TAB>category<TAB>code<TAB>notes.
         const bool library = fields.size() >= 3;
-        if (category && (!library || fields[1] != *category))
-            continue;
         const std::string& code = library ? fields[2] : fields[1];
         const int column0 = int(fields[0].size() + 1 + (library ? fields[1].size() + 1 : 0));
         if (auto err = addEntry(in, fields[0], code, number, column0))
@@ -298,16 +299,51 @@ int runSheet(int argc, char** argv) {
     if (auto err = parseAppearance(args, options.appearance))
         return usageError("sheet", *err, kSheetUsage);
 
-    auto resolver = openResolver(args);
+    std::optional<db::Category> category;
+    if (auto c = args.get("category")) {
+        category = db::categoryFromName(*c);
+        if (!category)
+            return usageError("sheet", "unknown category '" + *c + "' (" + db::categoryList() + ")",
+                              kSheetUsage);
+    }
+    // With --category the library is needed anyway: open it once, for the entries and for
+    // the references in every code.
+    std::unique_ptr<db::Library> library;
+    Result<AslResolver> resolver = AslResolver{};
+    if (category) {
+        auto opened = db::openLibrary(args.get("db"));
+        if (!opened)
+            return reportError("sheet", opened.error(), kExitBadInput);
+        library = std::move(opened).value();
+        resolver = library->resolver();
+    } else {
+        resolver = openResolver(args);
+    }
     if (!resolver)
         return reportError("sheet", resolver.error(), kExitBadInput);
     SheetInput in;
     in.resolver = &*resolver;
     if (auto file = args.get("input")) {
-        if (auto err = readSheetFile(in, *file, args.get("category")))
+        if (auto err = readSheetFile(in, *file))
             return reportError("sheet", *err, kExitBadInput);
-    } else if (args.has("category")) {
-        return usageError("sheet", "--category needs --input FILE (a library export)", kSheetUsage);
+    }
+    if (category) {
+        auto entries = library->list(category);
+        if (!entries)
+            return reportError("sheet", entries.error(), kExitFailure);
+        if (entries->empty())
+            return reportError("sheet",
+                               Error{"the library has no entries of category '" +
+                                     std::string(db::categoryName(*category)) + "'"},
+                               kExitBadInput);
+        for (const db::Entry& e : *entries)
+            if (auto err = addEntry(in, e.name, e.code, 0, 0))
+                return reportError("sheet", *err, kExitBadInput);
+        if (!args.has("title")) {
+            static const char* const kTitles[db::kCategoryCount] = {
+                "Fingerspelling", "Numbers", "Handshapes", "Manipulative", "Gestures", "Custom"};
+            options.title = QString::fromLatin1(kTitles[int(*category)]);
+        }
     }
     for (std::size_t i = 0; i < args.positional.size(); ++i) {
         const std::string& a = args.positional[i];
@@ -318,7 +354,8 @@ int runSheet(int argc, char** argv) {
             return reportError("sheet", *err, kExitBadInput);
     }
     if (in.entries.empty())
-        return usageError("sheet", "no entries (give NAME=CODE arguments or --input FILE)",
+        return usageError("sheet",
+                          "no entries (give NAME=CODE arguments, --input FILE or --category C)",
                           kSheetUsage);
 
     prefetchHandMesh();

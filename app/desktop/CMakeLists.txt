@@ -1,7 +1,11 @@
-# handcode: the desktop application (a thin Qt Widgets shell over handcode_view and core).
-add_executable(handcode main.cpp mainwindow.cpp)
-target_link_libraries(handcode PRIVATE handcode_view handcode_core Qt6::Widgets)
-if(TARGET handcode_db)
-  target_link_libraries(handcode PRIVATE handcode_db)
-endif()
+# handcode: the desktop application (a thin Qt Widgets shell over handcode_view, db and core).
+# The windows live in a small library so that tests/app can build and drive them.
+add_library(handcode_desktop STATIC animationplayer.cpp librarypanel.cpp mainwindow.cpp)
+target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(handcode_desktop PUBLIC handcode_view handcode_db handcode_core Qt6::Widgets)
+# Tells shared test code (tests/app/gui_fixture.h) that widgets need a QApplication.
+target_compile_definitions(handcode_desktop INTERFACE HANDCODE_WIDGETS=1)
+
+add_executable(handcode main.cpp)
+target_link_libraries(handcode PRIVATE handcode_desktop)
 install(TARGETS handcode RUNTIME DESTINATION bin)

@@ -1,28 +1,91 @@
 // handcode: the desktop application.
+//   handcode [--db FILE] [--entry NAME] [--spell WORD] [CODE]
 // HANDCODE_STARTUP_TIMING=1 prints the time from start to the first frame showing the hand.
 
+#include "librarypanel.h"
 #include "mainwindow.h"
 
 #include <QApplication>
+#include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QMessageBox>
+#include <QTimer>
 
 #include <cstdio>
+#include <cstring>
 
 int main(int argc, char** argv) {
     QElapsedTimer clock;
     clock.start();
+    // Without a display Qt would abort: say so instead (--help still works, offscreen).
+    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        bool help = false;
+        for (int i = 1; i < argc; ++i)
+            help = help || !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
+        if (!help) {
+            std::fputs("handcode: no display (set DISPLAY, or run under xvfb-run -a)\n", stderr);
+            return 1;
+        }
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
     hc::prefetchHandMesh(); // overlaps the mesh build with the start of Qt
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("handcode"));
     QApplication::setOrganizationName(QStringLiteral("Handcode"));
 
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("Handcode: ASL handshapes on a 3D hand, posed by letter codes."));
+    parser.addHelpOption();
+    const QCommandLineOption db(QStringLiteral("db"),
+                                QStringLiteral("The library file (default: the user's library, "
+                                               "created and seeded on first use)."),
+                                QStringLiteral("FILE"));
+    parser.addOption(db);
+    const QCommandLineOption entry(QStringLiteral("entry"),
+                                   QStringLiteral("Select a library entry at start."),
+                                   QStringLiteral("NAME"));
+    parser.addOption(entry);
+    const QCommandLineOption spell(QStringLiteral("spell"),
+                                   QStringLiteral("Fingerspell a word at start."),
+                                   QStringLiteral("WORD"));
+    parser.addOption(spell);
+    parser.addPositionalArgument(QStringLiteral("code"),
+                                 QStringLiteral("An initial code, as typed in the code field."),
+                                 QStringLiteral("[CODE]"));
+    parser.process(app);
+
     hc::MainWindow window;
-    const QStringList args = QApplication::arguments();
-    if (args.size() > 1)
-        window.applyCode(args[1]); // an initial code, as typed in the code field
+    std::optional<std::string> dbPath;
+    if (parser.isSet(db))
+        dbPath = parser.value(db).toStdString();
+    const long long builtMs = clock.elapsed();
+    const hc::Status opened = window.openLibrary(dbPath);
+    const long long libraryMs = clock.elapsed() - builtMs;
+    if (!parser.positionalArguments().isEmpty())
+        window.applyCode(parser.positionalArguments().join(QLatin1Char(' ')));
+    if (parser.isSet(entry) && !window.libraryPanel()->selectEntry(parser.value(entry)))
+        std::fprintf(stderr, "handcode: no library entry '%s'\n", qPrintable(parser.value(entry)));
+    if (parser.isSet(spell))
+        window.spell(parser.value(spell));
     window.show();
 
+    if (!opened) {
+        // After the first paint, so the window is there behind the message.
+        const QString why = QString::fromStdString(opened.error().describe());
+        QTimer::singleShot(300, &window, [&window, why] {
+            QMessageBox::warning(&window, QObject::tr("Library not opened"),
+                                 QObject::tr("Your library could not be opened:\n\n%1\n\n"
+                                             "Handcode continues with its built-in shapes. "
+                                             "The file has not been changed.")
+                                     .arg(why));
+        });
+    }
+
     if (qEnvironmentVariableIntValue("HANDCODE_STARTUP_TIMING") == 1) {
+        std::fprintf(stderr, "handcode: window built after %lld ms, library opened in %lld ms\n",
+                     builtMs, libraryMs);
         std::fprintf(stderr, "handcode: window shown after %lld ms\n",
                      static_cast<long long>(clock.elapsed()));
         window.view()->notifyFirstFrame([&clock] {

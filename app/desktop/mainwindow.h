@@ -1,34 +1,97 @@
 #pragma once
-// The main window: the 3D hand, a code entry and the view controls.
+// The main window: the library panel, the 3D hand, a code entry, fingerspelling and the
+// animation controls.
 
+#include "animationplayer.h"
 #include "code.h"
+#include "fingerspelling.h"
 #include "handview.h"
+#include "library.h"
 
 #include <QMainWindow>
 
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QSlider;
+class QToolButton;
 
 namespace hc {
+
+class LibraryPanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
     explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
     HandView* view() const { return m_view; }
-    /// Parses `text` and poses the hand; on an error shows it and keeps the pose.
+    LibraryPanel* libraryPanel() const { return m_panel; }
+    AnimationPlayer* player() const { return m_player; }
+
+    /// Opens the library at `path` (nullopt: the user's default library, created and seeded
+    /// on first use). On failure the file is left untouched, the built-in shapes are shown,
+    /// and the error is returned for the caller to report.
+    Status openLibrary(const std::optional<std::string>& path);
+    /// The open library file ("" when the built-in shapes are shown instead).
+    QString libraryPath() const;
+
+    /// Parses `text` (a code, or FRAME:CODE animation keys) and poses the hand or plays the
+    /// animation; on an error shows it with its column and keeps the pose.
     bool applyCode(const QString& text);
+    /// The text of the code field.
+    QString codeText() const;
+    /// The error shown under the code field ("" when none).
+    QString codeError() const;
+    /// Fingerspells `word` at the letters-per-second of the spell box; errors are shown.
+    bool spell(const QString& word);
+    /// The error shown for the spell box ("" when none).
+    QString spellError() const;
 
 private:
     void buildMenus();
+    QWidget* buildTransport(QWidget* parent);
     void showPose();
-    void showError(const Error& error);
+    void showError(QLabel* label, QLineEdit* field, const Error& error);
+    void useLibrary(std::unique_ptr<db::Library> library);
+    void showEntry(const db::Entry& entry);
+    void playAnimation(Animation animation, const Profile& profile);
+    void onFrame(const JointAngles& angles, double seconds);
+    void updateTransport();
+    void updateCaption(double seconds);
 
     HandView* m_view;
+    LibraryPanel* m_panel;
+    AnimationPlayer* m_player;
     QLineEdit* m_codeEdit;
     QLabel* m_errorLabel;
+    QLineEdit* m_spellEdit;
+    QDoubleSpinBox* m_lettersPerSecond;
+    QLabel* m_spellError;
+    QToolButton* m_playButton;
+    QSlider* m_timeline;
+    QLabel* m_timeLabel;
+    QComboBox* m_speed;
+    QCheckBox* m_loop;
+    QLabel* m_caption;
     QLabel* m_compactLabel;
     QLabel* m_vectorLabel;
+
+    // Declared in this order so the resolver (which points into the library) goes first.
+    std::unique_ptr<db::Library> m_library;
+    bool m_libraryIsFallback = false;
+    AslResolver m_resolver;
+    LetterProvider m_letters;
+    std::optional<Spelling> m_spelling; ///< the word being played, for the caption
+    QString m_spelledWord;
 };
 
 } // namespace hc

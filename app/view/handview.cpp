@@ -273,15 +273,31 @@ void HandView::rebuildModel() {
 
     // The neutral hand's size fixes the framing, so every pose is shown at the same scale.
     const PoseVector pose = m_pose;
+    const JointAngles angles = m_angles;
     m_pose = PoseVector{};
+    m_angles = JointAngles{};
     applyPose();
     s.neutralRadius = s.radius;
     m_pose = pose;
+    m_angles = angles;
     applyPose();
 }
 
 void HandView::setPose(const PoseVector& pose) {
     m_pose = pose;
+    m_angles = toAngles(pose, paperProfile());
+    applyPose();
+}
+
+void HandView::setJointAngles(const JointAngles& angles) {
+    const Profile& paper = paperProfile();
+    for (std::size_t i = 0; i < angles.size(); ++i) {
+        const double steps = std::round(angles[i] / paper.step[i]);
+        m_pose[i] = std::isfinite(steps)
+                        ? int(std::clamp(steps, double(-kMaxSteps), double(kMaxSteps)))
+                        : 0;
+    }
+    m_angles = angles;
     applyPose();
 }
 
@@ -289,7 +305,7 @@ void HandView::applyPose() {
     Scene& s = *m_scene;
     if (!s.skinner)
         return; // applied by ensureModel() once the mesh is ready
-    const JointTransforms t = forwardKinematics(s.model, m_pose);
+    const JointTransforms t = forwardKinematics(s.model, m_angles);
     s.skinner->skin(t, s.positions, s.normals);
     const SkinColors colors{rgb(skinToneColor(m_appearance.tone)),
                             rgb(palmColor(m_appearance.tone)), rgb(nailColor(m_appearance.tone))};

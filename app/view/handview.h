@@ -5,6 +5,7 @@
 
 #include "dof.h"
 #include "orbitcamera.h"
+#include "skeleton.h"
 #include "viewtypes.h"
 
 #include <QImage>
@@ -33,6 +34,11 @@ public:
     /// Poses the hand: forward kinematics, CPU skinning and one vertex-buffer upload.
     void setPose(const PoseVector& pose);
     const PoseVector& pose() const { return m_pose; }
+    /// Poses the hand from joint values (degrees / mm), e.g. an animation between its keys;
+    /// pose() becomes the nearest step vector under the paper profile.
+    void setJointAngles(const JointAngles& angles);
+    /// The joint values shown (those of pose() after setPose).
+    const JointAngles& jointAngles() const { return m_angles; }
 
     /// Applies every appearance setting at once; resets the camera to the preset view.
     void setAppearance(const Appearance& appearance);
@@ -75,6 +81,7 @@ private:
 
     std::unique_ptr<Scene> m_scene;
     PoseVector m_pose{};
+    JointAngles m_angles{}; ///< what is drawn; m_pose is its nearest step vector
     Appearance m_appearance;
     OrbitCamera m_camera;
 };

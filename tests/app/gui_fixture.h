@@ -5,6 +5,9 @@
 
 #include <QGuiApplication>
 #include <QImage>
+#ifdef HANDCODE_WIDGETS
+#include <QApplication>
+#endif
 
 #include <gtest/gtest.h>
 
@@ -45,7 +48,11 @@ inline QGuiApplication* guiApp() {
         static int argc = 1;
         static char name[] = "app_tests";
         static char* argv[] = {name, nullptr};
+#ifdef HANDCODE_WIDGETS
+        auto* a = new QApplication(argc, argv); // the desktop tests need widgets
+#else
         auto* a = new QGuiApplication(argc, argv);
+#endif
         atTearDown([a] { delete a; });
         return a;
     }();
