@@ -92,4 +92,21 @@ std::string foldCase(std::string_view s) {
     return out;
 }
 
+int numberValue(std::string_view name) {
+    static constexpr std::string_view kWords[] = {
+        "zero",     "one",     "two",     "three",     "four",     "five",     "six",
+        "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",   "thirteen",
+        "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"};
+    static constexpr std::string_view kTens[] = {"thirty",  "forty",  "fifty", "sixty",
+                                                 "seventy", "eighty", "ninety"};
+    const std::string folded = foldCase(name);
+    for (std::size_t i = 0; i < std::size(kWords); ++i)
+        if (folded == kWords[i])
+            return static_cast<int>(i);
+    for (std::size_t i = 0; i < std::size(kTens); ++i)
+        if (folded == kTens[i])
+            return 30 + 10 * static_cast<int>(i);
+    return -1;
+}
+
 } // namespace hc::db

@@ -49,5 +49,7 @@ std::vector<std::string> parseTags(std::string_view text);
 std::string joinTags(const std::vector<std::string>& tags);
 /// Lower-cases ASCII letters (names compare case-insensitively in ASCII, like SQLite NOCASE).
 std::string foldCase(std::string_view s);
+/// The value of an English number name ("Zero".."Twenty", "Thirty".."Ninety"), else -1.
+int numberValue(std::string_view name);
 
 } // namespace hc::db

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <system_error>
 
 namespace hc::db {
@@ -203,7 +204,19 @@ Result<std::vector<Entry>> Library::list(std::optional<Category> category) {
     static const std::string sql = std::string(kSelectEntry) +
                                    "WHERE ?1 IS NULL OR category = ?1 ORDER BY " +
                                    std::string(kCategoryOrder) + ", name";
-    return query(sql, category);
+    auto entries = query(sql, category);
+    if (entries) // numbers in counting order, the way a teacher lists them
+        std::stable_sort(entries.value().begin(), entries.value().end(),
+                         [](const Entry& a, const Entry& b) {
+                             if (a.category != b.category || a.category != Category::Number)
+                                 return false;
+                             auto key = [](const Entry& e) {
+                                 const int v = numberValue(e.name);
+                                 return v >= 0 ? v : std::numeric_limits<int>::max();
+                             };
+                             return key(a) < key(b);
+                         });
+    return entries;
 }
 
 Result<std::optional<Entry>> Library::find(std::string_view name) {
@@ -323,14 +336,13 @@ Status createParentFolders(const std::string& path) {
 }
 
 Result<std::unique_ptr<Library>> openLibrary(const std::optional<std::string>& path) {
-    if (path)
-        return Library::open(*path);
-    auto standard = defaultLibraryPath();
-    if (!standard)
-        return standard.error();
-    if (auto s = createParentFolders(*standard); !s)
+    auto file = path ? Result<std::string>(*path) : defaultLibraryPath();
+    if (!file)
+        return file.error();
+    // A missing file is created and seeded, and so are the folders it would live in.
+    if (auto s = createParentFolders(*file); !s)
         return s.error();
-    return Library::open(*standard);
+    return Library::open(*file);
 }
 
 } // namespace hc::db

@@ -30,25 +30,6 @@ QString qstr(std::string_view s) {
     return QString::fromUtf8(s.data(), qsizetype(s.size()));
 }
 
-// The value of an English number name ("Zero".."Twenty", "Thirty"...), so numbers are
-// listed in counting order rather than alphabetically; -1 for other names.
-int numberValue(const std::string& name) {
-    static const char* const kWords[] = {
-        "zero",     "one",     "two",     "three",     "four",     "five",     "six",
-        "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",   "thirteen",
-        "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"};
-    static const char* const kTens[] = {"thirty",  "forty",  "fifty",  "sixty",
-                                        "seventy", "eighty", "ninety", "hundred"};
-    const std::string folded = db::foldCase(name);
-    for (int i = 0; i < int(std::size(kWords)); ++i)
-        if (folded == kWords[i])
-            return i;
-    for (int i = 0; i < int(std::size(kTens)); ++i)
-        if (folded == kTens[i])
-            return 30 + 10 * i;
-    return -1;
-}
-
 // A small play mark for animated entries, and a blank of the same size so names line up.
 QIcon entryIcon(bool animated, const QColor& color, const QColor& selected) {
     auto draw = [animated](const QColor& c) {
@@ -216,13 +197,7 @@ void LibraryPanel::refresh() {
                          [](const db::Entry& a, const db::Entry& b) {
                              if (a.category != b.category)
                                  return int(a.category) < int(b.category);
-                             if (a.category != db::Category::Number)
-                                 return false; // the library's name order
-                             auto key = [](const db::Entry& e) {
-                                 const int v = numberValue(e.name);
-                                 return v >= 0 ? v : std::numeric_limits<int>::max();
-                             };
-                             return key(a) < key(b);
+                             return false; // the library's order within a category
                          });
     }
 
