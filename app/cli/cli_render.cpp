@@ -14,6 +14,8 @@
 #include <QFile>
 #include <QGuiApplication>
 #include <QString>
+#include <algorithm>
+#include <cstdlib>
 
 #include <cstdio>
 #include <fstream>
@@ -74,8 +76,8 @@ constexpr const char* kSheetUsage =
     "  --help              show this help\n"
     "\n"
     "Entries from --input come first, then those of --category, then the NAME=CODE\n"
-    "arguments. An animation (FRAME:CODE tokens) is shown by its first key. Needs an\n"
-    "OpenGL display, like `render`.\n"
+    "arguments. An animation (FRAME:CODE tokens) is shown by the key that differs most\n"
+    "from its first key. Needs an OpenGL display, like `render`.\n"
     "\n"
     "Exit status: 0 ok, 1 no display or the file cannot be written, 2 bad input.\n";
 
@@ -191,14 +193,46 @@ int runRender(int argc, char** argv) {
 
 namespace {
 
-// The code of a library field: a plain code, or the first key of an animation.
-std::string firstKeyCode(const std::string& field, std::size_t& offset) {
-    const auto colon = field.find(':');
-    if (colon == std::string::npos)
+// The code of a library field: a plain code, or, for an animation, the key that differs most
+// from its first key (the shape that tells 16 from 10, the raised finger of 11), so that a
+// still picture shows what the sign is. `offset` is where that code starts in the field.
+std::string representativeKeyCode(const std::string& field, std::size_t& offset) {
+    if (field.find(':') == std::string::npos)
         return field;
-    const auto end = field.find_first_of(" \t", colon);
-    offset = colon + 1;
-    return field.substr(colon + 1, end == std::string::npos ? std::string::npos : end - colon - 1);
+    struct Key {
+        std::size_t start;
+        std::string code;
+    };
+    std::vector<Key> keys;
+    for (std::size_t pos = 0; pos < field.size();) {
+        const auto begin = field.find_first_not_of(" \t", pos);
+        if (begin == std::string::npos)
+            break;
+        const auto end = std::min(field.find_first_of(" \t", begin), field.size());
+        const auto colon = field.find(':', begin);
+        if (colon != std::string::npos && colon < end)
+            keys.push_back({colon + 1, field.substr(colon + 1, end - colon - 1)});
+        pos = end;
+    }
+    if (keys.empty())
+        return field;
+    std::size_t best = 0;
+    long bestDistance = -1;
+    const auto first = parseCode(keys[0].code);
+    for (std::size_t i = 0; first && i < keys.size(); ++i) {
+        const auto pose = parseCode(keys[i].code);
+        if (!pose)
+            break; // reported when the chosen code is parsed with its position
+        long distance = 0;
+        for (int d = 0; d < kDofCount; ++d)
+            distance += std::abs((*pose)[d] - (*first)[d]);
+        if (distance > bestDistance) {
+            bestDistance = distance;
+            best = i;
+        }
+    }
+    offset = keys[best].start;
+    return keys[best].code;
 }
 
 std::vector<std::string> splitTabs(const std::string& line) {
@@ -223,7 +257,7 @@ struct SheetInput {
 std::optional<Error> addEntry(SheetInput& in, const std::string& name, const std::string& field,
                               int line, int column0) {
     std::size_t offset = 0;
-    const std::string code = firstKeyCode(field, offset);
+    const std::string code = representativeKeyCode(field, offset);
     ParseOptions options;
     options.line = line;
     options.resolver = in.resolver;
