@@ -115,6 +115,31 @@ TEST(Seeds, HaveGripAndGestureEntries) {
         EXPECT_TRUE(seeds.count(name)) << name;
 }
 
+TEST(Seeds, FreshLibraryHasTheShippedContentEachWithADescription) {
+    // The acceptance of the library issue: 26 letters, 11+ numbers, the Table 1 shapes, 10+
+    // manipulative tasks and gestures, every entry described for a student.
+    ScratchDir dir;
+    auto library = openOrFail(dir.file("lib.sqlite"));
+    ASSERT_TRUE(library);
+    auto entries = library->list();
+    ASSERT_TRUE(entries.ok());
+    std::map<Category, int> perCategory;
+    for (const Entry& e : *entries) {
+        ++perCategory[e.category];
+        EXPECT_GE(e.notes.size(), 20u) << e.name << " needs a description";
+    }
+    EXPECT_EQ(perCategory[Category::Fingerspelling], 26);
+    EXPECT_GE(perCategory[Category::Number], 11);
+    EXPECT_GE(perCategory[Category::Handshape], 8);
+    EXPECT_GE(perCategory[Category::Manipulative] + perCategory[Category::Gesture], 10);
+    for (const char* name : {"Bent", "Bent L", "Bent 5", "Bent V", "Curved", "Curved 3",
+                             "Flattened O", "Open"}) {
+        auto e = library->find(name);
+        ASSERT_TRUE(e.ok());
+        EXPECT_TRUE(e->has_value()) << name;
+    }
+}
+
 TEST(Seeds, FingerspellingFileHasTheAlphabet) {
     int letters = 0;
     for (const auto& [name, e] : allSeedEntries())
