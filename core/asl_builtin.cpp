@@ -1,41 +1,31 @@
 #include "asl_builtin.h"
 
 #include "code.h"
+#include "paper_codes.h"
 
+#include <iterator>
 #include <string>
 
 namespace hc {
 namespace {
 
-// Names are letters only (so `0BentFive0` can be typed); numbers are spelled out.
-const std::vector<std::pair<std::string_view, std::string_view>> kTable = {
-    // The paper, Table 1: basic ASL handshapes.
-    {"Bent", "a2bcD4g5Hk5o5ps5TU2"},
-    {"BentL", "ABe5f3i4j9k5m6n8o6pq7r8s6T2U2"},
-    {"BentFive", "ad2e6f2g3hi5j3k2lm4n3o3pq2r5s4u"},
-    {"BentV", "a4b4c3de4f4gi4j5km4n9o6q4r9s6T2u2"},
-    {"Curved", "b2cD3g4Hk4o4ps4u2"},
-    {"CurvedThree", "a4de5f3gi5j4km5n9o5q5r9s5Tu2vw"},
-    {"FlattenedO", "a4bc2d2e4f5g3Hi2j6k3m2n4o4pqr4s4u2"},
-    {"Open", "abcD4Hpt2"},
-    // The paper, Table 2: ASL numbers.
-    {"Zero", "ac2e2f4g3i4j5k2lm3n4o2p2q2r2s2t2U4"},
-    {"One", "a3b2c2D2i4j10k5m6n9o6pq6r8s6"},
-    {"Two", "a3b3c3DhLm6n9o6pq6r8s6T"},
-    {"Three", "hLm6n9o6pq6r8s6T"},
-    {"Four", "a3b4c2D2eT"},
-    {"Five", "Ah2PT3"},
-    {"Six", "a3b5c3hq4r9s4t3"},
-    {"Seven", "a3b5c3h2m3n11o3p"},
-    {"Eight", "a5b4c2dh2i4j10k4T2"},
-    {"Nine", "a5b2ce7f8g2PT3"},
-    // Ten is animated (wrist roll u4, u6, u2); this is its first key.
-    {"Ten", "A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu4w3"},
-
-    // The manual alphabet A..Z, generated from db/seed/fingerspelling.tsv (the library's
-    // seed content, tuned by rendering); J and Z contribute the first key of their motion.
+// The manual alphabet A..Z, generated from db/seed/fingerspelling.tsv (the library's seed
+// content, tuned by rendering); J and Z contribute the first key of their motion.
+constexpr std::pair<std::string_view, std::string_view> kLetters[] = {
 #include "builtin_letters.inc"
 };
+
+// Names are letters only (so `0BentFive0` can be typed); numbers are spelled out.
+const std::vector<std::pair<std::string_view, std::string_view>>& table() {
+    static const std::vector<std::pair<std::string_view, std::string_view>> t = [] {
+        std::vector<std::pair<std::string_view, std::string_view>> out;
+        for (const PaperCode& p : kPaperCodes)
+            out.emplace_back(p.reference, p.code);
+        out.insert(out.end(), std::begin(kLetters), std::end(kLetters));
+        return out;
+    }();
+    return t;
+}
 
 bool equalsIgnoringCase(std::string_view a, std::string_view b) {
     if (a.size() != b.size())
@@ -55,25 +45,25 @@ struct ParsedEntry {
 // nothing keeps this from recursing into its own initialisation); a bad entry is left out
 // here and caught by the tests.
 const std::vector<ParsedEntry>& parsedTable() {
-    static const std::vector<ParsedEntry> table = [] {
+    static const std::vector<ParsedEntry> parsed = [] {
         const AslResolver none = [](std::string_view) { return std::optional<PoseVector>(); };
         ParseOptions options;
         options.ignoreWhitespace = false;
         options.resolver = &none;
         std::vector<ParsedEntry> out;
-        out.reserve(kTable.size());
-        for (const auto& [name, code] : kTable)
+        out.reserve(table().size());
+        for (const auto& [name, code] : table())
             if (auto pose = parseCode(code, options))
                 out.push_back({name, *pose});
         return out;
     }();
-    return table;
+    return parsed;
 }
 
 } // namespace
 
 const std::vector<std::pair<std::string_view, std::string_view>>& builtinAslTable() {
-    return kTable;
+    return table();
 }
 
 std::optional<PoseVector> builtinAslPose(std::string_view name) {

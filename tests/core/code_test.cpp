@@ -2,6 +2,7 @@
 
 #include "asl_builtin.h"
 #include "code.h"
+#include "paper_codes.h"
 
 #include <gtest/gtest.h>
 
@@ -16,33 +17,17 @@
 namespace hc {
 namespace {
 
-constexpr std::string_view kVictoryRaw =
-    "SsssssrrssrrrrrrRrrqqQqqqqToNNnnnooooonnnnnnpnnmmccmmcDDdbbaabaahL";
+constexpr std::string_view kVictoryRaw = kPaperVictoryRaw;
 
 // SPEC §3, every row of Tables 1 and 2 (Ten as its three keys).
-const std::vector<std::string> kPaperCodes = {
-    "a2bcD4g5Hk5o5ps5TU2",
-    "ABe5f3i4j9k5m6n8o6pq7r8s6T2U2",
-    "ad2e6f2g3hi5j3k2lm4n3o3pq2r5s4u",
-    "a4b4c3de4f4gi4j5km4n9o6q4r9s6T2u2",
-    "b2cD3g4Hk4o4ps4u2",
-    "a4de5f3gi5j4km5n9o5q5r9s5Tu2vw",
-    "a4bc2d2e4f5g3Hi2j6k3m2n4o4pqr4s4u2",
-    "abcD4Hpt2",
-    "ac2e2f4g3i4j5k2lm3n4o2p2q2r2s2t2U4",
-    "a3b2c2D2i4j10k5m6n9o6pq6r8s6",
-    "a3b3c3DhLm6n9o6pq6r8s6T",
-    "hLm6n9o6pq6r8s6T",
-    "a3b4c2D2eT",
-    "Ah2PT3",
-    "a3b5c3hq4r9s4t3",
-    "a3b5c3h2m3n11o3p",
-    "a5b4c2dh2i4j10k4T2",
-    "a5b2ce7f8g2PT3",
-    "A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu4w3",
-    "A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu6w3",
-    "A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu2w3",
-};
+const std::vector<std::string> kPaperCodeTexts = [] {
+    std::vector<std::string> codes;
+    for (const PaperCode& p : kPaperCodes)
+        codes.emplace_back(p.code);
+    codes.emplace_back("A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu6w3");
+    codes.emplace_back("A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu2w3");
+    return codes;
+}();
 
 PoseVector parsed(std::string_view text, const ParseOptions& options = {}) {
     auto r = parseCode(text, options);
@@ -113,7 +98,7 @@ TEST(ParseCode, PaperVictoryKeystrokesGiveThePaperVector) {
 }
 
 TEST(Compact, EveryPaperCodeIsAlreadyCompact) {
-    for (const auto& code : kPaperCodes)
+    for (const auto& code : kPaperCodeTexts)
         EXPECT_EQ(compact(parsed(code)), code);
 }
 
@@ -353,7 +338,7 @@ TEST(Compact, IsIndependentOfKeystrokeOrder) {
 
 TEST(Compact, IsIndependentOfItemOrder) {
     std::mt19937 rng(7);
-    for (const auto& code : kPaperCodes) {
+    for (const auto& code : kPaperCodeTexts) {
         auto parts = items(code);
         for (int round = 0; round < 20; ++round) {
             std::shuffle(parts.begin(), parts.end(), rng);
@@ -505,13 +490,16 @@ TEST(BuiltinAslTable, EveryEntryIsACompactCodeWithALetterOnlyName) {
 
 TEST(BuiltinAslTable, HoldsThePaperShapesAndTheAlphabet) {
     const std::vector<std::pair<std::string, std::string>> paper = {
-        {"Bent", kPaperCodes[0]},       {"BentL", kPaperCodes[1]},  {"BentFive", kPaperCodes[2]},
-        {"BentV", kPaperCodes[3]},      {"Curved", kPaperCodes[4]}, {"CurvedThree", kPaperCodes[5]},
-        {"FlattenedO", kPaperCodes[6]}, {"Open", kPaperCodes[7]},   {"Zero", kPaperCodes[8]},
-        {"One", kPaperCodes[9]},        {"Two", kPaperCodes[10]},   {"Three", kPaperCodes[11]},
-        {"Four", kPaperCodes[12]},      {"Five", kPaperCodes[13]},  {"Six", kPaperCodes[14]},
-        {"Seven", kPaperCodes[15]},     {"Eight", kPaperCodes[16]}, {"Nine", kPaperCodes[17]},
-        {"Ten", kPaperCodes[18]},
+        {"Bent", kPaperCodeTexts[0]},       {"BentL", kPaperCodeTexts[1]},
+        {"BentFive", kPaperCodeTexts[2]},   {"BentV", kPaperCodeTexts[3]},
+        {"Curved", kPaperCodeTexts[4]},     {"CurvedThree", kPaperCodeTexts[5]},
+        {"FlattenedO", kPaperCodeTexts[6]}, {"Open", kPaperCodeTexts[7]},
+        {"Zero", kPaperCodeTexts[8]},       {"One", kPaperCodeTexts[9]},
+        {"Two", kPaperCodeTexts[10]},       {"Three", kPaperCodeTexts[11]},
+        {"Four", kPaperCodeTexts[12]},      {"Five", kPaperCodeTexts[13]},
+        {"Six", kPaperCodeTexts[14]},       {"Seven", kPaperCodeTexts[15]},
+        {"Eight", kPaperCodeTexts[16]},     {"Nine", kPaperCodeTexts[17]},
+        {"Ten", kPaperCodeTexts[18]},
     };
     for (const auto& [name, code] : paper)
         EXPECT_EQ(builtinAslPose(name), parsed(code)) << name;
