@@ -40,6 +40,12 @@ DynamicMesh::DynamicMesh(Qt3DCore::QNode* parent, std::vector<AttributeSpec> lay
     m_renderer = new Qt3DRender::QGeometryRenderer(this);
     m_renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
     m_renderer->setGeometry(geometry);
+    // Nothing to draw until the first geometry arrives (the hand mesh is built on a worker
+    // thread; the skeleton overlay only when shown). The backend warns about buffers that
+    // hold no bytes, so they start with one zeroed vertex and triangle, drawn by no one.
+    m_vertexBuffer->setData(QByteArray(m_stride, '\0'));
+    m_indexBuffer->setData(QByteArray(3 * int(sizeof(std::uint32_t)), '\0'));
+    m_renderer->setEnabled(false);
     addComponent(m_renderer);
 }
 
@@ -50,6 +56,7 @@ void DynamicMesh::setGeometry(const void* vertices, std::size_t bytes,
                                       qsizetype(indices.size() * sizeof(std::uint32_t))));
     m_indexAttribute->setCount(uint(indices.size()));
     m_renderer->setVertexCount(int(indices.size()));
+    m_renderer->setEnabled(!indices.empty() && bytes > 0);
 }
 
 void DynamicMesh::setVertices(const void* vertices, std::size_t bytes) {
