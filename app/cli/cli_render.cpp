@@ -4,6 +4,7 @@
 #include "cli_common.h"
 #include "commands.h"
 
+#include "animation_text.h"
 #include "code.h"
 #include "contactsheet.h"
 #include "handview.h"
@@ -14,10 +15,10 @@
 #include <QFile>
 #include <QGuiApplication>
 #include <QString>
-#include <algorithm>
-#include <cstdlib>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -193,46 +194,24 @@ int runRender(int argc, char** argv) {
 
 namespace {
 
-// The code of a library field: a plain code, or, for an animation, the key that differs most
-// from its first key (the shape that tells 16 from 10, the raised finger of 11), so that a
-// still picture shows what the sign is. `offset` is where that code starts in the field.
-std::string representativeKeyCode(const std::string& field, std::size_t& offset) {
-    if (field.find(':') == std::string::npos)
-        return field;
-    struct Key {
-        std::size_t start;
-        std::string code;
-    };
-    std::vector<Key> keys;
-    for (std::size_t pos = 0; pos < field.size();) {
-        const auto begin = field.find_first_not_of(" \t", pos);
-        if (begin == std::string::npos)
-            break;
-        const auto end = std::min(field.find_first_of(" \t", begin), field.size());
-        const auto colon = field.find(':', begin);
-        if (colon != std::string::npos && colon < end)
-            keys.push_back({colon + 1, field.substr(colon + 1, end - colon - 1)});
-        pos = end;
-    }
+// The still picture of an animation: the key that differs most from its first key (the shape
+// that tells 16 from 10, the raised finger of 11), so the sheet shows what the sign is.
+PoseVector representativeKey(const Animation& animation) {
+    const auto& keys = animation.keys();
     if (keys.empty())
-        return field;
+        return neutralPose();
     std::size_t best = 0;
     long bestDistance = -1;
-    const auto first = parseCode(keys[0].code);
-    for (std::size_t i = 0; first && i < keys.size(); ++i) {
-        const auto pose = parseCode(keys[i].code);
-        if (!pose)
-            break; // reported when the chosen code is parsed with its position
+    for (std::size_t i = 0; i < keys.size(); ++i) {
         long distance = 0;
         for (int d = 0; d < kDofCount; ++d)
-            distance += std::abs((*pose)[d] - (*first)[d]);
+            distance += std::abs(keys[i].pose[d] - keys[0].pose[d]);
         if (distance > bestDistance) {
             bestDistance = distance;
             best = i;
         }
     }
-    offset = keys[best].start;
-    return keys[best].code;
+    return keys[best].pose;
 }
 
 std::vector<std::string> splitTabs(const std::string& line) {
@@ -256,16 +235,22 @@ struct SheetInput {
 // Parses `code` (starting at 0-based `column0` of line `line`) into an entry.
 std::optional<Error> addEntry(SheetInput& in, const std::string& name, const std::string& field,
                               int line, int column0) {
-    std::size_t offset = 0;
-    const std::string code = representativeKeyCode(field, offset);
-    ParseOptions options;
-    options.line = line;
-    options.resolver = in.resolver;
-    auto pose = parseCode(code, options);
+    // A field with FRAME:CODE tokens is an animation, anything else one code.
+    Result<PoseVector> pose = Error{};
+    if (field.find(':') != std::string::npos) {
+        auto animation = parseAnimation(field, in.resolver);
+        pose = animation ? Result<PoseVector>(representativeKey(*animation))
+                         : Result<PoseVector>(animation.error());
+    } else {
+        ParseOptions options;
+        options.resolver = in.resolver;
+        pose = parseCode(field, options);
+    }
     if (!pose) {
         Error e = pose.error();
+        e.line = line;
         if (e.column > 0)
-            e.column += column0 + int(offset);
+            e.column += column0;
         e.message = "entry '" + name + "': " + e.message;
         return e;
     }
