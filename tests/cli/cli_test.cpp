@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <string>
@@ -25,7 +26,7 @@ std::string quote(const std::string& s) {
 
 // Runs handcode-cli with arguments, optional stdin file; stdout captured, stderr to a file.
 CliRun cli(const std::vector<std::string>& args, const std::string& stdinFile = "",
-        std::string* err = nullptr) {
+           std::string* err = nullptr) {
     std::string cmd = quote(HANDCODE_CLI);
     for (const auto& a : args)
         cmd += " " + quote(a);
@@ -50,7 +51,8 @@ CliRun cli(const std::vector<std::string>& args, const std::string& stdinFile = 
 }
 
 TEST(Cli, CompactsThePapersVictoryKeystrokes) {
-    CliRun r = cli({"compact", "SsssssrrssrrrrrrRrrqqQqqqqToNNnnnooooonnnnnnpnnmmccmmcDDdbbaabaahL"});
+    CliRun r =
+        cli({"compact", "SsssssrrssrrrrrrRrrqqQqqqqToNNnnnooooonnnnnnpnnmmccmmcDDdbbaabaahL"});
     EXPECT_EQ(r.status, 0);
     EXPECT_EQ(r.out, "a4b3c3DhLm4n9o6pq5r9s6T\n");
 }
@@ -97,6 +99,24 @@ TEST(Cli, SpellPrintsAnAnimationAndRejectsWhatCannotBeSpelled) {
     std::string err;
     EXPECT_EQ(cli({"spell", "HE!LO"}, "", &err).status, 2);
     EXPECT_NE(err.find("column 3"), std::string::npos) << err;
+}
+
+TEST(Cli, SheetRendersALibraryCategoryToAPng) {
+    if (!std::getenv("DISPLAY"))
+        GTEST_SKIP() << "sheet needs an OpenGL display (run under xvfb-run)";
+    const std::string db = testing::TempDir() + "cli_sheet/library.sqlite";
+    const std::string png = testing::TempDir() + "cli_sheet_numbers.png";
+    std::remove(png.c_str());
+    std::string err;
+    CliRun r = cli({"sheet", "--category", "number", "--db", db, "-o", png, "--columns", "7",
+                    "--size", "96x96"},
+                   "", &err);
+    ASSERT_EQ(r.status, 0) << err;
+    std::ifstream f(png, std::ios::binary);
+    char magic[8] = {};
+    f.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+    EXPECT_EQ(cli({"sheet", "--category", "nosuch", "--db", db, "-o", png}).status, 2);
 }
 
 TEST(Cli, UnknownCommandOrOptionExitsTwo) {
