@@ -94,12 +94,10 @@ constexpr float kTouch = 20.0f;
 constexpr float kRestsOn = 27.0f;
 
 void expectExtended(const Hand& h, std::initializer_list<int> digits) {
-    for (int d : digits)
-        EXPECT_GT(h.straightness(d), kExtended) << "digit " << d;
+    expectStraighterThan(h, digits, kExtended);
 }
 void expectCurled(const Hand& h, std::initializer_list<int> digits) {
-    for (int d : digits)
-        EXPECT_LT(h.straightness(d), kCurled) << "digit " << d;
+    expectMoreCurledThan(h, digits, kCurled);
 }
 // The most forward (palm-side) point of the curled fingers' middle joints.
 float frontOfFist(const Hand& h, std::initializer_list<int> digits) {

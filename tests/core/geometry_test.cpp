@@ -43,12 +43,10 @@ constexpr float kExtended = 0.95f;
 constexpr float kCurled = 0.65f;
 
 void expectExtended(const Hand& h, std::initializer_list<int> digits) {
-    for (int d : digits)
-        EXPECT_GT(h.straightness(d), kExtended) << "digit " << d;
+    expectStraighterThan(h, digits, kExtended);
 }
 void expectCurled(const Hand& h, std::initializer_list<int> digits) {
-    for (int d : digits)
-        EXPECT_LT(h.straightness(d), kCurled) << "digit " << d;
+    expectMoreCurledThan(h, digits, kCurled);
 }
 
 // ---- Table 2: numbers ----

@@ -4,6 +4,8 @@
 
 #include "kinematics.h"
 
+#include <gtest/gtest.h>
+
 #include <glm/glm.hpp>
 
 #include <algorithm>
@@ -112,5 +114,18 @@ private:
     JointTransforms m_frames{};
     glm::mat4 m_toWrist{1};
 };
+
+// Every digit listed is at least `threshold` straight (see PosedHand::straightness).
+inline void expectStraighterThan(const PosedHand& h, std::initializer_list<int> digits,
+                                 float threshold) {
+    for (int d : digits)
+        EXPECT_GT(h.straightness(d), threshold) << "digit " << d;
+}
+// Every digit listed is curled to below `threshold` straightness.
+inline void expectMoreCurledThan(const PosedHand& h, std::initializer_list<int> digits,
+                                 float threshold) {
+    for (int d : digits)
+        EXPECT_LT(h.straightness(d), threshold) << "digit " << d;
+}
 
 } // namespace hc::test
