@@ -544,6 +544,10 @@ QImage HandView::grabFrame(int timeoutMs) {
             return image;
         previous = std::move(image);
     }
+    // Out of time or attempts (a slow software rasteriser on a busy machine): a frame that
+    // shows the scene is still better than none.
+    if (!previous.isNull() && !isUniform(previous))
+        return previous;
     return {};
 }
 

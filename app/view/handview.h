@@ -56,8 +56,9 @@ public:
     void setCamera(const OrbitCamera& camera);
 
     /// Renders until a complete, settled frame is available and returns it (blocks in a
-    /// local event loop; the window must be shown). Null image on timeout.
-    QImage grabFrame(int timeoutMs = 10000);
+    /// local event loop; the window must be shown). On timeout the last frame that shows the
+    /// scene, or a null image when there is none.
+    QImage grabFrame(int timeoutMs = 30000);
     /// Calls `done` once, when the first frame showing the hand has been rendered.
     void notifyFirstFrame(std::function<void()> done);
 

@@ -30,7 +30,10 @@ CliRun cli(const std::vector<std::string>& args, const std::string& stdinFile = 
     std::string cmd = quote(HANDCODE_CLI);
     for (const auto& a : args)
         cmd += " " + quote(a);
-    const std::string errFile = testing::TempDir() + "cli_stderr.txt";
+    // One file per test: ctest runs the tests of this binary in parallel processes.
+    const std::string errFile = testing::TempDir() + "cli_stderr_" +
+                                testing::UnitTest::GetInstance()->current_test_info()->name() +
+                                ".txt";
     cmd += " 2>" + quote(errFile);
     cmd += stdinFile.empty() ? " </dev/null" : " <" + quote(stdinFile);
     CliRun r;
@@ -129,7 +132,7 @@ TEST(Cli, NeverCrashesOnArbitraryBytes) {
     // given: random byte strings as arguments and as stdin
     std::mt19937 rng(20261213);
     std::uniform_int_distribution<int> byte(1, 255), len(0, 40);
-    const std::string input = testing::TempDir() + "cli_random_input.bin";
+    const std::string input = testing::TempDir() + "cli_random_input.bin"; // this test only
     for (int round = 0; round < 40; ++round) {
         std::string arg;
         for (int i = len(rng); i > 0; --i)
