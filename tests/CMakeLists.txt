@@ -12,8 +12,14 @@ function(handcode_add_test_suite module)
   target_compile_definitions(${module}_tests PRIVATE
     HANDCODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HANDCODE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  # Suites that open windows on the one Xvfb display take turns: two renderers whose
+  # windows overlap at the same place can starve each other of frames.
+  set(lock "")
+  if(module STREQUAL "app" OR module STREQUAL "cli")
+    set(lock RESOURCE_LOCK display)
+  endif()
   gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ${module})
+    PROPERTIES LABELS ${module} ${lock})
 endfunction()
 
 handcode_add_test_suite(core handcode_core)
