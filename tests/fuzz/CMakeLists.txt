@@ -18,7 +18,7 @@ if(HANDCODE_FUZZ)
     # instrumentation sees it; the rest of core (the built-in ASL table too) comes from the
     # library as usual.
     set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
-    add_executable(fuzz_code_parser fuzz_code_parser.cpp ${PROJECT_SOURCE_DIR}/core/code.cpp)
+    add_executable(fuzz_code_parser fuzz_code_parser.cpp ${PROJECT_SOURCE_DIR}/core/notation/code.cpp)
     target_link_libraries(fuzz_code_parser PRIVATE handcode_core)
     target_compile_options(fuzz_code_parser PRIVATE ${fuzz_flags})
     target_link_options(fuzz_code_parser PRIVATE ${fuzz_flags})

@@ -1,5 +1,6 @@
 // meshpreview: a developer tool that renders the default hand mesh, skinned to a code, into a
-// PNG with a small z-buffer software rasteriser (no GPU, no Qt3D). See build.sh.
+// PNG with a small z-buffer software rasteriser (no GPU, no Qt3D). Built with
+// -DHANDCODE_TOOLS=ON (tools/CMakeLists.txt).
 //
 //   meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] [--yaw D --pitch D]
 //               [--size WxH] [--order tip|base] [--left] [--wire]

@@ -320,4 +320,13 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
     return out;
 }
 
+int Spelling::letterAt(double seconds) const {
+    const double frame = seconds * animation.fps();
+    int current = -1;
+    for (std::size_t i = 0; i < letters.size(); ++i)
+        if (letters[i].firstFrame <= frame + 1e-6)
+            current = int(i);
+    return current;
+}
+
 } // namespace hc

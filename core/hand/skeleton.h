@@ -33,6 +33,18 @@ struct JointDef {
 };
 const JointDef& jointDef(int joint);
 
+/// The joints of one digit, base to tip: CMC, MCP, IP, tip for the thumb; MCP, PIP, DIP, tip for
+/// a finger (the SPEC's <digit>_base, _mid, _end, _tip).
+struct DigitJoints {
+    JointId base, mid, end, tip;
+};
+/// The joints of a digit (thumb..pinky).
+constexpr DigitJoints digitJoints(Digit d) {
+    // JointId lists every digit's four joints consecutively from ThumbCmc on.
+    const int first = idx(JointId::ThumbCmc) + 4 * static_cast<int>(d);
+    return {JointId(first), JointId(first + 1), JointId(first + 2), JointId(first + 3)};
+}
+
 /// The paper's standard setups: the 16 movable joints only, or with the fixed ones.
 /// 24: forearm, wrist, ring/little CMC (the mobile ones), 15 digit joints, 5 tips.
 /// 26: as 24 plus the index and middle CMC joints.
@@ -43,8 +55,6 @@ enum class Handedness { Right, Left };
 /// Which finger joint the first of a digit's three bend letters drives (SPEC §2 open point).
 enum class BendOrder { BaseToTip, TipToBase };
 
-/// Joint values: degrees for rotations, millimetres for translations, indexed like PoseVector.
-using JointAngles = std::array<double, kDofCount>;
 
 /// A parameterised hand: bone lengths, neutral orientations, handedness, bend order.
 /// Units are millimetres. Frame of the neutral right hand: origin at the wrist joint,

@@ -10,6 +10,8 @@ namespace hc {
 constexpr int kDofCount = 26;
 /// A pose: signed step counts per DOF, index 0 = 'a' ... 25 = 'z'.
 using PoseVector = std::array<int, kDofCount>;
+/// Joint values: degrees for rotations, millimetres for translations, indexed like PoseVector.
+using JointAngles = std::array<double, kDofCount>;
 /// Largest absolute step count a DOF may hold (SPEC §4.1).
 constexpr int kMaxSteps = 999;
 
@@ -44,9 +46,35 @@ constexpr int dofIndex(char c) {
         return c - 'A';
     return -1;
 }
+
+// Layout questions ("which DOF bends the ring PIP?") are answered here and nowhere else.
+// Each digit takes four consecutive letters: three bends, then the sideways turn of its base.
+
+/// The five digits, thumb first.
+constexpr Digit kDigits[kDigitCount] = {Digit::Thumb, Digit::Index, Digit::Middle, Digit::Ring,
+                                        Digit::Pinky};
+/// Bend letters per digit (levels 0, 1, 2).
+constexpr int kBendLevels = 3;
+/// DOF of a digit's bend at `level` (0: the letter that comes first, e.g. 'e' for the index;
+/// which joint it drives depends on the hand's BendOrder, see kinematics.h).
+constexpr int bendDof(Digit d, int level) {
+    return static_cast<int>(d) * 4 + level;
+}
+/// DOF of the sideways turn (yaw) of a digit's base joint ('d', 'h', 'l', 'p', 't').
+constexpr int spreadDof(Digit d) {
+    return static_cast<int>(d) * 4 + 3;
+}
+/// The wrist DOFs by name.
+constexpr int kWristRollDof = 20;  ///< 'u'
+constexpr int kWristPitchDof = 21; ///< 'v'
+constexpr int kWristYawDof = 22;   ///< 'w'
+/// DOF of the wrist translation along scene axis 0 (x), 1 (y) or 2 (z): 'x', 'y', 'z'.
+constexpr int translationDof(int axis) {
+    return 23 + axis;
+}
 /// True for the DOFs measured in millimetres rather than degrees.
-inline bool isTranslation(int i) {
-    return i >= 23;
+constexpr bool isTranslation(int i) {
+    return i >= translationDof(0);
 }
 /// Lower-case name of a digit ("thumb", "index", ...; "wrist").
 std::string_view digitName(Digit d);

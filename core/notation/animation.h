@@ -4,7 +4,6 @@
 #include "dof.h"
 #include "profile.h"
 #include "result.h"
-#include "skeleton.h"
 
 #include <array>
 #include <cstddef>

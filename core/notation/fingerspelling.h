@@ -76,6 +76,10 @@ struct SpelledLetter {
 struct Spelling {
     Animation animation;
     std::vector<SpelledLetter> letters;
+
+    /// Index in `letters` of the letter being signed at `seconds` (the last one whose shape
+    /// has been reached), or -1 before the first is reached.
+    int letterAt(double seconds) const;
 };
 
 /// The shape name of a character: "A".."Z" for a letter in either case, "Zero".."Nine" for

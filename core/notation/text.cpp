@@ -1,0 +1,103 @@
+#include "text.h"
+
+#include <cstdio>
+#include <limits>
+
+namespace hc::text {
+
+int columnOf(std::string_view line, std::size_t offset) {
+    int column = 1;
+    for (std::size_t i = 0; i < offset && i < line.size(); ++i)
+        if (!isContinuationByte(static_cast<unsigned char>(line[i])) &&
+            column < std::numeric_limits<int>::max())
+            ++column;
+    return column;
+}
+
+std::size_t utf8SequenceLength(std::string_view text, std::size_t offset) {
+    const auto at = [&](std::size_t k) {
+        return offset + k < text.size() ? static_cast<unsigned char>(text[offset + k]) : 0;
+    };
+    const unsigned char lead = at(0);
+    if (offset >= text.size())
+        return 0;
+    if (lead < 0x80)
+        return 1;
+    std::size_t length = 0;
+    unsigned char lo = 0x80, hi = 0xBF; // allowed range of the second byte
+    if (lead >= 0xC2 && lead <= 0xDF) {
+        length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+        length = 3;
+        lo = lead == 0xE0 ? 0xA0 : 0x80; // no overlong forms
+        hi = lead == 0xED ? 0x9F : 0xBF; // no surrogates
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+        length = 4;
+        lo = lead == 0xF0 ? 0x90 : 0x80;
+        hi = lead == 0xF4 ? 0x8F : 0xBF; // nothing beyond U+10FFFF
+    } else {
+        return 0;
+    }
+    if (at(1) < lo || at(1) > hi)
+        return 0;
+    for (std::size_t k = 2; k < length; ++k)
+        if (!isContinuationByte(at(k)))
+            return 0;
+    return length;
+}
+
+std::size_t findInvalidUtf8(std::string_view text) {
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const std::size_t n = utf8SequenceLength(text, i);
+        if (n == 0)
+            return i;
+        i += n;
+    }
+    return std::string_view::npos;
+}
+
+std::string quoteCharacterAt(std::string_view text, std::size_t offset) {
+    const std::size_t n = utf8SequenceLength(text, offset);
+    const auto c = offset < text.size() ? static_cast<unsigned char>(text[offset]) : 0;
+    if (n == 0 || (n == 1 && (c < 0x20 || c == 0x7F))) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\x%02X", c);
+        return std::string("'") + buf + "'";
+    }
+    return "'" + std::string(text.substr(offset, n)) + "'";
+}
+
+std::string toLowerAscii(std::string_view s) {
+    std::string out(s);
+    for (char& c : out)
+        if (c >= 'A' && c <= 'Z')
+            c = char(c - 'A' + 'a');
+    return out;
+}
+
+bool equalsIgnoreCase(std::string_view a, std::string_view b) {
+    if (a.size() != b.size())
+        return false;
+    const auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; };
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (lower(a[i]) != lower(b[i]))
+            return false;
+    return true;
+}
+
+std::string formatNumber(double v, int significant) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", significant, v);
+    return buf;
+}
+
+Error relocate(Error e, int line, int columnOffset) {
+    if (line > 0)
+        e.line = line;
+    if (e.column > 0)
+        e.column += columnOffset;
+    return e;
+}
+
+} // namespace hc::text

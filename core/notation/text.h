@@ -1,0 +1,40 @@
+#pragma once
+// Small text helpers every reader shares: UTF-8 columns and validation, ASCII case folding,
+// number formatting, and moving an Error to where its text sits in a larger document.
+
+#include "result.h"
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace hc::text {
+
+/// True for a UTF-8 continuation byte (10xxxxxx).
+constexpr bool isContinuationByte(unsigned char c) {
+    return (c & 0xC0) == 0x80;
+}
+/// 1-based column of byte `offset` of `line`, counting UTF-8 characters (what an editor shows).
+int columnOf(std::string_view line, std::size_t offset);
+/// Length of the well-formed UTF-8 sequence at `offset` (1..4), or 0 for a byte that starts
+/// none (stray continuation, overlong form, surrogate, beyond U+10FFFF, truncated).
+std::size_t utf8SequenceLength(std::string_view text, std::size_t offset);
+/// Byte offset of the first ill-formed UTF-8 sequence, or npos when `text` is valid UTF-8.
+std::size_t findInvalidUtf8(std::string_view text);
+/// The character at `offset` as a message quotes it: 'x', or '\xNN' for a control character
+/// or a byte that starts no valid UTF-8 sequence.
+std::string quoteCharacterAt(std::string_view text, std::size_t offset);
+
+/// ASCII lower case (other bytes unchanged).
+std::string toLowerAscii(std::string_view s);
+/// Case-insensitive equality for ASCII letters (other bytes compare exactly).
+bool equalsIgnoreCase(std::string_view a, std::string_view b);
+
+/// A number as people write it: up to `significant` digits, no trailing zeros ("2", "0.25").
+std::string formatNumber(double v, int significant = 6);
+
+/// `e` as seen from an enclosing text: its line becomes `line` (when > 0) and its column, when
+/// known, moves right by `columnOffset` characters.
+Error relocate(Error e, int line, int columnOffset = 0);
+
+} // namespace hc::text
