@@ -14,7 +14,8 @@ void BM_ForwardKinematics(benchmark::State& state) {
     const hc::HandModel model = hc::HandModel::standard();
     hc::PoseVector pose = victory();
     for (auto _ : state) {
-        pose[20] = static_cast<int>(state.iterations() & 3); // vary the wrist a little
+        pose[hc::kWristRollDof] =
+            static_cast<int>(state.iterations() & 3); // vary the wrist a little
         hc::JointTransforms t = hc::forwardKinematics(model, pose);
         benchmark::DoNotOptimize(t);
     }

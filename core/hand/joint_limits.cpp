@@ -24,33 +24,30 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 } // namespace
 
 DofRange dofRange(int dof, BendOrder order) {
-    switch (dof) {
-    case 0:
-        return {-30, 60, "thumb CMC flexion"};
-    case 1:
-        return {-10, 60, "thumb MCP flexion"};
-    case 2:
-        return {-20, 80, "thumb IP flexion"};
-    case 3:
-        return {-30, 45, "thumb CMC abduction"};
-    case 20:
+    if (dof < 0 || dof >= kDofCount)
+        return {-kInf, kInf, "unknown"};
+    const DofInfo& info = dofInfo(dof);
+    switch (info.kind) {
+    case DofKind::WristRoll:
         return {-90, 90, "forearm supination/pronation"};
-    case 21:
+    case DofKind::WristPitch:
         return {-70, 80, "wrist flexion/extension"};
-    case 22:
+    case DofKind::WristYaw:
         return {-30, 20, "wrist radial/ulnar deviation"};
-    case 23:
-    case 24:
-    case 25:
+    case DofKind::Translation:
         return {-kInf, kInf, "wrist translation"};
-    default:
+    case DofKind::Spread:
+        return info.digit == Digit::Thumb ? DofRange{-30, 45, "thumb CMC abduction"} : kSpread;
+    case DofKind::Bend:
         break;
     }
-    const int k = (dof - 4) % 4;
-    if (k == 3)
-        return kSpread;
-    const int level = order == BendOrder::BaseToTip ? k : 2 - k;
-    return level == 0 ? kMcp : level == 1 ? kPip : kDip;
+    // Which joint a bend letter drives depends on the order; the range belongs to the joint.
+    static constexpr DofRange kThumb[kBendLevels] = {{-30, 60, "thumb CMC flexion"},
+                                                     {-10, 60, "thumb MCP flexion"},
+                                                     {-20, 80, "thumb IP flexion"}};
+    static constexpr DofRange kFinger[kBendLevels] = {kMcp, kPip, kDip};
+    const int joint = bentJointLevel(info.digit, info.level, order);
+    return info.digit == Digit::Thumb ? kThumb[joint] : kFinger[joint];
 }
 
 std::vector<LimitViolation> checkLimits(const JointAngles& angles, BendOrder order) {

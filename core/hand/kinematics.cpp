@@ -28,30 +28,18 @@ inline glm::mat4 rest(const HandModel& m, int j) {
     return t;
 }
 
-// DOF index of the finger bend letter that drives bend level `level` (0 = MCP).
-inline int fingerBend(int finger, int level, BendOrder order) {
-    const int base = 4 + 4 * finger; // e, i, m, q
-    return base + (order == BendOrder::BaseToTip ? level : 2 - level);
-}
-
 } // namespace
 
 JointId dofJoint(int dof, BendOrder order) {
-    if (dof < 4) {
-        constexpr JointId thumb[4] = {JointId::ThumbCmc, JointId::ThumbMcp, JointId::ThumbIp,
-                                      JointId::ThumbCmc};
-        return thumb[dof];
-    }
-    if (dof < 20) {
-        const int finger = (dof - 4) / 4;
-        const int k = (dof - 4) % 4;
-        const int mcp = idx(JointId::IndexMcp) + 4 * finger;
-        if (k == 3)
-            return static_cast<JointId>(mcp);
-        const int level = order == BendOrder::BaseToTip ? k : 2 - k;
-        return static_cast<JointId>(mcp + level);
-    }
-    return JointId::Wrist;
+    if (dof < 0 || dof >= kDofCount)
+        return JointId::Wrist;
+    const DofInfo& info = dofInfo(dof);
+    if (info.digit == Digit::Wrist)
+        return JointId::Wrist;
+    const DigitJoints joints = digitJoints(info.digit);
+    if (info.kind == DofKind::Spread)
+        return joints.base;
+    return joints.at(bentJointLevel(info.digit, info.level, order));
 }
 
 JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
@@ -59,35 +47,43 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
     const BendOrder order = m.bendOrder();
     // Wrist: world translation, then roll about the forearm, then pitch, then yaw - one fixed
     // order so that the pose depends on the values only.
-    const int u = 20, v = 21, wy = 22;
-    glm::mat4 root = glm::translate(glm::mat4(1), glm::vec3(a[23], a[24], a[25])) * rotY(a[u]);
+    const glm::vec3 shift(a[translationDof(0)], a[translationDof(1)], a[translationDof(2)]);
+    glm::mat4 root = glm::translate(glm::mat4(1), shift) * rotY(a[kWristRollDof]);
     w[idx(JointId::Forearm)] =
         glm::translate(root, glm::vec3(0, -m.boneLength(idx(JointId::Wrist)), 0));
-    w[idx(JointId::Wrist)] = root * rotX(a[v]) * rotZ(-a[wy]);
+    w[idx(JointId::Wrist)] = root * rotX(a[kWristPitchDof]) * rotZ(-a[kWristYawDof]);
     const glm::mat4& wrist = w[idx(JointId::Wrist)];
+
+    // Each digit's chain below its base joint: rest offset, then the bend of that joint.
+    const auto chain = [&](Digit d) {
+        const DigitJoints j = digitJoints(d);
+        for (int level = 1; level < kBendLevels; ++level) {
+            const int joint = idx(j.at(level));
+            w[joint] = w[idx(j.at(level - 1))] * rest(m, joint) *
+                       flex(m, joint, a[bendDofAtJoint(d, level, order)]);
+        }
+        w[idx(j.tip)] = w[idx(j.end)] * rest(m, idx(j.tip));
+    };
 
     // Thumb: the sideways turn is about the palm normal, before the thumb's own twisted frame.
     {
-        const int cmc = idx(JointId::ThumbCmc);
+        const int cmc = idx(digitJoints(Digit::Thumb).base);
+        const double spread = a[spreadDof(Digit::Thumb)];
         glm::mat4 t = glm::translate(glm::mat4(1), m.restOffset(cmc)) *
-                      glm::rotate(glm::mat4(1), glm::radians(float(-a[3])), m.thumbSpreadAxis()) *
-                      glm::mat4_cast(m.restRotation(cmc)) * flex(m, cmc, a[0]);
+                      glm::rotate(glm::mat4(1), glm::radians(float(-spread)), m.thumbSpreadAxis()) *
+                      glm::mat4_cast(m.restRotation(cmc)) *
+                      flex(m, cmc, a[bendDofAtJoint(Digit::Thumb, 0, order)]);
         w[cmc] = wrist * t;
-        w[cmc + 1] = w[cmc] * rest(m, cmc + 1) * flex(m, cmc + 1, a[1]);
-        w[cmc + 2] = w[cmc + 1] * rest(m, cmc + 2) * flex(m, cmc + 2, a[2]);
-        w[cmc + 3] = w[cmc + 2] * rest(m, cmc + 3);
+        chain(Digit::Thumb);
     }
 
-    for (int f = 0; f < 4; ++f) {
-        const int cmc = idx(JointId::IndexCmc) + f;
-        const int mcp = idx(JointId::IndexMcp) + 4 * f;
-        const int spread = 7 + 4 * f; // h, l, p, t
+    for (Digit f : kFingers) {
+        const int cmc = idx(fingerCmc(f));
+        const int mcp = idx(digitJoints(f).base);
         w[cmc] = wrist * rest(m, cmc);
-        w[mcp] =
-            w[cmc] * rest(m, mcp) * rotZ(-a[spread]) * flex(m, mcp, a[fingerBend(f, 0, order)]);
-        w[mcp + 1] = w[mcp] * rest(m, mcp + 1) * flex(m, mcp + 1, a[fingerBend(f, 1, order)]);
-        w[mcp + 2] = w[mcp + 1] * rest(m, mcp + 2) * flex(m, mcp + 2, a[fingerBend(f, 2, order)]);
-        w[mcp + 3] = w[mcp + 2] * rest(m, mcp + 3);
+        w[mcp] = w[cmc] * rest(m, mcp) * rotZ(-a[spreadDof(f)]) *
+                 flex(m, mcp, a[bendDofAtJoint(f, 0, order)]);
+        chain(f);
     }
 
     if (m.handedness() == Handedness::Left) {

@@ -29,44 +29,28 @@ const std::array<JointDef, kJointCount> kJoints = {{
 // Neutral geometry of the default right hand, in the wrist frame (mm).
 // Lengths follow adult means (hand length ~188 mm, breadth ~82 mm).
 struct FingerGeometry {
-    glm::vec3 cmc;     // carpometacarpal joint
-    glm::vec3 mcp;     // knuckle
-    float fanDegrees;  // neutral direction of the finger, + = radial (SPEC: slightly fanned)
-    float phalanx[3];  // proximal, middle, distal (+ pulp) lengths
-    float radius[3];   // radii of the three phalanges
-    float convergence; // obliquity of the flexion axes (deg): + lets the flexed finger drift
-                       // radially, so that curled fingertips converge toward the thumb
+    glm::vec3 cmc;    // carpometacarpal joint
+    glm::vec3 mcp;    // knuckle
+    float phalanx[3]; // proximal, middle, distal (+ pulp) lengths
+    float radius[3];  // radii of the three phalanges
 };
 
-const FingerGeometry kFingers[4] = {
-    {{12, 24, 0}, {27, 86, 0}, 5, {40, 23, 20}, {9.5f, 8.5f, 7.5f}, -5},
-    {{3, 26, 0}, {6, 90, -2}, 0, {45, 27, 21}, {10, 9, 8}, -1},
-    {{-6, 25, 0}, {-13, 83, 8}, -5, {42, 26, 21}, {9.5f, 8.5f, 7.5f}, 12},
-    {{-15, 22, 0}, {-31, 74, 0}, -10, {33, 19, 19}, {8.5f, 7.5f, 6.5f}, 20},
+const FingerGeometry kFingerGeometry[4] = {
+    {{12, 24, 0}, {27, 86, 0}, {40, 23, 20}, {9.5f, 8.5f, 7.5f}},
+    {{3, 26, 0}, {6, 90, -2}, {45, 27, 21}, {10, 9, 8}},
+    {{-6, 25, 0}, {-13, 83, 8}, {42, 26, 21}, {9.5f, 8.5f, 7.5f}},
+    {{-15, 22, 0}, {-31, 74, 0}, {33, 19, 19}, {8.5f, 7.5f, 6.5f}},
 };
 
-// Thumb (tuned against the paper's codes, docs/handmodel.md): the CMC sits at the base of the
-// thenar eminence; the metacarpal points kThumbAbduction degrees from +y toward +x and
-// kThumbElevation out of the palm toward +z (a relaxed thumb is never quite in the palm plane,
-// and this is what lets 'a' bring it in front of the fingers). kThumbTwist turns the CMC
-// flexion axis ('a') about the metacarpal so that +a sweeps the thumb ulnarly and in front of
-// the palm (opposition); kThumbDistalTwist/kThumbIpTwist pronate the MCP/IP axes ('b', 'c')
-// so the pad curls toward the fingertips rather than straight at the palm.
+// Thumb (tuned against the paper's codes, docs/handmodel.md; the angles are HandParameters):
+// the CMC sits at the base of the thenar eminence; the metacarpal points thumbAbduction
+// degrees from +y toward +x and thumbElevation out of the palm toward +z (a relaxed thumb is
+// never quite in the palm plane, and this is what lets 'a' bring it in front of the fingers).
+// thumbTwist turns the CMC flexion axis ('a') about the metacarpal so that +a sweeps the thumb
+// ulnarly and in front of the palm (opposition); thumbDistalTwist/thumbIpTwist pronate the
+// MCP/IP axes ('b', 'c') so the pad curls toward the fingertips rather than straight at the
+// palm.
 constexpr glm::vec3 kThumbCmc{32, 11, 1};
-constexpr float kThumbAbduction = 42;
-constexpr float kThumbElevation = 17;
-constexpr float kThumbTwist = -57;
-constexpr float kThumbDistalTwist = -57;
-// Further twist of the IP flexion axis relative to the MCP axis.
-constexpr float kThumbIpTwist = 33;
-// Obliquity of the thumb's MCP and IP flexion axes (as FingerGeometry::convergence).
-constexpr float kThumbMcpObliquity = 25;
-constexpr float kThumbIpObliquity = 1;
-// Axis of the sideways turn 'd': tilted from the palm normal by kThumbSpreadTilt toward the
-// palm-plane direction at kThumbSpreadAzimuth (degrees from +x toward +y).
-constexpr float kThumbSpreadTilt = 28;
-constexpr float kThumbSpreadAzimuth = 103;
-constexpr float kThumbLength[3] = {44, 30, 25};
 constexpr float kThumbRadius[3] = {12.5f, 11, 10};
 constexpr float kForearmLength = 60;
 
@@ -105,7 +89,12 @@ std::vector<int> rigJoints(RigSetup setup) {
 }
 
 HandModel HandModel::standard() {
+    return fromParameters(HandParameters{});
+}
+
+HandModel HandModel::fromParameters(const HandParameters& p) {
     HandModel m;
+    m.m_bendOrder = p.bendOrder;
     auto set = [&m](int j, glm::vec3 dir, float len, glm::quat rot, float radius) {
         m.m_direction[j] = glm::normalize(dir);
         m.m_length[j] = len;
@@ -119,38 +108,43 @@ HandModel HandModel::standard() {
     set(idx(JointId::Wrist), up, kForearmLength, id, 28);
 
     for (int f = 0; f < 4; ++f) {
-        const FingerGeometry& g = kFingers[f];
-        const int cmc = idx(JointId::IndexCmc) + f;
-        const int mcp = idx(JointId::IndexMcp) + 4 * f;
+        const FingerGeometry& g = kFingerGeometry[f];
+        const DigitJoints joints = digitJoints(kFingers[f]);
+        const int cmc = idx(fingerCmc(kFingers[f]));
+        const int mcp = idx(joints.base);
         // The CMC frame points along the metacarpal; the MCP frame along the neutral finger.
         const glm::quat metacarpal = frameAlong(g.mcp - g.cmc, glm::vec3(0, 0, 1));
         set(cmc, g.cmc, glm::length(g.cmc), metacarpal, g.radius[0]);
-        const float fan = glm::radians(g.fanDegrees);
+        const float fan = glm::radians(p.fan[f]);
         const glm::quat finger = frameAlong(glm::vec3(std::sin(fan), std::cos(fan), 0), {0, 0, 1});
         set(mcp, up, glm::length(g.mcp - g.cmc), glm::inverse(metacarpal) * finger, g.radius[0]);
         // The bone ending at PIP is the proximal phalanx, and so on.
-        for (int k = 0; k < 3; ++k) {
-            set(mcp + 1 + k, up, g.phalanx[k], id, g.radius[k]);
-            m.m_flexAxis[mcp + k] = obliqueAxis(g.convergence);
+        for (int level = 0; level < kBendLevels; ++level) {
+            set(idx(joints.at(level + 1)), up, g.phalanx[level], id, g.radius[level]);
+            m.m_flexAxis[idx(joints.at(level))] = obliqueAxis(p.convergence[f]);
         }
     }
 
-    const float ab = glm::radians(kThumbAbduction);
-    const float el = glm::radians(kThumbElevation);
+    const DigitJoints thumbJoints = digitJoints(Digit::Thumb);
+    const int cmc = idx(thumbJoints.base);
+    const int mcp = idx(thumbJoints.mid);
+    const int ip = idx(thumbJoints.end);
+    const float ab = glm::radians(p.thumbAbduction);
+    const float el = glm::radians(p.thumbElevation);
     const glm::vec3 thumbDir(std::sin(ab) * std::cos(el), std::cos(ab) * std::cos(el),
                              std::sin(el));
     const glm::quat thumb = frameAlong(thumbDir, {0, 0, 1}) *
-                            glm::angleAxis(glm::radians(kThumbTwist), glm::vec3(0, 1, 0));
-    set(idx(JointId::ThumbCmc), kThumbCmc, glm::length(kThumbCmc), thumb, kThumbRadius[0]);
-    set(idx(JointId::ThumbMcp), up, kThumbLength[0],
-        glm::angleAxis(glm::radians(kThumbDistalTwist), glm::vec3(0, 1, 0)), kThumbRadius[0]);
-    set(idx(JointId::ThumbIp), up, kThumbLength[1],
-        glm::angleAxis(glm::radians(kThumbIpTwist), glm::vec3(0, 1, 0)), kThumbRadius[1]);
-    set(idx(JointId::ThumbTip), up, kThumbLength[2], id, kThumbRadius[2]);
-    m.m_flexAxis[idx(JointId::ThumbMcp)] = obliqueAxis(kThumbMcpObliquity);
-    m.m_flexAxis[idx(JointId::ThumbIp)] = obliqueAxis(kThumbIpObliquity);
-    const float tilt = glm::radians(kThumbSpreadTilt);
-    const float azimuth = glm::radians(kThumbSpreadAzimuth);
+                            glm::angleAxis(glm::radians(p.thumbTwist), glm::vec3(0, 1, 0));
+    set(cmc, kThumbCmc, glm::length(kThumbCmc), thumb, kThumbRadius[0]);
+    set(mcp, up, p.thumbLength[0],
+        glm::angleAxis(glm::radians(p.thumbDistalTwist), glm::vec3(0, 1, 0)), kThumbRadius[0]);
+    set(ip, up, p.thumbLength[1], glm::angleAxis(glm::radians(p.thumbIpTwist), glm::vec3(0, 1, 0)),
+        kThumbRadius[1]);
+    set(idx(thumbJoints.tip), up, p.thumbLength[2], id, kThumbRadius[2]);
+    m.m_flexAxis[mcp] = obliqueAxis(p.thumbMcpObliquity);
+    m.m_flexAxis[ip] = obliqueAxis(p.thumbIpObliquity);
+    const float tilt = glm::radians(p.thumbSpreadTilt);
+    const float azimuth = glm::radians(p.thumbSpreadAzimuth);
     m.m_thumbSpreadAxis = glm::vec3(std::sin(tilt) * std::cos(azimuth),
                                     std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
     return m;

@@ -37,16 +37,26 @@ const JointDef& jointDef(int joint);
 /// a finger (the SPEC's <digit>_base, _mid, _end, _tip).
 struct DigitJoints {
     JointId base, mid, end, tip;
+
+    /// The joint at `level`: 0 base, 1 mid, 2 end, 3 tip.
+    constexpr JointId at(int level) const {
+        return level <= 0 ? base : level == 1 ? mid : level == 2 ? end : tip;
+    }
 };
 /// The joints of a digit (thumb..pinky).
 constexpr DigitJoints digitJoints(Digit d) {
-    // JointId lists every digit's four joints consecutively from ThumbCmc on.
+    // JointId lists every digit's four joints consecutively from ThumbCmc on; this is the one
+    // place that relies on it.
     const int first = idx(JointId::ThumbCmc) + 4 * static_cast<int>(d);
     return {JointId(first), JointId(first + 1), JointId(first + 2), JointId(first + 3)};
 }
+/// The fixed carpometacarpal joint a finger's MCP hangs from (index..pinky only).
+constexpr JointId fingerCmc(Digit finger) {
+    return JointId(idx(JointId::IndexCmc) + static_cast<int>(finger) - 1);
+}
 
 /// The paper's standard setups: the 16 movable joints only, or with the fixed ones.
-/// 24: forearm, wrist, ring/little CMC (the mobile ones), 15 digit joints, 5 tips.
+/// 24: forearm, wrist, ring/pinky CMC (the mobile ones), 15 digit joints, 5 tips.
 /// 26: as 24 plus the index and middle CMC joints.
 enum class RigSetup { Joints16, Joints24, Joints26 };
 std::vector<int> rigJoints(RigSetup setup);
@@ -55,6 +65,40 @@ enum class Handedness { Right, Left };
 /// Which finger joint the first of a digit's three bend letters drives (SPEC §2 open point).
 enum class BendOrder { BaseToTip, TipToBase };
 
+/// The joint level (0 base, 1 mid, 2 end) that bend letter `level` of digit `d` drives. The
+/// thumb's letters always go base to tip (a CMC, b MCP, c IP); a finger's follow `order`.
+/// The mapping is its own inverse, so it also gives the letter level that bends a joint level.
+constexpr int bentJointLevel(Digit d, int level, BendOrder order) {
+    return isFinger(d) && order == BendOrder::TipToBase ? kBendLevels - 1 - level : level;
+}
+/// The DOF that bends joint level `jointLevel` (0 base, 1 mid, 2 end) of digit `d`.
+constexpr int bendDofAtJoint(Digit d, int jointLevel, BendOrder order) {
+    return bendDof(d, bentJointLevel(d, jointLevel, order));
+}
+
+
+/// The tunable neutral geometry of the default hand (docs/handmodel.md, tools/tune/): the
+/// finger fan and flexion-axis obliquity, the thumb's neutral direction and axes. Angles in
+/// degrees; defaults are the tuned values of HandModel::standard().
+struct HandParameters {
+    /// Neutral direction of each finger (index..pinky), + = radial (the slight fan of SPEC §2).
+    std::array<float, 4> fan{5, 0, -5, -10};
+    /// Obliquity of each finger's flexion axes: + lets the flexed finger drift radially, so
+    /// that curled fingertips converge toward the thumb's base.
+    std::array<float, 4> convergence{-5, -1, 12, 20};
+    float thumbAbduction = 42;      ///< metacarpal from +y toward +x
+    float thumbElevation = 17;      ///< metacarpal out of the palm plane toward +z
+    float thumbTwist = -57;         ///< CMC flexion axis ('a') turned about the metacarpal
+    float thumbDistalTwist = -57;   ///< MCP axis ('b') pronation relative to the CMC frame
+    float thumbIpTwist = 33;        ///< IP axis ('c') twist relative to the MCP axis
+    float thumbMcpObliquity = 25;   ///< MCP flexion-axis obliquity (as `convergence`)
+    float thumbIpObliquity = 1;     ///< IP flexion-axis obliquity
+    float thumbSpreadTilt = 28;     ///< 'd' axis tilt from the palm normal ...
+    float thumbSpreadAzimuth = 103; ///< ... toward this palm-plane direction (from +x to +y)
+    /// Thumb metacarpal, proximal and distal (with pulp) lengths, mm.
+    std::array<float, 3> thumbLength{44, 30, 25};
+    BendOrder bendOrder = BendOrder::TipToBase;
+};
 
 /// A parameterised hand: bone lengths, neutral orientations, handedness, bend order.
 /// Units are millimetres. Frame of the neutral right hand: origin at the wrist joint,
@@ -63,6 +107,8 @@ class HandModel {
 public:
     /// The default adult hand (anthropometric mean lengths), right-handed.
     static HandModel standard();
+    /// The default adult hand with other neutral geometry (for tuning, docs/handmodel.md).
+    static HandModel fromParameters(const HandParameters& p);
 
     /// Length of the bone that ends at `joint` (from its parent), in mm.
     float boneLength(int joint) const { return m_length[static_cast<std::size_t>(joint)]; }

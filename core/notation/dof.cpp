@@ -20,10 +20,10 @@ constexpr std::array<DofInfo, kDofCount> kTable = {{
     {'n', Digit::Ring, DofKind::Bend, 1, 10, "ring PIP bend"},
     {'o', Digit::Ring, DofKind::Bend, 2, 10, "ring DIP bend"},
     {'p', Digit::Ring, DofKind::Spread, 0, 5, "ring MCP sideways"},
-    {'q', Digit::Pinky, DofKind::Bend, 0, 10, "little MCP bend"},
-    {'r', Digit::Pinky, DofKind::Bend, 1, 10, "little PIP bend"},
-    {'s', Digit::Pinky, DofKind::Bend, 2, 10, "little DIP bend"},
-    {'t', Digit::Pinky, DofKind::Spread, 0, 5, "little MCP sideways"},
+    {'q', Digit::Pinky, DofKind::Bend, 0, 10, "pinky MCP bend"},
+    {'r', Digit::Pinky, DofKind::Bend, 1, 10, "pinky PIP bend"},
+    {'s', Digit::Pinky, DofKind::Bend, 2, 10, "pinky DIP bend"},
+    {'t', Digit::Pinky, DofKind::Spread, 0, 5, "pinky MCP sideways"},
     {'u', Digit::Wrist, DofKind::WristRoll, 0, 20, "wrist roll"},
     {'v', Digit::Wrist, DofKind::WristPitch, 0, 20, "wrist pitch"},
     {'w', Digit::Wrist, DofKind::WristYaw, 0, 20, "wrist yaw"},
@@ -31,6 +31,29 @@ constexpr std::array<DofInfo, kDofCount> kTable = {{
     {'y', Digit::Wrist, DofKind::Translation, 1, 10, "wrist y translation"},
     {'z', Digit::Wrist, DofKind::Translation, 2, 10, "wrist z translation"},
 }};
+
+// The layout functions of dof.h and the table must agree.
+constexpr bool layoutMatchesTable() {
+    for (Digit d : kDigits) {
+        for (int level = 0; level < kBendLevels; ++level) {
+            const DofInfo& e = kTable[static_cast<std::size_t>(bendDof(d, level))];
+            if (e.digit != d || e.kind != DofKind::Bend || e.level != level)
+                return false;
+        }
+        const DofInfo& s = kTable[static_cast<std::size_t>(spreadDof(d))];
+        if (s.digit != d || s.kind != DofKind::Spread)
+            return false;
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+        const DofInfo& t = kTable[static_cast<std::size_t>(translationDof(axis))];
+        if (t.kind != DofKind::Translation || t.level != axis)
+            return false;
+    }
+    return kTable[kWristRollDof].kind == DofKind::WristRoll &&
+           kTable[kWristPitchDof].kind == DofKind::WristPitch &&
+           kTable[kWristYawDof].kind == DofKind::WristYaw;
+}
+static_assert(layoutMatchesTable(), "dof.h layout functions disagree with the binding table");
 
 } // namespace
 

@@ -53,6 +53,13 @@ constexpr int dofIndex(char c) {
 /// The five digits, thumb first.
 constexpr Digit kDigits[kDigitCount] = {Digit::Thumb, Digit::Index, Digit::Middle, Digit::Ring,
                                         Digit::Pinky};
+/// The four fingers, index first (the digits whose base joint is an MCP).
+constexpr Digit kFingers[kDigitCount - 1] = {Digit::Index, Digit::Middle, Digit::Ring,
+                                             Digit::Pinky};
+/// True for index..pinky (not the thumb, not the wrist).
+constexpr bool isFinger(Digit d) {
+    return d != Digit::Thumb && d != Digit::Wrist;
+}
 /// Bend letters per digit (levels 0, 1, 2).
 constexpr int kBendLevels = 3;
 /// DOF of a digit's bend at `level` (0: the letter that comes first, e.g. 'e' for the index;

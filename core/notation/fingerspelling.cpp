@@ -8,9 +8,9 @@
 namespace hc {
 namespace {
 
-constexpr int kU = dofIndex('u'); // wrist roll
-constexpr int kX = dofIndex('x'); // wrist translations
-constexpr int kY = dofIndex('y');
+constexpr int kU = kWristRollDof;
+constexpr int kX = translationDof(0);
+constexpr int kY = translationDof(1);
 
 constexpr std::array<std::string_view, 10> kDigitNames = {"Zero", "One", "Two",   "Three", "Four",
                                                           "Five", "Six", "Seven", "Eight", "Nine"};
@@ -144,8 +144,8 @@ std::optional<Animation> synthesizedMotion(std::string_view name, const PoseVect
     };
     std::vector<Offset> path;
     if (equalsIgnoringCase(name, "J"))
-        // Drop, then hook toward the thumb side while the palm rolls over: the little
-        // finger, held out from the roll axis, draws the J's curve.
+        // Drop, then hook toward the thumb side while the palm rolls over: the pinky,
+        // held out from the roll axis, draws the J's curve.
         path = {{0, 2, 0}, {0, -2, 1}, {2, -1, 3}};
     else if (equalsIgnoringCase(name, "Z"))
         // Centred on the pose: top stroke, diagonal back, bottom stroke.

@@ -87,7 +87,7 @@ struct Spelling {
 std::optional<std::string> letterName(char c);
 
 /// The core's stand-in motion of J or Z from a static start pose (J: I hand whose wrist drops,
-/// then rolls and moves to the thumb side so the little finger hooks; Z: index hand whose wrist
+/// then rolls and moves to the thumb side so the pinky hooks; Z: index hand whose wrist
 /// translates in x/y along the three strokes of a Z); nullopt for any other name or when the
 /// motion would leave the step range.
 std::optional<Animation> synthesizedMotion(std::string_view name, const PoseVector& start);

@@ -403,11 +403,11 @@ TEST(Compact, ParsesBackToTheSameVector) {
 
 TEST(Compact, WritesNegativesUpperCaseAndOmitsOnesAndZeros) {
     PoseVector v{};
-    v[0] = 1;
-    v[1] = -1;
-    v[2] = 12;
-    v[3] = -999;
-    v[25] = 2;
+    v[dofIndex('a')] = 1;
+    v[dofIndex('b')] = -1;
+    v[dofIndex('c')] = 12;
+    v[dofIndex('d')] = -999;
+    v[dofIndex('z')] = 2;
     EXPECT_EQ(compact(v), "aBc12D999z2");
 }
 

@@ -93,17 +93,17 @@ constexpr float kTouch = 20.0f;
 // A thumb pad resting on a finger: pulp radius ~10 mm plus finger radius ~9 mm plus slack.
 constexpr float kRestsOn = 27.0f;
 
-void expectExtended(const Hand& h, std::initializer_list<int> digits) {
+void expectExtended(const Hand& h, std::initializer_list<Digit> digits) {
     expectStraighterThan(h, digits, kExtended);
 }
-void expectCurled(const Hand& h, std::initializer_list<int> digits) {
+void expectCurled(const Hand& h, std::initializer_list<Digit> digits) {
     expectMoreCurledThan(h, digits, kCurled);
 }
 // The most forward (palm-side) point of the curled fingers' middle joints.
-float frontOfFist(const Hand& h, std::initializer_list<int> digits) {
+float frontOfFist(const Hand& h, std::initializer_list<Digit> digits) {
     float z = -1e9f;
-    for (int d : digits)
-        z = std::max(z, h.at(baseJoint(d) + 1).z);
+    for (Digit d : digits)
+        z = std::max(z, h.at(digitJoints(d).mid).z);
     return z;
 }
 
@@ -114,7 +114,7 @@ TEST(FingerspellingSeed, HoldsAllTwentySixLetters) {
 
 TEST(LetterShape, AIsAFistWithTheThumbUpAgainstTheIndex) {
     const Hand h("A");
-    expectCurled(h, {Index, Middle, Ring, Little});
+    expectCurled(h, {Index, Middle, Ring, Pinky});
     expectExtended(h, {Thumb});
     const glm::vec3 t = h.tip(Thumb);
     EXPECT_GT(t.x, h.base(Index).x);                // on the thumb side of the fist, not across it
@@ -125,11 +125,12 @@ TEST(LetterShape, AIsAFistWithTheThumbUpAgainstTheIndex) {
 
 TEST(LetterShape, BHasStraightClosedFingersAndTheThumbAcrossThePalm) {
     const Hand h("B");
-    expectExtended(h, {Index, Middle, Ring, Little});
-    for (int d : {Index, Middle, Ring}) {
-        EXPECT_LT(h.angleBetween(d, d + 1), 8.0f) << d; // parallel or converging:
+    expectExtended(h, {Index, Middle, Ring, Pinky});
+    for (Digit d : {Index, Middle, Ring}) {
+        EXPECT_LT(h.angleBetween(d, nextFinger(d)), 8.0f) << d; // parallel or converging:
         // the fingertips no farther apart sideways than the knuckles (~20 mm, finger width)
-        EXPECT_LE(std::abs(h.tip(d).x - h.tip(d + 1).x), std::abs(h.base(d).x - h.base(d + 1).x))
+        EXPECT_LE(std::abs(h.tip(d).x - h.tip(nextFinger(d)).x),
+                  std::abs(h.base(d).x - h.base(nextFinger(d)).x))
             << d;
     }
     const glm::vec3 t = h.tip(Thumb);
@@ -140,7 +141,7 @@ TEST(LetterShape, BHasStraightClosedFingersAndTheThumbAcrossThePalm) {
 
 TEST(LetterShape, CCurvesFingersAndThumbWithAGapAndFacesSideways) {
     const Hand h("C");
-    for (int d : {Index, Middle, Ring, Little}) {
+    for (Digit d : {Index, Middle, Ring, Pinky}) {
         EXPECT_LT(h.straightness(d), kExtended) << d; // curved ...
         EXPECT_GT(h.straightness(d), kCurled) << d;   // ... but not a fist
         EXPECT_GT(h.tip(d).z, 40.0f) << d;            // curving out over the palm
@@ -157,17 +158,17 @@ TEST(LetterShape, DRaisesTheIndexAndClosesTheOtherFingertipsOnTheThumb) {
     expectExtended(h, {Index});
     EXPECT_LT(h.tipDistance(Thumb, Middle), kTouch);
     EXPECT_LT(h.tipDistance(Thumb, Ring), kTouch + 5.0f);
-    EXPECT_LT(h.straightness(Little), kExtended);
-    EXPECT_LT(h.tipDistance(Thumb, Little), 45.0f); // the little finger follows, a step behind
+    EXPECT_LT(h.straightness(Pinky), kExtended);
+    EXPECT_LT(h.tipDistance(Thumb, Pinky), 45.0f); // the pinky follows, a step behind
 }
 
 TEST(LetterShape, EBendsTheFingertipsDownOntoTheTuckedThumb) {
     const Hand h("E");
-    expectCurled(h, {Index, Middle, Ring, Little});
+    expectCurled(h, {Index, Middle, Ring, Pinky});
     const glm::vec3 t = h.tip(Thumb);
     EXPECT_LT(t.x, h.base(Index).x); // across the palm
     EXPECT_GT(t.z, 10.0f);
-    for (int d : {Index, Middle, Ring}) {
+    for (Digit d : {Index, Middle, Ring}) {
         EXPECT_GT(h.tip(d).y, t.y) << d;         // fingertips above the thumb ...
         EXPECT_LT(h.tip(d).y - t.y, 25.0f) << d; // ... resting on it
     }
@@ -176,14 +177,14 @@ TEST(LetterShape, EBendsTheFingertipsDownOntoTheTuckedThumb) {
 TEST(LetterShape, FTouchesThumbAndIndexAndSpreadsTheOthers) {
     const Hand h("F");
     EXPECT_LT(h.tipDistance(Thumb, Index), kTouch);
-    expectExtended(h, {Middle, Ring, Little});
-    EXPECT_GT(h.angleBetween(Middle, Little), 20.0f); // spread, not together
+    expectExtended(h, {Middle, Ring, Pinky});
+    EXPECT_GT(h.angleBetween(Middle, Pinky), 20.0f); // spread, not together
 }
 
 TEST(LetterShape, GPointsIndexAndThumbSidewaysInParallel) {
     const Hand h("G");
     expectExtended(h, {Index, Thumb});
-    expectCurled(h, {Middle, Ring, Little});
+    expectCurled(h, {Middle, Ring, Pinky});
     EXPECT_LT(h.angleBetween(Thumb, Index), 30.0f);
     // Sideways: nearly horizontal in the world (the forearm stays upright, the wrist bends).
     EXPECT_LT(std::abs(h.worldDirection(Index).y), 0.3f);
@@ -193,16 +194,16 @@ TEST(LetterShape, GPointsIndexAndThumbSidewaysInParallel) {
 TEST(LetterShape, HPointsIndexAndMiddleSidewaysTogether) {
     const Hand h("H");
     expectExtended(h, {Index, Middle});
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     EXPECT_LT(h.angleBetween(Index, Middle), 8.0f);
     EXPECT_LT(h.tipDistance(Index, Middle), 30.0f);
     EXPECT_LT(std::abs(h.worldDirection(Index).y), 0.3f);
     EXPECT_LT(std::abs(h.worldDirection(Middle).y), 0.3f);
 }
 
-TEST(LetterShape, IRaisesOnlyTheLittleFinger) {
+TEST(LetterShape, IRaisesOnlyThePinky) {
     const Hand h("I");
-    expectExtended(h, {Little});
+    expectExtended(h, {Pinky});
     expectCurled(h, {Index, Middle, Ring});
     EXPECT_GT(h.tip(Thumb).z, frontOfFist(h, {Index, Middle})); // thumb across the front
 }
@@ -212,10 +213,10 @@ TEST(LetterShape, JIsTheIHandTurningAndMovingDown) {
     ASSERT_GE(keys.size(), 4u);
     for (const PoseVector& k : keys) { // the I shape is held throughout
         const Hand h(k);
-        expectExtended(h, {Little});
+        expectExtended(h, {Pinky});
         expectCurled(h, {Index, Middle, Ring});
     }
-    // The wrist rolls and moves: the little fingertip travels down and round.
+    // The wrist rolls and moves: the pinky tip travels down and round.
     EXPECT_NE(keys.front()[dofIndex('u')], keys.back()[dofIndex('u')]);
     EXPECT_LT(keys.back()[dofIndex('y')], keys.front()[dofIndex('y')]);
     EXPECT_NE(keys.back()[dofIndex('x')], keys.front()[dofIndex('x')]);
@@ -224,7 +225,7 @@ TEST(LetterShape, JIsTheIHandTurningAndMovingDown) {
 TEST(LetterShape, KRaisesTheIndexAnglesTheMiddleAndPutsTheThumbBetween) {
     const Hand h("K");
     expectExtended(h, {Index, Middle});
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     EXPECT_GT(h.knuckleBend(Middle), 35.0f); // the middle finger angled forward
     EXPECT_LT(h.knuckleBend(Index), 10.0f);  // the index straight up
     EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
@@ -236,7 +237,7 @@ TEST(LetterShape, KRaisesTheIndexAnglesTheMiddleAndPutsTheThumbBetween) {
 TEST(LetterShape, LHasTheIndexUpAndTheThumbOutAtARightAngle) {
     const Hand h("L");
     expectExtended(h, {Index, Thumb});
-    expectCurled(h, {Middle, Ring, Little});
+    expectCurled(h, {Middle, Ring, Pinky});
     EXPECT_GT(h.angleBetween(Thumb, Index), 70.0f);
     EXPECT_LT(h.angleBetween(Thumb, Index), 100.0f);
     EXPECT_LT(std::abs(h.direction(Thumb).z), 0.4f); // out to the side, in the palm plane
@@ -244,21 +245,21 @@ TEST(LetterShape, LHasTheIndexUpAndTheThumbOutAtARightAngle) {
 
 TEST(LetterShape, MFoldsThreeFingersOverTheThumb) {
     const Hand h("M");
-    expectCurled(h, {Little});
+    expectCurled(h, {Pinky});
     const glm::vec3 t = h.tip(Thumb);
-    for (int d : {Index, Middle, Ring}) {
+    for (Digit d : {Index, Middle, Ring}) {
         EXPECT_GT(h.knuckleBend(d), 60.0f) << d; // folded forward at the knuckle
         EXPECT_GT(h.tip(d).z, t.z + 15.0f) << d; // the thumb lies under the fingers
-        EXPECT_GT(h.at(baseJoint(d) + 1).z, t.z + 10.0f) << d;
+        EXPECT_GT(h.at(digitJoints(d).mid).z, t.z + 10.0f) << d;
     }
-    EXPECT_LT(t.x, h.base(Middle).x); // tip reaching to the ring/little side
+    EXPECT_LT(t.x, h.base(Middle).x); // tip reaching to the ring/pinky side
 }
 
 TEST(LetterShape, NFoldsTwoFingersOverTheThumb) {
     const Hand h("N");
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     const glm::vec3 t = h.tip(Thumb);
-    for (int d : {Index, Middle}) {
+    for (Digit d : {Index, Middle}) {
         EXPECT_GT(h.knuckleBend(d), 60.0f) << d;
         EXPECT_GT(h.tip(d).z, t.z + 15.0f) << d;
     }
@@ -268,11 +269,11 @@ TEST(LetterShape, NFoldsTwoFingersOverTheThumb) {
 
 TEST(LetterShape, OClosesEveryFingertipOnTheThumbTip) {
     const Hand h("O");
-    for (int d : {Index, Middle})
+    for (Digit d : {Index, Middle})
         EXPECT_LT(h.tipDistance(Thumb, d), kTouch) << d;
     EXPECT_LT(h.tipDistance(Thumb, Ring), kTouch + 5.0f);
-    EXPECT_LT(h.tipDistance(Thumb, Little), 35.0f); // the little finger is shorter and lags
-    for (int d : {Index, Middle, Ring, Little}) {
+    EXPECT_LT(h.tipDistance(Thumb, Pinky), 35.0f); // the pinky is shorter and lags
+    for (Digit d : {Index, Middle, Ring, Pinky}) {
         EXPECT_LT(h.straightness(d), kExtended) << d; // round, not a pinch of straight fingers
         EXPECT_GT(h.straightness(d), 0.5f) << d;      // nor a fist
     }
@@ -282,7 +283,7 @@ TEST(LetterShape, OClosesEveryFingertipOnTheThumbTip) {
 TEST(LetterShape, PIsTheKPointingDown) {
     const Hand h("P");
     expectExtended(h, {Index, Middle});
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
     EXPECT_LT(h.worldDirection(Index).y, 0.3f);   // index forward, no longer up
     EXPECT_LT(h.worldDirection(Middle).y, -0.4f); // middle finger down
@@ -291,7 +292,7 @@ TEST(LetterShape, PIsTheKPointingDown) {
 TEST(LetterShape, QIsTheGPointingDown) {
     const Hand h("Q");
     expectExtended(h, {Index, Thumb});
-    expectCurled(h, {Middle, Ring, Little});
+    expectCurled(h, {Middle, Ring, Pinky});
     EXPECT_LT(h.angleBetween(Thumb, Index), 30.0f);
     EXPECT_LT(h.worldDirection(Index).y, -0.5f);
     EXPECT_LT(h.worldDirection(Thumb).y, -0.3f);
@@ -300,7 +301,7 @@ TEST(LetterShape, QIsTheGPointingDown) {
 TEST(LetterShape, RCrossesTheIndexInFrontOfTheMiddle) {
     const Hand h("R");
     expectExtended(h, {Index, Middle});
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     // The index starts on the thumb side of the middle finger and ends on its far side.
     EXPECT_GT(h.base(Index).x, h.base(Middle).x);
     EXPECT_LT(h.tip(Index).x, h.tip(Middle).x - 10.0f);
@@ -309,7 +310,7 @@ TEST(LetterShape, RCrossesTheIndexInFrontOfTheMiddle) {
 
 TEST(LetterShape, SIsAFistWithTheThumbAcrossTheFingers) {
     const Hand h("S");
-    expectCurled(h, {Index, Middle, Ring, Little});
+    expectCurled(h, {Index, Middle, Ring, Pinky});
     const glm::vec3 t = h.tip(Thumb);
     EXPECT_GT(t.z, frontOfFist(h, {Index, Middle})); // in front of the curled fingers
     EXPECT_LT(t.x, h.base(Index).x);                 // across them, not beside them (A)
@@ -318,7 +319,7 @@ TEST(LetterShape, SIsAFistWithTheThumbAcrossTheFingers) {
 
 TEST(LetterShape, TPutsTheThumbTipUnderTheIndexBesideTheMiddle) {
     const Hand h("T");
-    expectCurled(h, {Middle, Ring, Little});
+    expectCurled(h, {Middle, Ring, Pinky});
     // The index folds over the thumb: bent hard at the knuckle, less tightly than a fist.
     EXPECT_GT(h.knuckleBend(Index), 60.0f);
     EXPECT_LT(h.straightness(Index), 0.8f);
@@ -334,7 +335,7 @@ TEST(LetterShape, TPutsTheThumbTipUnderTheIndexBesideTheMiddle) {
 TEST(LetterShape, UHoldsIndexAndMiddleUpTogether) {
     const Hand h("U");
     expectExtended(h, {Index, Middle});
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     EXPECT_LT(h.angleBetween(Index, Middle), 8.0f);
     EXPECT_LT(h.tipDistance(Index, Middle), 24.0f);
     EXPECT_LT(h.thumbTipToFinger(Ring), kRestsOn);
@@ -343,23 +344,23 @@ TEST(LetterShape, UHoldsIndexAndMiddleUpTogether) {
 TEST(LetterShape, VSpreadsIndexAndMiddle) {
     const Hand h("V");
     expectExtended(h, {Index, Middle});
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     EXPECT_GT(h.angleBetween(Index, Middle), 18.0f);
     EXPECT_GT(h.tipDistance(Index, Middle), 45.0f);
 }
 
-TEST(LetterShape, WSpreadsThreeFingersAndHoldsTheLittleWithTheThumb) {
+TEST(LetterShape, WSpreadsThreeFingersAndHoldsThePinkyWithTheThumb) {
     const Hand h("W");
     expectExtended(h, {Index, Middle, Ring});
-    EXPECT_LT(h.straightness(Little), 0.75f);
-    EXPECT_LT(h.tipDistance(Thumb, Little), kTouch);
+    EXPECT_LT(h.straightness(Pinky), 0.75f);
+    EXPECT_LT(h.tipDistance(Thumb, Pinky), kTouch);
     EXPECT_GT(h.angleBetween(Index, Middle), 8.0f);
     EXPECT_GT(h.angleBetween(Middle, Ring), 8.0f);
 }
 
 TEST(LetterShape, XHooksTheIndex) {
     const Hand h("X");
-    expectCurled(h, {Middle, Ring, Little});
+    expectCurled(h, {Middle, Ring, Pinky});
     // Hooked (about 140° over the two finger joints) but not folded into the fist, which
     // measures 0.38-0.47.
     EXPECT_LT(h.straightness(Index), 0.85f);
@@ -368,11 +369,11 @@ TEST(LetterShape, XHooksTheIndex) {
     EXPECT_GT(h.tip(Index).y, h.tip(Middle).y + 30.0f); // raised above the fist
 }
 
-TEST(LetterShape, YStretchesThumbAndLittleFinger) {
+TEST(LetterShape, YStretchesThumbAndPinky) {
     const Hand h("Y");
-    expectExtended(h, {Thumb, Little});
+    expectExtended(h, {Thumb, Pinky});
     expectCurled(h, {Index, Middle, Ring});
-    EXPECT_GT(h.angleBetween(Thumb, Little), 90.0f); // pointing apart
+    EXPECT_GT(h.angleBetween(Thumb, Pinky), 90.0f); // pointing apart
 }
 
 TEST(LetterShape, ZIsTheIndexHandMovingAcrossAndDown) {
@@ -381,7 +382,7 @@ TEST(LetterShape, ZIsTheIndexHandMovingAcrossAndDown) {
     for (const PoseVector& k : keys) {
         const Hand h(k);
         expectExtended(h, {Index});
-        expectCurled(h, {Middle, Ring, Little});
+        expectCurled(h, {Middle, Ring, Pinky});
     }
     const int x = dofIndex('x'), y = dofIndex('y');
     // Across (x changes, y holds), diagonal (both change), across again.

@@ -14,8 +14,8 @@
 namespace hc {
 namespace {
 
-constexpr int kU = dofIndex('u');
-constexpr int kX = dofIndex('x');
+constexpr int kU = kWristRollDof;
+constexpr int kX = translationDof(0);
 
 Spelling spell(std::string_view word, const SpellOptions& options = {},
                const LetterProvider& provider = builtinLetterProvider()) {
@@ -265,8 +265,10 @@ TEST(Fingerspell, SynthesizedMotionKeepsTheHandshape) {
     ASSERT_TRUE(z.has_value());
     EXPECT_GE(z->size(), 4u);
     for (const Keyframe& k : z->keys())
-        for (int d = 0; d < kU; ++d)
-            EXPECT_EQ(k.pose[d], start[d]) << d;
+        for (int d = 0; d < kDofCount; ++d)
+            if (dofInfo(d).digit != Digit::Wrist) {
+                EXPECT_EQ(k.pose[d], start[d]) << d;
+            }
     EXPECT_FALSE(synthesizedMotion("A", start).has_value());
 }
 
@@ -276,8 +278,10 @@ TEST(Fingerspell, SynthesizedJStartsFromTheIHandWhenJIsUnknown) {
     const std::optional<LetterShape> j = provider("J");
     ASSERT_TRUE(j.has_value());
     EXPECT_TRUE(j->isMotion());
-    for (int d = 0; d < kU; ++d)
-        EXPECT_EQ(j->motion.keys().front().pose[d], builtin("I")[d]) << d;
+    for (int d = 0; d < kDofCount; ++d)
+        if (dofInfo(d).digit != Digit::Wrist) {
+            EXPECT_EQ(j->motion.keys().front().pose[d], builtin("I")[d]) << d;
+        }
 }
 
 TEST(Fingerspell, ProviderMotionIsTimeScaledIntoTheSlot) {

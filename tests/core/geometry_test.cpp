@@ -42,10 +42,10 @@ constexpr float kTouch = 20.0f;
 constexpr float kExtended = 0.95f;
 constexpr float kCurled = 0.65f;
 
-void expectExtended(const Hand& h, std::initializer_list<int> digits) {
+void expectExtended(const Hand& h, std::initializer_list<Digit> digits) {
     expectStraighterThan(h, digits, kExtended);
 }
-void expectCurled(const Hand& h, std::initializer_list<int> digits) {
+void expectCurled(const Hand& h, std::initializer_list<Digit> digits) {
     expectMoreCurledThan(h, digits, kCurled);
 }
 
@@ -56,9 +56,9 @@ TEST(Table2, ZeroCurvesTheFingersTowardTheThumbTip) {
     const Hand n("");
     // Approximate O: the thumb code barely flexes the thumb, so the index cannot reach it
     // (docs/handmodel.md); the fingers must still curve and close a quarter of the gap.
-    for (int d : {Index, Middle}) // 90-110° of total bend
+    for (Digit d : {Index, Middle}) // 90-110° of total bend
         EXPECT_LT(h.straightness(d), 0.92f) << d;
-    for (int d : {Ring, Little}) // only two steps per joint: a gentle curve
+    for (Digit d : {Ring, Pinky}) // only two steps per joint: a gentle curve
         EXPECT_LT(h.straightness(d), 0.98f) << d;
     EXPECT_LT(h.tipDistance(Thumb, Index), 0.75f * n.tipDistance(Thumb, Index));
     EXPECT_GT(h.tip(Index).z, 25.0f); // the curve is in front of the palm
@@ -67,7 +67,7 @@ TEST(Table2, ZeroCurvesTheFingersTowardTheThumbTip) {
 TEST(Table2, OneExtendsTheIndexAndTheThumbHoldsTheCurledMiddle) {
     const Hand h("a3b2c2D2i4j10k5m6n9o6pq6r8s6");
     expectExtended(h, {Index});
-    expectCurled(h, {Middle, Ring, Little});
+    expectCurled(h, {Middle, Ring, Pinky});
     // Thumb pad on the curled middle finger: radii 10 + 9 mm, plus 8 mm of slack.
     EXPECT_LT(h.thumbTipToFingerEnd(Middle), 27.0f);
 }
@@ -75,7 +75,7 @@ TEST(Table2, OneExtendsTheIndexAndTheThumbHoldsTheCurledMiddle) {
 TEST(Table2, TwoIsAVWithTheThumbOverTheCurledRing) {
     const Hand h("a3b3c3DhLm6n9o6pq6r8s6T");
     expectExtended(h, {Index, Middle});
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     EXPECT_GT(h.chordAngleBetween(Index, Middle), 12.0f); // h + L open the V by 10° beyond neutral
     EXPECT_LT(h.thumbTipToFingerEnd(Ring), 27.0f);
 }
@@ -85,7 +85,7 @@ TEST(Table2, VictoryPoseIsAVWithTheThumbOverTheCurledRing) {
     ASSERT_TRUE(raw.ok());
     const Hand h(compact(raw.value()));
     expectExtended(h, {Index, Middle});
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     EXPECT_GT(h.chordAngleBetween(Index, Middle), 12.0f);
     EXPECT_LT(h.thumbTipToFingerEnd(Ring), 27.0f);
 }
@@ -93,15 +93,15 @@ TEST(Table2, VictoryPoseIsAVWithTheThumbOverTheCurledRing) {
 TEST(Table2, ThreeExtendsThumbIndexAndMiddle) {
     const Hand h("hLm6n9o6pq6r8s6T");
     expectExtended(h, {Thumb, Index, Middle});
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     EXPECT_GT(h.chordAngleBetween(Thumb, Index), 30.0f);
 }
 
 TEST(Table2, FourExtendsTheFingersWithTheThumbAcrossThePalm) {
     const Hand h("a3b4c2D2eT");
-    expectExtended(h, {Index, Middle, Ring, Little});
+    expectExtended(h, {Index, Middle, Ring, Pinky});
     const glm::vec3 t = h.tip(Thumb);
-    // Tip in front of the palm, across it between the middle and little knuckles. Approximate:
+    // Tip in front of the palm, across it between the middle and pinky knuckles. Approximate:
     // it lies at knuckle height (~9 mm above the ring knuckle) rather than on the palm.
     EXPECT_GT(t.z, 0.0f);
     EXPECT_LT(t.z, 40.0f);
@@ -113,27 +113,27 @@ TEST(Table2, FourExtendsTheFingersWithTheThumbAcrossThePalm) {
 TEST(Table2, FiveSpreadsAllDigits) {
     const Hand h("Ah2PT3");
     const Hand n("");
-    expectExtended(h, {Thumb, Index, Middle, Ring, Little});
-    EXPECT_GT(h.chordAngleBetween(Index, Little), n.chordAngleBetween(Index, Little) + 20.0f);
+    expectExtended(h, {Thumb, Index, Middle, Ring, Pinky});
+    EXPECT_GT(h.chordAngleBetween(Index, Pinky), n.chordAngleBetween(Index, Pinky) + 20.0f);
     EXPECT_GT(h.chordAngleBetween(Thumb, Index), 35.0f);
 }
 
-TEST(Table2, SixThumbTipMeetsLittleFingerTip) {
+TEST(Table2, SixThumbTipMeetsPinkyTip) {
     const Hand h("a3b5c3hq4r9s4t3");
-    EXPECT_LT(h.tipDistance(Thumb, Little), kTouch);
+    EXPECT_LT(h.tipDistance(Thumb, Pinky), kTouch);
     expectExtended(h, {Index, Middle, Ring});
 }
 
 TEST(Table2, SevenThumbTipMeetsRingFingerTip) {
     const Hand h("a3b5c3h2m3n11o3p");
     EXPECT_LT(h.tipDistance(Thumb, Ring), kTouch);
-    expectExtended(h, {Index, Middle, Little});
+    expectExtended(h, {Index, Middle, Pinky});
 }
 
 TEST(Table2, EightThumbTipMeetsMiddleFingerTip) {
     const Hand h("a5b4c2dh2i4j10k4T2");
     EXPECT_LT(h.tipDistance(Thumb, Middle), kTouch);
-    expectExtended(h, {Index, Ring, Little});
+    expectExtended(h, {Index, Ring, Pinky});
 }
 
 TEST(Table2, NineThumbTipMeetsIndexTipOthersUp) {
@@ -141,7 +141,7 @@ TEST(Table2, NineThumbTipMeetsIndexTipOthersUp) {
     // Approximate (docs/handmodel.md): with a5b2c the thumb pad stops ~25 mm from the index
     // tip, i.e. on the index's distal pad rather than tip to tip.
     EXPECT_LT(h.tipDistance(Thumb, Index), kTouch + 7.0f);
-    expectExtended(h, {Middle, Ring, Little});
+    expectExtended(h, {Middle, Ring, Pinky});
 }
 
 TEST(Table2, TenIsAFistWithTheThumbUp) {
@@ -149,7 +149,7 @@ TEST(Table2, TenIsAFistWithTheThumbUp) {
          {"A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu4w3", "A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu6w3",
           "A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu2w3"}) {
         const Hand h(code);
-        expectCurled(h, {Index, Middle, Ring, Little});
+        expectCurled(h, {Index, Middle, Ring, Pinky});
         expectExtended(h, {Thumb});
         // "Up": the extended thumb points away from the wrist, beside the fist on the thumb
         // side. Approximate: it leans ~41° radially instead of standing straight up.
@@ -162,7 +162,7 @@ TEST(Table2, TenIsAFistWithTheThumbUp) {
 
 TEST(Table1, BentBendsTheFingersAtTheKnuckles) {
     const Hand h("a2bcD4g5Hk5o5ps5TU2");
-    for (int d : {Index, Middle, Ring, Little}) {
+    for (Digit d : {Index, Middle, Ring, Pinky}) {
         EXPECT_GT(h.bendAt(d, 0), 40.0f) << d;                 // the knuckle bends ...
         EXPECT_LT(h.bendAt(d, 1) + h.bendAt(d, 2), 5.0f) << d; // ... the rest stays straight
         EXPECT_GT(h.tip(d).z, 30.0f) << d;
@@ -174,34 +174,34 @@ TEST(Table1, BentLHasTheThumbOutAndTheIndexBent) {
     EXPECT_GT(h.chordAngleBetween(Thumb, Index), 45.0f);
     EXPECT_LT(h.straightness(Index), kExtended);
     EXPECT_GT(h.straightness(Index), kCurled);
-    expectCurled(h, {Middle, Ring, Little});
+    expectCurled(h, {Middle, Ring, Pinky});
 }
 
 TEST(Table1, Bent5BendsSpreadFingersWithoutAFist) {
     const Hand h("ad2e6f2g3hi5j3k2lm4n3o3pq2r5s4u");
-    for (int d : {Index, Middle, Ring, Little}) {
+    for (Digit d : {Index, Middle, Ring, Pinky}) {
         EXPECT_LT(h.straightness(d), kExtended) << d;
         EXPECT_GT(h.straightness(d), 0.6f) << d;
         EXPECT_GT(h.tip(d).z, 25.0f) << d;
     }
     // Still a 5: the fingertips stay apart (fingertip width ~16 mm).
-    for (int d : {Index, Middle, Ring})
-        EXPECT_GT(h.tipDistance(d, d + 1), 16.0f) << d;
+    for (Digit d : {Index, Middle, Ring})
+        EXPECT_GT(h.tipDistance(d, nextFinger(d)), 16.0f) << d;
 }
 
 TEST(Table1, BentVHooksIndexAndMiddleOverTheCurledRing) {
     const Hand h("a4b4c3de4f4gi4j5km4n9o6q4r9s6T2u2");
-    for (int d : {Index, Middle}) {
+    for (Digit d : {Index, Middle}) {
         EXPECT_LT(h.straightness(d), 0.92f) << d;
         EXPECT_GT(h.straightness(d), kCurled) << d;
     }
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
     EXPECT_LT(h.thumbTipToFingerEnd(Ring), 27.0f);
 }
 
 TEST(Table1, CurvedHoldsFingersAndThumbInFrontOfThePalm) {
     const Hand h("b2cD3g4Hk4o4ps4u2");
-    for (int d : {Index, Middle, Ring, Little})
+    for (Digit d : {Index, Middle, Ring, Pinky})
         EXPECT_GT(h.tip(d).z, 25.0f) << d;
     EXPECT_GT(h.tip(Thumb).z, 10.0f);
     // An open C: a gap between the thumb and the index tip, but not a flat hand.
@@ -211,11 +211,11 @@ TEST(Table1, CurvedHoldsFingersAndThumbInFrontOfThePalm) {
 
 TEST(Table1, Curved3CurvesIndexAndMiddleAndCurlsTheOthers) {
     const Hand h("a4de5f3gi5j4km5n9o5q5r9s5Tu2vw");
-    for (int d : {Index, Middle}) {
+    for (Digit d : {Index, Middle}) {
         EXPECT_LT(h.straightness(d), kExtended) << d;
         EXPECT_GT(h.straightness(d), kCurled) << d;
     }
-    expectCurled(h, {Ring, Little});
+    expectCurled(h, {Ring, Pinky});
 }
 
 TEST(Table1, FlattenedOPutsTheFingertipsOnTheThumb) {
@@ -226,9 +226,9 @@ TEST(Table1, FlattenedOPutsTheFingertipsOnTheThumb) {
 
 TEST(Table1, OpenIsFlatWithFingersTogetherAndTheThumbAlongside) {
     const Hand h("abcD4Hpt2");
-    expectExtended(h, {Index, Middle, Ring, Little});
-    for (int d : {Index, Middle, Ring})
-        EXPECT_LT(h.chordAngleBetween(d, d + 1), 4.0f) << d; // Open closes the neutral fan
+    expectExtended(h, {Index, Middle, Ring, Pinky});
+    for (Digit d : {Index, Middle, Ring})
+        EXPECT_LT(h.chordAngleBetween(d, nextFinger(d)), 4.0f) << d; // Open closes the neutral fan
     const glm::vec3 t = h.tip(Thumb);
     EXPECT_GT(t.x, h.at(JointId::IndexMcp).x); // beside the index, on the thumb side
     EXPECT_LT(t.x, h.at(JointId::IndexMcp).x + 30.0f);
@@ -275,15 +275,15 @@ TEST(HandModelGeometry, ScaleScalesEveryJointAboutTheWrist) {
 
 TEST(HandModelGeometry, NeutralIsFlatWithFingersUpAndSlightlyFanned) {
     const Hand h("");
-    for (int d : {Index, Middle, Ring, Little, Thumb})
+    for (Digit d : {Index, Middle, Ring, Pinky, Thumb})
         EXPECT_GT(h.straightness(d), 0.999f) << d;
-    for (int d : {Index, Middle, Ring, Little})
+    for (Digit d : {Index, Middle, Ring, Pinky})
         EXPECT_LT(std::abs(h.tip(d).z), 12.0f) << d; // the palm plane
     // The thumb is abducted roughly in the palm plane: less than 20° out of it.
     const glm::vec3 thumb = h.tip(Thumb) - h.at(JointId::ThumbCmc);
     EXPECT_LT(glm::degrees(std::asin(thumb.z / glm::length(thumb))), 20.0f);
-    for (int d : {Index, Middle, Ring})
-        EXPECT_GT(h.chordAngleBetween(d, d + 1), 2.0f) << d;
+    for (Digit d : {Index, Middle, Ring})
+        EXPECT_GT(h.chordAngleBetween(d, nextFinger(d)), 2.0f) << d;
     EXPECT_GT(h.tip(Thumb).x, h.at(JointId::IndexMcp).x + 20.0f); // thumb abducted
 }
 
