@@ -1,9 +1,10 @@
 #include "animation_text.h"
 
+#include "text.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -16,34 +17,17 @@ bool isBlank(char c) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
 bool isDigit(char c) {
-    return c >= '0' && c <= '9';
+    return text::isAsciiDigit(static_cast<unsigned char>(c));
 }
 bool isIdentStart(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+    return text::isAsciiLetter(static_cast<unsigned char>(c)) || c == '_';
 }
 bool isIdentChar(char c) {
     return isIdentStart(c) || isDigit(c);
 }
 
-// A character as shown in a message: 'x' when printable ASCII, '\xNN' otherwise.
-std::string quoted(char c) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x21 && u < 0x7f)
-        return std::string("'") + c + "'";
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "'\\x%02X'", u);
-    return buf;
-}
-
-// 1-based column of a byte offset, counting UTF-8 characters as parseCode does.
-int columnOf(std::string_view line, std::size_t offset) {
-    int column = 1;
-    for (std::size_t i = 0; i < offset && i < line.size(); ++i) {
-        if ((static_cast<unsigned char>(line[i]) & 0xC0) != 0x80)
-            ++column;
-    }
-    return column;
-}
+using text::columnOf;
+using text::quoteByte;
 
 struct Word {
     std::string_view text;
@@ -57,7 +41,7 @@ std::vector<Word> splitWords(std::string_view line, std::size_t from) {
     // Columns are counted as we go, so a long line costs linear time.
     int column = columnOf(line, from);
     const auto step = [&] {
-        if ((static_cast<unsigned char>(line[i]) & 0xC0) != 0x80)
+        if (!text::isContinuationByte(static_cast<unsigned char>(line[i])))
             ++column;
         ++i;
     };
@@ -108,14 +92,6 @@ std::optional<double> parseDecimal(std::string_view s) {
     if (r.ec != std::errc() || r.ptr != s.data() + s.size())
         return std::nullopt;
     return v;
-}
-
-std::string formatNumber(double v) {
-    char buf[512];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
-    if (r.ec != std::errc())
-        return std::to_string(v);
-    return std::string(buf, r.ptr);
 }
 
 class Parser {
@@ -184,7 +160,7 @@ private:
                     return at(lineNo, valueColumn,
                               "bad fps '" + std::string(value) +
                                   "' (expected a number above 0 and at most " +
-                                  formatNumber(kMaxFps) + ")");
+                                  text::formatExact(kMaxFps) + ")");
                 m_fps = *fps;
             } else if (key == "interpolation") {
                 if (modeSeen)
@@ -221,7 +197,7 @@ private:
                 return at(lineNo, w.column, "expected a frame number before ':'");
             if (t[0] == '-')
                 return at(lineNo, w.column, "frames must be non-negative");
-            return at(lineNo, w.column, "expected a frame number, found " + quoted(t[0]));
+            return at(lineNo, w.column, "expected a frame number, found " + quoteByte(t[0]));
         }
         const int afterDigits = w.column + static_cast<int>(i);
         if (i < t.size() && t[i] == '.')
@@ -231,20 +207,20 @@ private:
                       "expected ':' after frame " + std::string(t.substr(0, i)));
         if (t[i] != ':')
             return at(lineNo, afterDigits,
-                      "expected ':' after the frame number, found " + quoted(t[i]));
+                      "expected ':' after the frame number, found " + quoteByte(t[i]));
         if (tooLarge)
             return at(lineNo, w.column,
                       "frame " + std::string(t.substr(0, std::min<std::size_t>(i, 20))) +
                           (i > 20 ? "..." : "") + " is beyond the last allowed frame " +
-                          formatNumber(kMaxFrame));
+                          text::formatExact(kMaxFrame));
         if (!m_keys.empty()) {
             const double previous = m_keys.back().frame;
             if (frame == previous)
-                return at(lineNo, w.column, "frame " + formatNumber(frame) + " appears twice");
+                return at(lineNo, w.column, "frame " + text::formatExact(frame) + " appears twice");
             if (frame < previous)
                 return at(lineNo, w.column,
-                          "frames must ascend (" + formatNumber(frame) + " after " +
-                              formatNumber(previous) + ")");
+                          "frames must ascend (" + text::formatExact(frame) + " after " +
+                              text::formatExact(previous) + ")");
         }
 
         const int codeColumn = afterDigits + 1;
@@ -254,9 +230,9 @@ private:
         options.resolver = m_resolver;
         Result<PoseVector> pose = parseCode(t.substr(i + 1), options);
         if (!pose) {
-            Error e = pose.error();
-            e.line = lineNo;
-            e.column = e.column > 0 ? codeColumn + e.column - 1 : codeColumn;
+            Error e = text::relocate(pose.error(), lineNo, codeColumn - 1);
+            if (e.column == 0)
+                e.column = codeColumn;
             return e;
         }
         m_keys.push_back({frame, pose.value()});
@@ -277,7 +253,7 @@ Result<Animation> parseAnimation(std::string_view text, const AslResolver* resol
 }
 
 std::string formatAnimation(const Animation& animation) {
-    std::string out = "# fps=" + formatNumber(animation.fps()) + " interpolation=" +
+    std::string out = "# fps=" + text::formatExact(animation.fps()) + " interpolation=" +
                       std::string(interpolationName(animation.interpolation())) + "\n";
     // Round fractional frames; a later key that lands on the same whole frame replaces it.
     std::vector<std::pair<long long, const PoseVector*>> lines;

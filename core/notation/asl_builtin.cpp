@@ -1,5 +1,7 @@
 #include "asl_builtin.h"
 
+#include "text.h"
+
 #include "code.h"
 #include "paper_codes.h"
 
@@ -25,15 +27,6 @@ const std::vector<std::pair<std::string_view, std::string_view>>& table() {
         return out;
     }();
     return t;
-}
-
-bool equalsIgnoringCase(std::string_view a, std::string_view b) {
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if ((a[i] | 0x20) != (b[i] | 0x20)) // names are ASCII letters only
-            return false;
-    return true;
 }
 
 struct ParsedEntry {
@@ -68,7 +61,7 @@ const std::vector<std::pair<std::string_view, std::string_view>>& builtinAslTabl
 
 std::optional<PoseVector> builtinAslPose(std::string_view name) {
     for (const auto& entry : parsedTable())
-        if (equalsIgnoringCase(entry.name, name))
+        if (text::equalsIgnoreCase(entry.name, name))
             return entry.pose;
     return std::nullopt;
 }

@@ -1,5 +1,7 @@
 #include "code.h"
 
+#include "text.h"
+
 #include <charconv>
 #include <cstddef>
 #include <cstdint>
@@ -17,79 +19,16 @@
 namespace hc {
 namespace {
 
-constexpr bool isLetter(unsigned char c) {
-    return static_cast<unsigned>((c | 0x20) - 'a') < 26u;
-}
-constexpr bool isDigit(unsigned char c) {
-    return static_cast<unsigned>(c - '0') < 10u;
-}
+using text::isAsciiDigit;
+using text::isAsciiLetter;
+
 constexpr bool isSpace(unsigned char c) {
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
-}
-constexpr bool isContinuation(unsigned char c) {
-    return (c & 0xC0) == 0x80;
-}
-
-// Columns count UTF-8 characters, not bytes, so they match what an editor shows.
-int columnOf(std::string_view text, std::size_t offset) {
-    int column = 1;
-    for (std::size_t i = 0; i < offset && i < text.size(); ++i)
-        if (!isContinuation(static_cast<unsigned char>(text[i])) &&
-            column < std::numeric_limits<int>::max())
-            ++column;
-    return column;
-}
-
-// Length of the well-formed UTF-8 sequence starting at offset, or 0.
-std::size_t utf8Length(std::string_view text, std::size_t offset) {
-    const auto at = [&](std::size_t k) {
-        return offset + k < text.size() ? static_cast<unsigned char>(text[offset + k]) : 0;
-    };
-    const unsigned char lead = at(0);
-    std::size_t length = 0;
-    unsigned char lo = 0x80, hi = 0xBF; // allowed range of the second byte
-    if (lead >= 0xC2 && lead <= 0xDF) {
-        length = 2;
-    } else if (lead >= 0xE0 && lead <= 0xEF) {
-        length = 3;
-        lo = lead == 0xE0 ? 0xA0 : 0x80;
-        hi = lead == 0xED ? 0x9F : 0xBF;
-    } else if (lead >= 0xF0 && lead <= 0xF4) {
-        length = 4;
-        lo = lead == 0xF0 ? 0x90 : 0x80;
-        hi = lead == 0xF4 ? 0x8F : 0xBF;
-    } else {
-        return 0;
-    }
-    if (at(1) < lo || at(1) > hi)
-        return 0;
-    for (std::size_t k = 2; k < length; ++k)
-        if (!isContinuation(at(k)))
-            return 0;
-    return length;
 }
 
 // The character at offset, quoted for a message: 'x', '\t', '\x01', or a whole UTF-8 character.
 std::string quoteAt(std::string_view text, std::size_t offset) {
-    const auto c = static_cast<unsigned char>(text[offset]);
-    std::string out = "'";
-    if (c >= 0x20 && c < 0x7F) {
-        out += static_cast<char>(c);
-    } else if (c == '\t') {
-        out += "\\t";
-    } else if (c == '\n') {
-        out += "\\n";
-    } else if (c == '\r') {
-        out += "\\r";
-    } else if (std::size_t n = utf8Length(text, offset); n > 0) {
-        out.append(text.substr(offset, n));
-    } else {
-        static constexpr char kHex[] = "0123456789ABCDEF";
-        out += "\\x";
-        out += kHex[c >> 4];
-        out += kHex[c & 0xF];
-    }
-    return out + "'";
+    return text::quoteCharacterAt(text, offset, text::ControlEscapes::CStyle);
 }
 
 // Reference text for a message, shortened so a runaway name cannot flood the output.
@@ -108,24 +47,24 @@ public:
         std::size_t i = 0;
         while (i < n) {
             const auto c = static_cast<unsigned char>(s[i]);
-            if (isLetter(c)) {
+            if (isAsciiLetter(c)) {
                 const std::size_t letterAt = i++;
                 // Bounded by 2 * kMaxSteps: any larger count leaves the range from any start,
                 // so the accumulation can never overflow however many digits follow.
                 int count = 1;
-                if (i < n && isDigit(static_cast<unsigned char>(s[i]))) {
+                if (i < n && isAsciiDigit(static_cast<unsigned char>(s[i]))) {
                     if (s[i] == '0') {
                         const auto next = i + 1 < n ? static_cast<unsigned char>(s[i + 1]) : 0;
-                        if (isDigit(next))
+                        if (isAsciiDigit(next))
                             return fail(i, "count has a leading zero (" +
                                                shortened(digitsAt(letterAt + 1)) + ")");
-                        if (!isLetter(next))
+                        if (!isAsciiLetter(next))
                             return fail(i, "count " + quoteAt(m_text, i) + " of " +
                                                quoteAt(m_text, letterAt) + " must be at least 1");
                         // else: the '0' opens a reference; this letter counts once.
                     } else {
                         count = 0;
-                        while (i < n && isDigit(static_cast<unsigned char>(s[i]))) {
+                        while (i < n && isAsciiDigit(static_cast<unsigned char>(s[i]))) {
                             count = count * 10 + (s[i] - '0');
                             ++i;
                             if (count > 2 * kMaxSteps)
@@ -158,7 +97,7 @@ private:
         const std::size_t n = m_text.size();
         const std::size_t start = i++;
         const std::size_t nameStart = i;
-        while (i < n && isLetter(static_cast<unsigned char>(s[i])))
+        while (i < n && isAsciiLetter(static_cast<unsigned char>(s[i])))
             ++i;
         if (i >= n)
             return fail(start,
@@ -187,13 +126,13 @@ private:
 
     std::string_view digitsAt(std::size_t from) const {
         std::size_t to = from;
-        while (to < m_text.size() && isDigit(static_cast<unsigned char>(m_text[to])))
+        while (to < m_text.size() && isAsciiDigit(static_cast<unsigned char>(m_text[to])))
             ++to;
         return m_text.substr(from, to - from);
     }
 
     Error fail(std::size_t offset, std::string message) const {
-        return Error{std::move(message), m_opt.line, columnOf(m_text, offset)};
+        return Error{std::move(message), m_opt.line, text::columnOf(m_text, offset)};
     }
     Error exceeds(std::size_t letterAt) const {
         return fail(letterAt,

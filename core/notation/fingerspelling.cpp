@@ -1,9 +1,10 @@
 #include "fingerspelling.h"
 
+#include "text.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 
 namespace hc {
 namespace {
@@ -15,63 +16,24 @@ constexpr int kY = translationDof(1);
 constexpr std::array<std::string_view, 10> kDigitNames = {"Zero", "One", "Two",   "Three", "Four",
                                                           "Five", "Six", "Seven", "Eight", "Nine"};
 
-bool equalsIgnoringCase(std::string_view a, std::string_view b) {
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        const auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; };
-        if (lower(a[i]) != lower(b[i]))
-            return false;
-    }
-    return true;
-}
+using text::equalsIgnoreCase;
 
 std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
+    return text::formatNumber(v);
 }
 
-// Length in bytes of the UTF-8 character at text[pos]; 1 for a byte that starts no valid one,
-// so columns advance by one per character, as in the other text formats.
-std::size_t charLength(std::string_view text, std::size_t pos) {
-    const auto c = static_cast<unsigned char>(text[pos]);
-    const std::size_t n = c < 0x80             ? 1
-                          : (c & 0xE0) == 0xC0 ? 2
-                          : (c & 0xF0) == 0xE0 ? 3
-                          : (c & 0xF8) == 0xF0 ? 4
-                                               : 0;
-    if (n == 0 || pos + n > text.size())
-        return 1;
-    for (std::size_t i = 1; i < n; ++i)
-        if ((static_cast<unsigned char>(text[pos + i]) & 0xC0) != 0x80)
-            return 1;
-    return n;
-}
-
-// A character as it may be quoted in a message: control characters and stray bytes escaped.
-std::string quoted(std::string_view ch) {
-    const auto c = static_cast<unsigned char>(ch[0]);
-    if (ch.size() == 1 && (c < 0x20 || c >= 0x7F)) {
-        char buf[8];
-        std::snprintf(buf, sizeof buf, "\\x%02X", c);
-        return std::string("'") + buf + "'";
-    }
-    return "'" + std::string(ch) + "'";
-}
-
-Error cannotSpell(std::string_view ch, int column, std::string_view why = {}) {
-    std::string message = "cannot fingerspell " + quoted(ch);
+Error cannotSpell(const std::string& quoted, int column, std::string_view why = {}) {
+    std::string message = "cannot fingerspell " + quoted;
     if (!why.empty())
         message += " (" + std::string(why) + ")";
     return Error{std::move(message), 0, column};
 }
 
-// Index of a name in the provider cache: 0..25 letters, 26..35 digits.
+// Index of a name in the provider cache: 0..25 letters in either case, 26..35 digits.
 int cacheSlot(char c) {
-    if (c >= '0' && c <= '9')
+    if (text::isAsciiDigit(static_cast<unsigned char>(c)))
         return 26 + (c - '0');
-    return dofIndex(c); // the same a..z / A..Z mapping
+    return (c | 0x20) - 'a';
 }
 
 bool samePoses(const Animation& a, const Animation& b) {
@@ -82,7 +44,7 @@ bool samePoses(const Animation& a, const Animation& b) {
 // One symbol of the word, resolved, before it is laid out.
 struct Item {
     std::string name;
-    std::string_view text; // the character as typed
+    std::size_t offset; // of the character in the word, to quote it in a message
     int column;
     const LetterShape* shape;
     bool pauseBefore;
@@ -143,11 +105,11 @@ std::optional<Animation> synthesizedMotion(std::string_view name, const PoseVect
         int dx, dy, du;
     };
     std::vector<Offset> path;
-    if (equalsIgnoringCase(name, "J"))
+    if (equalsIgnoreCase(name, "J"))
         // Drop, then hook toward the thumb side while the palm rolls over: the pinky,
         // held out from the roll axis, draws the J's curve.
         path = {{0, 2, 0}, {0, -2, 1}, {2, -1, 3}};
-    else if (equalsIgnoringCase(name, "Z"))
+    else if (equalsIgnoreCase(name, "Z"))
         // Centred on the pose: top stroke, diagonal back, bottom stroke.
         path = {{2, 2, 0}, {-2, 2, 0}, {2, -2, 0}, {-2, -2, 0}};
     else
@@ -169,9 +131,9 @@ LetterProvider letterProviderFrom(AslResolver resolver) {
             return std::nullopt;
         std::optional<PoseVector> pose = resolver(name);
         // The motion letters start from the hands they are traced with.
-        if (!pose && equalsIgnoringCase(name, "J"))
+        if (!pose && equalsIgnoreCase(name, "J"))
             pose = resolver("I");
-        if (!pose && equalsIgnoringCase(name, "Z"))
+        if (!pose && equalsIgnoreCase(name, "Z"))
             pose = resolver("One");
         if (!pose)
             return std::nullopt;
@@ -230,8 +192,14 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
     bool pause = false;
     double slots = 0;
     int column = 0;
+    const auto quoteAt = [word](std::size_t offset) {
+        return text::quoteCharacterAt(word, offset);
+    };
     for (std::size_t pos = 0; pos < word.size();) {
-        const std::size_t n = charLength(word, pos);
+        // A byte that starts no valid UTF-8 character counts as one column, as in the other
+        // text formats.
+        const std::size_t n = std::max<std::size_t>(1, text::utf8SequenceLength(word, pos));
+        const std::size_t at = pos;
         const std::string_view ch = word.substr(pos, n);
         pos += n;
         ++column;
@@ -241,21 +209,21 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
         }
         const std::optional<std::string> name = n == 1 ? letterName(ch[0]) : std::nullopt;
         if (!name)
-            return cannotSpell(ch, column);
+            return cannotSpell(quoteAt(at), column);
         auto& cached = cache[static_cast<std::size_t>(cacheSlot(ch[0]))];
         if (!cached)
             cached = provider ? provider(*name) : std::nullopt;
         if (!*cached)
-            return cannotSpell(ch, column, "no shape named '" + *name + "'");
+            return cannotSpell(quoteAt(at), column, "no shape named '" + *name + "'");
         if ((*cached)->motion.empty())
-            return cannotSpell(ch, column, "the shape '" + *name + "' has no keys");
+            return cannotSpell(quoteAt(at), column, "the shape '" + *name + "' has no keys");
         slots += pause ? 2 : 1;
         if (slots > maxSlots)
             return Error{"too long to fingerspell at " + number(options.lettersPerSecond) +
                              " letters per second: the animation would pass frame " +
                              number(kMaxFrame),
                          0, column};
-        items.push_back({*name, ch, column, &**cached, pause});
+        items.push_back({*name, at, column, &**cached, pause});
         pause = false;
     }
     if (items.empty())
@@ -294,7 +262,7 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
             if (slid) {
                 auto shifted = add(pose, slide);
                 if (!shifted)
-                    return cannotSpell(item.text, item.column,
+                    return cannotSpell(text::quoteCharacterAt(word, item.offset), item.column,
                                        "sliding the repeat: " + shifted.error().message);
                 pose = *shifted;
             }

@@ -1,5 +1,6 @@
 #include "text.h"
 
+#include <charconv>
 #include <cstdio>
 #include <limits>
 
@@ -57,15 +58,27 @@ std::size_t findInvalidUtf8(std::string_view text) {
     return std::string_view::npos;
 }
 
-std::string quoteCharacterAt(std::string_view text, std::size_t offset) {
+std::string quoteCharacterAt(std::string_view text, std::size_t offset, ControlEscapes escapes) {
     const std::size_t n = utf8SequenceLength(text, offset);
     const auto c = offset < text.size() ? static_cast<unsigned char>(text[offset]) : 0;
+    if (n == 1 && escapes == ControlEscapes::CStyle) {
+        if (c == '\t')
+            return "'\\t'";
+        if (c == '\n')
+            return "'\\n'";
+        if (c == '\r')
+            return "'\\r'";
+    }
     if (n == 0 || (n == 1 && (c < 0x20 || c == 0x7F))) {
         char buf[8];
         std::snprintf(buf, sizeof buf, "\\x%02X", c);
         return std::string("'") + buf + "'";
     }
     return "'" + std::string(text.substr(offset, n)) + "'";
+}
+
+std::string quoteByte(char c) {
+    return quoteCharacterAt(std::string_view(&c, 1), 0);
 }
 
 std::string toLowerAscii(std::string_view s) {
@@ -90,6 +103,14 @@ std::string formatNumber(double v, int significant) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.*g", significant, v);
     return buf;
+}
+
+std::string formatExact(double v) {
+    char buf[512]; // the longest fixed form of a double fits
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+    if (r.ec != std::errc())
+        return std::to_string(v);
+    return std::string(buf, r.ptr);
 }
 
 Error relocate(Error e, int line, int columnOffset) {
