@@ -4,3 +4,9 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 add_executable(meshpreview meshpreview/meshpreview.cpp)
 target_link_libraries(meshpreview PRIVATE handcode_core Qt6::Gui)
+
+#   handtune     scores the default hand against the paper's codes (the shape criteria of
+#                tests/core/geometry_test.cpp), compares the bend orders and runs a bounded,
+#                seeded search over HandParameters (docs/handmodel.md, "Tuning method")
+add_executable(handtune tune/main.cpp tune/criteria.cpp tune/search.cpp)
+target_link_libraries(handtune PRIVATE handcode_hand)
