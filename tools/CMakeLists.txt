@@ -7,3 +7,10 @@ target_link_libraries(meshpreview PRIVATE handcode_core Qt6::Gui)
 #   handcollisions  worst bone-capsule interpenetration of every entry of seed/export files
 add_executable(handcollisions collisions/collisions.cpp)
 target_link_libraries(handcollisions PRIVATE handcode_core)
+
+
+#   handtune     scores the default hand against the paper's codes (the shape criteria of
+#                tests/core/geometry_test.cpp), compares the bend orders and runs a bounded,
+#                seeded search over HandParameters (docs/handmodel.md, "Tuning method")
+add_executable(handtune tune/main.cpp tune/criteria.cpp tune/search.cpp)
+target_link_libraries(handtune PRIVATE handcode_hand)
