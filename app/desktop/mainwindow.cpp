@@ -1,6 +1,5 @@
 #include "mainwindow.h"
 
-#include "animation_text.h"
 #include "librarypanel.h"
 
 #include <QAction>
@@ -37,11 +36,6 @@ QString qstr(std::string_view s) {
     return QString::fromUtf8(s.data(), qsizetype(s.size()));
 }
 
-const Profile& profileOf(const db::Entry& entry) {
-    const Profile* p = builtinProfile(entry.profile);
-    return p ? *p : paperProfile();
-}
-
 QLabel* makeErrorLabel(QWidget* parent) {
     auto* label = new QLabel(parent);
     label->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold;"));
@@ -53,8 +47,7 @@ QLabel* makeErrorLabel(QWidget* parent) {
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), m_view(new HandView(this)), m_player(new AnimationPlayer(this)),
-      m_resolver(builtinAslResolver()), m_letters(builtinLetterProvider()) {
+    : QMainWindow(parent), m_session(new Session(this)), m_view(new HandView(this)) {
     setWindowTitle(tr("Handcode"));
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->setChildrenCollapsible(false);
@@ -130,16 +123,18 @@ MainWindow::MainWindow(QWidget* parent)
     setCentralWidget(split);
 
     connect(m_codeEdit, &QLineEdit::returnPressed, this, [this] { applyCode(m_codeEdit->text()); });
-    connect(m_codeEdit, &QLineEdit::textEdited, this, [this] { m_errorLabel->hide(); });
+    connect(m_codeEdit, &QLineEdit::textEdited, this,
+            [this] { m_session->clearError(SessionInput::Code); });
     connect(m_spellEdit, &QLineEdit::returnPressed, this, [this] { spell(m_spellEdit->text()); });
-    connect(m_spellEdit, &QLineEdit::textEdited, this, [this] { m_spellError->hide(); });
+    connect(m_spellEdit, &QLineEdit::textEdited, this,
+            [this] { m_session->clearError(SessionInput::Spell); });
     connect(m_lettersPerSecond, &QDoubleSpinBox::editingFinished, this, [this] {
-        if (m_spelling) // re-time the word being shown
-            spell(m_spelledWord);
+        if (m_session->spelling()) // re-time the word being shown
+            spell(m_session->spelledWord());
     });
-    connect(m_panel, &LibraryPanel::entrySelected, this, &MainWindow::showEntry);
-    connect(m_player, &AnimationPlayer::frame, this, &MainWindow::onFrame);
-    connect(m_player, &AnimationPlayer::playingChanged, this, &MainWindow::updateTransport);
+    connect(m_panel, &LibraryPanel::entrySelected, this,
+            [this](const db::Entry& entry) { m_session->showEntry(entry); });
+    connectSession();
     buildMenus();
     showPose();
     updateTransport();
@@ -152,9 +147,25 @@ MainWindow::~MainWindow() {
     // The child widgets outlive this object's members and may still signal while Qt tears
     // them down: nothing may reach the half-destroyed window or the closed library.
     disconnect(m_panel, nullptr, this, nullptr);
-    disconnect(m_player, nullptr, this, nullptr);
-    m_player->clear();
+    disconnect(m_session, nullptr, this, nullptr);
+    disconnect(m_session, nullptr, m_view, nullptr);
+    m_session->player()->clear();
     m_panel->setLibrary(nullptr);
+}
+
+// The view and the widgets observe the session; nothing else sets what they show.
+void MainWindow::connectSession() {
+    connect(m_session, &Session::anglesChanged, m_view, &HandView::setJointAngles);
+    connect(m_session, &Session::anglesChanged, this, &MainWindow::showPose);
+    connect(m_session, &Session::timeChanged, this, &MainWindow::showTime);
+    connect(m_session, &Session::animationChanged, this, &MainWindow::updateTransport);
+    connect(m_session, &Session::playingChanged, this, &MainWindow::updateTransport);
+    connect(m_session, &Session::captionChanged, this, &MainWindow::updateCaption);
+    connect(m_session, &Session::errorChanged, this, &MainWindow::showErrors);
+    connect(m_session, &Session::inputTextChanged, this, &MainWindow::showInputText);
+    connect(m_session, &Session::libraryAboutToChange, this,
+            [this] { m_panel->setLibrary(nullptr); });
+    connect(m_session, &Session::libraryChanged, this, &MainWindow::showLibrary);
 }
 
 QWidget* MainWindow::buildTransport(QWidget* parent) {
@@ -190,7 +201,7 @@ QWidget* MainWindow::buildTransport(QWidget* parent) {
     row->addWidget(m_speed);
 
     m_loop = new QCheckBox(tr("Loop"), bar);
-    m_loop->setChecked(m_player->isLooping());
+    m_loop->setChecked(m_session->player()->isLooping());
     row->addWidget(m_loop);
 
     m_caption = new QLabel(bar);
@@ -201,14 +212,14 @@ QWidget* MainWindow::buildTransport(QWidget* parent) {
     m_caption->setFont(big);
     row->addWidget(m_caption);
 
-    connect(m_playButton, &QToolButton::clicked, m_player, &AnimationPlayer::togglePlaying);
+    connect(m_playButton, &QToolButton::clicked, m_session, &Session::togglePlaying);
     connect(m_timeline, &QSlider::sliderMoved, this, [this](int value) {
-        m_player->pause();
-        m_player->seek(m_player->duration() * value / kTimelineSteps);
+        m_session->pause();
+        m_session->seek(m_session->duration() * value / kTimelineSteps);
     });
     connect(m_speed, &QComboBox::currentIndexChanged, this,
-            [this] { m_player->setSpeed(m_speed->currentData().toDouble()); });
-    connect(m_loop, &QCheckBox::toggled, m_player, &AnimationPlayer::setLooping);
+            [this] { m_session->setSpeed(m_speed->currentData().toDouble()); });
+    connect(m_loop, &QCheckBox::toggled, m_session, &Session::setLooping);
     return bar;
 }
 
@@ -273,90 +284,32 @@ void MainWindow::buildMenus() {
 }
 
 Status MainWindow::openLibrary(const std::optional<std::string>& path) {
-    auto opened = db::openLibrary(path);
-    if (opened) {
-        m_libraryIsFallback = false;
-        useLibrary(std::move(opened).value());
-        m_panel->setNotice({});
-        return Ok{};
-    }
-    const Error error = opened.error();
-    // The shipped content, in memory: the user's file is never touched.
-    auto builtin = db::Library::open(":memory:");
-    m_libraryIsFallback = true;
-    useLibrary(builtin ? std::move(builtin).value() : nullptr);
-    const QString why = QString::fromStdString(error.describe());
-    m_panel->setNotice(tr("<b>Your library could not be opened.</b> The built-in shapes are "
-                          "shown instead; the file was not changed.<br>%1")
-                           .arg(why.toHtmlEscaped()));
-    statusBar()->showMessage(tr("Library not opened: %1").arg(why));
-    return error;
+    return m_session->openLibrary(path);
 }
 
-void MainWindow::useLibrary(std::unique_ptr<db::Library> library) {
-    // The old resolver points into the old library: drop it before the library goes.
-    m_player->clear();
-    m_spelling.reset();
-    m_panel->setLibrary(nullptr);
-    m_resolver = builtinAslResolver();
-    m_letters = builtinLetterProvider();
-    m_library = std::move(library);
-    if (m_library) {
-        m_resolver = m_library->resolver();
-        m_letters = letterProviderFrom(m_resolver);
-    }
-    m_panel->setLibrary(m_library.get());
-    if (m_library && !m_libraryIsFallback) {
-        statusBar()->showMessage(
-            tr("Library: %1  (%2)").arg(qstr(m_library->path()), m_panel->statusText()));
+void MainWindow::showLibrary() {
+    m_panel->setLibrary(m_session->library());
+    if (const auto& error = m_session->libraryError()) {
+        const QString why = QString::fromStdString(error->describe());
+        m_panel->setNotice(tr("<b>Your library could not be opened.</b> The built-in shapes are "
+                              "shown instead; the file was not changed.<br>%1")
+                               .arg(why.toHtmlEscaped()));
+        statusBar()->showMessage(tr("Library not opened: %1").arg(why));
+    } else {
+        m_panel->setNotice({});
+        if (m_session->library())
+            statusBar()->showMessage(
+                tr("Library: %1  (%2)").arg(m_session->libraryPath(), m_panel->statusText()));
     }
     updateTransport();
 }
 
 QString MainWindow::libraryPath() const {
-    return m_library && !m_libraryIsFallback ? qstr(m_library->path()) : QString();
+    return m_session->libraryPath();
 }
 
 bool MainWindow::applyCode(const QString& text) {
-    const QByteArray utf8 = text.toUtf8();
-    const std::string_view code(utf8.constData(), std::size_t(utf8.size()));
-    if (db::Entry::isAnimationText(code)) {
-        auto animation = parseAnimation(code, &m_resolver);
-        if (!animation) {
-            Error e = animation.error();
-            if (!text.contains(QLatin1Char('\n')))
-                e.line = 0; // one line in the field: the column says it all
-            if (m_codeEdit->text() != text)
-                m_codeEdit->setText(text);
-            showError(m_errorLabel, m_codeEdit, e);
-            return false;
-        }
-        m_errorLabel->hide();
-        if (m_codeEdit->text() != text)
-            m_codeEdit->setText(text);
-        m_spelling.reset();
-        playAnimation(std::move(animation).value(), paperProfile());
-        return true;
-    }
-    ParseOptions options; // white space typed in the UI is ignored
-    options.line = 0;
-    options.resolver = &m_resolver;
-    auto pose = parseCode(code, options);
-    if (!pose) {
-        if (m_codeEdit->text() != text)
-            m_codeEdit->setText(text);
-        showError(m_errorLabel, m_codeEdit, pose.error());
-        return false;
-    }
-    m_errorLabel->hide();
-    if (m_codeEdit->text() != text)
-        m_codeEdit->setText(text);
-    m_spelling.reset();
-    m_player->clear();
-    updateTransport();
-    m_view->setPose(*pose);
-    showPose();
-    return true;
+    return m_session->applyText(text);
 }
 
 QString MainWindow::codeText() const {
@@ -368,71 +321,47 @@ QString MainWindow::codeError() const {
 }
 
 bool MainWindow::spell(const QString& word) {
-    const QByteArray utf8 = word.toUtf8();
-    SpellOptions options;
-    options.lettersPerSecond = m_lettersPerSecond->value();
-    auto spelling = fingerspell(std::string_view(utf8.constData(), std::size_t(utf8.size())),
-                                m_letters, options);
-    if (!spelling) {
-        if (m_spellEdit->text() != word)
-            m_spellEdit->setText(word);
-        showError(m_spellError, m_spellEdit, spelling.error());
-        return false;
-    }
-    m_spellError->hide();
-    if (m_spellEdit->text() != word)
-        m_spellEdit->setText(word);
-    Animation animation = spelling->animation;
-    m_spelling = std::move(spelling).value();
-    m_spelledWord = word;
-    playAnimation(std::move(animation), paperProfile());
-    m_codeEdit->clear();
-    return true;
+    return m_session->spell(word, m_lettersPerSecond->value());
 }
 
 QString MainWindow::spellError() const {
     return m_spellError->isHidden() ? QString() : m_spellError->text();
 }
 
-void MainWindow::showEntry(const db::Entry& entry) {
-    const QString code = qstr(entry.code);
-    m_codeEdit->setText(code);
-    m_codeEdit->setCursorPosition(0);
-    m_spelling.reset();
-    if (entry.isAnimation()) {
-        auto animation = parseAnimation(entry.code, &m_resolver);
-        if (!animation) {
-            showError(m_errorLabel, m_codeEdit, animation.error());
-            return;
+void MainWindow::showInputText(SessionInput input, const QString& text) {
+    QLineEdit* field = input == SessionInput::Code ? m_codeEdit : m_spellEdit;
+    if (field->text() != text) {
+        field->setText(text);
+        field->setCursorPosition(0); // a long entry code shows its start
+    }
+}
+
+// The one place errors are shown: under the input they belong to, in the status bar, and
+// by selecting the offending character.
+void MainWindow::showErrors() {
+    const struct {
+        SessionInput input;
+        QLineEdit* field;
+        QLabel* label;
+    } inputs[] = {{SessionInput::Code, m_codeEdit, m_errorLabel},
+                  {SessionInput::Spell, m_spellEdit, m_spellError}};
+    for (const auto& in : inputs) {
+        const QString message = m_session->errorMessage(in.input);
+        in.label->setText(message);
+        in.label->setVisible(!message.isEmpty());
+        if (message.isEmpty())
+            continue;
+        statusBar()->showMessage(message, 8000);
+        const int at = m_session->errorIndex();
+        if (at >= 0 && in.field->text() == m_session->inputText(in.input)) {
+            in.field->setFocus();
+            in.field->setSelection(at, 1);
         }
-        m_errorLabel->hide();
-        playAnimation(std::move(animation).value(), profileOf(entry));
-        return;
     }
-    ParseOptions options;
-    options.resolver = &m_resolver;
-    auto pose = parseCode(entry.code, options);
-    if (!pose) {
-        showError(m_errorLabel, m_codeEdit, pose.error());
-        return;
-    }
-    m_errorLabel->hide();
-    m_player->clear();
-    updateTransport();
-    m_view->setJointAngles(toAngles(*pose, profileOf(entry)));
-    showPose();
 }
 
-void MainWindow::playAnimation(Animation animation, const Profile& profile) {
-    m_player->setAnimation(std::move(animation), profile);
-    m_player->play();
-    updateTransport();
-}
-
-void MainWindow::onFrame(const JointAngles& angles, double seconds) {
-    m_view->setJointAngles(angles);
-    showPose();
-    const double duration = m_player->duration();
+void MainWindow::showTime(double seconds) {
+    const double duration = m_session->duration();
     if (!m_timeline->isSliderDown()) {
         const QSignalBlocker block(m_timeline);
         m_timeline->setValue(duration > 0 ? int(std::lround(seconds / duration * kTimelineSteps))
@@ -440,12 +369,11 @@ void MainWindow::onFrame(const JointAngles& angles, double seconds) {
     }
     m_timeLabel->setText(
         QStringLiteral("%1 / %2 s").arg(seconds, 5, 'f', 2).arg(duration, 5, 'f', 2));
-    updateCaption(seconds);
 }
 
 void MainWindow::updateTransport() {
-    const bool any = m_player->hasAnimation();
-    const bool playing = m_player->isPlaying();
+    const bool any = m_session->hasAnimation();
+    const bool playing = m_session->isPlaying();
     m_playButton->setEnabled(any);
     m_playButton->setIcon(
         style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
@@ -456,47 +384,24 @@ void MainWindow::updateTransport() {
         const QSignalBlocker block(m_timeline);
         m_timeline->setValue(0);
         m_timeLabel->setText(QStringLiteral(" 0.00 /  0.00 s"));
-        m_caption->clear();
     }
 }
 
 // The word being spelled, with the letter the hand is showing in bold.
-void MainWindow::updateCaption(double seconds) {
-    if (!m_spelling) {
-        m_caption->clear();
-        return;
-    }
-    const double frame = seconds * m_spelling->animation.fps();
-    int current = -1;
-    for (std::size_t i = 0; i < m_spelling->letters.size(); ++i)
-        if (m_spelling->letters[i].firstFrame <= frame + 1e-6)
-            current = int(i);
-    const QString word = m_spelledWord;
+void MainWindow::updateCaption() {
+    const Caption caption = m_session->caption();
     QString html;
-    int column = 1;
-    for (const QChar ch : word) {
-        const bool on = current >= 0 && m_spelling->letters[std::size_t(current)].column == column;
-        const QString c = QString(ch.toUpper()).toHtmlEscaped();
-        html += on ? QStringLiteral("<b><u>%1</u></b>").arg(c)
-                   : QStringLiteral("<span style='color:#888'>%1</span>").arg(c);
-        ++column;
+    for (qsizetype i = 0; i < caption.word.size(); ++i) {
+        const QString c = QString(caption.word.at(i).toUpper()).toHtmlEscaped();
+        html += i == caption.current
+                    ? QStringLiteral("<b><u>%1</u></b>").arg(c)
+                    : QStringLiteral("<span style='color:#888'>%1</span>").arg(c);
     }
     m_caption->setText(html);
 }
 
-void MainWindow::showError(QLabel* label, QLineEdit* field, const Error& error) {
-    const QString message = QString::fromStdString(error.describe());
-    label->setText(message);
-    label->show();
-    statusBar()->showMessage(message, 8000);
-    if (error.column > 0 && error.column <= field->text().size()) {
-        field->setFocus();
-        field->setSelection(error.column - 1, 1);
-    }
-}
-
 void MainWindow::showPose() {
-    const PoseVector& v = m_view->pose();
+    const PoseVector v = m_session->shownPose();
     const std::string code = compact(v);
     m_compactLabel->setText(code.empty() ? tr("(neutral)") : QString::fromStdString(code));
     m_vectorLabel->setText(QString::fromStdString(formatVector(v)));

@@ -1,19 +1,16 @@
 #pragma once
 // The main window: the library panel, the 3D hand, a code entry, fingerspelling and the
-// animation controls.
+// animation controls. It only lays out widgets and wires them to the Session
+// (app/session/session.h), which holds the state; the HandView observes the session.
 
 #include "animationplayer.h"
-#include "code.h"
-#include "fingerspelling.h"
 #include "handview.h"
-#include "library.h"
+#include "session.h"
 
 #include <QMainWindow>
 
-#include <memory>
 #include <optional>
 #include <string>
-#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -33,9 +30,11 @@ public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
+    /// What the user works on; every control of the window drives it.
+    Session* session() const { return m_session; }
     HandView* view() const { return m_view; }
     LibraryPanel* libraryPanel() const { return m_panel; }
-    AnimationPlayer* player() const { return m_player; }
+    AnimationPlayer* player() const { return m_session->player(); }
 
     /// Opens the library at `path` (nullopt: the user's default library, created and seeded
     /// on first use). On failure the file is left untouched, the built-in shapes are shown,
@@ -59,18 +58,18 @@ public:
 private:
     void buildMenus();
     QWidget* buildTransport(QWidget* parent);
+    void connectSession();
     void showPose();
-    void showError(QLabel* label, QLineEdit* field, const Error& error);
-    void useLibrary(std::unique_ptr<db::Library> library);
-    void showEntry(const db::Entry& entry);
-    void playAnimation(Animation animation, const Profile& profile);
-    void onFrame(const JointAngles& angles, double seconds);
+    void showErrors();
+    void showInputText(SessionInput input, const QString& text);
+    void showLibrary();
+    void showTime(double seconds);
     void updateTransport();
-    void updateCaption(double seconds);
+    void updateCaption();
 
+    Session* m_session;
     HandView* m_view;
     LibraryPanel* m_panel;
-    AnimationPlayer* m_player;
     QLineEdit* m_codeEdit;
     QLabel* m_errorLabel;
     QLineEdit* m_spellEdit;
@@ -84,14 +83,6 @@ private:
     QLabel* m_caption;
     QLabel* m_compactLabel;
     QLabel* m_vectorLabel;
-
-    // Declared in this order so the resolver (which points into the library) goes first.
-    std::unique_ptr<db::Library> m_library;
-    bool m_libraryIsFallback = false;
-    AslResolver m_resolver;
-    LetterProvider m_letters;
-    std::optional<Spelling> m_spelling; ///< the word being played, for the caption
-    QString m_spelledWord;
 };
 
 } // namespace hc

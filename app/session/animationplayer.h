@@ -3,8 +3,8 @@
 // rounded to steps) at the wall-clock time scaled by a speed factor, and hands them on.
 
 #include "animation.h"
+#include "dof.h"
 #include "profile.h"
-#include "skeleton.h"
 
 #include <QElapsedTimer>
 #include <QObject>
