@@ -57,8 +57,11 @@ public:
     Result<std::vector<Entry>> list(std::optional<Category> category = {});
     /// The entry of a name (case-insensitive), or nullopt.
     Result<std::optional<Entry>> find(std::string_view name);
-    /// Entries whose name, tags or notes have words starting with every word of `text`.
-    Result<std::vector<Entry>> search(std::string_view text, int limit = 100);
+    /// Entries whose name, tags or notes have words starting with every word of `text`, at
+    /// most `limit`, of `category` only when given (filtered before the limit). Empty text
+    /// with a category lists that category (as list() orders it); without one, finds nothing.
+    Result<std::vector<Entry>> search(std::string_view text,
+                                      std::optional<Category> category = {}, int limit = 100);
     /// Imports library export or bookmark text, all-or-nothing, in one transaction.
     ImportReport importText(std::string_view text, std::string_view sourceName,
                             const ImportOptions& options = {});

@@ -58,10 +58,23 @@ bool nameHasWords(std::string_view foldedName, const std::vector<std::string>& w
 
 } // namespace
 
-Result<std::vector<Entry>> Library::search(std::string_view text, int limit) {
+Result<std::vector<Entry>> Library::search(std::string_view text,
+                                           std::optional<Category> category, int limit) {
     std::string match = ftsQuery(text);
-    if (match.empty() || limit <= 0)
+    if (limit <= 0)
         return std::vector<Entry>();
+    if (match.empty()) {
+        if (!category)
+            return std::vector<Entry>();
+        // No words: the whole category, in the order list() gives it.
+        auto all = list(category);
+        if (all && static_cast<int>(all->size()) > limit)
+            all.value().resize(static_cast<std::size_t>(limit));
+        return all;
+    }
+    // The category is a bound parameter (NULL: any) of both queries, so it filters before
+    // their LIMITs: matches of other categories never crowd out the wanted ones.
+    const std::string_view categoryText = category ? categoryName(*category) : std::string_view();
     std::vector<Entry> out;
     std::set<std::string> seen; // folded names already in `out`
     auto collect = [&](Statement& st) -> Status {
@@ -83,10 +96,13 @@ Result<std::vector<Entry>> Library::search(std::string_view text, int limit) {
     while (!trimmed.empty() && trimmed.back() == ' ')
         trimmed.remove_suffix(1);
     static const std::string byName =
-        std::string(kSelectEntry) + "WHERE name >= ?1 AND name < ?2 ORDER BY name LIMIT ?3";
+        std::string(kSelectEntry) +
+        "WHERE name >= ?1 AND name < ?2 AND (?4 IS NULL OR category = ?4) ORDER BY name LIMIT ?3";
     Statement& names = m_db->cached(byName);
     // No valid UTF-8 byte is 0xff, so every name extending the text sorts below text + 0xff.
     names.bind(1, trimmed).bind(2, std::string(trimmed) + "\xff").bind(3, std::int64_t{limit});
+    if (category)
+        names.bind(4, categoryText);
     if (auto s = collect(names); !s)
         return s.error();
     if (static_cast<int>(out.size()) >= limit)
@@ -96,11 +112,13 @@ Result<std::vector<Entry>> Library::search(std::string_view text, int limit) {
     //    first kSearchCandidates full-text matches are considered, which bounds the cost for
     //    very common prefixes in very large libraries (bm25 ranking was 10x slower).
     static const std::string candidatesSql =
-        "SELECT id, name FROM entry WHERE id IN (SELECT rowid FROM entry_fts WHERE entry_fts "
-        "MATCH ?1 LIMIT " +
-        std::to_string(kSearchCandidates) + ")";
+        "SELECT entry.id, entry.name FROM entry_fts JOIN entry ON entry.id = entry_fts.rowid "
+        "WHERE entry_fts MATCH ?1 AND (?2 IS NULL OR entry.category = ?2) LIMIT " +
+        std::to_string(kSearchCandidates);
     Statement& candidates = m_db->cached(candidatesSql);
     candidates.bind(1, match);
+    if (category)
+        candidates.bind(2, categoryText);
     std::vector<std::string> wanted = searchWords(text);
     struct Candidate {
         bool inName;

@@ -111,7 +111,7 @@ int show(db::Library& library, const std::string& name) {
         return fail(found.error().message, kExitFailure);
     if (!*found) {
         std::string message = "no entry named '" + name + "'";
-        if (auto similar = library.search(name, 5); similar && !similar->empty()) {
+        if (auto similar = library.search(name, {}, 5); similar && !similar->empty()) {
             message += " (did you mean:";
             for (const auto& e : *similar)
                 message += " '" + e.name + "'";
