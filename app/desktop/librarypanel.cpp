@@ -182,16 +182,17 @@ void LibraryPanel::refresh() {
     m_entries.clear();
     QString problem;
     if (m_library) {
-        auto found = text.isEmpty()
-                         ? m_library->list(category)
-                         : m_library->search(std::string_view(text.constData(), text.size()));
+        // The category filters in the query, before the search limit: matches of other
+        // categories never crowd out the wanted ones.
+        auto found =
+            text.isEmpty()
+                ? m_library->list(category)
+                : m_library->search(std::string_view(text.constData(), text.size()), category);
         if (found)
             m_entries = std::move(found).value();
         else
             problem = QString::fromStdString(found.error().describe());
     }
-    if (category)
-        std::erase_if(m_entries, [&](const db::Entry& e) { return e.category != *category; });
     if (text.isEmpty()) { // searches keep their relevance order
         std::stable_sort(m_entries.begin(), m_entries.end(),
                          [](const db::Entry& a, const db::Entry& b) {

@@ -393,9 +393,8 @@ void MainWindow::updateCaption() {
     QString html;
     for (qsizetype i = 0; i < caption.word.size(); ++i) {
         const QString c = QString(caption.word.at(i).toUpper()).toHtmlEscaped();
-        html += i == caption.current
-                    ? QStringLiteral("<b><u>%1</u></b>").arg(c)
-                    : QStringLiteral("<span style='color:#888'>%1</span>").arg(c);
+        html += i == caption.current ? QStringLiteral("<b><u>%1</u></b>").arg(c)
+                                     : QStringLiteral("<span style='color:#888'>%1</span>").arg(c);
     }
     m_caption->setText(html);
 }

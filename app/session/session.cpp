@@ -106,7 +106,8 @@ bool Session::applyText(const QString& text) {
     const QByteArray utf8 = text.toUtf8();
     MotionOptions options; // white space typed in the UI is ignored
     options.resolver = &m_library.resolver();
-    auto motion = parseMotion(std::string_view(utf8.constData(), std::size_t(utf8.size())), options);
+    auto motion =
+        parseMotion(std::string_view(utf8.constData(), std::size_t(utf8.size())), options);
     if (!motion) {
         setError(motion.error(), SessionInput::Code);
         return false;
@@ -220,8 +221,8 @@ Caption Session::caption() const {
     c.word = m_spelledWord;
     if (m_spelling && m_currentLetter >= 0 &&
         std::size_t(m_currentLetter) < m_spelling->letters.size())
-        c.current = indexOfColumn(m_spelledWord,
-                                  m_spelling->letters[std::size_t(m_currentLetter)].column);
+        c.current =
+            indexOfColumn(m_spelledWord, m_spelling->letters[std::size_t(m_currentLetter)].column);
     return c;
 }
 
