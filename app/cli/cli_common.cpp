@@ -7,16 +7,6 @@
 
 namespace hc::cli {
 
-int usageError(const char* command, const std::string& message, const char* usage) {
-    std::fprintf(stderr, "handcode-cli %s: %s\n\n%s", command, message.c_str(), usage);
-    return kExitBadInput;
-}
-
-int reportError(const char* command, const Error& error, int status) {
-    std::fprintf(stderr, "handcode-cli %s: %s\n", command, error.describe().c_str());
-    return status;
-}
-
 namespace {
 
 // The library stays open for the rest of the process: resolvers point into it.

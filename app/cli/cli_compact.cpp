@@ -1,5 +1,4 @@
 // `compact` and `vector` (SPEC §4.2): the code algebra on the command line.
-#include "args.h"
 #include "commands.h"
 
 #include "code.h"
@@ -10,9 +9,8 @@
 #include <string_view>
 
 namespace hc::cli {
-namespace {
 
-constexpr const char* kCompactUsage =
+const char kCompactUsage[] =
     "usage: handcode-cli compact [--strict] [CODE...]\n"
     "\n"
     "Prints the compact code of each CODE, one per line. With no CODE, reads stdin and\n"
@@ -25,14 +23,15 @@ constexpr const char* kCompactUsage =
     "\n"
     "Exit status: 0 ok, 2 when any code is bad (reported on stderr with its position).\n";
 
-constexpr const char* kVectorUsage =
-    "usage: handcode-cli vector [--strict] CODE\n"
-    "\n"
-    "Prints the 26 signed step counts of CODE as [v0,v1,...,v25] (a..z).\n"
-    "\n"
-    "options:\n"
-    "  --strict   white space inside the code is an error, not ignored\n"
-    "  --help     show this help\n";
+const char kVectorUsage[] = "usage: handcode-cli vector [--strict] CODE\n"
+                            "\n"
+                            "Prints the 26 signed step counts of CODE as [v0,v1,...,v25] (a..z).\n"
+                            "\n"
+                            "options:\n"
+                            "  --strict   white space inside the code is an error, not ignored\n"
+                            "  --help     show this help\n";
+
+namespace {
 
 // Reads stdin line by line into one reused buffer and writes through a large output
 // buffer, so a file of millions of codes streams in constant memory.
@@ -85,19 +84,6 @@ int compactStdin(const ParseOptions& base) {
     return anyBad ? kExitBadInput : kExitOk;
 }
 
-// Parses the options; returns an exit status to stop with (help, bad option) or -1 to go on.
-int parseOrExit(int argc, char** argv, const char* usage, Args& args) {
-    if (auto problem = parseArgs(argc, argv, 2, {}, {"strict"}, args)) {
-        std::fprintf(stderr, "handcode-cli %s: %s\n%s", argv[1], problem->c_str(), usage);
-        return kExitBadInput;
-    }
-    if (args.help) {
-        std::fputs(usage, stdout);
-        return kExitOk;
-    }
-    return -1;
-}
-
 ParseOptions optionsOf(const Args& args) {
     ParseOptions options;
     options.ignoreWhitespace = !args.has("strict");
@@ -106,10 +92,8 @@ ParseOptions optionsOf(const Args& args) {
 
 } // namespace
 
-int runCompact(int argc, char** argv) {
-    Args args;
-    if (int status = parseOrExit(argc, argv, kCompactUsage, args); status >= 0)
-        return status;
+int runCompact(const Invocation& inv) {
+    const Args& args = inv.args;
     const ParseOptions options = optionsOf(args);
     if (args.positional.empty())
         return compactStdin(options);
@@ -134,22 +118,13 @@ int runCompact(int argc, char** argv) {
     return anyBad ? kExitBadInput : kExitOk;
 }
 
-int runVector(int argc, char** argv) {
-    Args args;
-    if (int status = parseOrExit(argc, argv, kVectorUsage, args); status >= 0)
-        return status;
-    if (args.positional.size() != 1) {
-        std::fprintf(stderr, "handcode-cli vector: expected one CODE, got %zu\n%s",
-                     args.positional.size(), kVectorUsage);
-        return kExitBadInput;
-    }
+int runVector(const Invocation& inv) {
+    const Args& args = inv.args;
     ParseOptions options = optionsOf(args);
     options.line = 1; // one code: report it as line 1 like every other code error
     const auto v = parseCode(args.positional[0], options);
-    if (!v) {
-        std::fprintf(stderr, "handcode-cli vector: %s\n", v.error().describe().c_str());
-        return kExitBadInput;
-    }
+    if (!v)
+        return inv.fail(v.error(), kExitBadInput);
     std::printf("%s\n", formatVector(*v).c_str());
     return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
 }

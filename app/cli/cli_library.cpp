@@ -1,10 +1,11 @@
-// `library` (SPEC §4.2): list, show, search, import, export and check the user's library.
-#include "args.h"
+// `library ACTION` (SPEC §4.2): list, show, search, import, export and check the user's
+// library. The actions' rows (options, operand counts) are kLibraryActions[] in
+// app/cli/main.cpp.
 #include "commands.h"
 
-#include "animation_text.h"
 #include "code.h"
 #include "library.h"
+#include "motion.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -13,49 +14,84 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
 namespace hc::cli {
-namespace {
 
-constexpr const char* kUsage =
-    "usage: handcode-cli library ACTION [options]\n"
-    "\n"
-    "actions:\n"
-    "  list [--category C]      one line per entry: name, category, code (tab-separated)\n"
-    "  show NAME                every field of one entry (names are case-insensitive)\n"
-    "  search TEXT...           entries whose name, tags or notes have words starting with\n"
-    "                           every word of TEXT (\"fla\" finds \"Flattened O\")\n"
-    "  import FILE [--replace]  adds the entries of a library export or bookmarks file\n"
-    "                           (FILE - reads stdin). All or nothing: any bad line is\n"
-    "                           reported and nothing is written. An existing name is an\n"
-    "                           error unless --replace overwrites it. Bookmark entries are\n"
-    "                           named after the file: codes of victory.txt become\n"
-    "                           \"victory 1\", \"victory 2\", ... (category custom).\n"
-    "  export [--category C]    writes the library export format to stdout\n"
-    "  check                    integrity check and validation of every stored code\n"
-    "\n"
-    "options:\n"
-    "  --db FILE        the library file (default: $XDG_DATA_HOME/handcode/library.sqlite\n"
-    "                   or ~/.local/share/handcode/library.sqlite); a missing FILE is\n"
+#define HC_DB_OPTION                                                                               \
+    "  --db FILE        the library file (default: $XDG_DATA_HOME/handcode/library.sqlite\n"       \
+    "                   or ~/.local/share/handcode/library.sqlite); a missing FILE is\n"           \
     "                   created and seeded with the shipped entries\n"
+#define HC_CATEGORY_OPTION                                                                         \
     "  --category C     fingerspelling, number, handshape, manipulative, gesture or custom\n"
-    "  --replace        (import) overwrite entries of the same name\n"
-    "  --help           show this help\n"
+
+const char kLibraryUsage[] =
+    "options:\n" HC_DB_OPTION "  --help           show this help (also after an ACTION)\n"
     "\n"
     "Exit status: 0 ok, 1 check found problems or I/O failed, 2 bad input (a bad import\n"
     "line, an unknown name, a file that is not a handcode library).\n";
+
+const char kLibraryListUsage[] =
+    "usage: handcode-cli library list [--category C] [--db FILE]\n"
+    "\n"
+    "One line per entry: name, category, code (tab-separated), numbers in counting order.\n"
+    "\n"
+    "options:\n" HC_CATEGORY_OPTION HC_DB_OPTION;
+
+const char kLibraryShowUsage[] =
+    "usage: handcode-cli library show NAME [--db FILE]\n"
+    "\n"
+    "Every field of one entry (names are case-insensitive); similar names are suggested\n"
+    "when there is no such entry.\n"
+    "\n"
+    "options:\n" HC_DB_OPTION;
+
+const char kLibrarySearchUsage[] =
+    "usage: handcode-cli library search TEXT... [--db FILE]\n"
+    "\n"
+    "Entries whose name, tags or notes have words starting with every word of TEXT\n"
+    "(\"fla\" finds \"Flattened O\"), one line per entry as for list.\n"
+    "\n"
+    "options:\n" HC_DB_OPTION;
+
+const char kLibraryImportUsage[] =
+    "usage: handcode-cli library import FILE [--replace] [--db FILE]\n"
+    "\n"
+    "Adds the entries of a library export or bookmarks file (FILE - reads stdin). All or\n"
+    "nothing: any bad line is reported and nothing is written. An existing name is an\n"
+    "error unless --replace overwrites it. Bookmark entries are named after the file:\n"
+    "codes of victory.txt become \"victory 1\", \"victory 2\", ... (category custom).\n"
+    "\n"
+    "options:\n"
+    "  --replace        overwrite entries of the same name\n" HC_DB_OPTION;
+
+const char kLibraryExportUsage[] =
+    "usage: handcode-cli library export [--category C] [--db FILE]\n"
+    "\n"
+    "Writes the library export format (UTF-8, tab-separated, versioned header) to stdout.\n"
+    "\n"
+    "options:\n" HC_CATEGORY_OPTION HC_DB_OPTION;
+
+const char kLibraryCheckUsage[] =
+    "usage: handcode-cli library check [--db FILE]\n"
+    "\n"
+    "Integrity check of the file and validation of every stored code; one line per problem.\n"
+    "Exit status 1 when there are problems.\n"
+    "\n"
+    "options:\n" HC_DB_OPTION;
+
+#undef HC_DB_OPTION
+#undef HC_CATEGORY_OPTION
+
+namespace {
 
 // Most import problems printed before the rest are summarised.
 constexpr std::size_t kMaxReported = 50;
 // Larger files are refused rather than read into memory.
 constexpr std::uintmax_t kMaxImportBytes = 512u << 20;
-
-int fail(const std::string& message, int status = kExitBadInput) {
-    std::fprintf(stderr, "handcode-cli library: %s\n", message.c_str());
-    return status;
-}
 
 std::string isoTime(std::int64_t t) {
     std::time_t time = static_cast<std::time_t>(t);
@@ -105,10 +141,10 @@ std::string listLines(const std::vector<db::Entry>& entries) {
     return out;
 }
 
-int show(db::Library& library, const std::string& name) {
+int show(const Invocation& inv, db::Library& library, const std::string& name) {
     auto found = library.find(name);
     if (!found)
-        return fail(found.error().message, kExitFailure);
+        return inv.fail(found.error().message, kExitFailure);
     if (!*found) {
         std::string message = "no entry named '" + name + "'";
         if (auto similar = library.search(name, 5); similar && !similar->empty()) {
@@ -117,23 +153,25 @@ int show(db::Library& library, const std::string& name) {
                 message += " '" + e.name + "'";
             message += "?)";
         }
-        return fail(message);
+        return inv.fail(message);
     }
     const db::Entry& e = **found;
     AslResolver resolver = library.resolver();
     std::string out =
         "name: " + e.name + "\ncategory: " + std::string(db::categoryName(e.category));
-    if (e.isAnimation()) {
+    MotionOptions options;
+    options.ignoreWhitespace = false; // stored text: a code is one token
+    options.resolver = &resolver;
+    const auto motion = parseMotion(e.code, options);
+    if (isAnimationText(e.code)) {
         out += "\nanimation: " + e.code;
-        if (auto a = parseAnimation(e.code, &resolver))
-            out += "\nkeys: " + std::to_string(a->size());
+        if (motion)
+            out += "\nkeys: " + std::to_string(motion->animation().size());
     } else {
         out += "\ncode: " + e.code;
-        ParseOptions options;
-        options.ignoreWhitespace = false;
-        options.resolver = &resolver;
-        if (auto pose = parseCode(e.code, options))
-            out += "\ncompact: " + compact(*pose) + "\nvector: " + formatVector(*pose);
+        if (motion)
+            out += "\ncompact: " + compact(motion->pose()) +
+                   "\nvector: " + formatVector(motion->pose());
     }
     out += "\nprofile: " + e.profile + "\ntags: " + db::joinTags(e.tags) + "\nauthor: " + e.author;
     out += "\nbuiltin: " +
@@ -144,10 +182,10 @@ int show(db::Library& library, const std::string& name) {
     return writeStdout(out) ? kExitOk : kExitFailure;
 }
 
-int import(db::Library& library, const std::string& file, bool replace) {
+int import(const Invocation& inv, db::Library& library, const std::string& file, bool replace) {
     std::string text, error;
     if (!readInput(file, text, error))
-        return fail(error);
+        return inv.fail(error);
     db::ImportOptions options;
     options.replace = replace;
     if (const char* user = std::getenv("USER"))
@@ -160,8 +198,8 @@ int import(db::Library& library, const std::string& file, bool replace) {
         if (report.problems.size() > shown)
             std::fprintf(stderr, "%s: ... and %zu more problems\n", file.c_str(),
                          report.problems.size() - shown);
-        return fail("nothing was imported (" + std::to_string(report.problems.size()) +
-                    (report.problems.size() == 1 ? " problem)" : " problems)"));
+        return inv.fail("nothing was imported (" + std::to_string(report.problems.size()) +
+                        (report.problems.size() == 1 ? " problem)" : " problems)"));
     }
     std::printf("imported %d entries (%d new, %d replaced) into %s\n",
                 report.added + report.replaced, report.added, report.replaced,
@@ -169,90 +207,95 @@ int import(db::Library& library, const std::string& file, bool replace) {
     return kExitOk;
 }
 
-int check(db::Library& library) {
+int check(const Invocation& inv, db::Library& library) {
     auto report = library.check();
     if (!report)
-        return fail(report.error().message, kExitFailure);
+        return inv.fail(report.error().message, kExitFailure);
     for (const auto& p : report->problems)
         std::printf("problem: %s\n", p.c_str());
     std::printf("%d entries checked, %zu problems\n", report->entries, report->problems.size());
     return report->ok() ? kExitOk : kExitFailure;
 }
 
+// The library of --db, or an error already reported.
+std::unique_ptr<db::Library> open(const Invocation& inv, int& status) {
+    auto library = db::openLibrary(inv.args.get("db"));
+    if (!library) {
+        status = inv.fail(library.error().message);
+        return nullptr;
+    }
+    return std::move(library).value();
+}
+
+// --category C: nullopt when absent; false (already reported) when unknown.
+bool categoryOf(const Invocation& inv, std::optional<db::Category>& out, int& status) {
+    const auto c = inv.args.get("category");
+    if (!c)
+        return true;
+    out = db::categoryFromName(*c);
+    if (!out)
+        status =
+            inv.fail("unknown category '" + *c + "' (expected one of: " + db::categoryList() + ")");
+    return out.has_value();
+}
+
+int printEntries(const Invocation& inv, const Result<std::vector<db::Entry>>& entries) {
+    if (!entries)
+        return inv.fail(entries.error().message, kExitFailure);
+    return writeStdout(listLines(*entries)) ? kExitOk : kExitFailure;
+}
+
 } // namespace
 
-int runLibrary(int argc, char** argv) {
-    Args args;
-    if (auto error = parseArgs(argc, argv, 2, {"db", "category"}, {"replace"}, args))
-        return fail(*error + " (see --help)");
-    if (args.help) {
-        std::fputs(kUsage, stdout);
-        return kExitOk;
-    }
-    if (args.positional.empty())
-        return fail("missing action: list, show, search, import, export or check (see --help)");
-    const std::string action = args.positional[0];
-    const std::size_t operands = args.positional.size() - 1;
-    auto expect = [&](std::size_t n, const char* what) -> std::optional<int> {
-        if (operands != n)
-            return fail("'" + action + "' takes " + what + " (see --help)");
-        return std::nullopt;
-    };
+int runLibraryList(const Invocation& inv) {
+    int status = kExitOk;
     std::optional<db::Category> category;
-    if (auto c = args.get("category")) {
-        category = db::categoryFromName(*c);
-        if (!category)
-            return fail("unknown category '" + *c + "' (expected one of: " + db::categoryList() +
-                        ")");
-        if (action != "list" && action != "export")
-            return fail("--category only applies to list and export");
-    }
-    if (args.has("replace") && action != "import")
-        return fail("--replace only applies to import");
+    if (!categoryOf(inv, category, status))
+        return status;
+    auto library = open(inv, status);
+    return library ? printEntries(inv, library->list(category)) : status;
+}
 
-    std::optional<int> usageError;
-    if (action == "list" || action == "export" || action == "check")
-        usageError = expect(0, "no operands");
-    else if (action == "show" || action == "import")
-        usageError = expect(1, action == "show" ? "one NAME" : "one FILE");
-    else if (action == "search") {
-        if (operands == 0)
-            usageError = fail("'search' needs the TEXT to look for (see --help)");
-    } else
-        usageError = fail("unknown action '" + action +
-                          "' (expected list, show, search, import, export or check)");
-    if (usageError)
-        return *usageError;
+int runLibraryShow(const Invocation& inv) {
+    int status = kExitOk;
+    auto library = open(inv, status);
+    return library ? show(inv, *library, inv.args.positional[0]) : status;
+}
 
-    auto library = db::openLibrary(args.get("db"));
+int runLibrarySearch(const Invocation& inv) {
+    std::string text;
+    for (const std::string& word : inv.args.positional)
+        text += (text.empty() ? "" : " ") + word;
+    int status = kExitOk;
+    auto library = open(inv, status);
+    return library ? printEntries(inv, library->search(text)) : status;
+}
+
+int runLibraryImport(const Invocation& inv) {
+    int status = kExitOk;
+    auto library = open(inv, status);
+    return library ? import(inv, *library, inv.args.positional[0], inv.args.has("replace"))
+                   : status;
+}
+
+int runLibraryExport(const Invocation& inv) {
+    int status = kExitOk;
+    std::optional<db::Category> category;
+    if (!categoryOf(inv, category, status))
+        return status;
+    auto library = open(inv, status);
     if (!library)
-        return fail(library.error().message);
-    db::Library& lib = **library;
+        return status;
+    auto text = library->exportText(category);
+    if (!text)
+        return inv.fail(text.error().message, kExitFailure);
+    return writeStdout(*text) ? kExitOk : kExitFailure;
+}
 
-    if (action == "show")
-        return show(lib, args.positional[1]);
-    if (action == "import")
-        return import(lib, args.positional[1], args.has("replace"));
-    if (action == "check")
-        return check(lib);
-    if (action == "export") {
-        auto text = lib.exportText(category);
-        if (!text)
-            return fail(text.error().message, kExitFailure);
-        return writeStdout(*text) ? kExitOk : kExitFailure;
-    }
-    Result<std::vector<db::Entry>> entries = std::vector<db::Entry>();
-    if (action == "list") {
-        entries = lib.list(category);
-    } else {
-        std::string text;
-        for (std::size_t i = 1; i < args.positional.size(); ++i)
-            text += (i > 1 ? " " : "") + args.positional[i];
-        entries = lib.search(text);
-    }
-    if (!entries)
-        return fail(entries.error().message, kExitFailure);
-    return writeStdout(listLines(*entries)) ? kExitOk : kExitFailure;
+int runLibraryCheck(const Invocation& inv) {
+    int status = kExitOk;
+    auto library = open(inv, status);
+    return library ? check(inv, *library) : status;
 }
 
 } // namespace hc::cli

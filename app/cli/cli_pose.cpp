@@ -1,20 +1,19 @@
 // handcode-cli pose CODE: the pose as JSON (SPEC §4.2).
 
-#include "args.h"
 #include "cli_common.h"
 #include "commands.h"
 
 #include "code.h"
 #include "joint_limits.h"
 #include "kinematics.h"
+#include "skeleton.h"
 
 #include <cstdio>
 #include <string>
 
 namespace hc::cli {
-namespace {
 
-constexpr const char* kUsage =
+const char kPoseUsage[] =
     "usage: handcode-cli pose CODE [--left] [--clamp] [--profile NAME] [--db FILE]\n"
     "\n"
     "Prints the pose of CODE as JSON: the compact code, the 26-integer vector, the joint\n"
@@ -26,6 +25,8 @@ constexpr const char* kUsage =
     "  --clamp         clamp every joint into its anatomical range first\n"
     "  --profile NAME  quantization profile: paper (default) or fine\n"
     "  --db FILE       library used to resolve ASL references such as 0B0\n";
+
+namespace {
 
 std::string num(double v) {
     char buf[32];
@@ -40,37 +41,28 @@ std::string num(double v) {
     return s;
 }
 
-std::string point(const JointTransforms& t, int joint) {
-    const glm::vec3 p(t[static_cast<std::size_t>(joint)][3]);
+std::string point(const JointTransforms& t, JointId joint) {
+    const glm::vec3 p(t[static_cast<std::size_t>(idx(joint))][3]);
     return "[" + num(p.x) + "," + num(p.y) + "," + num(p.z) + "]";
 }
 
 } // namespace
 
-int runPose(int argc, char** argv) {
-    Args args;
-    if (auto err = parseArgs(argc, argv, 2, {"profile", "db"}, {"left", "clamp"}, args))
-        return usageError("pose", *err, kUsage);
-    if (args.help) {
-        std::fputs(kUsage, stdout);
-        return kExitOk;
-    }
-    if (args.positional.size() != 1)
-        return usageError("pose", "expects exactly one CODE (quote codes with spaces)", kUsage);
-
+int runPose(const Invocation& inv) {
+    const Args& args = inv.args;
     const Profile* profile = builtinProfile(args.get("profile").value_or("paper"));
     if (!profile)
-        return usageError("pose", "unknown profile '" + *args.get("profile") + "'", kUsage);
+        return inv.usageError("unknown profile '" + *args.get("profile") + "'");
 
     auto resolver = openResolver(args);
     if (!resolver)
-        return reportError("pose", resolver.error(), kExitBadInput);
+        return inv.fail(resolver.error(), kExitBadInput);
     ParseOptions options;
     options.line = 1;
     options.resolver = &*resolver;
     auto parsed = parseCode(args.positional[0], options);
     if (!parsed)
-        return reportError("pose", parsed.error(), kExitBadInput);
+        return inv.fail(parsed.error(), kExitBadInput);
 
     HandModel model = HandModel::standard();
     if (args.has("left"))
@@ -90,14 +82,13 @@ int runPose(int argc, char** argv) {
     const auto violations = checkLimits(angles, model.bendOrder());
     for (std::size_t i = 0; i < violations.size(); ++i)
         out += std::string(i ? ", " : "") + "\"" + dofInfo(violations[i].dof).letter + "\"";
-    out += "],\n  \"joints\": {\n    \"wrist\": " + point(t, idx(JointId::Wrist));
-    constexpr const char* kDigits[5] = {"thumb", "index", "middle", "ring", "pinky"};
-    constexpr const char* kPoints[4] = {"base", "mid", "end", "tip"};
-    for (int d = 0; d < 5; ++d) {
-        const int first = d == 0 ? idx(JointId::ThumbCmc) : idx(JointId::IndexMcp) + 4 * (d - 1);
-        for (int k = 0; k < 4; ++k)
-            out += ",\n    \"" + std::string(kDigits[d]) + "_" + kPoints[k] +
-                   "\": " + point(t, first + k);
+    out += "],\n  \"joints\": {\n    \"wrist\": " + point(t, JointId::Wrist);
+    for (const Digit d : kDigits) {
+        const DigitJoints j = digitJoints(d);
+        const std::pair<const char*, JointId> points[] = {
+            {"base", j.base}, {"mid", j.mid}, {"end", j.end}, {"tip", j.tip}};
+        for (const auto& [name, joint] : points)
+            out += ",\n    \"" + std::string(digitName(d)) + "_" + name + "\": " + point(t, joint);
     }
     out += "\n  }\n}\n";
     std::fputs(out.c_str(), stdout);

@@ -1,15 +1,16 @@
 // `render` and `sheet` (SPEC §4.2): pictures of poses. Both need an OpenGL display
 // (a desktop session, or Xvfb: `xvfb-run -a -s "-screen 0 1280x1024x24" handcode-cli ...`).
-#include "args.h"
 #include "cli_common.h"
 #include "commands.h"
 
-#include "animation_text.h"
 #include "code.h"
 #include "contactsheet.h"
 #include "handview.h"
 #include "library.h"
+#include "motion.h"
 #include "offscreenrender.h"
+#include "qtlog.h"
+#include "text.h"
 
 #include <QColor>
 #include <QFile>
@@ -25,9 +26,8 @@
 #include <vector>
 
 namespace hc::cli {
-namespace {
 
-constexpr const char* kRenderUsage =
+const char kRenderUsage[] =
     "usage: handcode-cli render CODE -o FILE.png [--size WxH] [--view front|back|side|top]\n"
     "                           [--background COLOR|studio|transparent] [--tone NAME]\n"
     "                           [--left] [--joints] [--db FILE]\n"
@@ -54,7 +54,7 @@ constexpr const char* kRenderUsage =
     "\n"
     "Exit status: 0 ok, 1 no display or the file cannot be written, 2 bad code or option.\n";
 
-constexpr const char* kSheetUsage =
+const char kSheetUsage[] =
     "usage: handcode-cli sheet -o FILE.png [--columns N] [--size WxH] [--title TEXT]\n"
     "                          [--input FILE] [--category C] [--view NAME] [--tone NAME]\n"
     "                          [--left] [--joints] [--db FILE] [NAME=CODE...]\n"
@@ -82,8 +82,7 @@ constexpr const char* kSheetUsage =
     "\n"
     "Exit status: 0 ok, 1 no display or the file cannot be written, 2 bad input.\n";
 
-const std::vector<std::string> kAppearanceValued = {"view", "tone", "db"};
-const std::vector<std::string> kAppearanceFlags = {"left", "joints"};
+namespace {
 
 std::optional<QSize> parseSize(const std::string& text) {
     const auto x = text.find_first_of("xX");
@@ -119,100 +118,69 @@ std::optional<std::string> parseAppearance(const Args& args, Appearance& out) {
     return std::nullopt;
 }
 
-// A QGuiApplication for rendering; a missing display is reported, not fatal.
+// A QGuiApplication for rendering; a missing display is reported, not fatal. Qt's own log
+// lines stay off stderr unless --verbose asks for them.
 std::unique_ptr<QGuiApplication> makeApplication(char* program) {
+    quietQtLog(!verbose());
     useOffscreenFallback();
     static int argc = 1;
     static char* argv[] = {program, nullptr};
     return std::make_unique<QGuiApplication>(argc, argv);
 }
 
-int writePng(const char* command, const QImage& image, const std::string& file) {
-    if (!image.save(QString::fromStdString(file), "PNG")) {
-        std::fprintf(stderr, "handcode-cli %s: cannot write '%s'\n", command, file.c_str());
-        return kExitFailure;
-    }
+int writePng(const Invocation& inv, const QImage& image, const std::string& file) {
+    if (!image.save(QString::fromStdString(file), "PNG"))
+        return inv.fail("cannot write '" + file + "'", kExitFailure);
     return kExitOk;
 }
 
 } // namespace
 
-int runRender(int argc, char** argv) {
-    Args args;
-    std::vector<std::string> valued = kAppearanceValued;
-    valued.insert(valued.end(), {"output", "size", "background"});
-    if (auto err = parseArgs(argc, argv, 2, valued, kAppearanceFlags, args))
-        return usageError("render", *err, kRenderUsage);
-    if (args.help) {
-        std::fputs(kRenderUsage, stdout);
-        return kExitOk;
-    }
-    if (args.positional.size() != 1)
-        return usageError("render", "expects exactly one CODE (quote codes with spaces)",
-                          kRenderUsage);
+int runRender(const Invocation& inv) {
+    const Args& args = inv.args;
     if (!args.has("output"))
-        return usageError("render", "missing -o FILE.png", kRenderUsage);
+        return inv.usageError("missing -o FILE.png");
 
     RenderOptions options;
     if (auto s = args.get("size")) {
         auto size = parseSize(*s);
         if (!size || size->width() < 16 || size->height() < 16 || size->width() > 4096 ||
             size->height() > 4096)
-            return usageError("render", "bad --size '" + *s + "' (WxH, 16..4096)", kRenderUsage);
+            return inv.usageError("bad --size '" + *s + "' (WxH, 16..4096)");
         options.size = *size;
     }
     if (auto err = parseAppearance(args, options.appearance))
-        return usageError("render", *err, kRenderUsage);
+        return inv.usageError(*err);
     if (auto b = args.get("background")) {
         if (*b == "transparent") {
             options.appearance.background = {Background::Kind::Transparent, {}};
         } else if (*b != "studio") {
             const QColor color = QColor::fromString(QString::fromStdString(*b));
             if (!color.isValid())
-                return usageError("render", "bad --background '" + *b + "'", kRenderUsage);
+                return inv.usageError("bad --background '" + *b + "'");
             options.appearance.background = {Background::Kind::Solid, color};
         }
     }
 
     auto resolver = openResolver(args);
     if (!resolver)
-        return reportError("render", resolver.error(), kExitBadInput);
+        return inv.fail(resolver.error(), kExitBadInput);
     ParseOptions parse;
     parse.line = 1;
     parse.resolver = &*resolver;
     auto pose = parseCode(args.positional[0], parse);
     if (!pose)
-        return reportError("render", pose.error(), kExitBadInput);
+        return inv.fail(pose.error(), kExitBadInput);
 
     prefetchHandMesh();
-    auto app = makeApplication(argv[0]);
+    auto app = makeApplication(inv.program);
     auto image = renderPoseToImage(*pose, options);
     if (!image)
-        return reportError("render", image.error());
-    return writePng("render", *image, *args.get("output"));
+        return inv.fail(image.error());
+    return writePng(inv, *image, *args.get("output"));
 }
 
 namespace {
-
-// The still picture of an animation: the key that differs most from its first key (the shape
-// that tells 16 from 10, the raised finger of 11), so the sheet shows what the sign is.
-PoseVector representativeKey(const Animation& animation) {
-    const auto& keys = animation.keys();
-    if (keys.empty())
-        return neutralPose();
-    std::size_t best = 0;
-    long bestDistance = -1;
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-        long distance = 0;
-        for (int d = 0; d < kDofCount; ++d)
-            distance += std::abs(keys[i].pose[d] - keys[0].pose[d]);
-        if (distance > bestDistance) {
-            bestDistance = distance;
-            best = i;
-        }
-    }
-    return keys[best].pose;
-}
 
 std::vector<std::string> splitTabs(const std::string& line) {
     std::vector<std::string> out;
@@ -235,27 +203,18 @@ struct SheetInput {
 // Parses `code` (starting at 0-based `column0` of line `line`) into an entry.
 std::optional<Error> addEntry(SheetInput& in, const std::string& name, const std::string& field,
                               int line, int column0) {
-    // A field with FRAME:CODE tokens is an animation, anything else one code.
-    Result<PoseVector> pose = Error{};
-    if (field.find(':') != std::string::npos) {
-        auto animation = parseAnimation(field, in.resolver);
-        pose = animation ? Result<PoseVector>(representativeKey(*animation))
-                         : Result<PoseVector>(animation.error());
-    } else {
-        ParseOptions options;
-        options.resolver = in.resolver;
-        pose = parseCode(field, options);
-    }
-    if (!pose) {
-        Error e = pose.error();
-        e.line = line;
-        if (e.column > 0)
-            e.column += column0;
+    // A pose, or an animation shown by its most distinctive key.
+    MotionOptions options;
+    options.resolver = in.resolver;
+    auto motion = parseMotion(field, options);
+    if (!motion) {
+        Error e = text::relocate(motion.error(), line, column0);
         e.message = "entry '" + name + "': " + e.message;
         return e;
     }
+    const PoseVector pose = motion->still();
     in.entries.push_back(
-        {QString::fromStdString(name), QString::fromStdString(compact(*pose)), *pose});
+        {QString::fromStdString(name), QString::fromStdString(compact(pose)), pose});
     return std::nullopt;
 }
 
@@ -286,44 +245,35 @@ std::optional<Error> readSheetFile(SheetInput& in, const std::string& file) {
 
 } // namespace
 
-int runSheet(int argc, char** argv) {
-    Args args;
-    std::vector<std::string> valued = kAppearanceValued;
-    valued.insert(valued.end(), {"output", "size", "columns", "title", "input", "category"});
-    if (auto err = parseArgs(argc, argv, 2, valued, kAppearanceFlags, args))
-        return usageError("sheet", *err, kSheetUsage);
-    if (args.help) {
-        std::fputs(kSheetUsage, stdout);
-        return kExitOk;
-    }
+int runSheet(const Invocation& inv) {
+    const Args& args = inv.args;
     if (!args.has("output"))
-        return usageError("sheet", "missing -o FILE.png", kSheetUsage);
+        return inv.usageError("missing -o FILE.png");
 
     SheetOptions options;
     if (auto s = args.get("size")) {
         auto size = parseSize(*s);
         if (!size || size->width() < 32 || size->height() < 32 || size->width() > 2048 ||
             size->height() > 2048)
-            return usageError("sheet", "bad --size '" + *s + "' (WxH, 32..2048)", kSheetUsage);
+            return inv.usageError("bad --size '" + *s + "' (WxH, 32..2048)");
         options.cellSize = *size;
     }
     if (auto c = args.get("columns")) {
         const auto size = parseSize(*c);
         if (!size || c->find_first_of("xX") != std::string::npos || size->width() > 64)
-            return usageError("sheet", "bad --columns '" + *c + "' (1..64)", kSheetUsage);
+            return inv.usageError("bad --columns '" + *c + "' (1..64)");
         options.columns = size->width();
     }
     if (auto t = args.get("title"))
         options.title = QString::fromStdString(*t);
     if (auto err = parseAppearance(args, options.appearance))
-        return usageError("sheet", *err, kSheetUsage);
+        return inv.usageError(*err);
 
     std::optional<db::Category> category;
     if (auto c = args.get("category")) {
         category = db::categoryFromName(*c);
         if (!category)
-            return usageError("sheet", "unknown category '" + *c + "' (" + db::categoryList() + ")",
-                              kSheetUsage);
+            return inv.usageError("unknown category '" + *c + "' (" + db::categoryList() + ")");
     }
     // With --category the library is needed anyway: open it once, for the entries and for
     // the references in every code.
@@ -332,32 +282,31 @@ int runSheet(int argc, char** argv) {
     if (category) {
         auto opened = db::openLibrary(args.get("db"));
         if (!opened)
-            return reportError("sheet", opened.error(), kExitBadInput);
+            return inv.fail(opened.error(), kExitBadInput);
         library = std::move(opened).value();
         resolver = library->resolver();
     } else {
         resolver = openResolver(args);
     }
     if (!resolver)
-        return reportError("sheet", resolver.error(), kExitBadInput);
+        return inv.fail(resolver.error(), kExitBadInput);
     SheetInput in;
     in.resolver = &*resolver;
     if (auto file = args.get("input")) {
         if (auto err = readSheetFile(in, *file))
-            return reportError("sheet", *err, kExitBadInput);
+            return inv.fail(*err, kExitBadInput);
     }
     if (category) {
         auto entries = library->list(category);
         if (!entries)
-            return reportError("sheet", entries.error(), kExitFailure);
+            return inv.fail(entries.error(), kExitFailure);
         if (entries->empty())
-            return reportError("sheet",
-                               Error{"the library has no entries of category '" +
-                                     std::string(db::categoryName(*category)) + "'"},
-                               kExitBadInput);
+            return inv.fail(Error{"the library has no entries of category '" +
+                                  std::string(db::categoryName(*category)) + "'"},
+                            kExitBadInput);
         for (const db::Entry& e : *entries)
             if (auto err = addEntry(in, e.name, e.code, 0, 0))
-                return reportError("sheet", *err, kExitBadInput);
+                return inv.fail(*err, kExitBadInput);
         if (!args.has("title")) {
             static const char* const kTitles[db::kCategoryCount] = {
                 "Fingerspelling", "Numbers", "Handshapes", "Manipulative", "Gestures", "Custom"};
@@ -368,21 +317,20 @@ int runSheet(int argc, char** argv) {
         const std::string& a = args.positional[i];
         const auto eq = a.find('=');
         if (eq == std::string::npos || eq == 0)
-            return usageError("sheet", "expected NAME=CODE, got '" + a + "'", kSheetUsage);
+            return inv.usageError("expected NAME=CODE, got '" + a + "'");
         if (auto err = addEntry(in, a.substr(0, eq), a.substr(eq + 1), 0, int(eq + 1)))
-            return reportError("sheet", *err, kExitBadInput);
+            return inv.fail(*err, kExitBadInput);
     }
     if (in.entries.empty())
-        return usageError("sheet",
-                          "no entries (give NAME=CODE arguments, --input FILE or --category C)",
-                          kSheetUsage);
+        return inv.usageError(
+            "no entries (give NAME=CODE arguments, --input FILE or --category C)");
 
     prefetchHandMesh();
-    auto app = makeApplication(argv[0]);
+    auto app = makeApplication(inv.program);
     auto image = renderContactSheet(in.entries, options);
     if (!image)
-        return reportError("sheet", image.error());
-    return writePng("sheet", *image, *args.get("output"));
+        return inv.fail(image.error());
+    return writePng(inv, *image, *args.get("output"));
 }
 
 } // namespace hc::cli

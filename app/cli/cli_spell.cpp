@@ -1,6 +1,5 @@
 // handcode-cli spell WORD: the keyframe animation that fingerspells a word (SPEC §4.2).
 
-#include "args.h"
 #include "cli_common.h"
 #include "commands.h"
 
@@ -14,9 +13,8 @@
 #include <string>
 
 namespace hc::cli {
-namespace {
 
-constexpr const char* kUsage =
+const char kSpellUsage[] =
     "usage: handcode-cli spell WORD... [--lps N] [--fps N] [--db FILE]\n"
     "\n"
     "Prints the keyframe animation that fingerspells WORD in the animation text format:\n"
@@ -33,6 +31,8 @@ constexpr const char* kUsage =
     "Exit status: 0 ok, 2 for a character that cannot be spelled (reported with its column)\n"
     "or a bad option.\n";
 
+namespace {
+
 // A finite decimal number such as 2, 0.5 or 29.97 (no exponent); nullopt for anything else.
 std::optional<double> parseNumber(const std::string& text) {
     double value = 0;
@@ -45,17 +45,8 @@ std::optional<double> parseNumber(const std::string& text) {
 
 } // namespace
 
-int runSpell(int argc, char** argv) {
-    Args args;
-    if (auto err = parseArgs(argc, argv, 2, {"lps", "fps", "db"}, {}, args))
-        return usageError("spell", *err, kUsage);
-    if (args.help) {
-        std::fputs(kUsage, stdout);
-        return kExitOk;
-    }
-    if (args.positional.empty())
-        return usageError("spell", "expects a WORD to fingerspell", kUsage);
-
+int runSpell(const Invocation& inv) {
+    const Args& args = inv.args;
     SpellOptions options;
     for (const char* name : {"lps", "fps"}) {
         const std::optional<std::string> text = args.get(name);
@@ -63,13 +54,12 @@ int runSpell(int argc, char** argv) {
             continue;
         const std::optional<double> value = parseNumber(*text);
         if (!value)
-            return usageError("spell",
-                              "--" + std::string(name) + " expects a number, not '" + *text + "'",
-                              kUsage);
+            return inv.usageError("--" + std::string(name) + " expects a number, not '" + *text +
+                                  "'");
         (name == std::string("lps") ? options.lettersPerSecond : options.fps) = *value;
     }
     if (Status s = checkSpellOptions(options); !s)
-        return reportError("spell", s.error(), kExitBadInput);
+        return inv.fail(s.error(), kExitBadInput);
 
     std::string word;
     for (std::size_t i = 0; i < args.positional.size(); ++i)
@@ -77,18 +67,15 @@ int runSpell(int argc, char** argv) {
 
     auto resolver = openResolver(args);
     if (!resolver)
-        return reportError("spell", resolver.error(), kExitBadInput);
+        return inv.fail(resolver.error(), kExitBadInput);
     const LetterProvider provider = letterProviderFrom(std::move(resolver).value());
     auto spelling = fingerspell(word, provider, options);
     if (!spelling)
-        return reportError("spell", spelling.error(), kExitBadInput);
+        return inv.fail(spelling.error(), kExitBadInput);
 
     const std::string text = formatAnimation(spelling->animation);
-    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() ||
-        std::fflush(stdout) != 0) {
-        std::fprintf(stderr, "handcode-cli spell: cannot write stdout\n");
-        return kExitFailure;
-    }
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+        return inv.fail("cannot write stdout", kExitFailure);
     return kExitOk;
 }
 

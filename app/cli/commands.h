@@ -1,14 +1,40 @@
 #pragma once
-// The subcommands of handcode-cli (SPEC §4.2). Each returns the process exit status.
+// The commands of handcode-cli (SPEC §4.2): their --help texts and run functions. The table
+// that ties them together, with each command's options and operand counts, is kCommands[] in
+// app/cli/main.cpp; a run function only sees arguments that passed its row.
+
+#include "dispatch.h"
 
 namespace hc::cli {
 
-int runCompact(int argc, char** argv);  // compact [CODE...]
-int runVector(int argc, char** argv);   // vector CODE
-int runPose(int argc, char** argv);     // pose CODE
-int runRender(int argc, char** argv);   // render CODE -o FILE.png
-int runSheet(int argc, char** argv);    // sheet ... -o FILE.png
-int runLibrary(int argc, char** argv);  // library list|show|search|import|export|check
-int runSpell(int argc, char** argv);    // spell WORD [--lps N]
+extern const char kCompactUsage[];
+extern const char kVectorUsage[];
+extern const char kPoseUsage[];
+extern const char kRenderUsage[];
+extern const char kSheetUsage[];
+extern const char kSpellUsage[];
+
+int runCompact(const Invocation& inv); // compact [CODE...]
+int runVector(const Invocation& inv);  // vector CODE
+int runPose(const Invocation& inv);    // pose CODE
+int runRender(const Invocation& inv);  // render CODE -o FILE.png
+int runSheet(const Invocation& inv);   // sheet ... -o FILE.png
+int runSpell(const Invocation& inv);   // spell WORD [--lps N]
+
+// library ACTION: app/cli/cli_library.cpp
+extern const char kLibraryUsage[]; ///< what follows the generated action list
+extern const char kLibraryListUsage[];
+extern const char kLibraryShowUsage[];
+extern const char kLibrarySearchUsage[];
+extern const char kLibraryImportUsage[];
+extern const char kLibraryExportUsage[];
+extern const char kLibraryCheckUsage[];
+
+int runLibraryList(const Invocation& inv);
+int runLibraryShow(const Invocation& inv);
+int runLibrarySearch(const Invocation& inv);
+int runLibraryImport(const Invocation& inv);
+int runLibraryExport(const Invocation& inv);
+int runLibraryCheck(const Invocation& inv);
 
 } // namespace hc::cli

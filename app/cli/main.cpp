@@ -1,53 +1,144 @@
-// handcode-cli: the headless tool over core/, db/ and the renderer.
+// handcode-cli: the headless tool over core/, db/ and the renderer. Every command is one row
+// of the tables below (the linit.c pattern): its name, summary, --help text, options and
+// operand count. app/cli/dispatch.cpp runs the shared prologue from the row, so --help,
+// usage errors (exit status 2) and the generated command lists are the same for all.
 
-#include "args.h"
 #include "commands.h"
 
 #include <cstdio>
-#include <cstring>
 #include <string_view>
 
+#ifndef HANDCODE_VERSION
+#define HANDCODE_VERSION "unknown"
+#endif
+
+namespace hc::cli {
 namespace {
 
-struct Command {
-    const char* name;
-    int (*run)(int, char**);
-    const char* summary;
+// `library ACTION`: every action reads or writes the library of --db.
+const Command kLibraryActions[] = {
+    {.name = "list",
+     .summary = "one line per entry: name, category, code (tab-separated)",
+     .usage = kLibraryListUsage,
+     .valued = "db category",
+     .maxOperands = 0,
+     .operands = "no operands",
+     .run = runLibraryList},
+    {.name = "show",
+     .summary = "every field of one entry (names are case-insensitive)",
+     .usage = kLibraryShowUsage,
+     .valued = "db",
+     .minOperands = 1,
+     .maxOperands = 1,
+     .operands = "one NAME",
+     .run = runLibraryShow},
+    {.name = "search",
+     .summary = "entries whose name, tags or notes have words starting with TEXT",
+     .usage = kLibrarySearchUsage,
+     .valued = "db",
+     .minOperands = 1,
+     .operands = "the TEXT to look for",
+     .run = runLibrarySearch},
+    {.name = "import",
+     .summary = "add the entries of an export or bookmarks file (all or nothing)",
+     .usage = kLibraryImportUsage,
+     .valued = "db",
+     .flags = "replace",
+     .minOperands = 1,
+     .maxOperands = 1,
+     .operands = "one FILE",
+     .run = runLibraryImport},
+    {.name = "export",
+     .summary = "write the library export format to stdout",
+     .usage = kLibraryExportUsage,
+     .valued = "db category",
+     .maxOperands = 0,
+     .operands = "no operands",
+     .run = runLibraryExport},
+    {.name = "check",
+     .summary = "integrity check and validation of every stored code",
+     .usage = kLibraryCheckUsage,
+     .valued = "db",
+     .maxOperands = 0,
+     .operands = "no operands",
+     .run = runLibraryCheck},
 };
 
-constexpr Command kCommands[] = {
-    {"compact", hc::cli::runCompact, "print the compact code of each code (or stdin line)"},
-    {"vector", hc::cli::runVector, "print the 26-integer vector of a code"},
-    {"pose", hc::cli::runPose, "print a pose as JSON: code, vector, angles, joint positions"},
-    {"render", hc::cli::runRender, "render the hand in a pose to a PNG"},
-    {"sheet", hc::cli::runSheet, "render a labelled contact sheet of many poses"},
-    {"library", hc::cli::runLibrary, "list, show, search, import, export, check the library"},
-    {"spell", hc::cli::runSpell, "print the keyframe animation fingerspelling a word"},
+const Command kCommands[] = {
+    {.name = "compact",
+     .summary = "print the compact code of each code (or stdin line)",
+     .usage = kCompactUsage,
+     .flags = "strict",
+     .run = runCompact},
+    {.name = "vector",
+     .summary = "print the 26-integer vector of a code",
+     .usage = kVectorUsage,
+     .flags = "strict",
+     .minOperands = 1,
+     .maxOperands = 1,
+     .operands = "one CODE",
+     .run = runVector},
+    {.name = "pose",
+     .summary = "print a pose as JSON: code, vector, angles, joint positions",
+     .usage = kPoseUsage,
+     .valued = "profile db",
+     .flags = "left clamp",
+     .minOperands = 1,
+     .maxOperands = 1,
+     .operands = "exactly one CODE (quote codes with spaces)",
+     .run = runPose},
+    {.name = "render",
+     .summary = "render the hand in a pose to a PNG",
+     .usage = kRenderUsage,
+     .valued = "output size background view tone db",
+     .flags = "left joints",
+     .minOperands = 1,
+     .maxOperands = 1,
+     .operands = "exactly one CODE (quote codes with spaces)",
+     .run = runRender},
+    {.name = "sheet",
+     .summary = "render a labelled contact sheet of many poses",
+     .usage = kSheetUsage,
+     .valued = "output size columns title input category view tone db",
+     .flags = "left joints",
+     .run = runSheet},
+    {.name = "library",
+     .summary = "list, show, search, import, export, check the library",
+     .usage = kLibraryUsage,
+     .actions = kLibraryActions},
+    {.name = "spell",
+     .summary = "print the keyframe animation fingerspelling a word",
+     .usage = kSpellUsage,
+     .valued = "lps fps db",
+     .minOperands = 1,
+     .operands = "a WORD to fingerspell",
+     .run = runSpell},
 };
 
-void usage(std::FILE* out) {
-    std::fprintf(out, "usage: handcode-cli <command> [options]\n\ncommands:\n");
-    for (const auto& c : kCommands)
-        std::fprintf(out, "  %-9s %s\n", c.name, c.summary);
-    std::fprintf(out, "\nRun 'handcode-cli <command> --help' for the options of a command.\n");
-}
+const Command kTop = {
+    .name = "",
+    .summary = "",
+    .usage = "global options:\n"
+             "  --verbose  let Qt and the renderer report on stderr (quiet by default)\n"
+             "  --version  print the version of handcode-cli\n"
+             "  --help     show this help\n"
+             "\n"
+             "Run 'handcode-cli <command> --help' for the options of a command.\n",
+    .actions = kCommands,
+};
 
 } // namespace
+} // namespace hc::cli
 
 int main(int argc, char** argv) {
-    if (argc < 2) {
-        usage(stderr);
-        return hc::cli::kExitBadInput;
-    }
-    std::string_view name = argv[1];
-    if (name == "--help" || name == "-h" || name == "help") {
-        usage(stdout);
+    if (argc == 2 && std::string_view(argv[1]) == "--version") {
+        std::printf("handcode-cli %s\n", HANDCODE_VERSION);
         return hc::cli::kExitOk;
     }
-    for (const auto& c : kCommands)
-        if (name == c.name)
-            return c.run(argc, argv);
-    std::fprintf(stderr, "handcode-cli: unknown command '%s'\n", argv[1]);
-    usage(stderr);
-    return hc::cli::kExitBadInput;
+    if (argc == 2 && std::string_view(argv[1]) == "help") {
+        char help[] = "--help";
+        char* args[] = {argv[0], help, nullptr};
+        return hc::cli::runCommandLine(hc::cli::kTop, 2, args);
+    }
+    return hc::cli::runCommandLine(hc::cli::kTop, argc, argv);
 }

@@ -95,6 +95,62 @@ TEST(Cli, EverySubcommandHasHelp) {
     }
 }
 
+TEST(Cli, LibraryHelpListsEveryActionAndEachActionHasHelp) {
+    CliRun r = cli({"library", "--help"});
+    EXPECT_EQ(r.status, 0);
+    for (const char* action : {"list", "show", "search", "import", "export", "check"}) {
+        EXPECT_NE(r.out.find("\n  " + std::string(action) + " "), std::string::npos) << action;
+        CliRun a = cli({"library", action, "--help"});
+        EXPECT_EQ(a.status, 0) << action;
+        EXPECT_EQ(a.out.rfind("usage: handcode-cli library " + std::string(action), 0), 0u)
+            << a.out;
+    }
+}
+
+TEST(Cli, TopLevelHelpListsEveryCommand) {
+    CliRun r = cli({"--help"});
+    EXPECT_EQ(r.status, 0);
+    for (const char* sub : {"compact", "vector", "pose", "render", "sheet", "library", "spell"})
+        EXPECT_NE(r.out.find("\n  " + std::string(sub) + " "), std::string::npos) << sub;
+}
+
+TEST(Cli, VersionPrintsTheProjectVersion) {
+    CliRun r = cli({"--version"});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.out.rfind("handcode-cli ", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find_first_of("0123456789"), std::string::npos) << r.out;
+}
+
+TEST(Cli, LibraryActionsTakeOptionsBeforeTheActionAndCheckTheirOperands) {
+    const std::string db = testing::TempDir() + "cli_actions/library.sqlite";
+    CliRun r = cli({"library", "--db", db, "list", "--category", "number"});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.out.rfind("Zero\tnumber\t", 0), 0u) << r.out;
+    EXPECT_EQ(cli({"library", "show", "--db", db}).status, 2);
+    EXPECT_EQ(cli({"library", "frobnicate", "--db", db}).status, 2);
+    EXPECT_EQ(cli({"library"}).status, 2);
+}
+
+TEST(Cli, VerboseIsAcceptedByEveryCommand) {
+    EXPECT_EQ(cli({"compact", "--verbose", "aab"}).out, "a2b\n");
+    EXPECT_EQ(cli({"--verbose", "vector", "a"}).status, 0);
+    EXPECT_EQ(cli({"spell", "A", "--verbose"}).status, 0);
+}
+
+TEST(Cli, RenderWritesNothingToStderrUnlessVerbose) {
+    if (!std::getenv("DISPLAY"))
+        GTEST_SKIP() << "render needs an OpenGL display (run under xvfb-run)";
+    const std::string png = testing::TempDir() + "cli_quiet_render.png";
+    std::string err;
+    CliRun r = cli({"render", "a4b3c3DhLm4n9o6pq5r9s6T", "-o", png, "--size", "64"}, "", &err);
+    EXPECT_EQ(r.status, 0) << err;
+    EXPECT_EQ(err, "");
+    // --verbose lets Qt talk (what it says depends on the machine), and still renders.
+    r = cli({"render", "--verbose", "a4b3c3DhLm4n9o6pq5r9s6T", "-o", png, "--size", "64"}, "",
+            &err);
+    EXPECT_EQ(r.status, 0) << err;
+}
+
 TEST(Cli, SpellPrintsAnAnimationAndRejectsWhatCannotBeSpelled) {
     CliRun r = cli({"spell", "HELLO", "--lps", "2"});
     EXPECT_EQ(r.status, 0);
