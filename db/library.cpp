@@ -289,27 +289,6 @@ Result<CheckReport> Library::check() {
     return report;
 }
 
-Status Library::save(const Entry& entry) {
-    if (auto s = validateStored(entry, resolver()); !s)
-        return s;
-    if (auto s = makeWritable(); !s)
-        return s;
-    auto tx = Transaction::begin(*m_db);
-    if (!tx)
-        return tx.error();
-    Entry e = entry;
-    e.tags = parseTags(joinTags(entry.tags));
-    auto s = bindEntry(m_db->cached(kInsert), e, now())
-                 .bind(9, std::int64_t{0})
-                 .bind(10, std::int64_t{0})
-                 .run();
-    if (s && m_db->changes() == 0)
-        s = bindEntry(m_db->cached(kReplace), e, now()).run();
-    if (!s)
-        return s;
-    return (*tx)->commit();
-}
-
 Result<std::string> defaultLibraryPath() {
     const char* xdg = std::getenv("XDG_DATA_HOME");
     fs::path base;

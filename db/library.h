@@ -71,6 +71,12 @@ public:
     Result<CheckReport> check();
     /// Stores an entry the user made or edited (never overwritten by seed updates).
     Status save(const Entry& entry);
+    /// Deletes the entry of a name (case-insensitive); a shipped one stays deleted when newer
+    /// seed content arrives, until the user saves an entry of that name again.
+    Status remove(std::string_view name);
+    /// Renames an entry (case-insensitive `from`); it becomes the user's own, and a shipped
+    /// entry's old name stays deleted as by remove().
+    Status rename(std::string_view from, std::string_view to);
 
     /// An ASL reference resolver over the library's entries (then the built-in table).
     /// It caches what it looked up: make a new one after changing the library. It must not

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <set>
 
 namespace hc::db {
 
@@ -45,6 +46,17 @@ std::string seedSignature() {
     char buf[20];
     std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
     return buf;
+}
+
+bool isShippedName(std::string_view name) {
+    static const std::set<std::string> names = [] {
+        std::set<std::string> out;
+        for (const SeedFile& f : seedFiles())
+            for (const ParsedEntry& p : parseLibraryText(f.text, f.name).entries)
+                out.insert(foldCase(p.entry.name));
+        return out;
+    }();
+    return names.count(foldCase(name)) != 0;
 }
 
 } // namespace dbsql
@@ -106,15 +118,18 @@ ImportReport Library::importText(std::string_view text, std::string_view sourceN
     std::int64_t time = now();
     Statement& insert = m_db->cached(kInsert);
     Statement& replace = m_db->cached(kReplace);
+    Statement& restore = m_db->cached(kRestoreName);
     // Inserting in name order appends to the name index instead of splitting pages all over
     // it (problems are reported in line order all the same).
     for (std::size_t index : parsed.byName) {
         ParsedEntry& p = parsed.entries[index];
         p.entry.author = options.author;
-        auto s = bindEntry(insert, p.entry, time)
-                     .bind(9, std::int64_t{0})
-                     .bind(10, std::int64_t{0})
-                     .run();
+        auto s = restore.bind(1, p.entry.name).run();
+        if (s)
+            s = bindEntry(insert, p.entry, time)
+                    .bind(9, std::int64_t{0})
+                    .bind(10, std::int64_t{0})
+                    .run();
         if (s && m_db->changes() == 1) {
             ++report.added;
             continue;
@@ -154,7 +169,8 @@ ImportReport Library::importText(std::string_view text, std::string_view sourceN
 
 // Adds shipped entries that are missing and updates built-in ones the user has not edited
 // when the shipped content is newer (or, at the same version, different). Entries the user
-// made or edited (builtin = 0) are never touched. Invalid seed lines are skipped (the seed
+// made or edited (builtin = 0) are never touched, nor are shipped entries the user removed
+// brought back (removed_builtin). Invalid seed lines are skipped (the seed
 // tests keep them out of a release).
 Status Library::applySeeds() {
     if (auto s = makeWritable(); !s)
@@ -168,6 +184,7 @@ Status Library::applySeeds() {
         m_db->cached("SELECT id, builtin, content_version, category, code, profile, notes, tags "
                      "FROM entry WHERE name = ?1");
     Statement& insert = m_db->cached(kInsert);
+    Statement& removed = m_db->cached("SELECT 1 FROM removed_builtin WHERE name = ?1");
     Statement& update = m_db->cached(
         "UPDATE entry SET category = ?2, code = ?3, profile = ?4, notes = ?5, tags = ?6, "
         "modified = ?7, content_version = ?8 WHERE id = ?1");
@@ -185,6 +202,13 @@ Status Library::applySeeds() {
                 return row.error();
             Status s = Ok{};
             if (!*row) {
+                auto gone = removed.bind(1, e.name).step();
+                if (!gone)
+                    return gone.error();
+                if (*gone) { // the user deleted it: it stays deleted
+                    removed.reset();
+                    continue;
+                }
                 s = bindEntry(insert, e, time)
                         .bind(9, std::int64_t{1})
                         .bind(10, std::int64_t{parsed.contentVersion})

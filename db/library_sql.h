@@ -24,6 +24,12 @@ inline constexpr std::string_view kInsert =
 inline constexpr std::string_view kReplace =
     "UPDATE entry SET name = ?1, category = ?2, code = ?3, profile = ?4, notes = ?5, tags = ?6, "
     "author = ?7, modified = ?8, builtin = 0, content_version = 0 WHERE name = ?1";
+/// Records that the shipped entry ?1 was removed by the user (time ?2).
+inline constexpr std::string_view kRemoveBuiltin =
+    "INSERT INTO removed_builtin(name, removed) VALUES (?1, ?2) "
+    "ON CONFLICT(name) DO UPDATE SET removed = excluded.removed";
+/// Forgets that ?1 was removed: the user stored an entry of that name again.
+inline constexpr std::string_view kRestoreName = "DELETE FROM removed_builtin WHERE name = ?1";
 /// Now, in Unix seconds.
 inline std::int64_t now() {
     return static_cast<std::int64_t>(std::time(nullptr));
@@ -32,6 +38,8 @@ inline std::int64_t now() {
 Entry readEntry(const Statement& st);
 /// Binds ?1..?7 and ?8 (time) of kInsert / kReplace.
 Statement& bindEntry(Statement& st, const Entry& e, std::int64_t time);
+/// True when a seed file ships an entry of this name (case-insensitive).
+bool isShippedName(std::string_view name);
 /// A hash of the embedded seed files: a library stores the one it was last seeded with.
 std::string seedSignature();
 /// An error with the library path in front.

@@ -59,16 +59,28 @@ Status migrateTo2(Connection& db) {
     return s ? db.exec(kFtsInsertTrigger) : s;
 }
 
-// Room for version 3 (lessons issue): progress(entry_id INTEGER REFERENCES entry(id)
+// Version 3: the names of shipped entries the user deleted (or renamed), so that seeding
+// newer content does not bring them back. Saving an entry of such a name removes it again.
+Status migrateTo3(Connection& db) {
+    return db.exec(R"sql(
+        CREATE TABLE removed_builtin(
+            name    TEXT PRIMARY KEY COLLATE NOCASE,
+            removed INTEGER NOT NULL              -- Unix seconds, UTC
+        ) WITHOUT ROWID;
+    )sql");
+}
+
+// Room for version 4 (lessons issue): progress(entry_id INTEGER REFERENCES entry(id)
 // ON DELETE CASCADE, lesson TEXT, score INTEGER, updated INTEGER) — that is why foreign keys
 // are switched on for every connection already.
 using Migration = Status (*)(Connection&);
-constexpr Migration kMigrations[kSchemaVersion] = {migrateTo1, migrateTo2};
+constexpr Migration kMigrations[kSchemaVersion] = {migrateTo1, migrateTo2, migrateTo3};
 
 // The tables and views a library of each version must contain (checked before any write).
-constexpr const char* kRequiredObjects[kSchemaVersion + 1] = {"", "'meta','entry'",
-                                                              "'meta','entry','entry_fts'"};
-constexpr int kRequiredCount[kSchemaVersion + 1] = {0, 2, 3};
+constexpr const char* kRequiredObjects[kSchemaVersion + 1] = {
+    "", "'meta','entry'", "'meta','entry','entry_fts'",
+    "'meta','entry','entry_fts','removed_builtin'"};
+constexpr int kRequiredCount[kSchemaVersion + 1] = {0, 2, 3, 4};
 
 std::string hex(std::int64_t v) {
     char buf[24];

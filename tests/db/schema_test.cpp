@@ -104,3 +104,47 @@ TEST(Schema, MigratingACurrentFileChangesNothing) {
     ASSERT_TRUE(openOrFail(path));
     EXPECT_EQ(readBytes(path), before);
 }
+
+TEST(Schema, MigratesVersion2FileKeepingEntriesAndAllowingRemoval) {
+    // given a file of schema 2 holding a user entry and a shipped-name entry
+    ScratchDir dir;
+    std::string path = dir.file("v2.sqlite");
+    {
+        auto db = rawConnection(path);
+        ASSERT_TRUE(db);
+        ASSERT_TRUE(migrate(*db, 2).ok());
+        ASSERT_TRUE(db->exec("INSERT INTO entry(name, category, code, created, modified, "
+                             "builtin, content_version) VALUES "
+                             "('Claw', 'custom', 'f3g3', 1, 2, 0, 0), "
+                             "('Open', 'handshape', 'abcD4Hpt2', 1, 2, 1, 1)")
+                        .ok());
+    }
+    // when it is opened, an entry removed, and the file reopened
+    {
+        auto library = openOrFail(path);
+        ASSERT_TRUE(library);
+        auto claw = library->find("claw");
+        ASSERT_TRUE(claw.ok() && claw->has_value());
+        EXPECT_EQ((*claw)->code, "f3g3");
+        ASSERT_TRUE(library->remove("Open").ok());
+    }
+    // then it is at the latest version and the removal held
+    auto db = Connection::open(path, Connection::Mode::ReadOnly);
+    ASSERT_TRUE(db.ok());
+    EXPECT_EQ(queryInt(**db, "PRAGMA user_version"), kSchemaVersion);
+    EXPECT_EQ(queryInt(**db, "SELECT count(*) FROM removed_builtin WHERE name = 'open'"), 1);
+    EXPECT_EQ(queryInt(**db, "SELECT count(*) FROM entry WHERE name = 'Open'"), 0);
+}
+
+TEST(Schema, FileMissingTheRemovedTableOfItsVersionIsDamaged) {
+    ScratchDir dir;
+    std::string path = dir.file("damaged.sqlite");
+    ASSERT_TRUE(openOrFail(path));
+    {
+        auto db = rawConnection(path);
+        ASSERT_TRUE(db->exec("DROP TABLE removed_builtin").ok());
+    }
+    auto library = Library::open(path);
+    ASSERT_FALSE(library.ok());
+    EXPECT_NE(library.error().message.find("damaged"), std::string::npos);
+}
