@@ -1,5 +1,8 @@
 #include "entry.h"
 
+#include "motion.h"
+#include "text.h"
+
 #include <algorithm>
 #include <array>
 
@@ -22,9 +25,8 @@ std::string_view categoryName(Category c) {
 }
 
 std::optional<Category> categoryFromName(std::string_view name) {
-    std::string folded = foldCase(name);
     for (int i = 0; i < kCategoryCount; ++i)
-        if (folded == kCategoryNames[i])
+        if (text::equalsIgnoreCase(name, kCategoryNames[i]))
             return static_cast<Category>(i);
     return std::nullopt;
 }
@@ -37,19 +39,20 @@ std::string categoryList() {
 }
 
 bool Entry::isAnimationText(std::string_view code) {
-    // Code items are letters and digits only, so a ':' can only come from a FRAME: prefix.
-    return code.find(':') != std::string_view::npos;
+    return hc::isAnimationText(code);
 }
 
 Status validateName(std::string_view name) {
     if (name.empty())
         return Error{"the name is empty"};
+    if (text::findInvalidUtf8(name) != std::string_view::npos)
+        return Error{"the name is not valid UTF-8"};
     std::size_t characters = 0;
     for (char c : name) {
         auto u = static_cast<unsigned char>(c);
         if (u < 0x20 || u == 0x7f)
             return Error{"the name contains a control character"};
-        characters += (u & 0xc0) != 0x80; // count UTF-8 lead bytes only
+        characters += !text::isContinuationByte(u);
     }
     if (characters > kMaxNameLength)
         return Error{"the name is longer than " + std::to_string(kMaxNameLength) + " characters"};
@@ -85,11 +88,7 @@ std::string joinTags(const std::vector<std::string>& tags) {
 }
 
 std::string foldCase(std::string_view s) {
-    std::string out(s);
-    for (char& c : out)
-        if (c >= 'A' && c <= 'Z')
-            c = static_cast<char>(c - 'A' + 'a');
-    return out;
+    return text::toLowerAscii(s);
 }
 
 int numberValue(std::string_view name) {

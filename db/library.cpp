@@ -1,9 +1,9 @@
 #include "library.h"
 
-#include "animation_text.h"
 #include "library_format.h"
 #include "library_resolver.h"
 #include "library_sql.h"
+#include "motion.h"
 #include "profile.h"
 #include "schema.h"
 #include "sqlite_db.h"
@@ -60,18 +60,12 @@ Error inFile(const std::string& path, const Error& e) {
 } // namespace dbsql
 
 Status validateCodeText(std::string_view code, const AslResolver& resolver) {
-    if (Entry::isAnimationText(code)) {
-        auto animation = parseAnimation(code, &resolver);
-        if (!animation)
-            return Error{animation.error().message, 0, animation.error().column};
-        return Ok{};
-    }
-    ParseOptions options;
-    options.ignoreWhitespace = false;
+    MotionOptions options;
+    options.ignoreWhitespace = false; // stored and file text: a code is one token
     options.resolver = &resolver;
-    auto pose = parseCode(code, options);
-    if (!pose)
-        return Error{pose.error().message, 0, pose.error().column};
+    auto motion = parseMotion(code, options);
+    if (!motion)
+        return Error{motion.error().message, 0, motion.error().column};
     return Ok{};
 }
 

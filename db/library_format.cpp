@@ -1,6 +1,7 @@
 #include "library_format.h"
 
 #include "profile.h"
+#include "text.h"
 
 #include <algorithm>
 
@@ -14,37 +15,8 @@ bool isBlank(char c) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
 }
 
-// Byte offset of the first invalid UTF-8 sequence, or npos.
-std::size_t invalidUtf8At(std::string_view s) {
-    std::size_t i = 0;
-    while (i < s.size()) {
-        auto c = static_cast<unsigned char>(s[i]);
-        std::size_t len = c < 0x80                 ? 1
-                          : c >= 0xc2 && c <= 0xdf ? 2
-                          : c >= 0xe0 && c <= 0xef ? 3
-                          : c >= 0xf0 && c <= 0xf4 ? 4
-                                                   : 0;
-        if (len == 0 || i + len > s.size())
-            return i;
-        for (std::size_t k = 1; k < len; ++k)
-            if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80)
-                return i;
-        auto c1 = static_cast<unsigned char>(len > 1 ? s[i + 1] : 0);
-        if ((c == 0xe0 && c1 < 0xa0) || (c == 0xed && c1 > 0x9f) || (c == 0xf0 && c1 < 0x90) ||
-            (c == 0xf4 && c1 > 0x8f))
-            return i; // overlong form, surrogate or beyond U+10FFFF
-        i += len;
-    }
-    return std::string_view::npos;
-}
-
-// 1-based column, in characters, of a byte offset.
-int columnOf(std::string_view line, std::size_t offset) {
-    int column = 1;
-    for (std::size_t i = 0; i < offset && i < line.size(); ++i)
-        column += (static_cast<unsigned char>(line[i]) & 0xc0) != 0x80;
-    return column;
-}
+using text::columnOf;
+using text::findInvalidUtf8;
 
 struct Word {
     std::string_view text;
@@ -98,7 +70,7 @@ std::string bookmarkStem(std::string_view source) {
         stem.erase(stem.begin());
     while (!stem.empty() && stem.back() == ' ')
         stem.pop_back();
-    if (stem.size() > 80 || stem.empty() || invalidUtf8At(stem) != std::string_view::npos)
+    if (stem.size() > 80 || stem.empty() || findInvalidUtf8(stem) != std::string_view::npos)
         stem = "bookmark";
     return stem;
 }
@@ -135,7 +107,7 @@ public:
         for (std::size_t i = 0; i < lines.size(); ++i) {
             m_line = static_cast<int>(i) + 1;
             std::string_view line = lines[i];
-            if (auto bad = invalidUtf8At(line); bad != std::string_view::npos) {
+            if (auto bad = findInvalidUtf8(line); bad != std::string_view::npos) {
                 fail(columnOf(line, bad), "the text is not valid UTF-8");
                 continue;
             }
