@@ -83,6 +83,24 @@ const char kLibraryCheckUsage[] =
     "\n"
     "options:\n" HC_DB_OPTION;
 
+const char kLibraryDeleteUsage[] =
+    "usage: handcode-cli library delete NAME [--db FILE]\n"
+    "\n"
+    "Deletes the entry NAME (case-insensitive). A shipped entry stays deleted when newer\n"
+    "shipped content arrives, until an entry of that name is saved or imported again.\n"
+    "\n"
+    "options:\n" HC_DB_OPTION "\n"
+    "Exit status: 0 ok, 2 when there is no entry NAME.\n";
+
+const char kLibraryRenameUsage[] =
+    "usage: handcode-cli library rename OLD NEW [--db FILE]\n"
+    "\n"
+    "Renames the entry OLD (case-insensitive) to NEW; it becomes the user's own entry, and\n"
+    "a shipped entry's old name stays deleted as by `library delete`.\n"
+    "\n"
+    "options:\n" HC_DB_OPTION "\n"
+    "Exit status: 0 ok, 2 when there is no entry OLD or NEW is taken or not a valid name.\n";
+
 #undef HC_DB_OPTION
 #undef HC_CATEGORY_OPTION
 
@@ -290,6 +308,31 @@ int runLibraryExport(const Invocation& inv) {
     if (!text)
         return inv.fail(text.error().message, kExitFailure);
     return writeStdout(*text) ? kExitOk : kExitFailure;
+}
+
+int runLibraryDelete(const Invocation& inv) {
+    int status = kExitOk;
+    auto library = open(inv, status);
+    if (!library)
+        return status;
+    const std::string& name = inv.args.positional[0];
+    if (Status s = library->remove(name); !s)
+        return inv.fail(s.error(), kExitBadInput);
+    std::printf("deleted '%s' from %s\n", name.c_str(), library->path().c_str());
+    return kExitOk;
+}
+
+int runLibraryRename(const Invocation& inv) {
+    int status = kExitOk;
+    auto library = open(inv, status);
+    if (!library)
+        return status;
+    const std::string& from = inv.args.positional[0];
+    const std::string& to = inv.args.positional[1];
+    if (Status s = library->rename(from, to); !s)
+        return inv.fail(s.error(), kExitBadInput);
+    std::printf("renamed '%s' to '%s' in %s\n", from.c_str(), to.c_str(), library->path().c_str());
+    return kExitOk;
 }
 
 int runLibraryCheck(const Invocation& inv) {

@@ -29,6 +29,8 @@ extern const char kLibrarySearchUsage[];
 extern const char kLibraryImportUsage[];
 extern const char kLibraryExportUsage[];
 extern const char kLibraryCheckUsage[];
+extern const char kLibraryDeleteUsage[];
+extern const char kLibraryRenameUsage[];
 
 int runLibraryList(const Invocation& inv);
 int runLibraryShow(const Invocation& inv);
@@ -36,5 +38,7 @@ int runLibrarySearch(const Invocation& inv);
 int runLibraryImport(const Invocation& inv);
 int runLibraryExport(const Invocation& inv);
 int runLibraryCheck(const Invocation& inv);
+int runLibraryDelete(const Invocation& inv);
+int runLibraryRename(const Invocation& inv);
 
 } // namespace hc::cli

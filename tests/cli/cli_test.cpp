@@ -98,7 +98,8 @@ TEST(Cli, EverySubcommandHasHelp) {
 TEST(Cli, LibraryHelpListsEveryActionAndEachActionHasHelp) {
     CliRun r = cli({"library", "--help"});
     EXPECT_EQ(r.status, 0);
-    for (const char* action : {"list", "show", "search", "import", "export", "check"}) {
+    for (const char* action :
+         {"list", "show", "search", "import", "export", "check", "delete", "rename"}) {
         EXPECT_NE(r.out.find("\n  " + std::string(action) + " "), std::string::npos) << action;
         CliRun a = cli({"library", action, "--help"});
         EXPECT_EQ(a.status, 0) << action;
@@ -129,6 +130,25 @@ TEST(Cli, LibraryActionsTakeOptionsBeforeTheActionAndCheckTheirOperands) {
     EXPECT_EQ(cli({"library", "show", "--db", db}).status, 2);
     EXPECT_EQ(cli({"library", "frobnicate", "--db", db}).status, 2);
     EXPECT_EQ(cli({"library"}).status, 2);
+}
+
+TEST(Cli, LibraryDeleteAndRenameChangeWhatListShows) {
+    const std::string db = testing::TempDir() + "cli_edit/library.sqlite";
+    std::remove(db.c_str());
+    // given a fresh library; when Zero is renamed and One deleted
+    EXPECT_EQ(cli({"library", "rename", "Zero", "Nought", "--db", db}).status, 0);
+    EXPECT_EQ(cli({"library", "delete", "one", "--db", db}).status, 0);
+    // then the list shows the new name and neither old one
+    const std::string list = cli({"library", "list", "--category", "number", "--db", db}).out;
+    EXPECT_NE(list.find("Nought\tnumber\t"), std::string::npos) << list;
+    EXPECT_EQ(list.find("Zero\t"), std::string::npos) << list;
+    EXPECT_EQ(list.find("One\t"), std::string::npos) << list;
+    // and unknown names or a taken name are bad input
+    std::string err;
+    EXPECT_EQ(cli({"library", "delete", "one", "--db", db}, "", &err).status, 2);
+    EXPECT_NE(err.find("no entry named"), std::string::npos) << err;
+    EXPECT_EQ(cli({"library", "rename", "Two", "Nought", "--db", db}).status, 2);
+    EXPECT_EQ(cli({"library", "rename", "Two", "--db", db}).status, 2);
 }
 
 TEST(Cli, VerboseIsAcceptedByEveryCommand) {
