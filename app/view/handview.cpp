@@ -240,8 +240,37 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
 }
 
 HandView::~HandView() {
-    // An embedding container may already have deleted the window (and the scene with it).
-    delete m_scene->window.data();
+    // Teardown order. Qt 3D draws on its own thread and syncs results (captures, changes)
+    // back to this one; destroying the engine while a frame is in flight is the one unsafe
+    // moment, so:
+    // 1. nothing from the window or a pending capture calls back into this view any more;
+    // 2. the frame in flight is waited for: once a capture requested now has come back, every
+    //    change made so far has been drawn and synced, and the engine is idle;
+    // 3. the window goes, which deletes its aspect engine (render thread, GL resources) first
+    //    and only then the scene nodes and the native surface.
+    Scene& s = *m_scene;
+    if (!s.window)
+        return; // an embedding container has already deleted the window, and the scene with it
+    s.window->removeEventFilter(this);
+    for (auto* reply : s.capture->findChildren<Qt3DRender::QRenderCaptureReply*>())
+        disconnect(reply, nullptr, this, nullptr);
+    if (s.window->isExposed())
+        waitForIdle(5000);
+    delete s.window.data();
+}
+
+void HandView::waitForIdle(int timeoutMs) {
+    Qt3DRender::QRenderCaptureReply* reply = m_scene->capture->requestCapture();
+    if (!reply->isComplete()) {
+        QEventLoop loop;
+        QTimer deadline;
+        deadline.setSingleShot(true);
+        connect(reply, &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
+        connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
+        deadline.start(timeoutMs);
+        loop.exec(QEventLoop::ExcludeUserInputEvents);
+    }
+    delete reply;
 }
 
 QWindow* HandView::window() const {

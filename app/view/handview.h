@@ -79,6 +79,8 @@ private:
     void applyTone();
     void applyOverlay();
     void probeFrame(std::shared_ptr<std::function<void()>> done, int attempt);
+    /// Blocks until Qt 3D has drawn and synced everything asked of it (or `timeoutMs`).
+    void waitForIdle(int timeoutMs);
 
     std::unique_ptr<Scene> m_scene;
     PoseVector m_pose{};

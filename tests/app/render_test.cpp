@@ -4,10 +4,15 @@
 #include "gui_fixture.h"
 
 #include "code.h"
+#include "handview.h"
 #include "offscreenrender.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QWindow>
+
+#include <memory>
 
 namespace hc {
 namespace {
@@ -122,6 +127,22 @@ TEST(Render, RenderPoseToImageHasTheRequestedSize) {
     auto image = renderPoseToImage(pose(kVictory), options);
     ASSERT_TRUE(image.ok()) << image.error().describe();
     EXPECT_EQ(image->size(), QSize(160, 120));
+}
+
+// Teardown while Qt 3D still has work queued: a pose change that nobody waits for, then the
+// view (window, aspect engine, frame graph, capture node) is destroyed at once.
+TEST(RenderTeardown, ViewDestroyedWithAFramePendingDoesNotCrash) {
+    HC_REQUIRE_RENDERING();
+    for (int i = 0; i < 6; ++i) {
+        auto view = std::make_unique<HandView>();
+        view->window()->resize(96, 96);
+        view->window()->show();
+        ASSERT_FALSE(view->grabFrame().isNull());
+        view->setPose(pose(i % 2 ? kVictory : kFist));
+        if (i % 3 == 1)
+            QCoreApplication::processEvents(); // the change reaches the engine first
+        view.reset();
+    }
 }
 
 TEST(Render, RejectsAbsurdSizes) {
