@@ -26,6 +26,7 @@ enable_testing()
 
 add_subdirectory(core)
 add_subdirectory(db)
+add_subdirectory(scripting)
 if(HANDCODE_APP)
   add_subdirectory(app)
 endif()

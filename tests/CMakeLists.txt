@@ -23,6 +23,7 @@ function(handcode_add_test_suite module)
 endfunction()
 
 handcode_add_test_suite(core handcode_core)
+handcode_add_test_suite(scripting handcode_scripting handcode_core)
 if(TARGET handcode_db)
   handcode_add_test_suite(db handcode_db handcode_core)
 endif()

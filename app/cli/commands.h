@@ -10,5 +10,6 @@ int runRender(int argc, char** argv);   // render CODE -o FILE.png
 int runSheet(int argc, char** argv);    // sheet ... -o FILE.png
 int runLibrary(int argc, char** argv);  // library list|show|search|import|export|check
 int runSpell(int argc, char** argv);    // spell WORD [--lps N]
+int runLesson(int argc, char** argv);   // lesson run FILE | list [DIR]
 
 } // namespace hc::cli

@@ -23,6 +23,7 @@ constexpr Command kCommands[] = {
     {"sheet", hc::cli::runSheet, "render a labelled contact sheet of many poses"},
     {"library", hc::cli::runLibrary, "list, show, search, import, export, check the library"},
     {"spell", hc::cli::runSpell, "print the keyframe animation fingerspelling a word"},
+    {"lesson", hc::cli::runLesson, "run a lesson script headless, or list the lessons"},
 };
 
 void usage(std::FILE* out) {

@@ -1,0 +1,281 @@
+// handcode-cli lesson run|list (SPEC §4.2): a lesson script run headless, with a transcript.
+
+#include "args.h"
+#include "commands.h"
+
+#include "entry.h"
+#include "library.h"
+
+#include "lesson_files.h"
+#include "lesson_run.h"
+
+#include "text.h"
+
+#include <charconv>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace hc::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: handcode-cli lesson run FILE [--answers A,B,...] [--seed N] [--db FILE]\n"
+    "       handcode-cli lesson list [DIR]\n"
+    "\n"
+    "run   runs a lesson script headless and prints a transcript: one line per thing shown,\n"
+    "      asked, answered or scored, then 'score: RIGHT/ASKED'. Answers are taken in order\n"
+    "      from --answers (comma-separated; a reproduce step takes a code such as a4b3);\n"
+    "      with none left a question is skipped (scored wrong) and the lesson goes on. The\n"
+    "      transcript of every answer shows the expected one.\n"
+    "list  lists the lessons of DIR (default: the shipped lessons): title, level and file,\n"
+    "      tab-separated, by level.\n"
+    "\n"
+    "  --answers A,B,...  the student's answers, in order\n"
+    "  --seed N           seed of the lesson's random picks (default: a new one, printed)\n"
+    "  --db FILE          the library the lesson's entry names come from\n"
+    "  --help             show this help\n"
+    "\n"
+    "Exit status: 0 when the script finishes; 2 when it fails to load or run or breaks a\n"
+    "sandbox limit (FILE:LINE: message and a traceback on stderr), or for a bad option.\n";
+
+int fail(const std::string& message) {
+    std::fprintf(stderr, "%s\n", message.c_str());
+    return kExitBadInput;
+}
+
+// The lesson host over the user's library, opened on first use (or at once for --db).
+class LibraryHost : public scripting::LessonHost {
+public:
+    explicit LibraryHost(std::optional<std::string> path) : m_path(std::move(path)) {}
+
+    Status open() {
+        if (m_tried)
+            return m_library ? Status(Ok{}) : Status(m_error);
+        m_tried = true;
+        auto opened = db::openLibrary(m_path);
+        if (!opened) {
+            m_error = opened.error();
+            return m_error;
+        }
+        m_library = std::move(opened).value();
+        m_resolver = m_library->resolver();
+        m_letters = letterProviderFrom(m_resolver);
+        return Ok{};
+    }
+
+    std::optional<std::string> codeOf(std::string_view name) override {
+        if (!ready())
+            return std::nullopt;
+        return m_library->codeOf(name);
+    }
+
+    std::optional<std::vector<std::string>> namesIn(std::string_view category) override {
+        const std::optional<db::Category> c = db::categoryFromName(category);
+        if (!c || !ready())
+            return std::nullopt;
+        auto entries = m_library->list(*c);
+        if (!entries)
+            return std::nullopt;
+        std::vector<std::string> names;
+        for (const db::Entry& e : *entries)
+            names.push_back(e.name);
+        return names;
+    }
+
+    const AslResolver* resolver() override { return ready() ? &m_resolver : nullptr; }
+    const LetterProvider& letters() override {
+        return ready() ? m_letters : builtinLetterProvider();
+    }
+
+private:
+    bool ready() {
+        if (!m_tried && !open())
+            std::fprintf(stderr, "handcode-cli lesson: %s (no library entries)\n",
+                         m_error.describe().c_str());
+        return m_library != nullptr;
+    }
+
+    std::optional<std::string> m_path;
+    bool m_tried = false;
+    std::unique_ptr<db::Library> m_library;
+    Error m_error;
+    AslResolver m_resolver;
+    LetterProvider m_letters;
+};
+
+std::vector<std::string> splitAnswers(const std::string& text) {
+    std::vector<std::string> out;
+    if (text.empty())
+        return out;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = text.find(',', start);
+        out.push_back(text.substr(start, comma - start));
+        if (comma == std::string::npos)
+            return out;
+        start = comma + 1;
+    }
+}
+
+std::string quoted(const std::string& s) {
+    return "\"" + s + "\"";
+}
+
+std::string withCaption(std::string line, const std::string& caption) {
+    return caption.empty() ? line : line + " - " + caption;
+}
+
+std::string seconds(double s) {
+    return text::formatNumber(s, 3) + " s";
+}
+
+// The transcript line of a step (without the answer).
+std::string describe(const scripting::Step& s) {
+    using scripting::StepKind;
+    switch (s.kind) {
+    case StepKind::Say: return "say: " + s.text;
+    case StepKind::View: return "view: " + s.text;
+    case StepKind::Hand: return "hand: " + s.text;
+    case StepKind::Show:
+        return withCaption("show: " + s.name +
+                               (s.motion.isAnimation() ? " (animation)" : " [" + s.code + "]"),
+                           s.text);
+    case StepKind::Spell:
+        return withCaption("spell: " + s.name + " at " + text::formatNumber(s.lettersPerSecond) +
+                               " letters/s (" + seconds(s.seconds) + ")",
+                           s.text);
+    case StepKind::Play:
+        return withCaption("play: " + s.name + " at " + text::formatNumber(s.speed) + "x (" +
+                               seconds(s.seconds) + ")",
+                           s.text);
+    case StepKind::Wait: return "wait: " + seconds(s.seconds);
+    case StepKind::Ask: return "ask: " + s.text;
+    case StepKind::Choose: {
+        std::string line = "choose: " + s.text;
+        for (std::size_t i = 0; i < s.choices.size(); ++i)
+            line += " [" + std::to_string(i + 1) + "] " + s.choices[i];
+        return line;
+    }
+    case StepKind::Reproduce:
+        return withCaption("reproduce: " + s.name + " (within " +
+                               text::formatNumber(s.toleranceMm) + " mm)",
+                           s.text);
+    case StepKind::Record:
+        return "record: " + s.name + (s.right ? " right" : " wrong") +
+               (s.lettersPerSecond > 0
+                    ? " (" + text::formatNumber(s.lettersPerSecond) + " letters/s)"
+                    : "");
+    case StepKind::Finished:
+    case StepKind::Failed: break;
+    }
+    return "";
+}
+
+std::string describe(const scripting::Grade& g) {
+    std::string line = "answer: " + (g.skipped ? std::string("(skipped)") : quoted(g.given));
+    line += g.right ? " right" : " wrong, expected " + quoted(g.expected);
+    if (!g.hint.empty())
+        line += ", " + g.hint;
+    return line;
+}
+
+int runLessonFile(const Args& args) {
+    if (args.positional.size() != 2)
+        return fail("handcode-cli lesson run: expects one lesson FILE\n\n" + std::string(kUsage));
+    const std::string& file = args.positional[1];
+    scripting::RunOptions options;
+    if (auto seed = args.get("seed")) {
+        const char* end = seed->data() + seed->size();
+        auto [ptr, ec] = std::from_chars(seed->data(), end, options.seed);
+        if (seed->empty() || ec != std::errc() || ptr != end)
+            return fail("handcode-cli lesson run: --seed expects a whole number, not '" + *seed +
+                        "'");
+    } else {
+        options.seed = (std::uint64_t(std::random_device{}()) << 32) | std::random_device{}();
+    }
+    const std::vector<std::string> answers = splitAnswers(args.get("answers").value_or(""));
+
+    auto source = scripting::readLessonSource(file);
+    if (!source)
+        return fail(file + ":1: " + source.error().message.substr(file.size() + 2));
+    LibraryHost host(args.get("db"));
+    if (args.has("db"))
+        if (Status s = host.open(); !s)
+            return fail("handcode-cli lesson run: " + s.error().describe());
+    auto run = scripting::LessonRun::load(*source, file, host, options);
+    if (!run)
+        return fail(run.error().message);
+
+    std::size_t nextAnswer = 0;
+    bool headerShown = false;
+    for (;;) {
+        const scripting::Step step = (*run)->next();
+        if (!headerShown && (*run)->info()) {
+            headerShown = true;
+            std::printf("lesson: %s (level %d)\nseed: %llu\n", (*run)->info()->title.c_str(),
+                        (*run)->info()->level, static_cast<unsigned long long>(options.seed));
+        }
+        if (step.kind == scripting::StepKind::Failed) {
+            std::fflush(stdout);
+            return fail(step.error.message);
+        }
+        if (step.kind == scripting::StepKind::Finished)
+            break;
+        std::printf("%s\n", describe(step).c_str());
+        if ((*run)->awaitingAnswer()) {
+            const std::optional<scripting::Grade> g =
+                nextAnswer < answers.size() ? (*run)->answer(answers[nextAnswer++])
+                                            : (*run)->skip();
+            std::printf("%s\n", describe(*g).c_str());
+        }
+    }
+    std::printf("score: %d/%d\n", (*run)->questionsRight(), (*run)->questionsAsked());
+    return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
+}
+
+int listLessons(const Args& args) {
+    if (args.positional.size() > 2)
+        return fail("handcode-cli lesson list: expects at most one DIR\n\n" +
+                    std::string(kUsage));
+    const std::string dir =
+        args.positional.size() == 2 ? args.positional[1] : scripting::shippedLessonsDir();
+    if (dir.empty())
+        return fail("handcode-cli lesson list: no shipped lessons found");
+    auto files = scripting::listLessons(dir);
+    if (!files)
+        return fail("handcode-cli lesson list: " + files.error().message);
+    int status = kExitOk;
+    for (const scripting::LessonFile& f : *files) {
+        if (!f.info) {
+            std::fprintf(stderr, "%s\n", f.info.error().message.c_str());
+            status = kExitBadInput;
+            continue;
+        }
+        std::printf("%s\tlevel %d\t%s\n", f.info->title.c_str(), f.info->level, f.path.c_str());
+    }
+    return status;
+}
+
+} // namespace
+
+int runLesson(int argc, char** argv) {
+    Args args;
+    if (auto err = parseArgs(argc, argv, 2, {"answers", "seed", "db"}, {}, args))
+        return fail("handcode-cli lesson: " + *err + "\n\n" + kUsage);
+    if (args.help) {
+        std::fputs(kUsage, stdout);
+        return kExitOk;
+    }
+    const std::string action = args.positional.empty() ? "" : args.positional[0];
+    if (action == "run")
+        return runLessonFile(args);
+    if (action == "list")
+        return listLessons(args);
+    return fail("handcode-cli lesson: expects 'run FILE' or 'list [DIR]'\n\n" +
+                std::string(kUsage));
+}
+
+} // namespace hc::cli

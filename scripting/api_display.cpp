@@ -1,0 +1,128 @@
+// say, view, hand, show, spell, play, wait: the steps that show something to the student.
+// Like every API function they keep no C++ object on their stack (see lesson_run.h).
+
+#include "lesson_api.h"
+#include "lesson_run.h"
+
+#include "fingerspelling.h"
+
+#include <lua.hpp>
+
+namespace hc::scripting {
+namespace {
+
+constexpr double kMinSpellRate = 0.5;
+constexpr double kMaxSpellRate = 6.0;
+constexpr double kMinPlaySpeed = 0.25;
+constexpr double kMaxPlaySpeed = 4.0;
+constexpr double kMaxWaitSeconds = 600.0;
+
+int say(lua_State* L) {
+    const char* text = luaL_checkstring(L, 1);
+    LessonRun& run = LessonRun::of(L);
+    run.beginStep(StepKind::Say).text = text;
+    return run.yieldStep(L);
+}
+
+int view(lua_State* L) {
+    static const char* const kViews[] = {"front", "back", "side", "top", nullptr};
+    const int which = luaL_checkoption(L, 1, nullptr, kViews);
+    LessonRun& run = LessonRun::of(L);
+    run.beginStep(StepKind::View).text = kViews[which];
+    return run.yieldStep(L);
+}
+
+int hand(lua_State* L) {
+    static const char* const kHands[] = {"right", "left", nullptr};
+    const int which = luaL_checkoption(L, 1, nullptr, kHands);
+    LessonRun& run = LessonRun::of(L);
+    run.beginStep(StepKind::Hand).text = kHands[which];
+    return run.yieldStep(L);
+}
+
+int show(lua_State* L) {
+    const char* what = luaL_checkstring(L, 1);
+    const char* caption = luaL_optstring(L, 2, "");
+    LessonRun& run = LessonRun::of(L);
+    Step& step = run.beginStep(StepKind::Show);
+    if (!run.resolveInto(step, what))
+        return luaL_argerror(L, 1, run.scratch.c_str());
+    step.text = caption;
+    return run.yieldStep(L);
+}
+
+// Builds the spelling into the step; false with the message in run.scratch.
+bool buildSpelling(LessonRun& run, Step& step) {
+    SpellOptions options;
+    options.lettersPerSecond = step.lettersPerSecond;
+    auto spelling = fingerspell(step.name, run.host().letters(), options);
+    if (!spelling) {
+        run.scratch = spelling.error().describe();
+        return false;
+    }
+    if (spelling->letters.empty()) {
+        run.scratch = "nothing to spell";
+        return false;
+    }
+    step.seconds = spelling->animation.duration();
+    step.motion = Motion(std::move(spelling->animation));
+    return true;
+}
+
+int spell(lua_State* L) {
+    const char* word = luaL_checkstring(L, 1);
+    const lua_Number rate = luaL_optnumber(L, 2, kDefaultLettersPerSecond);
+    luaL_argcheck(L, rate >= kMinSpellRate && rate <= kMaxSpellRate, 2,
+                  "letters per second must be from 0.5 to 6");
+    const char* caption = luaL_optstring(L, 3, "");
+    LessonRun& run = LessonRun::of(L);
+    Step& step = run.beginStep(StepKind::Spell);
+    step.name = word;
+    step.lettersPerSecond = rate;
+    step.text = caption;
+    if (!buildSpelling(run, step))
+        return luaL_argerror(L, 1, run.scratch.c_str());
+    return run.yieldStep(L);
+}
+
+int play(lua_State* L) {
+    const char* what = luaL_checkstring(L, 1);
+    const lua_Number speed = luaL_optnumber(L, 2, 1.0);
+    luaL_argcheck(L, speed >= kMinPlaySpeed && speed <= kMaxPlaySpeed, 2,
+                  "speed must be from 0.25 to 4");
+    const char* caption = luaL_optstring(L, 3, "");
+    LessonRun& run = LessonRun::of(L);
+    Step& step = run.beginStep(StepKind::Play);
+    if (!run.resolveInto(step, what))
+        return luaL_argerror(L, 1, run.scratch.c_str());
+    step.speed = speed;
+    step.text = caption;
+    if (step.motion.isAnimation())
+        step.seconds = step.motion.animation().duration() / speed;
+    return run.yieldStep(L);
+}
+
+int wait(lua_State* L) {
+    const lua_Number seconds = luaL_checknumber(L, 1);
+    luaL_argcheck(L, seconds >= 0 && seconds <= kMaxWaitSeconds, 1,
+                  "seconds must be from 0 to 600");
+    LessonRun& run = LessonRun::of(L);
+    run.beginStep(StepKind::Wait).seconds = seconds;
+    return run.yieldStep(L);
+}
+
+const luaL_Reg kDisplayFunctions[] = {
+    {"say", say},     {"view", view}, {"hand", hand}, {"show", show},
+    {"spell", spell}, {"play", play}, {"wait", wait}, {nullptr, nullptr},
+};
+
+} // namespace
+
+int luaopenDisplay(lua_State* L) {
+    lua_pushglobaltable(L);
+    luaL_setfuncs(L, kDisplayFunctions, 0);
+    lua_pop(L, 1);
+    return 0;
+}
+
+} // namespace hc::scripting

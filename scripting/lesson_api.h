@@ -1,0 +1,18 @@
+#pragma once
+// The modules of the lesson API (lessons/README.md documents them for teachers). Each has one
+// luaL_Reg table and one luaopen_ function, after Lua's linit.c; each puts its functions in
+// the global table, where a lesson author expects them.
+
+struct lua_State;
+
+namespace hc::scripting {
+
+int luaopenLesson(lua_State* L);  ///< lesson{...}: the header (api_lesson.cpp)
+int luaopenDisplay(lua_State* L); ///< say, view, hand, show, spell, play, wait (api_display.cpp)
+int luaopenQuiz(lua_State* L);    ///< ask, choose, reproduce, record (api_quiz.cpp)
+int luaopenPick(lua_State* L);    ///< entries, pick, shuffle (api_pick.cpp)
+
+/// The continuation of every step that yields: pushes what the call returns to the script.
+int resumeStep(lua_State* L, int status, long ctx);
+
+} // namespace hc::scripting

@@ -1,0 +1,29 @@
+#pragma once
+// Where lessons are found: a folder of *.lua files, and the shipped lessons.
+
+#include "lesson_run.h"
+
+#include <string>
+#include <vector>
+
+namespace hc::scripting {
+
+/// The folder of the shipped lessons: the source tree's lessons/ when it is there (a build
+/// run in place), else the installed share/handcode/lessons; "" when neither exists.
+std::string shippedLessonsDir();
+
+/// One lesson file of a folder and its header, or the error that kept it from being read.
+struct LessonFile {
+    std::string path;
+    Result<LessonInfo> info = Error{};
+};
+
+/// The *.lua files of `dir`, sorted by level, then file name (unreadable headers last);
+/// an error when `dir` is not a readable folder.
+Result<std::vector<LessonFile>> listLessons(const std::string& dir,
+                                            const SandboxLimits& limits = {});
+
+/// Reads a whole file (lessons are small: at most 1 MiB); errors name the file.
+Result<std::string> readLessonSource(const std::string& path);
+
+} // namespace hc::scripting
