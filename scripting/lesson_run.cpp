@@ -107,6 +107,11 @@ Step LessonRun::next() {
             m_end.kind = StepKind::Failed;
             m_end.error = m_sandbox->resumeError(m_thread, status);
             lua_resetthread(m_thread);
+        } else if (std::optional<Error> broken = m_sandbox->brokenLimit()) {
+            // The script caught the error of a broken limit (in a coroutine, under pcall)
+            // and ended: it still broke the limit.
+            m_end.kind = StepKind::Failed;
+            m_end.error = std::move(*broken);
         }
         return m_end;
     }

@@ -172,7 +172,9 @@ void Sandbox::hook(lua_State* L, lua_Debug* ar) {
     if (ar->currentline > 0)
         lua_pushfstring(L, "%s:%d: %s", ar->short_src, ar->currentline, self->m_broken.c_str());
     else
-        lua_pushstring(L, self->m_broken.c_str());
+        lua_pushfstring(L, "%s:1: %s", ar->short_src, self->m_broken.c_str());
+    if (self->m_brokenAt.empty())
+        self->m_brokenAt = lua_tostring(L, -1);
     lua_error(L);
 }
 
@@ -230,6 +232,15 @@ Status Sandbox::call(int nargs, int nresults) {
     std::string text = lua_tostring(m_L, -1) ? lua_tostring(m_L, -1) : "not enough memory";
     lua_pop(m_L, 1);
     return makeError(formatError(m_L, text, false));
+}
+
+std::optional<Error> Sandbox::brokenLimit() {
+    if (!m_brokenAt.empty())
+        return makeError(m_brokenAt);
+    if (m_memoryExceeded)
+        return makeError(std::string(kChunkShort) + ":1: memory limit of " +
+                         mebibytes(m_limits.memoryBytes) + " exceeded");
+    return std::nullopt;
 }
 
 Error Sandbox::resumeError(lua_State* thread, int status) {

@@ -16,6 +16,7 @@
 #include "result.h"
 
 #include <chrono>
+#include <optional>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -57,6 +58,9 @@ public:
     Status call(int nargs, int nresults);
     /// The error of a failed lua_resume of `thread` (its stack is still there to inspect).
     Error resumeError(lua_State* thread, int status);
+    /// The limit the script broke, as "FILE:LINE: ... limit ... exceeded", even when the script
+    /// caught the error (a runaway coroutine); nullopt when every limit held.
+    std::optional<Error> brokenLimit();
     /// Starts the clock of secondsPerStep (call before each resume).
     void startSlice() { m_sliceStart = std::chrono::steady_clock::now(); }
 
@@ -81,7 +85,8 @@ private:
     std::size_t m_bytes = 0;
     std::int64_t m_instructions = 0;
     bool m_memoryExceeded = false;
-    std::string m_broken; ///< the limit broken, once one is
+    std::string m_broken;   ///< the limit broken, once one is
+    std::string m_brokenAt; ///< its first message, with the position
     std::chrono::steady_clock::time_point m_sliceStart = std::chrono::steady_clock::now();
 };
 

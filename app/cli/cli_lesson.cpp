@@ -140,8 +140,8 @@ std::string describe(const scripting::Step& s) {
     case StepKind::View: return "view: " + s.text;
     case StepKind::Hand: return "hand: " + s.text;
     case StepKind::Show:
-        return withCaption("show: " + s.name +
-                               (s.motion.isAnimation() ? " (animation)" : " [" + s.code + "]"),
+        return withCaption("show: " + (s.name == s.code ? "" : s.name + " ") +
+                               (s.motion.isAnimation() ? "(animation)" : "[" + s.code + "]"),
                            s.text);
     case StepKind::Spell:
         return withCaption("spell: " + s.name + " at " + text::formatNumber(s.lettersPerSecond) +
