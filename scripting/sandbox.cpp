@@ -49,7 +49,52 @@ int safeRep(lua_State* L) {
     return lua_gettop(L);
 }
 
+// Lua's pattern matcher backtracks inside one C call, where no hook can stop it: a subject
+// of n bytes and a pattern with k repetitions ('*', '+', '-', '?') can take about n^(k+1)
+// steps. Calls whose bound exceeds kMaxMatchSteps are refused before they start.
+constexpr double kMaxMatchSteps = 1e9;
+
+void checkPatternCost(lua_State* L) {
+    std::size_t len = 0, patternLen = 0;
+    luaL_checklstring(L, 1, &len);
+    const char* p = luaL_checklstring(L, 2, &patternLen);
+    if (lua_toboolean(L, 4) && lua_type(L, 4) == LUA_TBOOLEAN)
+        return; // string.find(s, p, init, true): a plain search
+    int repetitions = 0;
+    bool inSet = false;
+    for (std::size_t i = 0; i < patternLen; ++i) {
+        if (p[i] == '%') {
+            ++i;
+        } else if (inSet) {
+            inSet = p[i] != ']';
+        } else if (p[i] == '[') {
+            inSet = true;
+            if (i + 1 < patternLen && p[i + 1] == '^')
+                ++i;
+            if (i + 1 < patternLen && p[i + 1] == ']')
+                ++i; // a ']' first in a set is a member
+        } else if (p[i] == '*' || p[i] == '+' || p[i] == '-' || p[i] == '?') {
+            ++repetitions;
+        }
+    }
+    double steps = 1;
+    for (int r = 0; r <= repetitions && steps <= kMaxMatchSteps; ++r)
+        steps *= static_cast<double>(len) + 1;
+    if (repetitions > 0 && steps > kMaxMatchSteps)
+        luaL_error(L, "pattern with %d repetitions is too slow to match on %d bytes",
+                   repetitions, static_cast<int>(len));
+}
+
+int safeMatch(lua_State* L) {
+    checkPatternCost(L);
+    lua_pushvalue(L, lua_upvalueindex(1));
+    lua_insert(L, 1);
+    lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+    return lua_gettop(L);
+}
+
 int safeGsub(lua_State* L) {
+    checkPatternCost(L);
     const std::size_t limit = stringLimit(L);
     std::size_t len = 0;
     luaL_checklstring(L, 1, &len);
@@ -200,6 +245,8 @@ int Sandbox::open(lua_State* L) {
     lua_pop(L, 1);
     wrapStringFunction(L, "rep", safeRep);
     wrapStringFunction(L, "gsub", safeGsub);
+    for (const char* name : {"find", "match", "gmatch"})
+        wrapStringFunction(L, name, safeMatch);
     return 0;
 }
 

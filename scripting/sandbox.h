@@ -5,7 +5,9 @@
 //   string.dump and print are removed, collectgarbage keeps only its harmless options.
 // * Chunks load as text only (mode "t"): a precompiled "\27Lua" chunk is an error.
 // * A counting allocator refuses to grow past SandboxLimits::memoryBytes; string.rep and
-//   string.gsub are wrapped so that no string they make exceeds stringBytes.
+//   string.gsub are wrapped so that no string they make exceeds stringBytes, and find, match,
+//   gmatch and gsub refuse a pattern whose backtracking on that subject could run for long
+//   inside one C call, where the hook cannot stop it.
 // * A count hook bounds the instructions of a run and the time between two steps. New threads
 //   inherit the hook of the thread that creates them, so coroutines a script makes are bound
 //   too. Once a limit is broken it stays broken: the hook then fires on every instruction, so

@@ -69,6 +69,8 @@ INSTANTIATE_TEST_SUITE_P(
             "string.rep"},
         Bad{"DoublingGsub", "local s = 'x'\nfor i = 1, 64 do s = s:gsub('.', '%0%0') end", 2,
             "string.gsub"},
+        Bad{"BacktrackingPattern",
+            "local s = ('a'):rep(100000)\nlocal i = s:find('.-.-.-.-b')", 2, "too slow"},
         Bad{"SyntaxError", "say('a')\nlocal = 3", 2, "near '='"},
         Bad{"RuntimeError", "say('a')\nlocal t = nil\nprint(t.x)", 3, ""},
         Bad{"ErrorWithoutPosition", "say('a')\nerror({})", 2, "table value"},
@@ -109,10 +111,11 @@ TEST(Sandbox, SafeLibrariesStillWork) {
     const testing::Outcome o = runLesson(
         "say(string.format('%d %s %s', math.max(1, 5), ('ab'):rep(2, '-'), ('xy'):gsub('x', 'z')))\n"
         "say(table.concat({utf8.char(72, 105)}, ''))\n"
-        "say(tostring(collectgarbage('count') > 0))",
+        "say(tostring(collectgarbage('count') > 0))\n"
+        "say(('key=value'):match('(%w+)=(%w+)') .. ('a-b'):find('-', 1, true))",
         host);
     ASSERT_EQ(o.end.kind, StepKind::Finished) << o.end.error.message;
-    EXPECT_EQ(testing::said(o), (std::vector<std::string>{"5 ab-ab zy", "Hi", "true"}));
+    EXPECT_EQ(testing::said(o), (std::vector<std::string>{"5 ab-ab zy", "Hi", "true", "key2"}));
 }
 
 } // namespace
