@@ -52,8 +52,10 @@ int lesson(lua_State* L) {
         const lua_Integer n = luaL_len(L, -1);
         for (lua_Integer i = 1; i <= n && i <= 100; ++i) {
             if (lua_geti(L, -1, i) != LUA_TSTRING)
-                return luaL_error(L, "bad argument #1 to 'lesson' (prerequisite %d is not a "
-                                     "string)", static_cast<int>(i));
+                return luaL_error(L,
+                                  "bad argument #1 to 'lesson' (prerequisite %d is not a "
+                                  "string)",
+                                  static_cast<int>(i));
             run.draft.prerequisites.emplace_back(lua_tostring(L, -1));
             lua_pop(L, 1);
         }

@@ -38,8 +38,9 @@ void pushCategory(lua_State* L, int arg) {
         }
     }
     if (!known)
-        luaL_argerror(L, arg, "not a library category (fingerspelling, number, handshape, "
-                              "manipulative, gesture, custom)");
+        luaL_argerror(L, arg,
+                      "not a library category (fingerspelling, number, handshape, "
+                      "manipulative, gesture, custom)");
 }
 
 // Pushes a copy of the list at `arg`, or the names of the category named there.

@@ -9,19 +9,32 @@ namespace hc::scripting {
 
 const char* stepName(StepKind kind) {
     switch (kind) {
-    case StepKind::Say: return "say";
-    case StepKind::View: return "view";
-    case StepKind::Hand: return "hand";
-    case StepKind::Show: return "show";
-    case StepKind::Spell: return "spell";
-    case StepKind::Play: return "play";
-    case StepKind::Wait: return "wait";
-    case StepKind::Ask: return "ask";
-    case StepKind::Choose: return "choose";
-    case StepKind::Reproduce: return "reproduce";
-    case StepKind::Record: return "record";
-    case StepKind::Finished: return "finished";
-    case StepKind::Failed: return "failed";
+    case StepKind::Say:
+        return "say";
+    case StepKind::View:
+        return "view";
+    case StepKind::Hand:
+        return "hand";
+    case StepKind::Show:
+        return "show";
+    case StepKind::Spell:
+        return "spell";
+    case StepKind::Play:
+        return "play";
+    case StepKind::Wait:
+        return "wait";
+    case StepKind::Ask:
+        return "ask";
+    case StepKind::Choose:
+        return "choose";
+    case StepKind::Reproduce:
+        return "reproduce";
+    case StepKind::Record:
+        return "record";
+    case StepKind::Finished:
+        return "finished";
+    case StepKind::Failed:
+        return "failed";
     }
     return "?";
 }
@@ -139,8 +152,7 @@ int LessonRun::yieldStep(lua_State* L) {
     if (headerOnly && !m_info)
         return luaL_error(L, "%s before lesson{...}: a lesson begins with its header", what);
     if (!lua_isyieldable(L))
-        return luaL_error(L, "%s cannot be called here (inside a metamethod or a callback)",
-                          what);
+        return luaL_error(L, "%s cannot be called here (inside a metamethod or a callback)", what);
     const auto kind = static_cast<lua_KContext>(m_building.kind);
     m_step = std::move(m_building);
     if (m_hasQuestion)

@@ -46,9 +46,9 @@ struct Step {
 struct Grade {
     bool right = false;
     bool skipped = false;
-    std::string given;    ///< the answer as given ("" when skipped)
-    std::string expected; ///< the right answer as the student would type it
-    std::string hint;     ///< reproduce: "index tip is 24 mm off"; a bad code's error
+    std::string given;     ///< the answer as given ("" when skipped)
+    std::string expected;  ///< the right answer as the student would type it
+    std::string hint;      ///< reproduce: "index tip is 24 mm off"; a bad code's error
     double distanceMm = 0; ///< reproduce: distance of the joint furthest off
 };
 

@@ -81,8 +81,8 @@ void checkPatternCost(lua_State* L) {
     for (int r = 0; r <= repetitions && steps <= kMaxMatchSteps; ++r)
         steps *= static_cast<double>(len) + 1;
     if (repetitions > 0 && steps > kMaxMatchSteps)
-        luaL_error(L, "pattern with %d repetitions is too slow to match on %d bytes",
-                   repetitions, static_cast<int>(len));
+        luaL_error(L, "pattern with %d repetitions is too slow to match on %d bytes", repetitions,
+                   static_cast<int>(len));
 }
 
 int safeMatch(lua_State* L) {
@@ -198,8 +198,8 @@ void Sandbox::hook(lua_State* L, lua_Debug* ar) {
     self->m_instructions += kHookEvery;
     if (self->m_broken.empty()) {
         if (self->m_memoryExceeded)
-            self->m_broken = "memory limit of " + mebibytes(self->m_limits.memoryBytes) +
-                             " exceeded";
+            self->m_broken =
+                "memory limit of " + mebibytes(self->m_limits.memoryBytes) + " exceeded";
         else if (self->m_instructions > self->m_limits.instructions)
             self->m_broken = "instruction limit of " + std::to_string(self->m_limits.instructions) +
                              " exceeded (an endless loop?)";
@@ -225,9 +225,9 @@ void Sandbox::hook(lua_State* L, lua_Debug* ar) {
 
 int Sandbox::open(lua_State* L) {
     static const luaL_Reg kLibraries[] = {
-        {LUA_GNAME, luaopen_base},          {LUA_STRLIBNAME, luaopen_string},
-        {LUA_TABLIBNAME, luaopen_table},    {LUA_MATHLIBNAME, luaopen_math},
-        {LUA_UTF8LIBNAME, luaopen_utf8},    {LUA_COLIBNAME, luaopen_coroutine},
+        {LUA_GNAME, luaopen_base},       {LUA_STRLIBNAME, luaopen_string},
+        {LUA_TABLIBNAME, luaopen_table}, {LUA_MATHLIBNAME, luaopen_math},
+        {LUA_UTF8LIBNAME, luaopen_utf8}, {LUA_COLIBNAME, luaopen_coroutine},
     };
     for (const luaL_Reg& lib : kLibraries) {
         luaL_requiref(L, lib.name, lib.func, 1);

@@ -136,9 +136,12 @@ std::string seconds(double s) {
 std::string describe(const scripting::Step& s) {
     using scripting::StepKind;
     switch (s.kind) {
-    case StepKind::Say: return "say: " + s.text;
-    case StepKind::View: return "view: " + s.text;
-    case StepKind::Hand: return "hand: " + s.text;
+    case StepKind::Say:
+        return "say: " + s.text;
+    case StepKind::View:
+        return "view: " + s.text;
+    case StepKind::Hand:
+        return "hand: " + s.text;
     case StepKind::Show:
         return withCaption("show: " + (s.name == s.code ? "" : s.name + " ") +
                                (s.motion.isAnimation() ? "(animation)" : "[" + s.code + "]"),
@@ -151,8 +154,10 @@ std::string describe(const scripting::Step& s) {
         return withCaption("play: " + s.name + " at " + text::formatNumber(s.speed) + "x (" +
                                seconds(s.seconds) + ")",
                            s.text);
-    case StepKind::Wait: return "wait: " + seconds(s.seconds);
-    case StepKind::Ask: return "ask: " + s.text;
+    case StepKind::Wait:
+        return "wait: " + seconds(s.seconds);
+    case StepKind::Ask:
+        return "ask: " + s.text;
     case StepKind::Choose: {
         std::string line = "choose: " + s.text;
         for (std::size_t i = 0; i < s.choices.size(); ++i)
@@ -169,7 +174,8 @@ std::string describe(const scripting::Step& s) {
                     ? " (" + text::formatNumber(s.lettersPerSecond) + " letters/s)"
                     : "");
     case StepKind::Finished:
-    case StepKind::Failed: break;
+    case StepKind::Failed:
+        break;
     }
     return "";
 }
@@ -226,9 +232,9 @@ int runLessonFile(const Args& args) {
             break;
         std::printf("%s\n", describe(step).c_str());
         if ((*run)->awaitingAnswer()) {
-            const std::optional<scripting::Grade> g =
-                nextAnswer < answers.size() ? (*run)->answer(answers[nextAnswer++])
-                                            : (*run)->skip();
+            const std::optional<scripting::Grade> g = nextAnswer < answers.size()
+                                                          ? (*run)->answer(answers[nextAnswer++])
+                                                          : (*run)->skip();
             std::printf("%s\n", describe(*g).c_str());
         }
     }
@@ -238,8 +244,7 @@ int runLessonFile(const Args& args) {
 
 int listLessons(const Args& args) {
     if (args.positional.size() > 2)
-        return fail("handcode-cli lesson list: expects at most one DIR\n\n" +
-                    std::string(kUsage));
+        return fail("handcode-cli lesson list: expects at most one DIR\n\n" + std::string(kUsage));
     const std::string dir =
         args.positional.size() == 2 ? args.positional[1] : scripting::shippedLessonsDir();
     if (dir.empty())

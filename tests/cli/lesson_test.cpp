@@ -158,8 +158,7 @@ TEST(LessonCli, ListShowsEveryShippedLesson) {
     const CliRun r = cli({"lesson", "list"});
     ASSERT_EQ(r.status, 0) << r.err;
     const std::vector<std::string> files = shippedLessons();
-    EXPECT_EQ(static_cast<std::size_t>(std::count(r.out.begin(), r.out.end(), '\n')),
-              files.size());
+    EXPECT_EQ(static_cast<std::size_t>(std::count(r.out.begin(), r.out.end(), '\n')), files.size());
     for (const std::string& file : files)
         EXPECT_NE(r.out.find("/" + fs::path(file).filename().string() + "\n"), std::string::npos)
             << file;

@@ -18,10 +18,10 @@ using testing::said;
 
 TEST(LessonApi, EveryDisplayCallIsOneStepInOrder) {
     FakeHost host;
-    const testing::Outcome o = runLesson(
-        "view('side') hand('left') say('hi') show('A', 'the letter A') spell('cab', 3)\n"
-        "play('J', 0.5) wait(1.5)",
-        host);
+    const testing::Outcome o =
+        runLesson("view('side') hand('left') say('hi') show('A', 'the letter A') spell('cab', 3)\n"
+                  "play('J', 0.5) wait(1.5)",
+                  host);
     ASSERT_EQ(o.end.kind, StepKind::Finished) << o.end.error.message;
     ASSERT_EQ(o.steps.size(), 7u);
     EXPECT_EQ(o.steps[0].kind, StepKind::View);
@@ -183,15 +183,14 @@ TEST(LessonApi, BadArgumentsNameTheFunction) {
         const testing::Outcome o = runLesson(c.script, host);
         ASSERT_EQ(o.end.kind, StepKind::Failed) << c.script;
         EXPECT_EQ(o.end.error.message.rfind("lesson.lua:1: ", 0), 0u) << o.end.error.message;
-        EXPECT_NE(o.end.error.message.find(c.message), std::string::npos)
-            << o.end.error.message;
+        EXPECT_NE(o.end.error.message.find(c.message), std::string::npos) << o.end.error.message;
     }
 }
 
 TEST(LessonApi, StepsCannotBeShownFromAScriptsOwnCoroutine) {
     FakeHost host;
-    const testing::Outcome o = runLesson(
-        "local co = coroutine.wrap(function() say('inside') end)\nco()", host);
+    const testing::Outcome o =
+        runLesson("local co = coroutine.wrap(function() say('inside') end)\nco()", host);
     ASSERT_EQ(o.end.kind, StepKind::Failed);
     EXPECT_NE(o.end.error.message.find("say can only be called by the lesson itself"),
               std::string::npos)

@@ -48,8 +48,9 @@ INSTANTIATE_TEST_SUITE_P(
     Scripts, SandboxStops,
     ::testing::Values(
         Bad{"InfiniteLoop", "say('go')\nwhile true do end", 2, "instruction limit"},
-        Bad{"LoopUnderPcall", "say('go')\nwhile true do pcall(function() while true do end end) end",
-            2, "instruction limit"},
+        Bad{"LoopUnderPcall",
+            "say('go')\nwhile true do pcall(function() while true do end end) end", 2,
+            "instruction limit"},
         Bad{"RunawayCoroutine",
             "local co = coroutine.create(function()\n  while true do end\nend)\n"
             "print_ok = coroutine.resume(co)\n",
@@ -65,12 +66,11 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"StringDumpIsGone", "string.dump(function() end)", 1, "field 'dump'"},
         Bad{"BytecodeChunk", std::string("\x1bLua\x54\x00\x19\x93\r\n\x1a\n", 12), 1,
             "binary chunk"},
-        Bad{"StringRepOfATerabyte", "say('x')\nlocal s = ('x'):rep(1 << 40)", 2,
-            "string.rep"},
+        Bad{"StringRepOfATerabyte", "say('x')\nlocal s = ('x'):rep(1 << 40)", 2, "string.rep"},
         Bad{"DoublingGsub", "local s = 'x'\nfor i = 1, 64 do s = s:gsub('.', '%0%0') end", 2,
             "string.gsub"},
-        Bad{"BacktrackingPattern",
-            "local s = ('a'):rep(100000)\nlocal i = s:find('.-.-.-.-b')", 2, "too slow"},
+        Bad{"BacktrackingPattern", "local s = ('a'):rep(100000)\nlocal i = s:find('.-.-.-.-b')", 2,
+            "too slow"},
         Bad{"SyntaxError", "say('a')\nlocal = 3", 2, "near '='"},
         Bad{"RuntimeError", "say('a')\nlocal t = nil\nprint(t.x)", 3, ""},
         Bad{"ErrorWithoutPosition", "say('a')\nerror({})", 2, "table value"},
@@ -108,12 +108,13 @@ TEST(Sandbox, LongFileNamesAreKeptWhole) {
 
 TEST(Sandbox, SafeLibrariesStillWork) {
     FakeHost host;
-    const testing::Outcome o = runLesson(
-        "say(string.format('%d %s %s', math.max(1, 5), ('ab'):rep(2, '-'), ('xy'):gsub('x', 'z')))\n"
-        "say(table.concat({utf8.char(72, 105)}, ''))\n"
-        "say(tostring(collectgarbage('count') > 0))\n"
-        "say(('key=value'):match('(%w+)=(%w+)') .. ('a-b'):find('-', 1, true))",
-        host);
+    const testing::Outcome o =
+        runLesson("say(string.format('%d %s %s', math.max(1, 5), ('ab'):rep(2, '-'), "
+                  "('xy'):gsub('x', 'z')))\n"
+                  "say(table.concat({utf8.char(72, 105)}, ''))\n"
+                  "say(tostring(collectgarbage('count') > 0))\n"
+                  "say(('key=value'):match('(%w+)=(%w+)') .. ('a-b'):find('-', 1, true))",
+                  host);
     ASSERT_EQ(o.end.kind, StepKind::Finished) << o.end.error.message;
     EXPECT_EQ(testing::said(o), (std::vector<std::string>{"5 ab-ab zy", "Hi", "true", "key2"}));
 }
