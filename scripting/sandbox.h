@@ -31,7 +31,7 @@ namespace hc::scripting {
 
 /// Bounds on everything a lesson script may consume.
 struct SandboxLimits {
-    std::int64_t instructions = 50'000'000; ///< Lua VM instructions over the whole run
+    std::int64_t instructions = 20'000'000; ///< Lua VM instructions over the whole run
     std::size_t memoryBytes = 32u << 20;    ///< bytes the Lua state may hold at once
     std::size_t stringBytes = 1u << 20;     ///< longest string string.rep / gsub may make
     double secondsPerStep = 2.0; ///< wall-clock seconds the script may run between two steps
