@@ -41,4 +41,12 @@ int runLibraryCheck(const Invocation& inv);
 int runLibraryDelete(const Invocation& inv);
 int runLibraryRename(const Invocation& inv);
 
+// lesson ACTION: app/cli/cli_lesson.cpp
+extern const char kLessonUsage[]; ///< what follows the generated action list
+extern const char kLessonRunUsage[];
+extern const char kLessonListUsage[];
+
+int runLessonRun(const Invocation& inv);  // lesson run FILE [--answers ...]
+int runLessonList(const Invocation& inv); // lesson list [DIR]
+
 } // namespace hc::cli

@@ -15,6 +15,24 @@
 namespace hc::cli {
 namespace {
 
+// `lesson ACTION`: lesson scripts run headless (SPEC §4.2).
+const Command kLessonActions[] = {
+    {.name = "run",
+     .summary = "run a lesson script headless and print its transcript",
+     .usage = kLessonRunUsage,
+     .valued = "answers seed db",
+     .minOperands = 1,
+     .maxOperands = 1,
+     .operands = "one lesson FILE",
+     .run = runLessonRun},
+    {.name = "list",
+     .summary = "list the lessons of DIR (default: the shipped lessons)",
+     .usage = kLessonListUsage,
+     .maxOperands = 1,
+     .operands = "at most one DIR",
+     .run = runLessonList},
+};
+
 // `library ACTION`: every action reads or writes the library of --db.
 const Command kLibraryActions[] = {
     {.name = "list",
@@ -129,6 +147,10 @@ const Command kCommands[] = {
      .minOperands = 1,
      .operands = "a WORD to fingerspell",
      .run = runSpell},
+    {.name = "lesson",
+     .summary = "run a lesson script headless, or list the lessons",
+     .usage = kLessonUsage,
+     .actions = kLessonActions},
 };
 
 const Command kTop = {
