@@ -1,0 +1,59 @@
+#pragma once
+// Measures of how well a skinned mesh keeps its shape in a pose (docs/rendering.md, "Skin
+// quality"). Plain geometry over the bind mesh, the bind and pose joint frames and the skinned
+// positions; the tests bound them and the skinning benchmark prints them (--report).
+
+#include "handmesh.h"
+#include "kinematics.h"
+
+#include <vector>
+
+namespace hc {
+
+/// The worst of each measure over one pose.
+struct SkinQuality {
+    /// Triangles whose normal turned more than 90 degrees away from the bind normal carried
+    /// rigidly by the triangle's dominant bone (the bone with the most weight over its corners).
+    int flippedTriangles = 0;
+    /// Largest skinned length / bind length of an edge (bind lengths under 1 mm count as 1 mm).
+    float edgeStretch = 0;
+    /// Largest change of the dihedral angle (degrees) at an edge inside the thumb-index web:
+    /// the edges whose both triangles have every corner weighted partly to the thumb (CMC or
+    /// MCP) and partly to the palm or index (wrist, index CMC/MCP), each share in 0.1..0.9.
+    float webDihedralChange = 0;
+    /// Largest relative change of a segment's mean radius: the mean distance of the vertices
+    /// dominated by a phalanx (or a finger's palm segment) from the bone's axis segment, posed
+    /// vs bind, as a fraction (0.1 = 10 %).
+    float segmentRadiusChange = 0;
+};
+
+/// Precomputed topology of a mesh (edges, web edges, segments) for measure().
+class SkinMeasure {
+public:
+    SkinMeasure(const HandModel& model, const HandMesh& mesh);
+    /// Measures `positions` (the mesh skinned to `pose`) against the bind mesh.
+    SkinQuality measure(const JointTransforms& pose, const std::vector<glm::vec3>& positions) const;
+
+private:
+    struct Edge {
+        std::uint32_t a, b;
+        int left = -1, right = -1; // triangles on either side
+    };
+    const HandMesh* m_mesh;
+    JointTransforms m_bind{};
+    JointTransforms m_inverseBind{};
+    std::vector<Edge> m_edges;
+    std::vector<int> m_triangleBone;
+    std::vector<std::size_t> m_webEdges;
+    std::vector<float> m_webRestAngle;
+    // Per vertex: the segment it belongs to (index into m_segments) or -1.
+    std::vector<int> m_vertexSegment;
+    struct Segment {
+        int from, to;        // joints at the ends of the bone axis
+        double restMean = 0; // bind mean radius
+        int count = 0;
+    };
+    std::vector<Segment> m_segments;
+};
+
+} // namespace hc

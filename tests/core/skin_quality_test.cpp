@@ -1,0 +1,147 @@
+// Skin quality over every shipped entry (db/seed/*.tsv) at every key of every animation: the
+// measures of core/mesh/skin_quality.h, bounded. The worst entry per measure is printed for
+// both skinning methods (docs/rendering.md quotes them):
+//     build/tests/core_tests --gtest_filter='SkinQuality.*'
+
+#include "motion.h"
+#include "profile.h"
+#include "skin_quality.h"
+#include "skinning.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace hc {
+namespace {
+
+// The bounds (not to be loosened to pass; see docs/rendering.md for the figures).
+constexpr int kMaxFlippedTriangles = 0;
+constexpr float kMaxEdgeStretch = 3.0f;       // skinned / bind edge length
+constexpr float kMaxWebDihedralChange = 60.0f; // degrees
+constexpr float kMaxSegmentRadiusChange = 0.15f; // +-15 % of the bind mean radius
+
+struct Shape {
+    std::string name; // "S", "Ten @10"
+    PoseVector pose;
+};
+
+// Every key pose of every seed entry (fields: name, category, code or animation, notes, ...).
+std::vector<Shape> shippedShapes() {
+    std::vector<Shape> out;
+    const std::filesystem::path dir = std::filesystem::path(HANDCODE_SOURCE_DIR) / "db" / "seed";
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().extension() == ".tsv")
+            files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    MotionOptions stored;
+    stored.ignoreWhitespace = false;
+    for (const auto& file : files) {
+        std::ifstream in(file);
+        std::string line;
+        while (std::getline(in, line)) {
+            if (line.empty() || line[0] == '#')
+                continue;
+            const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
+            if (a == std::string::npos || b == std::string::npos)
+                continue;
+            const std::size_t c = line.find('\t', b + 1);
+            const std::string name = line.substr(0, a);
+            const std::string text = line.substr(b + 1, c == std::string::npos ? c : c - b - 1);
+            const Result<Motion> m = parseMotion(text, stored);
+            EXPECT_TRUE(m.ok()) << file << ": " << name << ": " << m.error().describe();
+            if (!m.ok())
+                continue;
+            if (!m->isAnimation()) {
+                out.push_back({name, m->pose()});
+                continue;
+            }
+            for (const Keyframe& k : m->animation().keys())
+                out.push_back({name + " @" + std::to_string(int(k.frame)), k.pose});
+        }
+    }
+    return out;
+}
+
+struct Worst {
+    SkinQuality q;
+    std::string flipped, stretch, web, radius; // the entries that give each worst figure
+};
+
+Worst measureAll(SkinningMethod method) {
+    const HandModel model = HandModel::standard();
+    static const HandMesh mesh = buildHandMesh(model);
+    static const std::vector<Shape> shapes = shippedShapes();
+    const Skinner skinner(model, mesh, method);
+    const SkinMeasure measure(model, mesh);
+    Worst w;
+    std::vector<glm::vec3> positions, normals;
+    for (const Shape& s : shapes) {
+        const JointTransforms pose = forwardKinematics(model, toAngles(s.pose, paperProfile()));
+        skinner.skin(pose, positions, normals);
+        const SkinQuality q = measure.measure(pose, positions);
+        if (q.flippedTriangles > w.q.flippedTriangles || w.flipped.empty())
+            w.q.flippedTriangles = q.flippedTriangles, w.flipped = s.name;
+        if (q.edgeStretch > w.q.edgeStretch)
+            w.q.edgeStretch = q.edgeStretch, w.stretch = s.name;
+        if (q.webDihedralChange > w.q.webDihedralChange)
+            w.q.webDihedralChange = q.webDihedralChange, w.web = s.name;
+        if (q.segmentRadiusChange > w.q.segmentRadiusChange)
+            w.q.segmentRadiusChange = q.segmentRadiusChange, w.radius = s.name;
+    }
+    return w;
+}
+
+const Worst& worst(SkinningMethod method) {
+    static const Worst dq = measureAll(SkinningMethod::DualQuaternion);
+    static const Worst linear = measureAll(SkinningMethod::LinearBlend);
+    return method == SkinningMethod::DualQuaternion ? dq : linear;
+}
+
+TEST(SkinQuality, CoversEveryShippedEntryAndKey) {
+    const std::vector<Shape> shapes = shippedShapes();
+    EXPECT_GT(shapes.size(), 60u);
+    EXPECT_TRUE(std::any_of(shapes.begin(), shapes.end(),
+                            [](const Shape& s) { return s.name == "Ten @10"; }));
+}
+
+TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
+    for (SkinningMethod m : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
+        const Worst& w = worst(m);
+        std::cout << (m == SkinningMethod::LinearBlend ? "linear blend" : "dual quaternion")
+                  << ":\n  flipped triangles   " << w.q.flippedTriangles << "  (" << w.flipped
+                  << ")\n  edge stretch        " << w.q.edgeStretch << "  (" << w.stretch
+                  << ")\n  web dihedral change " << w.q.webDihedralChange << " deg  (" << w.web
+                  << ")\n  segment radius      " << 100 * w.q.segmentRadiusChange << " %  ("
+                  << w.radius << ")\n";
+    }
+    SUCCEED();
+}
+
+TEST(SkinQuality, NoTriangleFlipsInAnyShippedShape) {
+    const Worst& w = worst(SkinningMethod::DualQuaternion);
+    EXPECT_LE(w.q.flippedTriangles, kMaxFlippedTriangles) << w.flipped;
+}
+
+TEST(SkinQuality, NoEdgeStretchesPastTheBound) {
+    const Worst& w = worst(SkinningMethod::DualQuaternion);
+    EXPECT_LE(w.q.edgeStretch, kMaxEdgeStretch) << w.stretch;
+}
+
+TEST(SkinQuality, ThumbIndexWebKeepsItsDihedralAngles) {
+    const Worst& w = worst(SkinningMethod::DualQuaternion);
+    EXPECT_LE(w.q.webDihedralChange, kMaxWebDihedralChange) << w.web;
+}
+
+TEST(SkinQuality, FingerSegmentsKeepTheirVolume) {
+    const Worst& w = worst(SkinningMethod::DualQuaternion);
+    EXPECT_LE(w.q.segmentRadiusChange, kMaxSegmentRadiusChange) << w.radius;
+}
+
+} // namespace
+} // namespace hc

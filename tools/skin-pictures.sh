@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Renders the skin close-ups of docs/rendering.md: S, U and D from the front and the fist from
+# the side, cropped to the hand. Usage: tools/skin-pictures.sh BUILD_DIR SUFFIX
+# (e.g. `tools/skin-pictures.sh build after` writes docs/skin/s-after.png ...). Needs an
+# OpenGL display: run under xvfb-run -a -s "-screen 0 1280x1024x24", and ImageMagick's convert.
+set -euo pipefail
+build=${1:-build}
+suffix=${2:-after}
+root=$(cd "$(dirname "$0")/.." && pwd)
+cli="$build/app/cli/handcode-cli"
+out="$root/docs/skin"
+mkdir -p "$out"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+shot() { # name code view crop(WxH+X+Y of the 600x600 render)
+    "$cli" render "$2" -o "$tmp/$1.png" --size 600x600 --view "$3"
+    convert "$tmp/$1.png" -crop "$4" +repage "$out/$1-$suffix.png"
+}
+shot s 0S0 front 400x500+100+10
+shot u 0U0 front 400x500+100+10
+shot d 0D0 front 400x500+100+10
+shot fist e9f9g9i9j9k9m9n9o9q9r9s9 side 400x500+100+10
+echo "wrote $out/{s,u,d,fist}-$suffix.png"
