@@ -62,7 +62,7 @@ JointAngles meshingPose(const HandModel& model) {
 
 } // namespace
 
-HandMesh buildHandMesh(const HandModel& model) {
+HandMesh generateHandMesh(const HandModel& model) {
     HandModel right = model;
     right.setHandedness(Handedness::Right);
     const JointTransforms meshing = forwardKinematics(right, meshingPose(right));
@@ -104,16 +104,19 @@ HandMesh buildHandMesh(const HandModel& model) {
     for (const glm::uvec3& t : tri.triangles)
         out.indices.insert(out.indices.end(), {t[0], t[1], t[2]});
 
-    if (model.handedness() == Handedness::Left) {
-        // Mirror image in x; reversing the winding keeps the front faces outside.
-        for (glm::vec3& p : out.positions)
-            p.x = -p.x;
-        for (glm::vec3& v : out.normals)
-            v.x = -v.x;
-        for (std::size_t i = 0; i + 2 < out.indices.size(); i += 3)
-            std::swap(out.indices[i + 1], out.indices[i + 2]);
-    }
+    if (model.handedness() == Handedness::Left)
+        mirrorHandMesh(out);
     return out;
+}
+
+void mirrorHandMesh(HandMesh& mesh) {
+    // Mirror image in x; reversing the winding keeps the front faces outside.
+    for (glm::vec3& p : mesh.positions)
+        p.x = -p.x;
+    for (glm::vec3& v : mesh.normals)
+        v.x = -v.x;
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+        std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
 }
 
 } // namespace hc

@@ -22,7 +22,16 @@ struct HandMesh {
     std::vector<std::uint32_t> indices; ///< triangles
 };
 
-/// Builds the default hand mesh around the model's neutral pose (left hands mirrored).
+/// The default hand mesh around the model's neutral pose (left hands mirrored): the copy
+/// embedded at build time when the model has the parameters it was generated for (any
+/// handedness or bend order), else generateHandMesh(model). Costs a copy, not a build.
 HandMesh buildHandMesh(const HandModel& model);
+/// Generates the mesh procedurally (about 0.4 s): surface, remeshing, weights, nails.
+HandMesh generateHandMesh(const HandModel& model);
+/// Key of the parameters the mesh depends on (lengths, radii, rest frames, axes; not the
+/// handedness or the bend order): equal keys give the same mesh.
+std::uint64_t handMeshKey(const HandModel& model);
+/// The mesh mirrored in x with its winding reversed (a right hand's mesh to a left one's).
+void mirrorHandMesh(HandMesh& mesh);
 
 } // namespace hc

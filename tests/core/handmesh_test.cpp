@@ -264,5 +264,35 @@ TEST(HandMesh, FollowsTheModelsSize) {
     EXPECT_NEAR(windingNumber(b, jointPosition(fk, JointId::MiddleDip)), 1.0, 1e-3);
 }
 
+bool sameMesh(const HandMesh& a, const HandMesh& b) {
+    return a.positions == b.positions && a.normals == b.normals && a.joints == b.joints &&
+           a.weights == b.weights && a.nail == b.nail && a.indices == b.indices;
+}
+
+TEST(HandMeshCache, EmbeddedDefaultMeshEqualsAFreshBuild) {
+    // given the mesh embedded at build time and one generated now from the same model
+    const HandMesh fresh = generateHandMesh(HandModel::standard());
+    // then they are the same to the bit
+    EXPECT_TRUE(sameMesh(rightMesh(), fresh));
+    EXPECT_GT(rightMesh().positions.size(), 1000u);
+}
+
+TEST(HandMeshCache, LeftHandIsTheMirrorOfTheEmbeddedMesh) {
+    HandModel left = HandModel::standard();
+    left.setHandedness(Handedness::Left);
+    EXPECT_TRUE(sameMesh(leftMesh(), generateHandMesh(left)));
+}
+
+TEST(HandMeshCache, KeyIgnoresHandednessAndBendOrderButNotProportions) {
+    const HandModel standard = HandModel::standard();
+    HandModel other = standard;
+    other.setHandedness(Handedness::Left);
+    other.setBendOrder(BendOrder::BaseToTip);
+    EXPECT_EQ(handMeshKey(other), handMeshKey(standard));
+    HandModel longer = standard;
+    longer.scaleBone(idx(digitJoints(Digit::Index).mid), 1.1f);
+    EXPECT_NE(handMeshKey(longer), handMeshKey(standard));
+}
+
 } // namespace
 } // namespace hc
