@@ -46,16 +46,21 @@ float digitGap(const HandModel& model, const JointTransforms& f, int d1, int d2)
 JointAngles meshingPose(const HandModel& model) {
     JointAngles angles{};
     // Pairs from the middle finger outward, with the DOF that moves the outer one apart.
+    // (+ spread is radial, toward the thumb; the thumb's + turns it away from the index.)
     struct Pair {
-        int inner, outer, dof;
+        Digit inner, outer;
         double sign;
     };
-    constexpr Pair pairs[4] = {{2, 1, 7, 1}, {2, 3, 15, -1}, {3, 4, 19, -1}, {1, 0, 3, 1}};
+    constexpr Pair pairs[4] = {{Digit::Middle, Digit::Index, 1},
+                               {Digit::Middle, Digit::Ring, -1},
+                               {Digit::Ring, Digit::Pinky, -1},
+                               {Digit::Index, Digit::Thumb, 1}};
     for (const Pair& p : pairs)
         for (int step = 0; step < 60; ++step) {
-            if (digitGap(model, forwardKinematics(model, angles), p.outer, p.inner) >= kClearance)
+            if (digitGap(model, forwardKinematics(model, angles), int(p.outer), int(p.inner)) >=
+                kClearance)
                 break;
-            angles[static_cast<std::size_t>(p.dof)] += 0.5 * p.sign;
+            angles[static_cast<std::size_t>(spreadDof(p.outer))] += 0.5 * p.sign;
         }
     return angles;
 }

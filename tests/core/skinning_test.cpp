@@ -24,10 +24,12 @@ const HandMesh& mesh(Handedness h) {
 // Joint angles (degrees) of a pose that bends every finger by the same three angles.
 JointAngles fingers(double mcp, double pip, double dip) {
     JointAngles a{};
-    for (int f = 0; f < 4; ++f) {
-        a[static_cast<std::size_t>(4 + 4 * f)] = mcp; // e, i, m, q under base-to-tip
-        a[static_cast<std::size_t>(5 + 4 * f)] = pip;
-        a[static_cast<std::size_t>(6 + 4 * f)] = dip;
+    for (Digit d : kDigits) {
+        if (d == Digit::Thumb)
+            continue;
+        a[static_cast<std::size_t>(bendDof(d, 0))] = mcp; // e, i, m, q under base-to-tip
+        a[static_cast<std::size_t>(bendDof(d, 1))] = pip;
+        a[static_cast<std::size_t>(bendDof(d, 2))] = dip;
     }
     return a;
 }
@@ -105,8 +107,11 @@ TEST(Skinner, FingertipVerticesFollowTheTipJoint) {
     const HandMesh& m = mesh(Handedness::Right);
     const JointTransforms bind = forwardKinematics(model, JointAngles{});
     JointAngles a = fingers(0, 0, 0);
-    a[4] = 45, a[5] = 60, a[6] = 30;             // index bent
-    a[0] = 30, a[1] = 20, a[2] = 30, a[3] = -10; // thumb across
+    auto set = [&a](int dof, double v) { a[static_cast<std::size_t>(dof)] = v; };
+    set(bendDof(Digit::Index, 0), 45), set(bendDof(Digit::Index, 1), 60);
+    set(bendDof(Digit::Index, 2), 30); // index bent
+    set(bendDof(Digit::Thumb, 0), 30), set(bendDof(Digit::Thumb, 1), 20);
+    set(bendDof(Digit::Thumb, 2), 30), set(spreadDof(Digit::Thumb), -10); // thumb across
     const JointTransforms pose = forwardKinematics(model, a);
     const Skinned s = skin(a);
     for (JointId tip : {JointId::IndexTip, JointId::ThumbTip, JointId::PinkyTip}) {
@@ -126,7 +131,7 @@ TEST(Skinner, FingertipVerticesFollowTheTipJoint) {
 
 TEST(Skinner, MovesTheWholeHandRigidlyWithTheWristTranslation) {
     JointAngles a{};
-    a[23] = 12, a[24] = -30, a[25] = 7;
+    a[translationDof(0)] = 12, a[translationDof(1)] = -30, a[translationDof(2)] = 7;
     const Skinned s = skin(a);
     const HandMesh& m = mesh(Handedness::Right);
     for (std::size_t i = 0; i < m.positions.size(); ++i)
@@ -136,7 +141,7 @@ TEST(Skinner, MovesTheWholeHandRigidlyWithTheWristTranslation) {
 
 TEST(Skinner, WristPitchLeavesTheForearmAlone) {
     JointAngles a{};
-    a[21] = 60;
+    a[kWristPitchDof] = 60;
     const Skinned s = skin(a);
     const HandMesh& m = mesh(Handedness::Right);
     std::size_t forearm = 0;
@@ -156,7 +161,8 @@ TEST(Skinner, FistBendsWithoutTearingOrNaN) {
 TEST(Skinner, ClawOAndFlatShapesDeformSanely) {
     expectSaneDeformation(fingers(0, 90, 70), "claw");
     JointAngles o = fingers(40, 60, 40);
-    o[0] = 40, o[1] = 20, o[2] = 20, o[3] = 10;
+    o[bendDof(Digit::Thumb, 0)] = 40, o[bendDof(Digit::Thumb, 1)] = 20;
+    o[bendDof(Digit::Thumb, 2)] = 20, o[spreadDof(Digit::Thumb)] = 10;
     expectSaneDeformation(o, "O");
     JointAngles flat{};
     flat[3] = -20, flat[7] = -5, flat[15] = 5, flat[19] = 10; // fingers together, thumb in
@@ -168,7 +174,8 @@ TEST(Skinner, ClawOAndFlatShapesDeformSanely) {
 
 TEST(Skinner, LeftHandSkinsToTheMirrorOfTheRight) {
     JointAngles a = fingers(50, 70, 20);
-    a[0] = 20, a[3] = 10, a[20] = 40, a[21] = 20, a[22] = -20, a[23] = 15;
+    a[bendDof(Digit::Thumb, 0)] = 20, a[spreadDof(Digit::Thumb)] = 10, a[kWristRollDof] = 40;
+    a[kWristPitchDof] = 20, a[kWristYawDof] = -20, a[translationDof(0)] = 15;
     const Skinned r = skin(a, Handedness::Right);
     const Skinned l = skin(a, Handedness::Left);
     ASSERT_EQ(l.positions.size(), r.positions.size());

@@ -89,11 +89,9 @@ std::array<float, 4> chainWeights(const DigitRig& r, const glm::vec3& p) {
 } // namespace
 
 std::array<int, 5> digitChain(int digit) {
-    if (digit == 0)
-        return {idx(JointId::Wrist), idx(JointId::ThumbCmc), idx(JointId::ThumbMcp),
-                idx(JointId::ThumbIp), idx(JointId::ThumbTip)};
-    const int mcp = idx(JointId::IndexMcp) + 4 * (digit - 1);
-    return {idx(JointId::IndexCmc) + digit - 1, mcp, mcp + 1, mcp + 2, mcp + 3};
+    const DigitJoints j = digitJoints(kDigits[digit]);
+    // The thumb hangs from the wrist, a finger from its (fixed) CMC joint: the parent either way.
+    return {jointDef(idx(j.base)).parent, idx(j.base), idx(j.mid), idx(j.end), idx(j.tip)};
 }
 
 void computeSkinWeights(const HandModel& model, const JointTransforms& f,
