@@ -16,6 +16,10 @@ constexpr float kCell = 1.6f;      // polygonisation grid (mm)
 constexpr float kEdge = 2.0f;      // target edge length after remeshing (mm)
 constexpr float kClearance = 3.0f; // gap kept between neighbouring digits while meshing (mm)
 constexpr int kRemeshRounds = 4;
+// The thumb's base transition spread over 8 more rings of the web, 200 averaging rounds: the
+// worst web edge of S stretches 3.5x instead of 7.9x (docs/rendering.md).
+constexpr int kWebRings = 8;
+constexpr int kWebIterations = 200;
 
 float pointSegment(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
     const glm::vec3 e = b - a;
@@ -87,6 +91,7 @@ HandMesh generateHandMesh(const HandModel& model) {
         normals[i] = len > 1e-9f ? g / len : glm::vec3(0, 0, 1);
     }
     mesh::computeSkinWeights(right, meshing, tri.positions, out.joints, out.weights);
+    mesh::smoothThumbWeb(tri.triangles, kWebRings, kWebIterations, out.joints, out.weights);
     out.nail = mesh::computeNail(right, meshing, tri.positions, normals);
 
     // Carry the surface from the meshing pose to the neutral pose with its own skinning.

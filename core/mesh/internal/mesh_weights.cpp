@@ -196,3 +196,102 @@ std::vector<float> computeNail(const HandModel& model, const JointTransforms& f,
 }
 
 } // namespace hc::mesh
+
+namespace hc::mesh {
+
+void smoothThumbWeb(const std::vector<glm::uvec3>& triangles, int rings, int iterations,
+                    std::vector<glm::u16vec4>& joints, std::vector<glm::vec4>& weights) {
+    const std::size_t n = joints.size();
+    std::vector<std::vector<std::uint32_t>> around(n);
+    for (const glm::uvec3& t : triangles)
+        for (int k = 0; k < 3; ++k) {
+            around[t[k]].push_back(t[(k + 1) % 3]);
+            around[t[k]].push_back(t[(k + 2) % 3]);
+        }
+    const DigitJoints thumb = digitJoints(Digit::Thumb);
+    auto dense = [&](std::size_t v) {
+        std::array<float, kJointCount> w{};
+        for (int k = 0; k < kMaxInfluences; ++k)
+            w[joints[v][k]] += weights[v][k];
+        return w;
+    };
+    // Free: the thumb's base transition and `rings` rings of palm beyond it; every vertex that
+    // a finger's joints or the thumb's tip joints move stays as it is.
+    std::vector<std::array<float, kJointCount>> w(n);
+    std::vector<char> free(n, 0), palm(n, 0);
+    for (std::size_t v = 0; v < n; ++v) {
+        w[v] = dense(v);
+        const float t = w[v][idx(thumb.base)] + w[v][idx(thumb.mid)] + w[v][idx(thumb.end)];
+        bool finger = w[v][idx(thumb.end)] > 1e-3f;
+        for (Digit d : kDigits)
+            if (d != Digit::Thumb)
+                finger |= w[v][idx(digitJoints(d).base)] > 1e-3f;
+        palm[v] = !finger && t < 1e-3f;
+        free[v] = !finger && t > 1e-3f && t < 0.999f;
+    }
+    for (int r = 0; r < rings; ++r) {
+        std::vector<char> next = free;
+        for (std::size_t v = 0; v < n; ++v)
+            if (free[v])
+                for (std::uint32_t u : around[v])
+                    next[u] |= palm[u];
+        free.swap(next);
+    }
+    // Only the thumb's share is smoothed (its base and middle joints together); what is left
+    // of each vertex keeps its own mix of the other joints.
+    const std::size_t base = static_cast<std::size_t>(idx(thumb.base)),
+                      mid = static_cast<std::size_t>(idx(thumb.mid));
+    std::vector<glm::vec2> share(n), next(n);
+    for (std::size_t v = 0; v < n; ++v)
+        share[v] = {w[v][base], w[v][mid]};
+    for (int it = 0; it < iterations; ++it) {
+        for (std::size_t v = 0; v < n; ++v) {
+            next[v] = share[v];
+            if (!free[v] || around[v].empty())
+                continue;
+            glm::vec2 sum(0);
+            for (std::uint32_t u : around[v])
+                sum += share[u];
+            next[v] = sum / float(around[v].size());
+        }
+        share.swap(next);
+    }
+    for (std::size_t v = 0; v < n; ++v) {
+        if (!free[v])
+            continue;
+        const float before = w[v][base] + w[v][mid];
+        const float after = std::min(share[v].x + share[v].y, 1.0f);
+        const float rest = 1 - before;
+        for (int j = 0; j < kJointCount; ++j)
+            w[v][static_cast<std::size_t>(j)] *= rest > 1e-6f ? (1 - after) / rest : 0.0f;
+        // The thumb keeps its own split; the palm gains the base joint only, so that a vertex
+        // the thumb's middle joint moves stays on the thumb alone.
+        if (before > 1e-6f) {
+            w[v][base] = w[v][base] / before * after;
+            w[v][mid] = w[v][mid] / before * after;
+        } else {
+            w[v][base] = after;
+        }
+        if (rest <= 1e-6f && after < 1)
+            w[v][static_cast<std::size_t>(idx(JointId::Wrist))] += 1 - after;
+    }
+    for (std::size_t v = 0; v < n; ++v) {
+        if (!free[v])
+            continue;
+        std::array<int, kJointCount> order;
+        for (int j = 0; j < kJointCount; ++j)
+            order[j] = j;
+        std::partial_sort(order.begin(), order.begin() + kMaxInfluences, order.end(),
+                          [&](int a, int b) { return w[v][a] > w[v][b]; });
+        float sum = 0;
+        for (int k = 0; k < kMaxInfluences; ++k)
+            sum += w[v][order[k]] > 1e-3f ? w[v][order[k]] : 0.0f;
+        for (int k = 0; k < kMaxInfluences; ++k) {
+            const float x = w[v][order[k]];
+            joints[v][k] = static_cast<std::uint16_t>(x > 1e-3f ? order[k] : 0);
+            weights[v][k] = x > 1e-3f ? x / sum : 0.0f;
+        }
+    }
+}
+
+} // namespace hc::mesh

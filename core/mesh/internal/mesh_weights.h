@@ -16,6 +16,12 @@ void computeSkinWeights(const HandModel& model, const JointTransforms& frames,
                         const std::vector<glm::vec3>& positions, std::vector<glm::u16vec4>& joints,
                         std::vector<glm::vec4>& weights);
 
+/// Spreads the thumb's base transition over `rings` more rings of the palm (the thumb-index
+/// web) by averaging the weights over mesh neighbours, `iterations` times, so that the web
+/// stretches evenly when the thumb crosses the palm instead of along one sharp band.
+void smoothThumbWeb(const std::vector<glm::uvec3>& triangles, int rings, int iterations,
+                    std::vector<glm::u16vec4>& joints, std::vector<glm::vec4>& weights);
+
 /// 0 (skin) .. 1 (nail) for each vertex: the back of each distal phalanx, softly edged.
 std::vector<float> computeNail(const HandModel& model, const JointTransforms& frames,
                                const std::vector<glm::vec3>& positions,
