@@ -113,6 +113,7 @@ TEST(SkinQuality, CoversEveryShippedEntryAndKey) {
 }
 
 TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
+    std::cout << shippedShapes().size() << " shipped poses (entries and animation keys)\n";
     for (SkinningMethod m : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
         const Worst& w = worst(m);
         std::cout << (m == SkinningMethod::LinearBlend ? "linear blend" : "dual quaternion")
