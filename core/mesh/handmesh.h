@@ -16,9 +16,9 @@ constexpr int kMaxInfluences = 4;
 struct HandMesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
-    std::vector<glm::u16vec4> joints;  ///< up to 4 joint indices (JointId), largest weight first
-    std::vector<glm::vec4> weights;    ///< matching weights, summing to 1
-    std::vector<float> nail;           ///< 0 skin .. 1 nail, for shading
+    std::vector<glm::u16vec4> joints;   ///< up to 4 joint indices (JointId), largest weight first
+    std::vector<glm::vec4> weights;     ///< matching weights, summing to 1
+    std::vector<float> nail;            ///< 0 skin .. 1 nail, for shading
     std::vector<std::uint32_t> indices; ///< triangles
 };
 

@@ -113,7 +113,8 @@ SkinMeasure::SkinMeasure(const HandModel& model, const HandMesh& mesh) : m_mesh(
         if (s < 0)
             continue;
         Segment& seg = m_segments[static_cast<std::size_t>(s)];
-        seg.restMean += segmentDistance(mesh.positions[v], at(m_bind, seg.from), at(m_bind, seg.to));
+        seg.restMean +=
+            segmentDistance(mesh.positions[v], at(m_bind, seg.from), at(m_bind, seg.to));
         ++seg.count;
     }
     for (Segment& seg : m_segments)
@@ -150,7 +151,8 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
         if (s < 0)
             continue;
         const Segment& seg = m_segments[static_cast<std::size_t>(s)];
-        sum[static_cast<std::size_t>(s)] += segmentDistance(p[v], at(pose, seg.from), at(pose, seg.to));
+        sum[static_cast<std::size_t>(s)] +=
+            segmentDistance(p[v], at(pose, seg.from), at(pose, seg.to));
     }
     for (std::size_t s = 0; s < m_segments.size(); ++s) {
         const Segment& seg = m_segments[s];

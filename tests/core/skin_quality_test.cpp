@@ -23,8 +23,8 @@ namespace {
 // yet (issue 10 is open: folds inside tightly curled fingers, the thumb-index web, the thumb's
 // base segment); their tests are disabled, not relaxed, and the report prints the figures.
 constexpr int kMaxFlippedTriangles = 0;
-constexpr float kMaxEdgeStretch = 3.0f;       // skinned / bind edge length
-constexpr float kMaxWebDihedralChange = 60.0f; // degrees
+constexpr float kMaxEdgeStretch = 3.0f;          // skinned / bind edge length
+constexpr float kMaxWebDihedralChange = 60.0f;   // degrees
 constexpr float kMaxSegmentRadiusChange = 0.06f; // +-6 % of the bind mean radius
 
 struct Shape {

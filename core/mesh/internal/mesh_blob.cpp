@@ -13,7 +13,8 @@ template <class T> void put(std::vector<std::uint32_t>& out, const std::vector<T
         std::memcpy(out.data() + at, v.data(), v.size() * sizeof(T));
 }
 
-template <class T> const std::uint32_t* take(const std::uint32_t* in, std::vector<T>& v, std::size_t n) {
+template <class T>
+const std::uint32_t* take(const std::uint32_t* in, std::vector<T>& v, std::size_t n) {
     v.resize(n);
     if (n)
         std::memcpy(v.data(), in, n * sizeof(T));
