@@ -16,6 +16,10 @@ constexpr float kCell = 1.6f;      // polygonisation grid (mm)
 constexpr float kEdge = 2.0f;      // target edge length after remeshing (mm)
 constexpr float kClearance = 3.0f; // gap kept between neighbouring digits while meshing (mm)
 constexpr int kRemeshRounds = 4;
+// The thumb's base transition spread over 8 more rings of the web, 200 averaging rounds: the
+// worst web edge of S stretches 3.5x instead of 7.9x (docs/rendering.md).
+constexpr int kWebRings = 8;
+constexpr int kWebIterations = 200;
 
 float pointSegment(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
     const glm::vec3 e = b - a;
@@ -46,23 +50,28 @@ float digitGap(const HandModel& model, const JointTransforms& f, int d1, int d2)
 JointAngles meshingPose(const HandModel& model) {
     JointAngles angles{};
     // Pairs from the middle finger outward, with the DOF that moves the outer one apart.
+    // (+ spread is radial, toward the thumb; the thumb's + turns it away from the index.)
     struct Pair {
-        int inner, outer, dof;
+        Digit inner, outer;
         double sign;
     };
-    constexpr Pair pairs[4] = {{2, 1, 7, 1}, {2, 3, 15, -1}, {3, 4, 19, -1}, {1, 0, 3, 1}};
+    constexpr Pair pairs[4] = {{Digit::Middle, Digit::Index, 1},
+                               {Digit::Middle, Digit::Ring, -1},
+                               {Digit::Ring, Digit::Pinky, -1},
+                               {Digit::Index, Digit::Thumb, 1}};
     for (const Pair& p : pairs)
         for (int step = 0; step < 60; ++step) {
-            if (digitGap(model, forwardKinematics(model, angles), p.outer, p.inner) >= kClearance)
+            if (digitGap(model, forwardKinematics(model, angles), int(p.outer), int(p.inner)) >=
+                kClearance)
                 break;
-            angles[static_cast<std::size_t>(p.dof)] += 0.5 * p.sign;
+            angles[static_cast<std::size_t>(spreadDof(p.outer))] += 0.5 * p.sign;
         }
     return angles;
 }
 
 } // namespace
 
-HandMesh buildHandMesh(const HandModel& model) {
+HandMesh generateHandMesh(const HandModel& model) {
     HandModel right = model;
     right.setHandedness(Handedness::Right);
     const JointTransforms meshing = forwardKinematics(right, meshingPose(right));
@@ -82,6 +91,7 @@ HandMesh buildHandMesh(const HandModel& model) {
         normals[i] = len > 1e-9f ? g / len : glm::vec3(0, 0, 1);
     }
     mesh::computeSkinWeights(right, meshing, tri.positions, out.joints, out.weights);
+    mesh::smoothThumbWeb(tri.triangles, kWebRings, kWebIterations, out.joints, out.weights);
     out.nail = mesh::computeNail(right, meshing, tri.positions, normals);
 
     // Carry the surface from the meshing pose to the neutral pose with its own skinning.
@@ -104,16 +114,19 @@ HandMesh buildHandMesh(const HandModel& model) {
     for (const glm::uvec3& t : tri.triangles)
         out.indices.insert(out.indices.end(), {t[0], t[1], t[2]});
 
-    if (model.handedness() == Handedness::Left) {
-        // Mirror image in x; reversing the winding keeps the front faces outside.
-        for (glm::vec3& p : out.positions)
-            p.x = -p.x;
-        for (glm::vec3& v : out.normals)
-            v.x = -v.x;
-        for (std::size_t i = 0; i + 2 < out.indices.size(); i += 3)
-            std::swap(out.indices[i + 1], out.indices[i + 2]);
-    }
+    if (model.handedness() == Handedness::Left)
+        mirrorHandMesh(out);
     return out;
+}
+
+void mirrorHandMesh(HandMesh& mesh) {
+    // Mirror image in x; reversing the winding keeps the front faces outside.
+    for (glm::vec3& p : mesh.positions)
+        p.x = -p.x;
+    for (glm::vec3& v : mesh.normals)
+        v.x = -v.x;
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+        std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
 }
 
 } // namespace hc
