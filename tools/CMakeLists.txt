@@ -14,3 +14,7 @@ target_link_libraries(handcollisions PRIVATE handcode_core)
 #                seeded search over HandParameters (docs/handmodel.md, "Tuning method")
 add_executable(handtune tune/main.cpp tune/criteria.cpp tune/search.cpp)
 target_link_libraries(handtune PRIVATE handcode_hand)
+#   handtransitions  worst collision between fingerspelled letter pairs, straight vs planned
+#                    (docs/fingerspelling.md)
+add_executable(handtransitions transitions/transitions.cpp)
+target_link_libraries(handtransitions PRIVATE handcode_hand)

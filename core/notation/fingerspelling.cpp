@@ -62,11 +62,32 @@ public:
             m_keys.push_back({f, pose});
     }
     const Keyframe& last() const { return m_keys.back(); }
+    void replaceLast(const PoseVector& pose) { m_keys.back().pose = pose; }
     std::vector<Keyframe> take() { return std::move(m_keys); }
 
 private:
     std::vector<Keyframe> m_keys;
 };
+
+// Writes the transition from the last key to `pose` at `frame`: the planner's via poses at
+// evenly spaced whole frames between them (as many as fit), the anticipation of the hold
+// toward the first of them, then the key itself.
+void transitionTo(KeyWriter& writer, double frame, const PoseVector& pose,
+                  const TransitionPlanner& planner, double share) {
+    const Keyframe from = writer.last();
+    const double gap = std::round(frame) - from.frame;
+    std::vector<PoseVector> vias;
+    if (planner && gap >= 2)
+        vias = planner(from.pose, pose, static_cast<int>(gap) - 1, share);
+    if (vias.size() > static_cast<std::size_t>(std::max(0.0, gap - 1)))
+        vias.resize(static_cast<std::size_t>(std::max(0.0, gap - 1)));
+    if (share > 0)
+        writer.replaceLast(anticipated(from.pose, vias.empty() ? pose : vias.front(), share));
+    const double spacing = gap / static_cast<double>(vias.size() + 1);
+    for (std::size_t k = 0; k < vias.size(); ++k)
+        writer.add(from.frame + static_cast<double>(k + 1) * spacing, vias[k]);
+    writer.add(frame, pose);
+}
 
 // Adds `delta` (x, y, u steps) to the start pose; nullopt when that leaves the step range.
 std::optional<PoseVector> moved(const PoseVector& start, int dx, int dy, int du) {
@@ -148,6 +169,19 @@ const LetterProvider& builtinLetterProvider() {
     return provider;
 }
 
+PoseVector anticipated(const PoseVector& held, const PoseVector& next, double share) {
+    PoseVector out = held;
+    for (int d = 0; d < kDofCount; ++d)
+        out[d] += static_cast<int>(std::lround(share * (next[d] - held[d])));
+    return out;
+}
+
+double anticipation(double lettersPerSecond) {
+    const double t = (lettersPerSecond - kCitationLettersPerSecond) /
+                     (kFluentMaxLettersPerSecond - kCitationLettersPerSecond);
+    return kMaxAnticipation * std::clamp(t, 0.0, 1.0);
+}
+
 Status checkSpellOptions(const SpellOptions& o) {
     if (!(o.lettersPerSecond >= kMinLettersPerSecond && o.lettersPerSecond <= kMaxLettersPerSecond))
         return Error{"letters per second must be between " + number(kMinLettersPerSecond) +
@@ -165,6 +199,9 @@ Status checkSpellOptions(const SpellOptions& o) {
     if (o.doubleLetterSlide < -kMaxSteps || o.doubleLetterSlide > kMaxSteps)
         return Error{"the double-letter slide must be within ±" + std::to_string(kMaxSteps) +
                      " steps"};
+    if (!(o.coarticulation >= 0 && o.coarticulation <= 1))
+        return Error{"the coarticulation must be between 0 and 1 (got " +
+                     number(o.coarticulation) + ")"};
     if (o.fps / o.lettersPerSecond < kMinFramesPerLetter)
         return Error{"at " + number(o.lettersPerSecond) + " letters per second, " + number(o.fps) +
                      " fps leaves fewer than " + number(kMinFramesPerLetter) +
@@ -229,6 +266,7 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
     if (items.empty())
         return Error{"nothing to fingerspell: the word has no letters or digits"};
 
+    const double ahead = options.coarticulation * anticipation(options.lettersPerSecond);
     Spelling out;
     out.letters.reserve(items.size());
     KeyWriter writer;
@@ -236,6 +274,9 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
         writer.add(0, neutralPose());
     double slotIndex = 0;
     double previousEnd = 0;
+    // True while the last key written is the second key of a static letter's hold, which the
+    // next transition may move toward the next key.
+    bool canAnticipate = false;
     int repeat = 0;
     PoseVector slide{};
     slide[kX] = options.doubleLetterSlide;
@@ -246,6 +287,7 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
             // Hold the last letter of the word through the pause, then move on.
             writer.add(previousEnd + slot, writer.last().pose);
             slotIndex += 1;
+            canAnticipate = false;
         }
         const bool again =
             i > 0 && !item.pauseBefore && samePoses(motion, items[i - 1].shape->motion);
@@ -257,29 +299,37 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
         SpelledLetter letter{item.name, item.column, 0, 0, item.shape->isMotion(), slid};
         const double first = motion.firstFrame();
         const double length = motion.lastFrame() - first;
+        std::vector<PoseVector> poses;
+        poses.reserve(motion.size());
         for (const Keyframe& key : motion.keys()) {
-            PoseVector pose = key.pose;
-            if (slid) {
-                auto shifted = add(pose, slide);
-                if (!shifted)
-                    return cannotSpell(text::quoteCharacterAt(word, item.offset), item.column,
-                                       "sliding the repeat: " + shifted.error().message);
-                pose = *shifted;
-            }
-            const double at = length > 0 ? (key.frame - first) / length : 0.0;
-            writer.add(start + at * span, pose);
-            if (&key == &motion.keys().front())
+            auto pose = slid ? add(key.pose, slide) : Result<PoseVector>(key.pose);
+            if (!pose)
+                return cannotSpell(text::quoteCharacterAt(word, item.offset), item.column,
+                                   "sliding the repeat: " + pose.error().message);
+            poses.push_back(*pose);
+        }
+        if (i > 0 || options.restAtEnds)
+            transitionTo(writer, start, poses.front(), options.planner,
+                         canAnticipate && !item.pauseBefore ? ahead : 0.0);
+        for (std::size_t k = 0; k < poses.size(); ++k) {
+            const double at = length > 0 ? (motion.keys()[k].frame - first) / length : 0.0;
+            writer.add(start + at * span, poses[k]);
+            if (k == 0)
                 letter.firstFrame = static_cast<int>(writer.last().frame);
         }
-        if (!item.shape->isMotion())
+        canAnticipate = false;
+        if (!item.shape->isMotion()) {
             writer.add(start + span, writer.last().pose);
+            // A hold that rounded to one frame has no second key to move.
+            canAnticipate = writer.last().frame > letter.firstFrame;
+        }
         letter.lastFrame = static_cast<int>(writer.last().frame);
         out.letters.push_back(std::move(letter));
         previousEnd = start + span;
         slotIndex += 1;
     }
     if (options.restAtEnds)
-        writer.add(previousEnd + transition, neutralPose());
+        transitionTo(writer, previousEnd + transition, neutralPose(), options.planner, 0.0);
 
     auto animation = Animation::fromKeys(writer.take(), options.fps, Interpolation::Flat);
     if (!animation)

@@ -15,6 +15,16 @@
 // * The second of two equal consecutive shapes ("LL" in HELLO, or V then 2 when both have
 //   the same pose) slides sideways by doubleLetterSlide wrist-x steps, as signers do; in a
 //   run of three or more the slide alternates, so a run of any length stays in range.
+// * Coarticulation (docs/fingerspelling.md): above kCitationLettersPerSecond the second key of
+//   a static letter's hold already moves anticipation(lps) of the way toward the next key
+//   (each DOF rounded to whole steps), so a digit the next letter does not change stays put
+//   and the rest are on their way when the transition starts. Not across a pause, not into or
+//   out of the neutral rest. The frames in `letters` are unchanged by it.
+// * A transition planner (SpellOptions::planner), when given, is asked for via poses between
+//   every two letters (and from/to the rest); they are keyed at evenly spaced whole frames
+//   inside the transition: via k of n at round(end + (k + 1) * T / (n + 1)) after the hold
+//   end. The anticipation of the hold then moves toward the first via pose. core/hand's
+//   SpellingPathPlanner (core/hand/spelling_path.h) plans around finger collisions.
 // * A space or hyphen (a run of them counts once; leading and trailing ones are ignored)
 //   holds the last letter of the word for one more slot before the next word begins.
 // * Letters A..Z match in any case; digits 0..9 use the number shapes "Zero".."Nine".
@@ -53,6 +63,24 @@ constexpr double kMaxLettersPerSecond = 10.0;
 /// Fewest frames a letter's slot may have (a hold and a transition of at least one frame).
 constexpr double kMinFramesPerLetter = 2.0;
 
+/// Speed up to which holds are exact (the citation forms a student copies).
+constexpr double kCitationLettersPerSecond = 2.0;
+/// Speed from which the anticipation is at its largest.
+constexpr double kFluentMaxLettersPerSecond = 6.0;
+/// The largest share of the way to the next key that a hold's second key anticipates.
+constexpr double kMaxAnticipation = 0.5;
+
+/// Via poses for the transition `from` -> `to`, at most `maxVias` of them (0 or more; more are
+/// ignored), in the order the hand passes them. Empty: the straight interpolation is fine.
+/// `share` is the anticipation the sequencer will then apply: the hold's second key (`from`)
+/// becomes anticipated(from, first via or `to`, share), so the planner can check that path.
+using TransitionPlanner = std::function<std::vector<PoseVector>(
+    const PoseVector& from, const PoseVector& to, int maxVias, double share)>;
+
+/// `held` moved `share` of the way toward `next`, each DOF rounded to whole steps (half away
+/// from zero); a DOF that does not change stays put.
+PoseVector anticipated(const PoseVector& held, const PoseVector& next, double share);
+
 struct SpellOptions {
     double lettersPerSecond = kDefaultLettersPerSecond; ///< 0.25..10
     double fps = kDefaultFps;                           ///< frame rate of the animation
@@ -60,7 +88,16 @@ struct SpellOptions {
     double motionFraction = 0.7; ///< share of a slot a motion letter moves (0..1)
     int doubleLetterSlide = -2;  ///< wrist-x steps of a repeated letter (-x: away from the thumb)
     bool restAtEnds = true; ///< start and end at neutral (false: first key is the first letter)
+    /// Scale of the speed-dependent anticipation, 0..1 (0: every hold exact at every speed).
+    double coarticulation = 1.0;
+    /// Optional: via poses for transitions (none: straight interpolation).
+    TransitionPlanner planner;
 };
+
+/// Share of the way to the next key a hold's second key moves at `lettersPerSecond` (before
+/// SpellOptions::coarticulation scales it): 0 up to kCitationLettersPerSecond, growing
+/// linearly to kMaxAnticipation at kFluentMaxLettersPerSecond and constant above.
+double anticipation(double lettersPerSecond);
 
 /// Where one symbol of the word sits on the timeline (whole frames).
 struct SpelledLetter {

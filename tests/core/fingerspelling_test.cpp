@@ -171,6 +171,176 @@ TEST(Fingerspell, FramesAreWholeAndAscendAtEverySpeed) {
     }
 }
 
+TEST(Fingerspell, LettersAreReachedAtTheDocumentedFramesAtEverySpeed) {
+    // Letter i is reached at T + i * S (S = fps / lps, T = S - hold), rounded to whole frames.
+    for (double lps : {0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0}) {
+        SpellOptions options;
+        options.lettersPerSecond = lps;
+        options.planner = [](const PoseVector&, const PoseVector&, int, double) {
+            return std::vector<PoseVector>{};
+        };
+        const Spelling s = spell("HELLO", options);
+        const double slot = 30.0 / lps;
+        const double transition = slot - 0.4 * slot;
+        ASSERT_EQ(s.letters.size(), 5u);
+        for (std::size_t i = 0; i < 5; ++i) {
+            EXPECT_EQ(s.letters[i].firstFrame, std::lround(transition + double(i) * slot))
+                << lps << " " << i;
+            EXPECT_EQ(s.letters[i].lastFrame, std::lround(transition + double(i) * slot + 0.4 * slot))
+                << lps << " " << i;
+            EXPECT_EQ(s.letterAt(s.letters[i].firstFrame / 30.0), int(i)) << lps;
+        }
+    }
+}
+
+// ---- coarticulation ----------------------------------------------------------------------
+
+TEST(Fingerspell, AnticipationGrowsWithSpeedFromTheCitationSpeed) {
+    EXPECT_EQ(anticipation(0.5), 0.0);
+    EXPECT_EQ(anticipation(kCitationLettersPerSecond), 0.0);
+    EXPECT_DOUBLE_EQ(anticipation(4), 0.25);
+    EXPECT_DOUBLE_EQ(anticipation(6), kMaxAnticipation);
+    EXPECT_DOUBLE_EQ(anticipation(10), kMaxAnticipation);
+    for (double lps = 0.5; lps < 6; lps += 0.5)
+        EXPECT_LE(anticipation(lps), anticipation(lps + 0.5)) << lps;
+}
+
+TEST(Fingerspell, AtFluentSpeedTheHoldEndsOnTheWayToTheNextLetter) {
+    SpellOptions options;
+    options.lettersPerSecond = 4;
+    const Spelling s = spell("AB", options);
+    const PoseVector a = builtin("A"), b = builtin("B");
+    // The letter is reached exactly, then its second key is a quarter of the way to B...
+    EXPECT_EQ(poseAt(s.animation, s.letters[0].firstFrame), a);
+    const PoseVector end = poseAt(s.animation, s.letters[0].lastFrame);
+    EXPECT_EQ(end, anticipated(a, b, 0.25));
+    EXPECT_NE(end, a);
+    for (int d = 0; d < kDofCount; ++d) {
+        // ...every DOF between the two letters, the ones B does not change where they were.
+        EXPECT_LE(std::min(a[d], b[d]), end[d]) << d;
+        EXPECT_GE(std::max(a[d], b[d]), end[d]) << d;
+        if (a[d] == b[d]) {
+            EXPECT_EQ(end[d], a[d]) << d;
+        }
+    }
+    // The last letter is held exactly: nothing after it to anticipate but the rest.
+    EXPECT_EQ(poseAt(s.animation, s.letters[1].lastFrame), b);
+}
+
+TEST(Fingerspell, AnticipationMovesFurtherAtHigherSpeed) {
+    const auto moved = [](double lps) {
+        SpellOptions options;
+        options.lettersPerSecond = lps;
+        const Spelling s = spell("AB", options);
+        const PoseVector end = poseAt(s.animation, s.letters[0].lastFrame);
+        int total = 0;
+        for (int d = 0; d < kDofCount; ++d)
+            total += std::abs(end[d] - builtin("A")[d]);
+        return total;
+    };
+    EXPECT_EQ(moved(2), 0);
+    EXPECT_LT(moved(3), moved(4));
+    EXPECT_LT(moved(4), moved(6));
+}
+
+TEST(Fingerspell, NoCoarticulationKeepsEveryHoldExact) {
+    SpellOptions options;
+    options.lettersPerSecond = 6;
+    options.coarticulation = 0;
+    const Spelling s = spell("WORLD", options);
+    const char* names[] = {"W", "O", "R", "L", "D"};
+    for (std::size_t i = 0; i < 5; ++i)
+        EXPECT_EQ(poseAt(s.animation, s.letters[i].lastFrame), builtin(names[i])) << names[i];
+}
+
+TEST(Fingerspell, APauseHoldsTheLetterExactlyAtAnySpeed) {
+    SpellOptions options;
+    options.lettersPerSecond = 6;
+    const Spelling s = spell("AB C", options);
+    EXPECT_EQ(poseAt(s.animation, s.letters[1].lastFrame), builtin("B"));
+}
+
+TEST(Fingerspell, CoarticulationOutOfRangeIsAnError) {
+    SpellOptions options;
+    options.coarticulation = 1.5;
+    EXPECT_NE(errorOf("A", options).find("coarticulation must be between 0 and 1"),
+              std::string::npos);
+}
+
+// ---- transition planner ------------------------------------------------------------------
+
+TEST(Fingerspell, PlannerViaPosesAreKeyedEvenlyInsideTheTransition) {
+    // given: a planner that always asks for two via poses, and records what it was offered
+    PoseVector v1{}, v2{};
+    v1[0] = 1;
+    v2[0] = 2;
+    std::vector<int> offered;
+    SpellOptions options;
+    options.lettersPerSecond = 1; // 30-frame slots: hold 12 frames, transition 18
+    options.restAtEnds = false;
+    options.planner = [&](const PoseVector&, const PoseVector&, int maxVias, double) {
+        offered.push_back(maxVias);
+        return std::vector<PoseVector>{v1, v2};
+    };
+    // when
+    const Spelling s = spell("AB", options);
+    // then: the transition 12 -> 30 has 17 free frames; the vias go at 12 + 6 and 12 + 12
+    ASSERT_EQ(offered, std::vector<int>{17});
+    EXPECT_EQ(s.letters[0].lastFrame, 12);
+    EXPECT_EQ(s.letters[1].firstFrame, 30);
+    ASSERT_EQ(s.animation.size(), 6u); // A, A, two vias, B, B
+    EXPECT_EQ(s.animation.keys()[2], (Keyframe{18, v1}));
+    EXPECT_EQ(s.animation.keys()[3], (Keyframe{24, v2}));
+    EXPECT_EQ(poseAt(s.animation, 30), builtin("B"));
+}
+
+TEST(Fingerspell, PlannerGetsOnlyTheFramesThatAreFree) {
+    // given: 10 letters per second at 30 fps (3-frame slots) and a planner asking for too many
+    SpellOptions options;
+    options.lettersPerSecond = 10;
+    options.planner = [](const PoseVector&, const PoseVector&, int maxVias, double) {
+        return std::vector<PoseVector>(static_cast<std::size_t>(maxVias) + 5, PoseVector{});
+    };
+    // when
+    const Spelling s = spell("ABC", options);
+    // then: the extras are dropped, the letters keep their frames, the keys still ascend
+    ASSERT_EQ(s.letters.size(), 3u);
+    SpellOptions plain = options;
+    plain.planner = nullptr;
+    const Spelling reference = spell("ABC", plain);
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(s.letters[i].firstFrame, reference.letters[i].firstFrame);
+        EXPECT_EQ(s.letters[i].lastFrame, reference.letters[i].lastFrame);
+    }
+    for (std::size_t i = 1; i < s.animation.size(); ++i)
+        EXPECT_LT(s.animation.keys()[i - 1].frame, s.animation.keys()[i].frame);
+}
+
+TEST(Fingerspell, DoubleLetterDiffersFromTheSingleOneAtEverySpeed) {
+    for (double lps : {0.5, 2.0, 4.0, 6.0}) {
+        SpellOptions options;
+        options.lettersPerSecond = lps;
+        const Spelling one = spell("L", options), two = spell("LL", options);
+        ASSERT_EQ(two.letters.size(), 2u);
+        EXPECT_NE(one.animation, two.animation);
+        EXPECT_GT(two.animation.lastFrame(), one.animation.lastFrame()) << lps;
+        EXPECT_NE(poseAt(two.animation, two.letters[0].firstFrame),
+                  poseAt(two.animation, two.letters[1].firstFrame))
+            << lps;
+    }
+}
+
+TEST(Fingerspell, JAndZMoveAtEverySpeed) {
+    for (double lps : {0.5, 1.0, 2.0, 4.0, 6.0}) {
+        SpellOptions options;
+        options.lettersPerSecond = lps;
+        const Spelling s = spell("JZ", options);
+        EXPECT_GT(rangeOver(s.animation, s.letters[0], kU), 0) << lps;
+        EXPECT_GT(rangeOver(s.animation, s.letters[1], kX), 0) << lps;
+        EXPECT_GT(rangeOver(s.animation, s.letters[1], dofIndex('y')), 0) << lps;
+    }
+}
+
 // ---- repeated letters, pauses ------------------------------------------------------------
 
 TEST(Fingerspell, DoubleLetterIsDistinguishableBySlide) {

@@ -1,0 +1,81 @@
+#pragma once
+// Collision-aware transitions between fingerspelled letters (docs/fingerspelling.md): the
+// TransitionPlanner of core/notation/fingerspelling.h, implemented over the bone-capsule
+// measure of core/hand/collision.h.
+//
+// The sequencer's flat interpolation moves every DOF with one common ease, so a transition is a
+// straight segment in pose space whatever the speed; only where the frames fall on it changes.
+// The planner therefore checks the segment densely (every maxStepDegrees of the largest joint
+// change), which covers the frames of every speed at once. A path is acceptable when no sample
+// goes deeper than max(depth(from), depth(to)) + tolerance. When the straight segment is not,
+// it tries, in a fixed order, via poses that open the digits that collide (their bends toward
+// the lesser of the two letters' bends, or further; the thumb also pulled out), first as one
+// via pose halfway, then as "lift, move, lower" with two. The first acceptable candidate wins;
+// when none is, the one that goes least deep (if better than the straight segment).
+// Deterministic: no randomness, no state between calls.
+
+#include "collision.h"
+#include "fingerspelling.h"
+#include "profile.h"
+
+#include <vector>
+
+namespace hc {
+
+struct SpellingPathOptions {
+    /// mm a transition may go deeper than the worse of its two ends.
+    float tolerance = 1.0f;
+    /// Sampling density along a segment: degrees of the DOF that changes most.
+    double maxStepDegrees = 2.0;
+};
+
+/// The deepest point of a path and where along it (segment index, fraction 0..1).
+struct PathDepth {
+    Interpenetration worst;
+    int segment = 0;
+    double along = 0;
+};
+
+/// The deepest interpenetration over the whole frames of an animation.
+struct FrameDepth {
+    Interpenetration worst;
+    int frame = 0;
+};
+
+/// Plans via poses for transitions so that fingers do not pass through each other or the palm.
+class SpellingPathPlanner {
+public:
+    explicit SpellingPathPlanner(const HandModel& model = HandModel::standard(),
+                                 const Profile& profile = paperProfile(),
+                                 SpellingPathOptions options = {});
+
+    /// The deepest interpenetration of one pose.
+    Interpenetration depth(const PoseVector& pose) const;
+    /// The deepest interpenetration along the polyline through `path` (straight segments in
+    /// pose space, sampled densely); the pose itself for one pose, nothing for none.
+    PathDepth pathDepth(const std::vector<PoseVector>& path) const;
+    /// The deepest frame of an animation, sampled at every whole frame as a player shows it.
+    FrameDepth deepestFrame(const Animation& animation) const;
+    /// The deepest `from` -> `to` may go: max(depth(from), depth(to)) + tolerance.
+    float allowedDepth(const PoseVector& from, const PoseVector& to) const;
+    /// Via poses (at most maxVias) for the transition from -> to; empty when the straight
+    /// segment is acceptable, when nothing fits (maxVias < 1) or when nothing tried is better.
+    /// `share` is the sequencer's anticipation (core/notation/fingerspelling.h): the path
+    /// checked is from, anticipated(from, first via or to, share), the vias, to.
+    std::vector<PoseVector> viaPoses(const PoseVector& from, const PoseVector& to, int maxVias,
+                                     double share = 0) const;
+    /// This planner as SpellOptions::planner (a copy; safe to keep beyond this object).
+    TransitionPlanner callback() const;
+
+    const SpellingPathOptions& options() const { return m_options; }
+
+private:
+    CollisionMeasure m_measure;
+    Profile m_profile;
+    SpellingPathOptions m_options;
+};
+
+/// SpellingPathPlanner for the default hand, as a callback shared by every caller.
+const TransitionPlanner& builtinTransitionPlanner();
+
+} // namespace hc
