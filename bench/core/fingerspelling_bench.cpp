@@ -34,3 +34,23 @@ void spellAndFormatLongText(benchmark::State& state) {
 BENCHMARK(spellAndFormatLongText)->Arg(1000)->Arg(50000);
 
 } // namespace
+
+#include "spelling_path.h"
+
+namespace {
+
+// A 10-letter word with the collision-aware planner (core/hand/spelling_path.h) at the fluent
+// speed: every transition checked, via poses searched where the straight one collides.
+void spellTenLettersWithPlanner(benchmark::State& state) {
+    const std::string word = "HYPERLINKS";
+    const hc::LetterProvider& provider = hc::builtinLetterProvider();
+    hc::SpellOptions options;
+    options.lettersPerSecond = 4;
+    options.planner = hc::builtinTransitionPlanner();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(hc::fingerspell(word, provider, options));
+    state.SetItemsProcessed(state.iterations() * static_cast<long long>(word.size()));
+}
+BENCHMARK(spellTenLettersWithPlanner)->Unit(benchmark::kMillisecond);
+
+} // namespace

@@ -189,6 +189,8 @@ std::vector<PoseVector> SpellingPathPlanner::viaPoses(const PoseVector& from, co
     // Fingers that must cross (R's index in front of the middle finger): one passes on the
     // palm side, its knuckle flexed beyond both letters' while the other moves.
     for (Digit d : kFingers) {
+        if (!(hit & bit(d)))
+            continue;
         const int knuckle = bendDofAtJoint(d, 0, order);
         for (int extra : {2, 4, 6}) {
             PoseVector via = viaPose(from, to, 0, 1.0, 0, 0.5, m_profile, order);
