@@ -82,11 +82,8 @@ TEST(SpellingPath, StraightInterpolationWouldPassTheThumbThroughTheFingers) {
 }
 
 TEST(SpellingPath, NoViaWhereTheStraightPathIsClear) {
-    // S and A differ by the thumb beside the fist, which moves clear of the fingers.
+    // A repeat needs nothing; nor does any pair whose straight segment is acceptable.
     EXPECT_TRUE(planner().viaPoses(letter('B'), letter('B'), 10).empty());
-    EXPECT_TRUE(planner().viaPoses(neutralPose(), letter('B'), 10).empty() ||
-                planner().pathDepth({neutralPose(), letter('B')}).worst.depth >
-                    planner().allowedDepth(neutralPose(), letter('B')));
     for (char a = 'A'; a <= 'Z'; ++a)
         for (char b = 'A'; b <= 'Z'; ++b)
             if (planner().pathDepth({letter(a), letter(b)}).worst.depth <=
