@@ -1,9 +1,9 @@
 #include "library.h"
 
-#include "animation_text.h"
 #include "library_format.h"
 #include "library_resolver.h"
 #include "library_sql.h"
+#include "motion.h"
 #include "profile.h"
 #include "schema.h"
 #include "sqlite_db.h"
@@ -60,18 +60,12 @@ Error inFile(const std::string& path, const Error& e) {
 } // namespace dbsql
 
 Status validateCodeText(std::string_view code, const AslResolver& resolver) {
-    if (Entry::isAnimationText(code)) {
-        auto animation = parseAnimation(code, &resolver);
-        if (!animation)
-            return Error{animation.error().message, 0, animation.error().column};
-        return Ok{};
-    }
-    ParseOptions options;
-    options.ignoreWhitespace = false;
+    MotionOptions options;
+    options.ignoreWhitespace = false; // stored and file text: a code is one token
     options.resolver = &resolver;
-    auto pose = parseCode(code, options);
-    if (!pose)
-        return Error{pose.error().message, 0, pose.error().column};
+    auto motion = parseMotion(code, options);
+    if (!motion)
+        return Error{motion.error().message, 0, motion.error().column};
     return Ok{};
 }
 
@@ -287,27 +281,6 @@ Result<CheckReport> Library::check() {
         if (auto s = validateStored(e, resolver); !s)
             report.problems.push_back("entry '" + e.name + "': " + s.error().message);
     return report;
-}
-
-Status Library::save(const Entry& entry) {
-    if (auto s = validateStored(entry, resolver()); !s)
-        return s;
-    if (auto s = makeWritable(); !s)
-        return s;
-    auto tx = Transaction::begin(*m_db);
-    if (!tx)
-        return tx.error();
-    Entry e = entry;
-    e.tags = parseTags(joinTags(entry.tags));
-    auto s = bindEntry(m_db->cached(kInsert), e, now())
-                 .bind(9, std::int64_t{0})
-                 .bind(10, std::int64_t{0})
-                 .run();
-    if (s && m_db->changes() == 0)
-        s = bindEntry(m_db->cached(kReplace), e, now()).run();
-    if (!s)
-        return s;
-    return (*tx)->commit();
 }
 
 Result<std::string> defaultLibraryPath() {
