@@ -2,6 +2,7 @@
 //   handcode [--db FILE] [--entry NAME] [--spell WORD] [CODE]
 // HANDCODE_STARTUP_TIMING=1 prints the time from start to the first frame showing the hand.
 
+#include "authoringui.h"
 #include "librarypanel.h"
 #include "mainwindow.h"
 
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
         qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
         bool help = false;
         for (int i = 1; i < argc; ++i)
-            help = help || !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
+            help = help || !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h") ||
+                   !std::strcmp(argv[i], "--version") || !std::strcmp(argv[i], "-v");
         if (!help) {
             std::fputs("handcode: no display (set DISPLAY, or run under xvfb-run -a)\n", stderr);
             return 1;
@@ -33,11 +35,13 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("handcode"));
     QApplication::setOrganizationName(QStringLiteral("Handcode"));
+    QApplication::setApplicationVersion(QStringLiteral(HANDCODE_VERSION));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
         QStringLiteral("Handcode: ASL handshapes on a 3D hand, posed by letter codes."));
     parser.addHelpOption();
+    parser.addVersionOption();
     const QCommandLineOption db(QStringLiteral("db"),
                                 QStringLiteral("The library file (default: the user's library, "
                                                "created and seeded on first use)."),
@@ -70,6 +74,8 @@ int main(int argc, char** argv) {
     if (parser.isSet(spell))
         window.spell(parser.value(spell));
     window.show();
+    // After a crash the autosaved bookmarks, keys and pose are offered back.
+    QTimer::singleShot(0, &window, [&window] { window.authoringUi()->offerRestore(); });
 
     if (!opened) {
         // After the first paint, so the window is there behind the message.

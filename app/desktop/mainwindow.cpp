@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "authoringui.h"
 #include "librarypanel.h"
 
 #include <QAction>
@@ -135,6 +136,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_panel, &LibraryPanel::entrySelected, this,
             [this](const db::Entry& entry) { m_session->showEntry(entry); });
     connectSession();
+    setupAuthoringUi(); // before the View menu: File comes first, and settings set the view
     buildMenus();
     showPose();
     updateTransport();
@@ -147,10 +149,17 @@ MainWindow::~MainWindow() {
     // The child widgets outlive this object's members and may still signal while Qt tears
     // them down: nothing may reach the half-destroyed window or the closed library.
     disconnect(m_panel, nullptr, this, nullptr);
+    delete m_authoringUi; // its docks and autosave observe the session
+    m_authoringUi = nullptr;
     disconnect(m_session, nullptr, this, nullptr);
     disconnect(m_session, nullptr, m_view, nullptr);
     m_session->player()->clear();
     m_panel->setLibrary(nullptr);
+}
+
+// Bookmarks, timeline, the File menu, settings and autosave (app/desktop/authoringui.h).
+void MainWindow::setupAuthoringUi() {
+    m_authoringUi = new AuthoringUi(this, m_session, m_panel);
 }
 
 // The view and the widgets observe the session; nothing else sets what they show.

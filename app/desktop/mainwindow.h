@@ -22,6 +22,7 @@ class QToolButton;
 
 namespace hc {
 
+class AuthoringUi;
 class LibraryPanel;
 
 class MainWindow : public QMainWindow {
@@ -35,6 +36,8 @@ public:
     HandView* view() const { return m_view; }
     LibraryPanel* libraryPanel() const { return m_panel; }
     AnimationPlayer* player() const { return m_session->player(); }
+    /// The bookmarks and timeline docks, the File menu, settings and autosave.
+    AuthoringUi* authoringUi() const { return m_authoringUi; }
 
     /// Opens the library at `path` (nullopt: the user's default library, created and seeded
     /// on first use). On failure the file is left untouched, the built-in shapes are shown,
@@ -56,6 +59,7 @@ public:
     QString spellError() const;
 
 private:
+    void setupAuthoringUi();
     void buildMenus();
     QWidget* buildTransport(QWidget* parent);
     void connectSession();
@@ -83,6 +87,7 @@ private:
     QLabel* m_caption;
     QLabel* m_compactLabel;
     QLabel* m_vectorLabel;
+    AuthoringUi* m_authoringUi = nullptr;
 };
 
 } // namespace hc

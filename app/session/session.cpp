@@ -180,6 +180,17 @@ void Session::playAnimation(Animation animation, const Profile& profile) {
     m_player->play();
 }
 
+void Session::showAnimation(Animation animation, const Profile& profile, double seconds,
+                            bool play) {
+    setSpelling(std::nullopt, {});
+    m_shownProfile = profile;
+    m_player->setAnimation(std::move(animation), profile);
+    emit animationChanged();
+    m_player->seek(seconds);
+    if (play)
+        m_player->play();
+}
+
 void Session::stopAnimation() {
     if (!m_player->hasAnimation())
         return;

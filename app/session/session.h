@@ -109,6 +109,9 @@ public:
     void seek(double seconds) { m_player->seek(seconds); }
     void setSpeed(double factor) { m_player->setSpeed(factor); }
     void setLooping(bool on) { m_player->setLooping(on); }
+    /// Shows an animation being authored (app/session/authoring.h): loaded into the player at
+    /// `seconds`, playing or paused; the pose stays what the user set. Stops any spelling.
+    void showAnimation(Animation animation, const Profile& profile, double seconds, bool play);
 
     // --- the spelling ------------------------------------------------------------------
     /// The word being fingerspelled, or nullopt.

@@ -1,0 +1,157 @@
+#include "timelinedock.h"
+
+#include "authoring.h"
+#include "session.h"
+#include "timelinewidget.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSpinBox>
+#include <QStyle>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace hc {
+
+namespace {
+
+constexpr double kSpeeds[] = {0.25, 0.5, 0.75, 1.0, 1.5, 2.0};
+constexpr Interpolation kModes[] = {Interpolation::Flat, Interpolation::Linear,
+                                    Interpolation::Stepped, Interpolation::Smooth};
+
+QToolButton* toolButton(const QString& text, const QString& tip, QWidget* parent) {
+    auto* b = new QToolButton(parent);
+    b->setText(text);
+    b->setToolTip(tip);
+    b->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    return b;
+}
+
+} // namespace
+
+TimelineDock::TimelineDock(Authoring* authoring, QWidget* parent)
+    : QDockWidget(tr("Timeline"), parent), m_authoring(authoring) {
+    setObjectName(QStringLiteral("timelineDock"));
+    auto* box = new QWidget(this);
+    auto* layout = new QVBoxLayout(box);
+    layout->setContentsMargins(6, 2, 6, 4);
+    layout->setSpacing(3);
+
+    auto* row = new QHBoxLayout;
+    row->setSpacing(6);
+    m_play = new QToolButton(box);
+    m_play->setAutoRaise(true);
+    row->addWidget(m_play);
+    row->addWidget(new QLabel(tr("Frame:"), box));
+    m_frame = new QSpinBox(box);
+    m_frame->setRange(0, int(kMaxFrame));
+    row->addWidget(m_frame);
+    auto* key = toolButton(tr("Key pose"), tr("Key the pose shown at the current frame"), box);
+    auto* duplicate = toolButton(tr("Duplicate"), tr("Copy the selected key after the last one"), box);
+    auto* remove = toolButton(tr("Delete"), tr("Delete the selected key"), box);
+    auto* clear = toolButton(tr("New"), tr("Start a new animation"), box);
+    for (QToolButton* b : {key, duplicate, remove, clear})
+        row->addWidget(b);
+    row->addStretch(1);
+    row->addWidget(new QLabel(tr("Interpolation:"), box));
+    m_interpolation = new QComboBox(box);
+    for (Interpolation mode : kModes) {
+        QString name = QString::fromLatin1(interpolationName(mode).data(),
+                                           qsizetype(interpolationName(mode).size()));
+        name[0] = name[0].toUpper();
+        m_interpolation->addItem(name, int(mode));
+    }
+    row->addWidget(m_interpolation);
+    m_fps = new QDoubleSpinBox(box);
+    m_fps->setRange(1, kMaxFps);
+    m_fps->setDecimals(2);
+    m_fps->setSuffix(tr(" fps"));
+    row->addWidget(m_fps);
+    m_speed = new QComboBox(box);
+    for (double s : kSpeeds)
+        m_speed->addItem(QStringLiteral("%1\u00d7").arg(s), s);
+    m_speed->setCurrentIndex(3);
+    m_speed->setToolTip(tr("Playback speed"));
+    row->addWidget(m_speed);
+    m_loop = new QCheckBox(tr("Loop"), box);
+    m_loop->setChecked(m_authoring->session()->player()->isLooping());
+    row->addWidget(m_loop);
+    layout->addLayout(row);
+
+    m_timeline = new TimelineWidget(authoring, box);
+    layout->addWidget(m_timeline);
+    m_message = new QLabel(box);
+    m_message->setStyleSheet(QStringLiteral("color: #c0392b;"));
+    m_message->hide();
+    layout->addWidget(m_message);
+    setWidget(box);
+
+    Session* session = m_authoring->session();
+    connect(m_play, &QToolButton::clicked, this, &TimelineDock::togglePlaying);
+    connect(key, &QToolButton::clicked, this, [this] {
+        const Status s = m_authoring->keyCurrentPose();
+        showMessage(s ? QString() : QString::fromStdString(s.error().describe()));
+        if (s)
+            m_timeline->selectKey(m_authoring->keyAt(m_authoring->currentFrame()));
+    });
+    connect(duplicate, &QToolButton::clicked, m_timeline, &TimelineWidget::duplicateSelected);
+    connect(remove, &QToolButton::clicked, m_timeline, &TimelineWidget::deleteSelected);
+    connect(clear, &QToolButton::clicked, m_authoring, &Authoring::newAnimation);
+    connect(m_timeline, &TimelineWidget::problem, this, &TimelineDock::showMessage);
+    connect(m_frame, &QSpinBox::valueChanged, this,
+            [this](int frame) { m_authoring->setCurrentFrame(frame); });
+    connect(m_interpolation, &QComboBox::currentIndexChanged, this, [this] {
+        m_authoring->setInterpolation(Interpolation(m_interpolation->currentData().toInt()));
+    });
+    connect(m_fps, &QDoubleSpinBox::editingFinished, this, [this] {
+        const Status s = m_authoring->setFps(m_fps->value());
+        showMessage(s ? QString() : QString::fromStdString(s.error().describe()));
+    });
+    connect(m_speed, &QComboBox::currentIndexChanged, this,
+            [this, session] { session->setSpeed(m_speed->currentData().toDouble()); });
+    connect(m_loop, &QCheckBox::toggled, session, &Session::setLooping);
+    connect(session, &Session::playingChanged, this, &TimelineDock::updateControls);
+    connect(session, &Session::animationChanged, this, &TimelineDock::updateControls);
+    connect(m_authoring, &Authoring::animationChanged, this, &TimelineDock::updateControls);
+    connect(m_authoring, &Authoring::currentFrameChanged, this, &TimelineDock::updateControls);
+    updateControls();
+}
+
+void TimelineDock::togglePlaying() {
+    Session* session = m_authoring->session();
+    if (m_authoring->isPreviewing() && session->isPlaying())
+        session->pause();
+    else
+        m_authoring->preview(true);
+}
+
+void TimelineDock::updateControls() {
+    const Animation& a = m_authoring->animation();
+    const bool playing = m_authoring->isPreviewing() && m_authoring->session()->isPlaying();
+    m_play->setEnabled(a.size() > 1);
+    m_play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    m_play->setToolTip(playing ? tr("Pause the animation being authored")
+                               : tr("Play the animation being authored"));
+    const QSignalBlocker b1(m_frame), b2(m_fps), b3(m_interpolation);
+    m_frame->setValue(int(m_authoring->currentFrame()));
+    m_fps->setValue(a.fps());
+    m_interpolation->setCurrentIndex(m_interpolation->findData(int(a.interpolation())));
+    setWindowTitle(m_authoring->entryName().isEmpty()
+                       ? tr("Timeline (%n key(s))", nullptr, int(a.size()))
+                       : tr("Timeline: %1 (%n key(s))", nullptr, int(a.size()))
+                             .arg(m_authoring->entryName()));
+}
+
+QString TimelineDock::message() const {
+    return m_message->isHidden() ? QString() : m_message->text();
+}
+
+void TimelineDock::showMessage(const QString& text) {
+    m_message->setText(text);
+    m_message->setVisible(!text.isEmpty());
+}
+
+} // namespace hc
