@@ -1,0 +1,61 @@
+// Writes docs/screenshots/bookmarks-timeline.png when HANDCODE_SCREENSHOT_DIR names a folder:
+// the main window with bookmarks and a timeline of keys (the screen is grabbed, so the 3D view
+// is in the picture). Without the variable it only checks that the docks are shown.
+#include "gui_fixture.h"
+
+#include "authoringui.h"
+#include "bookmarksdock.h"
+#include "mainwindow.h"
+#include "timelinedock.h"
+#include "timelinewidget.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QScreen>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+
+namespace hc {
+namespace {
+
+TEST(BookmarksScreenshot, MainWindowShowsBookmarksAndTimelineOfKeys) {
+    HC_REQUIRE_RENDERING();
+    QStandardPaths::setTestModeEnabled(true);
+    QTemporaryDir dir;
+    MainWindow w;
+    ASSERT_TRUE(w.openLibrary(dir.filePath(QStringLiteral("lib.sqlite")).toStdString()));
+    AuthoringUi* ui = w.authoringUi();
+    ui->setPromptOnClose(false);
+    Bookmarks* b = ui->authoring()->bookmarks();
+    b->insert(-1, {QStringLiteral("a4b3c3DhLm4n9o6pq5r9s6T"), true});
+    b->insert(-1, {QStringLiteral("Ah2PT3"), false});
+    b->insert(-1, {QStringLiteral("0B0"), false});
+    b->insert(-1, {QStringLiteral("u2"), true});
+    const char* keys[] = {"Ah2PT3", "a4b3c3DhLm4n9o6pq5r9s6T", "a4b3c3DhLm4n9o6pq5r9s6Tu2",
+                          "0B0"};
+    double frame = 0;
+    for (const char* k : keys) {
+        ASSERT_TRUE(ui->authoring()->setKey(frame, *parseCode(k)));
+        frame += 15;
+    }
+    ui->authoring()->setCurrentFrame(22);
+    ui->timelineDock()->timeline()->selectKey(1);
+    w.resize(1240, 900);
+    w.show();
+    EXPECT_TRUE(ui->bookmarksDock()->isVisible());
+    EXPECT_TRUE(ui->timelineDock()->isVisible());
+    const QString out = qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR");
+    if (out.isEmpty())
+        return;
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < 3000) // let the 3D view render a few frames
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    const QPixmap shot = w.screen()->grabWindow(0, w.geometry().x(), w.geometry().y(),
+                                                w.frameGeometry().width(),
+                                                w.frameGeometry().height());
+    ASSERT_TRUE(shot.save(QDir(out).filePath(QStringLiteral("bookmarks-timeline.png"))));
+}
+
+} // namespace
+} // namespace hc
