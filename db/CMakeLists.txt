@@ -12,6 +12,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${HANDCODE_DB_SEED_CPP} "-DSEEDS=${HANDCODE_DB_SEEDS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_seeds.cmake
   DEPENDS ${HANDCODE_DB_SEEDS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_seeds.cmake
+          ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding library seed files"
   VERBATIM)
 

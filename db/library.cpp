@@ -97,11 +97,10 @@ Result<std::unique_ptr<Library>> Library::open(const std::string& path,
         version = *v;
         if (version >= 1 && options.seed) {
             auto& st = (*ro)->cached("SELECT value FROM meta WHERE key = 'seed_signature'");
-            auto row = st.step();
-            if (!row)
+            std::string signature;
+            if (auto row = st.firstRow([&] { signature = st.text(0); }); !row)
                 return inFile(path, row.error());
-            needsSeeds = !*row || st.text(0) != seedSignature();
-            st.reset();
+            needsSeeds = signature != seedSignature();
         }
         if (version == kSchemaVersion && !needsSeeds) {
             if (auto s = configureConnection(**ro); !s)
@@ -152,18 +151,13 @@ Status Library::makeWritable() {
 }
 
 std::optional<std::string> Library::codeOf(std::string_view name) {
-    auto& exact = m_db->cached("SELECT code FROM entry WHERE name = ?1");
-    if (auto row = exact.bind(1, name).step(); row && *row) {
-        std::string code = exact.text(0);
-        exact.reset();
-        return code;
-    }
-    auto& loose = m_db->cached(
-        "SELECT code FROM entry WHERE replace(name, ' ', '') = ?1 COLLATE NOCASE LIMIT 1");
-    if (auto row = loose.bind(1, name).step(); row && *row) {
-        std::string code = loose.text(0);
-        loose.reset();
-        return code;
+    std::optional<std::string> code;
+    for (std::string_view sql :
+         {"SELECT code FROM entry WHERE name = ?1",
+          "SELECT code FROM entry WHERE replace(name, ' ', '') = ?1 COLLATE NOCASE LIMIT 1"}) {
+        auto& st = m_db->cached(sql);
+        if (auto row = st.bind(1, name).firstRow([&] { code = st.text(0); }); row && *row)
+            return code;
     }
     return std::nullopt;
 }
@@ -184,14 +178,9 @@ Result<std::vector<Entry>> Library::query(std::string_view sql, std::optional<Ca
     if (category)
         st.bind(1, categoryName(*category));
     std::vector<Entry> out;
-    for (;;) {
-        auto row = st.step();
-        if (!row)
-            return row.error();
-        if (!*row)
-            return out;
-        out.push_back(readEntry(st));
-    }
+    if (auto s = st.forEachRow([&] { out.push_back(readEntry(st)); }); !s)
+        return s.error();
+    return out;
 }
 
 Result<std::vector<Entry>> Library::list(std::optional<Category> category) {
@@ -216,14 +205,10 @@ Result<std::vector<Entry>> Library::list(std::optional<Category> category) {
 Result<std::optional<Entry>> Library::find(std::string_view name) {
     static const std::string sql = std::string(kSelectEntry) + "WHERE name = ?1";
     auto& st = m_db->cached(sql);
-    auto row = st.bind(1, name).step();
-    if (!row)
+    std::optional<Entry> e;
+    if (auto row = st.bind(1, name).firstRow([&] { e = readEntry(st); }); !row)
         return row.error();
-    if (!*row)
-        return std::optional<Entry>();
-    Entry e = readEntry(st);
-    st.reset();
-    return std::optional<Entry>(std::move(e));
+    return e;
 }
 
 Result<std::string> Library::exportText(std::optional<Category> category) {
@@ -255,15 +240,12 @@ Status Library::validateStored(const Entry& e, const AslResolver& resolver) {
 Result<CheckReport> Library::check() {
     CheckReport report;
     auto& integrity = m_db->cached("PRAGMA integrity_check");
-    for (;;) {
-        auto row = integrity.step();
-        if (!row)
-            return row.error();
-        if (!*row)
-            break;
+    auto checked = integrity.forEachRow([&] {
         if (std::string line = integrity.text(0); line != "ok")
             report.problems.push_back("integrity: " + line);
-    }
+    });
+    if (!checked)
+        return checked.error();
     // The FTS index check is a (change-free) write statement: it needs a writable file.
     if (makeWritable()) {
         auto s = m_db->exec("BEGIN; INSERT INTO entry_fts(entry_fts, rank) "

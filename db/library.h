@@ -9,6 +9,7 @@
 #include "entry.h"
 #include "result.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -89,7 +90,15 @@ public:
 private:
     Library(std::string path, std::unique_ptr<Connection> db);
     Status makeWritable();
+    /// Runs `change` in one write transaction (a writable connection first), committing it
+    /// when it succeeds.
+    Status writing(const std::function<Status()>& change);
+    /// The entry of a name (case-insensitive), or an error naming it.
+    Result<Entry> existing(std::string_view name);
+    /// Remembers a shipped entry's name as removed by the user (see remove()).
+    Status rememberRemoved(const Entry& e);
     Status applySeeds();
+    Status addSeeds(); ///< applySeeds() inside its transaction
     Status validateStored(const Entry& e, const AslResolver& resolver);
     Result<std::vector<Entry>> query(std::string_view sql, std::optional<Category> category);
 

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace hc::db {
@@ -173,11 +174,10 @@ ImportReport Library::importText(std::string_view text, std::string_view sourceN
 // brought back (removed_builtin). Invalid seed lines are skipped (the seed
 // tests keep them out of a release).
 Status Library::applySeeds() {
-    if (auto s = makeWritable(); !s)
-        return s;
-    auto tx = Transaction::begin(*m_db);
-    if (!tx)
-        return tx.error();
+    return writing([this] { return addSeeds(); });
+}
+
+Status Library::addSeeds() {
     AslResolver resolver = this->resolver();
     std::int64_t time = now();
     Statement& existing =
@@ -197,42 +197,45 @@ Status Library::applySeeds() {
             if (!validateCodeText(e.code, resolver))
                 continue;
             e.author = std::string(kSeedAuthor);
-            auto row = existing.bind(1, e.name).step();
+            struct Stored {
+                std::int64_t id;
+                bool builtin;
+                std::int64_t version;
+                bool same; // holds exactly the shipped content
+            };
+            std::optional<Stored> stored;
+            auto row = existing.bind(1, e.name).firstRow([&] {
+                stored = Stored{existing.integer(0), existing.integer(1) != 0, existing.integer(2),
+                                existing.text(3) == categoryName(e.category) &&
+                                    existing.text(4) == e.code && existing.text(5) == e.profile &&
+                                    existing.text(6) == e.notes &&
+                                    existing.text(7) == joinTags(e.tags)};
+            });
             if (!row)
                 return row.error();
             Status s = Ok{};
-            if (!*row) {
-                auto gone = removed.bind(1, e.name).step();
+            if (!stored) {
+                auto gone = removed.bind(1, e.name).firstRow([] {});
                 if (!gone)
                     return gone.error();
-                if (*gone) { // the user deleted it: it stays deleted
-                    removed.reset();
+                if (*gone) // the user deleted it: it stays deleted
                     continue;
-                }
                 s = bindEntry(insert, e, time)
                         .bind(9, std::int64_t{1})
                         .bind(10, std::int64_t{parsed.contentVersion})
                         .run();
-            } else {
-                std::int64_t id = existing.integer(0);
-                bool builtin = existing.integer(1) != 0;
-                auto version = existing.integer(2);
-                bool same = existing.text(3) == categoryName(e.category) &&
-                            existing.text(4) == e.code && existing.text(5) == e.profile &&
-                            existing.text(6) == e.notes && existing.text(7) == joinTags(e.tags);
-                existing.reset();
-                bool newer =
-                    parsed.contentVersion > version || (parsed.contentVersion == version && !same);
-                if (builtin && newer)
-                    s = update.bind(1, id)
-                            .bind(2, categoryName(e.category))
-                            .bind(3, e.code)
-                            .bind(4, e.profile)
-                            .bind(5, e.notes)
-                            .bind(6, joinTags(e.tags))
-                            .bind(7, time)
-                            .bind(8, std::int64_t{parsed.contentVersion})
-                            .run();
+            } else if (stored->builtin && (parsed.contentVersion > stored->version ||
+                                           (parsed.contentVersion == stored->version &&
+                                            !stored->same))) {
+                s = update.bind(1, stored->id)
+                        .bind(2, categoryName(e.category))
+                        .bind(3, e.code)
+                        .bind(4, e.profile)
+                        .bind(5, e.notes)
+                        .bind(6, joinTags(e.tags))
+                        .bind(7, time)
+                        .bind(8, std::int64_t{parsed.contentVersion})
+                        .run();
             }
             if (!s)
                 return s;
@@ -240,9 +243,7 @@ Status Library::applySeeds() {
     }
     auto& meta = m_db->cached("INSERT INTO meta(key, value) VALUES ('seed_signature', ?1) "
                               "ON CONFLICT(key) DO UPDATE SET value = excluded.value");
-    if (auto s = meta.bind(1, seedSignature()).run(); !s)
-        return s;
-    return (*tx)->commit();
+    return meta.bind(1, seedSignature()).run();
 }
 
 } // namespace hc::db

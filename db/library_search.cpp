@@ -77,17 +77,7 @@ Result<std::vector<Entry>> Library::search(std::string_view text,
     const std::string_view categoryText = category ? categoryName(*category) : std::string_view();
     std::vector<Entry> out;
     std::set<std::string> seen; // folded names already in `out`
-    auto collect = [&](Statement& st) -> Status {
-        for (;;) {
-            auto row = st.step();
-            if (!row)
-                return row.error();
-            if (!*row)
-                return Ok{};
-            if (static_cast<int>(out.size()) < limit && seen.insert(foldCase(st.text(0))).second)
-                out.push_back(readEntry(st));
-        }
-    };
+
     // 1. Names that begin with the text, alphabetically: a range scan of the name index, so
     //    its cost does not grow with the number of matches. The exact name sorts first.
     std::string_view trimmed = text;
@@ -103,8 +93,12 @@ Result<std::vector<Entry>> Library::search(std::string_view text,
     names.bind(1, trimmed).bind(2, std::string(trimmed) + "\xff").bind(3, std::int64_t{limit});
     if (category)
         names.bind(4, categoryText);
-    if (auto s = collect(names); !s)
-        return s.error();
+    auto named = names.forEachRow([&] {
+        if (static_cast<int>(out.size()) < limit && seen.insert(foldCase(names.text(0))).second)
+            out.push_back(readEntry(names));
+    });
+    if (!named)
+        return named.error();
     if (static_cast<int>(out.size()) >= limit)
         return out;
     // 2. Entries with words (in names, tags or notes) starting with every word of the text:
@@ -126,16 +120,13 @@ Result<std::vector<Entry>> Library::search(std::string_view text,
         std::int64_t id;
     };
     std::vector<Candidate> found;
-    for (;;) {
-        auto row = candidates.step();
-        if (!row)
-            return row.error();
-        if (!*row)
-            break;
+    auto matched = candidates.forEachRow([&] {
         std::string folded = foldCase(candidates.text(1));
         if (!seen.count(folded))
             found.push_back({nameHasWords(folded, wanted), folded, candidates.integer(0)});
-    }
+    });
+    if (!matched)
+        return matched.error();
     std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) {
         return a.inName != b.inName ? a.inName : a.folded < b.folded;
     });
@@ -144,13 +135,9 @@ Result<std::vector<Entry>> Library::search(std::string_view text,
     for (const Candidate& c : found) {
         if (static_cast<int>(out.size()) >= limit)
             break;
-        auto row = entry.bind(1, c.id).step();
-        if (!row)
+        if (auto row = entry.bind(1, c.id).firstRow([&] { out.push_back(readEntry(entry)); });
+            !row)
             return row.error();
-        if (*row) {
-            out.push_back(readEntry(entry));
-            entry.reset();
-        }
     }
     return out;
 }

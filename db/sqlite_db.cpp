@@ -74,13 +74,7 @@ Result<bool> Statement::step() {
 }
 
 Status Statement::run() {
-    for (;;) {
-        auto r = step();
-        if (!r)
-            return r.error();
-        if (!*r)
-            return Ok{};
-    }
+    return forEachRow([] {});
 }
 
 void Statement::reset() {

@@ -34,6 +34,10 @@ public:
     Result<bool> step();
     /// Steps to the end, discarding rows.
     Status run();
+    /// Steps through every row, calling onRow() on each; stops at the first error.
+    template <class F> Status forEachRow(F&& onRow);
+    /// Steps to the first row only: calls onRow() on it and resets. True when there was one.
+    template <class F> Result<bool> firstRow(F&& onRow);
     /// Ends the current run early and clears the bindings.
     void reset();
 
@@ -48,6 +52,28 @@ private:
     int m_pendingError = 0; ///< SQLite code of a failed prepare/bind, 0 if none
     std::string m_sql;
 };
+
+template <class F> Status Statement::forEachRow(F&& onRow) {
+    for (;;) {
+        auto row = step();
+        if (!row)
+            return row.error();
+        if (!*row)
+            return Ok{};
+        onRow();
+    }
+}
+
+template <class F> Result<bool> Statement::firstRow(F&& onRow) {
+    auto row = step();
+    if (!row)
+        return row.error();
+    if (*row) {
+        onRow();
+        reset();
+    }
+    return *row;
+}
 
 /// One SQLite connection with a cache of prepared statements.
 class Connection {

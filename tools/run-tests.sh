@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite:
 #  1. the full build (app, CLI, libraries) and every ctest suite, under Xvfb for the renders;
-#  2. the core tests again with AddressSanitizer + UndefinedBehaviorSanitizer (clang), with the
-#     libFuzzer code-parser target replaying its corpus as a test.
+#  2. the core and db tests again with AddressSanitizer + UndefinedBehaviorSanitizer (clang),
+#     with every libFuzzer target (tests/fuzz/) replaying its corpus and fuzzing for
+#     HANDCODE_FUZZ_SECONDS (15 s) each.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/install-deps.sh"
@@ -19,4 +20,4 @@ CC=clang CXX=clang++ cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=Rel
   -DHANDCODE_APP=OFF -DHANDCODE_BENCH=OFF -DHANDCODE_SANITIZE=ON -DHANDCODE_FUZZ=ON >/dev/null
 cmake --build "$asan" -j "$(nproc)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 300 -L "core|fuzz"
+  ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 300 -L "core|db|fuzz"

@@ -1,37 +1,58 @@
-# Fuzz targets (issue 2). Each target also builds as a plain program that replays its saved
-# corpus, registered as a test, so every input ever found keeps being checked.
+# Fuzz targets, one per reader. Each target also builds as a plain program that replays its
+# saved corpus (corpus/NAME), registered as a test, so every input ever found keeps being
+# checked. With HANDCODE_FUZZ (clang) each also builds as a libFuzzer binary, tested by a
+# replay of the corpus and a short fuzzing run with its dictionary (NAME.dict).
 
-set(HANDCODE_CODE_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/code_parser)
+set(HANDCODE_FUZZ_SECONDS 15 CACHE STRING "Length of each libFuzzer test run, in seconds")
 
-add_executable(fuzz_code_parser_replay fuzz_code_parser.cpp replay_main.cpp)
-target_link_libraries(fuzz_code_parser_replay PRIVATE handcode_core)
-target_compile_definitions(fuzz_code_parser_replay PRIVATE
-  HANDCODE_FUZZ_CORPUS="${HANDCODE_CODE_CORPUS}")
-add_test(NAME fuzz_code_parser_replay COMMAND fuzz_code_parser_replay ${HANDCODE_CODE_CORPUS})
-set_tests_properties(fuzz_code_parser_replay PROPERTIES LABELS "core;fuzz")
+if(HANDCODE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "HANDCODE_FUZZ needs clang (CXX=clang++); libFuzzer targets skipped")
+endif()
 
-if(HANDCODE_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(WARNING "HANDCODE_FUZZ needs clang (CXX=clang++); libFuzzer targets skipped")
-  else()
-    # The parser is compiled into the target again so that libFuzzer's coverage
-    # instrumentation sees it; the rest of core (the built-in ASL table too) comes from the
-    # library as usual.
-    set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
-    add_executable(fuzz_code_parser fuzz_code_parser.cpp ${PROJECT_SOURCE_DIR}/core/notation/code.cpp)
-    target_link_libraries(fuzz_code_parser PRIVATE handcode_core)
-    target_compile_options(fuzz_code_parser PRIVATE ${fuzz_flags})
-    target_link_options(fuzz_code_parser PRIVATE ${fuzz_flags})
-    # The libFuzzer binary itself: replay the corpus, then a short fuzzing run whose new
-    # inputs go to the build tree (the first corpus directory), never into the sources.
-    add_test(NAME fuzz_code_parser_libfuzzer_replay
-      COMMAND fuzz_code_parser -runs=0 ${HANDCODE_CODE_CORPUS})
-    set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/corpus_new)
-    file(MAKE_DIRECTORY ${fuzz_work})
-    add_test(NAME fuzz_code_parser_libfuzzer_run
-      COMMAND fuzz_code_parser -max_total_time=20 -dict=${CMAKE_CURRENT_SOURCE_DIR}/code_parser.dict
-              -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ ${fuzz_work} ${HANDCODE_CODE_CORPUS})
-    set_tests_properties(fuzz_code_parser_libfuzzer_replay fuzz_code_parser_libfuzzer_run
-      PROPERTIES LABELS "fuzz")
+# handcode_fuzz_target(NAME LABEL core|db LIBS targets... READERS sources...)
+# READERS are compiled into the libFuzzer binary again so that its coverage instrumentation
+# sees them; the rest comes from the libraries as usual.
+function(handcode_fuzz_target name)
+  cmake_parse_arguments(FUZZ "" "LABEL" "LIBS;READERS" ${ARGN})
+  set(source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+
+  add_executable(fuzz_${name}_replay ${source} replay_main.cpp)
+  target_link_libraries(fuzz_${name}_replay PRIVATE ${FUZZ_LIBS})
+  target_compile_definitions(fuzz_${name}_replay PRIVATE HANDCODE_FUZZ_CORPUS="${corpus}")
+  add_test(NAME fuzz_${name}_replay COMMAND fuzz_${name}_replay ${corpus})
+  set_tests_properties(fuzz_${name}_replay PROPERTIES LABELS "${FUZZ_LABEL};fuzz")
+
+  if(NOT HANDCODE_FUZZ OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    return()
   endif()
+  set(flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  list(TRANSFORM FUZZ_READERS PREPEND ${PROJECT_SOURCE_DIR}/)
+  add_executable(fuzz_${name} ${source} ${FUZZ_READERS})
+  target_link_libraries(fuzz_${name} PRIVATE ${FUZZ_LIBS})
+  target_compile_options(fuzz_${name} PRIVATE ${flags})
+  target_link_options(fuzz_${name} PRIVATE ${flags})
+  # The libFuzzer binary itself: replay the corpus, then a short fuzzing run whose new
+  # inputs go to the build tree (the first corpus directory), never into the sources.
+  add_test(NAME fuzz_${name}_libfuzzer_replay COMMAND fuzz_${name} -runs=0 ${corpus})
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus_new/${name})
+  file(MAKE_DIRECTORY ${work})
+  add_test(NAME fuzz_${name}_libfuzzer_run
+    COMMAND fuzz_${name} -max_total_time=${HANDCODE_FUZZ_SECONDS}
+            -dict=${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict
+            -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- ${work} ${corpus})
+  set_tests_properties(fuzz_${name}_libfuzzer_replay fuzz_${name}_libfuzzer_run
+    PROPERTIES LABELS "fuzz")
+endfunction()
+
+handcode_fuzz_target(code_parser LABEL core LIBS handcode_core
+  READERS core/notation/code.cpp)
+handcode_fuzz_target(animation_text LABEL core LIBS handcode_core
+  READERS core/notation/animation_text.cpp core/notation/animation.cpp core/notation/code.cpp
+          core/notation/text.cpp)
+if(TARGET handcode_db)
+  handcode_fuzz_target(library_text LABEL db LIBS handcode_db
+    READERS db/library_format.cpp db/entry.cpp core/notation/text.cpp)
+  handcode_fuzz_target(bookmarks LABEL db LIBS handcode_db
+    READERS db/library_format.cpp db/entry.cpp core/notation/code.cpp core/notation/text.cpp)
 endif()

@@ -2,19 +2,16 @@
 // (fuzz_code_parser) and as a plain program replaying the saved corpus (..._replay).
 
 #include "code.h"
+#include "fuzz_check.h"
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <string_view>
 
 namespace {
 
-// Invariant broken: report and crash so that libFuzzer (or ctest) records the input.
 [[noreturn]] void fail(const char* what, std::string_view input) {
-    std::fprintf(stderr, "fuzz_code_parser: %s (input of %zu bytes)\n", what, input.size());
-    std::abort();
+    hc::fuzz::fail("fuzz_code_parser", what, input);
 }
 
 void check(std::string_view input, bool ignoreWhitespace) {

@@ -1,0 +1,64 @@
+#pragma once
+// Shared by the fuzz targets: how a broken invariant is reported, and where an error may point.
+
+#include "result.h"
+#include "text.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+#include <vector>
+
+namespace hc::fuzz {
+
+/// Invariant broken: report and crash so that libFuzzer (or ctest) records the input.
+[[noreturn]] inline void fail(const char* target, const char* what, std::string_view input) {
+    std::fprintf(stderr, "%s: %s (input of %zu bytes)\n", target, what, input.size());
+    std::abort();
+}
+
+/// The lines of a text as the readers number them: split at '\n', a final '\r' dropped.
+inline std::vector<std::string_view> splitLines(std::string_view text) {
+    std::vector<std::string_view> lines;
+    for (std::size_t pos = 0; pos <= text.size();) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos)
+            end = text.size();
+        std::string_view line = text.substr(pos, end - pos);
+        if (!line.empty() && line.back() == '\r')
+            line.remove_suffix(1);
+        lines.push_back(line);
+        pos = end + 1;
+    }
+    return lines;
+}
+
+/// True when `column` (1-based, in characters) is on `line` or just after its end; 0 passes
+/// only when `unknownAllowed`.
+inline bool columnWithin(int column, std::string_view line, bool unknownAllowed) {
+    if (column == 0)
+        return unknownAllowed;
+    return column >= 1 && column <= text::columnOf(line, line.size());
+}
+
+/// True when an error names a line of `lines` and a column on it (or, when allowed, none).
+inline bool positionWithin(const Error& e, const std::vector<std::string_view>& lines,
+                           bool unknownColumnAllowed) {
+    if (e.line < 1 || static_cast<std::size_t>(e.line) > lines.size())
+        return false;
+    return columnWithin(e.column, lines[static_cast<std::size_t>(e.line) - 1],
+                        unknownColumnAllowed);
+}
+
+/// Byte offset of a 1-based character column of `line` (line.size() past its end).
+inline std::size_t offsetOfColumn(std::string_view line, int column) {
+    std::size_t i = 0;
+    for (int c = 1; c < column && i < line.size(); ++c) {
+        ++i;
+        while (i < line.size() && text::isContinuationByte(static_cast<unsigned char>(line[i])))
+            ++i;
+    }
+    return i;
+}
+
+} // namespace hc::fuzz
