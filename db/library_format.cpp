@@ -77,7 +77,7 @@ std::string bookmarkStem(std::string_view source) {
 
 class Reader {
 public:
-    Reader(std::string_view source) : m_source(source) {}
+    Reader(std::string_view source) : m_stem(bookmarkStem(source)) {}
 
     ParsedText run(std::string_view text) {
         if (text.substr(0, 3) == "\xef\xbb\xbf") // a byte-order mark some editors write
@@ -239,10 +239,10 @@ private:
             p.line = m_line;
             p.codeColumn = columnOf(line, w.offset);
             p.nameColumn = p.codeColumn;
-            p.entry.name = bookmarkStem(m_source) + " " + std::to_string(++m_bookmarks);
+            p.entry.name = m_stem + " " + std::to_string(++m_bookmarks);
             p.entry.category = Category::Custom;
             p.entry.code = std::string(w.text);
-            p.entry.notes = "Bookmark from " + bookmarkStem(m_source) + ".";
+            p.entry.notes = "Bookmark from " + m_stem + ".";
             add(std::move(p));
         }
     }
@@ -303,7 +303,7 @@ private:
                          [](const Error& a, const Error& b) { return a.line < b.line; });
     }
 
-    std::string_view m_source;
+    std::string m_stem; ///< what bookmark entries are named after (see bookmarkStem)
     ParsedText m_out;
     std::string m_profile = "paper";
     int m_line = 0;
