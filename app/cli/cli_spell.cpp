@@ -5,6 +5,7 @@
 
 #include "animation_text.h"
 #include "fingerspelling.h"
+#include "spelling_path.h"
 
 #include <charconv>
 #include <cmath>
@@ -60,6 +61,7 @@ int runSpell(const Invocation& inv) {
     }
     if (Status s = checkSpellOptions(options); !s)
         return inv.fail(s.error(), kExitBadInput);
+    options.planner = builtinTransitionPlanner(); // transitions around finger collisions
 
     std::string word;
     for (std::size_t i = 0; i < args.positional.size(); ++i)

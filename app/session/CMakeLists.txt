@@ -4,4 +4,5 @@
 add_library(handcode_session STATIC animationplayer.cpp authoring.cpp autosave.cpp bookmarks.cpp
             libraryimport.cpp session.cpp sessionlibrary.cpp)
 target_include_directories(handcode_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(handcode_session PUBLIC handcode_db handcode_notation Qt6::Core)
+target_link_libraries(handcode_session PUBLIC handcode_db handcode_notation Qt6::Core
+  PRIVATE handcode_hand)

@@ -1,6 +1,7 @@
 #include "session.h"
 
 #include "motion.h"
+#include "spelling_path.h"
 
 #include <algorithm>
 #include <cmath>
@@ -127,6 +128,7 @@ bool Session::spell(const QString& word, double lettersPerSecond) {
     const QByteArray utf8 = word.toUtf8();
     SpellOptions options;
     options.lettersPerSecond = lettersPerSecond;
+    options.planner = builtinTransitionPlanner(); // transitions around finger collisions
     auto spelling = fingerspell(std::string_view(utf8.constData(), std::size_t(utf8.size())),
                                 m_library.letters(), options);
     if (!spelling) {
