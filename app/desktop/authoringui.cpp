@@ -47,7 +47,7 @@ Result<QString> readTextFile(const QString& path) {
 
 AuthoringUi::AuthoringUi(QMainWindow* window, Session* session, LibraryPanel* panel)
     : QObject(window), m_window(window), m_session(session), m_panel(panel),
-      m_authoring(new Authoring(session, this)),
+      m_authoring(new AnimationAuthoring(session, this)),
       m_autosave(new Autosave(m_authoring, autosavePath(), 3000, this)) {
     m_bookmarksDock = new BookmarksDock(m_authoring, window);
     window->addDockWidget(Qt::RightDockWidgetArea, m_bookmarksDock);

@@ -4,7 +4,7 @@
 // saving, editing, renaming and deleting entries), files dropped onto the window, settings
 // (QSettings), autosave of the authoring state, and the prompt for unsaved changes on close.
 
-#include "authoring.h"
+#include "animationauthoring.h"
 #include "autosave.h"
 #include "entry.h"
 #include "result.h"
@@ -31,7 +31,7 @@ public:
     /// A clean exit: removes the autosave file.
     ~AuthoringUi() override;
 
-    Authoring* authoring() const { return m_authoring; }
+    AnimationAuthoring* authoring() const { return m_authoring; }
     BookmarksDock* bookmarksDock() const { return m_bookmarksDock; }
     TimelineDock* timelineDock() const { return m_timelineDock; }
     Autosave* autosave() const { return m_autosave; }
@@ -90,7 +90,7 @@ private:
     QMainWindow* m_window;
     Session* m_session;
     LibraryPanel* m_panel;
-    Authoring* m_authoring;
+    AnimationAuthoring* m_authoring;
     Autosave* m_autosave;
     BookmarksDock* m_bookmarksDock;
     TimelineDock* m_timelineDock;

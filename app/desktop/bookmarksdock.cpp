@@ -1,6 +1,6 @@
 #include "bookmarksdock.h"
 
-#include "authoring.h"
+#include "animationauthoring.h"
 #include "session.h"
 
 #include <QAbstractItemModel>
@@ -15,7 +15,7 @@
 
 namespace hc {
 
-BookmarksDock::BookmarksDock(Authoring* authoring, QWidget* parent)
+BookmarksDock::BookmarksDock(AnimationAuthoring* authoring, QWidget* parent)
     : QDockWidget(tr("Bookmarks"), parent), m_authoring(authoring) {
     setObjectName(QStringLiteral("bookmarksDock"));
     auto* box = new QWidget(this);

@@ -2,7 +2,7 @@
 // The bookmarks window of the paper, as a dock: a list of codes with check boxes (add,
 // delete, drag to reorder, edit in place), "Execute checked" (their sum, top to bottom) and
 // "Set keyframe" (the sum keyed at the timeline's current frame). It shows and edits the
-// Bookmarks of an Authoring (app/session/authoring.h).
+// Bookmarks of an AnimationAuthoring (app/session/animationauthoring.h).
 
 #include <QDockWidget>
 
@@ -13,12 +13,12 @@ class QPushButton;
 
 namespace hc {
 
-class Authoring;
+class AnimationAuthoring;
 
 class BookmarksDock : public QDockWidget {
     Q_OBJECT
 public:
-    explicit BookmarksDock(Authoring* authoring, QWidget* parent = nullptr);
+    explicit BookmarksDock(AnimationAuthoring* authoring, QWidget* parent = nullptr);
 
     QListWidget* list() const { return m_list; }
     /// Adds a bookmark holding the code of the pose shown, selected for editing.
@@ -37,7 +37,7 @@ private:
     void syncFromList();
     void showStatus(const QString& text, bool error);
 
-    Authoring* m_authoring;
+    AnimationAuthoring* m_authoring;
     QListWidget* m_list;
     QLabel* m_message;
     QPushButton* m_execute;

@@ -38,7 +38,7 @@ void AuthoringUi::buildLibraryMenu(QMenu* menu) {
     menu->addAction(tr("&Edit selected entry"), this, &AuthoringUi::editSelected);
     menu->addAction(tr("Re&name selected entry..."), this, &AuthoringUi::renameSelected);
     menu->addAction(tr("&Delete selected entry..."), this, &AuthoringUi::removeSelected);
-    menu->addAction(tr("New &animation"), m_authoring, &Authoring::newAnimation);
+    menu->addAction(tr("New &animation"), m_authoring, &AnimationAuthoring::newAnimation);
     menu->addSeparator();
     menu->addAction(tr("&Import into library..."), this, &AuthoringUi::chooseImport);
     menu->addAction(tr("E&xport library..."), this, &AuthoringUi::chooseExport);
@@ -122,7 +122,7 @@ bool AuthoringUi::saveToLibraryDialog() {
     dialog.setEntry(base);
     const Animation& a = m_authoring->animation();
     dialog.setContent(qstr(compact(m_session->pose())),
-                      a.empty() ? QString() : qstr(Authoring::libraryCode(a)), !a.empty());
+                      a.empty() ? QString() : qstr(AnimationAuthoring::libraryCode(a)), !a.empty());
     if (dialog.exec() != QDialog::Accepted)
         return false;
     auto entry = dialog.entry();

@@ -1,6 +1,6 @@
 #include "timelinedock.h"
 
-#include "authoring.h"
+#include "animationauthoring.h"
 #include "session.h"
 #include "timelinewidget.h"
 
@@ -32,7 +32,7 @@ QToolButton* toolButton(const QString& text, const QString& tip, QWidget* parent
 
 } // namespace
 
-TimelineDock::TimelineDock(Authoring* authoring, QWidget* parent)
+TimelineDock::TimelineDock(AnimationAuthoring* authoring, QWidget* parent)
     : QDockWidget(tr("Timeline"), parent), m_authoring(authoring) {
     setObjectName(QStringLiteral("timelineDock"));
     auto* box = new QWidget(this);
@@ -99,7 +99,7 @@ TimelineDock::TimelineDock(Authoring* authoring, QWidget* parent)
     });
     connect(duplicate, &QToolButton::clicked, m_timeline, &TimelineWidget::duplicateSelected);
     connect(remove, &QToolButton::clicked, m_timeline, &TimelineWidget::deleteSelected);
-    connect(clear, &QToolButton::clicked, m_authoring, &Authoring::newAnimation);
+    connect(clear, &QToolButton::clicked, m_authoring, &AnimationAuthoring::newAnimation);
     connect(m_timeline, &TimelineWidget::problem, this, &TimelineDock::showMessage);
     connect(m_frame, &QSpinBox::valueChanged, this,
             [this](int frame) { m_authoring->setCurrentFrame(frame); });
@@ -115,8 +115,8 @@ TimelineDock::TimelineDock(Authoring* authoring, QWidget* parent)
     connect(m_loop, &QCheckBox::toggled, session, &Session::setLooping);
     connect(session, &Session::playingChanged, this, &TimelineDock::updateControls);
     connect(session, &Session::animationChanged, this, &TimelineDock::updateControls);
-    connect(m_authoring, &Authoring::animationChanged, this, &TimelineDock::updateControls);
-    connect(m_authoring, &Authoring::currentFrameChanged, this, &TimelineDock::updateControls);
+    connect(m_authoring, &AnimationAuthoring::animationChanged, this, &TimelineDock::updateControls);
+    connect(m_authoring, &AnimationAuthoring::currentFrameChanged, this, &TimelineDock::updateControls);
     updateControls();
 }
 

@@ -14,13 +14,13 @@ class QToolButton;
 
 namespace hc {
 
-class Authoring;
+class AnimationAuthoring;
 class TimelineWidget;
 
 class TimelineDock : public QDockWidget {
     Q_OBJECT
 public:
-    explicit TimelineDock(Authoring* authoring, QWidget* parent = nullptr);
+    explicit TimelineDock(AnimationAuthoring* authoring, QWidget* parent = nullptr);
 
     TimelineWidget* timeline() const { return m_timeline; }
     QComboBox* interpolationBox() const { return m_interpolation; }
@@ -34,7 +34,7 @@ private:
     void updateControls();
     void showMessage(const QString& text);
 
-    Authoring* m_authoring;
+    AnimationAuthoring* m_authoring;
     TimelineWidget* m_timeline;
     QToolButton* m_play;
     QCheckBox* m_loop;

@@ -1,6 +1,6 @@
 #include "timelinewidget.h"
 
-#include "authoring.h"
+#include "animationauthoring.h"
 
 #include <QContextMenuEvent>
 #include <QKeyEvent>
@@ -30,18 +30,18 @@ int tickStep(double pixelsPerFrame, double minPixels) {
 
 } // namespace
 
-TimelineWidget::TimelineWidget(Authoring* authoring, QWidget* parent)
+TimelineWidget::TimelineWidget(AnimationAuthoring* authoring, QWidget* parent)
     : QWidget(parent), m_authoring(authoring) {
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(false);
     setToolTip(tr("Click to move the cursor; drag a key to move it; Delete removes the "
                   "selected key, Ctrl+D duplicates it"));
-    connect(m_authoring, &Authoring::animationChanged, this, [this] {
+    connect(m_authoring, &AnimationAuthoring::animationChanged, this, [this] {
         if (m_selected >= int(m_authoring->animation().size()))
             selectKey(int(m_authoring->animation().size()) - 1);
         update();
     });
-    connect(m_authoring, &Authoring::currentFrameChanged, this, [this] { update(); });
+    connect(m_authoring, &AnimationAuthoring::currentFrameChanged, this, [this] { update(); });
 }
 
 QSize TimelineWidget::sizeHint() const {

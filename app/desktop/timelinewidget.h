@@ -7,12 +7,12 @@
 
 namespace hc {
 
-class Authoring;
+class AnimationAuthoring;
 
 class TimelineWidget : public QWidget {
     Q_OBJECT
 public:
-    explicit TimelineWidget(Authoring* authoring, QWidget* parent = nullptr);
+    explicit TimelineWidget(AnimationAuthoring* authoring, QWidget* parent = nullptr);
 
     /// Index of the selected key, or -1.
     int selectedKey() const { return m_selected; }
@@ -47,7 +47,7 @@ private:
     int keyNear(double x) const;
     QRectF track() const;
 
-    Authoring* m_authoring;
+    AnimationAuthoring* m_authoring;
     int m_selected = -1;
     int m_dragging = -1;     ///< key being dragged, or -1
     double m_dragFrame = -1; ///< where the dragged key would land

@@ -1,7 +1,7 @@
 # handcode_session: what the user works on (pose, animation, spelling, errors, the open
 # library, the authored bookmarks and keys), for every front end. Qt Core only: no widgets, no
 # Qt 3D (STYLE.md).
-add_library(handcode_session STATIC animationplayer.cpp authoring.cpp autosave.cpp bookmarks.cpp
+add_library(handcode_session STATIC animationplayer.cpp animationauthoring.cpp autosave.cpp bookmarks.cpp
             libraryimport.cpp session.cpp sessionlibrary.cpp)
 target_include_directories(handcode_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_session PUBLIC handcode_db handcode_notation Qt6::Core

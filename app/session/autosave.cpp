@@ -1,7 +1,7 @@
 #include "autosave.h"
 
 #include "animation_text.h"
-#include "authoring.h"
+#include "animationauthoring.h"
 #include "code.h"
 #include "profile.h"
 #include "session.h"
@@ -96,12 +96,12 @@ Result<AuthoringState> parseAuthoringState(const QString& text) {
     return state;
 }
 
-Autosave::Autosave(Authoring* authoring, QString path, int delayMs, QObject* parent)
+Autosave::Autosave(AnimationAuthoring* authoring, QString path, int delayMs, QObject* parent)
     : QObject(parent), m_authoring(authoring), m_path(std::move(path)) {
     m_timer.setSingleShot(true);
     m_timer.setInterval(delayMs);
     connect(&m_timer, &QTimer::timeout, this, [this] { writeNow(); });
-    connect(authoring, &Authoring::animationChanged, this, &Autosave::changed);
+    connect(authoring, &AnimationAuthoring::animationChanged, this, &Autosave::changed);
     connect(authoring->bookmarks(), &Bookmarks::changed, this, &Autosave::changed);
     connect(authoring->session(), &Session::poseChanged, this, &Autosave::changed);
 }

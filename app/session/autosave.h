@@ -26,7 +26,7 @@
 
 namespace hc {
 
-class Authoring;
+class AnimationAuthoring;
 
 struct AuthoringState {
     PoseVector pose{};
@@ -46,7 +46,7 @@ class Autosave : public QObject {
     Q_OBJECT
 public:
     /// Saves `authoring`'s state to `path` `delayMs` after the first of a burst of changes.
-    Autosave(Authoring* authoring, QString path, int delayMs = 3000, QObject* parent = nullptr);
+    Autosave(AnimationAuthoring* authoring, QString path, int delayMs = 3000, QObject* parent = nullptr);
 
     const QString& path() const { return m_path; }
     /// The state of the authoring (and its session) right now.
@@ -68,7 +68,7 @@ public:
 private:
     void changed();
 
-    Authoring* m_authoring;
+    AnimationAuthoring* m_authoring;
     QString m_path;
     QTimer m_timer;
     bool m_restoring = false;

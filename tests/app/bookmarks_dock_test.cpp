@@ -44,7 +44,7 @@ protected:
         ui()->setPromptOnClose(false);
     }
     AuthoringUi* ui() const { return m_window->authoringUi(); }
-    Authoring* authoring() const { return ui()->authoring(); }
+    AnimationAuthoring* authoring() const { return ui()->authoring(); }
     QString file(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
     static void write(const QString& path, const QByteArray& text) {
         QFile f(path);
@@ -156,7 +156,7 @@ TEST_F(BookmarksDockTest, KeyedTwoPoseAnimationSavedToTheLibraryReloadsIdentical
     db::Entry e;
     e.name = "Victory to five";
     e.category = db::Category::Gesture;
-    e.code = Authoring::libraryCode(authored);
+    e.code = AnimationAuthoring::libraryCode(authored);
     e.notes = "Two keys.";
     ASSERT_TRUE(ui()->saveEntry(e));
     authoring()->newAnimation();

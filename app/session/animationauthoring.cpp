@@ -1,4 +1,4 @@
-#include "authoring.h"
+#include "animationauthoring.h"
 
 #include "animation_text.h"
 #include "session.h"
@@ -18,9 +18,9 @@ Status checkFrame(double frame) {
 
 } // namespace
 
-Authoring::Authoring(Session* session, QObject* parent)
+AnimationAuthoring::AnimationAuthoring(Session* session, QObject* parent)
     : QObject(parent), m_session(session), m_bookmarks(new Bookmarks(this)) {
-    connect(m_session, &Session::timeChanged, this, &Authoring::onSessionTime);
+    connect(m_session, &Session::timeChanged, this, &AnimationAuthoring::onSessionTime);
     // Whatever else the player is given (an entry, a typed animation, a spelled word, a
     // pose) ends the preview of the authored animation.
     connect(m_session, &Session::animationChanged, this, [this] {
@@ -29,7 +29,7 @@ Authoring::Authoring(Session* session, QObject* parent)
     });
 }
 
-Status Authoring::executeChecked() {
+Status AnimationAuthoring::executeChecked() {
     auto sum = m_bookmarks->checkedSum(&m_session->resolver());
     if (!sum)
         return sum.error();
@@ -37,7 +37,7 @@ Status Authoring::executeChecked() {
     return Ok{};
 }
 
-Status Authoring::keyChecked() {
+Status AnimationAuthoring::keyChecked() {
     if (!m_bookmarks->anyChecked())
         return Error{"no bookmark is checked"};
     auto sum = m_bookmarks->checkedSum(&m_session->resolver());
@@ -46,7 +46,7 @@ Status Authoring::keyChecked() {
     return setKey(m_frame, *sum);
 }
 
-void Authoring::setAnimation(Animation animation, const QString& entryName) {
+void AnimationAuthoring::setAnimation(Animation animation, const QString& entryName) {
     m_animation = std::move(animation);
     m_entryName = entryName;
     m_frame = m_animation.firstFrame();
@@ -56,11 +56,11 @@ void Authoring::setAnimation(Animation animation, const QString& entryName) {
     preview(false);
 }
 
-void Authoring::newAnimation() {
+void AnimationAuthoring::newAnimation() {
     setAnimation(Animation{}, {});
 }
 
-Status Authoring::setKey(double frame, const PoseVector& pose) {
+Status AnimationAuthoring::setKey(double frame, const PoseVector& pose) {
     if (Status s = checkFrame(frame); !s)
         return s;
     if (Status s = m_animation.setKey(frame, pose); !s)
@@ -69,11 +69,11 @@ Status Authoring::setKey(double frame, const PoseVector& pose) {
     return Ok{};
 }
 
-Status Authoring::keyCurrentPose() {
+Status AnimationAuthoring::keyCurrentPose() {
     return setKey(m_frame, m_session->pose());
 }
 
-Status Authoring::moveKey(std::size_t index, double frame) {
+Status AnimationAuthoring::moveKey(std::size_t index, double frame) {
     if (index >= m_animation.size())
         return Error{"no such key"};
     if (Status s = checkFrame(frame); !s)
@@ -92,7 +92,7 @@ Status Authoring::moveKey(std::size_t index, double frame) {
     return Ok{};
 }
 
-Result<std::size_t> Authoring::duplicateKey(std::size_t index, std::optional<double> frame) {
+Result<std::size_t> AnimationAuthoring::duplicateKey(std::size_t index, std::optional<double> frame) {
     if (index >= m_animation.size())
         return Error{"no such key"};
     const Keyframe key = m_animation.keys()[index];
@@ -107,14 +107,14 @@ Result<std::size_t> Authoring::duplicateKey(std::size_t index, std::optional<dou
     return std::size_t(keyAt(to));
 }
 
-bool Authoring::deleteKey(std::size_t index) {
+bool AnimationAuthoring::deleteKey(std::size_t index) {
     if (!m_animation.removeKeyAt(index))
         return false;
     edited();
     return true;
 }
 
-int Authoring::keyAt(double frame) const {
+int AnimationAuthoring::keyAt(double frame) const {
     const auto& keys = m_animation.keys();
     for (std::size_t i = 0; i < keys.size(); ++i)
         if (keys[i].frame == frame)
@@ -122,7 +122,7 @@ int Authoring::keyAt(double frame) const {
     return -1;
 }
 
-Status Authoring::setFps(double fps) {
+Status AnimationAuthoring::setFps(double fps) {
     if (fps == m_animation.fps())
         return Ok{};
     if (Status s = m_animation.setFps(fps); !s)
@@ -131,14 +131,14 @@ Status Authoring::setFps(double fps) {
     return Ok{};
 }
 
-void Authoring::setInterpolation(Interpolation mode) {
+void AnimationAuthoring::setInterpolation(Interpolation mode) {
     if (mode == m_animation.interpolation())
         return;
     m_animation.setInterpolation(mode);
     edited();
 }
 
-void Authoring::setCurrentFrame(double frame) {
+void AnimationAuthoring::setCurrentFrame(double frame) {
     if (!std::isfinite(frame))
         return;
     frame = std::clamp(std::round(frame), 0.0, kMaxFrame);
@@ -156,7 +156,7 @@ void Authoring::setCurrentFrame(double frame) {
     }
 }
 
-void Authoring::preview(bool play) {
+void AnimationAuthoring::preview(bool play) {
     if (m_animation.empty())
         return;
     m_loading = true;
@@ -165,7 +165,7 @@ void Authoring::preview(bool play) {
     m_previewing = true;
 }
 
-void Authoring::onSessionTime(double seconds) {
+void AnimationAuthoring::onSessionTime(double seconds) {
     // Only playing moves the cursor: a paused seek was asked for by setCurrentFrame, and the
     // player clamps to the last key while the cursor may lie after it.
     if (!m_previewing || !m_session->isPlaying())
@@ -177,14 +177,14 @@ void Authoring::onSessionTime(double seconds) {
     }
 }
 
-void Authoring::markSaved() {
+void AnimationAuthoring::markSaved() {
     if (!m_modified)
         return;
     m_modified = false;
     emit modifiedChanged(false);
 }
 
-void Authoring::edited() {
+void AnimationAuthoring::edited() {
     emit animationChanged();
     if (!m_modified) {
         m_modified = true;
@@ -194,7 +194,7 @@ void Authoring::edited() {
     preview(playing);
 }
 
-std::string Authoring::libraryCode(const Animation& animation) {
+std::string AnimationAuthoring::libraryCode(const Animation& animation) {
     // formatAnimation writes the header, then one key per line; a library field holds the
     // keys on one line.
     const std::string text = formatAnimation(animation);

@@ -18,11 +18,11 @@ namespace hc {
 
 class Session;
 
-class Authoring : public QObject {
+class AnimationAuthoring : public QObject {
     Q_OBJECT
 public:
     /// Works on `session` (not owned; must outlive this object).
-    explicit Authoring(Session* session, QObject* parent = nullptr);
+    explicit AnimationAuthoring(Session* session, QObject* parent = nullptr);
 
     Session* session() const { return m_session; }
     Bookmarks* bookmarks() const { return m_bookmarks; }
