@@ -27,7 +27,9 @@ if(TARGET handcode_db)
   handcode_add_test_suite(db handcode_db handcode_core)
 endif()
 if(TARGET handcode_view)
-  handcode_add_test_suite(app $<TARGET_NAME_IF_EXISTS:handcode_desktop> handcode_view handcode_core)
+  find_package(Qt6 COMPONENTS Test) # QTest drives the desktop widgets with key events
+  handcode_add_test_suite(app $<TARGET_NAME_IF_EXISTS:handcode_desktop> handcode_view handcode_core
+    $<TARGET_NAME_IF_EXISTS:Qt6::Test>)
 endif()
 if(TARGET handcode-cli)
   handcode_add_test_suite(cli)

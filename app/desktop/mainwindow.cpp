@@ -98,10 +98,10 @@ MainWindow::MainWindow(QWidget* parent)
     fields->setColumnStretch(1, 1);
     layout->addLayout(fields);
 
-    QWidget* container = QWidget::createWindowContainer(m_view->window(), central);
-    container->setMinimumSize(360, 320);
-    container->setFocusPolicy(Qt::StrongFocus);
-    layout->addWidget(container, 1);
+    m_viewContainer = QWidget::createWindowContainer(m_view->window(), central);
+    m_viewContainer->setMinimumSize(360, 320);
+    m_viewContainer->setFocusPolicy(Qt::StrongFocus);
+    layout->addWidget(m_viewContainer, 1);
     layout->addWidget(buildTransport(central));
 
     auto* info = new QFormLayout;
@@ -135,7 +135,10 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_panel, &LibraryPanel::entrySelected, this,
             [this](const db::Entry& entry) { m_session->showEntry(entry); });
     connectSession();
+    buildAuthoring();
+    buildEditMenu();
     buildMenus();
+    buildAuthoringMenus();
     showPose();
     updateTransport();
     statusBar()->showMessage(
@@ -235,10 +238,10 @@ void MainWindow::buildMenus() {
         const char* key;
         const char* tip;
     } kPresets[] = {
-        {ViewPreset::Front, "&Front", "1", "The signer as the viewer sees them (palm side)"},
-        {ViewPreset::Back, "&Back", "2", "The signer's own view"},
-        {ViewPreset::Side, "&Side", "3", "From the thumb side"},
-        {ViewPreset::Top, "&Top", "4", "From above"},
+        {ViewPreset::Front, "&Front", "Ctrl+1", "The signer as the viewer sees them (palm side)"},
+        {ViewPreset::Back, "&Back", "Ctrl+2", "The signer's own view"},
+        {ViewPreset::Side, "&Side", "Ctrl+3", "From the thumb side"},
+        {ViewPreset::Top, "&Top", "Ctrl+4", "From above"},
     };
     for (const auto& p : kPresets) {
         QAction* a = viewMenu->addAction(tr(p.text));
@@ -256,14 +259,14 @@ void MainWindow::buildMenus() {
 
     QAction* mirror = viewMenu->addAction(tr("&Mirror (left hand)"));
     mirror->setCheckable(true);
-    mirror->setShortcut(QKeySequence(QStringLiteral("M")));
+    mirror->setShortcut(QKeySequence(QStringLiteral("Ctrl+M"))); // letters are pose hotkeys
     connect(mirror, &QAction::toggled, this,
             [this](bool on) { m_view->setHandedness(on ? Handedness::Left : Handedness::Right); });
     bar->addAction(mirror);
 
     QAction* joints = viewMenu->addAction(tr("&Joints and letters"));
     joints->setCheckable(true);
-    joints->setShortcut(QKeySequence(QStringLiteral("J")));
+    joints->setShortcut(QKeySequence(QStringLiteral("Ctrl+J")));
     joints->setToolTip(tr("Show the skeleton and the letter of each degree of freedom"));
     connect(joints, &QAction::toggled, m_view, &HandView::setJointsOverlay);
     bar->addAction(joints);

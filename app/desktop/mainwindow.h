@@ -4,7 +4,9 @@
 // (app/session/session.h), which holds the state; the HandView observes the session.
 
 #include "animationplayer.h"
+#include "authoring.h"
 #include "handview.h"
+#include "proportionsdialog.h"
 #include "session.h"
 
 #include <QMainWindow>
@@ -22,6 +24,9 @@ class QToolButton;
 
 namespace hc {
 
+class DofPanel;
+class HandConfigDock;
+class HotkeyFilter;
 class LibraryPanel;
 
 class MainWindow : public QMainWindow {
@@ -55,7 +60,29 @@ public:
     /// The error shown for the spell box ("" when none).
     QString spellError() const;
 
+    // --- keyboard authoring (the hand-configuration dock, hotkeys, undo) ------------------
+    Authoring* authoring() const { return m_authoring; }
+    HandConfigDock* configDock() const { return m_configDock; }
+    DofPanel* dofPanel() const { return m_dofPanel; }
+    /// The widget embedding the 3D view: letters typed while it has the focus pose the hand.
+    QWidget* viewContainer() const { return m_viewContainer; }
+    HotkeyFilter* hotkeys() const { return m_hotkeys; }
+    /// The permanent status-bar text: code, profile, joints past their range.
+    QString poseStatusText() const;
+    /// Rescales the hand (view and saved settings); the pose keeps its joint values.
+    void setProportions(const HandProportions& proportions, bool save = true);
+    const HandProportions& proportions() const { return m_proportions; }
+    /// Ctrl+C: the compact code to the clipboard. Ctrl+V: executes the clipboard's code.
+    void copyCode();
+    bool pasteCode();
+
 private:
+    void buildAuthoring();
+    void buildEditMenu();
+    void buildAuthoringMenus();
+    void showPoseStatus();
+    void showAuthoringMessage();
+    void writePoseFile();
     void buildMenus();
     QWidget* buildTransport(QWidget* parent);
     void connectSession();
@@ -83,6 +110,14 @@ private:
     QLabel* m_caption;
     QLabel* m_compactLabel;
     QLabel* m_vectorLabel;
+    QWidget* m_viewContainer = nullptr;
+    Authoring* m_authoring = nullptr;
+    HotkeyFilter* m_hotkeys = nullptr;
+    HandConfigDock* m_configDock = nullptr;
+    DofPanel* m_dofPanel = nullptr;
+    QLabel* m_poseStatus = nullptr;
+    HandProportions m_proportions;
+    QString m_poseFile; ///< HANDCODE_POSE_FILE: the compact code is written there (tests)
 };
 
 } // namespace hc

@@ -148,6 +148,9 @@ struct HandView::Scene {
     bool cameraMoved = false; ///< by the user: keep their view when the mesh arrives
 
     HandModel model = HandModel::standard();
+    bool customModel = false; ///< bone lengths not the standard's: a mesh of its own
+    std::shared_ptr<const HandMesh> customMesh;
+    Handedness customMeshHand = Handedness::Right;
     std::shared_ptr<const HandMesh> mesh;
     std::unique_ptr<Skinner> skinner;
     std::vector<JointLabel> jointLabels;
@@ -260,7 +263,15 @@ void HandView::rebuildModel() {
     Scene& s = *m_scene;
     s.model.setHandedness(m_appearance.handedness);
     s.skinner.reset();
-    s.mesh = handMesh(m_appearance.handedness);
+    if (s.customModel) {
+        if (!s.customMesh || s.customMeshHand != m_appearance.handedness) {
+            s.customMesh = std::make_shared<HandMesh>(buildHandMesh(s.model));
+            s.customMeshHand = m_appearance.handedness;
+        }
+        s.mesh = s.customMesh;
+    } else {
+        s.mesh = handMesh(m_appearance.handedness);
+    }
     s.skinner = std::make_unique<Skinner>(s.model, *s.mesh);
     s.indicesUploaded = false;
     s.jointLabels = jointLabels(s.model);
@@ -281,6 +292,27 @@ void HandView::rebuildModel() {
     m_pose = pose;
     m_angles = angles;
     applyPose();
+}
+
+void HandView::setHandModel(const HandModel& model) {
+    Scene& s = *m_scene;
+    const HandModel standard = HandModel::standard();
+    bool custom = false;
+    for (int j = 0; j < kJointCount; ++j)
+        custom = custom || model.boneLength(j) != standard.boneLength(j);
+    const Handedness hand = s.model.handedness();
+    const BendOrder order = s.model.bendOrder();
+    s.model = model;
+    s.model.setHandedness(hand);
+    s.model.setBendOrder(order);
+    s.customModel = custom;
+    s.customMesh.reset();
+    if (s.skinner)
+        rebuildModel(); // else ensureModel() builds it
+}
+
+const HandModel& HandView::handModel() const {
+    return m_scene->model;
 }
 
 void HandView::setPose(const PoseVector& pose) {

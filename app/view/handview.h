@@ -48,6 +48,11 @@ public:
     void setSkinTone(SkinTone tone);
     /// Right hand, or its mirror image (a left hand).
     void setHandedness(Handedness hand);
+    /// Poses a hand of other proportions (bone lengths; its handedness and bend order are
+    /// the view's): the same joint values, a mesh built around the new skeleton.
+    void setHandModel(const HandModel& model);
+    /// The hand drawn (HandModel::standard() unless setHandModel was called).
+    const HandModel& handModel() const;
     /// Teaching overlay: skeleton and DOF letters over a see-through hand.
     void setJointsOverlay(bool on);
     void setBackground(const Background& background);

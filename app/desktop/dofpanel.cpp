@@ -1,0 +1,119 @@
+#include "dofpanel.h"
+
+#include "joint_limits.h"
+#include "session.h"
+
+#include <QFontDatabase>
+#include <QHeaderView>
+#include <QTreeWidget>
+
+#include <cmath>
+
+namespace hc {
+
+namespace {
+
+enum Column { Key, Motion, Value, Range, ColumnCount };
+
+QString unit(int dof) {
+    return isTranslation(dof) ? QStringLiteral(" mm") : QStringLiteral("\u00b0");
+}
+
+QString number(double v) {
+    return QString::number(v, 'g', 4);
+}
+
+} // namespace
+
+QString dofMotion(int dof, BendOrder order) {
+    const DofInfo& info = dofInfo(dof);
+    if (info.kind == DofKind::Bend)
+        return QStringLiteral("%1 %2").arg(QString::fromUtf8(digitName(info.digit).data()),
+                                           QString::fromUtf8(dofRange(dof, order).joint.data()));
+    return QString::fromUtf8(info.name.data(), qsizetype(info.name.size()));
+}
+
+QString dofRangeText(int dof, BendOrder order) {
+    const DofRange r = dofRange(dof, order);
+    if (!std::isfinite(r.min) || !std::isfinite(r.max))
+        return QObject::tr("free");
+    return QStringLiteral("%1..%2%3").arg(number(r.min), number(r.max), unit(dof));
+}
+
+DofPanel::DofPanel(Session* session, BendOrder order, QWidget* parent)
+    : QDockWidget(tr("Degrees of freedom"), parent), m_session(session), m_order(order),
+      m_tree(new QTreeWidget(this)) {
+    setObjectName(QStringLiteral("dofPanel"));
+    m_tree->setColumnCount(ColumnCount);
+    m_tree->setHeaderLabels({tr("Key"), tr("Moves"), tr("Value"), tr("Range")});
+    m_tree->setRootIsDecorated(false);
+    m_tree->setUniformRowHeights(true);
+    m_tree->setSelectionMode(QAbstractItemView::NoSelection);
+    m_tree->setFont(QFontDatabase::systemFont(QFontDatabase::GeneralFont));
+    m_tree->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_tree->header()->setStretchLastSection(false);
+
+    QTreeWidgetItem* group = nullptr;
+    Digit current = Digit::Wrist;
+    for (int i = 0; i < kDofCount; ++i) {
+        const DofInfo& info = dofInfo(i);
+        if (!group || info.digit != current) {
+            current = info.digit;
+            QString name = QString::fromUtf8(digitName(current).data());
+            name[0] = name[0].toUpper();
+            group = new QTreeWidgetItem(m_tree, {name});
+            group->setFirstColumnSpanned(true);
+            QFont bold = group->font(Key);
+            bold.setBold(true);
+            group->setFont(Key, bold);
+            group->setFlags(Qt::ItemIsEnabled);
+        }
+        const QChar letter = QLatin1Char(info.letter);
+        auto* item = new QTreeWidgetItem(group);
+        item->setText(Key, QStringLiteral("%1 / %2").arg(letter, letter.toUpper()));
+        item->setText(Motion, dofMotion(i, order));
+        item->setToolTip(Motion, tr("'%1' moves it one step, '%2' one step back (%3)")
+                                     .arg(letter, letter.toUpper(),
+                                          QString::fromUtf8(info.name.data(),
+                                                            qsizetype(info.name.size()))));
+        item->setText(Range, dofRangeText(i, order));
+        item->setTextAlignment(Value, Qt::AlignRight | Qt::AlignVCenter);
+        item->setFont(Key, QFontDatabase::systemFont(QFontDatabase::FixedFont));
+        item->setFlags(Qt::ItemIsEnabled);
+        m_items[std::size_t(i)] = item;
+    }
+    m_tree->expandAll();
+    setWidget(m_tree);
+    connect(session, &Session::anglesChanged, this, &DofPanel::showValues);
+    showValues();
+}
+
+void DofPanel::showValues() {
+    const PoseVector steps = m_session->shownPose();
+    const JointAngles& angles = m_session->angles();
+    for (int i = 0; i < kDofCount; ++i) {
+        QTreeWidgetItem* item = m_items[std::size_t(i)];
+        const int s = steps[std::size_t(i)];
+        item->setText(Value, s == 0 ? QStringLiteral("0")
+                                    : QStringLiteral("%1%2  (%3%4)")
+                                          .arg(s > 0 ? QStringLiteral("+") : QString())
+                                          .arg(s)
+                                          .arg(number(angles[std::size_t(i)]), unit(i)));
+        const DofRange r = dofRange(i, m_order);
+        const bool out = angles[std::size_t(i)] < r.min || angles[std::size_t(i)] > r.max;
+        const QBrush brush = out ? QBrush(QColor(0xc0, 0x39, 0x2b)) : QBrush();
+        for (int c = 0; c < ColumnCount; ++c)
+            item->setForeground(c, brush);
+        item->setData(Value, Qt::UserRole, out);
+    }
+}
+
+QString DofPanel::valueText(int dof) const {
+    return m_items[std::size_t(dof)]->text(Value);
+}
+
+bool DofPanel::isMarkedOutOfRange(int dof) const {
+    return m_items[std::size_t(dof)]->data(Value, Qt::UserRole).toBool();
+}
+
+} // namespace hc
