@@ -31,6 +31,13 @@ if(TARGET handcode_view)
   handcode_add_test_suite(app $<TARGET_NAME_IF_EXISTS:handcode_desktop> handcode_view handcode_core
     $<TARGET_NAME_IF_EXISTS:Qt6::Test>)
 endif()
+# A real X client types hotkeys into the app (xdotool); skipped without xdotool or a display.
+if(TARGET handcode)
+  add_test(NAME app.xdotool_hotkeys
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/xdotool_hotkeys.sh $<TARGET_FILE:handcode>)
+  set_tests_properties(app.xdotool_hotkeys PROPERTIES
+    LABELS app RESOURCE_LOCK display SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
 if(TARGET handcode-cli)
   handcode_add_test_suite(cli)
   if(TARGET cli_tests)

@@ -27,9 +27,11 @@ QString number(double v) {
 
 QString dofMotion(int dof, BendOrder order) {
     const DofInfo& info = dofInfo(dof);
-    if (info.kind == DofKind::Bend)
-        return QStringLiteral("%1 %2").arg(QString::fromUtf8(digitName(info.digit).data()),
-                                           QString::fromUtf8(dofRange(dof, order).joint.data()));
+    if (info.kind == DofKind::Bend) {
+        const QString digit = QString::fromUtf8(digitName(info.digit).data());
+        const QString joint = QString::fromUtf8(dofRange(dof, order).joint.data());
+        return joint.startsWith(digit) ? joint : digit + QLatin1Char(' ') + joint;
+    }
     return QString::fromUtf8(info.name.data(), qsizetype(info.name.size()));
 }
 

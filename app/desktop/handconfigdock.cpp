@@ -64,7 +64,7 @@ HandConfigDock::HandConfigDock(Authoring* authoring, QWidget* parent)
     m_message->setWordWrap(true);
     layout->addWidget(m_profile);
     layout->addWidget(m_message);
-    layout->addStretch(1);
+    box->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum); // the DOF panel grows
     setWidget(box);
 
     connect(m_raw, &QLineEdit::textChanged, authoring, &Authoring::setRawText);

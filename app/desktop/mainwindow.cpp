@@ -143,7 +143,7 @@ MainWindow::MainWindow(QWidget* parent)
     updateTransport();
     statusBar()->showMessage(
         tr("Left drag: orbit   Wheel: zoom   Right/middle drag: pan   Double-click: reset view"));
-    resize(1180, 860);
+    resize(1270, 940);
 }
 
 MainWindow::~MainWindow() {
