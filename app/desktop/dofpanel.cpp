@@ -74,10 +74,10 @@ DofPanel::DofPanel(Session* session, BendOrder order, QWidget* parent)
         auto* item = new QTreeWidgetItem(group);
         item->setText(Key, QStringLiteral("%1 / %2").arg(letter, letter.toUpper()));
         item->setText(Motion, dofMotion(i, order));
-        item->setToolTip(Motion, tr("'%1' moves it one step, '%2' one step back (%3)")
-                                     .arg(letter, letter.toUpper(),
-                                          QString::fromUtf8(info.name.data(),
-                                                            qsizetype(info.name.size()))));
+        item->setToolTip(
+            Motion, tr("'%1' moves it one step, '%2' one step back (%3)")
+                        .arg(letter, letter.toUpper(),
+                             QString::fromUtf8(info.name.data(), qsizetype(info.name.size()))));
         item->setText(Range, dofRangeText(i, order));
         item->setTextAlignment(Value, Qt::AlignRight | Qt::AlignVCenter);
         item->setFont(Key, QFontDatabase::systemFont(QFontDatabase::FixedFont));

@@ -105,8 +105,9 @@ void HandConfigDock::buildActions() {
         if (au->executeCode(m_compact->text()))
             au->clearRaw();
     });
-    m_executeAsl = makeAction(tr("Execute &ASL"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Return),
-                              tr("Pose the hand with the named ASL shape (0B0)"));
+    m_executeAsl =
+        makeAction(tr("Execute &ASL"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Return),
+                   tr("Pose the hand with the named ASL shape (0B0)"));
     connect(m_executeAsl, &QAction::triggered, this, [this, au] {
         const bool ok = m_asl->text().trimmed().isEmpty() ? au->executeCode(m_compact->text())
                                                           : au->executeAsl(m_asl->text());
@@ -135,8 +136,8 @@ void HandConfigDock::buildActions() {
 }
 
 QList<QAction*> HandConfigDock::poseActions() const {
-    return {m_compactAction, m_execute, m_executeAsl, m_add,          nullptr,
-            m_reset,         m_refine,  nullptr,      m_clearRaw,     m_clearCompact};
+    return {m_compactAction, m_execute, m_executeAsl, m_add,      nullptr,
+            m_reset,         m_refine,  nullptr,      m_clearRaw, m_clearCompact};
 }
 
 QString HandConfigDock::errorText() const {
@@ -153,8 +154,8 @@ void HandConfigDock::showPose() {
 
 void HandConfigDock::showMessage() {
     const QString error = m_authoring->error();
-    m_message->setStyleSheet(error.isEmpty() ? QString()
-                                             : QStringLiteral("color: #c0392b; font-weight: bold;"));
+    m_message->setStyleSheet(
+        error.isEmpty() ? QString() : QStringLiteral("color: #c0392b; font-weight: bold;"));
     m_message->setText(error.isEmpty() ? m_authoring->notice() : error);
 }
 

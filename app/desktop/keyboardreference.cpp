@@ -42,10 +42,10 @@ KeyboardReference::KeyboardReference(BendOrder order, QWidget* parent) : QDialog
             name[0] = name[0].toUpper();
             html += QStringLiteral("<tr><td colspan='3'><b>%1</b></td></tr>").arg(name);
         }
-        html += QStringLiteral("<tr><td><tt><b>%1</b>/%2</tt></td><td>%3</td><td>%4</td></tr>")
-                    .arg(QString(QLatin1Char(info.letter)), QString(QChar(info.letter).toUpper()),
-                         dofMotion(i, order).toHtmlEscaped(),
-                         dofRangeText(i, order).toHtmlEscaped());
+        html +=
+            QStringLiteral("<tr><td><tt><b>%1</b>/%2</tt></td><td>%3</td><td>%4</td></tr>")
+                .arg(QString(QLatin1Char(info.letter)), QString(QChar(info.letter).toUpper()),
+                     dofMotion(i, order).toHtmlEscaped(), dofRangeText(i, order).toHtmlEscaped());
     }
     html += tr("</table><p>Ctrl+Z undoes a step, Ctrl+C copies the code, Ctrl+V executes a "
                "pasted code, F6 switches to fine steps.</p>");

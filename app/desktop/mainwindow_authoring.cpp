@@ -37,8 +37,8 @@ void MainWindow::buildAuthoring() {
 
     // The letters pose the hand where no text is typed: the view and the authoring docks.
     m_hotkeys = new HotkeyFilter(m_authoring, this);
-    const QList<QObject*> targets = {m_viewContainer, m_view->window(), m_configDock,
-                                     m_configDock->widget(), m_dofPanel, m_dofPanel->tree()};
+    const QList<QObject*> targets = {m_viewContainer,        m_view->window(), m_configDock,
+                                     m_configDock->widget(), m_dofPanel,       m_dofPanel->tree()};
     for (QObject* target : targets)
         m_hotkeys->watch(target);
 
@@ -135,8 +135,8 @@ void MainWindow::showPoseStatus() {
     } else {
         QStringList parts;
         for (const LimitViolation& v : violations) {
-            const double excess = v.value > v.range.max ? v.value - v.range.max
-                                                        : v.value - v.range.min;
+            const double excess =
+                v.value > v.range.max ? v.value - v.range.max : v.value - v.range.min;
             parts << tr("%1 %2%3\u00b0 past %4")
                          .arg(QLatin1Char(dofInfo(v.dof).letter))
                          .arg(excess > 0 ? QStringLiteral("+") : QString())
@@ -147,8 +147,7 @@ void MainWindow::showPoseStatus() {
         text += tr("   Past range: %1").arg(parts.join(QStringLiteral(", ")));
     }
     m_poseStatus->setText(text);
-    m_poseStatus->setStyleSheet(violations.empty() ? QString()
-                                                   : QStringLiteral("color: #c0392b;"));
+    m_poseStatus->setStyleSheet(violations.empty() ? QString() : QStringLiteral("color: #c0392b;"));
 }
 
 void MainWindow::showAuthoringMessage() {

@@ -141,9 +141,10 @@ bool Authoring::toggleProfile() {
                           tr("%1 profile").arg(QString::fromStdString(to.name)));
     // The keystrokes counted steps of the old profile.
     clearRaw();
-    setMessage({}, converted->exact() ? QString()
-                                      : tr("rounded to the %1 profile: %2")
-                                            .arg(qstr(to.name), qstr(converted->report)));
+    setMessage(
+        {}, converted->exact()
+                ? QString()
+                : tr("rounded to the %1 profile: %2").arg(qstr(to.name), qstr(converted->report)));
     return true;
 }
 

@@ -34,7 +34,9 @@ struct Stats {
 
 Stats stats(std::vector<double> v) {
     std::sort(v.begin(), v.end());
-    auto at = [&v](double q) { return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))]; };
+    auto at = [&v](double q) {
+        return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
+    };
     return {at(0.5), at(0.95)};
 }
 
@@ -75,8 +77,9 @@ int main(int argc, char** argv) {
         return 1;
     }
     auto* window3d = qobject_cast<Qt3DExtras::Qt3DWindow*>(window.view()->window());
-    auto* capture =
-        window3d ? qobject_cast<Qt3DRender::QRenderCapture*>(window3d->activeFrameGraph()) : nullptr;
+    auto* capture = window3d
+                        ? qobject_cast<Qt3DRender::QRenderCapture*>(window3d->activeFrameGraph())
+                        : nullptr;
     if (!capture) {
         std::fputs("keystroke_bench: the view has no capture node\n", stderr);
         return 1;
