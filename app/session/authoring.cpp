@@ -22,7 +22,10 @@ bool Authoring::keystroke(char letter) {
         setMessage(tr("'%1' is not a hotkey: the letters a-z move the hand").arg(QChar(letter)));
         return false;
     }
-    PoseVector pose = m_session->pose();
+    // While an animation shows, the key continues from the frame on screen.
+    const bool animated = m_session->hasAnimation();
+    PoseVector pose = animated ? m_session->shownPose() : m_session->pose();
+    const Profile profile = animated ? m_session->shownProfile() : m_session->profile();
     const int delta = letter >= 'a' ? 1 : -1;
     if (std::abs(pose[std::size_t(dof)] + delta) > kMaxSteps) {
         setMessage(tr("'%1' is at its limit of %2 steps").arg(QChar(letter)).arg(kMaxSteps));
@@ -30,7 +33,7 @@ bool Authoring::keystroke(char letter) {
     }
     pose[std::size_t(dof)] += delta;
     m_history->setNextKey(letter);
-    m_session->changePose(pose, QStringLiteral("'%1'").arg(QChar(letter)));
+    m_session->changePose(pose, profile, QStringLiteral("'%1'").arg(QChar(letter)));
     m_raw += QChar(letter);
     emit rawTextChanged(m_raw);
     setMessage({});

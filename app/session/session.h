@@ -65,8 +65,10 @@ public:
     const Profile& profile() const { return m_profile; }
     /// The joint values shown: those of pose(), or an animation's, between its keys.
     const JointAngles& angles() const { return m_angles; }
-    /// The step vector nearest to angles() in profile(): what a still of the hand shows.
+    /// The step vector nearest to angles() in shownProfile(): what a still of the hand shows.
     PoseVector shownPose() const;
+    /// The profile of what angles() show: profile(), or the animation's.
+    const Profile& shownProfile() const { return m_shownProfile; }
 
     /// THE path of every pose change (the undo hook, see the top of this file): stops the
     /// animation and the spelling, sets the pose and its profile, shows it, and emits

@@ -68,6 +68,16 @@ TEST_F(AuthoringTest, KeystrokeAtTheStepLimitIsRefusedWithAMessage) {
     EXPECT_TRUE(m_authoring->error().isEmpty());
 }
 
+TEST_F(AuthoringTest, KeystrokeDuringAnAnimationContinuesFromTheFrameShown) {
+    ASSERT_TRUE(m_session->applyText(QStringLiteral("0:a2 1:a6")));
+    ASSERT_TRUE(m_session->hasAnimation());
+    m_session->pause();
+    m_session->seek(1.0);
+    ASSERT_TRUE(m_authoring->keystroke('b'));
+    EXPECT_FALSE(m_session->hasAnimation());
+    EXPECT_EQ(m_session->pose(), poseOf("a6b"));
+}
+
 TEST_F(AuthoringTest, RunOfOneLetterIsOneUndoStepNamedAfterIt) {
     type("eeee");
     EXPECT_EQ(stack()->count(), 1);
