@@ -70,17 +70,56 @@ Status migrateTo3(Connection& db) {
     )sql");
 }
 
-// Room for version 4 (lessons issue): progress(entry_id INTEGER REFERENCES entry(id)
-// ON DELETE CASCADE, lesson TEXT, score INTEGER, updated INTEGER) — that is why foreign keys
-// are switched on for every connection already.
+// Version 4: student progress and the review queue, per student profile so that several
+// students can share one machine (db/progress.h). Every answered question and every record()
+// of a lesson is an attempt; review holds each item's Leitner box and when it is due again
+// (db/review.h); lesson_run one row per finished lesson. Speeds are stored as thousandths of
+// a letter per second (0 = none) so that every column is an integer.
+Status migrateTo4(Connection& db) {
+    return db.exec(R"sql(
+        CREATE TABLE student(
+            id      INTEGER PRIMARY KEY,
+            name    TEXT NOT NULL UNIQUE COLLATE NOCASE,
+            created INTEGER NOT NULL              -- Unix seconds, UTC
+        );
+        CREATE TABLE attempt(
+            id         INTEGER PRIMARY KEY,
+            student_id INTEGER NOT NULL REFERENCES student(id) ON DELETE CASCADE,
+            at         INTEGER NOT NULL,          -- Unix seconds, UTC
+            lesson     TEXT NOT NULL,             -- title ("Review" for the review drill)
+            item       TEXT NOT NULL,             -- a letter, a word, an entry name
+            answer     TEXT NOT NULL DEFAULT '',
+            correct    INTEGER NOT NULL CHECK (correct IN (0, 1)),
+            lps_milli  INTEGER NOT NULL DEFAULT 0 -- letters per second x 1000, 0 = none
+        );
+        CREATE INDEX attempt_by_student ON attempt(student_id, at);
+        CREATE TABLE review(
+            student_id INTEGER NOT NULL REFERENCES student(id) ON DELETE CASCADE,
+            item       TEXT NOT NULL COLLATE NOCASE,
+            box        INTEGER NOT NULL CHECK (box BETWEEN 1 AND 5),
+            due        INTEGER NOT NULL,          -- Unix seconds, UTC
+            PRIMARY KEY (student_id, item)
+        ) WITHOUT ROWID;
+        CREATE TABLE lesson_run(
+            id         INTEGER PRIMARY KEY,
+            student_id INTEGER NOT NULL REFERENCES student(id) ON DELETE CASCADE,
+            lesson     TEXT NOT NULL,
+            correct    INTEGER NOT NULL,
+            asked      INTEGER NOT NULL,
+            finished   INTEGER NOT NULL           -- Unix seconds, UTC
+        );
+    )sql");
+}
+
 using Migration = Status (*)(Connection&);
-constexpr Migration kMigrations[kSchemaVersion] = {migrateTo1, migrateTo2, migrateTo3};
+constexpr Migration kMigrations[kSchemaVersion] = {migrateTo1, migrateTo2, migrateTo3, migrateTo4};
 
 // The tables and views a library of each version must contain (checked before any write).
 constexpr const char* kRequiredObjects[kSchemaVersion + 1] = {
     "", "'meta','entry'", "'meta','entry','entry_fts'",
-    "'meta','entry','entry_fts','removed_builtin'"};
-constexpr int kRequiredCount[kSchemaVersion + 1] = {0, 2, 3, 4};
+    "'meta','entry','entry_fts','removed_builtin'",
+    "'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run'"};
+constexpr int kRequiredCount[kSchemaVersion + 1] = {0, 2, 3, 4, 8};
 
 std::string hex(std::int64_t v) {
     char buf[24];
