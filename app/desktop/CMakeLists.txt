@@ -1,7 +1,8 @@
 # handcode: the desktop application (a thin Qt Widgets shell over handcode_session and
 # handcode_view: layout, and wiring of the widgets to the session).
 # The windows live in a small library so that tests/app can build and drive them.
-add_library(handcode_desktop STATIC librarypanel.cpp mainwindow.cpp)
+add_library(handcode_desktop STATIC librarypanel.cpp mainwindow.cpp lessonpicker.cpp lessonplayer.cpp
+                                    progressview.cpp studentmode.cpp)
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_desktop PUBLIC handcode_session handcode_view handcode_db handcode_core Qt6::Widgets)
 # Tells shared test code (tests/app/gui_fixture.h) that widgets need a QApplication.

@@ -1,11 +1,14 @@
 #include "mainwindow.h"
 
 #include "librarypanel.h"
+#include "lessonsession.h"
+#include "studentmode.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFontDatabase>
 #include <QFormLayout>
@@ -136,6 +139,7 @@ MainWindow::MainWindow(QWidget* parent)
             [this](const db::Entry& entry) { m_session->showEntry(entry); });
     connectSession();
     buildMenus();
+    buildStudentMode();
     showPose();
     updateTransport();
     statusBar()->showMessage(
@@ -151,6 +155,7 @@ MainWindow::~MainWindow() {
     disconnect(m_session, nullptr, m_view, nullptr);
     m_session->player()->clear();
     m_panel->setLibrary(nullptr);
+    delete m_student; // its lesson reads the library and drives the session
 }
 
 // The view and the widgets observe the session; nothing else sets what they show.
@@ -281,6 +286,43 @@ void MainWindow::buildMenus() {
         bar->addAction(a);
         connect(a, &QAction::triggered, this, [this, tone] { m_view->setSkinTone(tone); });
     }
+}
+
+// Student mode: a dock beside the hand (the lesson shows on it), a Student menu, and the
+// teacher's CSV export in the File menu.
+void MainWindow::buildStudentMode() {
+    m_student = new StudentMode(m_session, this);
+    auto* dock = new QDockWidget(tr("Student"), this);
+    dock->setObjectName(QStringLiteral("studentDock"));
+    dock->setWidget(m_student);
+    dock->setMinimumWidth(400);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    dock->hide();
+    QAction* show = dock->toggleViewAction();
+    show->setText(tr("&Student mode"));
+    show->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S")));
+    menuBar()->addMenu(tr("&Student"))->addAction(show);
+
+    QMenu* file = nullptr;
+    for (QAction* a : menuBar()->actions())
+        if (a->menu() && a->text() == tr("&File"))
+            file = a->menu();
+    if (!file) {
+        file = new QMenu(tr("&File"), this);
+        menuBar()->insertMenu(menuBar()->actions().value(0), file);
+    }
+    connect(file->addAction(tr("Export student results as &CSV\u2026")), &QAction::triggered,
+            m_student, &StudentMode::exportCsvInteractively);
+
+    LessonSession* lesson = m_student->lessonSession();
+    connect(lesson, &LessonSession::viewRequested, this, [this](const QString& name) {
+        if (auto v = viewPresetFromName(name.toStdString()))
+            m_view->setViewPreset(*v);
+    });
+    connect(lesson, &LessonSession::handRequested, this, [this](const QString& hand) {
+        m_view->setHandedness(hand == QLatin1String("left") ? Handedness::Left
+                                                             : Handedness::Right);
+    });
 }
 
 Status MainWindow::openLibrary(const std::optional<std::string>& path) {

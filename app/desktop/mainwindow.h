@@ -23,6 +23,7 @@ class QToolButton;
 namespace hc {
 
 class LibraryPanel;
+class StudentMode;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -34,6 +35,8 @@ public:
     Session* session() const { return m_session; }
     HandView* view() const { return m_view; }
     LibraryPanel* libraryPanel() const { return m_panel; }
+    /// Student mode (lessons, review, progress), in a dock shown by Student > Student mode.
+    StudentMode* studentMode() const { return m_student; }
     AnimationPlayer* player() const { return m_session->player(); }
 
     /// Opens the library at `path` (nullopt: the user's default library, created and seeded
@@ -57,6 +60,7 @@ public:
 
 private:
     void buildMenus();
+    void buildStudentMode();
     QWidget* buildTransport(QWidget* parent);
     void connectSession();
     void showPose();
@@ -83,6 +87,7 @@ private:
     QLabel* m_caption;
     QLabel* m_compactLabel;
     QLabel* m_vectorLabel;
+    StudentMode* m_student = nullptr;
 };
 
 } // namespace hc

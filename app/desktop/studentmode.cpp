@@ -1,0 +1,262 @@
+#include "studentmode.h"
+
+#include "lessonpicker.h"
+#include "lessonplayer.h"
+#include "lessonsession.h"
+#include "progressview.h"
+#include "session.h"
+
+#include "lesson_files.h"
+
+#include <QComboBox>
+#include <QDateTime>
+#include <QFile>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStackedWidget>
+#include <QVBoxLayout>
+
+namespace hc {
+namespace {
+
+QString qstr(const std::string& s) {
+    return QString::fromUtf8(s.data(), qsizetype(s.size()));
+}
+
+std::int64_t now() {
+    return QDateTime::currentSecsSinceEpoch();
+}
+
+} // namespace
+
+StudentMode::StudentMode(Session* session, QWidget* parent)
+    : QWidget(parent), m_session(session), m_lesson(new LessonSession(session, this)) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(8, 8, 8, 8);
+    layout->setSpacing(8);
+
+    auto* profile = new QHBoxLayout;
+    profile->addWidget(new QLabel(tr("Student:"), this));
+    m_students = new QComboBox(this);
+    m_students->setMinimumContentsLength(12);
+    profile->addWidget(m_students, 1);
+    m_newStudent = new QPushButton(tr("New student\u2026"), this);
+    profile->addWidget(m_newStudent);
+    layout->addLayout(profile);
+    m_notice = new QLabel(this);
+    m_notice->setWordWrap(true);
+    m_notice->setStyleSheet(QStringLiteral("color: #7d6608;"));
+    m_notice->hide();
+    layout->addWidget(m_notice);
+
+    m_pages = new QStackedWidget(this);
+    m_picker = new LessonPicker(m_pages);
+    m_player = new LessonPlayer(session, m_lesson, m_pages);
+    m_progressPage = new QWidget(m_pages);
+    auto* progressLayout = new QVBoxLayout(m_progressPage);
+    progressLayout->setContentsMargins(0, 0, 0, 0);
+    m_progress = new ProgressView(m_progressPage);
+    progressLayout->addWidget(m_progress, 1);
+    auto* back = new QPushButton(tr("Back to lessons"), m_progressPage);
+    progressLayout->addWidget(back, 0, Qt::AlignRight);
+    m_pages->addWidget(m_picker);
+    m_pages->addWidget(m_player);
+    m_pages->addWidget(m_progressPage);
+    layout->addWidget(m_pages, 1);
+
+    connect(m_newStudent, &QPushButton::clicked, this, &StudentMode::newStudentInteractively);
+    connect(m_students, &QComboBox::currentIndexChanged, this, &StudentMode::studentChanged);
+    connect(m_picker, &LessonPicker::startRequested, this, &StudentMode::startLesson);
+    connect(m_picker, &LessonPicker::reviewRequested, this, [this] {
+        if (Status s = startReview(); !s)
+            m_notice->setText(qstr(s.error().message)), m_notice->show();
+    });
+    connect(m_picker, &LessonPicker::progressRequested, this, &StudentMode::showProgress);
+    connect(m_player, &LessonPlayer::closeRequested, this, &StudentMode::showLessons);
+    connect(back, &QPushButton::clicked, this, &StudentMode::showLessons);
+    connect(m_lesson, &LessonSession::progressSaved, this, &StudentMode::refresh);
+    // Progress lives in the library file: follow the session to another library.
+    connect(m_session, &Session::libraryAboutToChange, this, [this] {
+        m_lesson->setProgress(nullptr, 0);
+        m_store.reset();
+    });
+    connect(m_session, &Session::libraryChanged, this, &StudentMode::openStore);
+
+    setLessonFolder(qstr(scripting::shippedLessonsDir()));
+    openStore();
+}
+
+StudentMode::~StudentMode() {
+    m_lesson->stop();
+    m_lesson->setProgress(nullptr, 0);
+}
+
+void StudentMode::setLessonFolder(const QString& dir) {
+    m_picker->setFolder(dir);
+    refresh();
+}
+
+void StudentMode::openStore() {
+    m_store.reset();
+    auto store = db::ProgressStore::open(m_session->libraryPath().toStdString());
+    if (!store) {
+        m_notice->setText(tr("Progress cannot be saved: %1").arg(qstr(store.error().describe())));
+        m_notice->show();
+        store = db::ProgressStore::open("");
+    } else if ((*store)->inMemory()) {
+        m_notice->setText(tr("The built-in shapes are shown: progress is kept until you quit."));
+        m_notice->show();
+    } else {
+        m_notice->hide();
+    }
+    if (store)
+        m_store = std::move(store).value();
+    reloadStudents();
+}
+
+void StudentMode::reloadStudents(std::optional<std::int64_t> select) {
+    const QSignalBlocker block(m_students);
+    m_students->clear();
+    if (m_store) {
+        auto students = m_store->students();
+        // A first start: one profile, so that a lesson can be taken at once.
+        if (students && students->empty() &&
+            m_store->addStudent(tr("Student").toStdString(), now()))
+            students = m_store->students();
+        if (students)
+            for (const db::Student& s : *students) {
+                m_students->addItem(qstr(s.name), qlonglong(s.id));
+                if (select && s.id == *select)
+                    m_students->setCurrentIndex(m_students->count() - 1);
+            }
+    }
+    studentChanged();
+}
+
+std::int64_t StudentMode::currentStudent() const {
+    return m_students->currentIndex() < 0 ? 0 : m_students->currentData().toLongLong();
+}
+
+bool StudentMode::selectStudent(const QString& name) {
+    const int i = m_students->findText(name, Qt::MatchFixedString);
+    if (i < 0)
+        return false;
+    m_students->setCurrentIndex(i);
+    return true;
+}
+
+void StudentMode::studentChanged() {
+    m_lesson->stop();
+    m_lesson->setProgress(m_store.get(), currentStudent());
+    if (m_pages->currentWidget() == m_player)
+        m_pages->setCurrentWidget(m_picker);
+    refresh();
+}
+
+Status StudentMode::addStudent(const QString& name) {
+    if (!m_store)
+        return Error{"no progress store is open"};
+    auto student = m_store->addStudent(name.toStdString(), now());
+    if (!student)
+        return student.error();
+    reloadStudents(student->id);
+    return Ok{};
+}
+
+void StudentMode::newStudentInteractively() {
+    bool ok = false;
+    const QString name =
+        QInputDialog::getText(this, tr("New student"), tr("Name:"), QLineEdit::Normal, {}, &ok);
+    if (!ok)
+        return;
+    if (Status s = addStudent(name); !s)
+        QMessageBox::warning(this, tr("New student"), qstr(s.error().message));
+}
+
+// The lesson list's completion marks, the Review button and the charts follow the db.
+void StudentMode::refresh() {
+    const std::int64_t student = currentStudent();
+    if (!m_store || !student) {
+        m_picker->setSummaries({});
+        m_picker->setDueCount(0);
+        return;
+    }
+    if (auto s = m_store->lessonSummaries(student))
+        m_picker->setSummaries(*s);
+    auto due = m_store->dueItems(student, now());
+    m_picker->setDueCount(due ? int(due->size()) : 0);
+    if (m_pages->currentWidget() == m_progressPage)
+        showProgress();
+}
+
+void StudentMode::startLesson(const QString& path) {
+    m_notice->hide();
+    m_player->begin({});
+    m_pages->setCurrentWidget(m_player);
+    (void)m_lesson->startFile(path); // an error is shown by the player (failed())
+}
+
+Status StudentMode::startReview() {
+    if (!m_store || !currentStudent())
+        return Error{"no student is selected"};
+    auto due = m_store->dueItems(currentStudent(), now());
+    if (!due)
+        return due.error();
+    std::vector<std::string> items;
+    for (const db::ReviewItem& r : *due)
+        items.push_back(r.item);
+    m_player->begin(tr("Review"));
+    m_pages->setCurrentWidget(m_player);
+    Status s = m_lesson->startReview(items);
+    if (!s)
+        m_pages->setCurrentWidget(m_picker);
+    return s;
+}
+
+void StudentMode::showProgress() {
+    m_pages->setCurrentWidget(m_progressPage);
+    const std::int64_t student = currentStudent();
+    if (!m_store || !student)
+        return;
+    auto attempts = m_store->attempts(student);
+    auto queue = m_store->reviewQueue(student);
+    if (!attempts || !queue)
+        return;
+    m_progress->setFigures(progressFigures(*attempts, *queue, now()), m_students->currentText());
+}
+
+void StudentMode::showLessons() {
+    m_lesson->stop();
+    m_pages->setCurrentWidget(m_picker);
+    refresh();
+}
+
+Status StudentMode::exportCsv(const QString& path) {
+    if (!m_store || !currentStudent())
+        return Error{"no student is selected"};
+    auto csv = m_store->exportCsv(currentStudent());
+    if (!csv)
+        return csv.error();
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        return Error{path.toStdString() + ": " + file.errorString().toStdString()};
+    if (file.write(csv->data(), qint64(csv->size())) != qint64(csv->size()) || !file.flush())
+        return Error{path.toStdString() + ": " + file.errorString().toStdString()};
+    return Ok{};
+}
+
+void StudentMode::exportCsvInteractively() {
+    const QString suggested = m_students->currentText() + QStringLiteral("-results.csv");
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export results as CSV"), suggested,
+                                                      tr("CSV files (*.csv)"));
+    if (path.isEmpty())
+        return;
+    if (Status s = exportCsv(path); !s)
+        QMessageBox::warning(this, tr("Export results"), qstr(s.error().message));
+}
+
+} // namespace hc

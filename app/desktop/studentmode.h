@@ -1,0 +1,79 @@
+#pragma once
+// Student mode: a student profile picker ("New student"), the lesson list, the lesson player,
+// the review drill and the progress charts, over the Session's open library. Progress lives
+// in the library file (db/progress.h); the lesson is driven by LessonSession.
+
+#include "progress.h"
+
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QStackedWidget;
+
+namespace hc {
+
+class LessonPicker;
+class LessonPlayer;
+class LessonSession;
+class ProgressView;
+class Session;
+
+class StudentMode : public QWidget {
+    Q_OBJECT
+public:
+    explicit StudentMode(Session* session, QWidget* parent = nullptr);
+    ~StudentMode() override;
+
+    /// Lists the lessons of `dir` (by default the shipped lessons folder).
+    void setLessonFolder(const QString& dir);
+    /// Adds a student profile and makes it the current one; errors are returned.
+    Status addStudent(const QString& name);
+    /// Makes the student of that name current (false when there is none).
+    bool selectStudent(const QString& name);
+    /// The current student's id (0 when none).
+    std::int64_t currentStudent() const;
+    /// Starts a lesson file in the player; a broken lesson shows its error there.
+    void startLesson(const QString& path);
+    /// Runs the due items of the review queue as a drill.
+    Status startReview();
+    /// Shows the progress charts of the current student.
+    void showProgress();
+    /// Back to the lesson list (the lesson, if any, is stopped).
+    void showLessons();
+    /// Writes the current student's answers as CSV to `path`.
+    Status exportCsv(const QString& path);
+    /// Asks for a file and exports (the File menu entry).
+    void exportCsvInteractively();
+
+    db::ProgressStore* store() const { return m_store.get(); }
+    LessonSession* lessonSession() const { return m_lesson; }
+    LessonPicker* picker() const { return m_picker; }
+    LessonPlayer* player() const { return m_player; }
+    ProgressView* progressView() const { return m_progress; }
+
+private:
+    void openStore();
+    void reloadStudents(std::optional<std::int64_t> select = {});
+    void studentChanged();
+    void refresh();
+    void newStudentInteractively();
+
+    Session* m_session;
+    std::unique_ptr<db::ProgressStore> m_store;
+    LessonSession* m_lesson;
+    QComboBox* m_students;
+    QPushButton* m_newStudent;
+    QLabel* m_notice;
+    QStackedWidget* m_pages;
+    LessonPicker* m_picker;
+    LessonPlayer* m_player;
+    QWidget* m_progressPage;
+    ProgressView* m_progress;
+};
+
+} // namespace hc

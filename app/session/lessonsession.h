@@ -1,0 +1,123 @@
+#pragma once
+// A lesson driven from the Qt event loop (what app/cli/cli_lesson.cpp does headless): the
+// script's steps are shown through the Session (the hand shows what the session says), the
+// lesson resumes when an animation has finished or a wait is over, and questions wait for
+// answer() or checkPose(). Nothing blocks: every step is taken from a queued call.
+//
+// Every answer and every record() of the lesson goes to the student's progress
+// (db/progress.h): a record() of the item just asked completes that answer (its verdict and
+// speed) instead of counting twice in the review queue. A lesson that fails stops with
+// "FILE:LINE: message"; what was answered before is saved.
+
+#include "lesson_run.h"
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hc {
+
+namespace db {
+class ProgressStore;
+struct Attempt;
+} // namespace db
+class Session;
+
+class LessonSession : public QObject {
+    Q_OBJECT
+public:
+    /// Title of the review drill's lesson (also its name in the progress tables).
+    static const char* const kReviewTitle;
+
+    explicit LessonSession(Session* session, QObject* parent = nullptr);
+    ~LessonSession() override;
+
+    /// Where answers are saved: `store` (not owned, may be null) for `student`.
+    void setProgress(db::ProgressStore* store, std::int64_t student);
+    std::int64_t student() const { return m_student; }
+
+    /// Reads and starts a lesson file; a file that cannot be read or loaded is an error
+    /// "FILE:LINE: message" (also emitted as failed()).
+    Status startFile(const QString& path);
+    /// Starts a lesson from its text; `fileName` names it in errors.
+    Status startSource(const std::string& source, const std::string& fileName);
+    /// Starts a quick drill over review items: each is shown (an entry) or spelled (a word),
+    /// then asked. An error when there is nothing to review.
+    Status startReview(const std::vector<std::string>& items);
+    /// Abandons the lesson (answers given so far are kept).
+    void stop();
+
+    bool isRunning() const { return m_run != nullptr; }
+    /// The lesson's title ("" before its header ran).
+    QString title() const;
+    /// The step shown or asked last.
+    const scripting::Step& step() const { return m_step; }
+    /// True while a question waits for the student.
+    bool awaitingAnswer() const;
+    int right() const { return m_right; }
+    int asked() const { return m_asked; }
+
+    /// Answers the current question with typed text (a code for a reproduce step).
+    std::optional<scripting::Grade> answer(const QString& text);
+    /// Answers a reproduce step with the session's current pose.
+    std::optional<scripting::Grade> checkPose();
+    /// Ends the current wait or animation at once and goes on.
+    void skipPresentation();
+    /// Shows the last spelled word, animation or shape again: a word at `lettersPerSecond`,
+    /// an animation at `speed` times its rate.
+    void replay(double lettersPerSecond, double speed = 1);
+    /// The speed of the last word spelled (0 when none was).
+    double lettersPerSecond() const { return m_lastLps; }
+
+signals:
+    /// A step is shown or asked (Say, Show, Spell, Play, Wait, Ask, Choose, Reproduce).
+    void stepShown(const scripting::Step& step);
+    void answered(const scripting::Grade& grade);
+    void scoreChanged(int right, int asked);
+    /// The camera or the hand the lesson asks for ("front"...; "right"/"left").
+    void viewRequested(const QString& view);
+    void handRequested(const QString& hand);
+    /// An answer or a finished lesson was saved.
+    void progressSaved();
+    void finished(int right, int asked);
+    /// The lesson failed: "FILE:LINE: message" and a traceback.
+    void failed(const QString& message);
+
+private:
+    enum class Waiting { Nothing, Presentation, Answer };
+    class Host;
+
+    Status begin(std::unique_ptr<scripting::LessonRun> run, std::unique_ptr<Host> host);
+    void schedule();
+    void pump();
+    bool present(const scripting::Step& s); ///< false: the step is done at once
+    void onAnswered(const scripting::Grade& g);
+    void record(const scripting::Step& s);
+    void flushPending();
+    void save(const db::Attempt& a);
+    void end();
+
+    Session* m_session;
+    db::ProgressStore* m_store = nullptr;
+    std::int64_t m_student = 0;
+    std::unique_ptr<Host> m_host;
+    std::unique_ptr<scripting::LessonRun> m_run;
+    scripting::Step m_step;
+    scripting::Step m_lastShown; ///< the last Show, Spell or Play (for replay)
+    Waiting m_waiting = Waiting::Nothing;
+    QTimer m_timer; ///< a wait, or the latest end of an animation
+    bool m_scheduled = false;
+    bool m_wasLooping = true;
+    double m_lastLps = 0;
+    int m_right = 0;
+    int m_asked = 0;
+    std::unique_ptr<db::Attempt> m_pending; ///< the last answer, until a record() may amend it
+};
+
+} // namespace hc
