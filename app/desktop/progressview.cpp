@@ -39,7 +39,7 @@ QRectF drawFrame(QPainter& p, const QRectF& r, const QString& title, const QStri
     p.setFont(f);
     p.setPen(kMuted);
     p.drawText(r.adjusted(10, 6, -10, 0), Qt::AlignRight | Qt::AlignTop, note);
-    return r.adjusted(34, 28, -10, -22);
+    return r.adjusted(44, 28, -12, -22);
 }
 
 void drawGrid(QPainter& p, const QRectF& plot, double max, int lines, const QString& unit) {
@@ -48,7 +48,7 @@ void drawGrid(QPainter& p, const QRectF& plot, double max, int lines, const QStr
         p.setPen(kGrid);
         p.drawLine(QPointF(plot.left(), y), QPointF(plot.right(), y));
         p.setPen(kMuted);
-        p.drawText(QRectF(plot.left() - 34, y - 8, 30, 16), Qt::AlignRight | Qt::AlignVCenter,
+        p.drawText(QRectF(plot.left() - 44, y - 8, 38, 16), Qt::AlignRight | Qt::AlignVCenter,
                    QString::number(max * i / lines, 'g', 3) + unit);
     }
 }
@@ -176,17 +176,21 @@ void ProgressView::paintEvent(QPaintEvent*) {
     // 3. the review queue
     r.translate(0, h + gap);
     plot = drawFrame(p, r, tr("Review queue by Leitner box"), tr("%n item(s) due now", "", f.due));
+    plot.setBottom(plot.bottom() - 16); // room for the intervals under the box numbers
     double maxBox = 1;
     for (const auto& b : f.boxes)
         maxBox = std::max(maxBox, b.value);
+    // Whole-number grid lines: at most four, the top one at or above the tallest bar.
     const int lines = int(std::min(4.0, maxBox));
-    drawGrid(p, plot, maxBox, lines, "");
-    drawBars(p, plot, f.boxes, maxBox * 1.15, false);
-    {
-        p.setPen(kMuted);
-        p.drawText(r.adjusted(10, 0, -10, -4), Qt::AlignRight | Qt::AlignBottom,
-                   tr("box 1: now, 2: 1 day, 3: 3 days, 4: 7 days, 5: 21 days"));
-    }
+    const double top = std::ceil(maxBox * 1.1 / lines) * lines;
+    drawGrid(p, plot, top, lines, "");
+    drawBars(p, plot, f.boxes, top, false);
+    const char* intervals[db::kLeitnerBoxes] = {"now", "1 day", "3 days", "7 days", "21 days"};
+    const double slot = plot.width() / db::kLeitnerBoxes;
+    p.setPen(kMuted);
+    for (int b = 0; b < db::kLeitnerBoxes; ++b)
+        p.drawText(QRectF(plot.left() + slot * b, plot.bottom() + 18, slot, 16), Qt::AlignCenter,
+                   tr(intervals[b]));
 }
 
 } // namespace hc
