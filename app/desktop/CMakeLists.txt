@@ -3,8 +3,9 @@
 # The windows live in a small library so that tests/app can build and drive them.
 add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.cpp
             duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
-            keyboardreference.cpp libraryactions.cpp librarypanel.cpp mainwindow.cpp
-            mainwindow_authoring.cpp proportionsdialog.cpp timelinedock.cpp timelinewidget.cpp)
+            keyboardreference.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
+            librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp progressview.cpp
+            proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_desktop PUBLIC handcode_session handcode_view handcode_db handcode_core Qt6::Widgets)
 # Tells shared test code (tests/app/gui_fixture.h) that widgets need a QApplication.

@@ -29,6 +29,7 @@ class DofPanel;
 class HandConfigDock;
 class HotkeyFilter;
 class LibraryPanel;
+class StudentMode;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -40,6 +41,8 @@ public:
     Session* session() const { return m_session; }
     HandView* view() const { return m_view; }
     LibraryPanel* libraryPanel() const { return m_panel; }
+    /// Student mode (lessons, review, progress), in a dock shown by Student > Student mode.
+    StudentMode* studentMode() const { return m_student; }
     AnimationPlayer* player() const { return m_session->player(); }
     /// The bookmarks and timeline docks, the File menu, settings and autosave.
     AuthoringUi* authoringUi() const { return m_authoringUi; }
@@ -88,6 +91,7 @@ private:
     void showAuthoringMessage();
     void writePoseFile();
     void buildMenus();
+    void buildStudentMode();
     QWidget* buildTransport(QWidget* parent);
     void connectSession();
     void showPose();
@@ -123,6 +127,7 @@ private:
     QLabel* m_poseStatus = nullptr;
     HandProportions m_proportions;
     QString m_poseFile; ///< HANDCODE_POSE_FILE: the compact code is written there (tests)
+    StudentMode* m_student = nullptr;
 };
 
 } // namespace hc
