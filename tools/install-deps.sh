@@ -8,7 +8,7 @@ PACKAGES=(
   qt6-3d-defaultgeometryloader-plugin qt6-3d-gltfsceneio-plugin
   libglm-dev libsqlite3-dev sqlite3 liblua5.4-dev
   libgtest-dev libbenchmark-dev
-  xvfb xauth libgl1-mesa-dri fonts-dejavu-core
+  xvfb xauth libgl1-mesa-dri fonts-dejavu-core xdotool
   clang libclang-rt-14-dev
 )
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite:
-#  1. the full build (app, CLI, libraries) and every ctest suite, under Xvfb for the renders;
-#  2. the core and db tests again with AddressSanitizer + UndefinedBehaviorSanitizer (clang),
+#  1. the full build (app, CLI, libraries) and every ctest suite (the Qt 3D ones under Xvfb);
+#  2. the core, db and scripting tests again with AddressSanitizer + UndefinedBehaviorSanitizer (clang),
 #     with every libFuzzer target (tests/fuzz/) replaying its corpus and fuzzing for
 #     HANDCODE_FUZZ_SECONDS (15 s) each.
 set -euo pipefail
@@ -10,14 +10,18 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 
 build=${HANDCODE_BUILD_DIR:-$root/build}
 HANDCODE_BUILD_DIR=$build "$root/tools/build.sh"
-# A failing test is run once more before it counts: Qt 3D on Mesa's software rasteriser has
-# crashed once in a render test (not reproduced in 260 runs since); a real failure fails twice.
+# Suites without a display first: core, db, scripting (the Lua sandbox), the fuzz replays.
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -LE "app|cli"
+# Then the suites that drive Qt 3D on the one Xvfb display. Only these are run once more on a
+# failure: Qt 3D on Mesa's software rasteriser crashed once in a render test in ~8 full runs
+# and in none of ~390 runs since (docs/rendering.md, "Teardown"); a real failure fails twice.
 xvfb-run -a -s "-screen 0 1280x1024x24" \
-  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 --repeat until-pass:2
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -L "app|cli" \
+  --repeat until-pass:2
 
 asan=${HANDCODE_ASAN_DIR:-$root/build-asan}
 CC=clang CXX=clang++ cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DHANDCODE_APP=OFF -DHANDCODE_BENCH=OFF -DHANDCODE_SANITIZE=ON -DHANDCODE_FUZZ=ON >/dev/null
 cmake --build "$asan" -j "$(nproc)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 300 -L "core|db|fuzz"
+  ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 300 -L "core|db|scripting|fuzz"

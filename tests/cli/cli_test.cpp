@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
@@ -16,6 +18,16 @@ struct CliRun {
     int status = -1; ///< exit status, or 128 + signal
     std::string out;
 };
+
+// A library file in a folder of its own, made new for this run: a file left by an earlier run
+// (or by another checkout, with another schema) must not change what a test sees.
+std::string freshLibrary(const std::string& folder) {
+    const std::filesystem::path dir =
+        std::filesystem::path(testing::TempDir()) / (folder + "_" + std::to_string(getpid()));
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+    return (dir / "library.sqlite").string();
+}
 
 std::string quote(const std::string& s) {
     std::string q = "'";
@@ -123,7 +135,7 @@ TEST(Cli, VersionPrintsTheProjectVersion) {
 }
 
 TEST(Cli, LibraryActionsTakeOptionsBeforeTheActionAndCheckTheirOperands) {
-    const std::string db = testing::TempDir() + "cli_actions/library.sqlite";
+    const std::string db = freshLibrary("cli_actions");
     CliRun r = cli({"library", "--db", db, "list", "--category", "number"});
     EXPECT_EQ(r.status, 0);
     EXPECT_EQ(r.out.rfind("Zero\tnumber\t", 0), 0u) << r.out;
@@ -133,7 +145,7 @@ TEST(Cli, LibraryActionsTakeOptionsBeforeTheActionAndCheckTheirOperands) {
 }
 
 TEST(Cli, LibraryDeleteAndRenameChangeWhatListShows) {
-    const std::string db = testing::TempDir() + "cli_edit/library.sqlite";
+    const std::string db = freshLibrary("cli_edit");
     std::remove(db.c_str());
     // given a fresh library; when Zero is renamed and One deleted
     EXPECT_EQ(cli({"library", "rename", "Zero", "Nought", "--db", db}).status, 0);
@@ -183,7 +195,7 @@ TEST(Cli, SpellPrintsAnAnimationAndRejectsWhatCannotBeSpelled) {
 TEST(Cli, SheetRendersALibraryCategoryToAPng) {
     if (!std::getenv("DISPLAY"))
         GTEST_SKIP() << "sheet needs an OpenGL display (run under xvfb-run)";
-    const std::string db = testing::TempDir() + "cli_sheet/library.sqlite";
+    const std::string db = freshLibrary("cli_sheet");
     const std::string png = testing::TempDir() + "cli_sheet_numbers.png";
     std::remove(png.c_str());
     std::string err;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -34,9 +35,11 @@ std::string testName() {
     return ::testing::UnitTest::GetInstance()->current_test_info()->name();
 }
 
-// A file in the temporary folder that belongs to this test alone (tests run in parallel).
+// A file in the temporary folder that belongs to this test process alone (tests run in
+// parallel, and a file left by an earlier run must not change what this one sees).
 std::string tempFile(const std::string& what) {
-    return ::testing::TempDir() + "lesson_" + testName() + "_" + what;
+    return ::testing::TempDir() + "lesson_" + std::to_string(getpid()) + "_" + testName() + "_" +
+           what;
 }
 
 CliRun cli(const std::vector<std::string>& args) {
