@@ -143,8 +143,8 @@ MainWindow::MainWindow(QWidget* parent)
     setupAuthoringUi(); // before the View menu: File comes first, and settings set the view
     buildEditMenu();
     buildMenus();
-    buildAuthoringMenus();
     buildStudentMode();
+    buildAuthoringMenus(); // Pose, then Help last
     showPose();
     updateTransport();
     statusBar()->showMessage(
