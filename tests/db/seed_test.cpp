@@ -65,31 +65,33 @@ TEST(Seeds, NamesAreUniqueAcrossFiles) {
 
 TEST(Seeds, HoldThePaperCodesExactly) {
     const std::map<std::string, std::string> paper = {
-        {"Bent", "a2bcD4g5Hk5o5ps5TU2"},
-        {"Bent L", "ABe5f3i4j9k5m6n8o6pq7r8s6T2U2"},
-        {"Bent 5", "ad2e6f2g3hi5j3k2lm4n3o3pq2r5s4u"},
-        {"Bent V", "a4b4c3de4f4gi4j5km4n9o6q4r9s6T2u2"},
-        {"Curved", "b2cD3g4Hk4o4ps4u2"},
-        {"Curved 3", "a4de5f3gi5j4km5n9o5q5r9s5Tu2vw"},
-        {"Flattened O", "a4bc2d2e4f5g3Hi2j6k3m2n4o4pqr4s4u2"},
-        {"Open", "abcD4Hpt2"},
-        {"Zero", "ac2e2f4g3i4j5k2lm3n4o2p2q2r2s2t2U4"},
-        {"One", "a3b2c2D2i4j10k5m6n9o6pq6r8s6"},
-        {"Two", "a3b3c3DhLm6n9o6pq6r8s6T"},
-        {"Three", "hLm6n9o6pq6r8s6T"},
-        {"Four", "a3b4c2D2eT"},
-        {"Five", "Ah2PT3"},
-        {"Six", "a3b5c3hq4r9s4t3"},
-        {"Seven", "a3b5c3h2m3n11o3p"},
-        {"Eight", "a5b4c2dh2i4j10k4T2"},
-        {"Nine", "a5b2ce7f8g2PT3"},
+        {"Bent (paper)", "a2bcD4g5Hk5o5ps5TU2"},
+        {"Bent L (paper)", "ABe5f3i4j9k5m6n8o6pq7r8s6T2U2"},
+        {"Bent 5 (paper)", "ad2e6f2g3hi5j3k2lm4n3o3pq2r5s4u"},
+        {"Bent V (paper)", "a4b4c3de4f4gi4j5km4n9o6q4r9s6T2u2"},
+        {"Curved (paper)", "b2cD3g4Hk4o4ps4u2"},
+        {"Curved 3 (paper)", "a4de5f3gi5j4km5n9o5q5r9s5Tu2vw"},
+        {"Flattened O (paper)", "a4bc2d2e4f5g3Hi2j6k3m2n4o4pqr4s4u2"},
+        {"Open (paper)", "abcD4Hpt2"},
+        {"Zero (paper)", "ac2e2f4g3i4j5k2lm3n4o2p2q2r2s2t2U4"},
+        {"One (paper)", "a3b2c2D2i4j10k5m6n9o6pq6r8s6"},
+        {"Two (paper)", "a3b3c3DhLm6n9o6pq6r8s6T"},
+        {"Three (paper)", "hLm6n9o6pq6r8s6T"},
+        {"Four (paper)", "a3b4c2D2eT"},
+        {"Five (paper)", "Ah2PT3"},
+        {"Six (paper)", "a3b5c3hq4r9s4t3"},
+        {"Seven (paper)", "a3b5c3h2m3n11o3p"},
+        {"Eight (paper)", "a5b4c2dh2i4j10k4T2"},
+        {"Nine (paper)", "a5b2ce7f8g2PT3"},
         {"Victory", "a4b3c3DhLm4n9o6pq5r9s6T"}};
     auto seeds = allSeedEntries();
     for (const auto& [name, code] : paper) {
         ASSERT_TRUE(seeds.count(name)) << name;
         EXPECT_EQ(seeds[name].code, code) << name;
     }
-    EXPECT_EQ(seeds["Bent"].category, Category::Handshape);
+    EXPECT_EQ(seeds["Bent (paper)"].category, Category::Handshape);
+    EXPECT_EQ(seeds["Nine (paper)"].category, Category::Handshape);
+    EXPECT_EQ(seeds["Bent"].category, Category::Handshape); // the taught shapes
     EXPECT_EQ(seeds["Nine"].category, Category::Number);
     EXPECT_EQ(seeds["Victory"].category, Category::Gesture);
 }
@@ -97,7 +99,7 @@ TEST(Seeds, HoldThePaperCodesExactly) {
 TEST(Seeds, TenIsThreeKeysRollingTheWrist) {
     auto seeds = allSeedEntries();
     const std::string base = "A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6T";
-    EXPECT_EQ(seeds["Ten"].code, "0:" + base + "u4w3 10:" + base + "u6w3 20:" + base + "u2w3");
+    EXPECT_EQ(seeds["Ten (paper)"].code, "0:" + base + "u4w3 10:" + base + "u6w3 20:" + base + "u2w3");
 }
 
 TEST(Seeds, InfantCprIsFiveKeysTranslatingThenPitching) {
@@ -161,7 +163,7 @@ TEST(Seeds, NewLibraryHoldsEverySeedEntryAsBuiltin) {
     auto bent = library->find("bent v");
     ASSERT_TRUE(bent.ok() && bent->has_value());
     EXPECT_TRUE((*bent)->builtin);
-    EXPECT_EQ((*bent)->contentVersion, 1);
+    EXPECT_EQ((*bent)->contentVersion, 2); // handshapes.tsv content=2
     EXPECT_EQ((*bent)->author, "handcode");
 }
 
@@ -183,7 +185,7 @@ TEST(Seeds, NewerShippedContentUpdatesUneditedBuiltinEntries) {
     auto open = library->find("Open");
     ASSERT_TRUE(open.ok() && open->has_value());
     EXPECT_EQ((*open)->code, "abcD4Hpt2");
-    EXPECT_EQ((*open)->contentVersion, 1);
+    EXPECT_EQ((*open)->contentVersion, 2);
 }
 
 TEST(Seeds, EntriesTheUserEditedAreNeverOverwritten) {
