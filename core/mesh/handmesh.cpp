@@ -16,10 +16,11 @@ constexpr float kCell = 1.6f;      // polygonisation grid (mm)
 constexpr float kEdge = 2.0f;      // target edge length after remeshing (mm)
 constexpr float kClearance = 3.0f; // gap kept between neighbouring digits while meshing (mm)
 constexpr int kRemeshRounds = 4;
-// The thumb's base transition spread over 8 more rings of the web, 200 averaging rounds: the
-// worst web edge of S stretches 3.5x instead of 7.9x (docs/rendering.md).
-constexpr int kWebRings = 8;
-constexpr int kWebIterations = 200;
+// The thumb's base transition spread over 10 more rings of the web, 400 averaging rounds, its
+// CMC and MCP weights smoothed each on its own: the worst web edge over the shipped poses
+// stretches 3.1x instead of 5.5x (docs/rendering.md).
+constexpr int kWebRings = 10;
+constexpr int kWebIterations = 400;
 
 float pointSegment(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
     const glm::vec3 e = b - a;

@@ -84,6 +84,7 @@ SkinMeasure::SkinMeasure(const HandModel& model, const HandMesh& mesh) : m_mesh(
         return t >= 0 && web[mesh.indices[3 * t]] && web[mesh.indices[3 * t + 1]] &&
                web[mesh.indices[3 * t + 2]];
     };
+    m_webVertex = web;
     for (std::size_t e = 0; e < m_edges.size(); ++e)
         if (webTriangle(m_edges[e].left) && webTriangle(m_edges[e].right)) {
             m_webEdges.push_back(e);
@@ -137,7 +138,10 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
     }
     for (const Edge& e : m_edges) {
         const float bind = std::max(1.0f, glm::length(mesh.positions[e.a] - mesh.positions[e.b]));
-        q.edgeStretch = std::max(q.edgeStretch, glm::length(p[e.a] - p[e.b]) / bind);
+        const float stretch = glm::length(p[e.a] - p[e.b]) / bind;
+        q.edgeStretch = std::max(q.edgeStretch, stretch);
+        if (m_webVertex[e.a] || m_webVertex[e.b])
+            q.webEdgeStretch = std::max(q.webEdgeStretch, stretch);
     }
     for (std::size_t k = 0; k < m_webEdges.size(); ++k) {
         const Edge& e = m_edges[m_webEdges[k]];

@@ -21,6 +21,8 @@ struct SkinQuality {
     /// the edges whose both triangles have every corner weighted partly to the thumb (CMC or
     /// MCP) and partly to the palm or index (wrist, index CMC/MCP), each share in 0.1..0.9.
     float webDihedralChange = 0;
+    /// Largest edge stretch (as edgeStretch) over the edges with a corner in that web.
+    float webEdgeStretch = 0;
     /// Largest relative change of a segment's mean radius: the mean distance of the vertices
     /// dominated by a phalanx (or a finger's palm segment) from the bone's axis segment, posed
     /// vs bind, as a fraction (0.1 = 10 %).
@@ -46,6 +48,7 @@ private:
     std::vector<int> m_triangleBone;
     std::vector<std::size_t> m_webEdges;
     std::vector<float> m_webRestAngle;
+    std::vector<char> m_webVertex;
     // Per vertex: the segment it belongs to (index into m_segments) or -1.
     std::vector<int> m_vertexSegment;
     struct Segment {

@@ -72,7 +72,7 @@ std::vector<Shape> shippedShapes() {
 
 struct Worst {
     SkinQuality q;
-    std::string flipped, stretch, web, radius; // the entries that give each worst figure
+    std::string flipped, stretch, web, webStretch, radius; // the entries that give each worst figure
 };
 
 Worst measureAll(SkinningMethod method) {
@@ -93,6 +93,8 @@ Worst measureAll(SkinningMethod method) {
             w.q.edgeStretch = q.edgeStretch, w.stretch = s.name;
         if (q.webDihedralChange > w.q.webDihedralChange)
             w.q.webDihedralChange = q.webDihedralChange, w.web = s.name;
+        if (q.webEdgeStretch > w.q.webEdgeStretch)
+            w.q.webEdgeStretch = q.webEdgeStretch, w.webStretch = s.name;
         if (q.segmentRadiusChange > w.q.segmentRadiusChange)
             w.q.segmentRadiusChange = q.segmentRadiusChange, w.radius = s.name;
     }
@@ -120,6 +122,7 @@ TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
                   << ":\n  flipped triangles   " << w.q.flippedTriangles << "  (" << w.flipped
                   << ")\n  edge stretch        " << w.q.edgeStretch << "  (" << w.stretch
                   << ")\n  web dihedral change " << w.q.webDihedralChange << " deg  (" << w.web
+                  << ")\n  web edge stretch    " << w.q.webEdgeStretch << "  (" << w.webStretch
                   << ")\n  segment radius      " << 100 * w.q.segmentRadiusChange << " %  ("
                   << w.radius << ")\n";
     }

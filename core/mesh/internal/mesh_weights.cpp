@@ -237,8 +237,9 @@ void smoothThumbWeb(const std::vector<glm::uvec3>& triangles, int rings, int ite
                     next[u] |= palm[u];
         free.swap(next);
     }
-    // Only the thumb's share is smoothed (its base and middle joints together); what is left
-    // of each vertex keeps its own mix of the other joints.
+    // Only the thumb's share is smoothed, its base (CMC) and middle (MCP) weights each on its
+    // own so that neither jumps between neighbours; what is left of each vertex keeps its own
+    // mix of the other joints.
     const std::size_t base = static_cast<std::size_t>(idx(thumb.base)),
                       mid = static_cast<std::size_t>(idx(thumb.mid));
     std::vector<glm::vec2> share(n), next(n);
@@ -264,14 +265,12 @@ void smoothThumbWeb(const std::vector<glm::uvec3>& triangles, int rings, int ite
         const float rest = 1 - before;
         for (int j = 0; j < kJointCount; ++j)
             w[v][static_cast<std::size_t>(j)] *= rest > 1e-6f ? (1 - after) / rest : 0.0f;
-        // The thumb keeps its own split; the palm gains the base joint only, so that a vertex
-        // the thumb's middle joint moves stays on the thumb alone.
-        if (before > 1e-6f) {
-            w[v][base] = w[v][base] / before * after;
-            w[v][mid] = w[v][mid] / before * after;
-        } else {
-            w[v][base] = after;
-        }
+        // The smoothed split between the thumb's two joints: keeping each vertex's own split
+        // (the palm gaining the CMC alone) left MCP shares 0.18 and 0 on neighbours 1.5 mm
+        // apart, and the edge between them stretched 5.5 times when the thumb's MCP bent (S).
+        const float total = share[v].x + share[v].y;
+        w[v][base] = total > 1e-6f ? share[v].x / total * after : 0.0f;
+        w[v][mid] = total > 1e-6f ? share[v].y / total * after : 0.0f;
         if (rest <= 1e-6f && after < 1)
             w[v][static_cast<std::size_t>(idx(JointId::Wrist))] += 1 - after;
     }
