@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <numbers>
 #include <set>
@@ -188,6 +190,46 @@ TEST(HandMesh, FingerVerticesAreWeightedToTheirOwnDigitOnly) {
             }
     }
     EXPECT_GT(fingerVertices, m.positions.size() / 5);
+}
+
+float weightTo(const HandMesh& m, std::size_t v, JointId j) {
+    float w = 0;
+    for (int k = 0; k < kMaxInfluences; ++k)
+        if (m.joints[v][k] == idx(j))
+            w += m.weights[v][k];
+    return w;
+}
+
+// The thumb-index web: a step in the thumb's CMC or MCP share between neighbouring vertices
+// becomes a stretched edge (and a fin) when the thumb crosses the palm.
+TEST(HandMesh, ThumbWebWeightsChangeGraduallyBetweenNeighbours) {
+    const HandMesh& m = rightMesh();
+    auto inWeb = [&](std::size_t v) {
+        const float thumb = weightTo(m, v, JointId::ThumbCmc) + weightTo(m, v, JointId::ThumbMcp);
+        bool moved = weightTo(m, v, JointId::ThumbIp) > 0;
+        for (Digit d : kDigits)
+            if (d != Digit::Thumb)
+                moved |= weightTo(m, v, digitJoints(d).base) > 0;
+        return !moved && thumb > 0.01f && thumb < 0.99f;
+    };
+    float cmcStep = 0, mcpStep = 0;
+    std::size_t webEdges = 0;
+    for (std::size_t t = 0; t < triangleCount(m); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = m.indices[3 * t + k], b = m.indices[3 * t + (k + 1) % 3];
+            if (!inWeb(a) || !inWeb(b))
+                continue;
+            ++webEdges;
+            cmcStep = std::max(cmcStep, std::abs(weightTo(m, a, JointId::ThumbCmc) -
+                                                 weightTo(m, b, JointId::ThumbCmc)));
+            mcpStep = std::max(mcpStep, std::abs(weightTo(m, a, JointId::ThumbMcp) -
+                                                 weightTo(m, b, JointId::ThumbMcp)));
+        }
+    std::cout << webEdges << " web edges, largest step: CMC " << cmcStep << ", MCP " << mcpStep
+              << "\n";
+    EXPECT_GT(webEdges, 1000u);
+    EXPECT_LT(cmcStep, 0.15f);
+    EXPECT_LT(mcpStep, 0.15f);
 }
 
 TEST(HandMesh, EveryJointThatMovesTheSkinHasVertices) {

@@ -273,6 +273,17 @@ void smoothThumbWeb(const std::vector<glm::uvec3>& triangles, int rings, int ite
         w[v][mid] = total > 1e-6f ? share[v].y / total * after : 0.0f;
         if (rest <= 1e-6f && after < 1)
             w[v][static_cast<std::size_t>(idx(JointId::Wrist))] += 1 - after;
+        // A vertex the thumb's MCP moves belongs to the thumb and the palm alone: a finger's
+        // fixed CMC moves exactly as its parent (the wrist), so its share goes there.
+        if (w[v][mid] > 1e-3f)
+            for (Digit d : kDigits) {
+                const int cmc = jointDef(idx(digitJoints(d).base)).parent;
+                if (d == Digit::Thumb || jointDef(cmc).movable)
+                    continue;
+                const std::size_t c = static_cast<std::size_t>(cmc);
+                w[v][static_cast<std::size_t>(jointDef(cmc).parent)] += w[v][c];
+                w[v][c] = 0;
+            }
     }
     for (std::size_t v = 0; v < n; ++v) {
         if (!free[v])
