@@ -4,6 +4,7 @@
 // +z out of the palm), never on the code text; orientations are checked in the world frame.
 
 #include "hand_metrics.h"
+#include "seed_codes.h"
 #include "motion.h"
 
 #include <gtest/gtest.h>
@@ -22,28 +23,9 @@ namespace {
 
 using namespace test;
 
-// The code field (field 3) of every entry of db/seed/numbers.tsv, by name.
-std::map<std::string, std::string> readNumberCodes() {
-    std::map<std::string, std::string> out;
-    std::ifstream in(HANDCODE_SOURCE_DIR "/db/seed/numbers.tsv");
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#')
-            continue;
-        std::vector<std::string> fields;
-        std::stringstream s(line);
-        std::string field;
-        while (std::getline(s, field, '\t'))
-            fields.push_back(field);
-        if (fields.size() >= 3)
-            out[fields[0]] = fields[2];
-    }
-    return out;
-}
-
 // Every key of a number: one for a static code, each keyframe for an animation.
 std::vector<PoseVector> numberKeys(const std::string& name) {
-    static const std::map<std::string, std::string> codes = readNumberCodes();
+    static const std::map<std::string, std::string> codes = readSeedCodes("numbers.tsv");
     const auto it = codes.find(name);
     if (it == codes.end()) {
         ADD_FAILURE() << "no entry " << name << " in numbers.tsv";

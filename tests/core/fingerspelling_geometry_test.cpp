@@ -7,6 +7,7 @@
 #include "animation_text.h"
 #include "code.h"
 #include "hand_metrics.h"
+#include "seed_codes.h"
 #include "kinematics.h"
 
 #include <gtest/gtest.h>
@@ -26,27 +27,8 @@ namespace {
 
 using namespace test;
 
-// The code field (field 3) of every entry of the seed file, by name.
-std::map<std::string, std::string> readSeedCodes() {
-    std::map<std::string, std::string> out;
-    std::ifstream in(HANDCODE_SOURCE_DIR "/db/seed/fingerspelling.tsv");
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#')
-            continue;
-        std::vector<std::string> fields;
-        std::stringstream s(line);
-        std::string field;
-        while (std::getline(s, field, '\t'))
-            fields.push_back(field);
-        if (fields.size() >= 3)
-            out[fields[0]] = fields[2];
-    }
-    return out;
-}
-
 const std::map<std::string, std::string>& seedCodes() {
-    static const std::map<std::string, std::string> codes = readSeedCodes();
+    static const std::map<std::string, std::string> codes = readSeedCodes("fingerspelling.tsv");
     return codes;
 }
 
