@@ -1,18 +1,32 @@
 #include "text.h"
 
+#include <algorithm>
+#include <bit>
 #include <charconv>
+#include <cstdint>
+#include <cstring>
 #include <cstdio>
 #include <limits>
 
 namespace hc::text {
 
 int columnOf(std::string_view line, std::size_t offset) {
-    int column = 1;
-    for (std::size_t i = 0; i < offset && i < line.size(); ++i)
-        if (!isContinuationByte(static_cast<unsigned char>(line[i])) &&
-            column < std::numeric_limits<int>::max())
-            ++column;
-    return column;
+    // A character starts at every byte that is not a continuation byte (10xxxxxx). The readers
+    // ask this for every word they report, so count eight bytes at a time: a byte is a
+    // continuation byte when its top bit is set and the bit below it is clear.
+    const std::size_t end = std::min(offset, line.size());
+    std::size_t starts = 0;
+    std::size_t i = 0;
+    for (; i + 8 <= end; i += 8) {
+        std::uint64_t w;
+        std::memcpy(&w, line.data() + i, 8);
+        const std::uint64_t continuation = w & ~(w << 1) & 0x8080808080808080ull;
+        starts += 8 - static_cast<std::size_t>(std::popcount(continuation));
+    }
+    for (; i < end; ++i)
+        starts += isContinuationByte(static_cast<unsigned char>(line[i])) ? 0 : 1;
+    constexpr auto kMax = static_cast<std::size_t>(std::numeric_limits<int>::max());
+    return static_cast<int>(std::min(starts + 1, kMax));
 }
 
 std::size_t utf8SequenceLength(std::string_view text, std::size_t offset) {

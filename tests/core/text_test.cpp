@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 
 namespace hc {
@@ -16,6 +17,24 @@ TEST(TextColumns, CountUtf8CharactersNotBytes) {
     EXPECT_EQ(text::columnOf("\xC3\xA9x", 2), 2);                 // é is one column
     EXPECT_EQ(text::columnOf("\xE2\x82\xAC\xE2\x82\xAC!", 6), 3); // two euro signs
     EXPECT_EQ(text::columnOf("ab", 99), 3); // past the end: the column after the last character
+}
+
+TEST(TextColumns, CountsLongLinesOfAnyBytesAsOneCharacterPerNonContinuationByte) {
+    // given seeded random lines of every length up to 70 bytes (so the eight-byte steps and
+    // the byte tail both run), mixing ASCII, lead, continuation and invalid bytes
+    std::mt19937 rng(7);
+    const unsigned char bytes[] = {'a', ' ', '\t', 0x7F, 0x80, 0xBF, 0xC3, 0xE2, 0xF0, 0xFF};
+    for (int round = 0; round < 2000; ++round) {
+        std::string line(rng() % 71, '\0');
+        for (char& c : line)
+            c = static_cast<char>(bytes[rng() % std::size(bytes)]);
+        const std::size_t offset = rng() % (line.size() + 3);
+        // then the column is one plus the bytes before the offset that start a character
+        int expected = 1;
+        for (std::size_t i = 0; i < offset && i < line.size(); ++i)
+            expected += (static_cast<unsigned char>(line[i]) & 0xC0) == 0x80 ? 0 : 1;
+        ASSERT_EQ(text::columnOf(line, offset), expected) << "round " << round;
+    }
 }
 
 TEST(TextUtf8, AcceptsWellFormedSequencesAndFindsTheFirstBadByte) {
