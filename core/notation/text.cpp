@@ -4,8 +4,8 @@
 #include <bit>
 #include <charconv>
 #include <cstdint>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 namespace hc::text {
