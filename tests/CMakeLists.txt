@@ -14,9 +14,12 @@ function(handcode_add_test_suite module)
     HANDCODE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   # Suites that open windows on the one Xvfb display take turns: two renderers whose
   # windows overlap at the same place can starve each other of frames.
+  # They also run with glibc filling freed memory (MALLOC_PERTURB_), so that a use of freed
+  # memory in a Qt 3D teardown crashes every time instead of once in many runs
+  # (docs/rendering.md, "Teardown").
   set(lock "")
   if(module STREQUAL "app" OR module STREQUAL "cli")
-    set(lock RESOURCE_LOCK display)
+    set(lock RESOURCE_LOCK display ENVIRONMENT MALLOC_PERTURB_=165)
   endif()
   gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${module} ${lock})
@@ -37,7 +40,8 @@ if(TARGET handcode)
   add_test(NAME app.xdotool_hotkeys
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/xdotool_hotkeys.sh $<TARGET_FILE:handcode>)
   set_tests_properties(app.xdotool_hotkeys PROPERTIES
-    LABELS app RESOURCE_LOCK display SKIP_RETURN_CODE 77 TIMEOUT 120)
+    LABELS app RESOURCE_LOCK display ENVIRONMENT MALLOC_PERTURB_=165 SKIP_RETURN_CODE 77
+    TIMEOUT 120)
 endif()
 if(TARGET handcode-cli)
   handcode_add_test_suite(cli)

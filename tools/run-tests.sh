@@ -12,12 +12,10 @@ build=${HANDCODE_BUILD_DIR:-$root/build}
 HANDCODE_BUILD_DIR=$build "$root/tools/build.sh"
 # Suites without a display first: core, db, scripting (the Lua sandbox), the fuzz replays.
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -LE "app|cli"
-# Then the suites that drive Qt 3D on the one Xvfb display. Only these are run once more on a
-# failure: Qt 3D on Mesa's software rasteriser crashed once in a render test in ~8 full runs
-# and in none of ~390 runs since (docs/rendering.md, "Teardown"); a real failure fails twice.
+# Then the suites that drive Qt 3D on the one Xvfb display, with glibc filling freed memory
+# (tests/CMakeLists.txt), so a teardown that touches freed memory fails at once.
 xvfb-run -a -s "-screen 0 1280x1024x24" \
-  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -L "app|cli" \
-  --repeat until-pass:2
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -L "app|cli"
 
 asan=${HANDCODE_ASAN_DIR:-$root/build-asan}
 CC=clang CXX=clang++ cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

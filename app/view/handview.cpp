@@ -20,6 +20,7 @@
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QShaderProgram>
 #include <Qt3DRender/QTexture>
 #include <Qt3DRender/QViewport>
 
@@ -144,6 +145,7 @@ struct HandView::Scene {
     Qt3DRender::QMaterial* labelMaterial = nullptr;
     scene::LabelAtlas* atlas = nullptr;
     bool ghostAttached = false;
+    bool released = false; ///< releaseRhiResources() ran: nothing is drawn any more
     bool bottomUp = false;
     bool cameraMoved = false; ///< by the user: keep their view when the mesh arrives
 
@@ -257,9 +259,36 @@ HandView::~HandView() {
     s.window->removeEventFilter(this);
     for (auto* reply : s.capture->findChildren<Qt3DRender::QRenderCaptureReply*>())
         disconnect(reply, nullptr, this, nullptr);
-    if (s.window->isExposed())
+    if (s.window->isExposed()) {
         waitForIdle(5000);
+        releaseRhiResources();
+    }
     delete s.window.data();
+}
+
+void HandView::releaseRhiResources() {
+    // Qt 3D 6.4's RHI renderer, shutting down, destroys its QRhi first and its resource
+    // managers after; their destructors then call QRhiResource::deleteLater() on the freed
+    // QRhi, reading and writing freed memory (valgrind shows it on every teardown). That only
+    // crashes when the freed block has been handed out again meanwhile: the rare crash of the
+    // render tests. So let Qt 3D release every RHI resource while its QRhi is alive: drop what
+    // is drawn (its buffers and the label texture go after the next frame), touch each shader
+    // program so that the pipelines built from it are released when it reloads, and let two
+    // frames run. The managers are then empty when Qt 3D deletes them (docs/rendering.md).
+    Scene& s = *m_scene;
+    s.released = true;
+    const auto programs = s.root->findChildren<Qt3DRender::QShaderProgram*>();
+    for (Qt3DCore::QEntity* drawn :
+         {static_cast<Qt3DCore::QEntity*>(s.background), static_cast<Qt3DCore::QEntity*>(s.hand),
+          static_cast<Qt3DCore::QEntity*>(s.skeleton), static_cast<Qt3DCore::QEntity*>(s.labels)})
+        delete drawn;
+    s.background = s.hand = s.skeleton = s.labels = nullptr;
+    delete s.atlas->parent(); // the label texture, with its image
+    s.atlas = nullptr;
+    for (Qt3DRender::QShaderProgram* program : programs)
+        program->setVertexShaderCode(program->vertexShaderCode() + "\n");
+    waitForIdle(5000);
+    waitForIdle(5000);
 }
 
 void HandView::waitForIdle(int timeoutMs) {
@@ -281,6 +310,8 @@ QWindow* HandView::window() const {
 }
 
 void HandView::ensureModel() {
+    if (m_scene->released)
+        return; // the view is being torn down (a timer fired while it waits for Qt 3D)
     if (m_scene->skinner)
         return;
     rebuildModel();
@@ -289,6 +320,8 @@ void HandView::ensureModel() {
 }
 
 void HandView::rebuildModel() {
+    if (m_scene->released)
+        return; // the view is being torn down (a timer fired while it waits for Qt 3D)
     Scene& s = *m_scene;
     s.model.setHandedness(m_appearance.handedness);
     s.skinner.reset();
@@ -363,6 +396,8 @@ void HandView::setJointAngles(const JointAngles& angles) {
 }
 
 void HandView::applyPose() {
+    if (m_scene->released)
+        return; // the view is being torn down (a timer fired while it waits for Qt 3D)
     Scene& s = *m_scene;
     if (!s.skinner)
         return; // applied by ensureModel() once the mesh is ready
@@ -466,6 +501,8 @@ void HandView::setJointsOverlay(bool on) {
 }
 
 void HandView::applyOverlay() {
+    if (m_scene->released)
+        return; // the view is being torn down (a timer fired while it waits for Qt 3D)
     Scene& s = *m_scene;
     const bool ghost = m_appearance.joints;
     if (ghost != s.ghostAttached) {
@@ -486,6 +523,8 @@ void HandView::setBackground(const Background& background) {
 }
 
 void HandView::applyBackground() {
+    if (m_scene->released)
+        return; // the view is being torn down (a timer fired while it waits for Qt 3D)
     Scene& s = *m_scene;
     const Background& b = m_appearance.background;
     s.background->setEnabled(b.kind != Background::Kind::Transparent);

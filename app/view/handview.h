@@ -86,6 +86,8 @@ private:
     void probeFrame(std::shared_ptr<std::function<void()>> done, int attempt);
     /// Blocks until Qt 3D has drawn and synced everything asked of it (or `timeoutMs`).
     void waitForIdle(int timeoutMs);
+    /// Before teardown: has Qt 3D release its RHI buffers, textures and pipelines.
+    void releaseRhiResources();
 
     std::unique_ptr<Scene> m_scene;
     PoseVector m_pose{};
