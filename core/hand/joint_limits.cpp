@@ -1,6 +1,7 @@
 #include "joint_limits.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -14,40 +15,77 @@ namespace {
 // arc and ~45 abduction, thumb MCP ~60, IP ~80 (hyperextension ~10-20); forearm pronation and
 // supination ~90 each; wrist flexion ~80, extension ~70, radial deviation ~20, ulnar ~30.
 // Sideways ranges are relative to the neutral pose's slight fan.
-constexpr DofRange kMcp{-30, 90, "MCP flexion"};
-constexpr DofRange kPip{0, 110, "PIP flexion"};
-constexpr DofRange kDip{-10, 90, "DIP flexion"};
-constexpr DofRange kSpread{-25, 25, "MCP abduction"};
+struct Bounds {
+    double min, max;
+};
+constexpr Bounds kMcp{-30, 90};
+constexpr Bounds kPip{0, 110};
+constexpr Bounds kDip{-10, 90};
+constexpr Bounds kSpread{-25, 25};
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Which joint a bend letter drives depends on the order; the range belongs to the joint.
+Bounds boundsOf(const DofInfo& info, BendOrder order) {
+    switch (info.kind) {
+    case DofKind::WristRoll:
+        return {-90, 90};
+    case DofKind::WristPitch:
+        return {-70, 80};
+    case DofKind::WristYaw:
+        return {-30, 20};
+    case DofKind::Translation:
+        return {-kInf, kInf};
+    case DofKind::Spread:
+        return info.digit == Digit::Thumb ? Bounds{-30, 45} : kSpread;
+    case DofKind::Bend:
+        break;
+    }
+    static constexpr Bounds kThumb[kBendLevels] = {{-30, 60}, {-10, 60}, {-20, 80}};
+    static constexpr Bounds kFinger[kBendLevels] = {kMcp, kPip, kDip};
+    const int joint = bentJointLevel(info.digit, info.level, order);
+    return info.digit == Digit::Thumb ? kThumb[joint] : kFinger[joint];
+}
+
+std::string makeMotionName(const DofInfo& info, int dof, BendOrder order) {
+    switch (info.kind) {
+    case DofKind::WristRoll:
+        return "forearm supination/pronation";
+    case DofKind::WristPitch:
+        return "wrist flexion/extension";
+    case DofKind::WristYaw:
+        return "wrist radial/ulnar deviation";
+    case DofKind::Translation:
+        return "wrist translation";
+    case DofKind::Spread:
+        return jointNameOfDof(dof, order) + " abduction";
+    case DofKind::Bend:
+        break;
+    }
+    return jointNameOfDof(dof, order) + " flexion";
+}
+
+// The names of every DOF's motion under both orders, made once from the joint names so that
+// the name always says the joint whose range it is.
+std::string_view motionName(int dof, BendOrder order) {
+    static const auto names = [] {
+        std::array<std::array<std::string, kDofCount>, 2> n;
+        for (BendOrder o : {BendOrder::BaseToTip, BendOrder::TipToBase})
+            for (int d = 0; d < kDofCount; ++d)
+                n[static_cast<std::size_t>(o)][static_cast<std::size_t>(d)] =
+                    makeMotionName(dofInfo(d), d, o);
+        return n;
+    }();
+    return names[static_cast<std::size_t>(order)][static_cast<std::size_t>(dof)];
+}
 
 } // namespace
 
 DofRange dofRange(int dof, BendOrder order) {
     if (dof < 0 || dof >= kDofCount)
         return {-kInf, kInf, "unknown"};
-    const DofInfo& info = dofInfo(dof);
-    switch (info.kind) {
-    case DofKind::WristRoll:
-        return {-90, 90, "forearm supination/pronation"};
-    case DofKind::WristPitch:
-        return {-70, 80, "wrist flexion/extension"};
-    case DofKind::WristYaw:
-        return {-30, 20, "wrist radial/ulnar deviation"};
-    case DofKind::Translation:
-        return {-kInf, kInf, "wrist translation"};
-    case DofKind::Spread:
-        return info.digit == Digit::Thumb ? DofRange{-30, 45, "thumb CMC abduction"} : kSpread;
-    case DofKind::Bend:
-        break;
-    }
-    // Which joint a bend letter drives depends on the order; the range belongs to the joint.
-    static constexpr DofRange kThumb[kBendLevels] = {{-30, 60, "thumb CMC flexion"},
-                                                     {-10, 60, "thumb MCP flexion"},
-                                                     {-20, 80, "thumb IP flexion"}};
-    static constexpr DofRange kFinger[kBendLevels] = {kMcp, kPip, kDip};
-    const int joint = bentJointLevel(info.digit, info.level, order);
-    return info.digit == Digit::Thumb ? kThumb[joint] : kFinger[joint];
+    const Bounds b = boundsOf(dofInfo(dof), order);
+    return {b.min, b.max, motionName(dof, order)};
 }
 
 std::vector<LimitViolation> checkLimits(const JointAngles& angles, BendOrder order) {

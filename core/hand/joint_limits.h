@@ -14,7 +14,9 @@ namespace hc {
 struct DofRange {
     double min;
     double max;
-    std::string_view joint; ///< anatomical name of the motion, e.g. "index PIP flexion"
+    /// The motion of the joint the DOF moves under the bend order ("index DIP flexion" for 'e'
+    /// under TipToBase, "index MCP flexion" under BaseToTip); static storage.
+    std::string_view joint;
 };
 
 /// The range of DOF `dof` under a bend order (the order decides which joint a letter bends).
@@ -32,7 +34,7 @@ std::vector<LimitViolation> checkLimits(const JointAngles& angles, BendOrder ord
 JointAngles clampToLimits(const JointAngles& angles, BendOrder order);
 /// A step vector clamped into the ranges (to whole steps inside the range).
 PoseVector clampToLimits(const PoseVector& pose, const Profile& profile, BendOrder order);
-/// "v: 120° exceeds wrist roll range -90..90" lines, one per violation.
+/// "f: 150° is outside index PIP flexion range 0..110" lines, one per violation.
 std::string describe(const std::vector<LimitViolation>& violations);
 
 } // namespace hc

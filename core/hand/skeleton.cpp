@@ -1,8 +1,11 @@
 #include "skeleton.h"
 
+#include "kinematics.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace hc {
@@ -166,6 +169,27 @@ void HandModel::scale(float factor) {
     for (float& l : m_length)
         l *= factor;
     m_scale *= factor;
+}
+
+std::string jointName(JointId joint) {
+    // "index_dip" -> "index DIP": the anatomical abbreviations in capitals, "tip" as a word.
+    std::string name(jointDef(idx(joint)).name);
+    const std::size_t sep = name.find('_');
+    if (sep == std::string::npos)
+        return name;
+    name[sep] = ' ';
+    if (name.compare(sep + 1, std::string::npos, "tip") != 0)
+        for (std::size_t i = sep + 1; i < name.size(); ++i)
+            name[i] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[i])));
+    return name;
+}
+
+std::string jointNameOfDof(int dof, BendOrder order) {
+    return jointName(dofJoint(dof, order));
+}
+
+std::string jointNameOfDof(const HandModel& model, int dof) {
+    return jointNameOfDof(dof, model.bendOrder());
 }
 
 } // namespace hc

@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <array>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -75,6 +76,11 @@ constexpr int bentJointLevel(Digit d, int level, BendOrder order) {
 constexpr int bendDofAtJoint(Digit d, int jointLevel, BendOrder order) {
     return bendDof(d, bentJointLevel(d, jointLevel, order));
 }
+/// Display name of a joint: "index DIP", "thumb CMC", "wrist".
+std::string jointName(JointId joint);
+/// The joint DOF `dof` moves under `order`: 'e' is the "index DIP" under TipToBase and the
+/// "index MCP" under BaseToTip; a sideways turn names its digit's base joint; u..z "wrist".
+std::string jointNameOfDof(int dof, BendOrder order);
 
 
 /// The tunable neutral geometry of the default hand (docs/handmodel.md, tools/tune/): the
@@ -151,5 +157,8 @@ private:
     glm::vec3 m_thumbSpreadAxis{0, 0, 1};
     std::array<glm::vec3, kJointCount> m_flexAxis{};
 };
+
+/// The joint DOF `dof` moves in `model` (its bend order decides, see jointNameOfDof above).
+std::string jointNameOfDof(const HandModel& model, int dof);
 
 } // namespace hc

@@ -31,8 +31,10 @@ struct DofInfo {
     char letter;        ///< lower-case binding letter
     Digit digit;        ///< which digit (or the wrist) it moves
     DofKind kind;       ///< what kind of motion
-    int level;          ///< bends: 0 base, 1 middle, 2 end joint; translations: axis 0..2
+    int level;          ///< bends: 0..2, the digit's first..third bend letter; translations: axis
     double defaultStep; ///< paper profile step, degrees or millimetres
+    /// Order-free name: "index bend 1" (the digit's first bend letter, 'e'), "index MCP
+    /// sideways", "wrist roll". The joint a bend drives: jointNameOfDof (core/hand/skeleton.h).
     std::string_view name;
 };
 

@@ -27,7 +27,10 @@ TEST(DofLayout, EachDigitTakesThreeBendsThenItsSidewaysTurn) {
 }
 
 TEST(DofLayout, TheTableNamesEveryDigitOneWay) {
-    EXPECT_EQ(dofInfo(dofIndex('q')).name, "pinky MCP bend");
+    // Bends by their place among the digit's letters (the joint depends on the bend order).
+    EXPECT_EQ(dofInfo(dofIndex('e')).name, "index bend 1");
+    EXPECT_EQ(dofInfo(dofIndex('q')).name, "pinky bend 1");
+    EXPECT_EQ(dofInfo(dofIndex('c')).name, "thumb bend 3");
     EXPECT_EQ(dofInfo(dofIndex('t')).name, "pinky MCP sideways");
     for (int d = 0; d < kDofCount; ++d) {
         const DofInfo& info = dofInfo(d);
@@ -66,6 +69,25 @@ TEST(SkeletonLayout, BendOrderReversesTheFingerLettersButNeverTheThumbs) {
     EXPECT_EQ(bendDofAtJoint(Digit::Thumb, 2, BendOrder::TipToBase), dofIndex('c'));
 }
 
+TEST(SkeletonLayout, JointNamesFollowTheBendOrder) {
+    EXPECT_EQ(jointNameOfDof(dofIndex('e'), BendOrder::TipToBase), "index DIP");
+    EXPECT_EQ(jointNameOfDof(dofIndex('e'), BendOrder::BaseToTip), "index MCP");
+    EXPECT_EQ(jointNameOfDof(dofIndex('g'), BendOrder::TipToBase), "index MCP");
+    EXPECT_EQ(jointNameOfDof(dofIndex('r'), BendOrder::TipToBase), "pinky PIP");
+    // The thumb's letters never reverse; a sideways turn is its base joint's; wrist letters.
+    EXPECT_EQ(jointNameOfDof(dofIndex('a'), BendOrder::TipToBase), "thumb CMC");
+    EXPECT_EQ(jointNameOfDof(dofIndex('c'), BendOrder::TipToBase), "thumb IP");
+    EXPECT_EQ(jointNameOfDof(dofIndex('h'), BendOrder::TipToBase), "index MCP");
+    EXPECT_EQ(jointNameOfDof(kWristRollDof, BendOrder::TipToBase), "wrist");
+    EXPECT_EQ(jointName(JointId::RingTip), "ring tip");
+    // The shipped hand's order decides.
+    HandModel model = HandModel::standard();
+    ASSERT_EQ(model.bendOrder(), BendOrder::TipToBase);
+    EXPECT_EQ(jointNameOfDof(model, dofIndex('e')), "index DIP");
+    model.setBendOrder(BendOrder::BaseToTip);
+    EXPECT_EQ(jointNameOfDof(model, dofIndex('e')), "index MCP");
+}
+
 TEST(SkeletonLayout, EveryMovableDigitJointIsBentByExactlyOneLetter) {
     for (BendOrder order : {BendOrder::BaseToTip, BendOrder::TipToBase}) {
         std::set<JointId> bent;
@@ -88,14 +110,25 @@ TEST(SkeletonLayout, OutOfRangeDofsAreAnsweredSafely) {
 }
 
 TEST(JointLimitsLayout, RangesFollowTheJointALetterBends) {
-    EXPECT_EQ(dofRange(dofIndex('e'), BendOrder::BaseToTip).joint, "MCP flexion");
-    EXPECT_EQ(dofRange(dofIndex('e'), BendOrder::TipToBase).joint, "DIP flexion");
-    EXPECT_EQ(dofRange(dofIndex('r'), BendOrder::TipToBase).joint, "PIP flexion");
+    EXPECT_EQ(dofRange(dofIndex('e'), BendOrder::BaseToTip).joint, "index MCP flexion");
+    EXPECT_EQ(dofRange(dofIndex('e'), BendOrder::TipToBase).joint, "index DIP flexion");
+    EXPECT_EQ(dofRange(dofIndex('r'), BendOrder::TipToBase).joint, "pinky PIP flexion");
     EXPECT_EQ(dofRange(dofIndex('a'), BendOrder::TipToBase).joint, "thumb CMC flexion");
     EXPECT_EQ(dofRange(dofIndex('d'), BendOrder::TipToBase).joint, "thumb CMC abduction");
-    EXPECT_EQ(dofRange(dofIndex('p'), BendOrder::TipToBase).joint, "MCP abduction");
+    EXPECT_EQ(dofRange(dofIndex('p'), BendOrder::TipToBase).joint, "ring MCP abduction");
     EXPECT_EQ(dofRange(kWristRollDof, BendOrder::TipToBase).joint, "forearm supination/pronation");
     EXPECT_EQ(dofRange(translationDof(0), BendOrder::TipToBase).joint, "wrist translation");
+}
+
+TEST(JointLimitsLayout, ViolationMessagesNameTheJointTheLetterBends) {
+    // given: 'e' at 120 degrees, past both the MCP's 90 and the DIP's 90
+    JointAngles angles{};
+    angles[dofIndex('e')] = 120;
+    // then: the message names the joint of the order
+    EXPECT_NE(describe(checkLimits(angles, BendOrder::TipToBase)).find("index DIP flexion"),
+              std::string::npos);
+    EXPECT_NE(describe(checkLimits(angles, BendOrder::BaseToTip)).find("index MCP flexion"),
+              std::string::npos);
 }
 
 } // namespace
