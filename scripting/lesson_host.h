@@ -1,6 +1,6 @@
 #pragma once
-// What a lesson needs from the front end: the library. The CLI implements it over db::Library,
-// the desktop app will too; the runtime itself never sees the database.
+// What a lesson needs from the front end: the library. app/session/libraryhost.h implements
+// it over db::Library for the desktop and the CLI; the runtime itself never sees the database.
 
 #include "code.h"
 #include "fingerspelling.h"

@@ -4,11 +4,10 @@
 #include "commands.h"
 #include "dispatch.h"
 
-#include "entry.h"
-#include "library.h"
-
 #include "lesson_files.h"
 #include "lesson_run.h"
+
+#include "libraryhost.h"
 
 #include "text.h"
 
@@ -20,9 +19,6 @@
 #include <vector>
 
 namespace hc::cli {
-namespace {
-
-} // namespace
 
 const char kLessonUsage[] =
     "Exit status: 0 when the script finishes; 2 when it fails to load or run or breaks a\n"
@@ -58,66 +54,6 @@ int fail(const std::string& message) {
     std::fprintf(stderr, "%s\n", message.c_str());
     return kExitBadInput;
 }
-
-// The lesson host over the user's library, opened on first use (or at once for --db).
-class LibraryHost : public scripting::LessonHost {
-public:
-    explicit LibraryHost(std::optional<std::string> path) : m_path(std::move(path)) {}
-
-    Status open() {
-        if (m_tried)
-            return m_library ? Status(Ok{}) : Status(m_error);
-        m_tried = true;
-        auto opened = db::openLibrary(m_path);
-        if (!opened) {
-            m_error = opened.error();
-            return m_error;
-        }
-        m_library = std::move(opened).value();
-        m_resolver = m_library->resolver();
-        m_letters = letterProviderFrom(m_resolver);
-        return Ok{};
-    }
-
-    std::optional<std::string> codeOf(std::string_view name) override {
-        if (!ready())
-            return std::nullopt;
-        return m_library->codeOf(name);
-    }
-
-    std::optional<std::vector<std::string>> namesIn(std::string_view category) override {
-        const std::optional<db::Category> c = db::categoryFromName(category);
-        if (!c || !ready())
-            return std::nullopt;
-        auto entries = m_library->list(*c);
-        if (!entries)
-            return std::nullopt;
-        std::vector<std::string> names;
-        for (const db::Entry& e : *entries)
-            names.push_back(e.name);
-        return names;
-    }
-
-    const AslResolver* resolver() override { return ready() ? &m_resolver : nullptr; }
-    const LetterProvider& letters() override {
-        return ready() ? m_letters : builtinLetterProvider();
-    }
-
-private:
-    bool ready() {
-        if (!m_tried && !open())
-            std::fprintf(stderr, "handcode-cli lesson: %s (no library entries)\n",
-                         m_error.describe().c_str());
-        return m_library != nullptr;
-    }
-
-    std::optional<std::string> m_path;
-    bool m_tried = false;
-    std::unique_ptr<db::Library> m_library;
-    Error m_error;
-    AslResolver m_resolver;
-    LetterProvider m_letters;
-};
 
 std::vector<std::string> splitAnswers(const std::string& text) {
     std::vector<std::string> out;
@@ -218,7 +154,12 @@ int runLessonFile(const Args& args) {
     auto source = scripting::readLessonSource(file);
     if (!source)
         return fail(file + ":1: " + source.error().message.substr(file.size() + 2));
-    LibraryHost host(args.get("db"));
+    // The user's library is opened (and seeded) only when the lesson asks for an entry.
+    LibraryHost host;
+    host.openOnFirstUse(args.get("db"), [](const Error& e) {
+        std::fprintf(stderr, "handcode-cli lesson: %s (no library entries)\n",
+                     e.describe().c_str());
+    });
     if (args.has("db"))
         if (Status s = host.open(); !s)
             return fail("handcode-cli lesson run: " + s.error().describe());

@@ -1,8 +1,8 @@
 #include "lessonsession.h"
 
+#include "libraryhost.h"
 #include "session.h"
 
-#include "library.h"
 #include "progress.h"
 
 #include "grading.h"
@@ -54,41 +54,6 @@ constexpr int kStepsPerTurn = 64;
 
 } // namespace
 
-// The lesson host over the session's open library (or the built-in shapes).
-class LessonSession::Host : public scripting::LessonHost {
-public:
-    explicit Host(Session* session) : m_library(session->library()) {
-        if (m_library) {
-            m_resolver = m_library->resolver();
-            m_letters = letterProviderFrom(m_resolver);
-        }
-    }
-    std::optional<std::string> codeOf(std::string_view name) override {
-        return m_library ? m_library->codeOf(name) : std::nullopt;
-    }
-    std::optional<std::vector<std::string>> namesIn(std::string_view category) override {
-        const std::optional<db::Category> c = db::categoryFromName(category);
-        if (!c || !m_library)
-            return std::nullopt;
-        auto entries = m_library->list(*c);
-        if (!entries)
-            return std::nullopt;
-        std::vector<std::string> names;
-        for (const db::Entry& e : *entries)
-            names.push_back(e.name);
-        return names;
-    }
-    const AslResolver* resolver() override { return m_library ? &m_resolver : nullptr; }
-    const LetterProvider& letters() override {
-        return m_library ? m_letters : builtinLetterProvider();
-    }
-
-private:
-    db::Library* m_library;
-    AslResolver m_resolver;
-    LetterProvider m_letters;
-};
-
 LessonSession::LessonSession(Session* session, QObject* parent)
     : QObject(parent), m_session(session) {
     m_timer.setSingleShot(true);
@@ -137,7 +102,7 @@ Status LessonSession::startFile(const QString& path) {
 
 Status LessonSession::startSource(const std::string& source, const std::string& fileName) {
     stop();
-    auto host = std::make_unique<Host>(m_session);
+    auto host = std::make_unique<LibraryHost>(m_session->library());
     scripting::RunOptions options;
     options.seed = std::uint64_t(QDateTime::currentMSecsSinceEpoch());
     auto run = scripting::LessonRun::load(source, fileName, *host, options);
@@ -151,7 +116,7 @@ Status LessonSession::startSource(const std::string& source, const std::string& 
 Status LessonSession::startReview(const std::vector<std::string>& items) {
     if (items.empty())
         return Error{"nothing to review: every item has been answered right recently"};
-    Host probe(m_session);
+    LibraryHost probe(m_session->library());
     std::string lua = std::string("lesson { title = ") + luaString(kReviewTitle) +
                       ", level = 0 }\nlocal n = " + std::to_string(items.size()) + "\n";
     int i = 0;
@@ -168,7 +133,8 @@ Status LessonSession::startReview(const std::vector<std::string>& items) {
     return startSource(lua, "review.lua");
 }
 
-Status LessonSession::begin(std::unique_ptr<scripting::LessonRun> run, std::unique_ptr<Host> host) {
+Status LessonSession::begin(std::unique_ptr<scripting::LessonRun> run,
+                            std::unique_ptr<LibraryHost> host) {
     m_host = std::move(host);
     m_run = std::move(run);
     m_right = m_asked = 0;

@@ -27,6 +27,7 @@ namespace db {
 class ProgressStore;
 struct Attempt;
 } // namespace db
+class LibraryHost;
 class Session;
 
 class LessonSession : public QObject {
@@ -91,9 +92,8 @@ signals:
 
 private:
     enum class Waiting { Nothing, Presentation, Answer };
-    class Host;
 
-    Status begin(std::unique_ptr<scripting::LessonRun> run, std::unique_ptr<Host> host);
+    Status begin(std::unique_ptr<scripting::LessonRun> run, std::unique_ptr<LibraryHost> host);
     void schedule();
     void pump();
     bool present(const scripting::Step& s); ///< false: the step is done at once
@@ -106,7 +106,7 @@ private:
     Session* m_session;
     db::ProgressStore* m_store = nullptr;
     std::int64_t m_student = 0;
-    std::unique_ptr<Host> m_host;
+    std::unique_ptr<LibraryHost> m_host; ///< the lesson's view of the session's library
     std::unique_ptr<scripting::LessonRun> m_run;
     scripting::Step m_step;
     scripting::Step m_lastShown; ///< the last Show, Spell or Play (for replay)
