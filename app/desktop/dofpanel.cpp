@@ -26,13 +26,11 @@ QString number(double v) {
 } // namespace
 
 QString dofMotion(int dof, BendOrder order) {
+    // A bend names the joint it drives under the hand's order; the rest are order-free.
     const DofInfo& info = dofInfo(dof);
-    if (info.kind == DofKind::Bend) {
-        const QString digit = QString::fromUtf8(digitName(info.digit).data());
-        const QString joint = QString::fromUtf8(dofRange(dof, order).joint.data());
-        return joint.startsWith(digit) ? joint : digit + QLatin1Char(' ') + joint;
-    }
-    return QString::fromUtf8(info.name.data(), qsizetype(info.name.size()));
+    const std::string_view name =
+        info.kind == DofKind::Bend ? dofRange(dof, order).joint : info.name;
+    return QString::fromUtf8(name.data(), qsizetype(name.size()));
 }
 
 QString dofRangeText(int dof, BendOrder order) {
