@@ -1,5 +1,6 @@
 #include "library_format.h"
 
+#include "animation_text.h"
 #include "profile.h"
 #include "text.h"
 
@@ -10,6 +11,8 @@ namespace {
 
 constexpr std::string_view kMagic = "handcode-library";
 constexpr int kMaxContentVersion = 1'000'000'000;
+// Version 1 files have no timing words; everything else reads the same.
+constexpr int kFirstTimingVersion = 2;
 
 bool isBlank(char c) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
@@ -73,6 +76,73 @@ std::string bookmarkStem(std::string_view source) {
     if (stem.size() > 80 || stem.empty() || findInvalidUtf8(stem) != std::string_view::npos)
         stem = "bookmark";
     return stem;
+}
+
+// The header line of an animation with this timing, as formatAnimation writes it.
+std::string timingHeader(double fps, Interpolation mode) {
+    return "# fps=" + text::formatExact(fps) +
+           " interpolation=" + std::string(interpolationName(mode));
+}
+
+// key=value with an identifier key and a value: a word of an animation header line.
+bool isSetting(std::string_view word) {
+    const std::size_t eq = word.find('=');
+    if (eq == 0 || eq == std::string_view::npos || eq + 1 == word.size() ||
+        text::isAsciiDigit(static_cast<unsigned char>(word[0])))
+        return false;
+    for (char c : word.substr(0, eq))
+        if (!text::isAsciiLetter(static_cast<unsigned char>(c)) &&
+            !text::isAsciiDigit(static_cast<unsigned char>(c)) && c != '_')
+            return false;
+    return true;
+}
+
+// A stored code split into its timing (the header line's words) and its keys on one line.
+struct CodeParts {
+    std::string timing;
+    std::string keys;
+};
+
+CodeParts splitCode(std::string_view code) {
+    if (code.find('\n') == std::string_view::npos)
+        return {{}, std::string(code)};
+    CodeParts parts;
+    for (std::size_t pos = 0; pos <= code.size();) {
+        const std::size_t end = std::min(code.find('\n', pos), code.size());
+        const std::string_view line = code.substr(pos, end - pos);
+        pos = end + 1;
+        const auto words = splitWords(line);
+        if (words.empty())
+            continue;
+        if (line[words[0].offset] != '#') {
+            // A line without tabs is kept as written, so that what the reader stored (the
+            // keys as the field had them) is written back unchanged.
+            std::string keys;
+            if (line.find('\t') == std::string_view::npos)
+                keys = std::string(line.substr(words[0].offset));
+            else
+                for (const Word& w : words)
+                    keys += (keys.empty() ? "" : " ") + std::string(w.text);
+            parts.keys += (parts.keys.empty() ? "" : " ") + keys;
+            continue;
+        }
+        // Animation text: a '#' line of key=value words before the keys is the header; any
+        // other '#' line is a comment, which a one-line field cannot hold.
+        const auto settings = splitWords(line.substr(words[0].offset + 1));
+        if (!parts.keys.empty() || !parts.timing.empty() || settings.empty() ||
+            !std::all_of(settings.begin(), settings.end(),
+                         [](const Word& w) { return isSetting(w.text); }))
+            continue;
+        for (const Word& w : settings)
+            parts.timing += (parts.timing.empty() ? "" : " ") + std::string(w.text);
+    }
+    return parts;
+}
+
+std::string joinParts(const CodeParts& parts) {
+    if (parts.timing.empty())
+        return parts.keys;
+    return parts.keys.empty() ? parts.timing : parts.timing + " " + parts.keys;
 }
 
 class Reader {
@@ -141,19 +211,25 @@ private:
 
     void header(std::string_view line, const std::vector<Word>& words) {
         if (words[0].text != "#" || words.size() < 3) {
-            fail(1, "the header must read '# handcode-library 1 profile=NAME'");
+            fail(1, "the header must read '# handcode-library " +
+                        std::to_string(kLibraryFormatVersion) + " profile=NAME'");
             return;
         }
         const Word& version = words[2];
-        if (version.text != std::to_string(kLibraryFormatVersion)) {
+        int v = 0;
+        for (int known = 1; known <= kLibraryFormatVersion; ++known)
+            if (version.text == std::to_string(known))
+                v = known;
+        if (v == 0) {
             bool digits = version.text.find_first_not_of("0123456789") == std::string::npos;
             fail(columnOf(line, version.offset),
                  digits ? "library format version " + std::string(version.text) +
-                              " is not supported (this program reads version " +
+                              " is not supported (this program reads versions 1 to " +
                               std::to_string(kLibraryFormatVersion) + ")"
                         : "expected the format version after 'handcode-library'");
             return;
         }
+        m_out.version = v;
         for (std::size_t i = 3; i < words.size(); ++i) {
             std::string_view w = words[i].text;
             int column = columnOf(line, words[i].offset);
@@ -221,6 +297,8 @@ private:
         std::size_t codeAt = categoryAt + fields[1].size() + 1;
         p.codeColumn = columnOf(line, codeAt);
         e.code = std::string(fields[2]);
+        if (m_out.version >= kFirstTimingVersion && !timing(line, codeAt, fields[2], p))
+            return;
         e.notes = unescapeNotes(fields[3]);
         if (fields.size() == 5)
             e.tags = parseTags(fields[4]);
@@ -228,10 +306,71 @@ private:
         add(std::move(p));
     }
 
+    // Leading "fps=N interpolation=MODE" words of a code field (version 2) become the header
+    // line of the stored animation text; the keys after them stay as written, and codeColumn
+    // points at them. False (after an error) when the timing is wrong.
+    bool timing(std::string_view line, std::size_t fieldAt, std::string_view field,
+                ParsedEntry& p) {
+        const auto words = splitWords(field);
+        std::size_t n = 0;
+        while (n < words.size() && words[n].text.find('=') != std::string_view::npos)
+            ++n;
+        if (n == 0)
+            return true;
+        std::optional<double> fps;
+        std::optional<Interpolation> mode;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Word& w = words[i];
+            const int column = columnOf(line, fieldAt + w.offset);
+            const std::size_t eq = w.text.find('=');
+            const std::string_view key = w.text.substr(0, eq);
+            if (key != "fps" && key != "interpolation") {
+                fail(column, "unknown timing setting '" + std::string(w.text) +
+                                 "' (expected fps=N or interpolation=MODE before the keys)");
+                return false;
+            }
+            if ((key == "fps" && fps) || (key == "interpolation" && mode)) {
+                fail(column, "repeated timing setting '" + std::string(key) + "'");
+                return false;
+            }
+            if (eq + 1 == w.text.size()) {
+                fail(column, "timing setting '" + std::string(key) + "' has no value");
+                return false;
+            }
+            // The animation header's own rules decide what a good value is.
+            auto header = parseAnimation("# " + std::string(w.text));
+            if (!header) {
+                const int at = header.error().column; // in "# " + word, where the word is at 3
+                fail(at > 0 ? column + at - 3 : column, header.error().message);
+                return false;
+            }
+            if (key == "fps")
+                fps = header->fps();
+            else
+                mode = header->interpolation();
+        }
+        // What follows must read as keys on the stored text's second line: a '#' there would
+        // make it a comment, and a pose has no timing.
+        if (n == words.size() ||
+            !text::isAsciiDigit(static_cast<unsigned char>(words[n].text[0])) ||
+            field.find(':', words[n].offset) == std::string_view::npos) {
+            const std::size_t at = n == words.size() ? words[0].offset : words[n].offset;
+            fail(columnOf(line, fieldAt + at),
+                 "timing settings must be followed by the animation's FRAME:CODE keys");
+            return false;
+        }
+        Entry& e = p.entry;
+        e.code = timingHeader(fps.value_or(kDefaultFps), mode.value_or(Interpolation::Flat)) +
+                 "\n" + std::string(field.substr(words[n].offset));
+        p.codeColumn = columnOf(line, fieldAt + words[n].offset);
+        return true;
+    }
+
     void bookmarkLine(std::string_view line, const std::vector<Word>& words) {
         if (std::count(line.begin(), line.end(), '\t') >= 3) {
-            fail(0, "this looks like a library export without its header line "
-                    "'# handcode-library 1 profile=paper'");
+            fail(0,
+                 "this looks like a library export without its header line '# handcode-library " +
+                     std::to_string(kLibraryFormatVersion) + " profile=paper'");
             return;
         }
         for (const Word& w : words) {
@@ -317,10 +456,21 @@ ParsedText parseLibraryText(std::string_view text, std::string_view sourceName) 
 }
 
 std::string formatLibraryText(const std::vector<Entry>& entries) {
-    std::string profile = entries.empty() ? "paper" : entries.front().profile;
-    std::string out = "# " + std::string(kMagic) + " " + std::to_string(kLibraryFormatVersion) +
-                      " profile=" + profile + "\n# name\tcategory\tcode\tnotes\ttags\n";
+    // Version 1 when no entry has timing, so that older programs still read the file.
+    std::vector<std::string> fields;
+    fields.reserve(entries.size());
+    int version = 1;
     for (const Entry& e : entries) {
+        const CodeParts parts = splitCode(e.code);
+        if (!parts.timing.empty())
+            version = kLibraryFormatVersion;
+        fields.push_back(joinParts(parts));
+    }
+    std::string profile = entries.empty() ? "paper" : entries.front().profile;
+    std::string out = "# " + std::string(kMagic) + " " + std::to_string(version) +
+                      " profile=" + profile + "\n# name\tcategory\tcode\tnotes\ttags\n";
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const Entry& e = entries[i];
         if (e.profile != profile) {
             profile = e.profile;
             out += "# profile=" + profile + "\n";
@@ -329,7 +479,7 @@ std::string formatLibraryText(const std::vector<Entry>& entries) {
         out += '\t';
         out += categoryName(e.category);
         out += '\t';
-        out += e.code;
+        out += fields[i];
         out += '\t';
         out += escapeNotes(e.notes);
         if (!e.tags.empty())
@@ -337,6 +487,17 @@ std::string formatLibraryText(const std::vector<Entry>& entries) {
         out += '\n';
     }
     return out;
+}
+
+std::string codeField(std::string_view code) {
+    return joinParts(splitCode(code));
+}
+
+std::string animationCode(const Animation& animation) {
+    std::string code;
+    if (animation.fps() != kDefaultFps || animation.interpolation() != Interpolation::Flat)
+        code = timingHeader(animation.fps(), animation.interpolation()) + "\n";
+    return code + splitCode(formatAnimation(animation)).keys;
 }
 
 std::string escapeNotes(std::string_view notes) {

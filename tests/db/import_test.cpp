@@ -154,11 +154,11 @@ TEST_F(Import, HeaderlessTabSeparatedFileIsNotReadAsBookmarks) {
 }
 
 TEST_F(Import, NewerFormatVersionIsRefused) {
-    auto report = m_library->importText("# handcode-library 2 profile=paper\nA\tcustom\ta\tx\n",
+    auto report = m_library->importText("# handcode-library 3 profile=paper\nA\tcustom\ta\tx\n",
                                         "future.tsv");
     ASSERT_FALSE(report.ok());
     EXPECT_TRUE(mentions(report, "line 1"));
-    EXPECT_TRUE(mentions(report, "version 2"));
+    EXPECT_TRUE(mentions(report, "version 3"));
 }
 
 TEST_F(Import, UnknownProfileIsRefused) {

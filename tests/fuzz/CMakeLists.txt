@@ -52,7 +52,8 @@ handcode_fuzz_target(animation_text LABEL core LIBS handcode_core
           core/notation/text.cpp)
 if(TARGET handcode_db)
   handcode_fuzz_target(library_text LABEL db LIBS handcode_db
-    READERS db/library_format.cpp db/entry.cpp core/notation/text.cpp)
+    READERS db/library_format.cpp db/entry.cpp core/notation/text.cpp
+            core/notation/animation_text.cpp core/notation/animation.cpp)
   handcode_fuzz_target(bookmarks LABEL db LIBS handcode_db
     READERS db/library_format.cpp db/entry.cpp core/notation/code.cpp core/notation/text.cpp)
 endif()

@@ -1,8 +1,12 @@
 // Fuzz target for the library export reader (db/library_format.h): any bytes.
 // Properties: every error and entry names a line (and column) inside the input; entries have
-// valid, unique names and byName orders them; the entries written back with
-// formatLibraryText read back the same without errors, and writing them again changes nothing.
+// valid, unique names and byName orders them; an entry with timing (version 2 only) stores
+// the canonical header line "# fps=F interpolation=MODE" and its keys, which the code column
+// points at; the entries written back with formatLibraryText (version 2 exactly when one has
+// timing) read back the same, timing included, without errors, and writing them again
+// changes nothing.
 
+#include "animation_text.h"
 #include "fuzz_check.h"
 #include "library_format.h"
 
@@ -33,11 +37,49 @@ bool sameEntry(const Entry& a, const Entry& b) {
            a.tags == b.tags;
 }
 
+// The header line of an entry's code, or "" when it has no timing.
+std::string_view timingLine(std::string_view code) {
+    const std::size_t nl = code.find('\n');
+    return nl == std::string_view::npos ? std::string_view() : code.substr(0, nl);
+}
+
+// The part of an entry's code the code column points at: the keys after the header line.
+std::string_view keysOf(std::string_view code) {
+    const std::size_t nl = code.find('\n');
+    return nl == std::string_view::npos ? code : code.substr(nl + 1);
+}
+
+bool hasTiming(const Entry& e) {
+    return !timingLine(e.code).empty();
+}
+
+void checkTiming(const Entry& e, int version, std::string_view input) {
+    const std::string_view header = timingLine(e.code);
+    if (header.empty())
+        return;
+    if (version < 2)
+        fail("timing read from a version-1 file", input);
+    const auto timing = hc::parseAnimation(header);
+    if (!timing || !timing->empty())
+        fail("the stored header line does not read as an animation header", input);
+    const std::string canonical =
+        "# fps=" + hc::text::formatExact(timing->fps()) +
+        " interpolation=" + std::string(hc::interpolationName(timing->interpolation()));
+    if (header != canonical)
+        fail("the stored header line is not in its canonical form", input);
+    const std::string_view keys = keysOf(e.code);
+    if (keys.empty() || !hc::text::isAsciiDigit(static_cast<unsigned char>(keys[0])) ||
+        keys.find_first_of("\n\t") != std::string_view::npos ||
+        keys.find(':') == std::string_view::npos)
+        fail("timing stored before something that is not a line of keys", input);
+}
+
 void checkStructure(const ParsedText& parsed, std::string_view input) {
     std::string_view text = input;
     if (text.substr(0, 3) == "\xef\xbb\xbf") // the reader skips a byte-order mark
         text.remove_prefix(3);
     const auto lines = hc::fuzz::splitLines(text);
+    const int version = parsed.format == TextFormat::Library ? parsed.version : 0;
     for (const hc::Error& e : parsed.errors) {
         if (e.message.empty())
             fail("error without a message", input);
@@ -54,9 +96,13 @@ void checkStructure(const ParsedText& parsed, std::string_view input) {
         if (!hc::fuzz::columnWithin(p.codeColumn, line, false) ||
             !hc::fuzz::columnWithin(p.nameColumn, line, false))
             fail("entry column outside its line", input);
-        if (line.substr(hc::fuzz::offsetOfColumn(line, p.codeColumn), p.entry.code.size()) !=
-            p.entry.code)
+        const std::string_view keys = keysOf(p.entry.code);
+        if (line.substr(hc::fuzz::offsetOfColumn(line, p.codeColumn), keys.size()) != keys)
             fail("the code column does not point at the code", input);
+        checkTiming(p.entry, version, input);
+        const std::string field = codeField(p.entry.code);
+        if (field.find_first_of("\n\t") != std::string::npos)
+            fail("codeField wrote more than one field", input);
         if (!validateName(p.entry.name))
             fail("accepted an invalid name", input);
     }
@@ -78,6 +124,9 @@ void checkRoundTrip(const ParsedText& parsed, std::string_view input) {
     for (const ParsedEntry& p : parsed.entries)
         entries.push_back(p.entry);
     const std::string text = formatLibraryText(entries);
+    const bool timed = std::any_of(entries.begin(), entries.end(), hasTiming);
+    if (text.rfind(timed ? "# handcode-library 2 " : "# handcode-library 1 ", 0) != 0)
+        fail("formatLibraryText wrote the wrong format version", input);
     const ParsedText again = parseLibraryText(text, "again.tsv");
     if (again.format != TextFormat::Library || !again.errors.empty())
         fail("formatLibraryText wrote text that does not read back", input);
