@@ -53,7 +53,7 @@ struct ParsedEntry {
     Entry entry;
     int line = 0;       ///< 1-based line of the entry
     int nameColumn = 1; ///< 1-based column of what names it (a bookmark's own code)
-    int codeColumn = 0; ///< 1-based column (characters) where the code field starts
+    int codeColumn = 0; ///< 1-based column (characters) of the code field (after timing words)
 };
 
 struct ParsedText {
