@@ -5,6 +5,7 @@
 
 #include "code.h"
 #include "library.h"
+#include "library_format.h"
 #include "motion.h"
 
 #include <algorithm>
@@ -155,7 +156,8 @@ bool writeStdout(const std::string& text) {
 std::string listLines(const std::vector<db::Entry>& entries) {
     std::string out;
     for (const auto& e : entries)
-        out += e.name + "\t" + std::string(db::categoryName(e.category)) + "\t" + e.code + "\n";
+        out += e.name + "\t" + std::string(db::categoryName(e.category)) + "\t" +
+               db::codeField(e.code) + "\n"; // one line, as the export writes it
     return out;
 }
 
@@ -182,7 +184,7 @@ int show(const Invocation& inv, db::Library& library, const std::string& name) {
     options.resolver = &resolver;
     const auto motion = parseMotion(e.code, options);
     if (isAnimationText(e.code)) {
-        out += "\nanimation: " + e.code;
+        out += "\nanimation: " + db::codeField(e.code);
         if (motion)
             out += "\nkeys: " + std::to_string(motion->animation().size());
     } else {

@@ -120,7 +120,10 @@ void AuthoringUi::openDroppedFile(const QString& path) {
         report(text.error(), {});
         return;
     }
-    if (text->trimmed().startsWith(QLatin1String("# handcode-library")))
+    QString head = text->left(200).trimmed();
+    if (head.startsWith(QChar(0xfeff))) // a byte-order mark, which the reader skips too
+        head = head.mid(1).trimmed();
+    if (head.startsWith(QLatin1String("# handcode-library")))
         importLibraryFile(path);
     else
         report(openBookmarks(path), tr("Opened %1").arg(path));
@@ -132,7 +135,27 @@ void AuthoringUi::addRecent(const QString& path) {
     m_recent.prepend(full);
     while (m_recent.size() > kMaxRecent)
         m_recent.removeLast();
+    saveRecent();
     updateRecentMenu();
+}
+
+void AuthoringUi::saveRecent() {
+    // At once, not only on a clean exit: another window (or the next run after a crash)
+    // lists the same files.
+    QSettings().setValue(QStringLiteral("files/recentBookmarks"), m_recent);
+}
+
+void AuthoringUi::openRecent(const QString& path) {
+    if (!QFileInfo::exists(path)) {
+        m_recent.removeAll(path);
+        saveRecent();
+        updateRecentMenu();
+        report(Error{QFileInfo(path).fileName().toStdString() + " no longer exists (" +
+                     path.toStdString() + "); it was removed from the recent files"},
+               {});
+        return;
+    }
+    report(openBookmarks(path), tr("Opened %1").arg(path));
 }
 
 void AuthoringUi::updateRecentMenu() {
@@ -142,8 +165,11 @@ void AuthoringUi::updateRecentMenu() {
     for (const QString& path : m_recent) {
         QAction* a = m_recentMenu->addAction(QFileInfo(path).fileName());
         a->setToolTip(path);
-        connect(a, &QAction::triggered, this,
-                [this, path] { report(openBookmarks(path), tr("Opened %1").arg(path)); });
+        // Queued: opening rebuilds this menu, which must not delete the action it runs from.
+        connect(a, &QAction::triggered, this, [this, path] {
+            QMetaObject::invokeMethod(
+                this, [this, path] { openRecent(path); }, Qt::QueuedConnection);
+        });
     }
     m_recentMenu->setEnabled(!m_recent.isEmpty());
 }
@@ -218,7 +244,17 @@ void AuthoringUi::offerRestore() {
         return;
     auto state = m_autosave->readLeftover();
     if (!state) {
+        // Kept beside it under another name, so that nothing is lost by saying so.
+        const QString kept = m_autosave->path() + QStringLiteral(".unreadable");
+        QFile::remove(kept);
+        const bool moved = QFile::rename(m_autosave->path(), kept);
         m_autosave->discard();
+        QMessageBox::warning(
+            m_window, tr("Autosave not restored"),
+            tr("The work saved automatically last time could not be read:\n\n%1\n\n%2")
+                .arg(QString::fromStdString(state.error().describe()),
+                     moved ? tr("The file was kept as %1.").arg(kept)
+                           : tr("The file was removed.")));
         return;
     }
     const auto answer = QMessageBox::question(
@@ -277,7 +313,8 @@ bool AuthoringUi::eventFilter(QObject* watched, QEvent* event) {
         break;
     case QEvent::DragEnter: {
         auto* e = static_cast<QDragEnterEvent*>(event);
-        if (e->mimeData()->hasUrls() && e->mimeData()->urls().front().isLocalFile()) {
+        // Any URL is taken, so that dropping one that is not a file says why nothing opens.
+        if (e->mimeData()->hasUrls()) {
             e->acceptProposedAction();
             return true;
         }
@@ -286,15 +323,28 @@ bool AuthoringUi::eventFilter(QObject* watched, QEvent* event) {
     case QEvent::Drop: {
         auto* e = static_cast<QDropEvent*>(event);
         const auto urls = e->mimeData()->urls();
+        // After the drop returns: a dialog inside a drop handler blocks the drag source.
         if (!urls.isEmpty() && urls.front().isLocalFile()) {
             e->acceptProposedAction();
             const QString path = urls.front().toLocalFile();
-            // After the drop returns: a dialog inside a drop handler blocks the drag source.
             QMetaObject::invokeMethod(this, [this, path] { openDroppedFile(path); },
                                       Qt::QueuedConnection);
-            return true;
+        } else {
+            e->ignore();
+            const QString what =
+                urls.isEmpty()
+                    ? tr("what was dropped is not a file")
+                    : tr("%1 is not a file on this computer").arg(urls.front().toDisplayString());
+            QMetaObject::invokeMethod(
+                this,
+                [this, what] {
+                    report(
+                        Error{what.toStdString() + " (drop a bookmarks file or a library export)"},
+                        {});
+                },
+                Qt::QueuedConnection);
         }
-        break;
+        return true;
     }
     default:
         break;

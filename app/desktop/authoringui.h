@@ -72,6 +72,9 @@ private:
     void buildFileMenu();
     void buildLibraryMenu(QMenu* menu);
     void addRecent(const QString& path);
+    void saveRecent();
+    /// Opens a recent file; a file that is gone is said so and dropped from the list.
+    void openRecent(const QString& path);
     void updateRecentMenu();
     void restoreSettings();
     void saveSettings();

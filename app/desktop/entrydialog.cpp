@@ -53,8 +53,8 @@ void EntryDialog::setEntry(const db::Entry& entry) {
     m_name->setText(QString::fromStdString(entry.name));
     m_category->setCurrentIndex(m_category->findData(int(entry.category)));
     m_notes->setPlainText(QString::fromStdString(entry.notes));
-    m_tags->setText(QString::fromStdString(db::joinTags(entry.tags)).replace(
-        QLatin1Char(','), QStringLiteral(", ")));
+    m_tags->setText(QString::fromStdString(db::joinTags(entry.tags))
+                        .replace(QLatin1Char(','), QStringLiteral(", ")));
 }
 
 void EntryDialog::setContent(const QString& poseCode, const QString& animationCode,
@@ -63,7 +63,15 @@ void EntryDialog::setContent(const QString& poseCode, const QString& animationCo
     m_animationCode = animationCode;
     m_pose->setText(tr("the pose (%1)").arg(poseCode.isEmpty() ? tr("neutral") : poseCode));
     const int keys = int(animationCode.count(QLatin1Char(':')));
-    m_animation->setText(tr("the animation on the timeline (%n key(s))", nullptr, keys));
+    // A timed animation's code starts with its header line "# fps=F interpolation=MODE".
+    const qsizetype headerEnd = animationCode.indexOf(QLatin1Char('\n'));
+    const QString timing = animationCode.startsWith(QLatin1String("# ")) && headerEnd > 0
+                               ? animationCode.mid(2, headerEnd - 2)
+                               : QString();
+    m_animation->setText(
+        timing.isEmpty()
+            ? tr("the animation on the timeline (%n key(s))", nullptr, keys)
+            : tr("the animation on the timeline (%n key(s), %1)", nullptr, keys).arg(timing));
     m_animation->setEnabled(!animationCode.isEmpty());
     (preferAnimation && !animationCode.isEmpty() ? m_animation : m_pose)->setChecked(true);
 }

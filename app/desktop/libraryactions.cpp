@@ -128,9 +128,6 @@ bool AuthoringUi::saveToLibraryDialog() {
     auto entry = dialog.entry();
     if (!entry)
         return false;
-    if (a.fps() != kDefaultFps || a.interpolation() != Interpolation::Flat)
-        m_window->statusBar()->showMessage(
-            tr("Note: library entries play at 30 fps with flat interpolation"), 8000);
     const Status s = saveEntry(*entry);
     report(s, tr("Saved %1 to the library").arg(qstr(entry->name)));
     return bool(s);

@@ -1,6 +1,6 @@
 #include "animationauthoring.h"
 
-#include "animation_text.h"
+#include "library_format.h"
 #include "session.h"
 
 #include <cmath>
@@ -92,7 +92,8 @@ Status AnimationAuthoring::moveKey(std::size_t index, double frame) {
     return Ok{};
 }
 
-Result<std::size_t> AnimationAuthoring::duplicateKey(std::size_t index, std::optional<double> frame) {
+Result<std::size_t> AnimationAuthoring::duplicateKey(std::size_t index,
+                                                     std::optional<double> frame) {
     if (index >= m_animation.size())
         return Error{"no such key"};
     const Keyframe key = m_animation.keys()[index];
@@ -195,24 +196,7 @@ void AnimationAuthoring::edited() {
 }
 
 std::string AnimationAuthoring::libraryCode(const Animation& animation) {
-    // formatAnimation writes the header, then one key per line; a library field holds the
-    // keys on one line.
-    const std::string text = formatAnimation(animation);
-    std::string out;
-    std::size_t pos = 0;
-    while (pos < text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string::npos)
-            end = text.size();
-        const std::string_view line(text.data() + pos, end - pos);
-        if (!line.empty() && line.front() != '#') {
-            if (!out.empty())
-                out += ' ';
-            out += line;
-        }
-        pos = end + 1;
-    }
-    return out;
+    return db::animationCode(animation);
 }
 
 } // namespace hc

@@ -71,7 +71,8 @@ public:
     bool isModified() const { return m_modified; }
     void markSaved();
 
-    /// The animation as a library entry stores it: space-separated FRAME:CODE keys.
+    /// The animation as a library entry stores it: space-separated FRAME:CODE keys, after a
+    /// header line with its fps and interpolation unless they are 30 fps, flat.
     static std::string libraryCode(const Animation& animation);
 
 signals:

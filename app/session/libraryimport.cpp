@@ -7,15 +7,6 @@
 
 namespace hc {
 
-namespace {
-
-// Characters (not bytes) of a UTF-8 string: columns count characters.
-int characters(std::string_view s) {
-    return text::columnOf(s, s.size()) - 1;
-}
-
-} // namespace
-
 ImportPlan ImportPlan::prepare(db::Library& library, std::string text, std::string sourceName,
                                const ImportProgress& progress) {
     ImportPlan plan;
@@ -130,25 +121,15 @@ db::ImportReport ImportPlan::run(db::Library& library,
     if (report.ok())
         return report;
 
-    // Lines of the rewritten text that hold entries, in order, are the written entries.
-    std::vector<int> entryLines;
-    int lineNo = 0;
-    for (std::size_t pos = 0; pos < rewritten.size();) {
-        std::size_t end = rewritten.find('\n', pos);
-        if (end == std::string::npos)
-            end = rewritten.size();
-        ++lineNo;
-        if (end > pos && rewritten[pos] != '#')
-            entryLines.push_back(lineNo);
-        pos = end + 1;
-    }
+    // The rewritten text read again gives each written entry's line and code column (the
+    // keys, after any timing words), in the order written.
+    const db::ParsedText written = db::parseLibraryText(rewritten, m_source);
     for (Error& e : report.problems) {
-        for (std::size_t k = 0; k < entryLines.size() && k < entries.size(); ++k) {
-            if (entryLines[k] != e.line)
+        for (std::size_t k = 0; k < written.entries.size() && k < entries.size(); ++k) {
+            if (written.entries[k].line != e.line)
                 continue;
             const db::ParsedEntry& from = m_parsed.entries[origin[k]];
-            const int codeColumn = characters(entries[k].name) +
-                                   characters(db::categoryName(entries[k].category)) + 3;
+            const int codeColumn = written.entries[k].codeColumn;
             e.line = from.line;
             if (e.column >= codeColumn)
                 e.column = e.column - codeColumn + from.codeColumn;

@@ -150,6 +150,9 @@ TEST_F(BookmarksDockTest, KeyedTwoPoseAnimationSavedToTheLibraryReloadsIdentical
     b->insert(-1, {QStringLiteral("Ah2PT3"), true});
     authoring()->setCurrentFrame(24);
     ASSERT_TRUE(ui()->bookmarksDock()->setKeyframe());
+    // at a frame rate and interpolation of its own
+    ASSERT_TRUE(authoring()->setFps(12.5));
+    authoring()->setInterpolation(Interpolation::Stepped);
     const Animation authored = authoring()->animation();
     ASSERT_EQ(authored.size(), 2u);
     // when saved as a library entry and opened for editing after a new animation
@@ -164,8 +167,10 @@ TEST_F(BookmarksDockTest, KeyedTwoPoseAnimationSavedToTheLibraryReloadsIdentical
     ASSERT_TRUE(stored);
     ASSERT_TRUE(stored->has_value());
     ASSERT_TRUE(ui()->openEntryForEditing(**stored));
-    // then the animation and its text are the same
+    // then the animation (keys, fps and interpolation) and its text are the same
     EXPECT_EQ(authoring()->animation(), authored);
+    EXPECT_EQ(authoring()->animation().fps(), 12.5);
+    EXPECT_EQ(authoring()->animation().interpolation(), Interpolation::Stepped);
     EXPECT_EQ(formatAnimation(authoring()->animation()), formatAnimation(authored));
     EXPECT_EQ(authoring()->entryName(), QStringLiteral("Victory to five"));
     EXPECT_FALSE(authoring()->isModified());

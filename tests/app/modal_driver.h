@@ -1,0 +1,125 @@
+#pragma once
+// Drives the modal dialogs a desktop action opens, for tests under Xvfb: while it is alive, a
+// timer looks for QApplication::activeModalWidget() and answers each new dialog with the next
+// of the answers given, in order (progress dialogs are left alone). Dialogs beyond the answers
+// are rejected and counted, so a test never hangs on an unexpected one. Also: test-only settings,
+// so that no test touches the user's QSettings.
+
+#include "gui_fixture.h"
+
+#include <QApplication>
+#include <QCoreApplication>
+#include <QDialog>
+#include <QDir>
+#include <QFileDialog>
+#include <QMessageBox>
+#include <QPointer>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTimer>
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace hc::test {
+
+/// A dialog as a test saw it.
+struct SeenDialog {
+    QString type;  ///< class name, e.g. "QMessageBox"
+    QString title; ///< window title
+    QString text;  ///< a message box's text and informative text
+};
+
+class ModalDriver {
+public:
+    using Answer = std::function<void(QWidget*)>;
+
+    explicit ModalDriver(std::vector<Answer> answers) : m_answers(std::move(answers)) {
+        m_timer.setInterval(20);
+        QObject::connect(&m_timer, &QTimer::timeout, [this] { poll(); });
+        m_timer.start();
+    }
+    ~ModalDriver() { m_timer.stop(); }
+
+    const std::vector<SeenDialog>& seen() const { return m_seen; }
+    /// Dialogs that came after the answers ran out (each was rejected).
+    int unexpected() const { return m_unexpected; }
+    /// Answers not used yet.
+    std::size_t pending() const { return m_answers.size() - m_next; }
+
+    /// Presses a message box's standard button.
+    static Answer press(QMessageBox::StandardButton button) {
+        return [button](QWidget* w) {
+            if (auto* box = qobject_cast<QMessageBox*>(w); box && box->button(button))
+                box->button(button)->click();
+            else
+                w->close();
+        };
+    }
+    /// Chooses `path` in a file dialog.
+    static Answer chooseFile(const QString& path) {
+        return [path](QWidget* w) {
+            if (auto* d = qobject_cast<QFileDialog*>(w)) {
+                d->selectFile(path);
+                static_cast<QDialog*>(d)->accept(); // QFileDialog's own accept is protected
+            } else {
+                w->close();
+            }
+        };
+    }
+
+private:
+    void poll() {
+        QWidget* w = QApplication::activeModalWidget();
+        // A progress dialog goes away by itself; answering it would cancel the work.
+        if (!w || !w->isVisible() || qobject_cast<QProgressDialog*>(w))
+            return;
+        for (const QPointer<QWidget>& done : m_done)
+            if (done == w)
+                return;
+        m_done.emplace_back(w);
+        SeenDialog s{QString::fromLatin1(w->metaObject()->className()), w->windowTitle(), {}};
+        if (auto* box = qobject_cast<QMessageBox*>(w))
+            s.text = box->text() + QLatin1Char('\n') + box->informativeText();
+        m_seen.push_back(s);
+        if (m_next < m_answers.size()) {
+            Answer a = m_answers[m_next++];
+            a(w);
+        } else {
+            ++m_unexpected;
+            if (auto* d = qobject_cast<QDialog*>(w))
+                d->reject();
+            else
+                w->close();
+        }
+    }
+
+    std::vector<Answer> m_answers;
+    std::size_t m_next = 0;
+    std::vector<QPointer<QWidget>> m_done;
+    std::vector<SeenDialog> m_seen;
+    int m_unexpected = 0;
+    QTimer m_timer;
+};
+
+/// Points QSettings and the application-data folder (autosave) of this test process at a
+/// folder of its own under the system temp folder, with a test-only organisation.
+inline void useTestSettings() {
+    static const bool done = [] {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("handcode-tests"));
+        QCoreApplication::setApplicationName(QStringLiteral("app_tests"));
+        const QString dir = QDir::tempPath() + QStringLiteral("/handcode-test-settings-") +
+                            QString::number(QCoreApplication::applicationPid());
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir);
+        atTearDown([dir] { QDir(dir).removeRecursively(); });
+        return true;
+    }();
+    (void)done;
+}
+
+} // namespace hc::test
