@@ -47,13 +47,15 @@ void BM_LoadDefaultHandMesh(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadDefaultHandMesh)->Unit(benchmark::kMillisecond);
 
-// One pose of the default mesh: FK plus skinning of positions and normals (0: dual
-// quaternion, 1: linear blend).
+// One pose of the default mesh: FK plus skinning of positions and normals (first argument 0:
+// dual quaternion, 1: linear blend; second 1: with the relaxation of the blend zones, the
+// default, 0: without).
 void BM_FkAndSkinOnePose(benchmark::State& state) {
     const hc::HandModel model = hc::HandModel::standard();
-    const hc::Skinner skinner(model, sharedMesh(),
-                              state.range(0) == 0 ? hc::SkinningMethod::DualQuaternion
-                                                  : hc::SkinningMethod::LinearBlend);
+    const hc::Skinner skinner(
+        model, sharedMesh(),
+        state.range(0) == 0 ? hc::SkinningMethod::DualQuaternion : hc::SkinningMethod::LinearBlend,
+        state.range(1) == 1 ? hc::SkinCorrection::Relax : hc::SkinCorrection::None);
     std::vector<glm::vec3> positions, normals;
     const hc::JointAngles a = fist();
     for (auto _ : state) {
@@ -63,6 +65,11 @@ void BM_FkAndSkinOnePose(benchmark::State& state) {
     }
     state.counters["vertices"] = double(sharedMesh().positions.size());
 }
-BENCHMARK(BM_FkAndSkinOnePose)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FkAndSkinOnePose)
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace

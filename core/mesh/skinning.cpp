@@ -2,10 +2,21 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hc {
 namespace {
+
+// The relaxation (docs/rendering.md, "Relaxing the blend zones"): the vertices whose largest
+// weight is under kRelaxBelow (a third of the mesh) are moved kRelaxStep of the way to their
+// neighbours' mean, kRelaxRounds times in place, and get back their rest detail turned by
+// their own skinning rotation. A rigidly moved zone comes out exactly as plain skinning gives
+// it; where neighbours move apart or together (the palm side of a bent knuckle, the web) the
+// mesh evens out: the worst edge stretch over the shipped poses falls from 3.45 to 2.74.
+constexpr float kRelaxBelow = 0.9f;
+constexpr int kRelaxRounds = 3;
+constexpr float kRelaxStep = 0.5f;
 
 // A unit dual quaternion as 8 floats: real part (x, y, z, w), then dual part (x, y, z, w).
 struct DualQuat {
@@ -22,11 +33,43 @@ DualQuat toDualQuat(const glm::mat4& m) {
 
 } // namespace
 
-Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod method)
-    : m_mesh(&mesh), m_method(method) {
+Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod method,
+                 SkinCorrection correction)
+    : m_mesh(&mesh), m_method(method), m_correction(correction) {
     const JointTransforms bind = forwardKinematics(model, JointAngles{});
     for (std::size_t j = 0; j < bind.size(); ++j)
         m_inverseBind[j] = glm::inverse(bind[j]);
+    const std::size_t n = mesh.positions.size();
+    m_slot.assign(n, -1);
+    if (correction == SkinCorrection::None || mesh.weights.size() != n)
+        return;
+    std::vector<std::vector<std::uint32_t>> around(n);
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = mesh.indices[i + k], b = mesh.indices[i + (k + 1) % 3];
+            if (a < n && b < n) {
+                around[a].push_back(b);
+                around[b].push_back(a);
+            }
+        }
+    m_first.push_back(0);
+    for (std::size_t v = 0; v < n; ++v) {
+        std::vector<std::uint32_t>& a = around[v];
+        std::sort(a.begin(), a.end());
+        a.erase(std::unique(a.begin(), a.end()), a.end());
+        if (mesh.weights[v][0] >= kRelaxBelow || a.empty())
+            continue;
+        m_slot[v] = int(m_relaxed.size());
+        m_relaxed.push_back(std::uint32_t(v));
+        m_neighbours.insert(m_neighbours.end(), a.begin(), a.end());
+        m_first.push_back(std::uint32_t(m_neighbours.size()));
+    }
+    // The rest detail: what the same smoothing takes off the bind mesh.
+    std::vector<glm::vec3> smoothed = mesh.positions;
+    smooth(smoothed);
+    m_detail.resize(m_relaxed.size());
+    for (std::size_t k = 0; k < m_relaxed.size(); ++k)
+        m_detail[k] = mesh.positions[m_relaxed[k]] - smoothed[m_relaxed[k]];
 }
 
 void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& positions,
@@ -35,6 +78,17 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
         skinLinear(pose, positions, normals);
     else
         skinDualQuaternion(pose, positions, normals);
+}
+
+void Skinner::smooth(std::vector<glm::vec3>& p) const {
+    for (int round = 0; round < kRelaxRounds; ++round)
+        for (std::size_t k = 0; k < m_relaxed.size(); ++k) {
+            glm::vec3 sum(0);
+            for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e)
+                sum += p[m_neighbours[e]];
+            glm::vec3& q = p[m_relaxed[k]];
+            q += kRelaxStep * (sum * (1.0f / float(m_first[k + 1] - m_first[k])) - q);
+        }
 }
 
 void Skinner::skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& positions,
@@ -52,6 +106,7 @@ void Skinner::skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& po
     const glm::vec3* srcNormal = mesh.normals.data();
     const glm::u16vec4* joints = mesh.joints.data();
     const glm::vec4* weights = mesh.weights.data();
+    std::vector<glm::vec3> detail(m_relaxed.size());
     for (std::size_t i = 0; i < n; ++i) {
         const glm::u16vec4 j = joints[i];
         const glm::vec4 w = weights[i];
@@ -69,7 +124,14 @@ void Skinner::skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& po
         const glm::vec3 nn = m[0] * v.x + m[1] * v.y + m[2] * v.z;
         const float len2 = glm::dot(nn, nn);
         normals[i] = len2 > 1e-20f ? nn * (1.0f / std::sqrt(len2)) : v;
+        if (const int s = m_slot[i]; s >= 0) {
+            const glm::vec3 d = m_detail[static_cast<std::size_t>(s)];
+            detail[static_cast<std::size_t>(s)] = m[0] * d.x + m[1] * d.y + m[2] * d.z;
+        }
     }
+    smooth(positions);
+    for (std::size_t k = 0; k < m_relaxed.size(); ++k)
+        positions[m_relaxed[k]] += detail[k];
 }
 
 void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::vec3>& positions,
@@ -88,6 +150,7 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
     const glm::vec3* srcNormal = mesh.normals.data();
     const glm::u16vec4* joints = mesh.joints.data();
     const glm::vec4* weights = mesh.weights.data();
+    std::vector<glm::vec3> detail(m_relaxed.size());
     for (std::size_t i = 0; i < n; ++i) {
         const glm::u16vec4 j = joints[i];
         const glm::vec4 w = weights[i];
@@ -107,6 +170,9 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
         if (len < 1e-12f) {
             positions[i] = src[i];
             normals[i] = srcNormal[i];
+            if (m_slot[i] >= 0)
+                detail[static_cast<std::size_t>(m_slot[i])] =
+                    m_detail[static_cast<std::size_t>(m_slot[i])];
             continue;
         }
         real /= len;
@@ -120,7 +186,12 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
         const glm::vec3 t = 2.0f * (r * dv - dual.w * rv + glm::cross(rv, dv));
         positions[i] = rot * src[i] + t;
         normals[i] = rot * srcNormal[i]; // a rotation keeps unit normals unit
+        if (const int s = m_slot[i]; s >= 0)
+            detail[static_cast<std::size_t>(s)] = rot * m_detail[static_cast<std::size_t>(s)];
     }
+    smooth(positions);
+    for (std::size_t k = 0; k < m_relaxed.size(); ++k)
+        positions[m_relaxed[k]] += detail[k];
 }
 
 } // namespace hc

@@ -72,14 +72,15 @@ std::vector<Shape> shippedShapes() {
 
 struct Worst {
     SkinQuality q;
-    std::string flipped, stretch, web, webStretch, radius; // the entries that give each worst figure
+    // The entries that give each worst figure.
+    std::string flipped, stretch, web, webStretch, radius;
 };
 
-Worst measureAll(SkinningMethod method) {
+Worst measureAll(SkinningMethod method, SkinCorrection correction) {
     const HandModel model = HandModel::standard();
     static const HandMesh mesh = buildHandMesh(model);
     static const std::vector<Shape> shapes = shippedShapes();
-    const Skinner skinner(model, mesh, method);
+    const Skinner skinner(model, mesh, method, correction);
     const SkinMeasure measure(model, mesh);
     Worst w;
     std::vector<glm::vec3> positions, normals;
@@ -101,9 +102,13 @@ Worst measureAll(SkinningMethod method) {
     return w;
 }
 
-const Worst& worst(SkinningMethod method) {
-    static const Worst dq = measureAll(SkinningMethod::DualQuaternion);
-    static const Worst linear = measureAll(SkinningMethod::LinearBlend);
+const Worst& worst(SkinningMethod method, SkinCorrection correction = SkinCorrection::Relax) {
+    static const Worst dq = measureAll(SkinningMethod::DualQuaternion, SkinCorrection::Relax);
+    static const Worst linear = measureAll(SkinningMethod::LinearBlend, SkinCorrection::Relax);
+    static const Worst plainDq = measureAll(SkinningMethod::DualQuaternion, SkinCorrection::None);
+    static const Worst plainLinear = measureAll(SkinningMethod::LinearBlend, SkinCorrection::None);
+    if (correction == SkinCorrection::None)
+        return method == SkinningMethod::DualQuaternion ? plainDq : plainLinear;
     return method == SkinningMethod::DualQuaternion ? dq : linear;
 }
 
@@ -116,16 +121,18 @@ TEST(SkinQuality, CoversEveryShippedEntryAndKey) {
 
 TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
     std::cout << shippedShapes().size() << " shipped poses (entries and animation keys)\n";
-    for (SkinningMethod m : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
-        const Worst& w = worst(m);
-        std::cout << (m == SkinningMethod::LinearBlend ? "linear blend" : "dual quaternion")
-                  << ":\n  flipped triangles   " << w.q.flippedTriangles << "  (" << w.flipped
-                  << ")\n  edge stretch        " << w.q.edgeStretch << "  (" << w.stretch
-                  << ")\n  web dihedral change " << w.q.webDihedralChange << " deg  (" << w.web
-                  << ")\n  web edge stretch    " << w.q.webEdgeStretch << "  (" << w.webStretch
-                  << ")\n  segment radius      " << 100 * w.q.segmentRadiusChange << " %  ("
-                  << w.radius << ")\n";
-    }
+    for (SkinCorrection c : {SkinCorrection::None, SkinCorrection::Relax})
+        for (SkinningMethod m : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
+            const Worst& w = worst(m, c);
+            std::cout << (m == SkinningMethod::LinearBlend ? "linear blend" : "dual quaternion")
+                      << (c == SkinCorrection::None ? ", plain" : ", relaxed")
+                      << ":\n  flipped triangles   " << w.q.flippedTriangles << "  (" << w.flipped
+                      << ")\n  edge stretch        " << w.q.edgeStretch << "  (" << w.stretch
+                      << ")\n  web dihedral change " << w.q.webDihedralChange << " deg  (" << w.web
+                      << ")\n  web edge stretch    " << w.q.webEdgeStretch << "  (" << w.webStretch
+                      << ")\n  segment radius      " << 100 * w.q.segmentRadiusChange << " %  ("
+                      << w.radius << ")\n";
+        }
     SUCCEED();
 }
 
@@ -134,7 +141,7 @@ TEST(SkinQuality, DISABLED_NoTriangleFlipsInAnyShippedShape) {
     EXPECT_LE(w.q.flippedTriangles, kMaxFlippedTriangles) << w.flipped;
 }
 
-TEST(SkinQuality, DISABLED_NoEdgeStretchesPastTheBound) {
+TEST(SkinQuality, NoEdgeStretchesPastTheBound) {
     const Worst& w = worst(SkinningMethod::DualQuaternion);
     EXPECT_LE(w.q.edgeStretch, kMaxEdgeStretch) << w.stretch;
 }
