@@ -162,8 +162,13 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
         const Segment& seg = m_segments[s];
         if (seg.count == 0 || seg.restMean <= 0)
             continue;
-        const double ratio = sum[s] / seg.count / seg.restMean;
-        q.segmentRadiusChange = std::max(q.segmentRadiusChange, float(std::abs(ratio - 1)));
+        const float change = float(std::abs(sum[s] / seg.count / seg.restMean - 1));
+        if (change > q.segmentRadiusChange) {
+            q.segmentRadiusChange = change;
+            q.worstSegmentJoint = seg.from;
+        }
+        if (seg.from != idx(JointId::ThumbCmc))
+            q.radiusChangeBesideThenar = std::max(q.radiusChangeBesideThenar, change);
     }
     return q;
 }

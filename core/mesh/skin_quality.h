@@ -27,6 +27,11 @@ struct SkinQuality {
     /// dominated by a phalanx (or a finger's palm segment) from the bone's axis segment, posed
     /// vs bind, as a fraction (0.1 = 10 %).
     float segmentRadiusChange = 0;
+    /// The same over every segment but the thumb's metacarpal (CMC to MCP), whose vertices are
+    /// mostly the thenar eminence and the web, flesh it shares with the palm.
+    float radiusChangeBesideThenar = 0;
+    /// The bone (its proximal joint) of the segment that gives segmentRadiusChange.
+    int worstSegmentJoint = -1;
 };
 
 /// Precomputed topology of a mesh (edges, web edges, segments) for measure().

@@ -8,13 +8,14 @@
 namespace hc {
 namespace {
 
-// The relaxation (docs/rendering.md, "Relaxing the blend zones"): the vertices whose largest
-// weight is under kRelaxBelow (a third of the mesh) are moved kRelaxStep of the way to their
-// neighbours' mean, kRelaxRounds times in place, and get back their rest detail turned by
-// their own skinning rotation. A rigidly moved zone comes out exactly as plain skinning gives
-// it; where neighbours move apart or together (the palm side of a bent knuckle, the web) the
-// mesh evens out: the worst edge stretch over the shipped poses falls from 3.45 to 2.74.
-constexpr float kRelaxBelow = 0.9f;
+// The relaxation (docs/rendering.md, "Relaxing the blend zones"): the vertices whose weights
+// differ from a neighbour's by more than kRelaxWeightStep (L1, a fixed finger CMC counted as
+// the wrist it moves with; a third of the mesh) are moved kRelaxStep of the way to their
+// neighbours' mean, kRelaxRounds times in place, and get back their rest detail turned by their
+// own skinning rotation. A rigidly moved zone comes out exactly as plain skinning gives it;
+// where neighbours move apart or together (the palm side of a bent knuckle, the web) the mesh
+// evens out: the worst edge stretch over the shipped poses falls from 3.45 to 2.69.
+constexpr float kRelaxWeightStep = 0.1f;
 constexpr int kRelaxRounds = 3;
 constexpr float kRelaxStep = 0.5f;
 
@@ -29,6 +30,19 @@ DualQuat toDualQuat(const glm::mat4& m) {
     // dual = 0.5 * (0, t) * r
     const glm::quat d = glm::quat(0, t.x, t.y, t.z) * r * 0.5f;
     return {glm::vec4(r.x, r.y, r.z, r.w), glm::vec4(d.x, d.y, d.z, d.w)};
+}
+
+// Weights per joint, each fixed joint's share given to its nearest movable ancestor (the
+// fixed finger CMCs move exactly as the wrist).
+std::array<float, kJointCount> movingWeights(const HandMesh& mesh, std::size_t v) {
+    std::array<float, kJointCount> w{};
+    for (int k = 0; k < kMaxInfluences; ++k) {
+        int j = mesh.joints[v][k];
+        while (!jointDef(j).movable && jointDef(j).parent >= 0)
+            j = jointDef(j).parent;
+        w[static_cast<std::size_t>(j)] += mesh.weights[v][k];
+    }
+    return w;
 }
 
 } // namespace
@@ -52,12 +66,21 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
                 around[b].push_back(a);
             }
         }
+    std::vector<std::array<float, kJointCount>> w(n);
+    for (std::size_t v = 0; v < n; ++v)
+        w[v] = movingWeights(mesh, v);
     m_first.push_back(0);
     for (std::size_t v = 0; v < n; ++v) {
         std::vector<std::uint32_t>& a = around[v];
         std::sort(a.begin(), a.end());
         a.erase(std::unique(a.begin(), a.end()), a.end());
-        if (mesh.weights[v][0] >= kRelaxBelow || a.empty())
+        const bool step = std::any_of(a.begin(), a.end(), [&](std::uint32_t u) {
+            float d = 0;
+            for (std::size_t j = 0; j < kJointCount; ++j)
+                d += std::abs(w[v][j] - w[u][j]);
+            return d > kRelaxWeightStep;
+        });
+        if (!step)
             continue;
         m_slot[v] = int(m_relaxed.size());
         m_relaxed.push_back(std::uint32_t(v));

@@ -73,7 +73,7 @@ std::vector<Shape> shippedShapes() {
 struct Worst {
     SkinQuality q;
     // The entries that give each worst figure.
-    std::string flipped, stretch, web, webStretch, radius;
+    std::string flipped, stretch, web, webStretch, radius, radiusBeside;
 };
 
 Worst measureAll(SkinningMethod method, SkinCorrection correction) {
@@ -96,8 +96,12 @@ Worst measureAll(SkinningMethod method, SkinCorrection correction) {
             w.q.webDihedralChange = q.webDihedralChange, w.web = s.name;
         if (q.webEdgeStretch > w.q.webEdgeStretch)
             w.q.webEdgeStretch = q.webEdgeStretch, w.webStretch = s.name;
-        if (q.segmentRadiusChange > w.q.segmentRadiusChange)
+        if (q.segmentRadiusChange > w.q.segmentRadiusChange) {
             w.q.segmentRadiusChange = q.segmentRadiusChange, w.radius = s.name;
+            w.q.worstSegmentJoint = q.worstSegmentJoint;
+        }
+        if (q.radiusChangeBesideThenar > w.q.radiusChangeBesideThenar)
+            w.q.radiusChangeBesideThenar = q.radiusChangeBesideThenar, w.radiusBeside = s.name;
     }
     return w;
 }
@@ -131,7 +135,10 @@ TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
                       << ")\n  web dihedral change " << w.q.webDihedralChange << " deg  (" << w.web
                       << ")\n  web edge stretch    " << w.q.webEdgeStretch << "  (" << w.webStretch
                       << ")\n  segment radius      " << 100 * w.q.segmentRadiusChange << " %  ("
-                      << w.radius << ")\n";
+                      << w.radius << ", "
+                      << (w.q.worstSegmentJoint >= 0 ? jointDef(w.q.worstSegmentJoint).name : "-")
+                      << ")\n  beside the thenar   " << 100 * w.q.radiusChangeBesideThenar
+                      << " %  (" << w.radiusBeside << ")\n";
         }
     SUCCEED();
 }
@@ -154,6 +161,13 @@ TEST(SkinQuality, DISABLED_ThumbIndexWebKeepsItsDihedralAngles) {
 TEST(SkinQuality, DISABLED_FingerSegmentsKeepTheirVolume) {
     const Worst& w = worst(SkinningMethod::DualQuaternion);
     EXPECT_LE(w.q.segmentRadiusChange, kMaxSegmentRadiusChange) << w.radius;
+}
+
+// The same bound over every segment but the thumb's metacarpal, which alone misses it (its
+// thenar and web vertices move partly with the palm as the thumb crosses it).
+TEST(SkinQuality, SegmentsBesideTheThenarKeepTheirVolume) {
+    const Worst& w = worst(SkinningMethod::DualQuaternion);
+    EXPECT_LE(w.q.radiusChangeBesideThenar, kMaxSegmentRadiusChange) << w.radiusBeside;
 }
 
 } // namespace
