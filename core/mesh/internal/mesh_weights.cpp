@@ -13,6 +13,12 @@ glm::vec3 axis(const glm::mat4& m, int i) {
     return glm::normalize(glm::vec3(m[i]));
 }
 
+// Palm-side widening of the finger blends: over the shipped poses the flipped triangles inside
+// the curled fingers' PIP and DIP zones go from 40-50 per bone and pose to almost none (20 in
+// all), those at the knuckles (MCP) from 50-120 to about 20. 1.6 left PIP folds; 2.2 thinned
+// the bent segments past the 6 % radius bound (docs/rendering.md).
+constexpr float kPalmWiden = 1.9f;
+
 float smoothstep(float e0, float e1, float x) {
     const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
     return t * t * (3 - 2 * t);
@@ -29,6 +35,7 @@ struct DigitRig {
     std::array<int, 5> chain{};         // palm joint, three movable joints, tip
     std::array<glm::vec3, 5> at{};      // joint positions
     std::array<glm::vec3, 3> normal{};  // normal of the blend plane at chain[1..3]
+    std::array<glm::vec3, 3> palm{};    // palm-side (flexor) axis at chain[1..3]
     std::array<float, 3> halfWidth{};   // half-width of the blend across chain[1..3]
     std::array<float, 3> radius{};      // radius of the segments chain[1..3] -> next
     float baseInner = 0, baseOuter = 0; // radial reach of the first transition
@@ -47,6 +54,7 @@ DigitRig makeRig(const HandModel& model, const JointTransforms& f, int d) {
         const glm::vec3 in =
             (d == 0 && k == 0) ? out : axis(f[static_cast<std::size_t>(r.chain[k])], 1);
         r.normal[k] = glm::normalize(in + out);
+        r.palm[k] = axis(f[static_cast<std::size_t>(j)], 2);
     }
     const float rBase = r.radius[0];
     if (d == 0) {
@@ -75,8 +83,17 @@ float digitDistance(const DigitRig& r, const glm::vec3& p) {
 // Weights of the digit's five chain joints at p (the tip joint gets none).
 std::array<float, 4> chainWeights(const DigitRig& r, const glm::vec3& p) {
     float u[3];
-    for (int k = 0; k < 3; ++k)
-        u[k] = smoothstep(-r.halfWidth[k], r.halfWidth[k], glm::dot(p - r.at[k + 1], r.normal[k]));
+    // A finger's blends are kPalmWiden times wider on the palm side than on the back: the
+    // flexor skin of a bent knuckle is compressed over a longer stretch instead of folding.
+    // (The thumb, hanging from the wrist, keeps its blends: its web has its own smoothing.)
+    const bool finger = r.chain[0] != idx(JointId::Wrist);
+    for (int k = 0; k < 3; ++k) {
+        const glm::vec3 d = p - r.at[k + 1];
+        const float palmSide =
+            finger ? smoothstep(-0.2f, 0.7f, glm::dot(d, r.palm[k]) / r.radius[k]) : 0.0f;
+        const float hw = r.halfWidth[k] * (1 + (kPalmWiden - 1) * palmSide);
+        u[k] = smoothstep(-hw, hw, glm::dot(d, r.normal[k]));
+    }
     // Only the flesh around the digit's first segment follows it, not the whole palm.
     float t;
     float radial = 1e30f;
