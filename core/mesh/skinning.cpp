@@ -162,8 +162,12 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
     // Bind -> pose motions are rigid (the skeleton's frames are rotations and translations,
     // mirrored hands included), so each is exactly one unit dual quaternion.
     std::array<DualQuat, kJointCount> motion;
-    for (std::size_t j = 0; j < motion.size(); ++j)
-        motion[j] = toDualQuat(pose[j] * m_inverseBind[j]);
+    std::array<glm::mat4x3, kJointCount> rigid; // the same motions as matrices
+    for (std::size_t j = 0; j < motion.size(); ++j) {
+        const glm::mat4 m = pose[j] * m_inverseBind[j];
+        motion[j] = toDualQuat(m);
+        rigid[j] = glm::mat4x3(m);
+    }
 
     const HandMesh& mesh = *m_mesh;
     const std::size_t n = mesh.positions.size();
@@ -177,6 +181,18 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
     for (std::size_t i = 0; i < n; ++i) {
         const glm::u16vec4 j = joints[i];
         const glm::vec4 w = weights[i];
+        if (w.y == 0.0f) {
+            // One influence (almost half the vertices): its rigid motion, no blend to normalise.
+            const glm::mat4x3& m = rigid[j.x];
+            const glm::vec3 p = src[i], v = srcNormal[i];
+            positions[i] = m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3];
+            normals[i] = m[0] * v.x + m[1] * v.y + m[2] * v.z;
+            if (const int s = m_slot[i]; s >= 0) {
+                const glm::vec3 d = m_detail[static_cast<std::size_t>(s)];
+                detail[static_cast<std::size_t>(s)] = m[0] * d.x + m[1] * d.y + m[2] * d.z;
+            }
+            continue;
+        }
         const DualQuat& first = motion[j.x];
         glm::vec4 real = first.real * w.x, dual = first.dual * w.x;
         // q and -q are the same motion: blend each in the hemisphere of the first, or a
