@@ -18,6 +18,11 @@ glm::vec3 axis(const glm::mat4& m, int i) {
 // all), those at the knuckles (MCP) from 50-120 to about 20. 1.6 left PIP folds; 2.2 thinned
 // the bent segments past the 6 % radius bound (docs/rendering.md).
 constexpr float kPalmWiden = 1.9f;
+// The same for the wrist, except within 5-15 mm of the thumb (the thenar keeps the narrow blend:
+// wider there, the thumb's metacarpal lost 14 % of its radius instead of 11 %). With it the
+// flipped triangles at a flexed wrist (v4) go from 136 forearm- and 260 wrist-dominated to 0
+// and 164 (H); the worst pose from 717 flips to 519.
+constexpr float kWristPalmWiden = 2.0f;
 
 float smoothstep(float e0, float e1, float x) {
     const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
@@ -119,7 +124,9 @@ void computeSkinWeights(const HandModel& model, const JointTransforms& f,
         rigs[static_cast<std::size_t>(d)] = makeRig(model, f, d);
     const glm::vec3 wristAt = pos(f[static_cast<std::size_t>(idx(JointId::Wrist))]);
     const glm::vec3 forearmAxis = axis(f[static_cast<std::size_t>(idx(JointId::Forearm))], 1);
-    const float wristWidth = 0.45f * model.boneRadius(idx(JointId::Wrist));
+    const float wristRadius = model.boneRadius(idx(JointId::Wrist));
+    const float wristWidth = 0.45f * wristRadius;
+    const glm::vec3 wristPalm = axis(f[static_cast<std::size_t>(idx(JointId::Forearm))], 2);
     constexpr float kDigitBand = 6.0f; // mm over which two digits share a web vertex
 
     joints.resize(positions.size());
@@ -151,7 +158,11 @@ void computeSkinWeights(const HandModel& model, const JointTransforms& f,
                 share[d] = d == nearest ? 1.0f : 0.0f;
             shareSum = 1;
         }
-        const float hand = smoothstep(-wristWidth, wristWidth, glm::dot(p - wristAt, forearmAxis));
+        const float palmSide =
+            smoothstep(-0.2f, 0.7f, glm::dot(p - wristAt, wristPalm) / wristRadius) *
+            smoothstep(5.0f, 15.0f, q[0]);
+        const float width = wristWidth * (1 + (kWristPalmWiden - 1) * palmSide);
+        const float hand = smoothstep(-width, width, glm::dot(p - wristAt, forearmAxis));
         w[static_cast<std::size_t>(idx(JointId::Forearm))] += 1 - hand;
         for (int d = 0; d < kDigitCount; ++d) {
             if (share[d] <= 0)
