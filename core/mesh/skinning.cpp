@@ -87,6 +87,9 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
         m_neighbours.insert(m_neighbours.end(), a.begin(), a.end());
         m_first.push_back(std::uint32_t(m_neighbours.size()));
     }
+    m_meanStep.resize(m_relaxed.size());
+    for (std::size_t k = 0; k < m_relaxed.size(); ++k)
+        m_meanStep[k] = kRelaxStep / float(m_first[k + 1] - m_first[k]);
     // The rest detail: what the same smoothing takes off the bind mesh.
     std::vector<glm::vec3> smoothed = mesh.positions;
     smooth(smoothed);
@@ -110,7 +113,7 @@ void Skinner::smooth(std::vector<glm::vec3>& p) const {
             for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e)
                 sum += p[m_neighbours[e]];
             glm::vec3& q = p[m_relaxed[k]];
-            q += kRelaxStep * (sum * (1.0f / float(m_first[k + 1] - m_first[k])) - q);
+            q += sum * m_meanStep[k] - kRelaxStep * q;
         }
 }
 

@@ -51,6 +51,7 @@ private:
     // m_neighbours), each one's slot or -1, and its rest detail (bind minus smoothed bind).
     std::vector<std::uint32_t> m_relaxed, m_first, m_neighbours;
     std::vector<int> m_slot;
+    std::vector<float> m_meanStep; // kRelaxStep / neighbour count
     std::vector<glm::vec3> m_detail;
 };
 
