@@ -5,6 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 namespace {
 
 hc::JointAngles fist() {
@@ -64,6 +66,10 @@ void BM_FkAndSkinOnePose(benchmark::State& state) {
         benchmark::ClobberMemory();
     }
     state.counters["vertices"] = double(sharedMesh().positions.size());
+    state.counters["relaxed"] = double(skinner.relaxedVertices());
+    state.counters["one_influence"] =
+        double(std::count_if(sharedMesh().weights.begin(), sharedMesh().weights.end(),
+                             [](const glm::vec4& w) { return w.y == 0.0f; }));
 }
 BENCHMARK(BM_FkAndSkinOnePose)
     ->Args({0, 1})

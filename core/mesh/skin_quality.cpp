@@ -126,15 +126,26 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
                                  const std::vector<glm::vec3>& p) const {
     const HandMesh& mesh = *m_mesh;
     SkinQuality q;
+    std::array<glm::mat3, kJointCount> turn;
+    for (std::size_t j = 0; j < turn.size(); ++j)
+        turn[j] = glm::mat3(pose[j] * m_inverseBind[j]);
     for (std::size_t t = 0; t < m_triangleBone.size(); ++t) {
         const std::uint32_t* tri = &mesh.indices[3 * t];
         const glm::vec3 bind = faceNormal(mesh.positions, tri);
         if (glm::dot(bind, bind) < 1e-8f)
             continue; // degenerate in the bind mesh: no orientation to keep
         const std::size_t b = static_cast<std::size_t>(m_triangleBone[t]);
-        const glm::vec3 rigid = glm::mat3(pose[b] * m_inverseBind[b]) * bind;
-        if (glm::dot(rigid, faceNormal(p, tri)) < 0)
+        const glm::vec3 now = faceNormal(p, tri);
+        if (glm::dot(turn[b] * bind, now) < 0) {
             ++q.flippedTriangles;
+            ++q.flippedByBone[b];
+        }
+        glm::mat3 blend(0);
+        for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < kMaxInfluences; ++k)
+                blend += turn[mesh.joints[tri[c]][k]] * mesh.weights[tri[c]][k];
+        if (glm::dot(blend * bind, now) < 0)
+            ++q.flippedAgainstBlend;
     }
     for (const Edge& e : m_edges) {
         const float bind = std::max(1.0f, glm::length(mesh.positions[e.a] - mesh.positions[e.b]));

@@ -6,6 +6,7 @@
 #include "handmesh.h"
 #include "kinematics.h"
 
+#include <array>
 #include <vector>
 
 namespace hc {
@@ -15,6 +16,12 @@ struct SkinQuality {
     /// Triangles whose normal turned more than 90 degrees away from the bind normal carried
     /// rigidly by the triangle's dominant bone (the bone with the most weight over its corners).
     int flippedTriangles = 0;
+    /// The same triangles by dominant bone (JointId index).
+    std::array<int, kJointCount> flippedByBone{};
+    /// Flips against the other possible reference, the bind normal turned by each corner's
+    /// weighted bone rotations: a check that the dominant bone does not count skin that merely
+    /// turns with the second bone of a bend.
+    int flippedAgainstBlend = 0;
     /// Largest skinned length / bind length of an edge (bind lengths under 1 mm count as 1 mm).
     float edgeStretch = 0;
     /// Largest change of the dihedral angle (degrees) at an edge inside the thumb-index web:

@@ -1,6 +1,6 @@
 // Skin quality over every shipped entry (db/seed/*.tsv) at every key of every animation: the
 // measures of core/mesh/skin_quality.h, bounded. The worst entry per measure is printed for
-// both skinning methods (docs/rendering.md quotes them):
+// both skinning methods, with and without the relaxation (docs/rendering.md quotes them):
 //     build/tests/core_tests --gtest_filter='SkinQuality.*'
 
 #include "motion.h"
@@ -19,9 +19,10 @@
 namespace hc {
 namespace {
 
-// The bounds (not to be loosened to pass; see docs/rendering.md for the figures). None is met
-// yet (issue 10 is open: folds inside tightly curled fingers, the thumb-index web, the thumb's
-// base segment); their tests are disabled, not relaxed, and the report prints the figures.
+// The bounds (not to be loosened to pass; see docs/rendering.md for the figures). The edge
+// stretch is met, and the radius bound beside the thenar; the flips (the thenar and web pressed
+// by the thumb, a few at the knuckles), the web dihedral and the thumb metacarpal's radius are
+// not: their tests are disabled, not relaxed, and the report prints the figures.
 constexpr int kMaxFlippedTriangles = 0;
 constexpr float kMaxEdgeStretch = 3.0f;          // skinned / bind edge length
 constexpr float kMaxWebDihedralChange = 60.0f;   // degrees
@@ -88,8 +89,11 @@ Worst measureAll(SkinningMethod method, SkinCorrection correction) {
         const JointTransforms pose = forwardKinematics(model, toAngles(s.pose, paperProfile()));
         skinner.skin(pose, positions, normals);
         const SkinQuality q = measure.measure(pose, positions);
-        if (q.flippedTriangles > w.q.flippedTriangles || w.flipped.empty())
+        if (q.flippedTriangles > w.q.flippedTriangles || w.flipped.empty()) {
             w.q.flippedTriangles = q.flippedTriangles, w.flipped = s.name;
+            w.q.flippedByBone = q.flippedByBone;
+            w.q.flippedAgainstBlend = q.flippedAgainstBlend;
+        }
         if (q.edgeStretch > w.q.edgeStretch)
             w.q.edgeStretch = q.edgeStretch, w.stretch = s.name;
         if (q.webDihedralChange > w.q.webDihedralChange)
@@ -140,6 +144,14 @@ TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
                       << ")\n  beside the thenar   " << 100 * w.q.radiusChangeBesideThenar
                       << " %  (" << w.radiusBeside << ")\n";
         }
+    // Where the worst pose's flips are (default skinning), by dominant bone.
+    const Worst& w = worst(SkinningMethod::DualQuaternion);
+    std::cout << "flipped triangles of " << w.flipped << " by dominant bone:";
+    for (int j = 0; j < kJointCount; ++j)
+        if (w.q.flippedByBone[static_cast<std::size_t>(j)] > 0)
+            std::cout << " " << jointDef(j).name << " "
+                      << w.q.flippedByBone[static_cast<std::size_t>(j)];
+    std::cout << "\n  against the corners' blended rotations: " << w.q.flippedAgainstBlend << "\n";
     SUCCEED();
 }
 
