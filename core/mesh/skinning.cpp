@@ -10,11 +10,12 @@ namespace {
 
 // The relaxation (docs/rendering.md, "Relaxing the blend zones"): the vertices whose weights
 // differ from a neighbour's by more than kRelaxWeightStep (L1, a fixed finger CMC counted as
-// the wrist it moves with; a third of the mesh) are moved kRelaxStep of the way to their
+// the wrist it moves with; over a third of the mesh) are moved kRelaxStep of the way to their
 // neighbours' mean, kRelaxRounds times in place, and get back their rest detail turned by their
-// own skinning rotation. A rigidly moved zone comes out exactly as plain skinning gives it;
-// where neighbours move apart or together (the palm side of a bent knuckle, the web) the mesh
-// evens out: the worst edge stretch over the shipped poses falls from 3.45 to 2.69.
+// own skinning rotation. A rigidly moved zone comes out as plain skinning gives it (to float
+// rounding); where neighbours move apart or together (the palm side of a bent knuckle, the web)
+// the mesh evens out: the worst edge stretch over the shipped poses falls from 3.45 to 2.62,
+// and D's fin beside the index knuckle (0.05 thumb weight next to none) rounds off.
 constexpr float kRelaxWeightStep = 0.1f;
 constexpr int kRelaxRounds = 3;
 constexpr float kRelaxStep = 0.5f;
@@ -55,7 +56,7 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
         m_inverseBind[j] = glm::inverse(bind[j]);
     const std::size_t n = mesh.positions.size();
     m_slot.assign(n, -1);
-    if (correction == SkinCorrection::None || mesh.weights.size() != n)
+    if (correction == SkinCorrection::None || mesh.weights.size() != n || mesh.joints.size() != n)
         return;
     std::vector<std::vector<std::uint32_t>> around(n);
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
