@@ -1,6 +1,6 @@
 // Skin quality over every shipped entry (db/seed/*.tsv) at every key of every animation: the
 // measures of core/mesh/skin_quality.h, bounded. The worst entry per measure is printed for
-// both skinning methods (docs/rendering.md quotes them):
+// both skinning methods, with and without the relaxation (docs/rendering.md quotes them):
 //     build/tests/core_tests --gtest_filter='SkinQuality.*'
 
 #include "motion.h"
@@ -19,9 +19,10 @@
 namespace hc {
 namespace {
 
-// The bounds (not to be loosened to pass; see docs/rendering.md for the figures). None is met
-// yet (issue 10 is open: folds inside tightly curled fingers, the thumb-index web, the thumb's
-// base segment); their tests are disabled, not relaxed, and the report prints the figures.
+// The bounds (not to be loosened to pass; see docs/rendering.md for the figures). The edge
+// stretch is met, and the radius bound beside the thenar; the flips (the thenar and web pressed
+// by the thumb, a few at the knuckles), the web dihedral and the thumb metacarpal's radius are
+// not: their tests are disabled, not relaxed, and the report prints the figures.
 constexpr int kMaxFlippedTriangles = 0;
 constexpr float kMaxEdgeStretch = 3.0f;          // skinned / bind edge length
 constexpr float kMaxWebDihedralChange = 60.0f;   // degrees
@@ -72,14 +73,15 @@ std::vector<Shape> shippedShapes() {
 
 struct Worst {
     SkinQuality q;
-    std::string flipped, stretch, web, webStretch, radius; // the entries that give each worst figure
+    // The entries that give each worst figure.
+    std::string flipped, stretch, web, webStretch, radius, radiusBeside;
 };
 
-Worst measureAll(SkinningMethod method) {
+Worst measureAll(SkinningMethod method, SkinCorrection correction) {
     const HandModel model = HandModel::standard();
     static const HandMesh mesh = buildHandMesh(model);
     static const std::vector<Shape> shapes = shippedShapes();
-    const Skinner skinner(model, mesh, method);
+    const Skinner skinner(model, mesh, method, correction);
     const SkinMeasure measure(model, mesh);
     Worst w;
     std::vector<glm::vec3> positions, normals;
@@ -87,23 +89,34 @@ Worst measureAll(SkinningMethod method) {
         const JointTransforms pose = forwardKinematics(model, toAngles(s.pose, paperProfile()));
         skinner.skin(pose, positions, normals);
         const SkinQuality q = measure.measure(pose, positions);
-        if (q.flippedTriangles > w.q.flippedTriangles || w.flipped.empty())
+        if (q.flippedTriangles > w.q.flippedTriangles || w.flipped.empty()) {
             w.q.flippedTriangles = q.flippedTriangles, w.flipped = s.name;
+            w.q.flippedByBone = q.flippedByBone;
+            w.q.flippedAgainstBlend = q.flippedAgainstBlend;
+        }
         if (q.edgeStretch > w.q.edgeStretch)
             w.q.edgeStretch = q.edgeStretch, w.stretch = s.name;
         if (q.webDihedralChange > w.q.webDihedralChange)
             w.q.webDihedralChange = q.webDihedralChange, w.web = s.name;
         if (q.webEdgeStretch > w.q.webEdgeStretch)
             w.q.webEdgeStretch = q.webEdgeStretch, w.webStretch = s.name;
-        if (q.segmentRadiusChange > w.q.segmentRadiusChange)
+        if (q.segmentRadiusChange > w.q.segmentRadiusChange) {
             w.q.segmentRadiusChange = q.segmentRadiusChange, w.radius = s.name;
+            w.q.worstSegmentJoint = q.worstSegmentJoint;
+        }
+        if (q.radiusChangeBesideThenar > w.q.radiusChangeBesideThenar)
+            w.q.radiusChangeBesideThenar = q.radiusChangeBesideThenar, w.radiusBeside = s.name;
     }
     return w;
 }
 
-const Worst& worst(SkinningMethod method) {
-    static const Worst dq = measureAll(SkinningMethod::DualQuaternion);
-    static const Worst linear = measureAll(SkinningMethod::LinearBlend);
+const Worst& worst(SkinningMethod method, SkinCorrection correction = SkinCorrection::Relax) {
+    static const Worst dq = measureAll(SkinningMethod::DualQuaternion, SkinCorrection::Relax);
+    static const Worst linear = measureAll(SkinningMethod::LinearBlend, SkinCorrection::Relax);
+    static const Worst plainDq = measureAll(SkinningMethod::DualQuaternion, SkinCorrection::None);
+    static const Worst plainLinear = measureAll(SkinningMethod::LinearBlend, SkinCorrection::None);
+    if (correction == SkinCorrection::None)
+        return method == SkinningMethod::DualQuaternion ? plainDq : plainLinear;
     return method == SkinningMethod::DualQuaternion ? dq : linear;
 }
 
@@ -116,16 +129,29 @@ TEST(SkinQuality, CoversEveryShippedEntryAndKey) {
 
 TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
     std::cout << shippedShapes().size() << " shipped poses (entries and animation keys)\n";
-    for (SkinningMethod m : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
-        const Worst& w = worst(m);
-        std::cout << (m == SkinningMethod::LinearBlend ? "linear blend" : "dual quaternion")
-                  << ":\n  flipped triangles   " << w.q.flippedTriangles << "  (" << w.flipped
-                  << ")\n  edge stretch        " << w.q.edgeStretch << "  (" << w.stretch
-                  << ")\n  web dihedral change " << w.q.webDihedralChange << " deg  (" << w.web
-                  << ")\n  web edge stretch    " << w.q.webEdgeStretch << "  (" << w.webStretch
-                  << ")\n  segment radius      " << 100 * w.q.segmentRadiusChange << " %  ("
-                  << w.radius << ")\n";
-    }
+    for (SkinCorrection c : {SkinCorrection::None, SkinCorrection::Relax})
+        for (SkinningMethod m : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
+            const Worst& w = worst(m, c);
+            std::cout << (m == SkinningMethod::LinearBlend ? "linear blend" : "dual quaternion")
+                      << (c == SkinCorrection::None ? ", plain" : ", relaxed")
+                      << ":\n  flipped triangles   " << w.q.flippedTriangles << "  (" << w.flipped
+                      << ")\n  edge stretch        " << w.q.edgeStretch << "  (" << w.stretch
+                      << ")\n  web dihedral change " << w.q.webDihedralChange << " deg  (" << w.web
+                      << ")\n  web edge stretch    " << w.q.webEdgeStretch << "  (" << w.webStretch
+                      << ")\n  segment radius      " << 100 * w.q.segmentRadiusChange << " %  ("
+                      << w.radius << ", "
+                      << (w.q.worstSegmentJoint >= 0 ? jointDef(w.q.worstSegmentJoint).name : "-")
+                      << ")\n  beside the thenar   " << 100 * w.q.radiusChangeBesideThenar
+                      << " %  (" << w.radiusBeside << ")\n";
+        }
+    // Where the worst pose's flips are (default skinning), by dominant bone.
+    const Worst& w = worst(SkinningMethod::DualQuaternion);
+    std::cout << "flipped triangles of " << w.flipped << " by dominant bone:";
+    for (int j = 0; j < kJointCount; ++j)
+        if (w.q.flippedByBone[static_cast<std::size_t>(j)] > 0)
+            std::cout << " " << jointDef(j).name << " "
+                      << w.q.flippedByBone[static_cast<std::size_t>(j)];
+    std::cout << "\n  against the corners' blended rotations: " << w.q.flippedAgainstBlend << "\n";
     SUCCEED();
 }
 
@@ -134,7 +160,7 @@ TEST(SkinQuality, DISABLED_NoTriangleFlipsInAnyShippedShape) {
     EXPECT_LE(w.q.flippedTriangles, kMaxFlippedTriangles) << w.flipped;
 }
 
-TEST(SkinQuality, DISABLED_NoEdgeStretchesPastTheBound) {
+TEST(SkinQuality, NoEdgeStretchesPastTheBound) {
     const Worst& w = worst(SkinningMethod::DualQuaternion);
     EXPECT_LE(w.q.edgeStretch, kMaxEdgeStretch) << w.stretch;
 }
@@ -147,6 +173,13 @@ TEST(SkinQuality, DISABLED_ThumbIndexWebKeepsItsDihedralAngles) {
 TEST(SkinQuality, DISABLED_FingerSegmentsKeepTheirVolume) {
     const Worst& w = worst(SkinningMethod::DualQuaternion);
     EXPECT_LE(w.q.segmentRadiusChange, kMaxSegmentRadiusChange) << w.radius;
+}
+
+// The same bound over every segment but the thumb's metacarpal, which alone misses it (its
+// thenar and web vertices move partly with the palm as the thumb crosses it).
+TEST(SkinQuality, SegmentsBesideTheThenarKeepTheirVolume) {
+    const Worst& w = worst(SkinningMethod::DualQuaternion);
+    EXPECT_LE(w.q.radiusChangeBesideThenar, kMaxSegmentRadiusChange) << w.radiusBeside;
 }
 
 } // namespace

@@ -13,6 +13,17 @@ glm::vec3 axis(const glm::mat4& m, int i) {
     return glm::normalize(glm::vec3(m[i]));
 }
 
+// Palm-side widening of the finger blends: over the shipped poses the flipped triangles inside
+// the curled fingers' PIP and DIP zones go from 40-50 per bone and pose to almost none (20 in
+// all), those at the knuckles (MCP) from 50-120 to about 20. 1.6 left PIP folds; 2.2 thinned
+// the bent segments past the 6 % radius bound (docs/rendering.md).
+constexpr float kPalmWiden = 1.9f;
+// The same for the wrist, except within 5-15 mm of the thumb (the thenar keeps the narrow blend:
+// wider there, the thumb's metacarpal lost 14 % of its radius instead of 11 %). With it the
+// flipped triangles at a flexed wrist (v4) go from 136 forearm- and 260 wrist-dominated to 0
+// and 164 (H); the worst pose from 717 flips to 519.
+constexpr float kWristPalmWiden = 2.0f;
+
 float smoothstep(float e0, float e1, float x) {
     const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
     return t * t * (3 - 2 * t);
@@ -29,6 +40,7 @@ struct DigitRig {
     std::array<int, 5> chain{};         // palm joint, three movable joints, tip
     std::array<glm::vec3, 5> at{};      // joint positions
     std::array<glm::vec3, 3> normal{};  // normal of the blend plane at chain[1..3]
+    std::array<glm::vec3, 3> palm{};    // palm-side (flexor) axis at chain[1..3]
     std::array<float, 3> halfWidth{};   // half-width of the blend across chain[1..3]
     std::array<float, 3> radius{};      // radius of the segments chain[1..3] -> next
     float baseInner = 0, baseOuter = 0; // radial reach of the first transition
@@ -47,6 +59,7 @@ DigitRig makeRig(const HandModel& model, const JointTransforms& f, int d) {
         const glm::vec3 in =
             (d == 0 && k == 0) ? out : axis(f[static_cast<std::size_t>(r.chain[k])], 1);
         r.normal[k] = glm::normalize(in + out);
+        r.palm[k] = axis(f[static_cast<std::size_t>(j)], 2);
     }
     const float rBase = r.radius[0];
     if (d == 0) {
@@ -75,8 +88,17 @@ float digitDistance(const DigitRig& r, const glm::vec3& p) {
 // Weights of the digit's five chain joints at p (the tip joint gets none).
 std::array<float, 4> chainWeights(const DigitRig& r, const glm::vec3& p) {
     float u[3];
-    for (int k = 0; k < 3; ++k)
-        u[k] = smoothstep(-r.halfWidth[k], r.halfWidth[k], glm::dot(p - r.at[k + 1], r.normal[k]));
+    // A finger's blends are kPalmWiden times wider on the palm side than on the back: the
+    // flexor skin of a bent knuckle is compressed over a longer stretch instead of folding.
+    // (The thumb, hanging from the wrist, keeps its blends: its web has its own smoothing.)
+    const bool finger = r.chain[0] != idx(JointId::Wrist);
+    for (int k = 0; k < 3; ++k) {
+        const glm::vec3 d = p - r.at[k + 1];
+        const float palmSide =
+            finger ? smoothstep(-0.2f, 0.7f, glm::dot(d, r.palm[k]) / r.radius[k]) : 0.0f;
+        const float hw = r.halfWidth[k] * (1 + (kPalmWiden - 1) * palmSide);
+        u[k] = smoothstep(-hw, hw, glm::dot(d, r.normal[k]));
+    }
     // Only the flesh around the digit's first segment follows it, not the whole palm.
     float t;
     float radial = 1e30f;
@@ -102,7 +124,9 @@ void computeSkinWeights(const HandModel& model, const JointTransforms& f,
         rigs[static_cast<std::size_t>(d)] = makeRig(model, f, d);
     const glm::vec3 wristAt = pos(f[static_cast<std::size_t>(idx(JointId::Wrist))]);
     const glm::vec3 forearmAxis = axis(f[static_cast<std::size_t>(idx(JointId::Forearm))], 1);
-    const float wristWidth = 0.45f * model.boneRadius(idx(JointId::Wrist));
+    const float wristRadius = model.boneRadius(idx(JointId::Wrist));
+    const float wristWidth = 0.45f * wristRadius;
+    const glm::vec3 wristPalm = axis(f[static_cast<std::size_t>(idx(JointId::Forearm))], 2);
     constexpr float kDigitBand = 6.0f; // mm over which two digits share a web vertex
 
     joints.resize(positions.size());
@@ -134,7 +158,11 @@ void computeSkinWeights(const HandModel& model, const JointTransforms& f,
                 share[d] = d == nearest ? 1.0f : 0.0f;
             shareSum = 1;
         }
-        const float hand = smoothstep(-wristWidth, wristWidth, glm::dot(p - wristAt, forearmAxis));
+        const float palmSide =
+            smoothstep(-0.2f, 0.7f, glm::dot(p - wristAt, wristPalm) / wristRadius) *
+            smoothstep(5.0f, 15.0f, q[0]);
+        const float width = wristWidth * (1 + (kWristPalmWiden - 1) * palmSide);
+        const float hand = smoothstep(-width, width, glm::dot(p - wristAt, forearmAxis));
         w[static_cast<std::size_t>(idx(JointId::Forearm))] += 1 - hand;
         for (int d = 0; d < kDigitCount; ++d) {
             if (share[d] <= 0)
