@@ -4,14 +4,17 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 add_executable(meshpreview meshpreview/meshpreview.cpp)
 target_link_libraries(meshpreview PRIVATE handcode_core Qt6::Gui)
-#   handcollisions  worst bone-capsule interpenetration of every entry of seed/export files
+#   handcollisions  worst bone-capsule interpenetration of every entry of seed/export files;
+#                   --fit CODE --dofs abcd searches a few DOF for a pose near a target point
+#                   that stays within a collision tolerance and the joint limits
 add_executable(handcollisions collisions/collisions.cpp)
 target_link_libraries(handcollisions PRIVATE handcode_core)
 
 
 #   handtune     scores the default hand against the paper's codes (the shape criteria of
 #                tests/core/geometry_test.cpp), compares the bend orders and runs a bounded,
-#                seeded search over HandParameters (docs/handmodel.md, "Tuning method")
+#                seeded search over HandParameters (docs/handmodel.md, "Tuning method"),
+#                optionally keeping shipped shapes free of collisions (--collide FILE)
 add_executable(handtune tune/main.cpp tune/criteria.cpp tune/search.cpp)
 target_link_libraries(handtune PRIVATE handcode_hand)
 #   handtransitions  worst collision between fingerspelled letter pairs, straight vs planned

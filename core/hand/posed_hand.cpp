@@ -1,5 +1,7 @@
 #include "posed_hand.h"
 
+#include "collision.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -49,6 +51,25 @@ float PosedHand::thumbTipToFingerEnd(Digit d) const {
     const DigitJoints j = digitJoints(d);
     return std::min(segmentDistance(tip(Digit::Thumb), at(j.mid), at(j.end)),
                     segmentDistance(tip(Digit::Thumb), at(j.end), at(j.tip)));
+}
+
+float PosedHand::tipToThumb(Digit d) const {
+    const DigitJoints t = digitJoints(Digit::Thumb);
+    return std::min(segmentDistance(tip(d), at(t.mid), at(t.end)),
+                    segmentDistance(tip(d), at(t.end), at(t.tip)));
+}
+
+float PosedHand::skinGap(Digit a, Digit b) const {
+    const DigitJoints ja = digitJoints(a), jb = digitJoints(b);
+    float best = 1e9f;
+    for (int la = 1; la < kBendLevels; ++la)
+        for (int lb = 1; lb < kBendLevels; ++lb) {
+            const float between = hc::segmentDistance(at(ja.at(la)), at(ja.at(la + 1)),
+                                                      at(jb.at(lb)), at(jb.at(lb + 1)));
+            best = std::min(best, between - m_model.boneRadius(idx(ja.at(la + 1))) -
+                                      m_model.boneRadius(idx(jb.at(lb + 1))));
+        }
+    return best;
 }
 
 float PosedHand::chordAngleBetween(Digit a, Digit b) const {

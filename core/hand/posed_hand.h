@@ -31,6 +31,11 @@ public:
     float thumbTipToFinger(Digit d) const;
     /// Distance from the thumb tip to the middle and distal phalanges of finger d.
     float thumbTipToFingerEnd(Digit d) const;
+    /// Distance from the tip of digit d to the nearest point of the thumb's two phalanges.
+    float tipToThumb(Digit d) const;
+    /// Skin gap (mm) between the middle and distal phalanges of two digits: the distance
+    /// between their bone segments less both bone radii; negative where the skins overlap.
+    float skinGap(Digit a, Digit b) const;
     /// Angle (degrees) between the base-to-tip chords of two digits (thumb from its CMC).
     float chordAngleBetween(Digit a, Digit b) const;
     /// Base-to-tip direction of a digit (wrist frame); for the thumb from its MCP, the part a

@@ -104,6 +104,18 @@ TEST(TaughtNumber, TenShakesByRollingTheWristBackAndForth) {
     }
 }
 
+TEST(TaughtNumber, TenShowsTheUprightFistWhereOneKeyStandsForIt) {
+    // Contact sheets and lists show an animation by its representative key: for Ten that must
+    // be the A hand upright, palm to the viewer, not a rolled key.
+    static const std::map<std::string, std::string> codes = readSeedCodes("numbers.tsv");
+    auto motion = parseMotion(codes.at("Ten"));
+    ASSERT_TRUE(motion.ok());
+    ASSERT_TRUE(motion.value().isAnimation());
+    const PosedHand h(representativePose(motion.value().animation()));
+    EXPECT_LT(PosedHand::angle(h.worldDirection(Thumb), {0, 1, 0}), 20.0f);
+    EXPECT_GT(h.worldPalmNormal().z, 0.95f);
+}
+
 TEST(TaughtNumber, FourSpreadsStraightFingersWithTheThumbOnThePalm) {
     const PosedHand h = numberHand("Four");
     expectStraighterThan(h, {Index, Middle, Ring, Pinky}, 0.95f);

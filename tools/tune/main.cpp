@@ -6,16 +6,25 @@
 //   handtune --search N [--seed S] [--base-to-tip]
 //                                 bounded random search from the current parameters; prints
 //                                 the best set as HandParameters fields and its table
+//   --collide FILE                (repeatable) the search also keeps every entry (each key of
+//                                 an animation) of a library seed/export file from going
+//                                 deeper than 4 mm into itself (core/hand/collision.h)
+//   --freeze PREFIX               (repeatable) hold the parameters named PREFIX... fixed
+//   --set NAME=VALUE              (repeatable) start from other parameter values (names as
+//                                 printed by --search)
 // See docs/handmodel.md ("Tuning method").
 
 #include "criteria.h"
 #include "search.h"
 
 #include "code.h"
+#include "motion.h"
 #include "paper_codes.h"
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -103,9 +112,48 @@ void printParameters(const HandParameters& p) {
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: handtune [--checks] [--order] [--search N] [--seed S] "
-                         "[--base-to-tip]\n");
+    std::fprintf(
+        stderr, "usage: handtune [--checks] [--order] [--search N] [--seed S] "
+                "[--base-to-tip] [--collide FILE]... [--freeze PREFIX]... [--set NAME=VALUE]...\n");
     return 2;
+}
+
+// Every pose of every entry of a seed/export file (name, category, code, ...).
+bool readPoses(const char* file, std::vector<PoseVector>& out) {
+    std::ifstream in(file);
+    if (!in)
+        return false;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#')
+            continue;
+        std::stringstream s(line);
+        std::string name, category, code;
+        std::getline(s, name, '\t');
+        std::getline(s, category, '\t');
+        std::getline(s, code, '\t');
+        auto motion = parseMotion(code);
+        if (!motion)
+            continue;
+        if (!motion->isAnimation())
+            out.push_back(motion->pose());
+        else
+            for (const Keyframe& k : motion->animation().keys())
+                out.push_back(k.pose);
+    }
+    return true;
+}
+
+bool setParameter(HandParameters& p, std::string_view assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string_view::npos)
+        return false;
+    for (const Parameter& q : parameters())
+        if (q.name == assignment.substr(0, eq)) {
+            set(p, q, std::strtof(std::string(assignment.substr(eq + 1)).c_str(), nullptr));
+            return true;
+        }
+    return false;
 }
 
 } // namespace
@@ -113,6 +161,7 @@ int usage() {
 int main(int argc, char** argv) {
     bool checks = false, order = false, baseToTip = false;
     SearchOptions search;
+    std::vector<std::string_view> assignments;
     int iterations = 0;
     for (int i = 1; i < argc; ++i) {
         const std::string_view a = argv[i];
@@ -139,11 +188,21 @@ int main(int argc, char** argv) {
             if (s < 0)
                 return usage();
             search.seed = std::uint32_t(s);
+        } else if (a == "--collide" && i + 1 < argc) {
+            if (!readPoses(argv[++i], search.collisionPoses))
+                return usage();
+        } else if (a == "--freeze" && i + 1 < argc) {
+            search.frozen.push_back(argv[++i]);
+        } else if (a == "--set" && i + 1 < argc) {
+            assignments.push_back(argv[++i]);
         } else {
             return usage();
         }
     }
     HandParameters params;
+    for (const std::string_view a : assignments)
+        if (!setParameter(params, a))
+            return usage();
     params.bendOrder = baseToTip ? BendOrder::BaseToTip : BendOrder::TipToBase;
     if (order) {
         printOrders(params);
@@ -154,9 +213,10 @@ int main(int argc, char** argv) {
         search.order = params.bendOrder;
         const SearchResult r = tune::search(params, search);
         std::printf("search: %d iterations, seed %u, %d accepted; objective at %.0f%% margin "
-                    "%.4f -> %.4f\n",
+                    "%.4f -> %.4f; collision excess over %zu poses %.2f mm\n",
                     iterations, search.seed, r.accepted, 100 * search.margin, r.startObjective,
-                    r.bestObjective);
+                    r.bestObjective, search.collisionPoses.size(),
+                    collisionExcess(HandModel::fromParameters(r.best), search));
         printParameters(r.best);
         params = r.best;
     }

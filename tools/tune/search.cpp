@@ -1,5 +1,6 @@
 #include "search.h"
 
+#include "collision.h"
 #include "criteria.h"
 
 #include <algorithm>
@@ -55,13 +56,26 @@ void set(HandParameters& p, const Parameter& q, float value) {
         (p.*q.thumb)[static_cast<std::size_t>(q.index)] = value;
 }
 
+float collisionExcess(const HandModel& model, const SearchOptions& options) {
+    if (options.collisionPoses.empty())
+        return 0;
+    const CollisionMeasure measure(model);
+    float sum = 0;
+    for (const PoseVector& pose : options.collisionPoses)
+        sum += std::max(0.0f, measure.worst(forwardKinematics(model, pose)).depth -
+                                  options.collisionTolerance);
+    return sum;
+}
+
 SearchResult search(const HandParameters& start, const SearchOptions& options) {
     const auto& params = parameters();
     const auto score = [&](HandParameters p) {
         p.bendOrder = options.order;
         // A failed criterion outweighs any amount of margin elsewhere.
-        const auto results = evaluateShapes(HandModel::fromParameters(p));
-        return 100 * objective(results) + objective(results, options.margin);
+        const HandModel model = HandModel::fromParameters(p);
+        const auto results = evaluateShapes(model);
+        return 100 * (objective(results) + collisionExcess(model, options)) +
+               objective(results, options.margin);
     };
     SearchResult r;
     r.best = start;
@@ -71,14 +85,21 @@ SearchResult search(const HandParameters& start, const SearchOptions& options) {
     for (std::size_t i = 0; i < params.size(); ++i)
         width[i] = (params[i].hi - params[i].lo) / 20;
     std::mt19937 rng(options.seed);
-    std::uniform_int_distribution<std::size_t> pick(0, params.size() - 1);
+    std::vector<std::size_t> free;
+    for (std::size_t i = 0; i < params.size(); ++i)
+        if (std::none_of(options.frozen.begin(), options.frozen.end(),
+                         [&](std::string_view f) { return params[i].name.starts_with(f); }))
+            free.push_back(i);
+    if (free.empty())
+        return r;
+    std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
     std::uniform_int_distribution<int> howMany(1, 3);
     std::normal_distribution<float> gauss(0, 1);
     for (int it = 0; it < options.iterations && r.bestObjective > 0; ++it) {
         HandParameters trial = r.best;
         std::vector<std::size_t> moved;
         for (int k = howMany(rng); k > 0; --k) {
-            const std::size_t i = pick(rng);
+            const std::size_t i = free[pick(rng)];
             set(trial, params[i], get(trial, params[i]) + width[i] * gauss(rng));
             moved.push_back(i);
         }

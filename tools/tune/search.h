@@ -2,6 +2,7 @@
 // The tunable parameters of the default hand (HandParameters, core/hand/skeleton.h) with
 // their search bounds, and a bounded, seeded random search over them.
 
+#include "dof.h"
 #include "skeleton.h"
 
 #include <cstdint>
@@ -30,6 +31,12 @@ struct SearchOptions {
     std::uint32_t seed = 1;
     BendOrder order = BendOrder::TipToBase;
     float margin = 0.1f; ///< criteria must clear their bounds by this fraction (criteria.h)
+    /// Poses (shipped shapes) that must not interpenetrate (core/hand/collision.h) deeper than
+    /// collisionTolerance mm; each mm beyond weighs like a failed criterion.
+    std::vector<PoseVector> collisionPoses;
+    float collisionTolerance = 4.0f;
+    /// Parameters whose names start with one of these are held at their start values.
+    std::vector<std::string_view> frozen;
 };
 
 struct SearchResult {
@@ -39,10 +46,14 @@ struct SearchResult {
     int accepted = 0;
 };
 
+/// Sum over options.collisionPoses of the depth (mm) beyond options.collisionTolerance.
+float collisionExcess(const HandModel& model, const SearchOptions& options);
+
 /// Adaptive random search from `start`: each step perturbs a few parameters (Gaussian, width
 /// per parameter, widened on success and narrowed on failure) and keeps the result when the
 /// score does not get worse: 100 x the violations plus the objective at `margin`
-/// (tools/tune/criteria.h). Deterministic for a seed and build.
+/// (tools/tune/criteria.h), plus 100 x the collision depth beyond the tolerance summed over
+/// `collisionPoses`. Deterministic for a seed and build.
 SearchResult search(const HandParameters& start, const SearchOptions& options);
 
 } // namespace hc::tune
