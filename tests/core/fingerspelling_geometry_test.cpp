@@ -74,6 +74,9 @@ constexpr float kCurled = 0.6f;
 constexpr float kTouch = 20.0f;
 // A thumb pad resting on a finger: pulp radius ~10 mm plus finger radius ~9 mm plus slack.
 constexpr float kRestsOn = 27.0f;
+// Neighbouring fingers pressed together squeeze a little soft tissue, about 2 mm a side: their
+// capsules (core/hand/collision.h) may overlap this much, not more.
+constexpr float kSqueeze = 4.0f;
 
 void expectExtended(const Hand& h, std::initializer_list<Digit> digits) {
     expectStraighterThan(h, digits, kExtended);
@@ -114,6 +117,10 @@ TEST(LetterShape, BHasStraightClosedFingersAndTheThumbAcrossThePalm) {
         EXPECT_LE(std::abs(h.tip(d).x - h.tip(nextFinger(d)).x),
                   std::abs(h.base(d).x - h.base(nextFinger(d)).x))
             << d;
+        // Closed: neighbouring fingers touch along their outer phalanges (skin gap at most
+        // 1 mm) without pressing through each other.
+        EXPECT_LT(h.skinGap(d, nextFinger(d)), 1.0f) << d;
+        EXPECT_GT(h.skinGap(d, nextFinger(d)), -kSqueeze) << d;
     }
     const glm::vec3 t = h.tip(Thumb);
     EXPECT_GT(t.z, 10.0f);            // in front of the palm ...
@@ -151,9 +158,13 @@ TEST(LetterShape, EBendsTheFingertipsDownOntoTheTuckedThumb) {
     EXPECT_LT(t.x, h.base(Index).x); // across the palm
     EXPECT_GT(t.z, 10.0f);
     for (Digit d : {Index, Middle, Ring}) {
-        EXPECT_GT(h.tip(d).y, t.y) << d;         // fingertips above the thumb ...
-        EXPECT_LT(h.tip(d).y - t.y, 25.0f) << d; // ... resting on it
+        EXPECT_GT(h.tip(d).y, t.y) << d;           // fingertips above the thumb ...
+        EXPECT_LT(h.tip(d).y - t.y, 25.0f) << d;   // ... resting on it:
+        EXPECT_LT(h.tipToThumb(d), kRestsOn) << d; // each tip touches the thumb
     }
+    // The fingertips curl down (the end joints bent hard), not the knuckles into a fist.
+    for (Digit d : {Index, Middle, Ring})
+        EXPECT_LT(h.knuckleBend(d), 75.0f) << d;
 }
 
 TEST(LetterShape, FTouchesThumbAndIndexAndSpreadsTheOthers) {
@@ -225,28 +236,41 @@ TEST(LetterShape, LHasTheIndexUpAndTheThumbOutAtARightAngle) {
     EXPECT_LT(std::abs(h.direction(Thumb).z), 0.4f); // out to the side, in the palm plane
 }
 
+// M, N and T put the thumb under three, two and one folded fingers: the tip lies behind the
+// folded fingers (nearer the palm than their middle joints) and comes out between the last
+// folded finger and the next.
+void expectFoldedOverTheThumb(const Hand& h, std::initializer_list<Digit> folded) {
+    const glm::vec3 t = h.tip(Thumb);
+    for (Digit d : folded) {
+        EXPECT_GT(h.knuckleBend(d), 60.0f) << d;                // folded forward at the knuckle
+        EXPECT_GT(h.at(digitJoints(d).mid).z, t.z + 5.0f) << d; // draped over the thumb
+        EXPECT_GT(h.straightness(d), 0.45f) << d;               // folded, not a tight fist
+    }
+    EXPECT_GT(t.z, 10.0f); // on the palm side, in front of the palm
+}
+
 TEST(LetterShape, MFoldsThreeFingersOverTheThumb) {
     const Hand h("M");
     expectCurled(h, {Pinky});
+    expectFoldedOverTheThumb(h, {Index, Middle, Ring});
     const glm::vec3 t = h.tip(Thumb);
-    for (Digit d : {Index, Middle, Ring}) {
-        EXPECT_GT(h.knuckleBend(d), 60.0f) << d; // folded forward at the knuckle
-        EXPECT_GT(h.tip(d).z, t.z + 15.0f) << d; // the thumb lies under the fingers
-        EXPECT_GT(h.at(digitJoints(d).mid).z, t.z + 10.0f) << d;
-    }
-    EXPECT_LT(t.x, h.base(Middle).x); // tip reaching to the ring/pinky side
+    // The tip between the ring and little finger (approximate: just past the ring's line).
+    EXPECT_LT(t.x, h.base(Ring).x);
+    EXPECT_GT(t.x, h.base(Pinky).x);
+    EXPECT_LT(h.thumbTipToFinger(Ring), kRestsOn);
+    EXPECT_LT(h.thumbTipToFinger(Pinky), kRestsOn);
 }
 
 TEST(LetterShape, NFoldsTwoFingersOverTheThumb) {
     const Hand h("N");
     expectCurled(h, {Ring, Pinky});
+    expectFoldedOverTheThumb(h, {Index, Middle});
     const glm::vec3 t = h.tip(Thumb);
-    for (Digit d : {Index, Middle}) {
-        EXPECT_GT(h.knuckleBend(d), 60.0f) << d;
-        EXPECT_GT(h.tip(d).z, t.z + 15.0f) << d;
-    }
-    EXPECT_LT(t.x, h.base(Index).x); // under the index and middle, toward the ring finger
+    // The tip between the middle and ring finger.
+    EXPECT_LT(t.x, h.base(Middle).x);
     EXPECT_GT(t.x, h.base(Ring).x);
+    EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
+    EXPECT_LT(h.thumbTipToFinger(Ring), kRestsOn);
 }
 
 TEST(LetterShape, OClosesEveryFingertipOnTheThumbTip) {
@@ -284,10 +308,13 @@ TEST(LetterShape, RCrossesTheIndexInFrontOfTheMiddle) {
     const Hand h("R");
     expectExtended(h, {Index, Middle});
     expectCurled(h, {Ring, Pinky});
-    // The index starts on the thumb side of the middle finger and ends on its far side.
+    // The index starts on the thumb side of the middle finger and ends well past it on its far
+    // side (three quarters of a finger's width, 15 mm), so the cross shows from the front.
     EXPECT_GT(h.base(Index).x, h.base(Middle).x);
-    EXPECT_LT(h.tip(Index).x, h.tip(Middle).x - 10.0f);
-    EXPECT_GT(h.tip(Index).z, h.tip(Middle).z + 15.0f); // in front: no interpenetration
+    EXPECT_LT(h.tip(Index).x, h.tip(Middle).x - 15.0f);
+    EXPECT_GT(h.tip(Index).z, h.tip(Middle).z + 15.0f); // in front ...
+    EXPECT_GT(h.skinGap(Index, Middle), -kSqueeze);     // ... not through it
+    EXPECT_LT(h.skinGap(Index, Middle), 10.0f);         // and close, crossed rather than apart
 }
 
 TEST(LetterShape, SIsAFistWithTheThumbAcrossTheFingers) {
@@ -302,16 +329,15 @@ TEST(LetterShape, SIsAFistWithTheThumbAcrossTheFingers) {
 TEST(LetterShape, TPutsTheThumbTipUnderTheIndexBesideTheMiddle) {
     const Hand h("T");
     expectCurled(h, {Middle, Ring, Pinky});
-    // The index folds over the thumb: bent hard at the knuckle, less tightly than a fist.
-    EXPECT_GT(h.knuckleBend(Index), 60.0f);
+    expectFoldedOverTheThumb(h, {Index});
     EXPECT_LT(h.straightness(Index), 0.8f);
     const glm::vec3 t = h.tip(Thumb);
-    // Between the index and middle knuckles, under the folded index (approximate: it does
-    // not poke out between them).
+    // Between the index and middle knuckles, under the folded index.
     EXPECT_GT(t.x, h.base(Middle).x);
     EXPECT_LT(t.x, h.base(Index).x);
     EXPECT_LT(t.z, h.at(JointId::IndexPip).z);
     EXPECT_LT(h.thumbTipToFinger(Index), kRestsOn);
+    EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
 }
 
 TEST(LetterShape, UHoldsIndexAndMiddleUpTogether) {
@@ -334,10 +360,14 @@ TEST(LetterShape, VSpreadsIndexAndMiddle) {
 TEST(LetterShape, WSpreadsThreeFingersAndHoldsThePinkyWithTheThumb) {
     const Hand h("W");
     expectExtended(h, {Index, Middle, Ring});
-    EXPECT_LT(h.straightness(Pinky), 0.75f);
-    EXPECT_LT(h.tipDistance(Thumb, Pinky), kTouch);
+    expectCurled(h, {Pinky});
     EXPECT_GT(h.angleBetween(Index, Middle), 8.0f);
     EXPECT_GT(h.angleBetween(Middle, Ring), 8.0f);
+    // The thumb tip presses on the curled pinky's middle or distal phalanx from the front (its
+    // nail side faces the viewer when curled): touching it, in front of it.
+    EXPECT_LT(h.thumbTipToFingerEnd(Pinky), kRestsOn);
+    EXPECT_GT(h.tip(Thumb).z, h.at(JointId::PinkyDip).z);
+    EXPECT_GT(h.tip(Thumb).z, h.tip(Pinky).z);
 }
 
 TEST(LetterShape, XHooksTheIndex) {
