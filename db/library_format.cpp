@@ -177,13 +177,17 @@ public:
         for (std::size_t i = 0; i < lines.size(); ++i) {
             m_line = static_cast<int>(i) + 1;
             std::string_view line = lines[i];
-            if (auto bad = findInvalidUtf8(line); bad != std::string_view::npos) {
-                fail(columnOf(line, bad), "the text is not valid UTF-8");
-                continue;
-            }
             std::size_t first = 0;
             while (first < line.size() && isBlank(line[first]))
                 ++first;
+            if (auto bad = findInvalidUtf8(line); bad != std::string_view::npos) {
+                fail(columnOf(line, bad), "the text is not valid UTF-8");
+                // A broken header is still the header: no later '#' line may become one
+                // (and switch the format version after entries were read).
+                if (first < line.size())
+                    headerSeen = true;
+                continue;
+            }
             if (first == line.size())
                 continue;
             if (line[first] == '#') {
@@ -297,8 +301,18 @@ private:
         std::size_t codeAt = categoryAt + fields[1].size() + 1;
         p.codeColumn = columnOf(line, codeAt);
         e.code = std::string(fields[2]);
-        if (m_out.version >= kFirstTimingVersion && !timing(line, codeAt, fields[2], p))
+        if (m_out.version >= kFirstTimingVersion) {
+            if (!timing(line, codeAt, fields[2], p))
+                return;
+        } else if (const auto words = splitWords(fields[2]);
+                   !words.empty() && words[0].text.find('=') != std::string_view::npos) {
+            // Not a code in any form; refused here so that the entries read can always be
+            // written as version 2, where such a word would be read as timing.
+            fail(columnOf(line, codeAt + words[0].offset),
+                 "'" + std::string(words[0].text) +
+                     "' is not a code (timing words need library format 2)");
             return;
+        }
         e.notes = unescapeNotes(fields[3]);
         if (fields.size() == 5)
             e.tags = parseTags(fields[4]);

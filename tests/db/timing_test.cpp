@@ -137,11 +137,14 @@ TEST(LibraryTiming, Version1FilesReadAsBefore) {
                            "Odd\tcustom\tfps=24 0:a\tx\n";
     // when read
     const ParsedText p = parseLibraryText(v1, "old.tsv");
-    // then the fields are taken as written: the second is a bad code, refused at import
-    ASSERT_TRUE(p.errors.empty()) << firstError(p);
-    ASSERT_EQ(p.entries.size(), 2u);
+    // then the fields are taken as written: the second is not a code (timing words are
+    // version 2's), refused where the word starts, so that no entry read from a version-1
+    // file could be taken for timing when it is written again as version 2
+    ASSERT_EQ(p.errors.size(), 1u);
+    EXPECT_EQ(p.errors[0].line, 3);
+    EXPECT_EQ(p.errors[0].column, 12);
+    ASSERT_EQ(p.entries.size(), 1u);
     EXPECT_EQ(p.entries[0].entry.code, "0:A2u4 12:A2u6 24:A2u2");
-    EXPECT_EQ(p.entries[1].entry.code, "fps=24 0:a");
     ScratchDir dir;
     auto library = openOrFail(dir.file("lib.sqlite"), /*seed=*/false);
     ASSERT_TRUE(library);
@@ -158,6 +161,23 @@ TEST(LibraryTiming, Version1FilesReadAsBefore) {
     ASSERT_TRUE(found.ok() && found->has_value());
     EXPECT_EQ((*found)->code, "0:A2u4 12:A2u6 24:A2u2");
     EXPECT_EQ(parsed((*found)->code).fps(), 30);
+}
+
+// Found by fuzz_library_text (tests/fuzz/corpus/library_text/crash-*): a first line with a
+// broken header let a later comment become the header, so the file changed version halfway.
+TEST(LibraryTiming, ABrokenHeaderLineIsStillTheHeader) {
+    // given a header line that is not valid UTF-8, then a comment that reads like a header
+    const std::string text = "# handcode-library \x87\n"
+                             "# h 2\n"
+                             "A\tcustom\tfps=5 0:a\tx\n";
+    // when read
+    const ParsedText p = parseLibraryText(text, "broken.tsv");
+    // then the comment is only a comment: the file stays version 1 and the timing word is an
+    // error, not timing
+    ASSERT_EQ(p.errors.size(), 2u);
+    EXPECT_EQ(p.errors[0].line, 1);
+    EXPECT_EQ(p.errors[1].line, 3);
+    EXPECT_TRUE(p.entries.empty());
 }
 
 TEST(LibraryTiming, BadTimingIsRefusedWithLineAndColumn) {
