@@ -38,6 +38,10 @@ void checkEntries(const ParsedText& parsed, std::string_view input) {
             fail("error without a message or outside the input", input);
     int lastLine = 0;
     std::size_t lastEnd = 0;
+    // Where the last bookmark's code starts (byte, column): the next one on the same line is
+    // found from there, so a line of many words is walked once, not once per word.
+    std::size_t lastAt = 0;
+    int lastColumn = 1;
     for (std::size_t k = 0; k < parsed.entries.size(); ++k) {
         const ParsedEntry& p = parsed.entries[k];
         const Entry& e = p.entry;
@@ -49,13 +53,18 @@ void checkEntries(const ParsedText& parsed, std::string_view input) {
             p.nameColumn != p.codeColumn)
             fail("a bookmark line is outside the input", input);
         const std::string_view line = lines[static_cast<std::size_t>(p.line) - 1];
-        const std::size_t at = hc::fuzz::offsetOfColumn(line, p.codeColumn);
+        const bool onward = p.line == lastLine && p.codeColumn >= lastColumn;
+        const std::size_t at =
+            onward ? hc::fuzz::offsetOfColumnFrom(line, lastAt, lastColumn, p.codeColumn)
+                   : hc::fuzz::offsetOfColumn(line, p.codeColumn);
         if (line.substr(at, e.code.size()) != e.code)
             fail("the column of a bookmark does not point at its code", input);
         if (p.line < lastLine || (p.line == lastLine && at < lastEnd))
             fail("bookmarks out of order or overlapping", input);
         lastLine = p.line;
         lastEnd = at + e.code.size();
+        lastAt = at;
+        lastColumn = p.codeColumn;
     }
 }
 

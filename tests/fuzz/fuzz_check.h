@@ -50,15 +50,22 @@ inline bool positionWithin(const Error& e, const std::vector<std::string_view>& 
                         unknownColumnAllowed);
 }
 
-/// Byte offset of a 1-based character column of `line` (line.size() past its end).
-inline std::size_t offsetOfColumn(std::string_view line, int column) {
-    std::size_t i = 0;
-    for (int c = 1; c < column && i < line.size(); ++c) {
+/// Byte offset of 1-based character column `column` of `line`, walking from a known point:
+/// byte `offset` is at column `from` (from <= column). line.size() past its end.
+inline std::size_t offsetOfColumnFrom(std::string_view line, std::size_t offset, int from,
+                                      int column) {
+    std::size_t i = offset;
+    for (int c = from; c < column && i < line.size(); ++c) {
         ++i;
         while (i < line.size() && text::isContinuationByte(static_cast<unsigned char>(line[i])))
             ++i;
     }
     return i;
+}
+
+/// Byte offset of a 1-based character column of `line` (line.size() past its end).
+inline std::size_t offsetOfColumn(std::string_view line, int column) {
+    return offsetOfColumnFrom(line, 0, 1, column);
 }
 
 } // namespace hc::fuzz
