@@ -52,7 +52,9 @@ DofPanel::DofPanel(Session* session, BendOrder order, QWidget* parent)
     m_tree->setUniformRowHeights(true);
     m_tree->setSelectionMode(QAbstractItemView::NoSelection);
     m_tree->setFont(QFontDatabase::systemFont(QFontDatabase::GeneralFont));
-    m_tree->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // Sized to the contents once (below), not by the header on every change: a header that
+    // resizes to its contents measures every row again whenever a value changes, on each key.
+    m_tree->header()->setSectionResizeMode(QHeaderView::Interactive);
     m_tree->header()->setStretchLastSection(false);
 
     QTreeWidgetItem* group = nullptr;
@@ -86,6 +88,13 @@ DofPanel::DofPanel(Session* session, BendOrder order, QWidget* parent)
     }
     m_tree->expandAll();
     setWidget(m_tree);
+    // The value column gets room for a wide value up front; showValues() widens it further
+    // if a value ever needs more.
+    const QString wide = QStringLiteral("-%1  (-888.8 mm)").arg(kMaxSteps);
+    m_items[0]->setText(Value, wide);
+    for (int c = 0; c < ColumnCount; ++c)
+        m_tree->resizeColumnToContents(c);
+    m_valueRoom = m_tree->fontMetrics().horizontalAdvance(wide);
     connect(session, &Session::anglesChanged, this, &DofPanel::showValues);
     showValues();
 }
@@ -95,18 +104,31 @@ void DofPanel::showValues() {
     const JointAngles& angles = m_session->angles();
     for (int i = 0; i < kDofCount; ++i) {
         QTreeWidgetItem* item = m_items[std::size_t(i)];
+        Shown& shown = m_shown[std::size_t(i)];
         const int s = steps[std::size_t(i)];
-        item->setText(Value, s == 0 ? QStringLiteral("0")
-                                    : QStringLiteral("%1%2  (%3%4)")
-                                          .arg(s > 0 ? QStringLiteral("+") : QString())
-                                          .arg(s)
-                                          .arg(number(angles[std::size_t(i)]), unit(i)));
+        const double angle = angles[std::size_t(i)];
         const DofRange r = dofRange(i, m_order);
-        const bool out = angles[std::size_t(i)] < r.min || angles[std::size_t(i)] > r.max;
-        const QBrush brush = out ? QBrush(QColor(0xc0, 0x39, 0x2b)) : QBrush();
-        for (int c = 0; c < ColumnCount; ++c)
-            item->setForeground(c, brush);
-        item->setData(Value, Qt::UserRole, out);
+        const bool out = angle < r.min || angle > r.max;
+        if (!shown.valid || s != shown.steps || (s != 0 && angle != shown.angle)) {
+            const QString text = s == 0 ? QStringLiteral("0")
+                                        : QStringLiteral("%1%2  (%3%4)")
+                                              .arg(s > 0 ? QStringLiteral("+") : QString())
+                                              .arg(s)
+                                              .arg(number(angle), unit(i));
+            item->setText(Value, text);
+            const int width = m_tree->fontMetrics().horizontalAdvance(text);
+            if (width > m_valueRoom) {
+                m_tree->resizeColumnToContents(Value);
+                m_valueRoom = width;
+            }
+        }
+        if (!shown.valid || out != shown.out) {
+            const QBrush brush = out ? QBrush(QColor(0xc0, 0x39, 0x2b)) : QBrush();
+            for (int c = 0; c < ColumnCount; ++c)
+                item->setForeground(c, brush);
+            item->setData(Value, Qt::UserRole, out);
+        }
+        shown = {s, angle, out, true};
     }
 }
 

@@ -36,6 +36,16 @@ private:
     BendOrder m_order;
     QTreeWidget* m_tree;
     std::array<QTreeWidgetItem*, kDofCount> m_items{};
+    // What each row shows: a key moves one DOF, so only its row is touched (each item change
+    // makes the tree repaint and re-measure).
+    struct Shown {
+        int steps = 0;
+        double angle = 0;
+        bool out = false;
+        bool valid = false;
+    };
+    std::array<Shown, kDofCount> m_shown{};
+    int m_valueRoom = 0; ///< the widest value text (pixels) the value column has room for
 };
 
 /// What letter `dof` moves, in words: the joint its bend drives under `order`

@@ -147,7 +147,10 @@ void MainWindow::showPoseStatus() {
         text += tr("   Past range: %1").arg(parts.join(QStringLiteral(", ")));
     }
     m_poseStatus->setText(text);
-    m_poseStatus->setStyleSheet(violations.empty() ? QString() : QStringLiteral("color: #c0392b;"));
+    // Setting a style sheet re-polishes the label even when it is the same one: only on change.
+    const QString style = violations.empty() ? QString() : QStringLiteral("color: #c0392b;");
+    if (m_poseStatus->styleSheet() != style)
+        m_poseStatus->setStyleSheet(style);
 }
 
 void MainWindow::showAuthoringMessage() {

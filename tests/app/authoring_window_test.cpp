@@ -189,6 +189,37 @@ TEST_F(AuthoringWindow, StatusBarNamesJointsPastTheirRange) {
     EXPECT_TRUE(w().dofPanel()->valueText(kWristRollDof).startsWith(QStringLiteral("+6")));
 }
 
+// The panel touches only the rows whose values changed: every row must still end up right, the
+// out-of-range mark must go again, and the value column must stay wide enough for any value.
+TEST_F(AuthoringWindow, DofPanelFollowsEveryKeyAndClearsItsMarks) {
+    const DofPanel& panel = *w().dofPanel();
+    QTest::keyClicks(w().viewContainer(), QStringLiteral("uuuuuue"));
+    EXPECT_TRUE(panel.isMarkedOutOfRange(kWristRollDof));
+    EXPECT_TRUE(panel.valueText(kWristRollDof).startsWith(QStringLiteral("+6")));
+    EXPECT_TRUE(w().poseStatusText().contains(QStringLiteral("Past range")));
+    QTest::keyClicks(w().viewContainer(), QStringLiteral("UUUUUU"));
+    EXPECT_FALSE(panel.isMarkedOutOfRange(kWristRollDof));
+    EXPECT_EQ(panel.valueText(kWristRollDof), QStringLiteral("0"));
+    EXPECT_TRUE(w().poseStatusText().contains(QStringLiteral("Within range")));
+    const int e = dofIndex('e');
+    const QString paper = panel.valueText(e);
+    EXPECT_TRUE(paper.startsWith(QStringLiteral("+1  ("))) << paper.toStdString();
+    dock().refineAction()->trigger(); // e1 becomes e5: same angle, other steps
+    EXPECT_TRUE(panel.valueText(e).startsWith(QStringLiteral("+5  ("))) << paper.toStdString();
+    // The angle is the same.
+    EXPECT_EQ(panel.valueText(e).mid(panel.valueText(e).indexOf('(')),
+              paper.mid(paper.indexOf('(')));
+    // A value wider than any the column was sized for still fits: the column widens.
+    QTreeWidget* tree = w().dofPanel()->tree();
+    const int before = tree->columnWidth(2);
+    dock().compactField()->setText(QStringLiteral("u999"));
+    dock().executeAction()->trigger();
+    const QString wide = panel.valueText(kWristRollDof);
+    EXPECT_TRUE(wide.startsWith(QStringLiteral("+999"))) << wide.toStdString();
+    EXPECT_GE(tree->columnWidth(2), tree->fontMetrics().horizontalAdvance(wide));
+    EXPECT_GE(tree->columnWidth(2), before);
+}
+
 TEST_F(AuthoringWindow, RefineSwitchesProfileAndTheStatusBarSaysSo) {
     QTest::keyClicks(w().viewContainer(), QStringLiteral("e"));
     dock().refineAction()->trigger();
