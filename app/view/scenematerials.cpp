@@ -176,7 +176,9 @@ void main()
     viewPosition = view.xyz;
     // The scene only uses rigid transforms, so the upper 3x3 also transforms normals.
     viewNormal = mat3(viewMatrix) * mat3(modelMatrix) * vertexNormal;
-    albedoGloss = vertexColor;
+    // Albedo to linear light once per vertex rather than per pixel: the colours vary slowly
+    // over the mesh, so the picture stays the same (a few pixels differ by one level).
+    albedoGloss = vec4(pow(vertexColor.rgb, vec3(2.2)), vertexColor.a);
     gl_Position = projectionMatrix * view;
 }
 )";
@@ -195,7 +197,11 @@ vec3 lit(vec3 n, vec3 v, vec3 l, vec3 color, vec3 albedo, float gloss)
     vec3 h = normalize(l + v);
     float shininess = mix(18.0, 60.0, gloss);
     float spec = pow(max(dot(n, h), 0.0), shininess) * (shininess + 8.0) / 25.0;
-    float fresnel = 0.03 + 0.97 * pow(1.0 - max(dot(h, v), 0.0), 5.0);
+    // Integer powers as products: a software rasteriser spends most of a frame in this shader,
+    // and pow() is a log and an exp per pixel there.
+    float f = 1.0 - max(dot(h, v), 0.0);
+    float f2 = f * f;
+    float fresnel = 0.03 + 0.97 * f2 * f2 * f;
     spec *= mix(0.10, 0.28, gloss) * fresnel * 4.0 * max(ndl, 0.0);
     return color * (albedo * diffuse + vec3(spec));
 }
@@ -206,14 +212,15 @@ void main()
     if (!gl_FrontFacing)
         n = -n;
     vec3 v = normalize(-viewPosition);
-    vec3 albedo = pow(albedoGloss.rgb, vec3(2.2));
+    vec3 albedo = albedoGloss.rgb;
     float gloss = albedoGloss.a;
     vec3 c = albedo * mix(groundColor, skyColor, 0.5 + 0.5 * n.y);
     c += lit(n, v, normalize(keyDirection), keyColor, albedo, gloss);
     c += lit(n, v, normalize(fillDirection), fillColor, albedo, gloss);
     c += lit(n, v, normalize(rimDirection), rimColor, albedo, gloss);
     // A faint sheen at grazing angles, as skin shows against a bright backdrop.
-    float grazing = pow(1.0 - max(dot(n, v), 0.0), 3.0);
+    float g = 1.0 - max(dot(n, v), 0.0);
+    float grazing = g * g * g;
     c += grazing * 0.18 * rimColor * mix(albedo, vec3(1.0), 0.3);
     // Soft shoulder instead of hard clipping of the highlights.
     c = vec3(1.0) - exp(-c * exposure);
