@@ -5,8 +5,6 @@
 #include <Qt3DCore/QGeometry>
 #include <Qt3DRender/QGeometryRenderer>
 
-#include <cstring>
-
 namespace hc::scene {
 
 using Qt3DCore::QAttribute;
@@ -62,13 +60,7 @@ void DynamicMesh::setGeometry(const void* vertices, std::size_t bytes,
 }
 
 void DynamicMesh::setVertices(const void* vertices, std::size_t bytes) {
-    QByteArray& data = m_vertexData[m_nextVertexData];
-    m_nextVertexData = (m_nextVertexData + 1) % m_vertexData.size();
-    // Still shared with Qt 3D (no frame since the last but one pose), or another size: a new one.
-    if (!data.isDetached() || std::size_t(data.size()) != bytes)
-        data = QByteArray(qsizetype(bytes), Qt::Uninitialized);
-    std::memcpy(data.data(), vertices, bytes);
-    m_vertexBuffer->setData(data);
+    m_vertexBuffer->setData(QByteArray(static_cast<const char*>(vertices), qsizetype(bytes)));
     const uint count = m_stride > 0 ? uint(bytes / std::size_t(m_stride)) : 0;
     for (QAttribute* a : m_attributes)
         a->setCount(count);

@@ -4,9 +4,6 @@
 
 #include <Qt3DCore/QEntity>
 
-#include <QByteArray>
-
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -45,10 +42,6 @@ private:
     std::vector<Qt3DCore::QAttribute*> m_attributes;
     Qt3DRender::QGeometryRenderer* m_renderer;
     int m_stride = 0;
-    // Two vertex arrays used in turn: the one handed to Qt 3D two poses ago has usually been
-    // released by then and is written in place, without allocating (and faulting in) 0.5 MB.
-    std::array<QByteArray, 2> m_vertexData;
-    std::size_t m_nextVertexData = 0;
 };
 
 } // namespace hc::scene
