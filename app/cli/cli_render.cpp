@@ -13,6 +13,7 @@
 #include "text.h"
 
 #include <QColor>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QGuiApplication>
 #include <QString>
@@ -128,8 +129,43 @@ std::unique_ptr<QGuiApplication> makeApplication(char* program) {
     return std::make_unique<QGuiApplication>(argc, argv);
 }
 
+// HANDCODE_STARTUP_TIMING=1: one line per stage on stderr, times from the start of the
+// command (bench/startup/compare.sh, docs/rendering.md).
+class StageClock {
+public:
+    StageClock() : m_on(qEnvironmentVariableIntValue("HANDCODE_STARTUP_TIMING") == 1) {
+        m_clock.start();
+    }
+    void operator()(const std::string& stage) const {
+        if (m_on)
+            std::fprintf(stderr, "handcode-cli: %s after %lld ms\n", stage.c_str(),
+                         static_cast<long long>(m_clock.elapsed()));
+    }
+
+private:
+    bool m_on;
+    QElapsedTimer m_clock;
+};
+
+bool isOpaque(const QImage& image) {
+    if (!image.hasAlphaChannel())
+        return true;
+    const QImage argb = image.convertToFormat(QImage::Format_ARGB32);
+    for (int y = 0; y < argb.height(); ++y) {
+        const auto* line = reinterpret_cast<const QRgb*>(argb.constScanLine(y));
+        for (int x = 0; x < argb.width(); ++x)
+            if (qAlpha(line[x]) != 255)
+                return false;
+    }
+    return true;
+}
+
 int writePng(const Invocation& inv, const QImage& image, const std::string& file) {
-    if (!image.save(QString::fromStdString(file), "PNG"))
+    // An opaque picture is written as RGB, a quarter less data to compress. Quality 50 is
+    // zlib level 4 in Qt's PNG writer: on the dithered studio background the default level
+    // (6) takes about three times as long for a file some 10 % smaller.
+    const QImage out = isOpaque(image) ? image.convertToFormat(QImage::Format_RGB32) : image;
+    if (!out.save(QString::fromStdString(file), "PNG", 50))
         return inv.fail("cannot write '" + file + "'", kExitFailure);
     return kExitOk;
 }
@@ -137,6 +173,7 @@ int writePng(const Invocation& inv, const QImage& image, const std::string& file
 } // namespace
 
 int runRender(const Invocation& inv) {
+    const StageClock stage;
     const Args& args = inv.args;
     if (!args.has("output"))
         return inv.usageError("missing -o FILE.png");
@@ -173,11 +210,23 @@ int runRender(const Invocation& inv) {
         return inv.fail(pose.error(), kExitBadInput);
 
     prefetchHandMesh();
+    stage("code parsed");
     auto app = makeApplication(inv.program);
-    auto image = renderPoseToImage(*pose, options);
+    stage("application created");
+    if (Status s = checkRenderingAvailable(); !s)
+        return inv.fail(s.error());
+    stage("OpenGL checked");
+    auto renderer = std::make_unique<PoseRenderer>(options.size, options.supersample);
+    stage("window shown");
+    auto image = renderer->render(*pose, options.appearance);
+    stage("captured (" + std::to_string(renderer->framesCaptured()) + " frames)");
     if (!image)
         return inv.fail(image.error());
-    return writePng(inv, *image, *args.get("output"));
+    const int status = writePng(inv, *image, *args.get("output"));
+    stage("written");
+    renderer.reset();
+    stage("renderer closed");
+    return status;
 }
 
 namespace {

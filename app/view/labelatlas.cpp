@@ -29,6 +29,12 @@ void LabelAtlas::setEntries(std::vector<Entry> entries) {
     if (entries.size() > std::size_t(kColumns * kRows))
         entries.resize(std::size_t(kColumns * kRows));
     m_entries = std::move(entries);
+    m_widths.clear();
+    m_dirty = true;
+}
+
+void LabelAtlas::layOut() {
+    m_dirty = false;
     const QFontMetricsF metrics(labelFont());
     m_widths.clear();
     for (const Entry& e : m_entries) {
@@ -43,7 +49,11 @@ QRectF LabelAtlas::cell(int i) const {
     return QRectF((i % kColumns) * w, (i / kColumns) * h, w, h);
 }
 
-float LabelAtlas::pillWidth(int i) const {
+float LabelAtlas::pillWidth(int i) {
+    // Loading the font and painting cost tens of milliseconds at start-up, for an overlay
+    // that is usually off: done when the first label is laid out.
+    if (m_dirty)
+        layOut();
     return i >= 0 && std::size_t(i) < m_widths.size() ? m_widths[std::size_t(i)] : 1.0f;
 }
 
@@ -54,7 +64,7 @@ void LabelAtlas::paint(QPainter* painter) {
     painter->setRenderHint(QPainter::Antialiasing);
     painter->setRenderHint(QPainter::TextAntialiasing);
     painter->setFont(labelFont());
-    for (std::size_t i = 0; i < m_entries.size(); ++i) {
+    for (std::size_t i = 0; i < m_widths.size(); ++i) { // only laid-out labels
         const int x = int(i % kColumns) * kCellWidth, y = int(i / kColumns) * kCellHeight;
         const QRectF pill(x + 2, y + 4, m_widths[i] * kCellWidth - 4, kCellHeight - 8);
         QPainterPath path;

@@ -22,19 +22,24 @@ public:
     static constexpr int kColumns = 2;
 
     explicit LabelAtlas(Qt3DCore::QNode* parent = nullptr);
-    /// Repaints the atlas with these labels (cell i holds entry i).
+    /// The labels to paint (cell i holds entry i). Measuring and painting them waits for the
+    /// first pillWidth() call: without the overlay no font is loaded and nothing is painted.
     void setEntries(std::vector<Entry> entries);
     /// Texture coordinates (0..1, v down) of cell i.
     QRectF cell(int i) const;
-    /// Width of the painted pill of label i relative to the cell width (0..1).
-    float pillWidth(int i) const;
+    /// Width of the painted pill of label i relative to the cell width (0..1); paints the
+    /// atlas first if the labels changed since it was last painted.
+    float pillWidth(int i);
 
 protected:
     void paint(QPainter* painter) override;
 
 private:
+    void layOut();
+
     std::vector<Entry> m_entries;
     std::vector<float> m_widths;
+    bool m_dirty = false; ///< m_entries not yet measured and painted
 };
 
 } // namespace hc::scene

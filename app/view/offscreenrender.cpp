@@ -2,9 +2,17 @@
 
 #include "handview.h"
 
+#include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DRender/QRenderCapture>
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QGuiApplication>
+#include <QLoggingCategory>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QTimer>
 #include <QWindow>
 
 #include <algorithm>
@@ -12,7 +20,26 @@
 namespace hc {
 namespace {
 
+// QT_LOGGING_RULES="handcode.render.debug=true" (and --verbose for handcode-cli) shows when
+// each captured frame arrived.
+Q_LOGGING_CATEGORY(lcRender, "handcode.render", QtWarningMsg)
+
 constexpr int kMaxSide = 4096;
+constexpr int kTimeoutMs = 30000;
+// Frames asked for after the warm-up frame before giving up on one that shows the scene.
+constexpr int kMaxAttempts = 8;
+
+bool isUniform(const QImage& image) {
+    const QImage img = image.convertToFormat(QImage::Format_ARGB32);
+    const QRgb first = img.pixel(0, 0);
+    for (int y = 0; y < img.height(); ++y) {
+        const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+        for (int x = 0; x < img.width(); ++x)
+            if (line[x] != first)
+                return false;
+    }
+    return true;
+}
 
 // Straight-alpha image from the same frame over black and over white: where the two differ,
 // the background shows through (alpha = 1 - (white - black)).
@@ -67,20 +94,66 @@ Status checkRenderingAvailable() {
 
 PoseRenderer::PoseRenderer(QSize size, int supersample)
     : m_view(std::make_unique<HandView>()), m_size(size),
-      m_supersample(std::clamp(supersample, 1, 4)) {
+      m_supersample(std::clamp(supersample, 1, 4)),
+      // Qt 6.4's RHI renderer returns OpenGL captures bottom row first.
+      m_bottomUp(qgetenv("QT3D_RENDERER") == "rhi" && qgetenv("QSG_RHI_BACKEND") == "opengl") {
     while (m_supersample > 1 && std::max(size.width(), size.height()) * m_supersample > kMaxSide)
         --m_supersample;
-    QWindow* w = m_view->window();
+    auto* w = static_cast<Qt3DExtras::Qt3DWindow*>(m_view->window());
+    // HandView puts its QRenderCapture at the root of the frame graph.
+    m_capture = qobject_cast<Qt3DRender::QRenderCapture*>(w->activeFrameGraph());
     w->setFlags(Qt::Tool | Qt::FramelessWindowHint | Qt::WindowDoesNotAcceptFocus);
     w->resize(size * m_supersample);
     w->setPosition(0, 0);
     w->show();
+    m_clock.start();
+    // The view builds the hand in a call it queues to itself; run it now, so that the
+    // warm-up frame already loads the hand's buffers.
+    QCoreApplication::sendPostedEvents(m_view.get(), QEvent::MetaCall);
 }
 
 PoseRenderer::~PoseRenderer() = default;
 
+QImage PoseRenderer::captureNextFrame(const QTimer& deadline) {
+    if (!m_capture || !deadline.isActive())
+        return {};
+    std::unique_ptr<Qt3DRender::QRenderCaptureReply> reply(m_capture->requestCapture());
+    if (!reply->isComplete()) {
+        QEventLoop loop;
+        QObject::connect(reply.get(), &Qt3DRender::QRenderCaptureReply::completed, &loop,
+                         &QEventLoop::quit);
+        QObject::connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
+        loop.exec(QEventLoop::ExcludeUserInputEvents);
+    }
+    if (!reply->isComplete())
+        return {};
+    ++m_frames;
+    qCDebug(lcRender) << "frame" << m_frames << "captured" << m_clock.elapsed()
+                      << "ms after the window was shown";
+    QImage image = reply->image();
+    return m_bottomUp ? image.mirrored(false, true) : image;
+}
+
+// Qt 3D loads what a frame needs (shader programs, buffers, textures) while it draws that
+// frame and draws with them from the next one: the first frame after the scene was built
+// shows only the clear colour. A change made later (pose, colours, camera) is synced into
+// the frame that answers the next capture request. So one warm-up frame is drawn and
+// dropped, and after it every picture is exactly the next frame. A frame of one colour is
+// never returned (a safety net for a renderer that needs longer: ask again).
 Result<QImage> PoseRenderer::grab() {
-    QImage frame = m_view->grabFrame();
+    QTimer deadline;
+    deadline.setSingleShot(true);
+    deadline.start(kTimeoutMs);
+    QImage frame;
+    if (!m_warm)
+        m_warm = !captureNextFrame(deadline).isNull();
+    for (int attempt = 0; m_warm && attempt < kMaxAttempts && frame.isNull(); ++attempt) {
+        QImage image = captureNextFrame(deadline);
+        if (image.isNull())
+            break;
+        if (!isUniform(image))
+            frame = std::move(image);
+    }
     if (frame.isNull())
         return Error{"the renderer produced no frame (is an OpenGL display available?)"};
     frame = frame.convertToFormat(QImage::Format_ARGB32);

@@ -7,9 +7,15 @@
 #include "result.h"
 #include "viewtypes.h"
 
+#include <QElapsedTimer>
 #include <QImage>
 
 #include <memory>
+
+class QTimer;
+namespace Qt3DRender {
+class QRenderCapture;
+}
 
 namespace hc {
 
@@ -34,13 +40,22 @@ public:
     /// One image of the pose; an error when nothing could be rendered.
     Result<QImage> render(const PoseVector& pose, const Appearance& appearance);
     QSize size() const { return m_size; }
+    /// Frames captured so far (the warm-up frame included): what a render costs.
+    int framesCaptured() const { return m_frames; }
 
 private:
     Result<QImage> grab();
+    /// The next frame Qt 3D draws (upright); null when none came before `deadline`.
+    QImage captureNextFrame(const QTimer& deadline);
 
     std::unique_ptr<HandView> m_view;
+    Qt3DRender::QRenderCapture* m_capture = nullptr;
     QSize m_size;
     int m_supersample;
+    bool m_bottomUp = false;
+    bool m_warm = false; ///< the frame that loads the scene's resources has been drawn
+    int m_frames = 0;
+    QElapsedTimer m_clock; ///< since the window was shown
 };
 
 /// Renders one pose to an image of options.size.
