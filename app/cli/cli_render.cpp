@@ -160,6 +160,16 @@ bool isOpaque(const QImage& image) {
     return true;
 }
 
+// Ends the process once the picture is written. Shutting Qt 3D down in order (HandView's
+// destructor drains the renderer with one more frame, then the aspect threads are joined and
+// the GL resources freed) took about a quarter of a render's wall time and protects no data:
+// the PNG is closed and the library, if one was opened, already closed.
+[[noreturn]] void exitAfterWriting(int status) {
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::_Exit(status);
+}
+
 int writePng(const Invocation& inv, const QImage& image, const std::string& file) {
     // An opaque picture is written as RGB, a quarter less data to compress. Quality 50 is
     // zlib level 4 in Qt's PNG writer: on the dithered studio background the default level
@@ -199,13 +209,16 @@ int runRender(const Invocation& inv) {
         }
     }
 
-    auto resolver = openResolver(args);
-    if (!resolver)
-        return inv.fail(resolver.error(), kExitBadInput);
-    ParseOptions parse;
-    parse.line = 1;
-    parse.resolver = &*resolver;
-    auto pose = parseCode(args.positional[0], parse);
+    Result<PoseVector> pose = Error{};
+    { // the library, if a reference opened it, is closed again before rendering
+        auto resolver = openResolver(args);
+        if (!resolver)
+            return inv.fail(resolver.error(), kExitBadInput);
+        ParseOptions parse;
+        parse.line = 1;
+        parse.resolver = &*resolver;
+        pose = parseCode(args.positional[0], parse);
+    }
     if (!pose)
         return inv.fail(pose.error(), kExitBadInput);
 
@@ -224,9 +237,7 @@ int runRender(const Invocation& inv) {
         return inv.fail(image.error());
     const int status = writePng(inv, *image, *args.get("output"));
     stage("written");
-    renderer.reset();
-    stage("renderer closed");
-    return status;
+    exitAfterWriting(status);
 }
 
 namespace {
@@ -374,12 +385,17 @@ int runSheet(const Invocation& inv) {
         return inv.usageError(
             "no entries (give NAME=CODE arguments, --input FILE or --category C)");
 
+    // Every code is parsed: the library is closed before rendering.
+    in.resolver = nullptr;
+    resolver = AslResolver{};
+    library.reset();
+
     prefetchHandMesh();
     auto app = makeApplication(inv.program);
     auto image = renderContactSheet(in.entries, options);
     if (!image)
         return inv.fail(image.error());
-    return writePng(inv, *image, *args.get("output"));
+    exitAfterWriting(writePng(inv, *image, *args.get("output")));
 }
 
 } // namespace hc::cli

@@ -11,6 +11,7 @@
 #include <QElapsedTimer>
 #include <QMessageBox>
 #include <QTimer>
+#include <QWindow>
 
 #include <cstdio>
 #include <cstring>
@@ -65,15 +66,19 @@ int main(int argc, char** argv) {
     if (parser.isSet(db))
         dbPath = parser.value(db).toStdString();
     const long long builtMs = clock.elapsed();
+    // Shown first: showing starts Qt 3D's render thread (graphics set-up, shaders), which then
+    // works while this thread opens the library. Nothing is painted before the event loop
+    // runs, so the first paint still shows the library and the start-up code.
+    window.show();
+    const long long shownMs = clock.elapsed();
     const hc::Status opened = window.openLibrary(dbPath);
-    const long long libraryMs = clock.elapsed() - builtMs;
+    const long long libraryMs = clock.elapsed() - shownMs;
     if (!parser.positionalArguments().isEmpty())
         window.applyCode(parser.positionalArguments().join(QLatin1Char(' ')));
     if (parser.isSet(entry) && !window.libraryPanel()->selectEntry(parser.value(entry)))
         std::fprintf(stderr, "handcode: no library entry '%s'\n", qPrintable(parser.value(entry)));
     if (parser.isSet(spell))
         window.spell(parser.value(spell));
-    window.show();
     // After a crash the autosaved bookmarks, keys and pose are offered back.
     QTimer::singleShot(0, &window, [&window] { window.authoringUi()->offerRestore(); });
 
@@ -90,13 +95,16 @@ int main(int argc, char** argv) {
     }
 
     if (qEnvironmentVariableIntValue("HANDCODE_STARTUP_TIMING") == 1) {
-        std::fprintf(stderr, "handcode: window built after %lld ms, library opened in %lld ms\n",
-                     builtMs, libraryMs);
-        std::fprintf(stderr, "handcode: window shown after %lld ms\n",
-                     static_cast<long long>(clock.elapsed()));
-        window.view()->notifyFirstFrame([&clock] {
+        std::fprintf(stderr, "handcode: window built after %lld ms, shown after %lld ms\n", builtMs,
+                     shownMs);
+        std::fprintf(stderr, "handcode: library opened in %lld ms, start-up input after %lld ms\n",
+                     libraryMs, static_cast<long long>(clock.elapsed()));
+        window.view()->notifyFirstFrame([&clock, &window] {
             std::fprintf(stderr, "handcode: first frame after %lld ms\n",
                          static_cast<long long>(clock.elapsed()));
+            // The size bench/startup/compare.sh gives its baseline window.
+            const QSize size = window.view()->window()->size();
+            std::fprintf(stderr, "handcode: 3D view %dx%d\n", size.width(), size.height());
         });
     }
     return app.exec();
