@@ -8,7 +8,7 @@
 #     the "first frame after N ms" (from the start of main) each prints
 # The programs take turns within every round, so a change in the machine's load hits all of
 # them alike; one warm-up round (not counted) creates the library and fills the file cache.
-# Needs Xvfb; the build dir must have handcode-cli, handcode and qt3d_capture_baseline.
+# Needs Xvfb and /usr/bin/time (GNU time); the build dir must have handcode-cli, handcode and qt3d_capture_baseline.
 set -euo pipefail
 build=${1:-build}
 runs=${2:-5}
@@ -29,11 +29,12 @@ cli="$build/app/cli/handcode-cli"
 app="$build/app/desktop/handcode"
 
 now() { date +%s%N; }
-wall_ms() { # command... : wall time of one run, in ms
+wall_ms() { # command... : wall time of one run, in ms (its CPU time, in ms, in $tmp/cpu)
     local t0 t1
     t0=$(now)
-    "$@" >/dev/null 2>&1
+    /usr/bin/time -f "%U %S" -o "$tmp/time" "$@" >/dev/null 2>&1
     t1=$(now)
+    awk '{printf "%d", ($1 + $2) * 1000}' "$tmp/time" >"$tmp/cpu"
     echo $(((t1 - t0) / 1000000))
 }
 first_frame_ms() { # command... : the "first frame after N ms" it prints (it is then stopped)
@@ -59,19 +60,24 @@ HANDCODE_STARTUP_TIMING=1 first_frame_ms "$app" >/dev/null
 view=$(sed -n 's/.*3D view \([0-9]*x[0-9]*\).*/\1/p' "$tmp/out" | head -1)
 view=${view:-600x600}
 
-base_wall=0 cli_wall=0 base_first=0 app_first=0
+base_wall=0 cli_wall=0 base_cpu=0 cli_cpu=0 base_first=0 app_first=0
 for i in $(seq "$runs"); do
     b=$(wall_ms "$baseline" "$tmp/base.png" 600x600)
+    bc=$(cat "$tmp/cpu")
     c=$(wall_ms "$cli" render 0S0 -o "$tmp/cli.png" --size 600x600 --view front)
+    cc=$(cat "$tmp/cpu")
     bf=$(first_frame_ms "$baseline" "$tmp/base2.png" "$view")
     af=$(HANDCODE_STARTUP_TIMING=1 first_frame_ms "$app")
-    echo "round $i: baseline ${b} ms, cli ${c} ms; baseline first frame ${bf} ms, app ${af} ms"
+    echo "round $i: baseline ${b} ms (cpu ${bc}), cli ${c} ms (cpu ${cc});" \
+        "baseline first frame ${bf} ms, app ${af} ms"
     base_wall=$((base_wall + b)) cli_wall=$((cli_wall + c))
+    base_cpu=$((base_cpu + bc)) cli_cpu=$((cli_cpu + cc))
     base_first=$((base_first + bf)) app_first=$((app_first + af))
 done
 ratio() { awk "BEGIN{printf \"%.2f\", $1/$2}"; }
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "baseline 600x600: process $((base_wall / runs)) ms"
 echo "handcode-cli render 600x600: $((cli_wall / runs)) ms: ratio $(ratio $cli_wall $base_wall) (target <= 1.3)"
+echo "  CPU time (user + sys, all threads): baseline $((base_cpu / runs)) ms, cli $((cli_cpu / runs)) ms: ratio $(ratio $cli_cpu $base_cpu)"
 echo "baseline ${view} (the app's 3D view): first frame $((base_first / runs)) ms"
 echo "handcode first frame $((app_first / runs)) ms: ratio $(ratio $app_first $base_first) (target <= 1.3)"
