@@ -103,6 +103,25 @@ TEST(Render, SameCodeTwiceGivesTheSamePicture) {
     EXPECT_EQ(d.fractionLarge, 0.0);
 }
 
+// The capture takes one warm-up frame, then each picture is the next frame drawn: a change
+// must already be in that frame (the third picture would otherwise still show the second).
+TEST(Render, EachPictureAfterTheFirstIsOneFrameAndShowsTheChange) {
+    HC_REQUIRE_RENDERING();
+    PoseRenderer fresh(QSize(96, 96));
+    Appearance a;
+    auto first = fresh.render(pose(kVictory), a);
+    ASSERT_TRUE(first.ok()) << first.error().describe();
+    EXPECT_EQ(fresh.framesCaptured(), 2);
+    auto other = fresh.render(pose(kFist), a);
+    ASSERT_TRUE(other.ok()) << other.error().describe();
+    EXPECT_EQ(fresh.framesCaptured(), 3);
+    auto again = fresh.render(pose(kVictory), a);
+    ASSERT_TRUE(again.ok()) << again.error().describe();
+    EXPECT_EQ(fresh.framesCaptured(), 4);
+    EXPECT_GT(test::compareImages(*first, *other).fractionLarge, 0.02);
+    EXPECT_EQ(*again, *first);
+}
+
 TEST(Render, TransparentBackgroundLeavesOnlyTheHandOpaque) {
     HC_REQUIRE_RENDERING();
     const QImage image = render("", ViewPreset::Front, false, {Background::Kind::Transparent, {}});
