@@ -1,13 +1,14 @@
 #include "mainwindow.h"
 
 #include "authoringui.h"
-#include "librarypanel.h"
 #include "lessonsession.h"
+#include "librarypanel.h"
 #include "studentmode.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QCheckBox>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -153,6 +154,9 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
+    // Qt hides the widgets before it deletes them, and the 3D view can only let go of its
+    // graphics while it is on screen (HandView::releaseGraphics).
+    m_view->releaseGraphics();
     // The child widgets outlive this object's members and may still signal while Qt tears
     // them down: nothing may reach the half-destroyed window or the closed library.
     disconnect(m_panel, nullptr, this, nullptr);
@@ -163,6 +167,12 @@ MainWindow::~MainWindow() {
     m_session->player()->clear();
     m_panel->setLibrary(nullptr);
     delete m_student; // its lesson reads the library and drives the session
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    QMainWindow::closeEvent(event);
+    if (event->isAccepted()) // the window goes for good (the app quits)
+        m_view->releaseGraphics();
 }
 
 // Bookmarks, timeline, the File menu, settings and autosave (app/desktop/authoringui.h).
@@ -332,8 +342,7 @@ void MainWindow::buildStudentMode() {
             m_view->setViewPreset(*v);
     });
     connect(lesson, &LessonSession::handRequested, this, [this](const QString& hand) {
-        m_view->setHandedness(hand == QLatin1String("left") ? Handedness::Left
-                                                             : Handedness::Right);
+        m_view->setHandedness(hand == QLatin1String("left") ? Handedness::Left : Handedness::Right);
     });
 }
 

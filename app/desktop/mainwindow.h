@@ -82,6 +82,9 @@ public:
     void copyCode();
     bool pasteCode();
 
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
 private:
     void setupAuthoringUi();
     void buildAuthoring();

@@ -66,18 +66,6 @@ void setLights(Qt3DRender::QMaterial* m) {
     scene::setParameter(m, "groundColor", QVector3D(0.08f, 0.07f, 0.06f));
 }
 
-bool isUniform(const QImage& image) {
-    const QImage img = image.convertToFormat(QImage::Format_ARGB32);
-    const QRgb first = img.pixel(0, 0);
-    for (int y = 0; y < img.height(); ++y) {
-        const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x)
-            if (line[x] != first)
-                return false;
-    }
-    return true;
-}
-
 // Building the hand surface takes about a second, so it is built once per process, on a
 // worker thread started as early as possible; the left hand is its mirror image, exactly as
 // buildHandMesh() makes it, without building it again.
@@ -120,6 +108,18 @@ bool captureIsBottomUp() {
 
 } // namespace
 
+bool isUniformImage(const QImage& image) {
+    const QImage img = image.convertToFormat(QImage::Format_ARGB32);
+    const QRgb first = img.pixel(0, 0);
+    for (int y = 0; y < img.height(); ++y) {
+        const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+        for (int x = 0; x < img.width(); ++x)
+            if (line[x] != first)
+                return false;
+    }
+    return true;
+}
+
 void prefetchHandMesh() {
     rightHandMesh();
 }
@@ -145,7 +145,7 @@ struct HandView::Scene {
     Qt3DRender::QMaterial* labelMaterial = nullptr;
     scene::LabelAtlas* atlas = nullptr;
     bool ghostAttached = false;
-    bool released = false; ///< releaseRhiResources() ran: nothing is drawn any more
+    bool released = false; ///< releaseGraphics() ran: nothing is drawn any more
     bool bottomUp = false;
     bool cameraMoved = false; ///< by the user: keep their view when the mesh arrives
 
@@ -259,14 +259,11 @@ HandView::~HandView() {
     s.window->removeEventFilter(this);
     for (auto* reply : s.capture->findChildren<Qt3DRender::QRenderCaptureReply*>())
         disconnect(reply, nullptr, this, nullptr);
-    if (s.window->isExposed()) {
-        waitForIdle(5000);
-        releaseRhiResources();
-    }
+    releaseGraphics();
     delete s.window.data();
 }
 
-void HandView::releaseRhiResources() {
+void HandView::releaseGraphics() {
     // Qt 3D 6.4's RHI renderer, shutting down, destroys its QRhi first and its resource
     // managers after; their destructors then call QRhiResource::deleteLater() on the freed
     // QRhi, reading and writing freed memory (valgrind shows it on every teardown). That only
@@ -276,6 +273,11 @@ void HandView::releaseRhiResources() {
     // program so that the pipelines built from it are released when it reloads, and let two
     // frames run. The managers are then empty when Qt 3D deletes them (docs/rendering.md).
     Scene& s = *m_scene;
+    // Frames only run while the window is on screen: an owner that hides the view before it
+    // deletes it (a main window closing) calls this first.
+    if (s.released || !s.window || !s.window->isExposed())
+        return;
+    waitForIdle(5000); // the frame in flight
     s.released = true;
     const auto programs = s.root->findChildren<Qt3DRender::QShaderProgram*>();
     for (Qt3DCore::QEntity* drawn :
@@ -640,13 +642,13 @@ QImage HandView::grabFrame(int timeoutMs) {
         if (s.bottomUp)
             image = image.mirrored(false, true);
 
-        if (!image.isNull() && image == previous && (attempt >= 6 || !isUniform(image)))
+        if (!image.isNull() && image == previous && (attempt >= 6 || !isUniformImage(image)))
             return image;
         previous = std::move(image);
     }
     // Out of time or attempts (a slow software rasteriser on a busy machine): a frame that
     // shows the scene is still better than none.
-    if (!previous.isNull() && !isUniform(previous))
+    if (!previous.isNull() && !isUniformImage(previous))
         return previous;
     return {};
 }
@@ -659,7 +661,7 @@ void HandView::notifyFirstFrame(std::function<void()> done) {
 void HandView::probeFrame(std::shared_ptr<std::function<void()>> done, int attempt) {
     Qt3DRender::QRenderCaptureReply* reply = m_scene->capture->requestCapture();
     connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply, done, attempt] {
-        const bool shown = !isUniform(reply->image());
+        const bool shown = !isUniformImage(reply->image());
         reply->deleteLater();
         if (shown || attempt > 200)
             (*done)();

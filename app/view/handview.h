@@ -18,6 +18,9 @@ class QWindow;
 
 namespace hc {
 
+/// True when every pixel of `image` has one colour: a frame that shows only the clear colour.
+bool isUniformImage(const QImage& image);
+
 /// Starts building the default hand mesh on a worker thread (call early; it takes a while).
 void prefetchHandMesh();
 
@@ -66,6 +69,11 @@ public:
     QImage grabFrame(int timeoutMs = 30000);
     /// Calls `done` once, when the first frame showing the hand has been rendered.
     void notifyFirstFrame(std::function<void()> done);
+    /// For good: has Qt 3D release the buffers, textures and pipelines it drew with while the
+    /// window is still on screen, so that its teardown touches no freed memory
+    /// (docs/rendering.md, "Teardown"). The view draws nothing afterwards. The destructor calls
+    /// it; an owner that hides the view before deleting it must call it before hiding.
+    void releaseGraphics();
 
 signals:
     /// Emitted after a new pose has been uploaded.
@@ -86,8 +94,6 @@ private:
     void probeFrame(std::shared_ptr<std::function<void()>> done, int attempt);
     /// Blocks until Qt 3D has drawn and synced everything asked of it (or `timeoutMs`).
     void waitForIdle(int timeoutMs);
-    /// Before teardown: has Qt 3D release its RHI buffers, textures and pipelines.
-    void releaseRhiResources();
 
     std::unique_ptr<Scene> m_scene;
     PoseVector m_pose{};

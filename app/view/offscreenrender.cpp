@@ -29,18 +29,6 @@ constexpr int kTimeoutMs = 30000;
 // Frames asked for after the warm-up frame before giving up on one that shows the scene.
 constexpr int kMaxAttempts = 8;
 
-bool isUniform(const QImage& image) {
-    const QImage img = image.convertToFormat(QImage::Format_ARGB32);
-    const QRgb first = img.pixel(0, 0);
-    for (int y = 0; y < img.height(); ++y) {
-        const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x)
-            if (line[x] != first)
-                return false;
-    }
-    return true;
-}
-
 // Straight-alpha image from the same frame over black and over white: where the two differ,
 // the background shows through (alpha = 1 - (white - black)).
 QImage matte(const QImage& overBlack, const QImage& overWhite) {
@@ -151,7 +139,7 @@ Result<QImage> PoseRenderer::grab() {
         QImage image = captureNextFrame(deadline);
         if (image.isNull())
             break;
-        if (!isUniform(image))
+        if (!isUniformImage(image))
             frame = std::move(image);
     }
     if (frame.isNull())

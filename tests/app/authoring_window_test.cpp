@@ -27,11 +27,7 @@ constexpr const char* kVictoryRaw =
     "SsssssrrssrrrrrrRrrqqQqqqqToNNnnnooooonnnnnnpnnmmccmmcDDdbbaabaahL";
 constexpr const char* kVictory = "a4b3c3DhLm4n9o6pq5r9s6T";
 
-PoseVector poseOf(const char* code) {
-    auto p = parseCode(code);
-    EXPECT_TRUE(p) << code;
-    return p ? *p : PoseVector{};
-}
+using test::poseOf;
 
 class AuthoringWindow : public ::testing::Test {
 protected:

@@ -25,11 +25,7 @@
 namespace hc {
 namespace {
 
-PoseVector poseOf(const char* code) {
-    auto p = parseCode(code);
-    EXPECT_TRUE(p) << code;
-    return p ? *p : PoseVector{};
-}
+using test::poseOf;
 
 class BookmarksDockTest : public ::testing::Test {
 protected:
@@ -115,7 +111,8 @@ TEST_F(BookmarksDockTest, ExecutingTwoCheckedBookmarksPosesTheirSum) {
     // the user ticks the boxes in the dock's list, as a click would
     QListWidget* list = ui()->bookmarksDock()->list();
     ASSERT_EQ(list->item(0)->checkState(), Qt::Checked);
-    ASSERT_TRUE(ui()->bookmarksDock()->executeChecked()) << ui()->bookmarksDock()->message().toStdString();
+    ASSERT_TRUE(ui()->bookmarksDock()->executeChecked())
+        << ui()->bookmarksDock()->message().toStdString();
     const auto sum = add(poseOf("a4b3c3"), poseOf("A2hu"));
     ASSERT_TRUE(sum);
     EXPECT_EQ(m_window->session()->pose(), *sum);
@@ -174,7 +171,8 @@ TEST_F(BookmarksDockTest, KeyedTwoPoseAnimationSavedToTheLibraryReloadsIdentical
     EXPECT_EQ(formatAnimation(authoring()->animation()), formatAnimation(authored));
     EXPECT_EQ(authoring()->entryName(), QStringLiteral("Victory to five"));
     EXPECT_FALSE(authoring()->isModified());
-    EXPECT_TRUE(m_window->libraryPanel()->listedNames().contains(QStringLiteral("Victory to five")));
+    EXPECT_TRUE(
+        m_window->libraryPanel()->listedNames().contains(QStringLiteral("Victory to five")));
 }
 
 TEST_F(BookmarksDockTest, AnEditedBuiltInEntryBecomesTheUsersOwn) {

@@ -1,4 +1,5 @@
-// Writes docs/screenshots/bookmarks-timeline.png when HANDCODE_SCREENSHOT_DIR names a folder:
+// Writes docs/screenshots/bookmarks-timeline.png when HANDCODE_SCREENSHOT_DIR names a folder
+// (command: tests/app/authoring_screenshot_test.cpp):
 // the main window with bookmarks and a timeline of keys (the screen is grabbed, so the 3D view
 // is in the picture). Without the variable it only checks that the docks are shown.
 #include "gui_fixture.h"
@@ -31,8 +32,7 @@ TEST(BookmarksScreenshot, MainWindowShowsBookmarksAndTimelineOfKeys) {
     b->insert(-1, {QStringLiteral("Ah2PT3"), false});
     b->insert(-1, {QStringLiteral("0B0"), false});
     b->insert(-1, {QStringLiteral("u2"), true});
-    const char* keys[] = {"Ah2PT3", "a4b3c3DhLm4n9o6pq5r9s6T", "a4b3c3DhLm4n9o6pq5r9s6Tu2",
-                          "0B0"};
+    const char* keys[] = {"Ah2PT3", "a4b3c3DhLm4n9o6pq5r9s6T", "a4b3c3DhLm4n9o6pq5r9s6Tu2", "0B0"};
     double frame = 0;
     for (const char* k : keys) {
         ASSERT_TRUE(ui->authoring()->setKey(frame, *parseCode(k)));
@@ -51,9 +51,9 @@ TEST(BookmarksScreenshot, MainWindowShowsBookmarksAndTimelineOfKeys) {
     clock.start();
     while (clock.elapsed() < 3000) // let the 3D view render a few frames
         QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
-    const QPixmap shot = w.screen()->grabWindow(0, w.geometry().x(), w.geometry().y(),
-                                                w.frameGeometry().width(),
-                                                w.frameGeometry().height());
+    const QPixmap shot =
+        w.screen()->grabWindow(0, w.geometry().x(), w.geometry().y(), w.frameGeometry().width(),
+                               w.frameGeometry().height());
     ASSERT_TRUE(shot.save(QDir(out).filePath(QStringLiteral("bookmarks-timeline.png"))));
 }
 

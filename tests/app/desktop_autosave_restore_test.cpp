@@ -20,11 +20,7 @@ namespace {
 
 using test::ModalDriver;
 
-PoseVector poseOf(const char* code) {
-    auto p = parseCode(code);
-    EXPECT_TRUE(p) << code;
-    return p ? *p : PoseVector{};
-}
+using test::poseOf;
 
 // What an earlier run was working on: a pose, two bookmarks and keys at 15 fps, linear.
 AuthoringState leftWork() {
@@ -44,13 +40,7 @@ protected:
         HC_REQUIRE_RENDERING();
         test::useTestSettings();
         ASSERT_TRUE(m_dir.isValid());
-        m_window = std::make_unique<MainWindow>();
-        const Status s =
-            m_window->openLibrary(m_dir.filePath(QStringLiteral("lib.sqlite")).toStdString());
-        ASSERT_TRUE(s) << s.error().describe();
-        ui()->setPromptOnClose(false);
-        m_window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+        ASSERT_NO_FATAL_FAILURE(test::openMainWindow(m_dir, m_window, false));
         m_path = ui()->autosave()->path();
         QFile::remove(m_path + QStringLiteral(".unreadable"));
     }

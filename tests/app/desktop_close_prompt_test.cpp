@@ -20,11 +20,7 @@ namespace {
 
 using test::ModalDriver;
 
-PoseVector poseOf(const char* code) {
-    auto p = parseCode(code);
-    EXPECT_TRUE(p) << code;
-    return p ? *p : PoseVector{};
-}
+using test::poseOf;
 
 // Names the entry in the save-to-library dialog and saves it.
 ModalDriver::Answer saveEntryAs(const QString& name) {
@@ -45,12 +41,7 @@ protected:
         HC_REQUIRE_RENDERING();
         test::useTestSettings();
         ASSERT_TRUE(m_dir.isValid());
-        m_window = std::make_unique<MainWindow>();
-        const Status s =
-            m_window->openLibrary(m_dir.filePath(QStringLiteral("lib.sqlite")).toStdString());
-        ASSERT_TRUE(s) << s.error().describe();
-        m_window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+        ASSERT_NO_FATAL_FAILURE(test::openMainWindow(m_dir, m_window, true));
         // given a bookmark and two keys at 12 fps, smooth, none of them saved
         authoring()->bookmarks()->insert(-1, {QStringLiteral("a4b3"), true});
         ASSERT_TRUE(authoring()->setKey(0, poseOf("a4b3")));

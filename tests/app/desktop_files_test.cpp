@@ -35,16 +35,7 @@ protected:
         ASSERT_TRUE(m_dir.isValid());
         openWindow();
     }
-    void openWindow() {
-        m_window.reset();
-        m_window = std::make_unique<MainWindow>();
-        const Status s =
-            m_window->openLibrary(m_dir.filePath(QStringLiteral("lib.sqlite")).toStdString());
-        ASSERT_TRUE(s) << s.error().describe();
-        ui()->setPromptOnClose(false);
-        m_window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
-    }
+    void openWindow() { ASSERT_NO_FATAL_FAILURE(test::openMainWindow(m_dir, m_window, false)); }
     AuthoringUi* ui() const { return m_window->authoringUi(); }
     Bookmarks* bookmarks() const { return ui()->authoring()->bookmarks(); }
     QString file(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }

@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the app tests: one QGuiApplication per test process, and image comparison.
 
+#include "code.h"
 #include "offscreenrender.h"
 
 #include <QGuiApplication>
@@ -16,6 +17,13 @@
 #include <vector>
 
 namespace hc::test {
+
+/// The pose of a code the test knows to be valid (a failure, and neutral, if it is not).
+inline PoseVector poseOf(const char* code) {
+    auto p = parseCode(code);
+    EXPECT_TRUE(p) << code;
+    return p ? *p : PoseVector{};
+}
 
 inline std::vector<std::function<void()>>& tearDowns() {
     static std::vector<std::function<void()>> list;

@@ -7,6 +7,16 @@
 
 #include "gui_fixture.h"
 
+#ifdef HANDCODE_WIDGETS
+#include "authoringui.h"
+#include "mainwindow.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <memory>
+#endif
+
 #include <QApplication>
 #include <QCoreApplication>
 #include <QDialog>
@@ -121,5 +131,21 @@ inline void useTestSettings() {
     }();
     (void)done;
 }
+
+#ifdef HANDCODE_WIDGETS
+/// Opens `window`: a main window on a new library in `dir`, shown and exposed. Without
+/// `promptOnClose` it closes without asking about unsaved work. Call it with
+/// ASSERT_NO_FATAL_FAILURE.
+inline void openMainWindow(const QTemporaryDir& dir, std::unique_ptr<MainWindow>& window,
+                           bool promptOnClose) {
+    window.reset();
+    window = std::make_unique<MainWindow>();
+    const Status s = window->openLibrary(dir.filePath(QStringLiteral("lib.sqlite")).toStdString());
+    ASSERT_TRUE(s) << s.error().describe();
+    window->authoringUi()->setPromptOnClose(promptOnClose);
+    window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+}
+#endif
 
 } // namespace hc::test

@@ -12,6 +12,8 @@
 #include <QFileInfo>
 #include <QWindow>
 
+#include <malloc.h>
+
 #include <memory>
 
 namespace hc {
@@ -150,8 +152,13 @@ TEST(Render, RenderPoseToImageHasTheRequestedSize) {
 
 // Teardown while Qt 3D still has work queued: a pose change that nobody waits for, then the
 // view (window, aspect engine, frame graph, capture node) is destroyed at once.
+// Qt 3D 6.4 frees its QRhi before the resources that still point at it (docs/rendering.md,
+// "Teardown"); HandView releases them first. glibc fills freed blocks here (M_PERTURB, as
+// MALLOC_PERTURB_ does for every Qt 3D test), so a teardown that touches the freed QRhi
+// crashes at once: without the fix, 2 of 3 teardowns did.
 TEST(RenderTeardown, ViewDestroyedWithAFramePendingDoesNotCrash) {
     HC_REQUIRE_RENDERING();
+    mallopt(M_PERTURB, 165);
     for (int i = 0; i < 6; ++i) {
         auto view = std::make_unique<HandView>();
         view->window()->resize(96, 96);
@@ -162,6 +169,7 @@ TEST(RenderTeardown, ViewDestroyedWithAFramePendingDoesNotCrash) {
             QCoreApplication::processEvents(); // the change reaches the engine first
         view.reset();
     }
+    mallopt(M_PERTURB, 0);
 }
 
 TEST(Render, RejectsAbsurdSizes) {

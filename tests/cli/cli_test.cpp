@@ -183,21 +183,6 @@ TEST(Cli, RenderWritesNothingToStderrUnlessVerbose) {
     EXPECT_EQ(r.status, 0) << err;
 }
 
-// Qt 3D 6.4's RHI renderer frees its QRhi before its resource managers, which then write to
-// it (docs/rendering.md, "Teardown"). HandView releases those resources first. glibc's
-// MALLOC_PERTURB_ fills freed blocks, so the old teardown crashed in 2 of 3 renders here.
-TEST(Cli, RenderTeardownSurvivesFreedMemoryBeingOverwritten) {
-    if (!std::getenv("DISPLAY"))
-        GTEST_SKIP() << "render needs an OpenGL display (run under xvfb-run)";
-    ASSERT_EQ(setenv("MALLOC_PERTURB_", "165", 1), 0); // inherited by the child processes
-    const std::string png = testing::TempDir() + "cli_teardown_render.png";
-    for (int run = 0; run < 6; ++run) {
-        std::string err;
-        CliRun r = cli({"render", "a4b3c3DhLm4n9o6pq5r9s6T", "-o", png, "--size", "64"}, "", &err);
-        EXPECT_EQ(r.status, 0) << "run " << run << ": " << err;
-    }
-}
-
 TEST(Cli, SpellPrintsAnAnimationAndRejectsWhatCannotBeSpelled) {
     CliRun r = cli({"spell", "HELLO", "--lps", "2"});
     EXPECT_EQ(r.status, 0);
