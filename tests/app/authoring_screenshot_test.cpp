@@ -5,6 +5,7 @@
 //       build/tests/app_tests --gtest_filter='*Screenshot*'   (one command line)
 // Without the variable it only checks that the keys reached the pose and the panel is shown.
 #include "gui_fixture.h"
+#include "modal_driver.h"
 
 #include "authoringui.h"
 #include "dofpanel.h"
@@ -35,17 +36,7 @@ TEST(AuthoringScreenshot, PoseBeingAuthoredWithTheDofPanel) {
     QTest::keyClicks(w.viewContainer(), QStringLiteral("eeeffffffffggiijjjjjjjjkk"));
     EXPECT_EQ(w.view()->pose(), test::poseOf("e3f8g2i2j8k2"));
     EXPECT_TRUE(w.dofPanel()->isVisible());
-    const QString out = qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR");
-    if (out.isEmpty())
-        return;
-    QElapsedTimer clock;
-    clock.start();
-    while (clock.elapsed() < 3000) // let the 3D view render a few frames
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
-    const QPixmap shot =
-        w.screen()->grabWindow(0, w.geometry().x(), w.geometry().y(), w.frameGeometry().width(),
-                               w.frameGeometry().height());
-    ASSERT_TRUE(shot.save(QDir(out).filePath(QStringLiteral("authoring.png"))));
+    ASSERT_NO_FATAL_FAILURE(test::saveScreenshot(w, QStringLiteral("authoring.png")));
 }
 
 } // namespace

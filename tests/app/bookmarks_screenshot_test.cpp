@@ -3,6 +3,7 @@
 // the main window with bookmarks and a timeline of keys (the screen is grabbed, so the 3D view
 // is in the picture). Without the variable it only checks that the docks are shown.
 #include "gui_fixture.h"
+#include "modal_driver.h"
 
 #include "authoringui.h"
 #include "bookmarksdock.h"
@@ -44,17 +45,7 @@ TEST(BookmarksScreenshot, MainWindowShowsBookmarksAndTimelineOfKeys) {
     w.show();
     EXPECT_TRUE(ui->bookmarksDock()->isVisible());
     EXPECT_TRUE(ui->timelineDock()->isVisible());
-    const QString out = qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR");
-    if (out.isEmpty())
-        return;
-    QElapsedTimer clock;
-    clock.start();
-    while (clock.elapsed() < 3000) // let the 3D view render a few frames
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
-    const QPixmap shot =
-        w.screen()->grabWindow(0, w.geometry().x(), w.geometry().y(), w.frameGeometry().width(),
-                               w.frameGeometry().height());
-    ASSERT_TRUE(shot.save(QDir(out).filePath(QStringLiteral("bookmarks-timeline.png"))));
+    ASSERT_NO_FATAL_FAILURE(test::saveScreenshot(w, QStringLiteral("bookmarks-timeline.png")));
 }
 
 } // namespace

@@ -11,6 +11,8 @@
 #include "authoringui.h"
 #include "mainwindow.h"
 
+#include <QElapsedTimer>
+#include <QScreen>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -145,6 +147,23 @@ inline void openMainWindow(const QTemporaryDir& dir, std::unique_ptr<MainWindow>
     window->authoringUi()->setPromptOnClose(promptOnClose);
     window->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+}
+
+/// Saves a screenshot of `window` (with its frame and the 3D view in it) as `name` in the
+/// folder HANDCODE_SCREENSHOT_DIR names, after letting the view render for a few seconds.
+/// Does nothing without the variable.
+inline void saveScreenshot(QWidget& window, const QString& name) {
+    const QString out = qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR");
+    if (out.isEmpty())
+        return;
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < 3000)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    const QPixmap shot = window.screen()->grabWindow(
+        0, window.geometry().x(), window.geometry().y(), window.frameGeometry().width(),
+        window.frameGeometry().height());
+    ASSERT_TRUE(shot.save(QDir(out).filePath(name))) << name.toStdString();
 }
 #endif
 
