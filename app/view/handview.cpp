@@ -289,8 +289,10 @@ void HandView::releaseGraphics() {
     s.atlas = nullptr;
     for (Qt3DRender::QShaderProgram* program : programs)
         program->setVertexShaderCode(program->vertexShaderCode() + "\n");
-    waitForIdle(5000);
-    waitForIdle(5000);
+    // Each wait returns with its frame (well under a second here); the long deadline is for
+    // a loaded machine, where recompiling the touched shaders takes a while.
+    for (int frame = 0; frame < 3; ++frame)
+        waitForIdle(20000);
 }
 
 void HandView::waitForIdle(int timeoutMs) {
