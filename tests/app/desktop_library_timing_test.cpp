@@ -40,6 +40,14 @@ protected:
         ASSERT_NO_FATAL_FAILURE(test::openMainWindow(m_dir, m_window, false));
     }
     AuthoringUi* ui() const { return m_window->authoringUi(); }
+    // Saves `authored` to the library as the gesture "Timed wave".
+    void saveTimedWave(const Animation& authored) {
+        db::Entry e;
+        e.name = "Timed wave";
+        e.category = db::Category::Gesture;
+        e.code = AnimationAuthoring::libraryCode(authored);
+        ASSERT_TRUE(ui()->saveEntry(e));
+    }
     AnimationAuthoring* authoring() const { return ui()->authoring(); }
     TimelineDock* dock() const { return ui()->timelineDock(); }
     QAction* action(const QString& text) const {
@@ -106,11 +114,7 @@ TEST_F(LibraryTiming, SavedThroughTheMenuAndEditedAgainTheAnimationKeepsItsTimin
 TEST_F(LibraryTiming, ChoosingTheEntryPlaysItAtItsFps) {
     authorTwoPoses();
     const Animation authored = authoring()->animation();
-    db::Entry e;
-    e.name = "Timed wave";
-    e.category = db::Category::Gesture;
-    e.code = AnimationAuthoring::libraryCode(authored);
-    ASSERT_TRUE(ui()->saveEntry(e));
+    ASSERT_NO_FATAL_FAILURE(saveTimedWave(authored));
     authoring()->newAnimation();
     // when the entry is chosen in the library panel
     ASSERT_TRUE(m_window->libraryPanel()->selectEntry(QStringLiteral("Timed wave")));
@@ -125,11 +129,7 @@ TEST_F(LibraryTiming, ChoosingTheEntryPlaysItAtItsFps) {
 TEST_F(LibraryTiming, ExportedAndImportedElsewhereItKeepsItsTiming) {
     authorTwoPoses();
     const Animation authored = authoring()->animation();
-    db::Entry e;
-    e.name = "Timed wave";
-    e.category = db::Category::Gesture;
-    e.code = AnimationAuthoring::libraryCode(authored);
-    ASSERT_TRUE(ui()->saveEntry(e));
+    ASSERT_NO_FATAL_FAILURE(saveTimedWave(authored));
     auto text = m_window->session()->library()->exportText();
     ASSERT_TRUE(text);
     EXPECT_EQ(text->rfind("# handcode-library 2 ", 0), 0u);
