@@ -8,15 +8,21 @@ function(handcode_add_test_suite module)
     return()
   endif()
   add_executable(${module}_tests ${sources})
-  target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  # app_tests ends its process its own way: Qt 3D is never shut down (tests/app/test_main.cpp).
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_main.cpp)
+    target_sources(${module}_tests PRIVATE ${module}/test_main.cpp)
+    target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest)
+  else()
+    target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  endif()
   target_compile_definitions(${module}_tests PRIVATE
     HANDCODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HANDCODE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   # Suites that open windows on the one Xvfb display take turns: two renderers whose
   # windows overlap at the same place can starve each other of frames.
   # They also run with glibc filling freed memory (MALLOC_PERTURB_), so that a use of freed
-  # memory in a Qt 3D teardown crashes every time instead of once in many runs
-  # (docs/rendering.md, "Teardown").
+  # memory (such as Qt 3D 6.4's own shutdown, which the app never runs) crashes every time
+  # instead of once in many runs (docs/rendering.md, "Teardown").
   set(lock "")
   if(module STREQUAL "app" OR module STREQUAL "cli")
     set(lock RESOURCE_LOCK display ENVIRONMENT MALLOC_PERTURB_=165)

@@ -160,16 +160,6 @@ bool isOpaque(const QImage& image) {
     return true;
 }
 
-// Ends the process once the picture is written. Shutting Qt 3D down in order (HandView's
-// destructor drains the renderer with one more frame, then the aspect threads are joined and
-// the GL resources freed) took about a quarter of a render's wall time and protects no data:
-// the PNG is closed and the library, if one was opened, already closed.
-[[noreturn]] void exitAfterWriting(int status) {
-    std::fflush(stdout);
-    std::fflush(stderr);
-    std::_Exit(status);
-}
-
 int writePng(const Invocation& inv, const QImage& image, const std::string& file) {
     // An opaque picture is written as RGB, a quarter less data to compress. Quality 50 is
     // zlib level 4 in Qt's PNG writer: on the dithered studio background the default level
@@ -233,11 +223,13 @@ int runRender(const Invocation& inv) {
     stage("window shown");
     auto image = renderer->render(*pose, options.appearance);
     stage("captured (" + std::to_string(renderer->framesCaptured()) + " frames)");
+    // From here the process ends with endProcess(): a Qt 3D window exists, and Qt 3D must
+    // not be shut down (app/view/handview.h). Everything is written and closed by then.
     if (!image)
-        return inv.fail(image.error());
+        endProcess(inv.fail(image.error()));
     const int status = writePng(inv, *image, *args.get("output"));
     stage("written");
-    exitAfterWriting(status);
+    endProcess(status);
 }
 
 namespace {
@@ -393,9 +385,10 @@ int runSheet(const Invocation& inv) {
     prefetchHandMesh();
     auto app = makeApplication(inv.program);
     auto image = renderContactSheet(in.entries, options);
+    // Qt 3D must not be shut down (app/view/handview.h): the process ends here.
     if (!image)
-        return inv.fail(image.error());
-    exitAfterWriting(writePng(inv, *image, *args.get("output")));
+        endProcess(inv.fail(image.error()));
+    endProcess(writePng(inv, *image, *args.get("output")));
 }
 
 } // namespace hc::cli

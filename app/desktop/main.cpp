@@ -3,6 +3,7 @@
 // HANDCODE_STARTUP_TIMING=1 prints the time from start to the first frame showing the hand.
 
 #include "authoringui.h"
+#include "handview.h"
 #include "librarypanel.h"
 #include "mainwindow.h"
 
@@ -61,51 +62,59 @@ int main(int argc, char** argv) {
                                  QStringLiteral("[CODE]"));
     parser.process(app);
 
-    hc::MainWindow window;
-    std::optional<std::string> dbPath;
-    if (parser.isSet(db))
-        dbPath = parser.value(db).toStdString();
-    const long long builtMs = clock.elapsed();
-    // Shown first: showing starts Qt 3D's render thread (graphics set-up, shaders), which then
-    // works while this thread opens the library. Nothing is painted before the event loop
-    // runs, so the first paint still shows the library and the start-up code.
-    window.show();
-    const long long shownMs = clock.elapsed();
-    const hc::Status opened = window.openLibrary(dbPath);
-    const long long libraryMs = clock.elapsed() - shownMs;
-    if (!parser.positionalArguments().isEmpty())
-        window.applyCode(parser.positionalArguments().join(QLatin1Char(' ')));
-    if (parser.isSet(entry) && !window.libraryPanel()->selectEntry(parser.value(entry)))
-        std::fprintf(stderr, "handcode: no library entry '%s'\n", qPrintable(parser.value(entry)));
-    if (parser.isSet(spell))
-        window.spell(parser.value(spell));
-    // After a crash the autosaved bookmarks, keys and pose are offered back.
-    QTimer::singleShot(0, &window, [&window] { window.authoringUi()->offerRestore(); });
+    // The window is closed and deleted (the library closed, settings and autosave written)
+    // before the process ends, without Qt 3D's teardown (app/view/handview.h).
+    int status = 0;
+    {
+        hc::MainWindow window;
+        std::optional<std::string> dbPath;
+        if (parser.isSet(db))
+            dbPath = parser.value(db).toStdString();
+        const long long builtMs = clock.elapsed();
+        // Shown first: showing starts Qt 3D's render thread (graphics set-up, shaders), which then
+        // works while this thread opens the library. Nothing is painted before the event loop
+        // runs, so the first paint still shows the library and the start-up code.
+        window.show();
+        const long long shownMs = clock.elapsed();
+        const hc::Status opened = window.openLibrary(dbPath);
+        const long long libraryMs = clock.elapsed() - shownMs;
+        if (!parser.positionalArguments().isEmpty())
+            window.applyCode(parser.positionalArguments().join(QLatin1Char(' ')));
+        if (parser.isSet(entry) && !window.libraryPanel()->selectEntry(parser.value(entry)))
+            std::fprintf(stderr, "handcode: no library entry '%s'\n",
+                         qPrintable(parser.value(entry)));
+        if (parser.isSet(spell))
+            window.spell(parser.value(spell));
+        // After a crash the autosaved bookmarks, keys and pose are offered back.
+        QTimer::singleShot(0, &window, [&window] { window.authoringUi()->offerRestore(); });
 
-    if (!opened) {
-        // After the first paint, so the window is there behind the message.
-        const QString why = QString::fromStdString(opened.error().describe());
-        QTimer::singleShot(300, &window, [&window, why] {
-            QMessageBox::warning(&window, QObject::tr("Library not opened"),
-                                 QObject::tr("Your library could not be opened:\n\n%1\n\n"
-                                             "Handcode continues with its built-in shapes. "
-                                             "The file has not been changed.")
-                                     .arg(why));
-        });
-    }
+        if (!opened) {
+            // After the first paint, so the window is there behind the message.
+            const QString why = QString::fromStdString(opened.error().describe());
+            QTimer::singleShot(300, &window, [&window, why] {
+                QMessageBox::warning(&window, QObject::tr("Library not opened"),
+                                     QObject::tr("Your library could not be opened:\n\n%1\n\n"
+                                                 "Handcode continues with its built-in shapes. "
+                                                 "The file has not been changed.")
+                                         .arg(why));
+            });
+        }
 
-    if (qEnvironmentVariableIntValue("HANDCODE_STARTUP_TIMING") == 1) {
-        std::fprintf(stderr, "handcode: window built after %lld ms, shown after %lld ms\n", builtMs,
-                     shownMs);
-        std::fprintf(stderr, "handcode: library opened in %lld ms, start-up input after %lld ms\n",
-                     libraryMs, static_cast<long long>(clock.elapsed()));
-        window.view()->notifyFirstFrame([&clock, &window] {
-            std::fprintf(stderr, "handcode: first frame after %lld ms\n",
-                         static_cast<long long>(clock.elapsed()));
-            // The size bench/startup/compare.sh gives its baseline window.
-            const QSize size = window.view()->window()->size();
-            std::fprintf(stderr, "handcode: 3D view %dx%d\n", size.width(), size.height());
-        });
+        if (qEnvironmentVariableIntValue("HANDCODE_STARTUP_TIMING") == 1) {
+            std::fprintf(stderr, "handcode: window built after %lld ms, shown after %lld ms\n",
+                         builtMs, shownMs);
+            std::fprintf(stderr,
+                         "handcode: library opened in %lld ms, start-up input after %lld ms\n",
+                         libraryMs, static_cast<long long>(clock.elapsed()));
+            window.view()->notifyFirstFrame([&clock, &window] {
+                std::fprintf(stderr, "handcode: first frame after %lld ms\n",
+                             static_cast<long long>(clock.elapsed()));
+                // The size bench/startup/compare.sh gives its baseline window.
+                const QSize size = window.view()->window()->size();
+                std::fprintf(stderr, "handcode: 3D view %dx%d\n", size.width(), size.height());
+            });
+        }
+        status = app.exec();
     }
-    return app.exec();
+    hc::endProcess(status);
 }

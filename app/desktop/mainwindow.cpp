@@ -8,7 +8,6 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QCheckBox>
-#include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -154,9 +153,6 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
-    // Qt hides the widgets before it deletes them, and the 3D view can only let go of its
-    // graphics while it is on screen (HandView::releaseGraphics).
-    m_view->releaseGraphics();
     // The child widgets outlive this object's members and may still signal while Qt tears
     // them down: nothing may reach the half-destroyed window or the closed library.
     disconnect(m_panel, nullptr, this, nullptr);
@@ -167,12 +163,10 @@ MainWindow::~MainWindow() {
     m_session->player()->clear();
     m_panel->setLibrary(nullptr);
     delete m_student; // its lesson reads the library and drives the session
-}
-
-void MainWindow::closeEvent(QCloseEvent* event) {
-    QMainWindow::closeEvent(event);
-    if (event->isAccepted()) // the window goes for good (the app quits)
-        m_view->releaseGraphics();
+    // Before Qt deletes the container: the view takes its Qt 3D window back out of it and
+    // parks it, since a Qt 3D window must never be deleted (app/view/handview.h).
+    delete m_view;
+    m_view = nullptr;
 }
 
 // Bookmarks, timeline, the File menu, settings and autosave (app/desktop/authoringui.h).

@@ -82,9 +82,6 @@ public:
     void copyCode();
     bool pasteCode();
 
-protected:
-    void closeEvent(QCloseEvent* event) override;
-
 private:
     void setupAuthoringUi();
     void buildAuthoring();

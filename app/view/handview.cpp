@@ -13,6 +13,7 @@
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
+#include <Qt3DRender/QFrameGraphNode>
 #include <Qt3DRender/QLayer>
 #include <Qt3DRender/QLayerFilter>
 #include <Qt3DRender/QMaterial>
@@ -33,6 +34,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <future>
 #include <mutex>
 
@@ -101,6 +104,26 @@ std::shared_ptr<const HandMesh> handMesh(Handedness hand) {
     return left;
 }
 
+// The Qt 3D windows of views that went, never deleted (HandView::~HandView): the next view
+// takes one back. Only touched from the GUI thread.
+std::vector<QPointer<Qt3DExtras::Qt3DWindow>>& parkedWindows() {
+    static std::vector<QPointer<Qt3DExtras::Qt3DWindow>> windows;
+    return windows;
+}
+Qt3DExtras::Qt3DWindow* takeParkedWindow() {
+    auto& parked = parkedWindows();
+    while (!parked.empty()) {
+        QPointer<Qt3DExtras::Qt3DWindow> w = parked.back();
+        parked.pop_back();
+        if (w)
+            return w;
+    }
+    return nullptr;
+}
+void parkWindow(Qt3DExtras::Qt3DWindow* window) {
+    parkedWindows().emplace_back(window);
+}
+
 // Qt 6.4's RHI renderer returns OpenGL captures bottom row first.
 bool captureIsBottomUp() {
     return qgetenv("QT3D_RENDERER") == "rhi" && qgetenv("QSG_RHI_BACKEND") == "opengl";
@@ -124,6 +147,17 @@ void prefetchHandMesh() {
     rightHandMesh();
 }
 
+int parkedWindowCount() {
+    const auto& parked = parkedWindows();
+    return int(
+        std::count_if(parked.begin(), parked.end(), [](const auto& w) { return !w.isNull(); }));
+}
+
+void endProcess(int status) {
+    std::fflush(nullptr);
+    std::_Exit(status);
+}
+
 struct HandView::Scene {
     QPointer<Qt3DExtras::Qt3DWindow> window;
     Qt3DCore::QEntity* root = nullptr;
@@ -145,7 +179,6 @@ struct HandView::Scene {
     Qt3DRender::QMaterial* labelMaterial = nullptr;
     scene::LabelAtlas* atlas = nullptr;
     bool ghostAttached = false;
-    bool released = false; ///< releaseGraphics() ran: nothing is drawn any more
     bool bottomUp = false;
     bool cameraMoved = false; ///< by the user: keep their view when the mesh arrives
 
@@ -170,12 +203,20 @@ struct HandView::Scene {
 HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<Scene>()) {
     using namespace Qt3DRender;
     Scene& s = *m_scene;
-    s.window = new Qt3DExtras::Qt3DWindow;
+    // A window a view that went has parked, else a new one (see the destructor).
+    QFrameGraphNode* previousGraph = nullptr;
+    s.window = takeParkedWindow();
+    if (s.window) {
+        previousGraph = s.window->activeFrameGraph();
+        s.window->setFlags(Qt::Window); // a picture renderer may have made it a tool window
+    } else {
+        s.window = new Qt3DExtras::Qt3DWindow;
+        s.window->renderSettings()->setRenderPolicy(QRenderSettings::OnDemand);
+    }
     s.window->installEventFilter(this);
-    s.window->renderSettings()->setRenderPolicy(QRenderSettings::OnDemand);
-    s.camera = s.window->camera();
 
     s.root = new Qt3DCore::QEntity;
+    s.camera = new QCamera(s.root); // part of this view's scene, so it goes with it
     s.backgroundLayer = new QLayer(s.root);
     s.opaqueLayer = new QLayer(s.root);
     s.ghostLayer = new QLayer(s.root);
@@ -198,6 +239,7 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
         filter->addLayer(layer);
     }
     s.window->setActiveFrameGraph(s.capture);
+    delete previousGraph; // the frame graph of the view that parked the window
 
     s.backgroundMaterial = scene::makeBackgroundMaterial(s.root);
     s.skinMaterial = scene::makeShadedMaterial(s.root, false);
@@ -245,68 +287,26 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
 }
 
 HandView::~HandView() {
-    // Teardown order. Qt 3D draws on its own thread and syncs results (captures, changes)
-    // back to this one; destroying the engine while a frame is in flight is the one unsafe
-    // moment, so:
-    // 1. nothing from the window or a pending capture calls back into this view any more;
-    // 2. the frame in flight is waited for: once a capture requested now has come back, every
-    //    change made so far has been drawn and synced, and the engine is idle;
-    // 3. the window goes, which deletes its aspect engine (render thread, GL resources) first
-    //    and only then the scene nodes and the native surface.
+    // Qt 3D 6.4's RHI renderer cannot be shut down safely: Renderer::shutdown() deletes its
+    // QRhi first and its resource managers after, whose destructors then call
+    // QRhiResource::deleteLater() on the freed QRhi, reading and writing freed memory
+    // (valgrind shows it on every teardown; it crashes, or corrupts the heap, when the block
+    // has been handed out again). So no Qt 3D window is ever deleted: the view takes its
+    // window out of any embedding container (which would delete it), hides it, removes its
+    // own scene from it (Qt 3D releases the scene's buffers while its QRhi lives) and parks
+    // it; the next view takes it back. The process ends with endProcess(), which skips the
+    // teardown (docs/rendering.md, "Teardown").
     Scene& s = *m_scene;
     if (!s.window)
-        return; // an embedding container has already deleted the window, and the scene with it
+        return; // deleted by someone else (it should not be): nothing left to park
     s.window->removeEventFilter(this);
     for (auto* reply : s.capture->findChildren<Qt3DRender::QRenderCaptureReply*>())
         disconnect(reply, nullptr, this, nullptr);
-    releaseGraphics();
-    delete s.window.data();
-}
-
-void HandView::releaseGraphics() {
-    // Qt 3D 6.4's RHI renderer, shutting down, destroys its QRhi first and its resource
-    // managers after; their destructors then call QRhiResource::deleteLater() on the freed
-    // QRhi, reading and writing freed memory (valgrind shows it on every teardown). That only
-    // crashes when the freed block has been handed out again meanwhile: the rare crash of the
-    // render tests. So let Qt 3D release every RHI resource while its QRhi is alive: drop what
-    // is drawn (its buffers and the label texture go after the next frame), touch each shader
-    // program so that the pipelines built from it are released when it reloads, and let two
-    // frames run. The managers are then empty when Qt 3D deletes them (docs/rendering.md).
-    Scene& s = *m_scene;
-    // Frames only run while the window is on screen: an owner that hides the view before it
-    // deletes it (a main window closing) calls this first.
-    if (s.released || !s.window || !s.window->isExposed())
-        return;
-    waitForIdle(5000); // the frame in flight
-    s.released = true;
-    const auto programs = s.root->findChildren<Qt3DRender::QShaderProgram*>();
-    for (Qt3DCore::QEntity* drawn :
-         {static_cast<Qt3DCore::QEntity*>(s.background), static_cast<Qt3DCore::QEntity*>(s.hand),
-          static_cast<Qt3DCore::QEntity*>(s.skeleton), static_cast<Qt3DCore::QEntity*>(s.labels)})
-        delete drawn;
-    s.background = s.hand = s.skeleton = s.labels = nullptr;
-    delete s.atlas->parent(); // the label texture, with its image
-    s.atlas = nullptr;
-    for (Qt3DRender::QShaderProgram* program : programs)
-        program->setVertexShaderCode(program->vertexShaderCode() + "\n");
-    // Each wait returns with its frame (well under a second here); the long deadline is for
-    // a loaded machine, where recompiling the touched shaders takes a while.
-    for (int frame = 0; frame < 3; ++frame)
-        waitForIdle(20000);
-}
-
-void HandView::waitForIdle(int timeoutMs) {
-    Qt3DRender::QRenderCaptureReply* reply = m_scene->capture->requestCapture();
-    if (!reply->isComplete()) {
-        QEventLoop loop;
-        QTimer deadline;
-        deadline.setSingleShot(true);
-        connect(reply, &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
-        connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
-        deadline.start(timeoutMs);
-        loop.exec(QEventLoop::ExcludeUserInputEvents);
-    }
-    delete reply;
+    s.window->hide();
+    s.window->setParent(nullptr);
+    s.window->setRootEntity(nullptr);
+    delete s.root; // the scene: meshes, materials, textures, layers, camera
+    parkWindow(s.window);
 }
 
 QWindow* HandView::window() const {
@@ -314,8 +314,6 @@ QWindow* HandView::window() const {
 }
 
 void HandView::ensureModel() {
-    if (m_scene->released)
-        return; // the view is being torn down (a timer fired while it waits for Qt 3D)
     if (m_scene->skinner)
         return;
     rebuildModel();
@@ -324,8 +322,6 @@ void HandView::ensureModel() {
 }
 
 void HandView::rebuildModel() {
-    if (m_scene->released)
-        return; // the view is being torn down (a timer fired while it waits for Qt 3D)
     Scene& s = *m_scene;
     s.model.setHandedness(m_appearance.handedness);
     s.skinner.reset();
@@ -400,8 +396,6 @@ void HandView::setJointAngles(const JointAngles& angles) {
 }
 
 void HandView::applyPose() {
-    if (m_scene->released)
-        return; // the view is being torn down (a timer fired while it waits for Qt 3D)
     Scene& s = *m_scene;
     if (!s.skinner)
         return; // applied by ensureModel() once the mesh is ready
@@ -505,8 +499,6 @@ void HandView::setJointsOverlay(bool on) {
 }
 
 void HandView::applyOverlay() {
-    if (m_scene->released)
-        return; // the view is being torn down (a timer fired while it waits for Qt 3D)
     Scene& s = *m_scene;
     const bool ghost = m_appearance.joints;
     if (ghost != s.ghostAttached) {
@@ -527,8 +519,6 @@ void HandView::setBackground(const Background& background) {
 }
 
 void HandView::applyBackground() {
-    if (m_scene->released)
-        return; // the view is being torn down (a timer fired while it waits for Qt 3D)
     Scene& s = *m_scene;
     const Background& b = m_appearance.background;
     s.background->setEnabled(b.kind != Background::Kind::Transparent);

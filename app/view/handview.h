@@ -24,6 +24,17 @@ bool isUniformImage(const QImage& image);
 /// Starts building the default hand mesh on a worker thread (call early; it takes a while).
 void prefetchHandMesh();
 
+/// Ends the process with `status`, after flushing stdio, without running any destructor:
+/// Qt 3D 6.4 cannot be shut down safely, so its windows are never deleted (HandView's
+/// destructor parks them; docs/rendering.md, "Teardown"). Call it once everything the user
+/// made is saved and closed, in place of returning from main().
+[[noreturn]] void endProcess(int status);
+/// How many Qt 3D windows of views that went are waiting for the next view (for the tests).
+int parkedWindowCount();
+
+/// The 3D view. Its destructor does not delete the Qt 3D window: it takes it out of any
+/// container, hides it and parks it for the next view, so a process holds at most as many
+/// Qt 3D windows as it ever had views at once.
 class HandView : public QObject {
     Q_OBJECT
 public:
@@ -31,7 +42,8 @@ public:
     ~HandView() override;
 
     /// The native window the view draws into: show it, or embed it with
-    /// QWidget::createWindowContainer (which then owns it).
+    /// QWidget::createWindowContainer. The view keeps it: destroying the view takes the window
+    /// out of its container again, before the container could delete it.
     QWindow* window() const;
 
     /// Poses the hand: forward kinematics, CPU skinning and one vertex-buffer upload.
@@ -69,11 +81,6 @@ public:
     QImage grabFrame(int timeoutMs = 30000);
     /// Calls `done` once, when the first frame showing the hand has been rendered.
     void notifyFirstFrame(std::function<void()> done);
-    /// For good: has Qt 3D release the buffers, textures and pipelines it drew with while the
-    /// window is still on screen, so that its teardown touches no freed memory
-    /// (docs/rendering.md, "Teardown"). The view draws nothing afterwards. The destructor calls
-    /// it; an owner that hides the view before deleting it must call it before hiding.
-    void releaseGraphics();
 
 signals:
     /// Emitted after a new pose has been uploaded.
@@ -92,8 +99,6 @@ private:
     void applyTone();
     void applyOverlay();
     void probeFrame(std::shared_ptr<std::function<void()>> done, int attempt);
-    /// Blocks until Qt 3D has drawn and synced everything asked of it (or `timeoutMs`).
-    void waitForIdle(int timeoutMs);
 
     std::unique_ptr<Scene> m_scene;
     PoseVector m_pose{};

@@ -2,12 +2,16 @@
 // resolve references through the library, errors keep the pose, broken files stay untouched.
 #include "gui_fixture.h"
 
+#include "handview.h"
 #include "librarypanel.h"
 #include "mainwindow.h"
 
 #include "animation_text.h"
 
 #include <QFile>
+#include <QPointer>
+#include <QTest>
+#include <QWindow>
 #include <QTemporaryDir>
 
 namespace hc {
@@ -43,6 +47,31 @@ protected:
     QTemporaryDir m_dir;
     std::string m_path;
 };
+
+// The container of the 3D view would delete its Qt 3D window with the main window; the
+// view takes it back out first and parks it (app/view/handview.h), and the next main window
+// draws with it.
+TEST_F(DesktopMainWindow, ANewWindowDrawsWithTheViewOfTheOneClosedBefore) {
+    auto w = makeWindow();
+    w->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));
+    ASSERT_FALSE(w->view()->grabFrame().isNull());
+    QPointer<QWindow> window = w->view()->window();
+    w->close();
+    w.reset();
+    ASSERT_FALSE(window.isNull()) << "the Qt 3D window was deleted with the main window";
+    EXPECT_FALSE(window->isVisible());
+
+    auto next = makeWindow();
+    EXPECT_EQ(next->view()->window(), window.data());
+    next->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(next.get()));
+    ASSERT_TRUE(next->libraryPanel()->selectEntry(QStringLiteral("B")));
+    const QImage frame = next->view()->grabFrame();
+    ASSERT_FALSE(frame.isNull());
+    EXPECT_FALSE(isUniformImage(frame));
+    EXPECT_EQ(frame.size(), window->size() * window->devicePixelRatio());
+}
 
 TEST_F(DesktopMainWindow, SelectingAStaticEntryPosesTheHandAndShowsItsCode) {
     auto w = makeWindow();

@@ -61,7 +61,7 @@ inline QGuiApplication* guiApp() {
 #else
         auto* a = new QGuiApplication(argc, argv);
 #endif
-        atTearDown([a] { delete a; });
+        // Never deleted: the process ends without Qt's teardown (tests/app/test_main.cpp).
         return a;
     }();
     return app;

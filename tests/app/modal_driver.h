@@ -11,7 +11,6 @@
 #include "authoringui.h"
 #include "mainwindow.h"
 
-#include <QElapsedTimer>
 #include <QScreen>
 #include <QTemporaryDir>
 #include <QTest>
@@ -23,13 +22,16 @@
 #include <QCoreApplication>
 #include <QDialog>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QMessageBox>
 #include <QPointer>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QThread>
 #include <QTimer>
 
 #include <functional>
@@ -74,12 +76,31 @@ public:
     /// Chooses `path` in a file dialog.
     static Answer chooseFile(const QString& path) {
         return [path](QWidget* w) {
-            if (auto* d = qobject_cast<QFileDialog*>(w)) {
-                d->selectFile(path);
-                static_cast<QDialog*>(d)->accept(); // QFileDialog's own accept is protected
-            } else {
+            auto* d = qobject_cast<QFileDialog*>(w);
+            if (!d) {
                 w->close();
+                return;
             }
+            // Qt's own file dialog reads folders on a thread and, when the folder it opened in
+            // arrives, selects its initial file again; on a loaded machine that can come after
+            // this answer and replace it. So: go to the file's folder, let the dialog settle,
+            // and select until the selection holds.
+            d->setDirectory(QFileInfo(path).absolutePath());
+            const QString wanted = QFileInfo(path).absoluteFilePath();
+            QElapsedTimer clock;
+            clock.start();
+            int held = 0;
+            while (held < 3 && clock.elapsed() < 10000) {
+                d->selectFile(QFileInfo(path).fileName());
+                QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+                QThread::msleep(20);
+                QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+                const QStringList chosen = d->selectedFiles();
+                held = chosen.size() == 1 && QFileInfo(chosen[0]).absoluteFilePath() == wanted
+                           ? held + 1
+                           : 0;
+            }
+            static_cast<QDialog*>(d)->accept(); // QFileDialog's own accept is protected
         };
     }
 

@@ -10,6 +10,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QPointer>
 #include <QWindow>
 
 #include <malloc.h>
@@ -150,25 +151,40 @@ TEST(Render, RenderPoseToImageHasTheRequestedSize) {
     EXPECT_EQ(image->size(), QSize(160, 120));
 }
 
-// Teardown while Qt 3D still has work queued: a pose change that nobody waits for, then the
-// view (window, aspect engine, frame graph, capture node) is destroyed at once.
-// Qt 3D 6.4 frees its QRhi before the resources that still point at it (docs/rendering.md,
-// "Teardown"); HandView releases them first. glibc fills freed blocks here (M_PERTURB, as
-// MALLOC_PERTURB_ does for every Qt 3D test), so a teardown that touches the freed QRhi
-// crashes at once: without the fix, 2 of 3 teardowns did.
-TEST(RenderTeardown, ViewDestroyedWithAFramePendingDoesNotCrash) {
+// A view never deletes its Qt 3D window (Qt 3D 6.4 cannot be shut down safely,
+// app/view/handview.h): it parks it, and the next view draws with it. Freed memory is
+// filled (glibc's M_PERTURB), so a use of it would crash or show in the pictures.
+TEST(RenderTeardown, AViewThatGoesParksItsWindowAndTheNextDrawsWithIt) {
     HC_REQUIRE_RENDERING();
     mallopt(M_PERTURB, 165);
+    const int parkedBefore = parkedWindowCount();
+    QImage first[2];
     for (int i = 0; i < 6; ++i) {
         auto view = std::make_unique<HandView>();
-        view->window()->resize(96, 96);
-        view->window()->show();
+        QPointer<QWindow> window = view->window();
+        window->resize(96, 96);
+        window->show();
         ASSERT_FALSE(view->grabFrame().isNull());
         view->setPose(pose(i % 2 ? kVictory : kFist));
+        const QImage image = view->grabFrame();
+        ASSERT_FALSE(image.isNull());
+        ASSERT_FALSE(isUniformImage(image)) << "view " << i;
+        if (first[i % 2].isNull()) {
+            first[i % 2] = image;
+        } else {
+            // the same picture as the first view drew with that pose
+            const auto d = test::compareImages(image, first[i % 2]);
+            EXPECT_LT(d.meanAbsolute, 0.5) << "view " << i;
+        }
+        view->setPose(pose(i % 2 ? kFist : kVictory));
         if (i % 3 == 1)
             QCoreApplication::processEvents(); // the change reaches the engine first
-        view.reset();
+        view.reset();                          // with a change pending
+        ASSERT_FALSE(window.isNull()) << "the window was deleted";
+        EXPECT_FALSE(window->isVisible());
+        EXPECT_EQ(parkedWindowCount(), std::max(parkedBefore, 1)) << "view " << i;
     }
+    EXPECT_GT(test::compareImages(first[0], first[1]).meanAbsolute, 1.0);
     mallopt(M_PERTURB, 0);
 }
 
