@@ -13,10 +13,11 @@ HANDCODE_BUILD_DIR=$build "$root/tools/build.sh"
 # Suites without a display first: core, db, scripting (the Lua sandbox), the fuzz replays.
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -LE "app|cli"
 # Then the suites that drive Qt 3D on the one Xvfb display, with glibc filling freed memory
-# (tests/CMakeLists.txt), so a teardown that touches freed memory crashes instead of passing
-# by luck. Only these are run once more on a failure: in one CI run of 172 such tests, one
-# teardown still crashed that way under load (docs/rendering.md, "Teardown"); a real failure
-# fails twice.
+# (tests/CMakeLists.txt), so a use of freed memory crashes instead of passing by luck. Qt 3D
+# is never shut down any more (docs/rendering.md, "Teardown"), which ended the crashes these
+# suites had; they still get one more run on a failure, because they drive real windows,
+# dialogs and frames on a shared machine and a test that waits for one can lose a race under
+# load. A real failure fails twice, and a retried test shows in the log.
 xvfb-run -a -s "-screen 0 1280x1024x24" \
   ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -L "app|cli" \
   --repeat until-pass:2
