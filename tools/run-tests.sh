@@ -13,14 +13,11 @@ HANDCODE_BUILD_DIR=$build "$root/tools/build.sh"
 # Suites without a display first: core, db, scripting (the Lua sandbox), the fuzz replays.
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -LE "app|cli"
 # Then the suites that drive Qt 3D on the one Xvfb display, with glibc filling freed memory
-# (tests/CMakeLists.txt), so a use of freed memory crashes instead of passing by luck. Qt 3D
-# is never shut down any more (docs/rendering.md, "Teardown"), which ended the crashes these
-# suites had; they still get one more run on a failure, because they drive real windows,
-# dialogs and frames on a shared machine and a test that waits for one can lose a race under
-# load. A real failure fails twice, and a retried test shows in the log.
+# (tests/CMakeLists.txt), so a use of freed memory crashes instead of passing by luck. They
+# run once, without retries: the crash they used to have is gone since Qt 3D is never shut
+# down (docs/rendering.md, "Teardown").
 xvfb-run -a -s "-screen 0 1280x1024x24" \
-  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -L "app|cli" \
-  --repeat until-pass:2
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -L "app|cli"
 
 asan=${HANDCODE_ASAN_DIR:-$root/build-asan}
 CC=clang CXX=clang++ cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -265,8 +265,13 @@ std::optional<Error> addEntry(SheetInput& in, const std::string& name, const std
         return e;
     }
     const PoseVector pose = motion->still();
-    in.entries.push_back(
-        {QString::fromStdString(name), QString::fromStdString(compact(pose)), pose});
+    SheetEntry entry{QString::fromStdString(name), QString::fromStdString(compact(pose)), pose,
+                     std::nullopt};
+    // A sign that moves also shows where it starts from, faintly.
+    if (motion->isAnimation() && !motion->animation().keys().empty() &&
+        motion->animation().keys().front().pose != pose)
+        entry.from = motion->animation().keys().front().pose;
+    in.entries.push_back(std::move(entry));
     return std::nullopt;
 }
 

@@ -5,8 +5,11 @@
 #include <QFont>
 #include <QFontMetrics>
 #include <QPainter>
+#include <QPolygonF>
+#include <QtMath>
 
 #include <algorithm>
+#include <cmath>
 
 namespace hc {
 namespace {
@@ -16,6 +19,44 @@ QFont font(int pixels, bool bold, bool mono = false) {
     f.setPixelSize(std::max(6, pixels));
     f.setBold(bold);
     return f;
+}
+
+// How strongly the start of a motion shows behind its end.
+constexpr qreal kStartOpacity = 0.38;
+
+// The end of a motion over its start, on white.
+QImage motionCell(const MotionPictures& motion, QSize size) {
+    QImage cell(size, QImage::Format_ARGB32_Premultiplied);
+    cell.fill(Qt::white);
+    QPainter p(&cell);
+    p.setRenderHint(QPainter::SmoothPixmapTransform);
+    p.setOpacity(kStartOpacity);
+    p.drawImage(QRect(QPoint(0, 0), size), motion.first);
+    p.setOpacity(1);
+    p.drawImage(QRect(QPoint(0, 0), size), motion.last);
+    return cell;
+}
+
+// A small circular arrow in the top right corner of a cell: this sign moves.
+void drawMotionMark(QPainter& p, const QRect& cell) {
+    const int d = std::max(12, cell.width() / 11);
+    const QRectF ring(cell.right() - d * 1.6, cell.top() + d * 0.6, d, d);
+    p.save();
+    p.setPen(QPen(QColor(70, 110, 170), std::max(1.5, d / 7.0), Qt::SolidLine, Qt::RoundCap));
+    p.setBrush(Qt::NoBrush);
+    constexpr double kStart = 60, kSpan = 280; // degrees, counter-clockwise from 3 o'clock
+    p.drawArc(ring, int(kStart * 16), int(kSpan * 16));
+    // The arrow head where the arc ends, pointing the way it runs.
+    const double end = qDegreesToRadians(kStart + kSpan);
+    const double r = ring.width() / 2;
+    const QPointF radial(std::cos(end), -std::sin(end)); // screen y points down
+    const QPointF along(-std::sin(end), -std::cos(end));
+    const QPointF at = ring.center() + radial * r;
+    const double h = d * 0.42;
+    p.setBrush(QColor(70, 110, 170));
+    p.setPen(Qt::NoPen);
+    p.drawPolygon(QPolygonF({at + along * h, at + radial * (h * 0.6), at - radial * (h * 0.6)}));
+    p.restore();
 }
 
 } // namespace
@@ -62,6 +103,8 @@ QImage composeSheet(const std::vector<SheetEntry>& entries, const std::vector<QI
         p.drawRect(picture.adjusted(0, 0, -1, -1));
 
         const SheetEntry& e = entries[std::size_t(i)];
+        if (e.from)
+            drawMotionMark(p, picture);
         const QRect nameBox(x, y + cell.height() + 4, cell.width(), nameSize + 4);
         p.setPen(QColor(25, 25, 30));
         p.setFont(font(nameSize, true));
@@ -90,6 +133,13 @@ Result<QImage> renderContactSheet(const std::vector<SheetEntry>& entries,
     appearance.background = {Background::Kind::Solid, Qt::white};
     std::vector<QImage> pictures;
     for (const SheetEntry& e : entries) {
+        if (e.from && *e.from != e.pose) {
+            Result<MotionPictures> motion = renderer.renderMotion(*e.from, e.pose, appearance);
+            if (!motion)
+                return motion.error();
+            pictures.push_back(motionCell(*motion, options.cellSize));
+            continue;
+        }
         Result<QImage> image = renderer.render(e.pose, appearance);
         if (!image)
             return image.error();

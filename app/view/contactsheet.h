@@ -8,6 +8,7 @@
 #include <QImage>
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 namespace hc {
@@ -16,6 +17,9 @@ struct SheetEntry {
     QString name;
     QString code; ///< shown in small type under the name
     PoseVector pose{};
+    /// For a sign that moves: the pose the motion starts from, drawn faintly behind `pose`
+    /// (with one camera for both), and the cell is marked as a motion.
+    std::optional<PoseVector> from;
 };
 
 struct SheetOptions {

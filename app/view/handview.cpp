@@ -466,14 +466,22 @@ void HandView::setAppearance(const Appearance& appearance) {
 }
 
 void HandView::setViewPreset(ViewPreset view) {
+    setViewPreset(view, poseBounds());
+}
+
+void HandView::setViewPreset(ViewPreset view, const Sphere& bounds) {
     Scene& s = *m_scene;
     m_appearance.view = view;
     const QSize size = s.window->size();
     const float aspect = float(size.width()) / float(std::max(1, size.height()));
-    OrbitCamera c = OrbitCamera::preset(view, m_appearance.handedness, s.centre, 1);
+    OrbitCamera c = OrbitCamera::preset(view, m_appearance.handedness, bounds.centre, 1);
     // Poses share the neutral hand's scale, but a closed hand is allowed to fill a little more.
-    c.distance = c.fitDistance(std::max(s.radius, 0.85f * s.neutralRadius) * 1.04f, aspect);
+    c.distance = c.fitDistance(std::max(bounds.radius, 0.85f * s.neutralRadius) * 1.04f, aspect);
     setCamera(c);
+}
+
+HandView::Sphere HandView::poseBounds() const {
+    return {m_scene->centre, m_scene->radius};
 }
 
 void HandView::setSkinTone(SkinTone tone) {

@@ -60,6 +60,15 @@ public:
     const Appearance& appearance() const { return m_appearance; }
     /// Moves the camera to a preset, framing the current pose.
     void setViewPreset(ViewPreset view);
+    /// A ball around the posed hand, in mm (world space).
+    struct Sphere {
+        glm::vec3 centre{0, 0, 0};
+        float radius = 0;
+    };
+    /// The ball around the hand as posed now (once its mesh is built).
+    Sphere poseBounds() const;
+    /// Moves the camera to a preset, framing `bounds` (e.g. the hand in two poses).
+    void setViewPreset(ViewPreset view, const Sphere& bounds);
     void setSkinTone(SkinTone tone);
     /// Right hand, or its mirror image (a left hand).
     void setHandedness(Handedness hand);

@@ -151,16 +151,50 @@ Result<QImage> PoseRenderer::grab() {
 }
 
 Result<QImage> PoseRenderer::render(const PoseVector& pose, const Appearance& appearance) {
+    return render(pose, appearance, nullptr);
+}
+
+Result<MotionPictures> PoseRenderer::renderMotion(const PoseVector& from, const PoseVector& to,
+                                                  const Appearance& appearance) {
+    // One camera for both, framing the ball around the two balls of the hand's poses.
+    m_view->setPose(from);
+    const HandView::Sphere a = m_view->poseBounds();
+    m_view->setPose(to);
+    const HandView::Sphere b = m_view->poseBounds();
+    const float d = glm::length(b.centre - a.centre);
+    HandView::Sphere both = a.radius >= d + b.radius ? a : b;
+    if (a.radius < d + b.radius && b.radius < d + a.radius) {
+        both.radius = (d + a.radius + b.radius) / 2;
+        both.centre = a.centre + (b.centre - a.centre) * ((both.radius - a.radius) / d);
+    }
+    Appearance transparent = appearance;
+    transparent.background = {Background::Kind::Transparent, Qt::transparent};
+    Result<QImage> first = render(from, transparent, &both);
+    if (!first)
+        return first.error();
+    Result<QImage> last = render(to, transparent, &both);
+    if (!last)
+        return last.error();
+    return MotionPictures{std::move(*first), std::move(*last)};
+}
+
+Result<QImage> PoseRenderer::render(const PoseVector& pose, const Appearance& appearance,
+                                    const HandView::Sphere* framing) {
     m_view->setPose(pose);
+    const auto show = [&](const Appearance& a) {
+        m_view->setAppearance(a); // frames the pose
+        if (framing)
+            m_view->setViewPreset(a.view, *framing);
+    };
     if (appearance.background.kind != Background::Kind::Transparent) {
-        m_view->setAppearance(appearance);
+        show(appearance);
         return grab();
     }
     // Window surfaces carry no reliable alpha channel, so transparency is recovered by
     // rendering the same frame over black and over white.
     Appearance a = appearance;
     a.background = {Background::Kind::Solid, Qt::black};
-    m_view->setAppearance(a);
+    show(a);
     Result<QImage> black = grab();
     if (!black)
         return black;

@@ -4,6 +4,7 @@
 // (`xvfb-run -a -s "-screen 0 1280x1024x24" handcode-cli render ...`), see docs/rendering.md.
 
 #include "dof.h"
+#include "handview.h"
 #include "result.h"
 #include "viewtypes.h"
 
@@ -19,14 +20,18 @@ class QRenderCapture;
 
 namespace hc {
 
-class HandView;
-
 /// Call before constructing the QGuiApplication of a rendering tool: without a usable display
 /// Qt would abort, so the offscreen platform is kept as a fallback and reported cleanly by
 /// checkRenderingAvailable(). Does nothing when QT_QPA_PLATFORM is set.
 void useOffscreenFallback();
 /// Ok when a QGuiApplication exists and can create an OpenGL context; else why not.
 Status checkRenderingAvailable();
+
+/// A motion as two pictures taken with one camera, so that they line up.
+struct MotionPictures {
+    QImage first; ///< the pose the motion starts from
+    QImage last;  ///< the pose it goes to
+};
 
 /// Renders many poses at one size through one view window (cheaper than one view per pose).
 class PoseRenderer {
@@ -39,11 +44,17 @@ public:
 
     /// One image of the pose; an error when nothing could be rendered.
     Result<QImage> render(const PoseVector& pose, const Appearance& appearance);
+    /// Both ends of a motion on a transparent background, framed together.
+    Result<MotionPictures> renderMotion(const PoseVector& from, const PoseVector& to,
+                                        const Appearance& appearance);
     QSize size() const { return m_size; }
     /// Frames captured so far (the warm-up frame included): what a render costs.
     int framesCaptured() const { return m_frames; }
 
 private:
+    /// `framing`: the ball the camera frames; the pose's own when null.
+    Result<QImage> render(const PoseVector& pose, const Appearance& appearance,
+                          const HandView::Sphere* framing);
     Result<QImage> grab();
     /// The next frame Qt 3D draws (upright); null when none came before `deadline`.
     QImage captureNextFrame(const QTimer& deadline);

@@ -1,6 +1,7 @@
 #include "gui_fixture.h"
 
 #include "contactsheet.h"
+#include "offscreenrender.h"
 
 namespace hc {
 namespace {
@@ -8,7 +9,10 @@ namespace {
 std::vector<SheetEntry> entries(int n) {
     std::vector<SheetEntry> out;
     for (int i = 0; i < n; ++i)
-        out.push_back({QStringLiteral("Shape %1").arg(i), QStringLiteral("a%1").arg(i + 2), {}});
+        out.push_back({QStringLiteral("Shape %1").arg(i),
+                       QStringLiteral("a%1").arg(i + 2),
+                       {},
+                       std::nullopt});
     return out;
 }
 
@@ -46,6 +50,80 @@ TEST(ContactSheet, RejectsAnEmptyListAndBadSizes) {
     EXPECT_FALSE(renderContactSheet({}, o).ok());
     o.cellSize = QSize(8, 8);
     EXPECT_FALSE(renderContactSheet(entries(1), o).ok());
+}
+
+// A sign that moves shows its start faintly behind its end, both taken with one camera.
+TEST(ContactSheet, AMotionShowsItsStartFaintlyBehindItsEnd) {
+    HC_REQUIRE_RENDERING();
+    const PoseVector fist = test::poseOf("a2b4c3D2e7f9g8i7j9k8m7n9o8q7r9s8");
+    const PoseVector victory = test::poseOf("a4b3c3DhLm4n9o6pq5r9s6T");
+    const QSize cell(128, 128);
+
+    // The two ends line up: one camera, so the forearm (which neither pose moves) ends at
+    // the same row in both and is as wide there.
+    Appearance appearance;
+    PoseRenderer renderer(cell);
+    auto motion = renderer.renderMotion(fist, victory, appearance);
+    ASSERT_TRUE(motion) << motion.error().describe();
+    ASSERT_EQ(motion->first.size(), cell);
+    ASSERT_EQ(motion->last.size(), cell);
+    const auto covered = [](const QImage& img, int x, int y) {
+        return qAlpha(img.pixel(x, y)) > 200;
+    };
+    const auto lowestRow = [&](const QImage& img) {
+        for (int y = img.height() - 1; y >= 0; --y)
+            for (int x = 0; x < img.width(); ++x)
+                if (covered(img, x, y))
+                    return y;
+        return -1;
+    };
+    const auto widthAt = [&](const QImage& img, int y) {
+        int n = 0;
+        for (int x = 0; x < img.width(); ++x)
+            n += covered(img, x, y);
+        return n;
+    };
+    const int bottom = lowestRow(motion->first);
+    ASSERT_GT(bottom, cell.height() / 2);
+    EXPECT_LE(std::abs(lowestRow(motion->last) - bottom), 1);
+    EXPECT_GT(widthAt(motion->first, bottom - 4), 10);
+    EXPECT_LE(std::abs(widthAt(motion->first, bottom - 4) - widthAt(motion->last, bottom - 4)), 2);
+
+    // On the sheet, where only the start has the hand, it shows at kStartOpacity over white.
+    SheetOptions o;
+    o.columns = 1;
+    o.cellSize = cell;
+    const SheetEntry moving{QStringLiteral("Victory from a fist"), QStringLiteral("v"), victory,
+                            fist};
+    auto page = renderContactSheet({moving}, o);
+    ASSERT_TRUE(page) << page.error().describe();
+    const int margin = std::max(16, cell.width() / 8); // where composeSheet puts the cell
+    const int top = margin + 2 * std::max(18, cell.width() / 7);
+    const QImage shown = page->copy(margin, top, cell.width(), cell.height());
+    int onlyStart = 0, wrong = 0;
+    for (int y = 1; y < cell.height() - 1; ++y)
+        for (int x = 1; x < cell.width() - 1; ++x) {
+            const QRgb f = motion->first.pixel(x, y);
+            if (qAlpha(f) < 255 || qAlpha(motion->last.pixel(x, y)) > 0)
+                continue;
+            if (x > cell.width() * 3 / 4 && y < cell.height() / 4)
+                continue; // the motion mark
+            ++onlyStart;
+            const QRgb s = shown.pixel(x, y);
+            const auto expect = [](int c) { return 0.38 * c + 0.62 * 255; };
+            if (std::abs(qRed(s) - expect(qRed(f))) > 8 ||
+                std::abs(qGreen(s) - expect(qGreen(f))) > 8 ||
+                std::abs(qBlue(s) - expect(qBlue(f))) > 8)
+                ++wrong;
+        }
+    EXPECT_GT(onlyStart, 100) << "the start and the end cover the same pixels";
+    EXPECT_LT(wrong, onlyStart / 50) << "of " << onlyStart;
+    // and the mark is drawn in the top right corner
+    int mark = 0;
+    for (int y = 0; y < cell.height() / 4; ++y)
+        for (int x = cell.width() * 3 / 4; x < cell.width(); ++x)
+            mark += qBlue(shown.pixel(x, y)) > qRed(shown.pixel(x, y)) + 40;
+    EXPECT_GT(mark, 10);
 }
 
 } // namespace
