@@ -79,7 +79,9 @@ const char kSheetUsage[] =
     "\n"
     "Entries from --input come first, then those of --category, then the NAME=CODE\n"
     "arguments. An animation (FRAME:CODE tokens) is shown by the key that differs most\n"
-    "from its first key. Needs an OpenGL display, like `render`.\n"
+    "from its first key, with the first key faintly behind it and a circular arrow. Without\n"
+    "--view, a hand that points at the viewer from the front (P, Q) is shown from the side,\n"
+    "marked \"side view\". Needs an OpenGL display, like `render`.\n"
     "\n"
     "Exit status: 0 ok, 1 no display or the file cannot be written, 2 bad input.\n";
 
@@ -265,8 +267,10 @@ std::optional<Error> addEntry(SheetInput& in, const std::string& name, const std
         return e;
     }
     const PoseVector pose = motion->still();
-    SheetEntry entry{QString::fromStdString(name), QString::fromStdString(compact(pose)), pose,
-                     std::nullopt};
+    SheetEntry entry;
+    entry.name = QString::fromStdString(name);
+    entry.code = QString::fromStdString(compact(pose));
+    entry.pose = pose;
     // A sign that moves also shows where it starts from, faintly.
     if (motion->isAnimation() && !motion->animation().keys().empty() &&
         motion->animation().keys().front().pose != pose)
@@ -325,6 +329,8 @@ int runSheet(const Invocation& inv) {
         options.title = QString::fromStdString(*t);
     if (auto err = parseAppearance(args, options.appearance))
         return inv.usageError(*err);
+    // Without --view, a cell foreshortened from the front is shown from the side (marked).
+    options.clearestViews = !args.has("view");
 
     std::optional<db::Category> category;
     if (auto c = args.get("category")) {

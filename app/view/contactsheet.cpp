@@ -1,5 +1,6 @@
 #include "contactsheet.h"
 
+#include "kinematics.h"
 #include "offscreenrender.h"
 
 #include <QFont>
@@ -59,7 +60,41 @@ void drawMotionMark(QPainter& p, const QRect& cell) {
     p.restore();
 }
 
+// "side view" in the top left corner of a cell shown from another side than the sheet.
+void drawViewNote(QPainter& p, const QRect& cell, const QString& text) {
+    p.save();
+    p.setPen(QColor(110, 110, 120));
+    p.setFont(font(std::max(9, cell.width() / 18), false));
+    p.drawText(cell.adjusted(cell.width() / 24, cell.width() / 30, 0, 0),
+               Qt::AlignLeft | Qt::AlignTop, text);
+    p.restore();
+}
+
+// Second moment of the joints across a line of sight: how much of the picture they cover.
+double spreadAcross(const JointTransforms& joints, int axis) {
+    glm::dvec3 mean(0);
+    for (int j = 0; j < kJointCount; ++j)
+        mean += glm::dvec3(jointPosition(joints, JointId(j)));
+    mean /= double(kJointCount);
+    double sum = 0;
+    for (int j = 0; j < kJointCount; ++j) {
+        glm::dvec3 d = glm::dvec3(jointPosition(joints, JointId(j))) - mean;
+        d[axis] = 0;
+        sum += glm::dot(d, d);
+    }
+    return sum;
+}
+
 } // namespace
+
+ViewPreset clearestView(const PoseVector& pose, ViewPreset preferred) {
+    if (preferred != ViewPreset::Front)
+        return preferred;
+    const JointTransforms joints = forwardKinematics(HandModel::standard(), pose);
+    const double front = spreadAcross(joints, 2); // the front camera looks along z
+    const double side = spreadAcross(joints, 0);  // the side camera along x
+    return side > kSideViewGain * front ? ViewPreset::Side : ViewPreset::Front;
+}
 
 QImage composeSheet(const std::vector<SheetEntry>& entries, const std::vector<QImage>& pictures,
                     const SheetOptions& options) {
@@ -105,6 +140,11 @@ QImage composeSheet(const std::vector<SheetEntry>& entries, const std::vector<QI
         const SheetEntry& e = entries[std::size_t(i)];
         if (e.from)
             drawMotionMark(p, picture);
+        if (e.view && *e.view != options.appearance.view)
+            drawViewNote(p, picture,
+                         QString::fromUtf8(viewPresetName(*e.view).data(),
+                                           int(viewPresetName(*e.view).size())) +
+                             QStringLiteral(" view"));
         const QRect nameBox(x, y + cell.height() + 4, cell.width(), nameSize + 4);
         p.setPen(QColor(25, 25, 30));
         p.setFont(font(nameSize, true));
@@ -132,7 +172,11 @@ Result<QImage> renderContactSheet(const std::vector<SheetEntry>& entries,
     Appearance appearance = options.appearance;
     appearance.background = {Background::Kind::Solid, Qt::white};
     std::vector<QImage> pictures;
-    for (const SheetEntry& e : entries) {
+    std::vector<SheetEntry> shown = entries;
+    for (SheetEntry& e : shown) {
+        if (!e.view && options.clearestViews)
+            e.view = clearestView(e.pose, options.appearance.view);
+        appearance.view = e.view.value_or(options.appearance.view);
         if (e.from && *e.from != e.pose) {
             Result<MotionPictures> motion = renderer.renderMotion(*e.from, e.pose, appearance);
             if (!motion)
@@ -145,7 +189,7 @@ Result<QImage> renderContactSheet(const std::vector<SheetEntry>& entries,
             return image.error();
         pictures.push_back(*image);
     }
-    return composeSheet(entries, pictures, options);
+    return composeSheet(shown, pictures, options);
 }
 
 } // namespace hc

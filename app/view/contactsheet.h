@@ -20,13 +20,25 @@ struct SheetEntry {
     /// For a sign that moves: the pose the motion starts from, drawn faintly behind `pose`
     /// (with one camera for both), and the cell is marked as a motion.
     std::optional<PoseVector> from;
+    /// This cell's own view; unset: the sheet's (see SheetOptions::clearestViews).
+    std::optional<ViewPreset> view;
 };
+
+/// The view a sheet cell shows `pose` in: `preferred`, unless that is the front view and the
+/// hand is foreshortened in it (pointing at the viewer, as in P and Q), then the side view.
+/// Foreshortened: its joints spread over less than kSideViewGain times the area they cover
+/// from the side (second moments of the joint positions across each line of sight).
+ViewPreset clearestView(const PoseVector& pose, ViewPreset preferred);
+inline constexpr double kSideViewGain = 1.6;
 
 struct SheetOptions {
     QString title = QStringLiteral("Handshapes");
     int columns = 4;
     QSize cellSize{256, 256}; ///< of each hand picture
     Appearance appearance;    ///< the background is ignored: sheets are printed on white
+    /// Each cell in its clearestView() (marked when it is not appearance.view); else every
+    /// cell in appearance.view.
+    bool clearestViews = true;
 };
 
 /// Lays out already rendered pictures (one per entry) on a white page with a title.

@@ -1,7 +1,13 @@
 #include "gui_fixture.h"
 
 #include "contactsheet.h"
+#include "motion.h"
 #include "offscreenrender.h"
+
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace hc {
 namespace {
@@ -12,6 +18,7 @@ std::vector<SheetEntry> entries(int n) {
         out.push_back({QStringLiteral("Shape %1").arg(i),
                        QStringLiteral("a%1").arg(i + 2),
                        {},
+                       std::nullopt,
                        std::nullopt});
     return out;
 }
@@ -93,8 +100,9 @@ TEST(ContactSheet, AMotionShowsItsStartFaintlyBehindItsEnd) {
     SheetOptions o;
     o.columns = 1;
     o.cellSize = cell;
+    o.clearestViews = false;
     const SheetEntry moving{QStringLiteral("Victory from a fist"), QStringLiteral("v"), victory,
-                            fist};
+                            fist, std::nullopt};
     auto page = renderContactSheet({moving}, o);
     ASSERT_TRUE(page) << page.error().describe();
     const int margin = std::max(16, cell.width() / 8); // where composeSheet puts the cell
@@ -124,6 +132,38 @@ TEST(ContactSheet, AMotionShowsItsStartFaintlyBehindItsEnd) {
         for (int x = cell.width() * 3 / 4; x < cell.width(); ++x)
             mark += qBlue(shown.pixel(x, y)) > qRed(shown.pixel(x, y)) + 40;
     EXPECT_GT(mark, 10);
+}
+
+// The letters of the shipped alphabet, as the seed file has them (name, code); motion
+// letters by their most distinctive key, as the sheet shows them.
+std::vector<std::pair<std::string, PoseVector>> shippedLetters() {
+    std::vector<std::pair<std::string, PoseVector>> out;
+    std::ifstream in(HANDCODE_SOURCE_DIR "/db/seed/fingerspelling.tsv");
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#')
+            continue;
+        const auto t1 = line.find('\t'), t2 = line.find('\t', t1 + 1), t3 = line.find('\t', t2 + 1);
+        auto motion = parseMotion(line.substr(t2 + 1, t3 - t2 - 1));
+        EXPECT_TRUE(motion) << line;
+        if (motion)
+            out.emplace_back(line.substr(0, t1), motion->still());
+    }
+    return out;
+}
+
+// P and Q point at the viewer from the front and read from the side; every other letter is
+// clearest (and stays, for a uniform sheet) in the front view.
+TEST(ContactSheet, OnlyPAndQAreShownFromTheSide) {
+    const auto letters = shippedLetters();
+    ASSERT_EQ(letters.size(), 26u);
+    for (const auto& [name, pose] : letters) {
+        const bool side = name == "P" || name == "Q";
+        EXPECT_EQ(clearestView(pose, ViewPreset::Front),
+                  side ? ViewPreset::Side : ViewPreset::Front)
+            << name;
+        EXPECT_EQ(clearestView(pose, ViewPreset::Top), ViewPreset::Top) << name;
+    }
 }
 
 } // namespace
