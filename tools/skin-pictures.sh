@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Renders the skin close-ups of docs/rendering.md: S, U and D from the front and the fist from
-# the side, cropped to the hand. Usage: tools/skin-pictures.sh BUILD_DIR SUFFIX
+# Renders the skin close-ups of docs/rendering.md: S, U and D from the front, the fist from
+# the side and the fingers of the neutral hand from the back, cropped. Usage: tools/skin-pictures.sh BUILD_DIR SUFFIX
 # (e.g. `tools/skin-pictures.sh build after` writes docs/skin/s-after.png ...). Needs an
 # OpenGL display: run under xvfb-run -a -s "-screen 0 1280x1024x24", and ImageMagick's convert.
 set -euo pipefail
@@ -20,4 +20,5 @@ shot s 0S0 front 400x500+100+10
 shot u 0U0 front 400x500+100+10
 shot d 0D0 front 400x500+100+10
 shot fist e9f9g9i9j9k9m9n9o9q9r9s9 side 400x500+100+10
-echo "wrote $out/{s,u,d,fist}-$suffix.png"
+shot rings "" back 320x260+140+15
+echo "wrote $out/{s,u,d,fist,rings}-$suffix.png"

@@ -348,14 +348,16 @@ HandShape::HandShape(const HandModel& model, const JointTransforms& f) {
             const float rStart = k == 0 ? r[0] : 0.97f * 0.5f * (r[k - 1] + r[k]);
             if (k < 2) {
                 const float rEnd = 0.96f * 0.5f * (r[k] + r[k + 1]);
-                add(cone(local, start, len, rStart, rEnd, depth, k == 0 ? d.webBlend : 3));
+                // Between phalanges the blend is narrow: a wide smooth union of two round
+                // cones meeting end to end swells the joint into a ring.
+                add(cone(local, start, len, rStart, rEnd, depth, k == 0 ? d.webBlend : 1));
             } else {
                 // Distal phalanx: the axis dips toward the pulp so that the back (the nail)
                 // stays flat almost to the tip while the round end reaches the tip joint.
                 const float rEnd = 0.8f * r[2];
                 const glm::vec3 end = pos(m) + y * (len - rEnd) + z * (0.3f * rEnd);
                 add(cone(localFrame(end - start, z), start, glm::length(end - start), rStart, rEnd,
-                         depth, 3));
+                         depth, 1));
                 add(ellipsoid(local, start + y * (0.58f * len) + z * (0.28f * r[2]),
                               {0.86f * r[2], 0.36f * len, 0.58f * r[2]}, 3));
                 // Nail: a thin lens on the back of the phalanx, proud by about a millimetre.
@@ -368,8 +370,10 @@ HandShape::HandShape(const HandModel& model, const JointTransforms& f) {
                               {0.7f * rAt, 0.3f * len, 3.2f}, 2.5f));
             }
             if (k > 0) {
+                // The joint a few percent wider than the shafts, swelling over most of the
+                // phalanges' length rather than in a band (the rings of issue 10).
                 const float rj = 0.5f * (r[k - 1] + r[k]);
-                add(ellipsoid(local, start, {0.94f * rj, 0.6f * rj, 0.86f * depth * rj}, 4));
+                add(ellipsoid(local, start, {1.0f * rj, 1.15f * rj, 0.94f * depth * rj}, 1.5f));
             }
         }
     }
