@@ -91,18 +91,18 @@ struct HandParameters {
     std::array<float, 4> fan{5, 0, -5, -10};
     /// Obliquity of each finger's flexion axes: + lets the flexed finger drift radially, so
     /// that curled fingertips converge toward the thumb's base.
-    std::array<float, 4> convergence{-5, -1, 12, 20};
-    float thumbAbduction = 42;      ///< metacarpal from +y toward +x
-    float thumbElevation = 17;      ///< metacarpal out of the palm plane toward +z
-    float thumbTwist = -57;         ///< CMC flexion axis ('a') turned about the metacarpal
-    float thumbDistalTwist = -57;   ///< MCP axis ('b') pronation relative to the CMC frame
-    float thumbIpTwist = 33;        ///< IP axis ('c') twist relative to the MCP axis
-    float thumbMcpObliquity = 25;   ///< MCP flexion-axis obliquity (as `convergence`)
+    std::array<float, 4> convergence{-4.1f, -0.3f, 2.9f, 11.3f};
+    float thumbAbduction = 42.4f;   ///< metacarpal from +y toward +x
+    float thumbElevation = 8.4f;    ///< metacarpal out of the palm plane toward +z
+    float thumbTwist = -58.2f;      ///< CMC flexion axis ('a') turned about the metacarpal
+    float thumbDistalTwist = -20.1f; ///< MCP axis ('b') pronation relative to the CMC frame
+    float thumbIpTwist = 7.5f;      ///< IP axis ('c') twist relative to the MCP axis
+    float thumbMcpObliquity = 6.6f; ///< MCP flexion-axis obliquity (as `convergence`)
     float thumbIpObliquity = 1;     ///< IP flexion-axis obliquity
-    float thumbSpreadTilt = 28;     ///< 'd' axis tilt from the palm normal ...
-    float thumbSpreadAzimuth = 103; ///< ... toward this palm-plane direction (from +x to +y)
+    float thumbSpreadTilt = 14.4f;  ///< 'd' axis tilt from the palm normal ...
+    float thumbSpreadAzimuth = 135; ///< ... toward this palm-plane direction (from +x to +y)
     /// Thumb metacarpal, proximal and distal (with pulp) lengths, mm.
-    std::array<float, 3> thumbLength{44, 30, 25};
+    std::array<float, 3> thumbLength{44, 30, 28.2f};
     BendOrder bendOrder = BendOrder::TipToBase;
 };
 

@@ -21,6 +21,8 @@ constexpr DigitSet kAllFingers =
 
 // Thumb abduction ('d' steps) added to pull a fully opened thumb out of the palm's way.
 constexpr int kThumbOutSteps = 4;
+// Paths measured by one refinement (SpellingPathPlanner::refined): bounds a hopeless search.
+constexpr int kRefineEvaluations = 300;
 
 DigitSet collidingDigits(const Interpenetration& worst) {
     if (worst.depth <= 0)
@@ -83,10 +85,8 @@ Interpenetration SpellingPathPlanner::depth(const PoseVector& pose) const {
     return m_measure.worst(forwardKinematics(m_measure.model(), pose, m_profile));
 }
 
-PathDepth SpellingPathPlanner::pathDepth(const std::vector<PoseVector>& path) const {
-    PathDepth out;
-    if (path.size() == 1)
-        out.worst = depth(path.front());
+template <class F>
+void SpellingPathPlanner::forEachSample(const std::vector<PoseVector>& path, F&& f) const {
     for (std::size_t s = 0; s + 1 < path.size(); ++s) {
         const JointAngles a = toAngles(path[s], m_profile);
         const JointAngles b = toAngles(path[s + 1], m_profile);
@@ -100,14 +100,22 @@ PathDepth SpellingPathPlanner::pathDepth(const std::vector<PoseVector>& path) co
             JointAngles at{};
             for (int d = 0; d < kDofCount; ++d)
                 at[d] = a[d] + t * (b[d] - a[d]);
-            const Interpenetration here = m_measure.worst(at);
-            if (here.depth > out.worst.depth) {
-                out.worst = here;
-                out.segment = static_cast<int>(s);
-                out.along = t;
-            }
+            f(m_measure.worst(at), static_cast<int>(s), t);
         }
     }
+}
+
+PathDepth SpellingPathPlanner::pathDepth(const std::vector<PoseVector>& path) const {
+    PathDepth out;
+    if (path.size() == 1)
+        out.worst = depth(path.front());
+    forEachSample(path, [&](const Interpenetration& here, int segment, double t) {
+        if (here.depth > out.worst.depth) {
+            out.worst = here;
+            out.segment = segment;
+            out.along = t;
+        }
+    });
     return out;
 }
 
@@ -154,10 +162,14 @@ std::vector<PoseVector> SpellingPathPlanner::viaPoses(const PoseVector& from, co
             sets.push_back(s);
 
     const BendOrder order = m_measure.model().bendOrder();
-    std::vector<PoseVector> best;
-    float bestDepth = straight.worst.depth;
+    std::vector<PoseVector> best, bestPair;
+    float bestDepth = straight.worst.depth, bestPairDepth = straight.worst.depth;
     const auto consider = [&](std::vector<PoseVector> vias) {
         const float d = pathDepth(pathThrough(vias)).worst.depth;
+        if (vias.size() == 2 && d < bestPairDepth) {
+            bestPairDepth = d;
+            bestPair = vias;
+        }
         if (d < bestDepth) {
             bestDepth = d;
             best = std::move(vias);
@@ -207,7 +219,75 @@ std::vector<PoseVector> SpellingPathPlanner::viaPoses(const PoseVector& from, co
                 return best;
         }
     }
+    // None of the fixed shapes fits (a thumb that must get round a finger that moves across
+    // it, as into R): refine the best of them step by step. Seeds: the best path, the best with
+    // two vias (more room to go round), or the plain halfway pose when nothing helped.
+    std::vector<std::vector<PoseVector>> seeds;
+    if (!best.empty())
+        seeds.push_back(best);
+    if (!bestPair.empty() && bestPair != best)
+        seeds.push_back(bestPair);
+    if (seeds.empty())
+        seeds.push_back({viaPose(from, to, 0, 1.0, 0, 0.5, m_profile, order)});
+    for (std::vector<PoseVector>& seed : seeds)
+        if (consider(refined(std::move(seed), pathThrough, allowed, hit)))
+            return best;
     return best;
+}
+
+template <class Path>
+std::vector<PoseVector> SpellingPathPlanner::refined(std::vector<PoseVector> vias,
+                                                     const Path& pathThrough, float allowed,
+                                                     unsigned digits) const {
+    // Greedy descent over whole steps of the vias' digit DOFs. The measure is the summed square
+    // of every sample's depth beyond `allowed`: zero exactly when the path is acceptable, and
+    // unlike the worst depth alone it also rewards moves that shrink a deep stretch elsewhere.
+    const auto excess = [&](const std::vector<PoseVector>& v, DigitSet* hitAtWorst) {
+        double sum = 0;
+        Interpenetration worst;
+        forEachSample(pathThrough(v), [&](const Interpenetration& here, int, double) {
+            const double over = here.depth - allowed;
+            if (over > 0)
+                sum += over * over;
+            if (here.depth > worst.depth)
+                worst = here;
+        });
+        if (hitAtWorst)
+            *hitAtWorst = collidingDigits(worst);
+        return sum;
+    };
+    const BendOrder order = m_measure.model().bendOrder();
+    DigitSet active = digits;
+    DigitSet hitNow = 0;
+    double current = excess(vias, &hitNow);
+    int evaluations = 0;
+    for (bool improved = true; improved && current > 0 && evaluations < kRefineEvaluations;) {
+        improved = false;
+        active |= hitNow;
+        for (std::size_t v = 0; v < vias.size(); ++v)
+            for (int d = 0; d < kDofCount; ++d) {
+                const Digit digit = dofInfo(d).digit;
+                if (digit == Digit::Wrist || !(bit(digit) & active))
+                    continue;
+                for (int delta : {1, -1}) {
+                    std::vector<PoseVector> next = vias;
+                    next[v][d] += delta;
+                    next[v] = clampToLimits(next[v], m_profile, order);
+                    if (next[v] == vias[v] || evaluations >= kRefineEvaluations)
+                        continue;
+                    ++evaluations;
+                    DigitSet hitNext = 0;
+                    const double e = excess(next, &hitNext);
+                    if (e < current) {
+                        current = e;
+                        vias = std::move(next);
+                        hitNow = hitNext;
+                        improved = true;
+                    }
+                }
+            }
+    }
+    return vias;
 }
 
 TransitionPlanner SpellingPathPlanner::callback() const {

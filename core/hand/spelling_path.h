@@ -10,8 +10,11 @@
 // goes deeper than max(depth(from), depth(to)) + tolerance. When the straight segment is not,
 // it tries, in a fixed order, via poses that open the digits that collide (their bends toward
 // the lesser of the two letters' bends, or further; the thumb also pulled out), first as one
-// via pose halfway, then as "lift, move, lower" with two. The first acceptable candidate wins;
-// when none is, the one that goes least deep (if better than the straight segment).
+// via pose halfway, then as "lift, move, lower" with two. The first acceptable candidate wins.
+// When none is (a thumb that has to get round a finger crossing its way, as into R), the best
+// candidates are refined one whole step of one DOF at a time (greedy, bounded) toward a path
+// with nothing beyond the allowed depth; failing that, the path that goes least deep (if better
+// than the straight segment).
 // Deterministic: no randomness, no state between calls.
 
 #include "collision.h"
@@ -70,6 +73,14 @@ public:
     const SpellingPathOptions& options() const { return m_options; }
 
 private:
+    // Calls f(depth, segment, along) for every sample pathDepth() measures.
+    template <class F> void forEachSample(const std::vector<PoseVector>& path, F&& f) const;
+    // `vias` improved step by step toward an acceptable path (see viaPoses()); `digits` (bit per
+    // Digit) are the digits whose DOFs it starts moving, more join as they collide.
+    template <class Path>
+    std::vector<PoseVector> refined(std::vector<PoseVector> vias, const Path& pathThrough,
+                                    float allowed, unsigned digits) const;
+
     CollisionMeasure m_measure;
     Profile m_profile;
     SpellingPathOptions m_options;

@@ -122,7 +122,10 @@ TEST(TaughtNumber, FourSpreadsStraightFingersWithTheThumbOnThePalm) {
     for (Digit d : {Index, Middle, Ring})
         EXPECT_GT(h.angleBetween(d, nextFinger(d)), 5.0f) << "digit " << d; // apart
     const glm::vec3 t = h.tip(Thumb);
-    EXPECT_LT(std::abs(t.z), 15.0f);     // on the palm plane, not held out in front
+    // On the palm, not held out in front: the palm's skin is ~10 mm in front of the metacarpal
+    // axes (z = 0) and the tip point ends the thumb's ~10 mm thick pad, so a tip resting on
+    // the palm sits at z ~20; 24 allows the squeeze of static_collision_test.cpp, no more.
+    EXPECT_LT(t.z, 24.0f);
     EXPECT_GT(t.z, 0.0f);                // on the palm side
     EXPECT_LT(t.x, h.base(Index).x);     // across the palm, between the index ...
     EXPECT_GT(t.x, h.base(Pinky).x);     // ... and the pinky bases

@@ -74,8 +74,8 @@ constexpr float kCurled = 0.6f;
 constexpr float kTouch = 20.0f;
 // A thumb pad resting on a finger: pulp radius ~10 mm plus finger radius ~9 mm plus slack.
 constexpr float kRestsOn = 27.0f;
-// Neighbouring fingers pressed together squeeze a little soft tissue, about 2 mm a side: their
-// capsules (core/hand/collision.h) may overlap this much, not more.
+// Neighbouring fingers pressed together squeeze a little soft tissue (as in
+// static_collision_test.cpp): their capsules may overlap this much, not more.
 constexpr float kSqueeze = 4.0f;
 
 void expectExtended(const Hand& h, std::initializer_list<Digit> digits) {
@@ -158,8 +158,8 @@ TEST(LetterShape, EBendsTheFingertipsDownOntoTheTuckedThumb) {
     EXPECT_LT(t.x, h.base(Index).x); // across the palm
     EXPECT_GT(t.z, 10.0f);
     for (Digit d : {Index, Middle, Ring}) {
-        EXPECT_GT(h.tip(d).y, t.y) << d;           // fingertips above the thumb ...
-        EXPECT_LT(h.tip(d).y - t.y, 25.0f) << d;   // ... resting on it:
+        EXPECT_GT(h.tip(d).y, t.y) << d;         // fingertips above the thumb ...
+        EXPECT_LT(h.tip(d).y - t.y, 25.0f) << d; // ... resting on it:
         EXPECT_LT(h.tipToThumb(d), kRestsOn) << d; // each tip touches the thumb
     }
     // The fingertips curl down (the end joints bent hard), not the knuckles into a fist.
@@ -242,9 +242,9 @@ TEST(LetterShape, LHasTheIndexUpAndTheThumbOutAtARightAngle) {
 void expectFoldedOverTheThumb(const Hand& h, std::initializer_list<Digit> folded) {
     const glm::vec3 t = h.tip(Thumb);
     for (Digit d : folded) {
-        EXPECT_GT(h.knuckleBend(d), 60.0f) << d;                // folded forward at the knuckle
+        EXPECT_GT(h.knuckleBend(d), 60.0f) << d;                 // folded forward at the knuckle
         EXPECT_GT(h.at(digitJoints(d).mid).z, t.z + 5.0f) << d; // draped over the thumb
-        EXPECT_GT(h.straightness(d), 0.45f) << d;               // folded, not a tight fist
+        EXPECT_GT(h.straightness(d), 0.45f) << d;                // folded, not a tight fist
     }
     EXPECT_GT(t.z, 10.0f); // on the palm side, in front of the palm
 }
@@ -309,12 +309,12 @@ TEST(LetterShape, RCrossesTheIndexInFrontOfTheMiddle) {
     expectExtended(h, {Index, Middle});
     expectCurled(h, {Ring, Pinky});
     // The index starts on the thumb side of the middle finger and ends well past it on its far
-    // side (three quarters of a finger's width, 15 mm), so the cross shows from the front.
+    // side (a finger's width, 20 mm), so the cross shows from the front.
     EXPECT_GT(h.base(Index).x, h.base(Middle).x);
-    EXPECT_LT(h.tip(Index).x, h.tip(Middle).x - 15.0f);
+    EXPECT_LT(h.tip(Index).x, h.tip(Middle).x - 20.0f);
     EXPECT_GT(h.tip(Index).z, h.tip(Middle).z + 15.0f); // in front ...
-    EXPECT_GT(h.skinGap(Index, Middle), -kSqueeze);     // ... not through it
-    EXPECT_LT(h.skinGap(Index, Middle), 10.0f);         // and close, crossed rather than apart
+    EXPECT_GT(h.skinGap(Index, Middle), -kSqueeze);      // ... not through it
+    EXPECT_LT(h.skinGap(Index, Middle), 10.0f);          // and close, crossed rather than apart
 }
 
 TEST(LetterShape, SIsAFistWithTheThumbAcrossTheFingers) {

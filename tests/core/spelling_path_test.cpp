@@ -67,8 +67,11 @@ TEST(SpellingPath, EveryLetterPairStaysWithinToleranceOfItsLettersAtEverySpeed) 
 }
 
 TEST(SpellingPath, StraightInterpolationWouldPassTheThumbThroughTheFingers) {
-    // given: H (index and middle out, thumb over the curled ring) to P (K turned down)
-    const PoseVector from = letter('H'), to = letter('P');
+    // given: A (fist, thumb up beside the index) to N (thumb tucked under the folded index and
+    // middle). Found by measuring pathDepth({a, b}) - allowedDepth(a, b) for all 676 ordered
+    // pairs on the default hand: A->N and N->A go furthest beyond what is allowed (the thumb
+    // 19.2 mm into the index against 4.8 mm allowed); 330 pairs exceed it at all.
+    const PoseVector from = letter('A'), to = letter('N');
     // then: the straight segment goes deeper than both letters...
     const PathDepth straight = planner().pathDepth({from, to});
     EXPECT_GT(straight.worst.depth, planner().allowedDepth(from, to));
@@ -93,7 +96,8 @@ TEST(SpellingPath, NoViaWhereTheStraightPathIsClear) {
 }
 
 TEST(SpellingPath, RespectsTheNumberOfFreeFrames) {
-    const PoseVector from = letter('H'), to = letter('P');
+    const PoseVector from = letter('A'), to = letter('N'); // a pair that needs vias (above)
+    ASSERT_FALSE(planner().viaPoses(from, to, 10).empty());
     EXPECT_TRUE(planner().viaPoses(from, to, 0).empty());
     EXPECT_LE(planner().viaPoses(from, to, 1).size(), 1u);
     EXPECT_LE(planner().viaPoses(from, to, 2).size(), 2u);

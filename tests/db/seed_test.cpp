@@ -163,7 +163,7 @@ TEST(Seeds, NewLibraryHoldsEverySeedEntryAsBuiltin) {
     auto bent = library->find("bent v");
     ASSERT_TRUE(bent.ok() && bent->has_value());
     EXPECT_TRUE((*bent)->builtin);
-    EXPECT_EQ((*bent)->contentVersion, 2); // handshapes.tsv content=2
+    EXPECT_EQ((*bent)->contentVersion, 3); // handshapes.tsv content=3
     EXPECT_EQ((*bent)->author, "handcode");
 }
 
@@ -185,7 +185,7 @@ TEST(Seeds, NewerShippedContentUpdatesUneditedBuiltinEntries) {
     auto open = library->find("Open");
     ASSERT_TRUE(open.ok() && open->has_value());
     EXPECT_EQ((*open)->code, "abcD4Hpt2");
-    EXPECT_EQ((*open)->contentVersion, 2);
+    EXPECT_EQ((*open)->contentVersion, 3);
 }
 
 TEST(Seeds, EntriesTheUserEditedAreNeverOverwritten) {

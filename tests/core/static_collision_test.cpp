@@ -1,0 +1,112 @@
+// No shipped handshape drives one bone through another (core/hand/collision.h): every entry of
+// every db/seed/*.tsv, each key of an animation, stays within kSoftTissue of the neutral
+// overlap of each capsule pair. paper.tsv is the paper's reference data, kept verbatim: its
+// figures are printed, not judged.
+
+#include "collision.h"
+#include "motion.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hc {
+namespace {
+
+// The capsules are the skin's outer envelope (radii are the phalanges' half-widths at the
+// skin), so digits pressed together overlap by the soft tissue they squeeze. In a tight fist
+// neighbouring fingers press side by side and each flattens by about 2 mm (the default fist,
+// e7f10g9i7j10k9m7n10o9q7r10s9, measures 3.8 mm between adjacent fingers); a pulp pressed on a
+// finger flattens by 2-3 mm. A bone through another shows as 8 mm or more (half a finger's
+// width), as the fists did before the flexion axes were retuned (11.4 mm). So 4 mm: two
+// squeezed sides, nothing through.
+constexpr float kSoftTissue = 4.0f;
+
+struct Entry {
+    std::string file, name, code;
+};
+
+std::vector<Entry> seedEntries(bool paper) {
+    std::vector<Entry> out;
+    const std::filesystem::path dir(HANDCODE_SOURCE_DIR "/db/seed");
+    std::vector<std::filesystem::path> files;
+    for (const auto& f : std::filesystem::directory_iterator(dir))
+        if (f.path().extension() == ".tsv" && (f.path().filename() == "paper.tsv") == paper)
+            files.push_back(f.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& path : files) {
+        std::ifstream in(path);
+        std::string line;
+        while (std::getline(in, line)) {
+            if (line.empty() || line[0] == '#')
+                continue;
+            std::stringstream s(line);
+            Entry e;
+            e.file = path.filename().string();
+            std::string category;
+            std::getline(s, e.name, '\t');
+            std::getline(s, category, '\t');
+            std::getline(s, e.code, '\t');
+            out.push_back(e);
+        }
+    }
+    return out;
+}
+
+// Every pose an entry shows: its code, or each key of its animation.
+std::vector<PoseVector> poses(const Entry& e) {
+    auto motion = parseMotion(e.code);
+    EXPECT_TRUE(motion.ok()) << e.file << ": " << e.name;
+    if (!motion.ok())
+        return {};
+    if (!motion.value().isAnimation())
+        return {motion.value().pose()};
+    std::vector<PoseVector> out;
+    for (const Keyframe& k : motion.value().animation().keys())
+        out.push_back(k.pose);
+    return out;
+}
+
+TEST(StaticCollision, NoShippedShapeGoesDeeperThanSoftTissue) {
+    const CollisionMeasure measure(HandModel::standard());
+    const std::vector<Entry> entries = seedEntries(false);
+    ASSERT_GT(entries.size(), 60u);
+    for (const Entry& e : entries) {
+        int key = 0;
+        for (const PoseVector& p : poses(e)) {
+            const Interpenetration r = measure.worst(forwardKinematics(measure.model(), p));
+            EXPECT_LE(r.depth, kSoftTissue)
+                << e.file << ": " << e.name << " key " << key << ": " << r.describe();
+            ++key;
+        }
+    }
+}
+
+TEST(StaticCollision, ReportsThePapersCodes) {
+    const CollisionMeasure measure(HandModel::standard());
+    const std::vector<Entry> entries = seedEntries(true);
+    ASSERT_GT(entries.size(), 15u);
+    for (const Entry& e : entries) {
+        float worst = 0;
+        std::string what;
+        for (const PoseVector& p : poses(e)) {
+            const Interpenetration r = measure.worst(forwardKinematics(measure.model(), p));
+            if (r.depth > worst) {
+                worst = r.depth;
+                what = r.describe();
+            }
+        }
+        // Reference data: recorded for docs/handmodel.md, never a failure.
+        std::printf("[ paper    ] %-22s %5.1f mm %s\n", e.name.c_str(), double(worst),
+                    what.c_str());
+    }
+}
+
+} // namespace
+} // namespace hc
