@@ -70,7 +70,7 @@ TEST(ContactSheet, AMotionShowsItsStartFaintlyBehindItsEnd) {
     // the same row in both and is as wide there.
     Appearance appearance;
     PoseRenderer renderer(cell);
-    auto motion = renderer.renderMotion(fist, victory, appearance);
+    auto motion = renderer.renderMotion(victory, fist, appearance);
     ASSERT_TRUE(motion) << motion.error().describe();
     ASSERT_EQ(motion->first.size(), cell);
     ASSERT_EQ(motion->last.size(), cell);
@@ -101,8 +101,8 @@ TEST(ContactSheet, AMotionShowsItsStartFaintlyBehindItsEnd) {
     o.columns = 1;
     o.cellSize = cell;
     o.clearestViews = false;
-    const SheetEntry moving{QStringLiteral("Victory from a fist"), QStringLiteral("v"), victory,
-                            fist, std::nullopt};
+    const SheetEntry moving{QStringLiteral("A fist from victory"), QStringLiteral("fist"), fist,
+                            victory, std::nullopt};
     auto page = renderContactSheet({moving}, o);
     ASSERT_TRUE(page) << page.error().describe();
     const int margin = std::max(16, cell.width() / 8); // where composeSheet puts the cell
