@@ -25,6 +25,7 @@
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QPointer>
 #include <QProgressDialog>
@@ -81,17 +82,21 @@ public:
                 w->close();
                 return;
             }
-            // Qt's own file dialog reads folders on a thread and, when the folder it opened in
-            // arrives, selects its initial file again; on a loaded machine that can come after
-            // this answer and replace it. So: go to the file's folder, let the dialog settle,
-            // and select until the selection holds.
+            // Qt's own file dialog ignores selectFile() while its file name field has the
+            // focus, which it gets when the window manager activates the dialog: sometimes
+            // before this answer, sometimes after. So the name is typed into that field (by
+            // setting its text), in the file's folder, until the dialog's selection is it.
             d->setDirectory(QFileInfo(path).absolutePath());
             const QString wanted = QFileInfo(path).absoluteFilePath();
+            auto* name = d->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
             QElapsedTimer clock;
             clock.start();
             int held = 0;
             while (held < 3 && clock.elapsed() < 10000) {
-                d->selectFile(QFileInfo(path).fileName());
+                if (name)
+                    name->setText(QFileInfo(path).fileName());
+                else
+                    d->selectFile(QFileInfo(path).fileName());
                 QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
                 QThread::msleep(20);
                 QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
