@@ -87,6 +87,35 @@ double spreadAcross(const JointTransforms& joints, int axis) {
 
 } // namespace
 
+bool thumbHidden(const PoseVector& pose, ViewPreset view) {
+    if (view != ViewPreset::Front)
+        return false;
+    const HandModel model = HandModel::standard();
+    const JointTransforms t = forwardKinematics(model, pose);
+    const glm::vec3 tip = jointPosition(t, JointId::ThumbTip);
+    const glm::vec3 samples[2] = {tip, 0.5f * (tip + jointPosition(t, JointId::ThumbIp))};
+    // A sample is hidden when a finger segment passes in front of it (the front camera is on
+    // +z) within the segment's radius across the line of sight.
+    const auto covered = [&](const glm::vec3& q) {
+        for (Digit d : {Digit::Index, Digit::Middle, Digit::Ring, Digit::Pinky}) {
+            const DigitJoints dj = digitJoints(d);
+            const JointId chain[4] = {dj.base, dj.mid, dj.end, dj.tip};
+            for (int k = 0; k < 2; ++k) { // under the finger, not at its tip (O, D)
+                const glm::vec3 a = jointPosition(t, chain[k]), b = jointPosition(t, chain[k + 1]);
+                const glm::vec2 ab(b - a), aq(q - a);
+                const float u =
+                    glm::clamp(glm::dot(aq, ab) / std::max(1e-6f, glm::dot(ab, ab)), 0.0f, 1.0f);
+                const glm::vec3 c = a + u * (b - a);
+                const float r = model.boneRadius(idx(chain[k + 1]));
+                if (glm::length(glm::vec2(q) - glm::vec2(c)) < r && c.z > q.z + 2.0f)
+                    return true;
+            }
+        }
+        return false;
+    };
+    return covered(samples[0]) && covered(samples[1]);
+}
+
 ViewPreset clearestView(const PoseVector& pose, ViewPreset preferred) {
     if (preferred != ViewPreset::Front)
         return preferred;
@@ -140,7 +169,9 @@ QImage composeSheet(const std::vector<SheetEntry>& entries, const std::vector<QI
         const SheetEntry& e = entries[std::size_t(i)];
         if (e.from)
             drawMotionMark(p, picture);
-        if (e.view && *e.view != options.appearance.view)
+        if (e.thumbThrough.value_or(false))
+            drawViewNote(p, picture, QStringLiteral("thumb seen through"));
+        else if (e.view && *e.view != options.appearance.view)
             drawViewNote(p, picture,
                          QString::fromUtf8(viewPresetName(*e.view).data(),
                                            int(viewPresetName(*e.view).size())) +
@@ -177,6 +208,10 @@ Result<QImage> renderContactSheet(const std::vector<SheetEntry>& entries,
         if (!e.view && options.clearestViews)
             e.view = clearestView(e.pose, options.appearance.view);
         appearance.view = e.view.value_or(options.appearance.view);
+        if (!e.thumbThrough)
+            e.thumbThrough = options.clearestViews && !options.appearance.joints &&
+                             thumbHidden(e.pose, appearance.view);
+        appearance.thumbThrough = *e.thumbThrough;
         if (e.from && *e.from != e.pose) {
             Result<MotionPictures> motion = renderer.renderMotion(*e.from, e.pose, appearance);
             if (!motion)

@@ -22,7 +22,14 @@ struct SheetEntry {
     std::optional<PoseVector> from;
     /// This cell's own view; unset: the sheet's (see SheetOptions::clearestViews).
     std::optional<ViewPreset> view;
+    /// Draw the thumb through the fingers that hide it (and say so under the picture); unset:
+    /// decided by thumbHidden() (see SheetOptions::clearestViews).
+    std::optional<bool> thumbThrough;
 };
+
+/// True when, seen from the front, the end of the thumb (its tip and the middle of its last
+/// phalanx) lies behind a finger: M, N and T, whose thumb is under the fingers.
+bool thumbHidden(const PoseVector& pose, ViewPreset view);
 
 /// The view a sheet cell shows `pose` in: `preferred`, unless that is the front view and the
 /// hand is foreshortened in it (pointing at the viewer, as in P and Q), then the side view.
@@ -36,8 +43,9 @@ struct SheetOptions {
     int columns = 4;
     QSize cellSize{256, 256}; ///< of each hand picture
     Appearance appearance;    ///< the background is ignored: sheets are printed on white
-    /// Each cell in its clearestView() (marked when it is not appearance.view); else every
-    /// cell in appearance.view.
+    /// Each cell in its clearestView() (marked when it is not appearance.view), and with the
+    /// thumb drawn through the fingers where thumbHidden() (marked too); else every cell in
+    /// appearance.view as it is.
     bool clearestViews = true;
 };
 

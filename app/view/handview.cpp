@@ -172,11 +172,14 @@ struct HandView::Scene {
     scene::DynamicMesh* hand = nullptr;
     scene::DynamicMesh* skeleton = nullptr;
     scene::DynamicMesh* labels = nullptr;
+    scene::DynamicMesh* thumb = nullptr; ///< the thumb drawn through the fingers
+    std::vector<std::uint32_t> thumbIndices;
     Qt3DRender::QMaterial* backgroundMaterial = nullptr;
     Qt3DRender::QMaterial* skinMaterial = nullptr;
     Qt3DRender::QMaterial* ghostMaterial = nullptr;
     Qt3DRender::QMaterial* skeletonMaterial = nullptr;
     Qt3DRender::QMaterial* labelMaterial = nullptr;
+    Qt3DRender::QMaterial* xrayMaterial = nullptr;
     scene::LabelAtlas* atlas = nullptr;
     bool ghostAttached = false;
     bool bottomUp = false;
@@ -245,7 +248,8 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     s.skinMaterial = scene::makeShadedMaterial(s.root, false);
     s.ghostMaterial = scene::makeShadedMaterial(s.root, true);
     s.skeletonMaterial = scene::makeShadedMaterial(s.root, false);
-    for (auto* m : {s.skinMaterial, s.ghostMaterial, s.skeletonMaterial})
+    s.xrayMaterial = scene::makeXrayMaterial(s.root);
+    for (auto* m : {s.skinMaterial, s.ghostMaterial, s.skeletonMaterial, s.xrayMaterial})
         setLights(m);
 
     s.background = new scene::DynamicMesh(s.root, {{"vertexPosition", 3}});
@@ -262,6 +266,10 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     s.skeleton = new scene::DynamicMesh(s.root, shaded);
     s.skeleton->addComponent(s.skeletonMaterial);
     s.skeleton->addComponent(s.opaqueLayer);
+    s.thumb = new scene::DynamicMesh(s.root, shaded);
+    s.thumb->addComponent(s.xrayMaterial);
+    s.thumb->addComponent(s.ghostLayer); // after the opaque hand
+    s.thumb->setEnabled(false);
 
     auto* texture = new QTexture2D(s.root);
     texture->setMinificationFilter(QAbstractTexture::LinearMipMapLinear);
@@ -336,6 +344,18 @@ void HandView::rebuildModel() {
     }
     s.skinner = std::make_unique<Skinner>(s.model, *s.mesh);
     s.indicesUploaded = false;
+    // The thumb from its MCP on (not the thenar, which is palm): every triangle whose corners
+    // all follow the thumb's MCP, IP or tip most.
+    s.thumbIndices.clear();
+    const auto onThumb = [&](std::uint32_t v) {
+        const auto j = JointId(s.mesh->joints[v][0]);
+        return j == JointId::ThumbMcp || j == JointId::ThumbIp || j == JointId::ThumbTip;
+    };
+    for (std::size_t i = 0; i + 2 < s.mesh->indices.size(); i += 3)
+        if (onThumb(s.mesh->indices[i]) && onThumb(s.mesh->indices[i + 1]) &&
+            onThumb(s.mesh->indices[i + 2]))
+            s.thumbIndices.insert(s.thumbIndices.end(), {s.mesh->indices[i], s.mesh->indices[i + 1],
+                                                         s.mesh->indices[i + 2]});
     s.jointLabels = jointLabels(s.model);
     std::vector<scene::LabelAtlas::Entry> entries;
     for (const JointLabel& l : s.jointLabels) {
@@ -422,6 +442,16 @@ void HandView::applyPose() {
         s.radius = 0;
         for (const glm::vec3& p : s.positions)
             s.radius = std::max(s.radius, glm::length(p - s.centre));
+    }
+
+    if (m_appearance.thumbThrough && !m_appearance.joints) {
+        // Tinted toward the thumb's colour of the overlay, so that it reads as the thumb
+        // wherever it shows through.
+        std::vector<ShadedVertex> tinted = s.vertices;
+        const glm::vec3 thumb = digitColor(Digit::Thumb);
+        for (ShadedVertex& v : tinted)
+            v.color = glm::vec4(glm::mix(glm::vec3(v.color), thumb, 0.45f), v.color.a);
+        s.thumb->setGeometry(tinted.data(), bytes, s.thumbIndices);
     }
 
     if (m_appearance.joints) {
@@ -518,6 +548,7 @@ void HandView::applyOverlay() {
     }
     s.skeleton->setEnabled(ghost);
     s.labels->setEnabled(ghost);
+    s.thumb->setEnabled(m_appearance.thumbThrough && !ghost);
     applyPose();
 }
 

@@ -150,6 +150,12 @@ std::vector<QRenderState*> ghostStates() {
     return {depthTest(QDepthTest::Less), new QNoDepthMask, cull, alphaBlend(false), addBlend()};
 }
 
+std::vector<QRenderState*> xrayStates() {
+    auto* cull = new QCullFace;
+    cull->setMode(QCullFace::Back);
+    return {depthTest(QDepthTest::Always), new QNoDepthMask, cull, alphaBlend(false), addBlend()};
+}
+
 std::vector<QRenderState*> backgroundStates() {
     return {depthTest(QDepthTest::Always), new QNoDepthMask};
 }
@@ -303,6 +309,13 @@ QMaterial* makeShadedMaterial(QNode* parent, bool ghost) {
     QMaterial* m = makeMaterial(parent, kShaded, kShadedVertex, kShadedFragment,
                                 ghost ? ghostStates : opaqueStates);
     setParameter(m, "opacity", ghost ? 0.32f : 1.0f);
+    setParameter(m, "exposure", 1.0f);
+    return m;
+}
+
+QMaterial* makeXrayMaterial(QNode* parent) {
+    QMaterial* m = makeMaterial(parent, kShaded, kShadedVertex, kShadedFragment, xrayStates);
+    setParameter(m, "opacity", 0.5f);
     setParameter(m, "exposure", 1.0f);
     return m;
 }

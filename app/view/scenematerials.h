@@ -12,6 +12,9 @@ namespace hc::scene {
 /// Lit skin / skeleton material: per-vertex albedo + gloss, key/fill/rim lights.
 /// `ghost`: drawn see-through (blended, no depth writes, back faces culled).
 Qt3DRender::QMaterial* makeShadedMaterial(Qt3DCore::QNode* parent, bool ghost);
+/// The lit skin material drawn over everything, half see-through: a part of the hand that
+/// is hidden shows through what hides it.
+Qt3DRender::QMaterial* makeXrayMaterial(Qt3DCore::QNode* parent);
 /// Full-screen background: vertical gradient with a soft vignette (or a flat colour).
 Qt3DRender::QMaterial* makeBackgroundMaterial(Qt3DCore::QNode* parent);
 /// Camera-facing text labels sampled from `atlas`, drawn over everything.

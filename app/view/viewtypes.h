@@ -55,6 +55,9 @@ struct Appearance {
     SkinTone tone = SkinTone::Medium;
     Handedness handedness = Handedness::Right;
     bool joints = false; ///< teaching overlay: skeleton and DOF letters over a see-through hand
+    /// The thumb drawn faintly through whatever hides it (the fingers of M, N and T): where
+    /// it is under the fingers shows on sheets (app/view/contactsheet.h).
+    bool thumbThrough = false;
 };
 
 /// Options of one offscreen render.

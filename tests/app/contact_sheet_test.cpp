@@ -4,6 +4,7 @@
 #include "motion.h"
 #include "offscreenrender.h"
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -18,6 +19,7 @@ std::vector<SheetEntry> entries(int n) {
         out.push_back({QStringLiteral("Shape %1").arg(i),
                        QStringLiteral("a%1").arg(i + 2),
                        {},
+                       std::nullopt,
                        std::nullopt,
                        std::nullopt});
     return out;
@@ -101,8 +103,12 @@ TEST(ContactSheet, AMotionShowsItsStartFaintlyBehindItsEnd) {
     o.columns = 1;
     o.cellSize = cell;
     o.clearestViews = false;
-    const SheetEntry moving{QStringLiteral("A fist from victory"), QStringLiteral("fist"), fist,
-                            victory, std::nullopt};
+    const SheetEntry moving{QStringLiteral("A fist from victory"),
+                            QStringLiteral("fist"),
+                            fist,
+                            victory,
+                            std::nullopt,
+                            std::nullopt};
     auto page = renderContactSheet({moving}, o);
     ASSERT_TRUE(page) << page.error().describe();
     const int margin = std::max(16, cell.width() / 8); // where composeSheet puts the cell
@@ -164,6 +170,55 @@ TEST(ContactSheet, OnlyPAndQAreShownFromTheSide) {
             << name;
         EXPECT_EQ(clearestView(pose, ViewPreset::Top), ViewPreset::Top) << name;
     }
+}
+
+// M, N and T put the thumb under three, two and one fingers: from the front the fingers hide
+// it, so a sheet draws it through them. So do H, whose hand points sideways with the thumb
+// behind the ring and little fingers, and J, whose last key turns the hand so the curled
+// fingers come in front of the thumb. Every other letter shows its thumb from the front.
+TEST(ContactSheet, TheThumbIsSeenThroughTheFingersOfMNAndT) {
+    const auto letters = shippedLetters();
+    ASSERT_EQ(letters.size(), 26u);
+    for (const auto& [name, pose] : letters) {
+        const bool hidden = name == "M" || name == "N" || name == "T" || name == "H" || name == "J";
+        EXPECT_EQ(thumbHidden(pose, ViewPreset::Front), hidden) << name;
+        EXPECT_FALSE(thumbHidden(pose, ViewPreset::Side)) << name;
+    }
+}
+
+// Drawn through, the thumb shows where the fingers hide it, tinted toward the thumb's
+// overlay colour (red): the picture of M changes there and only gets redder.
+TEST(ContactSheet, AThumbSeenThroughShowsTintedOverTheFingers) {
+    HC_REQUIRE_RENDERING();
+    const auto letters = shippedLetters();
+    const auto m =
+        std::find_if(letters.begin(), letters.end(), [](const auto& l) { return l.first == "M"; });
+    ASSERT_NE(m, letters.end());
+    PoseRenderer renderer(QSize(128, 128));
+    Appearance plain;
+    plain.background = {Background::Kind::Solid, Qt::white};
+    Appearance through = plain;
+    through.thumbThrough = true;
+    auto a = renderer.render(m->second, plain);
+    auto b = renderer.render(m->second, through);
+    ASSERT_TRUE(a && b);
+    int changed = 0, redder = 0;
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 128; ++x) {
+            const QRgb p = a->pixel(x, y), q = b->pixel(x, y);
+            const int d = std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) +
+                          std::abs(qBlue(p) - qBlue(q));
+            if (d < 24)
+                continue;
+            ++changed;
+            redder += (qRed(q) - qGreen(q)) > (qRed(p) - qGreen(p));
+        }
+    EXPECT_GT(changed, 60) << "the thumb does not show through";
+    EXPECT_GE(redder, changed * 9 / 10);
+    // and off again, the picture is the plain one
+    auto c = renderer.render(m->second, plain);
+    ASSERT_TRUE(c);
+    EXPECT_LT(test::compareImages(*a, *c).meanAbsolute, 0.2);
 }
 
 } // namespace
