@@ -28,3 +28,7 @@ add_library(handcode_mesh STATIC skinning.cpp skin_quality.cpp mesh_cache.cpp
 target_include_directories(handcode_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(handcode_mesh PUBLIC handcode_mesh_builder)
+# The skinning runs once per pose on the UI thread (budget 0.5 ms, bench/core/skin_bench.cpp):
+# -O3 vectorises its loops, FK + DQS + relaxation 0.56 ms -> 0.40-0.44 ms here. Without
+# -ffast-math the results are the same floats (docs/rendering.md, "Skinning cost").
+set_source_files_properties(skinning.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
