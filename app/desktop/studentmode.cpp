@@ -18,6 +18,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStackedWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 namespace hc {
@@ -86,7 +87,13 @@ StudentMode::StudentMode(Session* session, QWidget* parent)
     });
     connect(m_session, &Session::libraryChanged, this, &StudentMode::openStore);
 
-    setLessonFolder(qstr(scripting::shippedLessonsDir()));
+    // The shipped lessons are read once the event loop runs (about 45 ms of Lua): that
+    // overlaps with Qt 3D setting up its first frame on its own threads, instead of
+    // delaying the window. A folder set before then wins.
+    QTimer::singleShot(0, this, [this] {
+        if (!m_folderSet)
+            setLessonFolder(qstr(scripting::shippedLessonsDir()));
+    });
     openStore();
 }
 
@@ -96,6 +103,7 @@ StudentMode::~StudentMode() {
 }
 
 void StudentMode::setLessonFolder(const QString& dir) {
+    m_folderSet = true;
     m_picker->setFolder(dir);
     refresh();
 }

@@ -74,6 +74,7 @@ private:
     LessonPlayer* m_player;
     QWidget* m_progressPage;
     ProgressView* m_progress;
+    bool m_folderSet = false; ///< setLessonFolder() ran (the shipped lessons are read late)
 };
 
 } // namespace hc
