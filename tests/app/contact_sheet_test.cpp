@@ -1,11 +1,11 @@
 #include "gui_fixture.h"
 
+#include "../core/seed_codes.h"
 #include "contactsheet.h"
 #include "motion.h"
 #include "offscreenrender.h"
 
 #include <algorithm>
-#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -144,16 +144,11 @@ TEST(ContactSheet, AMotionShowsItsStartFaintlyBehindItsEnd) {
 // letters by their most distinctive key, as the sheet shows them.
 std::vector<std::pair<std::string, PoseVector>> shippedLetters() {
     std::vector<std::pair<std::string, PoseVector>> out;
-    std::ifstream in(HANDCODE_SOURCE_DIR "/db/seed/fingerspelling.tsv");
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#')
-            continue;
-        const auto t1 = line.find('\t'), t2 = line.find('\t', t1 + 1), t3 = line.find('\t', t2 + 1);
-        auto motion = parseMotion(line.substr(t2 + 1, t3 - t2 - 1));
-        EXPECT_TRUE(motion) << line;
+    for (const test::SeedEntry& e : test::readSeedEntries("fingerspelling.tsv")) {
+        auto motion = parseMotion(e.code);
+        EXPECT_TRUE(motion) << e.name;
         if (motion)
-            out.emplace_back(line.substr(0, t1), motion->still());
+            out.emplace_back(e.name, motion->still());
     }
     return out;
 }

@@ -1,7 +1,9 @@
 #pragma once
-// The shipped content as the shape tests read it: the code field of every entry of one
-// db/seed/*.tsv file, by name.
+// The shipped content as the shape tests read it: the entries of the db/seed/*.tsv files
+// (name and code field).
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -10,9 +12,14 @@
 
 namespace hc::test {
 
-/// Name -> code (field 3) of every entry of db/seed/<file>; `#` lines are comments.
-inline std::map<std::string, std::string> readSeedCodes(const std::string& file) {
-    std::map<std::string, std::string> out;
+/// One entry of a seed file: name (field 1) and code or animation (field 3).
+struct SeedEntry {
+    std::string file, name, code;
+};
+
+/// Every entry of db/seed/<file>, in file order; `#` lines are comments.
+inline std::vector<SeedEntry> readSeedEntries(const std::string& file) {
+    std::vector<SeedEntry> out;
     std::ifstream in(std::string(HANDCODE_SOURCE_DIR "/db/seed/") + file);
     std::string line;
     while (std::getline(in, line)) {
@@ -24,8 +31,26 @@ inline std::map<std::string, std::string> readSeedCodes(const std::string& file)
         while (std::getline(s, field, '\t'))
             fields.push_back(field);
         if (fields.size() >= 3)
-            out[fields[0]] = fields[2];
+            out.push_back({file, fields[0], fields[2]});
     }
+    return out;
+}
+
+/// The names of the db/seed/*.tsv files, sorted.
+inline std::vector<std::string> seedFiles() {
+    std::vector<std::string> out;
+    for (const auto& f : std::filesystem::directory_iterator(HANDCODE_SOURCE_DIR "/db/seed"))
+        if (f.path().extension() == ".tsv")
+            out.push_back(f.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+/// Name -> code (field 3) of every entry of db/seed/<file>.
+inline std::map<std::string, std::string> readSeedCodes(const std::string& file) {
+    std::map<std::string, std::string> out;
+    for (const SeedEntry& e : readSeedEntries(file))
+        out[e.name] = e.code;
     return out;
 }
 

@@ -5,14 +5,13 @@
 
 #include "motion.h"
 #include "profile.h"
+#include "seed_codes.h"
 #include "skin_quality.h"
 #include "skinning.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -36,38 +35,21 @@ struct Shape {
 // Every key pose of every seed entry (fields: name, category, code or animation, notes, ...).
 std::vector<Shape> shippedShapes() {
     std::vector<Shape> out;
-    const std::filesystem::path dir = std::filesystem::path(HANDCODE_SOURCE_DIR) / "db" / "seed";
-    std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (e.path().extension() == ".tsv")
-            files.push_back(e.path());
-    std::sort(files.begin(), files.end());
     MotionOptions stored;
     stored.ignoreWhitespace = false;
-    for (const auto& file : files) {
-        std::ifstream in(file);
-        std::string line;
-        while (std::getline(in, line)) {
-            if (line.empty() || line[0] == '#')
-                continue;
-            const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
-            if (a == std::string::npos || b == std::string::npos)
-                continue;
-            const std::size_t c = line.find('\t', b + 1);
-            const std::string name = line.substr(0, a);
-            const std::string text = line.substr(b + 1, c == std::string::npos ? c : c - b - 1);
-            const Result<Motion> m = parseMotion(text, stored);
-            EXPECT_TRUE(m.ok()) << file << ": " << name << ": " << m.error().describe();
+    for (const std::string& file : test::seedFiles())
+        for (const test::SeedEntry& e : test::readSeedEntries(file)) {
+            const Result<Motion> m = parseMotion(e.code, stored);
+            EXPECT_TRUE(m.ok()) << file << ": " << e.name << ": " << m.error().describe();
             if (!m.ok())
                 continue;
             if (!m->isAnimation()) {
-                out.push_back({name, m->pose()});
+                out.push_back({e.name, m->pose()});
                 continue;
             }
             for (const Keyframe& k : m->animation().keys())
-                out.push_back({name + " @" + std::to_string(int(k.frame)), k.pose});
+                out.push_back({e.name + " @" + std::to_string(int(k.frame)), k.pose});
         }
-    }
     return out;
 }
 

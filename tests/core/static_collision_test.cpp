@@ -5,14 +5,11 @@
 
 #include "collision.h"
 #include "motion.h"
+#include "seed_codes.h"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,34 +25,15 @@ namespace {
 // squeezed sides, nothing through.
 constexpr float kSoftTissue = 4.0f;
 
-struct Entry {
-    std::string file, name, code;
-};
+using Entry = test::SeedEntry;
 
+// Every entry of the seed files but the paper's (`paper` false), or the paper's alone.
 std::vector<Entry> seedEntries(bool paper) {
     std::vector<Entry> out;
-    const std::filesystem::path dir(HANDCODE_SOURCE_DIR "/db/seed");
-    std::vector<std::filesystem::path> files;
-    for (const auto& f : std::filesystem::directory_iterator(dir))
-        if (f.path().extension() == ".tsv" && (f.path().filename() == "paper.tsv") == paper)
-            files.push_back(f.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& path : files) {
-        std::ifstream in(path);
-        std::string line;
-        while (std::getline(in, line)) {
-            if (line.empty() || line[0] == '#')
-                continue;
-            std::stringstream s(line);
-            Entry e;
-            e.file = path.filename().string();
-            std::string category;
-            std::getline(s, e.name, '\t');
-            std::getline(s, category, '\t');
-            std::getline(s, e.code, '\t');
-            out.push_back(e);
-        }
-    }
+    for (const std::string& file : test::seedFiles())
+        if ((file == "paper.tsv") == paper)
+            for (Entry& e : test::readSeedEntries(file))
+                out.push_back(std::move(e));
     return out;
 }
 

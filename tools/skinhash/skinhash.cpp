@@ -19,22 +19,15 @@ int main() {
         auto p = parseCode(c);
         std::vector<glm::vec3> pos, nor;
         s.skin(forwardKinematics(model, *p), pos, nor);
-        for (auto& v : pos) {
-            unsigned char b[12];
-            std::memcpy(b, &v, 12);
-            for (unsigned char x : b) {
-                h ^= x;
-                h *= 1099511628211ull;
+        for (const std::vector<glm::vec3>* vs : {&pos, &nor})
+            for (const glm::vec3& v : *vs) {
+                unsigned char b[12];
+                std::memcpy(b, &v, 12);
+                for (unsigned char x : b) {
+                    h ^= x;
+                    h *= 1099511628211ull;
+                }
             }
-        }
-        for (auto& v : nor) {
-            unsigned char b[12];
-            std::memcpy(b, &v, 12);
-            for (unsigned char x : b) {
-                h ^= x;
-                h *= 1099511628211ull;
-            }
-        }
     }
     std::printf("%016llx\n", h);
 }
