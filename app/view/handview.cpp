@@ -25,9 +25,12 @@
 #include <Qt3DRender/QTexture>
 #include <Qt3DRender/QViewport>
 
+#include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QMouseEvent>
 #include <QPointer>
+#include <QThread>
 #include <QTimer>
 #include <QVector3D>
 #include <QWheelEvent>
@@ -648,9 +651,26 @@ bool HandView::eventFilter(QObject* watched, QEvent* event) {
     return QObject::eventFilter(watched, event);
 }
 
+bool HandView::waitUntilExposed(int timeoutMs) {
+    QWindow* w = m_scene->window;
+    QElapsedTimer clock;
+    clock.start();
+    // Exposed, and two more rounds of events so that the size Qt 3D reads is the window's.
+    int settled = 0;
+    while (settled < 2 && clock.elapsed() < timeoutMs) {
+        QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents, 10);
+        settled = w->isExposed() && w->size().isValid() ? settled + 1 : 0;
+        if (settled < 2)
+            QThread::msleep(2);
+    }
+    return settled >= 2;
+}
+
 QImage HandView::grabFrame(int timeoutMs) {
     Scene& s = *m_scene;
     ensureModel();
+    if (!waitUntilExposed(timeoutMs))
+        return {};
     QImage previous;
     QTimer deadline;
     deadline.setSingleShot(true);

@@ -88,6 +88,11 @@ public:
     /// local event loop; the window must be shown). On timeout the last frame that shows the
     /// scene, or a null image when there is none.
     QImage grabFrame(int timeoutMs = 30000);
+    /// Waits (processing events, at most `timeoutMs`) until the window is on screen at its
+    /// size. Qt 3D 6.4 must not be asked for a capture before: a capture of a frame drawn
+    /// before the window is exposed reads a framebuffer of the wrong size ("Requested capture
+    /// rectangle is outside framebuffer", then heap corruption; docs/rendering.md).
+    bool waitUntilExposed(int timeoutMs = 10000);
     /// Calls `done` once, when the first frame showing the hand has been rendered.
     void notifyFirstFrame(std::function<void()> done);
 

@@ -98,6 +98,8 @@ PoseRenderer::PoseRenderer(QSize size, int supersample)
     // The view builds the hand in a call it queues to itself; run it now, so that the
     // warm-up frame already loads the hand's buffers.
     QCoreApplication::sendPostedEvents(m_view.get(), QEvent::MetaCall);
+    // No capture before the window is on screen at its size (HandView::waitUntilExposed).
+    m_view->waitUntilExposed();
 }
 
 PoseRenderer::~PoseRenderer() = default;
