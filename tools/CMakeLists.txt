@@ -21,3 +21,7 @@ target_link_libraries(handtune PRIVATE handcode_hand)
 #                    (docs/fingerspelling.md)
 add_executable(handtransitions transitions/transitions.cpp)
 target_link_libraries(handtransitions PRIVATE handcode_hand)
+#   skinfolds    the skin-quality measures of every entry of seed/export files for the shipped
+#                skinning and for the fold corrections that were tried (docs/rendering.md)
+add_executable(skinfolds skinfolds/skinfolds.cpp)
+target_link_libraries(skinfolds PRIVATE handcode_mesh)

@@ -21,4 +21,10 @@ shot u 0U0 front 400x500+100+10
 shot d 0D0 front 400x500+100+10
 shot fist e9f9g9i9j9k9m9n9o9q9r9s9 side 400x500+100+10
 shot rings "" back 320x260+140+15
-echo "wrote $out/{s,u,d,fist,rings}-$suffix.png"
+# Where D's folds are (flipped triangles in red; software rasteriser, needs -DHANDCODE_TOOLS=ON).
+if [ -x "$build/tools/meshpreview" ]; then
+    "$build/tools/meshpreview" --code a5BcD4i4j7k5m8n8o2p2q4r7s5 --flips --view side \
+        --size 600x600 -o "$tmp/flips.png" >/dev/null
+    convert "$tmp/flips.png" -crop 300x400+150+120 +repage "$out/d-flips-$suffix.png"
+fi
+echo "wrote $out/{s,u,d,fist,rings,d-flips}-$suffix.png"

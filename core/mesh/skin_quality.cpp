@@ -122,6 +122,23 @@ SkinMeasure::SkinMeasure(const HandModel& model, const HandMesh& mesh) : m_mesh(
         seg.restMean /= std::max(seg.count, 1);
 }
 
+std::vector<std::uint32_t> SkinMeasure::flipped(const JointTransforms& pose,
+                                                const std::vector<glm::vec3>& p) const {
+    const HandMesh& mesh = *m_mesh;
+    std::vector<std::uint32_t> out;
+    for (std::size_t t = 0; t < m_triangleBone.size(); ++t) {
+        const std::uint32_t* tri = &mesh.indices[3 * t];
+        const glm::vec3 bind = faceNormal(mesh.positions, tri);
+        if (glm::dot(bind, bind) < 1e-8f)
+            continue;
+        const std::size_t b = static_cast<std::size_t>(m_triangleBone[t]);
+        const glm::mat3 turn(pose[b] * m_inverseBind[b]);
+        if (glm::dot(turn * bind, faceNormal(p, tri)) < 0)
+            out.push_back(std::uint32_t(t));
+    }
+    return out;
+}
+
 SkinQuality SkinMeasure::measure(const JointTransforms& pose,
                                  const std::vector<glm::vec3>& p) const {
     const HandMesh& mesh = *m_mesh;

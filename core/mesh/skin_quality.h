@@ -47,6 +47,9 @@ public:
     SkinMeasure(const HandModel& model, const HandMesh& mesh);
     /// Measures `positions` (the mesh skinned to `pose`) against the bind mesh.
     SkinQuality measure(const JointTransforms& pose, const std::vector<glm::vec3>& positions) const;
+    /// The triangles (index into the mesh's triangle list) that measure() counts as flipped.
+    std::vector<std::uint32_t> flipped(const JointTransforms& pose,
+                                       const std::vector<glm::vec3>& positions) const;
 
 private:
     struct Edge {

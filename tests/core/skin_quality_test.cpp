@@ -137,6 +137,27 @@ TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
     SUCCEED();
 }
 
+// The list behind the count (meshpreview --flips paints it): the same triangles, each once.
+TEST(SkinQuality, FlippedListsTheTrianglesTheCountCounts) {
+    const HandModel model = HandModel::standard();
+    const HandMesh mesh = buildHandMesh(model);
+    const Skinner skinner(model, mesh);
+    const SkinMeasure measure(model, mesh);
+    std::vector<glm::vec3> positions, normals;
+    for (const Shape& s : shippedShapes()) {
+        if (s.name != "D" && s.name != "A" && s.name != "B")
+            continue;
+        const JointTransforms pose = forwardKinematics(model, toAngles(s.pose, paperProfile()));
+        skinner.skin(pose, positions, normals);
+        std::vector<std::uint32_t> list = measure.flipped(pose, positions);
+        EXPECT_EQ(int(list.size()), measure.measure(pose, positions).flippedTriangles) << s.name;
+        EXPECT_TRUE(std::is_sorted(list.begin(), list.end()));
+        EXPECT_TRUE(std::adjacent_find(list.begin(), list.end()) == list.end());
+        for (std::uint32_t t : list)
+            EXPECT_LT(t, mesh.indices.size() / 3);
+    }
+}
+
 TEST(SkinQuality, DISABLED_NoTriangleFlipsInAnyShippedShape) {
     const Worst& w = worst(SkinningMethod::DualQuaternion);
     EXPECT_LE(w.q.flippedTriangles, kMaxFlippedTriangles) << w.flipped;

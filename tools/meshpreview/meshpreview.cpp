@@ -3,13 +3,14 @@
 // -DHANDCODE_TOOLS=ON (tools/CMakeLists.txt).
 //
 //   meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] [--yaw D --pitch D]
-//               [--size WxH] [--order tip|base] [--left] [--wire]
+//               [--size WxH] [--order tip|base] [--left] [--wire] [--flips]
 //               [--joint NAME | --center X,Y,Z] [--span MM] -o out.png
 //
 // CODE is compact or raw code text (letters with optional counts, upper case = minus).
 
 #include "handmesh.h"
 #include "kinematics.h"
+#include "skin_quality.h"
 #include "skinning.h"
 
 #include <QImage>
@@ -93,7 +94,7 @@ struct Zoom {
 
 void render(const hc::HandMesh& mesh, const std::vector<glm::vec3>& pos,
             const std::vector<glm::vec3>& nrm, const Camera& cam, bool wire, const Zoom& zoom,
-            Frame& fb) {
+            const std::vector<char>& flipped, Frame& fb) {
     // Fit the projected bounding box with a margin (orthographic).
     glm::vec2 lo(1e30f), hi(-1e30f);
     std::vector<glm::vec3> s(pos.size());
@@ -125,7 +126,9 @@ void render(const hc::HandMesh& mesh, const std::vector<glm::vec3>& pos,
         const glm::vec3 a = s[i0], b = s[i1], c = s[i2];
         // Counter-clockwise in world = clockwise in image rows (y flipped): cull the others.
         const float area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-        if (area >= 0)
+        // Flipped triangles (--flips) face away: drawn from both sides, in red.
+        const bool red = !flipped.empty() && flipped[t / 3];
+        if (area >= 0 && !red)
             continue;
         const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x}))));
         const int x1 = std::min(fb.w - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
@@ -164,16 +167,16 @@ void render(const hc::HandMesh& mesh, const std::vector<glm::vec3>& pos,
                     if (e < 0.6f)
                         col *= 0.55f;
                 }
-                fb.color[id] = col;
+                fb.color[id] = red ? glm::vec3(0.9f, 0.1f, 0.1f) * (0.4f + 0.6f * diff) : col;
             }
     }
 }
 
 int usage() {
-    std::fprintf(stderr,
-                 "usage: meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] "
-                 "[--yaw D] [--pitch D] [--size WxH] [--order tip|base] [--left] [--wire] "
-                 "[--joint NAME | --center X,Y,Z] [--span MM] -o out.png\n");
+    std::fprintf(
+        stderr, "usage: meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] "
+                "[--yaw D] [--pitch D] [--size WxH] [--order tip|base] [--left] [--wire] [--flips] "
+                "[--joint NAME | --center X,Y,Z] [--span MM] -o out.png\n");
     return 2;
 }
 
@@ -183,7 +186,7 @@ int main(int argc, char** argv) {
     std::string code, view = "front", out;
     int width = 800, height = 1000;
     float yaw = 0, pitch = 0;
-    bool left = false, wire = false, baseToTip = false;
+    bool left = false, wire = false, baseToTip = false, flips = false;
     Zoom zoom;
     std::string zoomJoint;
     for (int i = 1; i < argc; ++i) {
@@ -208,6 +211,8 @@ int main(int argc, char** argv) {
             left = true;
         else if (a == "--wire")
             wire = true;
+        else if (a == "--flips")
+            flips = true;
         else if (a == "--center") {
             zoom.on = std::sscanf(next().c_str(), "%f,%f,%f", &zoom.center.x, &zoom.center.y,
                                   &zoom.center.z) == 3;
@@ -256,7 +261,15 @@ int main(int argc, char** argv) {
         for (int x = 0; x < fb.w; ++x)
             fb.color[std::size_t(y) * fb.w + x] = glm::mix(
                 glm::vec3(0.80f, 0.84f, 0.88f), glm::vec3(0.55f, 0.60f, 0.68f), float(y) / fb.h);
-    render(mesh, pos, nrm, cameraFor(view, yaw, pitch), wire, zoom, fb);
+    std::vector<char> flipped;
+    if (flips) {
+        const std::vector<std::uint32_t> list = hc::SkinMeasure(model, mesh).flipped(fk, pos);
+        flipped.assign(mesh.indices.size() / 3, 0);
+        for (std::uint32_t t : list)
+            flipped[t] = 1;
+        std::printf("%zu flipped triangles (red)\n", list.size());
+    }
+    render(mesh, pos, nrm, cameraFor(view, yaw, pitch), wire, zoom, flipped, fb);
     QImage img(width, height, QImage::Format_RGB32);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {

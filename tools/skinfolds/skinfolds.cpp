@@ -1,0 +1,486 @@
+// skinfolds: the skin-quality measures (core/mesh/skin_quality.h) of every entry of library seed
+// or export files, at every key of an animation, for the shipped skinning and for corrections
+// that were tried against its folds and did not remove them (docs/rendering.md, "Why the folds
+// are left"). Built with -DHANDCODE_TOOLS=ON.
+//   build/tools/skinfolds [--method NAME] [--each] db/seed/*.tsv
+// Methods:
+//   shipped  DQS + the relaxation of the blend zones (hc::Skinner's default)
+//   plain    DQS alone;  linear  linear blend + relaxation
+//   cor      centre-of-rotation skinning: the blended rotation about each vertex's centre, the
+//            centre moved by linear blend (centres: weight-similar triangles, sigma 0.1)
+//   smooth   shipped, then 6 passes: 4 rounds of Laplacian smoothing over the flipped
+//            triangles' corners and 2 rings around them
+//   laplace  shipped, then 100 Gauss-Seidel rounds of Laplacian editing (neighbour mean plus
+//            the bind Laplacian turned by the vertex's blended rotation) over the thumb's blend
+//            zone (thumb CMC + MCP share in 0.02..0.98)
+//   pbd      shipped, then 50 rounds of position-based constraints over every blended vertex:
+//            rest edge lengths (stiffness 0.5) and each triangle's orientation (signed area
+//            along its reference normal kept >= 0.2 of its rest area)
+// Prints the worst of each measure and the flipped triangles by dominant bone over all poses.
+#include "handmesh.h"
+#include "kinematics.h"
+#include "motion.h"
+#include "profile.h"
+#include "skin_quality.h"
+#include "skinning.h"
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Weights = std::array<float, hc::kJointCount>;
+
+struct Shape {
+    std::string name;
+    hc::PoseVector pose;
+};
+
+std::vector<Shape> readShapes(const std::vector<std::string>& files) {
+    std::vector<Shape> out;
+    hc::MotionOptions stored;
+    stored.ignoreWhitespace = false;
+    for (const std::string& file : files) {
+        std::ifstream in(file);
+        if (!in)
+            std::fprintf(stderr, "skinfolds: cannot read %s\n", file.c_str());
+        std::string line;
+        int lineNo = 0;
+        while (std::getline(in, line)) {
+            ++lineNo;
+            if (line.empty() || line[0] == '#')
+                continue;
+            std::stringstream ss(line);
+            std::string name, category, code;
+            std::getline(ss, name, '\t');
+            std::getline(ss, category, '\t');
+            std::getline(ss, code, '\t');
+            const auto motion = hc::parseMotion(code, stored);
+            if (!motion) {
+                std::fprintf(stderr, "%s:%d: %s: %s\n", file.c_str(), lineNo, name.c_str(),
+                             motion.error().describe().c_str());
+                continue;
+            }
+            if (!motion->isAnimation()) {
+                out.push_back({name, motion->pose()});
+                continue;
+            }
+            for (const hc::Keyframe& k : motion->animation().keys())
+                out.push_back({name + " @" + std::to_string(int(k.frame)), k.pose});
+        }
+    }
+    return out;
+}
+
+// Moving weights per joint (a fixed finger CMC counted as the wrist it moves with).
+Weights movingWeights(const hc::HandMesh& mesh, std::size_t v) {
+    Weights w{};
+    for (int k = 0; k < hc::kMaxInfluences; ++k) {
+        int j = mesh.joints[v][k];
+        while (!hc::jointDef(j).movable && hc::jointDef(j).parent >= 0)
+            j = hc::jointDef(j).parent;
+        w[static_cast<std::size_t>(j)] += mesh.weights[v][k];
+    }
+    return w;
+}
+
+class Experiment {
+public:
+    Experiment(const hc::HandModel& model, const hc::HandMesh& mesh, std::string method)
+        : m_mesh(mesh), m_method(std::move(method)), m_shipped(model, mesh),
+          m_plain(model, mesh, hc::SkinningMethod::DualQuaternion, hc::SkinCorrection::None),
+          m_linear(model, mesh, hc::SkinningMethod::LinearBlend), m_measure(model, mesh),
+          m_bind(hc::forwardKinematics(model, hc::JointAngles{})) {
+        const std::size_t n = mesh.positions.size(), nt = mesh.indices.size() / 3;
+        m_neighbours.resize(n);
+        for (std::size_t t = 0; t < nt; ++t)
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t a = mesh.indices[3 * t + k],
+                                    b = mesh.indices[3 * t + (k + 1) % 3];
+                m_neighbours[a].push_back(b);
+                m_neighbours[b].push_back(a);
+            }
+        for (auto& a : m_neighbours) {
+            std::sort(a.begin(), a.end());
+            a.erase(std::unique(a.begin(), a.end()), a.end());
+        }
+        m_weights.resize(n);
+        for (std::size_t v = 0; v < n; ++v)
+            m_weights[v] = movingWeights(mesh, v);
+        if (m_method == "cor")
+            computeCentres();
+        if (m_method == "laplace")
+            prepareLaplace();
+        if (m_method == "pbd")
+            preparePbd();
+    }
+
+    bool known() const {
+        for (const char* m : {"shipped", "plain", "linear", "cor", "smooth", "laplace", "pbd"})
+            if (m_method == m)
+                return true;
+        return false;
+    }
+
+    void skin(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) {
+        std::vector<glm::vec3> normals;
+        if (m_method == "plain")
+            m_plain.skin(pose, p, normals);
+        else if (m_method == "linear")
+            m_linear.skin(pose, p, normals);
+        else if (m_method == "cor")
+            skinCor(pose, p);
+        else
+            m_shipped.skin(pose, p, normals);
+        if (m_method == "smooth")
+            smoothFolds(pose, p);
+        else if (m_method == "laplace")
+            laplace(pose, p);
+        else if (m_method == "pbd")
+            pbd(pose, p);
+    }
+
+    const hc::SkinMeasure& measure() const { return m_measure; }
+
+private:
+    glm::mat4 motion(const hc::JointTransforms& pose, std::size_t j) const {
+        return pose[j] * glm::inverse(m_bind[j]);
+    }
+    glm::quat blendedRotation(const hc::JointTransforms& pose, std::size_t v) const {
+        glm::quat sum(0, 0, 0, 0), first(1, 0, 0, 0);
+        bool seen = false;
+        for (std::size_t j = 0; j < hc::kJointCount; ++j) {
+            if (m_weights[v][j] <= 0)
+                continue;
+            glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(motion(pose, j))));
+            if (!seen)
+                first = q, seen = true;
+            if (glm::dot(q, first) < 0)
+                q = -q;
+            sum = sum + q * m_weights[v][j];
+        }
+        return glm::normalize(sum);
+    }
+
+    // Centre of rotation per blended vertex: the area-weighted mean of the triangles whose
+    // weights are similar (Le and Hodgins 2016, sigma 0.1).
+    void computeCentres() {
+        const std::size_t n = m_mesh.positions.size(), nt = m_mesh.indices.size() / 3;
+        std::vector<Weights> wt(nt);
+        std::vector<glm::vec3> centre(nt);
+        std::vector<float> area(nt);
+        std::map<std::pair<int, int>, std::vector<int>> byPair;
+        for (std::size_t t = 0; t < nt; ++t) {
+            const std::uint32_t* tri = &m_mesh.indices[3 * t];
+            for (int c = 0; c < 3; ++c)
+                for (std::size_t j = 0; j < hc::kJointCount; ++j)
+                    wt[t][j] += m_weights[tri[c]][j] / 3;
+            const glm::vec3 a = m_mesh.positions[tri[0]], b = m_mesh.positions[tri[1]],
+                            c = m_mesh.positions[tri[2]];
+            centre[t] = (a + b + c) / 3.0f;
+            area[t] = 0.5f * glm::length(glm::cross(b - a, c - a));
+            std::vector<int> js;
+            for (int j = 0; j < hc::kJointCount; ++j)
+                if (wt[t][static_cast<std::size_t>(j)] > 0)
+                    js.push_back(j);
+            for (std::size_t x = 0; x < js.size(); ++x)
+                for (std::size_t y = x + 1; y < js.size(); ++y)
+                    byPair[{js[x], js[y]}].push_back(int(t));
+        }
+        m_centre.assign(n, glm::vec3(0));
+        m_hasCentre.assign(n, 0);
+        constexpr float kSigma = 0.1f;
+        for (std::size_t v = 0; v < n; ++v) {
+            std::vector<int> js;
+            for (int j = 0; j < hc::kJointCount; ++j)
+                if (m_weights[v][static_cast<std::size_t>(j)] > 0)
+                    js.push_back(j);
+            if (js.size() < 2)
+                continue;
+            std::vector<int> candidates;
+            for (std::size_t x = 0; x < js.size(); ++x)
+                for (std::size_t y = x + 1; y < js.size(); ++y)
+                    if (auto it = byPair.find({js[x], js[y]}); it != byPair.end())
+                        candidates.insert(candidates.end(), it->second.begin(), it->second.end());
+            std::sort(candidates.begin(), candidates.end());
+            candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+            glm::dvec3 sum(0);
+            double total = 0;
+            for (int t : candidates) {
+                const Weights& a = m_weights[v];
+                const Weights& b = wt[static_cast<std::size_t>(t)];
+                double s = 0;
+                for (std::size_t x = 0; x < js.size(); ++x)
+                    for (std::size_t y = x + 1; y < js.size(); ++y) {
+                        const std::size_t j = std::size_t(js[x]), k = std::size_t(js[y]);
+                        const float d = a[j] * b[k] - a[k] * b[j];
+                        s += a[j] * a[k] * b[j] * b[k] * std::exp(-d * d / (kSigma * kSigma));
+                    }
+                s *= area[static_cast<std::size_t>(t)];
+                sum += glm::dvec3(centre[static_cast<std::size_t>(t)]) * s;
+                total += s;
+            }
+            if (total > 1e-12) {
+                m_centre[v] = glm::vec3(sum / total);
+                m_hasCentre[v] = 1;
+            }
+        }
+    }
+
+    void skinCor(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) const {
+        const std::size_t n = m_mesh.positions.size();
+        p.resize(n);
+        for (std::size_t v = 0; v < n; ++v) {
+            glm::mat4 linear(0);
+            for (std::size_t j = 0; j < hc::kJointCount; ++j)
+                if (m_weights[v][j] > 0)
+                    linear += motion(pose, j) * m_weights[v][j];
+            const glm::vec3 x = m_mesh.positions[v];
+            if (!m_hasCentre[v]) {
+                p[v] = glm::vec3(linear * glm::vec4(x, 1));
+                continue;
+            }
+            const glm::mat3 r = glm::mat3_cast(blendedRotation(pose, v));
+            p[v] = r * (x - m_centre[v]) + glm::vec3(linear * glm::vec4(m_centre[v], 1));
+        }
+    }
+
+    void smoothFolds(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) const {
+        std::vector<int> mark(p.size(), -1);
+        for (int pass = 0; pass < 6; ++pass) {
+            std::vector<std::uint32_t> front;
+            for (std::uint32_t t : m_measure.flipped(pose, p))
+                for (int c = 0; c < 3; ++c) {
+                    const std::uint32_t v = m_mesh.indices[3 * t + c];
+                    if (mark[v] != pass)
+                        mark[v] = pass, front.push_back(v);
+                }
+            if (front.empty())
+                return;
+            std::vector<std::uint32_t> region = front;
+            for (int ring = 0; ring < 2; ++ring) {
+                std::vector<std::uint32_t> next;
+                for (std::uint32_t v : front)
+                    for (std::uint32_t u : m_neighbours[v])
+                        if (mark[u] != pass)
+                            mark[u] = pass, next.push_back(u), region.push_back(u);
+                front.swap(next);
+            }
+            for (int round = 0; round < 4; ++round)
+                for (std::uint32_t v : region) {
+                    glm::vec3 sum(0);
+                    for (std::uint32_t u : m_neighbours[v])
+                        sum += p[u];
+                    p[v] += 0.5f * (sum / float(m_neighbours[v].size()) - p[v]);
+                }
+        }
+    }
+
+    void prepareLaplace() {
+        const int cmc = hc::idx(hc::JointId::ThumbCmc), mcp = hc::idx(hc::JointId::ThumbMcp);
+        for (std::size_t v = 0; v < m_mesh.positions.size(); ++v) {
+            const float thumb = m_weights[v][std::size_t(cmc)] + m_weights[v][std::size_t(mcp)];
+            if (thumb <= 0.02f || thumb >= 0.98f)
+                continue;
+            glm::vec3 sum(0);
+            for (std::uint32_t u : m_neighbours[v])
+                sum += m_mesh.positions[u];
+            m_zone.push_back(std::uint32_t(v));
+            m_delta.push_back(m_mesh.positions[v] - sum / float(m_neighbours[v].size()));
+        }
+    }
+
+    void laplace(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) const {
+        std::vector<glm::vec3> turned(m_zone.size());
+        for (std::size_t k = 0; k < m_zone.size(); ++k)
+            turned[k] = glm::mat3_cast(blendedRotation(pose, m_zone[k])) * m_delta[k];
+        for (int round = 0; round < 100; ++round)
+            for (std::size_t k = 0; k < m_zone.size(); ++k) {
+                const std::uint32_t v = m_zone[k];
+                glm::vec3 sum(0);
+                for (std::uint32_t u : m_neighbours[v])
+                    sum += p[u];
+                p[v] = sum / float(m_neighbours[v].size()) + turned[k];
+            }
+    }
+
+    void preparePbd() {
+        const std::size_t n = m_mesh.positions.size(), nt = m_mesh.indices.size() / 3;
+        m_free.assign(n, 0);
+        for (std::size_t v = 0; v < n; ++v)
+            m_free[v] = m_mesh.weights[v][1] > 0;
+        std::map<std::pair<std::uint32_t, std::uint32_t>, float> edges;
+        for (std::size_t t = 0; t < nt; ++t) {
+            const std::uint32_t* tri = &m_mesh.indices[3 * t];
+            bool any = false;
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+                any = any || m_free[a];
+                if (m_free[a] || m_free[b])
+                    edges[{std::min(a, b), std::max(a, b)}] =
+                        glm::length(m_mesh.positions[a] - m_mesh.positions[b]);
+            }
+            if (!any)
+                continue;
+            Weights w{};
+            for (int c = 0; c < 3; ++c)
+                for (int k = 0; k < hc::kMaxInfluences; ++k)
+                    w[m_mesh.joints[tri[c]][k]] += m_mesh.weights[tri[c]][k];
+            const glm::vec3 normal =
+                glm::cross(m_mesh.positions[tri[1]] - m_mesh.positions[tri[0]],
+                           m_mesh.positions[tri[2]] - m_mesh.positions[tri[0]]);
+            if (glm::length(normal) < 1e-9f)
+                continue;
+            m_triangles.push_back(std::uint32_t(t));
+            m_triangleBone.push_back(int(std::max_element(w.begin(), w.end()) - w.begin()));
+            m_restNormal.push_back(glm::normalize(normal));
+            m_restArea.push_back(0.5f * glm::length(normal));
+        }
+        for (const auto& [key, length] : edges) {
+            m_edges.push_back({key.first, key.second});
+            m_restLength.push_back(length);
+        }
+    }
+
+    void pbd(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) const {
+        std::vector<glm::vec3> reference(m_triangles.size());
+        for (std::size_t i = 0; i < m_triangles.size(); ++i)
+            reference[i] =
+                glm::mat3(motion(pose, std::size_t(m_triangleBone[i]))) * m_restNormal[i];
+        for (int round = 0; round < 50; ++round) {
+            for (std::size_t i = 0; i < m_edges.size(); ++i) {
+                const auto [a, b] = m_edges[i];
+                const glm::vec3 d = p[b] - p[a];
+                const float length = glm::length(d);
+                const float wa = m_free[a], wb = m_free[b];
+                if (length < 1e-6f || wa + wb == 0)
+                    continue;
+                const glm::vec3 c = d * ((length - m_restLength[i]) / length * 0.5f / (wa + wb));
+                p[a] += wa * c;
+                p[b] -= wb * c;
+            }
+            for (std::size_t i = 0; i < m_triangles.size(); ++i) {
+                const std::uint32_t* tri = &m_mesh.indices[3 * m_triangles[i]];
+                glm::vec3 &a = p[tri[0]], &b = p[tri[1]], &c = p[tri[2]];
+                const glm::vec3 n = reference[i];
+                const float area = 0.5f * glm::dot(glm::cross(b - a, c - a), n);
+                const float target = 0.2f * m_restArea[i];
+                if (area >= target)
+                    continue;
+                const glm::vec3 ga = 0.5f * glm::cross(c - b, n), gb = 0.5f * glm::cross(a - c, n),
+                                gc = 0.5f * glm::cross(b - a, n);
+                const float fa = m_free[tri[0]], fb = m_free[tri[1]], fc = m_free[tri[2]];
+                const float den =
+                    fa * glm::dot(ga, ga) + fb * glm::dot(gb, gb) + fc * glm::dot(gc, gc);
+                if (den < 1e-12f)
+                    continue;
+                const float lambda = (target - area) / den;
+                a += fa * lambda * ga;
+                b += fb * lambda * gb;
+                c += fc * lambda * gc;
+            }
+        }
+    }
+
+    const hc::HandMesh& m_mesh;
+    std::string m_method;
+    hc::Skinner m_shipped, m_plain, m_linear;
+    hc::SkinMeasure m_measure;
+    hc::JointTransforms m_bind;
+    std::vector<std::vector<std::uint32_t>> m_neighbours;
+    std::vector<Weights> m_weights;
+    std::vector<glm::vec3> m_centre;
+    std::vector<char> m_hasCentre;
+    std::vector<std::uint32_t> m_zone;
+    std::vector<glm::vec3> m_delta;
+    std::vector<char> m_free;
+    std::vector<std::array<std::uint32_t, 2>> m_edges;
+    std::vector<float> m_restLength;
+    std::vector<std::uint32_t> m_triangles;
+    std::vector<int> m_triangleBone;
+    std::vector<glm::vec3> m_restNormal;
+    std::vector<float> m_restArea;
+};
+
+int usage() {
+    std::fprintf(stderr, "usage: skinfolds [--method shipped|plain|linear|cor|smooth|laplace|pbd] "
+                         "[--each] FILE.tsv...\n");
+    return 2;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::string method = "shipped";
+    bool each = false;
+    std::vector<std::string> files;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--method" && i + 1 < argc)
+            method = argv[++i];
+        else if (a == "--each")
+            each = true;
+        else if (!a.empty() && a[0] == '-')
+            return usage();
+        else
+            files.push_back(a);
+    }
+    const std::vector<Shape> shapes = readShapes(files);
+    if (shapes.empty())
+        return usage();
+    const hc::HandModel model = hc::HandModel::standard();
+    const hc::HandMesh mesh = hc::buildHandMesh(model);
+    Experiment experiment(model, mesh, method);
+    if (!experiment.known())
+        return usage();
+
+    hc::SkinQuality worst;
+    std::string flippedAt, stretchAt, webAt, radiusAt, besideAt;
+    long total = 0;
+    std::array<long, hc::kJointCount> byBone{};
+    std::vector<glm::vec3> positions;
+    for (const Shape& s : shapes) {
+        const hc::JointTransforms pose =
+            hc::forwardKinematics(model, hc::toAngles(s.pose, hc::paperProfile()));
+        experiment.skin(pose, positions);
+        const hc::SkinQuality q = experiment.measure().measure(pose, positions);
+        total += q.flippedTriangles;
+        for (std::size_t j = 0; j < byBone.size(); ++j)
+            byBone[j] += q.flippedByBone[j];
+        if (q.flippedTriangles > worst.flippedTriangles || flippedAt.empty())
+            worst.flippedTriangles = q.flippedTriangles, flippedAt = s.name;
+        if (q.edgeStretch > worst.edgeStretch)
+            worst.edgeStretch = q.edgeStretch, stretchAt = s.name;
+        if (q.webDihedralChange > worst.webDihedralChange)
+            worst.webDihedralChange = q.webDihedralChange, webAt = s.name;
+        if (q.segmentRadiusChange > worst.segmentRadiusChange)
+            worst.segmentRadiusChange = q.segmentRadiusChange, radiusAt = s.name;
+        if (q.radiusChangeBesideThenar > worst.radiusChangeBesideThenar)
+            worst.radiusChangeBesideThenar = q.radiusChangeBesideThenar, besideAt = s.name;
+        if (each)
+            std::printf("%-30s flipped %4d  stretch %.2f  web %5.1f  radius %4.1f %%\n",
+                        s.name.c_str(), q.flippedTriangles, double(q.edgeStretch),
+                        double(q.webDihedralChange), 100.0 * double(q.segmentRadiusChange));
+    }
+    std::printf("%s over %zu poses:\n  flipped triangles   %d (%s), %ld in all\n"
+                "  edge stretch        %.2f (%s)\n  web dihedral change %.1f deg (%s)\n"
+                "  segment radius      %.1f %% (%s)\n  beside the thenar   %.1f %% (%s)\n"
+                "  flipped by dominant bone:",
+                method.c_str(), shapes.size(), worst.flippedTriangles, flippedAt.c_str(), total,
+                double(worst.edgeStretch), stretchAt.c_str(), double(worst.webDihedralChange),
+                webAt.c_str(), 100.0 * double(worst.segmentRadiusChange), radiusAt.c_str(),
+                100.0 * double(worst.radiusChangeBesideThenar), besideAt.c_str());
+    for (std::size_t j = 0; j < byBone.size(); ++j)
+        if (byBone[j] > 0)
+            std::printf(" %s %ld", std::string(hc::jointDef(int(j)).name).c_str(), byBone[j]);
+    std::printf("\n");
+    return 0;
+}
