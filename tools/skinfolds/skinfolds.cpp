@@ -16,6 +16,10 @@
 //   pbd      shipped, then 50 rounds of position-based constraints over every blended vertex:
 //            rest edge lengths (stiffness 0.5) and each triangle's orientation (signed area
 //            along its reference normal kept >= 0.2 of its rest area)
+//   arap     shipped, then as-rigid-as-possible over every blended vertex (uniform weights, the
+//            rigidly skinned vertices fixed): a global step from the blended bone rotations,
+//            then 4 rounds of local rotation fits (iterative extraction) and global steps
+//            (conjugate gradients)
 // Prints the worst of each measure and the flipped triangles by dominant bone over all poses.
 #include "handmesh.h"
 #include "kinematics.h"
@@ -121,10 +125,13 @@ public:
             prepareLaplace();
         if (m_method == "pbd")
             preparePbd();
+        if (m_method == "arap")
+            prepareArap();
     }
 
     bool known() const {
-        for (const char* m : {"shipped", "plain", "linear", "cor", "smooth", "laplace", "pbd"})
+        for (const char* m :
+             {"shipped", "plain", "linear", "cor", "smooth", "laplace", "pbd", "arap"})
             if (m_method == m)
                 return true;
         return false;
@@ -146,6 +153,8 @@ public:
             laplace(pose, p);
         else if (m_method == "pbd")
             pbd(pose, p);
+        else if (m_method == "arap")
+            arap(pose, p);
     }
 
     const hc::SkinMeasure& measure() const { return m_measure; }
@@ -390,6 +399,100 @@ private:
         }
     }
 
+    void prepareArap() {
+        m_slot.assign(m_mesh.positions.size(), -1);
+        for (std::size_t v = 0; v < m_mesh.positions.size(); ++v)
+            if (m_mesh.weights[v][1] > 0) {
+                m_slot[v] = int(m_arapFree.size());
+                m_arapFree.push_back(std::uint32_t(v));
+            }
+    }
+
+    // The rotation nearest A (Mueller et al. 2016, "A robust method to extract the rotational
+    // part of deformations"), from q.
+    static glm::quat nearestRotation(const glm::mat3& a, glm::quat q) {
+        for (int i = 0; i < 20; ++i) {
+            const glm::mat3 r = glm::mat3_cast(q);
+            const glm::vec3 omega =
+                (glm::cross(r[0], a[0]) + glm::cross(r[1], a[1]) + glm::cross(r[2], a[2])) /
+                (std::abs(glm::dot(r[0], a[0]) + glm::dot(r[1], a[1]) + glm::dot(r[2], a[2])) +
+                 1e-9f);
+            const float w = glm::length(omega);
+            if (w < 1e-9f)
+                break;
+            q = glm::normalize(glm::angleAxis(w, omega / w) * q);
+        }
+        return q;
+    }
+
+    void arap(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) const {
+        const std::size_t n = p.size(), f = m_arapFree.size();
+        std::vector<glm::quat> rotation(n);
+        for (std::size_t v = 0; v < n; ++v)
+            rotation[v] = blendedRotation(pose, v);
+        std::vector<glm::vec3> x(f), b(f), r(f), d(f), ad(f);
+        // The uniform Laplacian over the free vertices; fixed neighbours go to the right side.
+        auto apply = [&](const std::vector<glm::vec3>& in, std::vector<glm::vec3>& out) {
+            for (std::size_t k = 0; k < f; ++k) {
+                const std::uint32_t v = m_arapFree[k];
+                glm::vec3 acc = float(m_neighbours[v].size()) * in[k];
+                for (std::uint32_t u : m_neighbours[v])
+                    if (m_slot[u] >= 0)
+                        acc -= in[static_cast<std::size_t>(m_slot[u])];
+                out[k] = acc;
+            }
+        };
+        for (int round = 0; round < 5; ++round) {
+            if (round > 0)
+                for (std::uint32_t v : m_arapFree) {
+                    glm::mat3 s(0);
+                    for (std::uint32_t u : m_neighbours[v])
+                        s += glm::outerProduct(p[v] - p[u],
+                                               m_mesh.positions[v] - m_mesh.positions[u]);
+                    rotation[v] = nearestRotation(s, rotation[v]);
+                }
+            for (std::size_t k = 0; k < f; ++k) {
+                const std::uint32_t v = m_arapFree[k];
+                const glm::mat3 ri = glm::mat3_cast(rotation[v]);
+                glm::vec3 rhs(0);
+                for (std::uint32_t u : m_neighbours[v]) {
+                    rhs += 0.5f * (ri + glm::mat3_cast(rotation[u])) *
+                           (m_mesh.positions[v] - m_mesh.positions[u]);
+                    if (m_slot[u] < 0)
+                        rhs += p[u];
+                }
+                b[k] = rhs;
+                x[k] = p[v];
+            }
+            apply(x, ad);
+            double rr = 0;
+            for (std::size_t k = 0; k < f; ++k) {
+                r[k] = b[k] - ad[k];
+                d[k] = r[k];
+                rr += glm::dot(r[k], r[k]);
+            }
+            for (int it = 0; it < 200 && rr > 1e-6; ++it) {
+                apply(d, ad);
+                double dad = 0;
+                for (std::size_t k = 0; k < f; ++k)
+                    dad += glm::dot(d[k], ad[k]);
+                const float alpha = float(rr / dad);
+                double next = 0;
+                for (std::size_t k = 0; k < f; ++k) {
+                    x[k] += alpha * d[k];
+                    r[k] -= alpha * ad[k];
+                    next += glm::dot(r[k], r[k]);
+                }
+                const float beta = float(next / rr);
+                rr = next;
+                for (std::size_t k = 0; k < f; ++k)
+                    d[k] = r[k] + beta * d[k];
+            }
+            for (std::size_t k = 0; k < f; ++k)
+                p[m_arapFree[k]] = x[k];
+        }
+    }
+
     const hc::HandMesh& m_mesh;
     std::string m_method;
     hc::Skinner m_shipped, m_plain, m_linear;
@@ -408,11 +511,14 @@ private:
     std::vector<int> m_triangleBone;
     std::vector<glm::vec3> m_restNormal;
     std::vector<float> m_restArea;
+    std::vector<std::uint32_t> m_arapFree;
+    std::vector<int> m_slot;
 };
 
 int usage() {
-    std::fprintf(stderr, "usage: skinfolds [--method shipped|plain|linear|cor|smooth|laplace|pbd] "
-                         "[--each] FILE.tsv...\n");
+    std::fprintf(stderr,
+                 "usage: skinfolds [--method shipped|plain|linear|cor|smooth|laplace|pbd|arap] "
+                 "[--each] FILE.tsv...\n");
     return 2;
 }
 
