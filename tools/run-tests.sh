@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite:
-#  1. the full build (app, CLI, libraries) and every ctest suite (the Qt 3D ones under Xvfb);
+#  1. the full build (app, CLI, libraries, developer tools) and every ctest suite (the Qt 3D ones under Xvfb);
 #  2. the core, db and scripting tests again with AddressSanitizer + UndefinedBehaviorSanitizer (clang),
 #     with every libFuzzer target (tests/fuzz/) replaying its corpus and fuzzing for
 #     HANDCODE_FUZZ_SECONDS (15 s) each.
@@ -9,7 +9,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/install-deps.sh"
 
 build=${HANDCODE_BUILD_DIR:-$root/build}
-HANDCODE_BUILD_DIR=$build "$root/tools/build.sh"
+# The developer tools too, so that they keep building warning-free.
+HANDCODE_BUILD_DIR=$build "$root/tools/build.sh" -DHANDCODE_TOOLS=ON
 # Suites without a display first: core, db, scripting (the Lua sandbox), the fuzz replays.
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -LE "app|cli"
 # Then the suites that drive Qt 3D on the one Xvfb display, with glibc filling freed memory
