@@ -219,12 +219,22 @@ TEST(LetterShape, KRaisesTheIndexAnglesTheMiddleAndPutsTheThumbBetween) {
     const Hand h("K");
     expectExtended(h, {Index, Middle});
     expectCurled(h, {Ring, Pinky});
-    EXPECT_GT(h.knuckleBend(Middle), 35.0f); // the middle finger angled forward
+    EXPECT_GT(h.knuckleBend(Middle), 50.0f); // the middle finger angled well forward (not V)
     EXPECT_LT(h.knuckleBend(Index), 10.0f);  // the index straight up
+    // The thumb points up between the two, its tip against the middle finger as near its
+    // middle phalanx as this thumb reaches (approximate: just below the middle joint; 22.7 mm
+    // from it before issue 10's re-aim).
+    EXPECT_GT(h.direction(Thumb).y, 0.8f);
     EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
+    EXPECT_LT(glm::length(h.tip(Thumb) - h.at(JointId::MiddlePip)), 15.0f);
     const glm::vec3 t = h.tip(Thumb);
     EXPECT_GT(t.x, h.base(Middle).x); // between the index and middle finger
     EXPECT_LT(t.x, h.base(Index).x + 10.0f);
+    EXPECT_GT(t.y, h.base(Index).y + 10.0f); // up in the gap, above the knuckles
+    // The forearm turns the palm a little toward the signer's right (world -x), so the forward
+    // angle of the middle finger shows from the front.
+    EXPECT_LT(h.worldPalmNormal().x, -0.2f);
+    EXPECT_GT(h.worldPalmNormal().z, 0.8f);
 }
 
 TEST(LetterShape, LHasTheIndexUpAndTheThumbOutAtARightAngle) {
@@ -322,8 +332,14 @@ TEST(LetterShape, SIsAFistWithTheThumbAcrossTheFingers) {
     expectCurled(h, {Index, Middle, Ring, Pinky});
     const glm::vec3 t = h.tip(Thumb);
     EXPECT_GT(t.z, frontOfFist(h, {Index, Middle})); // in front of the curled fingers
-    EXPECT_LT(t.x, h.base(Index).x);                 // across them, not beside them (A)
+    EXPECT_LT(t.x, h.base(Index).x - 3.0f); // across them, not beside them (A)
+    EXPECT_LT(h.thumbTipToFinger(Index), kRestsOn);
     EXPECT_LT(h.thumbTipToFinger(Middle), 35.0f);
+    // Approximate: the real S thumb covers the middle finger too. Within the joint limits
+    // (core/hand/joint_limits.h) and 4 mm of capsule depth no thumb in front of a fist of this
+    // hand (index and middle MCP 60-90°, PIP 90-110°, DIP 60-90°; or all fingers turned
+    // radially up to 20°) gets its tip further across than this one, x = 22.9 mm: over the
+    // index, at the edge of the middle finger (docs/handmodel.md).
 }
 
 TEST(LetterShape, TPutsTheThumbTipUnderTheIndexBesideTheMiddle) {
@@ -378,7 +394,18 @@ TEST(LetterShape, XHooksTheIndex) {
     EXPECT_LT(h.straightness(Index), 0.85f);
     EXPECT_GT(h.straightness(Index), 0.5f);
     EXPECT_LT(h.knuckleBend(Index), 20.0f); // the bend is in the finger, not the knuckle
+    EXPECT_GT(h.bendAt(Index, 1), 60.0f);   // a crook: bent at the middle joint
+    EXPECT_GT(h.bendAt(Index, 2), 40.0f);   // and at the end joint
     EXPECT_GT(h.tip(Index).y, h.tip(Middle).y + 30.0f); // raised above the fist
+    // The thumb lies across the front of the curled middle finger.
+    const glm::vec3 t = h.tip(Thumb);
+    EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
+    EXPECT_GT(t.z, h.at(JointId::MiddlePip).z + 5.0f);
+    EXPECT_LT(t.x, h.base(Index).x);
+    // The palm turns toward the signer's left (world +x) by at least 30°, so the hook is seen
+    // in profile from the front rather than pointing at the viewer.
+    EXPECT_GT(h.worldPalmNormal().x, 0.5f);
+    EXPECT_GT(h.worldPalmNormal().z, 0.5f); // still facing forward more than sideways
 }
 
 TEST(LetterShape, YStretchesThumbAndPinky) {
