@@ -332,7 +332,7 @@ TEST(LetterShape, SIsAFistWithTheThumbAcrossTheFingers) {
     expectCurled(h, {Index, Middle, Ring, Pinky});
     const glm::vec3 t = h.tip(Thumb);
     EXPECT_GT(t.z, frontOfFist(h, {Index, Middle})); // in front of the curled fingers
-    EXPECT_LT(t.x, h.base(Index).x - 3.0f); // across them, not beside them (A)
+    EXPECT_LT(t.x, h.base(Index).x - 3.0f);          // across them, not beside them (A)
     EXPECT_LT(h.thumbTipToFinger(Index), kRestsOn);
     EXPECT_LT(h.thumbTipToFinger(Middle), 35.0f);
     // Approximate: the real S thumb covers the middle finger too. Within the joint limits
