@@ -300,7 +300,9 @@ TEST(LetterShape, PIsTheKPointingDown) {
     const Hand h("P");
     expectExtended(h, {Index, Middle});
     expectCurled(h, {Ring, Pinky});
+    EXPECT_GT(h.knuckleBend(Middle), 50.0f);
     EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
+    EXPECT_LT(glm::length(h.tip(Thumb) - h.at(JointId::MiddlePip)), 15.0f); // as in K
     EXPECT_LT(h.worldDirection(Index).y, 0.3f);   // index forward, no longer up
     EXPECT_LT(h.worldDirection(Middle).y, -0.4f); // middle finger down
 }
