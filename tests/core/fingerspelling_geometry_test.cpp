@@ -341,7 +341,11 @@ TEST(LetterShape, SIsAFistWithTheThumbAcrossTheFingers) {
     // (core/hand/joint_limits.h) and 4 mm of capsule depth no thumb in front of a fist of this
     // hand (index and middle MCP 60-90°, PIP 90-110°, DIP 60-90°; or all fingers turned
     // radially up to 20°) gets its tip further across than this one, x = 22.9 mm: over the
-    // index, at the edge of the middle finger (docs/handmodel.md).
+    // index, at the edge of the middle finger (docs/handmodel.md). The palm turns a little
+    // toward the signer's right (world -x), so from the front the thumb, which lies in front of
+    // the fingers, is seen across the index and reaching the middle finger.
+    EXPECT_LT(h.worldPalmNormal().x, -0.2f);
+    EXPECT_GT(h.worldPalmNormal().z, 0.8f);
 }
 
 TEST(LetterShape, TPutsTheThumbTipUnderTheIndexBesideTheMiddle) {
