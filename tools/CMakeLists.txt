@@ -1,4 +1,6 @@
 # Developer tools, built with -DHANDCODE_TOOLS=ON (not part of the default build).
+# common/seed_entries.h: their reader of seed and export files.
+include_directories(${CMAKE_CURRENT_SOURCE_DIR}/common)
 #   meshpreview  renders the default hand mesh skinned to a code with a small software
 #                rasteriser (no GPU, no Qt 3D): a quick look at the mesh while tuning
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)

@@ -13,13 +13,12 @@
 #include "motion.h"
 #include "posed_hand.h"
 #include "profile.h"
+#include "seed_entries.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,37 +27,25 @@ namespace {
 int listFiles(int argc, char** argv) {
     hc::CollisionMeasure m(hc::HandModel::standard());
     for (int f = 1; f < argc; ++f) {
-        std::ifstream in(argv[f]);
-        std::string line;
-        while (std::getline(in, line)) {
-            if (line.empty() || line[0] == '#')
-                continue;
-            std::stringstream ss(line);
-            std::string name, cat, code;
-            std::getline(ss, name, '\t');
-            std::getline(ss, cat, '\t');
-            std::getline(ss, code, '\t');
-            auto mo = hc::parseMotion(code);
-            if (!mo) {
-                std::printf("%s: ERR %s\n", name.c_str(), mo.error().describe().c_str());
+        std::vector<hc::tools::SeedEntry> entries;
+        if (!hc::tools::readSeedEntries(argv[f], entries))
+            std::fprintf(stderr, "handcollisions: cannot read %s\n", argv[f]);
+        for (const hc::tools::SeedEntry& e : entries) {
+            if (!e.error.empty()) {
+                std::printf("%s: ERR %s\n", e.name.c_str(), e.error.c_str());
                 continue;
             }
-            std::vector<hc::PoseVector> poses;
-            if (mo->isAnimation())
-                for (auto& k : mo->animation().keys())
-                    poses.push_back(k.pose);
-            else
-                poses.push_back(mo->pose());
             float worst = 0;
             std::string d;
-            for (auto& p : poses) {
+            for (const hc::PoseVector& p : e.poses) {
                 auto r = m.worst(hc::forwardKinematics(m.model(), p));
                 if (r.depth > worst) {
                     worst = r.depth;
                     d = r.describe();
                 }
             }
-            std::printf("%s\t%.1f\t%s\t%s\n", name.c_str(), double(worst), cat.c_str(), d.c_str());
+            std::printf("%s\t%.1f\t%s\t%s\n", e.name.c_str(), double(worst), e.category.c_str(),
+                        d.c_str());
         }
     }
     return 0;

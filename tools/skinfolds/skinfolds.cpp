@@ -25,6 +25,7 @@
 #include "kinematics.h"
 #include "motion.h"
 #include "profile.h"
+#include "seed_entries.h"
 #include "skin_quality.h"
 #include "skinning.h"
 
@@ -33,9 +34,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -53,32 +52,17 @@ std::vector<Shape> readShapes(const std::vector<std::string>& files) {
     hc::MotionOptions stored;
     stored.ignoreWhitespace = false;
     for (const std::string& file : files) {
-        std::ifstream in(file);
-        if (!in)
+        std::vector<hc::tools::SeedEntry> entries;
+        if (!hc::tools::readSeedEntries(file, entries, stored))
             std::fprintf(stderr, "skinfolds: cannot read %s\n", file.c_str());
-        std::string line;
-        int lineNo = 0;
-        while (std::getline(in, line)) {
-            ++lineNo;
-            if (line.empty() || line[0] == '#')
-                continue;
-            std::stringstream ss(line);
-            std::string name, category, code;
-            std::getline(ss, name, '\t');
-            std::getline(ss, category, '\t');
-            std::getline(ss, code, '\t');
-            const auto motion = hc::parseMotion(code, stored);
-            if (!motion) {
-                std::fprintf(stderr, "%s:%d: %s: %s\n", file.c_str(), lineNo, name.c_str(),
-                             motion.error().describe().c_str());
-                continue;
-            }
-            if (!motion->isAnimation()) {
-                out.push_back({name, motion->pose()});
-                continue;
-            }
-            for (const hc::Keyframe& k : motion->animation().keys())
-                out.push_back({name + " @" + std::to_string(int(k.frame)), k.pose});
+        for (const hc::tools::SeedEntry& e : entries) {
+            if (!e.error.empty())
+                std::fprintf(stderr, "%s:%d: %s: %s\n", file.c_str(), e.line, e.name.c_str(),
+                             e.error.c_str());
+            for (std::size_t k = 0; k < e.poses.size(); ++k)
+                out.push_back(
+                    {e.frames[k] < 0 ? e.name : e.name + " @" + std::to_string(e.frames[k]),
+                     e.poses[k]});
         }
     }
     return out;

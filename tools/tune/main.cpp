@@ -20,11 +20,10 @@
 #include "code.h"
 #include "motion.h"
 #include "paper_codes.h"
+#include "seed_entries.h"
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -118,29 +117,13 @@ int usage() {
     return 2;
 }
 
-// Every pose of every entry of a seed/export file (name, category, code, ...).
+// Every pose of every entry of a seed/export file (entries whose code does not parse are left).
 bool readPoses(const char* file, std::vector<PoseVector>& out) {
-    std::ifstream in(file);
-    if (!in)
+    std::vector<tools::SeedEntry> entries;
+    if (!tools::readSeedEntries(file, entries))
         return false;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#')
-            continue;
-        std::stringstream s(line);
-        std::string name, category, code;
-        std::getline(s, name, '\t');
-        std::getline(s, category, '\t');
-        std::getline(s, code, '\t');
-        auto motion = parseMotion(code);
-        if (!motion)
-            continue;
-        if (!motion->isAnimation())
-            out.push_back(motion->pose());
-        else
-            for (const Keyframe& k : motion->animation().keys())
-                out.push_back(k.pose);
-    }
+    for (const tools::SeedEntry& e : entries)
+        out.insert(out.end(), e.poses.begin(), e.poses.end());
     return true;
 }
 

@@ -1,0 +1,55 @@
+#pragma once
+// The developer tools' reader of library seed and export files (db/seed/*.tsv: name, category,
+// code or animation text, ...): every entry with its pose, or each key's pose.
+
+#include "motion.h"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hc::tools {
+
+struct SeedEntry {
+    std::string name, category;
+    int line = 0;
+    std::string error; ///< the code's parse error (with its position), empty if it parsed
+    std::vector<PoseVector> poses; ///< the pose, or each key's pose
+    std::vector<int> frames;       ///< each key's frame, -1 for a pose
+};
+
+/// The entries of `file`; false if it cannot be read.
+inline bool readSeedEntries(const std::string& file, std::vector<SeedEntry>& out,
+                            const MotionOptions& options = {}) {
+    std::ifstream in(file);
+    if (!in)
+        return false;
+    std::string text;
+    for (int line = 1; std::getline(in, text); ++line) {
+        if (text.empty() || text[0] == '#')
+            continue;
+        std::stringstream fields(text);
+        SeedEntry e;
+        e.line = line;
+        std::string code;
+        std::getline(fields, e.name, '\t');
+        std::getline(fields, e.category, '\t');
+        std::getline(fields, code, '\t');
+        const Result<Motion> motion = parseMotion(code, options);
+        if (!motion)
+            e.error = motion.error().describe();
+        else if (!motion->isAnimation()) {
+            e.poses.push_back(motion->pose());
+            e.frames.push_back(-1);
+        } else
+            for (const Keyframe& k : motion->animation().keys()) {
+                e.poses.push_back(k.pose);
+                e.frames.push_back(int(k.frame));
+            }
+        out.push_back(std::move(e));
+    }
+    return true;
+}
+
+} // namespace hc::tools
