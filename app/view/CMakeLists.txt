@@ -8,6 +8,7 @@ set(HANDCODE_VIEW_SOURCES
   scenegeometry.cpp
   scenematerials.cpp
   scenemesh.cpp
+  studiobackdrop.cpp
   viewtypes.cpp
 )
 add_library(handcode_view STATIC ${HANDCODE_VIEW_SOURCES})

@@ -7,6 +7,7 @@
 #include "scenematerials.h"
 #include "scenemesh.h"
 #include "skinning.h"
+#include "studiobackdrop.h"
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DExtras/Qt3DWindow>
@@ -54,10 +55,6 @@ glm::vec3 rgb(const QColor& c) {
 QVector3D qrgb(const QColor& c) {
     return qvec(rgb(c));
 }
-
-// The soft grey sweep of a photo studio.
-const QColor kStudioTop(236, 237, 240);
-const QColor kStudioBottom(178, 181, 188);
 
 // Key, fill and rim light in view space (directions toward the light) and their colours
 // (linear, warm key, cool fill, bright neutral rim from behind).
@@ -563,20 +560,22 @@ void HandView::setBackground(const Background& background) {
 void HandView::applyBackground() {
     Scene& s = *m_scene;
     const Background& b = m_appearance.background;
-    s.background->setEnabled(b.kind != Background::Kind::Transparent);
+    // A solid colour is the clear colour alone: the backdrop's program is not needed for it
+    // (its dither rounds to the same 8-bit colour), so a picture on white compiles one less.
+    s.background->setEnabled(b.kind == Background::Kind::Studio);
     switch (b.kind) {
     case Background::Kind::Studio:
-        scene::setParameter(s.backgroundMaterial, "topColor", qrgb(kStudioTop));
-        scene::setParameter(s.backgroundMaterial, "bottomColor", qrgb(kStudioBottom));
-        scene::setParameter(s.backgroundMaterial, "vignette", 0.22f);
-        s.clear->setClearColor(kStudioBottom);
+        scene::setParameter(s.backgroundMaterial, "topColor", qrgb(studio::kTop));
+        scene::setParameter(s.backgroundMaterial, "bottomColor", qrgb(studio::kBottom));
+        scene::setParameter(s.backgroundMaterial, "vignette", studio::kVignette);
+        s.clear->setClearColor(studio::kBottom);
         break;
-    case Background::Kind::Solid:
-        scene::setParameter(s.backgroundMaterial, "topColor", qrgb(b.color));
-        scene::setParameter(s.backgroundMaterial, "bottomColor", qrgb(b.color));
-        scene::setParameter(s.backgroundMaterial, "vignette", 0.0f);
-        s.clear->setClearColor(b.color);
+    case Background::Kind::Solid: {
+        QColor opaque = b.color; // the backdrop was drawn opaque over it
+        opaque.setAlpha(255);
+        s.clear->setClearColor(opaque);
         break;
+    }
     case Background::Kind::Transparent:
         s.clear->setClearColor(QColor(0, 0, 0, 0));
         break;

@@ -1,6 +1,7 @@
 #include "offscreenrender.h"
 
 #include "handview.h"
+#include "studiobackdrop.h"
 
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QRenderCapture>
@@ -16,6 +17,7 @@
 #include <QWindow>
 
 #include <algorithm>
+#include <cmath>
 
 namespace hc {
 namespace {
@@ -80,18 +82,23 @@ Status checkRenderingAvailable() {
     return Ok{};
 }
 
-PoseRenderer::PoseRenderer(QSize size, int supersample)
+PoseRenderer::PoseRenderer(QSize size, double supersample)
     : m_view(std::make_unique<HandView>()), m_size(size),
-      m_supersample(std::clamp(supersample, 1, 4)),
+      m_supersample(
+          std::clamp(supersample, 1.0,
+                     std::max(1.0, double(kMaxSide) / std::max(size.width(), size.height())))),
       // Qt 6.4's RHI renderer returns OpenGL captures bottom row first.
       m_bottomUp(qgetenv("QT3D_RENDERER") == "rhi" && qgetenv("QSG_RHI_BACKEND") == "opengl") {
-    while (m_supersample > 1 && std::max(size.width(), size.height()) * m_supersample > kMaxSide)
-        --m_supersample;
     auto* w = static_cast<Qt3DExtras::Qt3DWindow*>(m_view->window());
     // HandView puts its QRenderCapture at the root of the frame graph.
     m_capture = qobject_cast<Qt3DRender::QRenderCapture*>(w->activeFrameGraph());
+    // Until the first picture says otherwise, no backdrop: the frames drawn before it would
+    // load (and llvmpipe compile) the backdrop's shader program, which pictures on the studio
+    // backdrop do without (render()).
+    m_view->setBackground({Background::Kind::Solid, studio::kKey});
     w->setFlags(Qt::Tool | Qt::FramelessWindowHint | Qt::WindowDoesNotAcceptFocus);
-    w->resize(size * m_supersample);
+    w->resize(QSize(int(std::lround(size.width() * m_supersample)),
+                    int(std::lround(size.height() * m_supersample))));
     w->setPosition(0, 0);
     w->show();
     m_clock.start();
@@ -130,14 +137,22 @@ QImage PoseRenderer::captureNextFrame(const QTimer& deadline) {
 // the frame that answers the next capture request. So one warm-up frame is drawn and
 // dropped, and after it every picture is exactly the next frame. A frame of one colour is
 // never returned (a safety net for a renderer that needs longer: ask again).
-Result<QImage> PoseRenderer::grab() {
+Result<QImage> PoseRenderer::grab(bool keyed) {
     QTimer deadline;
     deadline.setSingleShot(true);
     deadline.start(kTimeoutMs);
     QImage frame;
-    if (!m_warm)
-        m_warm = !captureNextFrame(deadline).isNull();
-    for (int attempt = 0; m_warm && attempt < kMaxAttempts && frame.isNull(); ++attempt) {
+    // Over the key colour a frame without the hand is of one colour, so the loop below
+    // already skips it: no warm-up frame is needed. The GPU backdrop (joints overlay) is not
+    // of one colour, so the first frame that draws it is a warm-up again.
+    const bool backdrop = m_view->appearance().background.kind == Background::Kind::Studio;
+    if (!keyed && (!m_warm || (backdrop && !m_backdropWarm))) {
+        if (captureNextFrame(deadline).isNull())
+            return Error{"the renderer produced no frame (is an OpenGL display available?)"};
+        m_warm = true;
+        m_backdropWarm = m_backdropWarm || backdrop;
+    }
+    for (int attempt = 0; attempt < kMaxAttempts && frame.isNull(); ++attempt) {
         QImage image = captureNextFrame(deadline);
         if (image.isNull())
             break;
@@ -146,7 +161,10 @@ Result<QImage> PoseRenderer::grab() {
     }
     if (frame.isNull())
         return Error{"the renderer produced no frame (is an OpenGL display available?)"};
+    m_warm = true;
     frame = frame.convertToFormat(QImage::Format_ARGB32);
+    if (keyed)
+        studio::paintBehind(frame, studio::kKey.rgb());
     if (frame.size() != m_size)
         frame = frame.scaled(m_size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
     return frame;
@@ -188,6 +206,14 @@ Result<QImage> PoseRenderer::render(const PoseVector& pose, const Appearance& ap
         if (framing)
             m_view->setViewPreset(a.view, *framing);
     };
+    // The studio backdrop is painted behind the hand after the capture (one shader program
+    // less to compile), unless something see-through is blended over it (the joints overlay).
+    if (appearance.background.kind == Background::Kind::Studio && !appearance.joints) {
+        Appearance keyed = appearance;
+        keyed.background = {Background::Kind::Solid, studio::kKey};
+        show(keyed);
+        return grab(true);
+    }
     if (appearance.background.kind != Background::Kind::Transparent) {
         show(appearance);
         return grab();

@@ -36,8 +36,9 @@ struct MotionPictures {
 /// Renders many poses at one size through one view window (cheaper than one view per pose).
 class PoseRenderer {
 public:
-    /// `size`: output size in pixels; `supersample`: rendering scale before downsizing (1..4).
-    explicit PoseRenderer(QSize size, int supersample = 2);
+    /// `size`: output size in pixels; `supersample`: rendering scale before downsizing (1..4;
+    /// RenderOptions::supersample says why 1.5).
+    explicit PoseRenderer(QSize size, double supersample = 1.5);
     ~PoseRenderer();
     PoseRenderer(const PoseRenderer&) = delete;
     PoseRenderer& operator=(const PoseRenderer&) = delete;
@@ -55,16 +56,19 @@ private:
     /// `framing`: the ball the camera frames; the pose's own when null.
     Result<QImage> render(const PoseVector& pose, const Appearance& appearance,
                           const HandView::Sphere* framing);
-    Result<QImage> grab();
+    /// The next frame that shows the scene, downsized. `keyed`: drawn over studio::kKey, whose
+    /// pixels get the studio backdrop.
+    Result<QImage> grab(bool keyed = false);
     /// The next frame Qt 3D draws (upright); null when none came before `deadline`.
     QImage captureNextFrame(const QTimer& deadline);
 
     std::unique_ptr<HandView> m_view;
     Qt3DRender::QRenderCapture* m_capture = nullptr;
     QSize m_size;
-    int m_supersample;
+    double m_supersample;
     bool m_bottomUp = false;
-    bool m_warm = false; ///< the frame that loads the scene's resources has been drawn
+    bool m_warm = false;         ///< the frame that loads the scene's resources has been drawn
+    bool m_backdropWarm = false; ///< the same for the GPU studio backdrop
     int m_frames = 0;
     QElapsedTimer m_clock; ///< since the window was shown
 };

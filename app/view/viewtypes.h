@@ -64,7 +64,10 @@ struct Appearance {
 struct RenderOptions {
     QSize size{512, 512};
     Appearance appearance;
-    int supersample = 2; ///< render this many times larger and downscale (anti-aliasing)
+    /// Rendered this many times larger and downscaled (anti-aliasing: Qt 3D's MSAA does not
+    /// take effect in captures). 1.5 draws 2.25 times the pixels, 2 four times: under
+    /// llvmpipe 2 cost ~0.18 s more CPU per 600x600 picture for edges that look the same.
+    double supersample = 1.5;
 };
 
 } // namespace hc
