@@ -271,16 +271,11 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     s.thumb->addComponent(s.ghostLayer); // after the opaque hand
     s.thumb->setEnabled(false);
 
-    auto* texture = new QTexture2D(s.root);
-    texture->setMinificationFilter(QAbstractTexture::LinearMipMapLinear);
-    texture->setMagnificationFilter(QAbstractTexture::Linear);
-    texture->setGenerateMipMaps(true);
-    s.atlas = new scene::LabelAtlas(texture);
-    texture->addTextureImage(s.atlas);
-    s.labelMaterial = scene::makeLabelMaterial(s.root, texture);
+    // The labels' texture and material come with the first use of the overlay
+    // (ensureLabelTexture).
+    s.atlas = new scene::LabelAtlas(s.root);
     s.labels = new scene::DynamicMesh(
         s.root, {{"vertexPosition", 3}, {"vertexTexCoord", 2}, {"vertexOffset", 2}});
-    s.labels->addComponent(s.labelMaterial);
     s.labels->addComponent(s.labelLayer);
 
     s.window->setRootEntity(s.root);
@@ -536,9 +531,28 @@ void HandView::setJointsOverlay(bool on) {
     applyOverlay();
 }
 
+// Qt 3D uploads every texture of the scene, drawn or not, and generating the label texture's
+// mipmaps made llvmpipe compile its blitter (~65 ms of CPU before the first frame, LLVM; found
+// with perf, docs/rendering.md "Start-up"), so the texture exists only once the overlay is on.
+void HandView::ensureLabelTexture() {
+    using namespace Qt3DRender;
+    Scene& s = *m_scene;
+    if (s.labelMaterial)
+        return;
+    auto* texture = new QTexture2D(s.root);
+    texture->setMinificationFilter(QAbstractTexture::LinearMipMapLinear);
+    texture->setMagnificationFilter(QAbstractTexture::Linear);
+    texture->setGenerateMipMaps(true);
+    texture->addTextureImage(s.atlas);
+    s.labelMaterial = scene::makeLabelMaterial(s.root, texture);
+    s.labels->addComponent(s.labelMaterial);
+}
+
 void HandView::applyOverlay() {
     Scene& s = *m_scene;
     const bool ghost = m_appearance.joints;
+    if (ghost)
+        ensureLabelTexture();
     if (ghost != s.ghostAttached) {
         s.hand->removeComponent(ghost ? s.skinMaterial : s.ghostMaterial);
         s.hand->removeComponent(ghost ? s.opaqueLayer : s.ghostLayer);

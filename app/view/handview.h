@@ -112,6 +112,7 @@ private:
     void applyBackground();
     void applyTone();
     void applyOverlay();
+    void ensureLabelTexture();
     void probeFrame(std::shared_ptr<std::function<void()>> done, int attempt);
 
     std::unique_ptr<Scene> m_scene;
