@@ -182,6 +182,7 @@ struct HandView::Scene {
     Qt3DRender::QMaterial* xrayMaterial = nullptr;
     scene::LabelAtlas* atlas = nullptr;
     bool ghostAttached = false;
+    bool backdropDrawn = true; ///< setBackdropDrawn
     bool bottomUp = false;
     bool cameraMoved = false; ///< by the user: keep their view when the mesh arrives
 
@@ -571,12 +572,16 @@ void HandView::setBackground(const Background& background) {
     applyBackground();
 }
 
+void HandView::setBackdropDrawn(bool drawn) {
+    m_scene->backdropDrawn = drawn;
+    applyBackground();
+}
+
 void HandView::applyBackground() {
     Scene& s = *m_scene;
     const Background& b = m_appearance.background;
-    // A solid colour is the clear colour alone: the backdrop's program is not needed for it
-    // (its dither rounds to the same 8-bit colour), so a picture on white compiles one less.
-    s.background->setEnabled(b.kind == Background::Kind::Studio);
+    // Offscreen pictures on the studio background paint it on the CPU (setBackdropDrawn).
+    s.background->setEnabled(b.kind != Background::Kind::Transparent && s.backdropDrawn);
     switch (b.kind) {
     case Background::Kind::Studio:
         scene::setParameter(s.backgroundMaterial, "topColor", qrgb(studio::kTop));
@@ -584,12 +589,12 @@ void HandView::applyBackground() {
         scene::setParameter(s.backgroundMaterial, "vignette", studio::kVignette);
         s.clear->setClearColor(studio::kBottom);
         break;
-    case Background::Kind::Solid: {
-        QColor opaque = b.color; // the backdrop was drawn opaque over it
-        opaque.setAlpha(255);
-        s.clear->setClearColor(opaque);
+    case Background::Kind::Solid:
+        scene::setParameter(s.backgroundMaterial, "topColor", qrgb(b.color));
+        scene::setParameter(s.backgroundMaterial, "bottomColor", qrgb(b.color));
+        scene::setParameter(s.backgroundMaterial, "vignette", 0.0f);
+        s.clear->setClearColor(b.color);
         break;
-    }
     case Background::Kind::Transparent:
         s.clear->setClearColor(QColor(0, 0, 0, 0));
         break;

@@ -80,6 +80,10 @@ public:
     /// Teaching overlay: skeleton and DOF letters over a see-through hand.
     void setJointsOverlay(bool on);
     void setBackground(const Background& background);
+    /// Whether a studio or solid background is drawn by the backdrop's triangle (the
+    /// default). Off: the clear colour alone, for offscreen pictures that paint the studio
+    /// backdrop on the CPU over a key colour (PoseRenderer).
+    void setBackdropDrawn(bool drawn);
 
     const OrbitCamera& camera() const { return m_camera; }
     void setCamera(const OrbitCamera& camera);

@@ -92,10 +92,6 @@ PoseRenderer::PoseRenderer(QSize size, double supersample)
     auto* w = static_cast<Qt3DExtras::Qt3DWindow*>(m_view->window());
     // HandView puts its QRenderCapture at the root of the frame graph.
     m_capture = qobject_cast<Qt3DRender::QRenderCapture*>(w->activeFrameGraph());
-    // Until the first picture says otherwise, no backdrop: the frames drawn before it would
-    // load (and llvmpipe compile) the backdrop's shader program, which pictures on the studio
-    // backdrop do without (render()).
-    m_view->setBackground({Background::Kind::Solid, studio::kKey});
     w->setFlags(Qt::Tool | Qt::FramelessWindowHint | Qt::WindowDoesNotAcceptFocus);
     w->resize(QSize(int(std::lround(size.width() * m_supersample)),
                     int(std::lround(size.height() * m_supersample))));
@@ -103,10 +99,11 @@ PoseRenderer::PoseRenderer(QSize size, double supersample)
     w->show();
     m_clock.start();
     // The view builds the hand in a call it queues to itself; run it now, so that the
-    // warm-up frame already loads the hand's buffers.
+    // first frame already loads the hand's buffers.
     QCoreApplication::sendPostedEvents(m_view.get(), QEvent::MetaCall);
-    // No capture before the window is on screen at its size (HandView::waitUntilExposed).
-    m_view->waitUntilExposed();
+    // The window comes on screen in the first grab(), after the first picture has set the
+    // scene up: Qt 3D draws its first frames while the events are processed there, and they
+    // should not load (and llvmpipe compile) a backdrop that the picture does without.
 }
 
 PoseRenderer::~PoseRenderer() = default;
@@ -142,6 +139,11 @@ Result<QImage> PoseRenderer::grab(bool keyed) {
     deadline.setSingleShot(true);
     deadline.start(kTimeoutMs);
     QImage frame;
+    // No capture before the window is on screen at its size (HandView::waitUntilExposed).
+    if (!m_exposed) {
+        m_view->waitUntilExposed();
+        m_exposed = true;
+    }
     // Over the key colour a frame without the hand is of one colour, so the loop below
     // already skips it: no warm-up frame is needed. The GPU backdrop (joints overlay) is not
     // of one colour, so the first frame that draws it is a warm-up again.
@@ -208,10 +210,12 @@ Result<QImage> PoseRenderer::render(const PoseVector& pose, const Appearance& ap
     };
     // The studio backdrop is painted behind the hand after the capture (one shader program
     // less to compile), unless something see-through is blended over it (the joints overlay).
-    if (appearance.background.kind == Background::Kind::Studio && !appearance.joints) {
-        Appearance keyed = appearance;
-        keyed.background = {Background::Kind::Solid, studio::kKey};
-        show(keyed);
+    const bool keyed = appearance.background.kind == Background::Kind::Studio && !appearance.joints;
+    m_view->setBackdropDrawn(!keyed);
+    if (keyed) {
+        Appearance a = appearance;
+        a.background = {Background::Kind::Solid, studio::kKey};
+        show(a);
         return grab(true);
     }
     if (appearance.background.kind != Background::Kind::Transparent) {

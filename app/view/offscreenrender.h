@@ -67,6 +67,7 @@ private:
     QSize m_size;
     double m_supersample;
     bool m_bottomUp = false;
+    bool m_exposed = false;      ///< the window is on screen (waited for in the first grab)
     bool m_warm = false;         ///< the frame that loads the scene's resources has been drawn
     bool m_backdropWarm = false; ///< the same for the GPU studio backdrop
     int m_frames = 0;
