@@ -7,6 +7,7 @@
 #include "scenematerials.h"
 #include "scenemesh.h"
 #include "skinning.h"
+#include "studiobackdrop.h"
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DExtras/Qt3DWindow>
@@ -54,10 +55,6 @@ glm::vec3 rgb(const QColor& c) {
 QVector3D qrgb(const QColor& c) {
     return qvec(rgb(c));
 }
-
-// The soft grey sweep of a photo studio.
-const QColor kStudioTop(236, 237, 240);
-const QColor kStudioBottom(178, 181, 188);
 
 // Key, fill and rim light in view space (directions toward the light) and their colours
 // (linear, warm key, cool fill, bright neutral rim from behind).
@@ -185,6 +182,7 @@ struct HandView::Scene {
     Qt3DRender::QMaterial* xrayMaterial = nullptr;
     scene::LabelAtlas* atlas = nullptr;
     bool ghostAttached = false;
+    bool backdropDrawn = true; ///< setBackdropDrawn
     bool bottomUp = false;
     bool cameraMoved = false; ///< by the user: keep their view when the mesh arrives
 
@@ -274,16 +272,11 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     s.thumb->addComponent(s.ghostLayer); // after the opaque hand
     s.thumb->setEnabled(false);
 
-    auto* texture = new QTexture2D(s.root);
-    texture->setMinificationFilter(QAbstractTexture::LinearMipMapLinear);
-    texture->setMagnificationFilter(QAbstractTexture::Linear);
-    texture->setGenerateMipMaps(true);
-    s.atlas = new scene::LabelAtlas(texture);
-    texture->addTextureImage(s.atlas);
-    s.labelMaterial = scene::makeLabelMaterial(s.root, texture);
+    // The labels' texture and material come with the first use of the overlay
+    // (ensureLabelTexture).
+    s.atlas = new scene::LabelAtlas(s.root);
     s.labels = new scene::DynamicMesh(
         s.root, {{"vertexPosition", 3}, {"vertexTexCoord", 2}, {"vertexOffset", 2}});
-    s.labels->addComponent(s.labelMaterial);
     s.labels->addComponent(s.labelLayer);
 
     s.window->setRootEntity(s.root);
@@ -539,9 +532,28 @@ void HandView::setJointsOverlay(bool on) {
     applyOverlay();
 }
 
+// Qt 3D uploads every texture of the scene, drawn or not, and generating the label texture's
+// mipmaps made llvmpipe compile its blitter (~65 ms of CPU before the first frame, LLVM; found
+// with perf, docs/rendering.md "Start-up"), so the texture exists only once the overlay is on.
+void HandView::ensureLabelTexture() {
+    using namespace Qt3DRender;
+    Scene& s = *m_scene;
+    if (s.labelMaterial)
+        return;
+    auto* texture = new QTexture2D(s.root);
+    texture->setMinificationFilter(QAbstractTexture::LinearMipMapLinear);
+    texture->setMagnificationFilter(QAbstractTexture::Linear);
+    texture->setGenerateMipMaps(true);
+    texture->addTextureImage(s.atlas);
+    s.labelMaterial = scene::makeLabelMaterial(s.root, texture);
+    s.labels->addComponent(s.labelMaterial);
+}
+
 void HandView::applyOverlay() {
     Scene& s = *m_scene;
     const bool ghost = m_appearance.joints;
+    if (ghost)
+        ensureLabelTexture();
     if (ghost != s.ghostAttached) {
         s.hand->removeComponent(ghost ? s.skinMaterial : s.ghostMaterial);
         s.hand->removeComponent(ghost ? s.opaqueLayer : s.ghostLayer);
@@ -560,16 +572,22 @@ void HandView::setBackground(const Background& background) {
     applyBackground();
 }
 
+void HandView::setBackdropDrawn(bool drawn) {
+    m_scene->backdropDrawn = drawn;
+    applyBackground();
+}
+
 void HandView::applyBackground() {
     Scene& s = *m_scene;
     const Background& b = m_appearance.background;
-    s.background->setEnabled(b.kind != Background::Kind::Transparent);
+    // Offscreen pictures on the studio background paint it on the CPU (setBackdropDrawn).
+    s.background->setEnabled(b.kind != Background::Kind::Transparent && s.backdropDrawn);
     switch (b.kind) {
     case Background::Kind::Studio:
-        scene::setParameter(s.backgroundMaterial, "topColor", qrgb(kStudioTop));
-        scene::setParameter(s.backgroundMaterial, "bottomColor", qrgb(kStudioBottom));
-        scene::setParameter(s.backgroundMaterial, "vignette", 0.22f);
-        s.clear->setClearColor(kStudioBottom);
+        scene::setParameter(s.backgroundMaterial, "topColor", qrgb(studio::kTop));
+        scene::setParameter(s.backgroundMaterial, "bottomColor", qrgb(studio::kBottom));
+        scene::setParameter(s.backgroundMaterial, "vignette", studio::kVignette);
+        s.clear->setClearColor(studio::kBottom);
         break;
     case Background::Kind::Solid:
         scene::setParameter(s.backgroundMaterial, "topColor", qrgb(b.color));

@@ -80,6 +80,10 @@ public:
     /// Teaching overlay: skeleton and DOF letters over a see-through hand.
     void setJointsOverlay(bool on);
     void setBackground(const Background& background);
+    /// Whether a studio or solid background is drawn by the backdrop's triangle (the
+    /// default). Off: the clear colour alone, for offscreen pictures that paint the studio
+    /// backdrop on the CPU over a key colour (PoseRenderer).
+    void setBackdropDrawn(bool drawn);
 
     const OrbitCamera& camera() const { return m_camera; }
     void setCamera(const OrbitCamera& camera);
@@ -112,6 +116,7 @@ private:
     void applyBackground();
     void applyTone();
     void applyOverlay();
+    void ensureLabelTexture();
     void probeFrame(std::shared_ptr<std::function<void()>> done, int attempt);
 
     std::unique_ptr<Scene> m_scene;
