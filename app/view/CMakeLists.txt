@@ -1,5 +1,6 @@
 # handcode_view: the Qt 3D view of the hand and the offscreen renderer (all Qt 3D code).
 set(HANDCODE_VIEW_SOURCES
+  capture.cpp
   contactsheet.cpp
   handview.cpp
   labelatlas.cpp

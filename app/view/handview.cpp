@@ -1,5 +1,7 @@
 #include "handview.h"
 
+#include "capture.h"
+
 #include "handmesh.h"
 #include "kinematics.h"
 #include "labelatlas.h"
@@ -696,18 +698,9 @@ QImage HandView::grabFrame(int timeoutMs) {
     // The first frames after a change may still show older buffers (or only the clear
     // colour): keep capturing until two consecutive frames agree.
     for (int attempt = 0; attempt < 20 && deadline.isActive(); ++attempt) {
-        Qt3DRender::QRenderCaptureReply* reply = s.capture->requestCapture();
-        QEventLoop loop;
-        connect(reply, &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
-        connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
-        if (!reply->isComplete())
-            loop.exec();
-        if (!reply->isComplete()) {
-            delete reply;
+        QImage image = captureFrame(*s.capture, deadline);
+        if (image.isNull())
             break;
-        }
-        QImage image = reply->image();
-        delete reply;
         if (s.bottomUp)
             image = image.mirrored(false, true);
 
@@ -736,6 +729,14 @@ void HandView::probeFrame(std::shared_ptr<std::function<void()>> done, int attem
             (*done)();
         else
             probeFrame(done, attempt + 1);
+    });
+    // A request Qt 3D leaves unanswered is asked again (capture.h).
+    QTimer::singleShot(kCaptureStallMs, reply, [this, reply, done, attempt] {
+        if (reply->isComplete())
+            return;
+        QObject::disconnect(reply, nullptr, this, nullptr); // an answer now comes too late
+        reply->deleteLater();
+        probeFrame(done, attempt + 1);
     });
 }
 

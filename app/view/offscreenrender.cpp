@@ -1,5 +1,6 @@
 #include "offscreenrender.h"
 
+#include "capture.h"
 #include "handview.h"
 #include "studiobackdrop.h"
 
@@ -8,7 +9,6 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QEventLoop>
 #include <QGuiApplication>
 #include <QLoggingCategory>
 #include <QOffscreenSurface>
@@ -16,7 +16,6 @@
 #include <QTimer>
 #include <QWindow>
 
-#include <algorithm>
 #include <cmath>
 
 namespace hc {
@@ -111,20 +110,12 @@ PoseRenderer::~PoseRenderer() = default;
 QImage PoseRenderer::captureNextFrame(const QTimer& deadline) {
     if (!m_capture || !deadline.isActive())
         return {};
-    std::unique_ptr<Qt3DRender::QRenderCaptureReply> reply(m_capture->requestCapture());
-    if (!reply->isComplete()) {
-        QEventLoop loop;
-        QObject::connect(reply.get(), &Qt3DRender::QRenderCaptureReply::completed, &loop,
-                         &QEventLoop::quit);
-        QObject::connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
-        loop.exec(QEventLoop::ExcludeUserInputEvents);
-    }
-    if (!reply->isComplete())
+    QImage image = captureFrame(*m_capture, deadline, &m_lostRequests);
+    if (image.isNull())
         return {};
     ++m_frames;
     qCDebug(lcRender) << "frame" << m_frames << "captured" << m_clock.elapsed()
                       << "ms after the window was shown";
-    QImage image = reply->image();
     return m_bottomUp ? image.mirrored(false, true) : image;
 }
 

@@ -1,0 +1,46 @@
+#include "capture.h"
+
+#include <Qt3DRender/QRenderCapture>
+
+#include <QEventLoop>
+#include <QLoggingCategory>
+#include <QTimer>
+
+#include <memory>
+
+namespace hc {
+namespace {
+
+Q_LOGGING_CATEGORY(lcCapture, "handcode.render.capture", QtWarningMsg)
+
+} // namespace
+
+// Now and then Qt 3D 6.4 never answers a capture request although it goes on drawing frames
+// (a sheet of 21 pictures lost one in about 1 of 5 runs here; a new request is answered by
+// the next frame). Dropping the reply is safe: QRenderCapture forgets a reply that is
+// destroyed, and an answer that comes for it later finds nothing.
+QImage captureFrame(Qt3DRender::QRenderCapture& capture, const QTimer& deadline, int* lost) {
+    while (deadline.isActive()) {
+        std::unique_ptr<Qt3DRender::QRenderCaptureReply> reply(capture.requestCapture());
+        if (!reply->isComplete()) {
+            QTimer stall;
+            stall.setSingleShot(true);
+            stall.start(kCaptureStallMs);
+            QEventLoop loop;
+            QObject::connect(reply.get(), &Qt3DRender::QRenderCaptureReply::completed, &loop,
+                             &QEventLoop::quit);
+            QObject::connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
+            QObject::connect(&stall, &QTimer::timeout, &loop, &QEventLoop::quit);
+            loop.exec(QEventLoop::ExcludeUserInputEvents);
+        }
+        if (reply->isComplete())
+            return reply->image();
+        if (lost)
+            ++*lost;
+        qCDebug(lcCapture) << "a capture request went unanswered for" << kCaptureStallMs
+                           << "ms; asked again";
+    }
+    return {};
+}
+
+} // namespace hc

@@ -1,0 +1,23 @@
+#pragma once
+// One frame from a QRenderCapture, with the workaround for captures that Qt 3D 6.4 loses
+// (docs/rendering.md, "Lost capture requests").
+
+#include <QImage>
+
+class QTimer;
+namespace Qt3DRender {
+class QRenderCapture;
+}
+
+namespace hc {
+
+/// A capture request that Qt 3D has not answered after this long is asked again.
+constexpr int kCaptureStallMs = 1500;
+
+/// The image of the next frame drawn after the call (as Qt 3D returns it, not flipped); null
+/// if none came before `deadline` fired. An unanswered request is dropped and asked again
+/// every kCaptureStallMs; `lost`, when given, counts those.
+QImage captureFrame(Qt3DRender::QRenderCapture& capture, const QTimer& deadline,
+                    int* lost = nullptr);
+
+} // namespace hc

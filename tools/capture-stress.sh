@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Runs `handcode-cli sheet` of the numbers (21 entries, most of them motions: about 35
+# pictures) RUNS times in a row, and counts the runs that failed and the runs in which a
+# capture request went unanswered and was asked again (app/view/capture.h). Usage:
+#   xvfb-run -a -s "-screen 0 1280x1024x24" tools/capture-stress.sh [BUILD_DIR] [RUNS]
+# Each run gets a fresh library in a temporary XDG_DATA_HOME.
+set -uo pipefail
+build=${1:-build}
+runs=${2:-20}
+cli="$build/app/cli/handcode-cli"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+export XDG_DATA_HOME=$tmp/data XDG_CONFIG_HOME=$tmp/config XDG_RUNTIME_DIR=$tmp
+failed=0
+asked=0
+for i in $(seq "$runs"); do
+    QT_LOGGING_RULES="handcode.render.capture.debug=true" timeout 120 "$cli" --verbose sheet \
+        --category number -o "$tmp/sheet.png" --columns 7 --size 96x96 >/dev/null 2>"$tmp/err"
+    rc=$?
+    again=$(grep -c "asked again" "$tmp/err")
+    [ "$again" -gt 0 ] && asked=$((asked + 1))
+    if [ "$rc" -ne 0 ]; then
+        failed=$((failed + 1))
+        echo "run $i: exit $rc: $(grep -v 'asked again' "$tmp/err" | tail -1)"
+    fi
+done
+echo "$runs runs: $failed failed, $asked asked a capture again"
