@@ -19,8 +19,9 @@ ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -LE "a
 # remains: now and then a capture reads a framebuffer of the wrong size ("Requested capture
 # rectangle is outside framebuffer"), after which that view draws no more frames or the heap
 # is corrupted (1-2 of the 177 tests in 2 of 5 clean-clone runs; docs/rendering.md,
-# "Teardown"). So these suites alone get one more run of a failed test: a real failure fails
-# twice, and a retried test shows in the log.
+# "Teardown"; captures that Qt 3D leaves unanswered are asked again, app/view/capture.h). So
+# these suites alone get one more run of a failed test: a real failure fails twice, and a
+# retried test shows in the log.
 xvfb-run -a -s "-screen 0 1280x1024x24" \
   ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -L "app|cli" \
   --repeat until-pass:2
