@@ -734,8 +734,8 @@ void HandView::probeFrame(std::shared_ptr<std::function<void()>> done, int attem
     QTimer::singleShot(kCaptureStallMs, reply, [this, reply, done, attempt] {
         if (reply->isComplete())
             return;
-        QObject::disconnect(reply, nullptr, this, nullptr); // an answer now comes too late
-        reply->deleteLater();
+        // An answer now comes too late; the reply is left to the capture node (capture.h).
+        QObject::disconnect(reply, nullptr, this, nullptr);
         probeFrame(done, attempt + 1);
     });
 }
