@@ -18,7 +18,7 @@ Q_LOGGING_CATEGORY(lcCapture, "handcode.render.capture", QtWarningMsg)
 // Now and then Qt 3D 6.4 never answers a capture request although it goes on drawing frames
 // (a sheet of 21 pictures lost one in about 1 of 5 runs here; a new request is answered by
 // the next frame).
-QImage captureFrame(Qt3DRender::QRenderCapture& capture, const QTimer& deadline, int* lost) {
+QImage captureFrame(Qt3DRender::QRenderCapture& capture, const QTimer& deadline) {
     while (deadline.isActive()) {
         std::unique_ptr<Qt3DRender::QRenderCaptureReply> reply(capture.requestCapture());
         if (!reply->isComplete()) {
@@ -37,8 +37,6 @@ QImage captureFrame(Qt3DRender::QRenderCapture& capture, const QTimer& deadline,
         // Not deleted: the reply stays a child of the capture node (freed with it), so an
         // answer Qt 3D still gives it lands in a live object.
         reply.release();
-        if (lost)
-            ++*lost;
         qCDebug(lcCapture) << "a capture request went unanswered for" << kCaptureStallMs
                            << "ms; asked again";
     }

@@ -16,9 +16,7 @@ constexpr int kCaptureStallMs = 1500;
 
 /// The image of the next frame drawn after the call (as Qt 3D returns it, not flipped); null
 /// if none came before `deadline` fired. An unanswered request is left to the capture node
-/// (its reply is freed with it) and asked again every kCaptureStallMs; `lost`, when given,
-/// counts those.
-QImage captureFrame(Qt3DRender::QRenderCapture& capture, const QTimer& deadline,
-                    int* lost = nullptr);
+/// (its reply is freed with it) and asked again every kCaptureStallMs.
+QImage captureFrame(Qt3DRender::QRenderCapture& capture, const QTimer& deadline);
 
 } // namespace hc

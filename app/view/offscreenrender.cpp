@@ -110,7 +110,7 @@ PoseRenderer::~PoseRenderer() = default;
 QImage PoseRenderer::captureNextFrame(const QTimer& deadline) {
     if (!m_capture || !deadline.isActive())
         return {};
-    QImage image = captureFrame(*m_capture, deadline, &m_lostRequests);
+    QImage image = captureFrame(*m_capture, deadline);
     if (image.isNull())
         return {};
     ++m_frames;

@@ -51,8 +51,6 @@ public:
     QSize size() const { return m_size; }
     /// Frames captured so far (the warm-up frame included): what a render costs.
     int framesCaptured() const { return m_frames; }
-    /// Capture requests that Qt 3D left unanswered and that were asked again.
-    int lostRequests() const { return m_lostRequests; }
 
 private:
     /// `framing`: the ball the camera frames; the pose's own when null.
@@ -73,8 +71,7 @@ private:
     bool m_warm = false;         ///< the frame that loads the scene's resources has been drawn
     bool m_backdropWarm = false; ///< the same for the GPU studio backdrop
     int m_frames = 0;
-    int m_lostRequests = 0; ///< capture requests asked again after going unanswered
-    QElapsedTimer m_clock;  ///< since the window was shown
+    QElapsedTimer m_clock; ///< since the window was shown
 };
 
 /// Renders one pose to an image of options.size.

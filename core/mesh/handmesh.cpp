@@ -130,4 +130,15 @@ void mirrorHandMesh(HandMesh& mesh) {
         std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
 }
 
+std::array<float, kJointCount> movingWeights(const HandMesh& mesh, std::size_t v) {
+    std::array<float, kJointCount> w{};
+    for (int k = 0; k < kMaxInfluences; ++k) {
+        int j = mesh.joints[v][k];
+        while (!jointDef(j).movable && jointDef(j).parent >= 0)
+            j = jointDef(j).parent;
+        w[static_cast<std::size_t>(j)] += mesh.weights[v][k];
+    }
+    return w;
+}
+
 } // namespace hc

@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,5 +34,8 @@ HandMesh generateHandMesh(const HandModel& model);
 std::uint64_t handMeshKey(const HandModel& model);
 /// The mesh mirrored in x with its winding reversed (a right hand's mesh to a left one's).
 void mirrorHandMesh(HandMesh& mesh);
+/// Vertex v's weight per joint, each fixed joint's share given to its nearest movable
+/// ancestor (a fixed finger CMC moves exactly as the wrist).
+std::array<float, kJointCount> movingWeights(const HandMesh& mesh, std::size_t v);
 
 } // namespace hc

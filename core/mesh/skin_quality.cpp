@@ -122,20 +122,30 @@ SkinMeasure::SkinMeasure(const HandModel& model, const HandMesh& mesh) : m_mesh(
         seg.restMean /= std::max(seg.count, 1);
 }
 
+std::array<glm::mat3, kJointCount> SkinMeasure::turns(const JointTransforms& pose) const {
+    std::array<glm::mat3, kJointCount> turn;
+    for (std::size_t j = 0; j < turn.size(); ++j)
+        turn[j] = glm::mat3(pose[j] * m_inverseBind[j]);
+    return turn;
+}
+
+bool SkinMeasure::isFlipped(std::size_t t, const std::array<glm::mat3, kJointCount>& turn,
+                            const std::vector<glm::vec3>& p) const {
+    const std::uint32_t* tri = &m_mesh->indices[3 * t];
+    const glm::vec3 bind = faceNormal(m_mesh->positions, tri);
+    if (glm::dot(bind, bind) < 1e-8f)
+        return false; // degenerate in the bind mesh: no orientation to keep
+    const std::size_t b = static_cast<std::size_t>(m_triangleBone[t]);
+    return glm::dot(turn[b] * bind, faceNormal(p, tri)) < 0;
+}
+
 std::vector<std::uint32_t> SkinMeasure::flipped(const JointTransforms& pose,
                                                 const std::vector<glm::vec3>& p) const {
-    const HandMesh& mesh = *m_mesh;
+    const std::array<glm::mat3, kJointCount> turn = turns(pose);
     std::vector<std::uint32_t> out;
-    for (std::size_t t = 0; t < m_triangleBone.size(); ++t) {
-        const std::uint32_t* tri = &mesh.indices[3 * t];
-        const glm::vec3 bind = faceNormal(mesh.positions, tri);
-        if (glm::dot(bind, bind) < 1e-8f)
-            continue;
-        const std::size_t b = static_cast<std::size_t>(m_triangleBone[t]);
-        const glm::mat3 turn(pose[b] * m_inverseBind[b]);
-        if (glm::dot(turn * bind, faceNormal(p, tri)) < 0)
+    for (std::size_t t = 0; t < m_triangleBone.size(); ++t)
+        if (isFlipped(t, turn, p))
             out.push_back(std::uint32_t(t));
-    }
     return out;
 }
 
@@ -143,20 +153,17 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
                                  const std::vector<glm::vec3>& p) const {
     const HandMesh& mesh = *m_mesh;
     SkinQuality q;
-    std::array<glm::mat3, kJointCount> turn;
-    for (std::size_t j = 0; j < turn.size(); ++j)
-        turn[j] = glm::mat3(pose[j] * m_inverseBind[j]);
+    const std::array<glm::mat3, kJointCount> turn = turns(pose);
     for (std::size_t t = 0; t < m_triangleBone.size(); ++t) {
         const std::uint32_t* tri = &mesh.indices[3 * t];
         const glm::vec3 bind = faceNormal(mesh.positions, tri);
         if (glm::dot(bind, bind) < 1e-8f)
             continue; // degenerate in the bind mesh: no orientation to keep
-        const std::size_t b = static_cast<std::size_t>(m_triangleBone[t]);
-        const glm::vec3 now = faceNormal(p, tri);
-        if (glm::dot(turn[b] * bind, now) < 0) {
+        if (isFlipped(t, turn, p)) {
             ++q.flippedTriangles;
-            ++q.flippedByBone[b];
+            ++q.flippedByBone[static_cast<std::size_t>(m_triangleBone[t])];
         }
+        const glm::vec3 now = faceNormal(p, tri);
         glm::mat3 blend(0);
         for (int c = 0; c < 3; ++c)
             for (int k = 0; k < kMaxInfluences; ++k)

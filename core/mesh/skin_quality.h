@@ -52,6 +52,12 @@ public:
                                        const std::vector<glm::vec3>& positions) const;
 
 private:
+    /// Bind -> pose rotation of each joint.
+    std::array<glm::mat3, kJointCount> turns(const JointTransforms& pose) const;
+    /// Whether triangle t faces away from its bind normal turned by its dominant bone.
+    bool isFlipped(std::size_t t, const std::array<glm::mat3, kJointCount>& turn,
+                   const std::vector<glm::vec3>& positions) const;
+
     struct Edge {
         std::uint32_t a, b;
         int left = -1, right = -1; // triangles on either side

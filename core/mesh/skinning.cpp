@@ -33,19 +33,6 @@ DualQuat toDualQuat(const glm::mat4& m) {
     return {glm::vec4(r.x, r.y, r.z, r.w), glm::vec4(d.x, d.y, d.z, d.w)};
 }
 
-// Weights per joint, each fixed joint's share given to its nearest movable ancestor (the
-// fixed finger CMCs move exactly as the wrist).
-std::array<float, kJointCount> movingWeights(const HandMesh& mesh, std::size_t v) {
-    std::array<float, kJointCount> w{};
-    for (int k = 0; k < kMaxInfluences; ++k) {
-        int j = mesh.joints[v][k];
-        while (!jointDef(j).movable && jointDef(j).parent >= 0)
-            j = jointDef(j).parent;
-        w[static_cast<std::size_t>(j)] += mesh.weights[v][k];
-    }
-    return w;
-}
-
 } // namespace
 
 Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod method,

@@ -68,18 +68,6 @@ std::vector<Shape> readShapes(const std::vector<std::string>& files) {
     return out;
 }
 
-// Moving weights per joint (a fixed finger CMC counted as the wrist it moves with).
-Weights movingWeights(const hc::HandMesh& mesh, std::size_t v) {
-    Weights w{};
-    for (int k = 0; k < hc::kMaxInfluences; ++k) {
-        int j = mesh.joints[v][k];
-        while (!hc::jointDef(j).movable && hc::jointDef(j).parent >= 0)
-            j = hc::jointDef(j).parent;
-        w[static_cast<std::size_t>(j)] += mesh.weights[v][k];
-    }
-    return w;
-}
-
 class Experiment {
 public:
     Experiment(const hc::HandModel& model, const hc::HandMesh& mesh, std::string method)
@@ -102,7 +90,7 @@ public:
         }
         m_weights.resize(n);
         for (std::size_t v = 0; v < n; ++v)
-            m_weights[v] = movingWeights(mesh, v);
+            m_weights[v] = hc::movingWeights(mesh, v);
         if (m_method == "cor")
             computeCentres();
         if (m_method == "laplace")
@@ -122,38 +110,40 @@ public:
     }
 
     void skin(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) {
+        for (std::size_t j = 0; j < hc::kJointCount; ++j) {
+            m_motion[j] = pose[j] * glm::inverse(m_bind[j]);
+            m_turn[j] = glm::normalize(glm::quat_cast(glm::mat3(m_motion[j])));
+        }
         std::vector<glm::vec3> normals;
         if (m_method == "plain")
             m_plain.skin(pose, p, normals);
         else if (m_method == "linear")
             m_linear.skin(pose, p, normals);
         else if (m_method == "cor")
-            skinCor(pose, p);
+            skinCor(p);
         else
             m_shipped.skin(pose, p, normals);
         if (m_method == "smooth")
             smoothFolds(pose, p);
         else if (m_method == "laplace")
-            laplace(pose, p);
+            laplace(p);
         else if (m_method == "pbd")
-            pbd(pose, p);
+            pbd(p);
         else if (m_method == "arap")
-            arap(pose, p);
+            arap(p);
     }
 
     const hc::SkinMeasure& measure() const { return m_measure; }
 
 private:
-    glm::mat4 motion(const hc::JointTransforms& pose, std::size_t j) const {
-        return pose[j] * glm::inverse(m_bind[j]);
-    }
-    glm::quat blendedRotation(const hc::JointTransforms& pose, std::size_t v) const {
+    // The blended rotation of vertex v in the pose skin() was last given.
+    glm::quat blendedRotation(std::size_t v) const {
         glm::quat sum(0, 0, 0, 0), first(1, 0, 0, 0);
         bool seen = false;
         for (std::size_t j = 0; j < hc::kJointCount; ++j) {
             if (m_weights[v][j] <= 0)
                 continue;
-            glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(motion(pose, j))));
+            glm::quat q = m_turn[j];
             if (!seen)
                 first = q, seen = true;
             if (glm::dot(q, first) < 0)
@@ -228,20 +218,20 @@ private:
         }
     }
 
-    void skinCor(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) const {
+    void skinCor(std::vector<glm::vec3>& p) const {
         const std::size_t n = m_mesh.positions.size();
         p.resize(n);
         for (std::size_t v = 0; v < n; ++v) {
             glm::mat4 linear(0);
             for (std::size_t j = 0; j < hc::kJointCount; ++j)
                 if (m_weights[v][j] > 0)
-                    linear += motion(pose, j) * m_weights[v][j];
+                    linear += m_motion[j] * m_weights[v][j];
             const glm::vec3 x = m_mesh.positions[v];
             if (!m_hasCentre[v]) {
                 p[v] = glm::vec3(linear * glm::vec4(x, 1));
                 continue;
             }
-            const glm::mat3 r = glm::mat3_cast(blendedRotation(pose, v));
+            const glm::mat3 r = glm::mat3_cast(blendedRotation(v));
             p[v] = r * (x - m_centre[v]) + glm::vec3(linear * glm::vec4(m_centre[v], 1));
         }
     }
@@ -291,10 +281,10 @@ private:
         }
     }
 
-    void laplace(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) const {
+    void laplace(std::vector<glm::vec3>& p) const {
         std::vector<glm::vec3> turned(m_zone.size());
         for (std::size_t k = 0; k < m_zone.size(); ++k)
-            turned[k] = glm::mat3_cast(blendedRotation(pose, m_zone[k])) * m_delta[k];
+            turned[k] = glm::mat3_cast(blendedRotation(m_zone[k])) * m_delta[k];
         for (int round = 0; round < 100; ++round)
             for (std::size_t k = 0; k < m_zone.size(); ++k) {
                 const std::uint32_t v = m_zone[k];
@@ -343,11 +333,10 @@ private:
         }
     }
 
-    void pbd(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) const {
+    void pbd(std::vector<glm::vec3>& p) const {
         std::vector<glm::vec3> reference(m_triangles.size());
         for (std::size_t i = 0; i < m_triangles.size(); ++i)
-            reference[i] =
-                glm::mat3(motion(pose, std::size_t(m_triangleBone[i]))) * m_restNormal[i];
+            reference[i] = glm::mat3(m_motion[std::size_t(m_triangleBone[i])]) * m_restNormal[i];
         for (int round = 0; round < 50; ++round) {
             for (std::size_t i = 0; i < m_edges.size(); ++i) {
                 const auto [a, b] = m_edges[i];
@@ -409,11 +398,11 @@ private:
         return q;
     }
 
-    void arap(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) const {
+    void arap(std::vector<glm::vec3>& p) const {
         const std::size_t n = p.size(), f = m_arapFree.size();
         std::vector<glm::quat> rotation(n);
         for (std::size_t v = 0; v < n; ++v)
-            rotation[v] = blendedRotation(pose, v);
+            rotation[v] = blendedRotation(v);
         std::vector<glm::vec3> x(f), b(f), r(f), d(f), ad(f);
         // The uniform Laplacian over the free vertices; fixed neighbours go to the right side.
         auto apply = [&](const std::vector<glm::vec3>& in, std::vector<glm::vec3>& out) {
@@ -482,6 +471,8 @@ private:
     hc::Skinner m_shipped, m_plain, m_linear;
     hc::SkinMeasure m_measure;
     hc::JointTransforms m_bind;
+    std::array<glm::mat4, hc::kJointCount> m_motion{}; ///< bind -> pose, set by skin()
+    std::array<glm::quat, hc::kJointCount> m_turn{};   ///< their rotations
     std::vector<std::vector<std::uint32_t>> m_neighbours;
     std::vector<Weights> m_weights;
     std::vector<glm::vec3> m_centre;
