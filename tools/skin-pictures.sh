@@ -20,6 +20,8 @@ shot s 0S0 front 400x500+100+10
 shot u 0U0 front 400x500+100+10
 shot d 0D0 front 400x500+100+10
 shot fist e9f9g9i9j9k9m9n9o9q9r9s9 side 400x500+100+10
+# D's web from the side, where the blend folded it and the untangling leaves a crease.
+shot d-side 0D0 side 260x300+215+130
 shot rings "" back 320x260+140+15
 # Where D's folds are (flipped triangles in red; software rasteriser, needs -DHANDCODE_TOOLS=ON).
 if [ -x "$build/tools/meshpreview" ]; then
@@ -27,4 +29,4 @@ if [ -x "$build/tools/meshpreview" ]; then
         --size 600x600 -o "$tmp/flips.png" >/dev/null
     convert "$tmp/flips.png" -crop 300x400+150+120 +repage "$out/d-flips-$suffix.png"
 fi
-echo "wrote $out/{s,u,d,fist,rings,d-flips}-$suffix.png"
+echo "wrote $out/{s,u,d,fist,d-side,rings,d-flips}-$suffix.png"

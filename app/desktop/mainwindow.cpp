@@ -177,6 +177,7 @@ void MainWindow::setupAuthoringUi() {
 // The view and the widgets observe the session; nothing else sets what they show.
 void MainWindow::connectSession() {
     connect(m_session, &Session::anglesChanged, m_view, &HandView::setJointAngles);
+    connect(m_session, &Session::playingChanged, m_view, &HandView::setMoving);
     connect(m_session, &Session::anglesChanged, this, &MainWindow::showPose);
     connect(m_session, &Session::timeChanged, this, &MainWindow::showTime);
     connect(m_session, &Session::animationChanged, this, &MainWindow::updateTransport);

@@ -413,12 +413,21 @@ void HandView::setJointAngles(const JointAngles& angles) {
     applyPose();
 }
 
+void HandView::setMoving(bool moving) {
+    if (moving == m_moving)
+        return;
+    m_moving = moving;
+    if (!moving)
+        applyPose(); // the still hand with its folds untangled
+}
+
 void HandView::applyPose() {
     Scene& s = *m_scene;
     if (!s.skinner)
         return; // applied by ensureModel() once the mesh is ready
     const JointTransforms t = forwardKinematics(s.model, m_angles);
-    s.skinner->skin(t, s.positions, s.normals);
+    s.skinner->skin(t, s.positions, s.normals,
+                    m_moving ? SkinCorrection::Relax : SkinCorrection::Untangle, &m_untangled);
     const SkinColors colors{rgb(skinToneColor(m_appearance.tone)),
                             rgb(palmColor(m_appearance.tone)), rgb(nailColor(m_appearance.tone))};
     fillHandVertices(*s.mesh, s.positions, s.normals, colors, s.vertices);

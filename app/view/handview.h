@@ -54,6 +54,13 @@ public:
     void setJointAngles(const JointAngles& angles);
     /// The joint values shown (those of pose() after setPose).
     const JointAngles& jointAngles() const { return m_angles; }
+    /// While moving (an animation playing), poses skip the skin's untangling, the costly part
+    /// (up to about 15 ms in a folded shape; docs/rendering.md, "Untangling the folds"): the
+    /// frames keep their rate and the still hand, drawn again when the motion stops, is clean.
+    void setMoving(bool moving);
+    bool isMoving() const { return m_moving; }
+    /// Vertices the untangling moved in the pose drawn (0 in motion or without folds).
+    std::size_t untangledVertices() const { return m_untangled; }
 
     /// Applies every appearance setting at once; resets the camera to the preset view.
     void setAppearance(const Appearance& appearance);
@@ -122,6 +129,8 @@ private:
     std::unique_ptr<Scene> m_scene;
     PoseVector m_pose{};
     JointAngles m_angles{}; ///< what is drawn; m_pose is its nearest step vector
+    bool m_moving = false;
+    std::size_t m_untangled = 0;
     Appearance m_appearance;
     OrbitCamera m_camera;
 };

@@ -1,6 +1,8 @@
 // Hand mesh generation, loading and CPU skinning (targets: FK + skin of one pose <= 0.5 ms;
 // loading the default mesh costs a copy, not a build).
 
+#include "code.h"
+#include "profile.h"
 #include "skinning.h"
 
 #include <benchmark/benchmark.h>
@@ -49,33 +51,48 @@ void BM_LoadDefaultHandMesh(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadDefaultHandMesh)->Unit(benchmark::kMillisecond);
 
-// One pose of the default mesh: FK plus skinning of positions and normals (first argument 0:
-// dual quaternion, 1: linear blend; second 1: with the relaxation of the blend zones, the
-// default, 0: without).
+// The shipped shape the blend folds most (D of db/seed/fingerspelling.tsv: the thumb's web
+// turned inside out as the thumb crosses the palm), for the untangling's worst case.
+hc::JointAngles letterD() {
+    const auto pose = hc::parseCode("a5BcD4i4j7k5m8n8o2p2q4r7s5");
+    return pose.ok() ? hc::toAngles(pose.value(), hc::paperProfile()) : hc::JointAngles{};
+}
+
+// One pose of the default mesh: FK plus skinning of positions and normals. Arguments: the
+// method (0 dual quaternion, 1 linear blend), the correction (2 untangle, the default; 1 the
+// relaxation alone; 0 none) and the pose (0 a fist, 1 the letter D).
 void BM_FkAndSkinOnePose(benchmark::State& state) {
     const hc::HandModel model = hc::HandModel::standard();
-    const hc::Skinner skinner(
-        model, sharedMesh(),
-        state.range(0) == 0 ? hc::SkinningMethod::DualQuaternion : hc::SkinningMethod::LinearBlend,
-        state.range(1) == 1 ? hc::SkinCorrection::Relax : hc::SkinCorrection::None);
+    const hc::SkinCorrection correction = state.range(1) == 2   ? hc::SkinCorrection::Untangle
+                                          : state.range(1) == 1 ? hc::SkinCorrection::Relax
+                                                                : hc::SkinCorrection::None;
+    const hc::Skinner skinner(model, sharedMesh(),
+                              state.range(0) == 0 ? hc::SkinningMethod::DualQuaternion
+                                                  : hc::SkinningMethod::LinearBlend,
+                              correction);
     std::vector<glm::vec3> positions, normals;
-    const hc::JointAngles a = fist();
+    const hc::JointAngles a = state.range(2) == 0 ? fist() : letterD();
+    std::size_t untangled = 0;
     for (auto _ : state) {
-        skinner.skin(hc::forwardKinematics(model, a), positions, normals);
+        skinner.skin(hc::forwardKinematics(model, a), positions, normals, correction, &untangled);
         benchmark::DoNotOptimize(positions.data());
         benchmark::ClobberMemory();
     }
     state.counters["vertices"] = double(sharedMesh().positions.size());
     state.counters["relaxed"] = double(skinner.relaxedVertices());
+    state.counters["untangled"] = double(untangled);
     state.counters["one_influence"] =
         double(std::count_if(sharedMesh().weights.begin(), sharedMesh().weights.end(),
                              [](const glm::vec4& w) { return w.y == 0.0f; }));
 }
 BENCHMARK(BM_FkAndSkinOnePose)
-    ->Args({0, 1})
-    ->Args({0, 0})
-    ->Args({1, 1})
-    ->Args({1, 0})
+    ->Args({0, 2, 0})
+    ->Args({0, 2, 1})
+    ->Args({0, 1, 0})
+    ->Args({0, 1, 1})
+    ->Args({0, 0, 0})
+    ->Args({1, 1, 0})
+    ->Args({1, 0, 0})
     ->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 
 namespace hc {
 namespace {
@@ -19,6 +21,28 @@ namespace {
 constexpr float kRelaxWeightStep = 0.1f;
 constexpr int kRelaxRounds = 3;
 constexpr float kRelaxStep = 0.5f;
+
+// The untangling (docs/rendering.md, "Untangling the folds"): where the blend turns a triangle
+// inside out (its signed area along its bind normal turned by its dominant bone falls under
+// kFloor of its bind area), its blended corners and kRings rings of blended vertices around
+// them are moved by kSweeps Gauss-Seidel sweeps of a local Newton step on: the squared distance
+// from the blended position, kEdge times the squared change of each edge from its blended
+// vector, and kStiffness times the squared shortfall of each triangle's signed area under the
+// floor. Every kRegrow sweeps the triangles around the moved vertices are checked again and
+// new folds join. A rigidly skinned vertex never moves, nor does anything in a pose the blend
+// did not fold.
+constexpr float kFloor = 0.1f;
+constexpr float kStiffness = 3000.0f;
+constexpr float kEdge = 3.0f;
+constexpr int kSweeps = 60;
+constexpr int kRings = 2;
+constexpr int kRegrow = 5;
+// Edges are held under kMaxStretch times their bind length (bind lengths under 1 mm count as
+// 1 mm) with the same stiffness, or unfolding stretches the crease instead (D: 3.9x).
+constexpr float kMaxStretch = 2.7f;
+// No vertex moves more than this in one update: the Newton step of a stiff penalty can
+// overshoot where several triangles fold at once.
+constexpr float kMaxStep = 5.0f;
 
 // A unit dual quaternion as 8 floats: real part (x, y, z, w), then dual part (x, y, z, w).
 struct DualQuat {
@@ -45,6 +69,8 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
     m_slot.assign(n, -1);
     if (correction == SkinCorrection::None || mesh.weights.size() != n || mesh.joints.size() != n)
         return;
+    if (correction == SkinCorrection::Untangle)
+        prepareUntangle();
     std::vector<std::vector<std::uint32_t>> around(n);
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
         for (int k = 0; k < 3; ++k) {
@@ -86,12 +112,190 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
         m_detail[k] = mesh.positions[m_relaxed[k]] - smoothed[m_relaxed[k]];
 }
 
+void Skinner::prepareUntangle() {
+    const HandMesh& mesh = *m_mesh;
+    const std::size_t n = mesh.positions.size(), nt = mesh.indices.size() / 3;
+    if (n == 0 || n > std::numeric_limits<std::uint32_t>::max())
+        return; // (vertex indices are 32-bit)
+    m_movable.assign(n, 0);
+    for (std::size_t v = 0; v < n; ++v)
+        m_movable[v] = mesh.weights[v][1] > 0.0f;
+    m_watchSlot.assign(nt, -1);
+    std::vector<std::uint32_t> triCount(n + 1, 0);
+    std::vector<std::vector<std::uint32_t>> around(n);
+    for (std::size_t t = 0; t < nt; ++t) {
+        const std::uint32_t* tri = &mesh.indices[3 * t];
+        if (tri[0] >= n || tri[1] >= n || tri[2] >= n)
+            continue;
+        for (int k = 0; k < 3; ++k) {
+            ++triCount[tri[k]];
+            around[tri[k]].push_back(tri[(k + 1) % 3]);
+            around[tri[k]].push_back(tri[(k + 2) % 3]);
+        }
+        if (!m_movable[tri[0]] && !m_movable[tri[1]] && !m_movable[tri[2]])
+            continue;
+        std::array<float, kJointCount> w{};
+        for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < kMaxInfluences; ++k)
+                w[mesh.joints[tri[c]][k]] += mesh.weights[tri[c]][k];
+        const glm::vec3 a = mesh.positions[tri[0]];
+        const glm::vec3 normal = glm::cross(mesh.positions[tri[1]] - a, mesh.positions[tri[2]] - a);
+        const float twiceArea = glm::length(normal);
+        if (twiceArea < 1e-9f)
+            continue;
+        m_watchSlot[t] = int(m_watched.size());
+        m_watched.push_back(std::uint32_t(t));
+        m_watchedBone.push_back(std::uint16_t(std::max_element(w.begin(), w.end()) - w.begin()));
+        m_watchedNormal.push_back(normal / twiceArea);
+        m_watchedInverseArea.push_back(2.0f / twiceArea);
+    }
+    m_triFirst.assign(n + 1, 0);
+    for (std::size_t v = 0; v < n; ++v)
+        m_triFirst[v + 1] = m_triFirst[v] + triCount[v];
+    m_triOf.resize(m_triFirst[n]);
+    std::vector<std::uint32_t> fill(n);
+    for (std::size_t v = 0; v < n; ++v)
+        fill[v] = m_triFirst[v];
+    for (std::size_t t = 0; t < nt; ++t) {
+        const std::uint32_t* tri = &mesh.indices[3 * t];
+        if (tri[0] >= n || tri[1] >= n || tri[2] >= n)
+            continue;
+        for (int k = 0; k < 3; ++k)
+            m_triOf[fill[tri[k]]++] = std::uint32_t(t);
+    }
+    m_ringFirst.assign(1, 0);
+    for (std::size_t v = 0; v < n; ++v) {
+        std::vector<std::uint32_t>& a = around[v];
+        std::sort(a.begin(), a.end());
+        a.erase(std::unique(a.begin(), a.end()), a.end());
+        m_ring.insert(m_ring.end(), a.begin(), a.end());
+        for (std::uint32_t u : a)
+            m_ringLength.push_back(glm::length(mesh.positions[u] - mesh.positions[v]));
+        m_ringFirst.push_back(std::uint32_t(m_ring.size()));
+    }
+}
+
+std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3>& p) const {
+    if (m_watched.empty())
+        return 0;
+    const HandMesh& mesh = *m_mesh;
+    std::array<glm::mat3, kJointCount> turn;
+    for (std::size_t j = 0; j < kJointCount; ++j)
+        turn[j] = glm::mat3(pose[j] * m_inverseBind[j]);
+    // Signed area along the reference normal, as a fraction of the bind area.
+    std::vector<glm::vec3> reference(m_watched.size());
+    auto areaOf = [&](std::size_t k) {
+        const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
+        const glm::vec3 a = p[tri[0]];
+        return glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), reference[k]) * 0.5f *
+               m_watchedInverseArea[k];
+    };
+    std::vector<std::uint32_t> active;
+    std::vector<char> isActive;
+    auto activate = [&](std::uint32_t v) {
+        if (isActive.empty())
+            isActive.assign(p.size(), 0);
+        if (m_movable[v] && !isActive[v]) {
+            isActive[v] = 1;
+            active.push_back(v);
+        }
+    };
+    for (std::size_t k = 0; k < m_watched.size(); ++k) {
+        reference[k] = turn[m_watchedBone[k]] * m_watchedNormal[k];
+        if (areaOf(k) < kFloor)
+            for (int c = 0; c < 3; ++c)
+                activate(mesh.indices[3 * m_watched[k] + c]);
+    }
+    if (active.empty())
+        return 0;
+    auto grow = [&](std::size_t from) {
+        for (int r = 0; r < kRings; ++r) {
+            const std::size_t to = active.size();
+            for (std::size_t i = from; i < to; ++i)
+                for (std::uint32_t e = m_ringFirst[active[i]]; e < m_ringFirst[active[i] + 1]; ++e)
+                    activate(m_ring[e]);
+            from = to;
+        }
+    };
+    grow(0);
+    const std::vector<glm::vec3> target = p;
+    for (int sweep = 0; sweep < kSweeps; ++sweep) {
+        if (sweep > 0 && sweep % kRegrow == 0) {
+            const std::size_t before = active.size();
+            for (std::size_t i = 0; i < before; ++i) {
+                const std::uint32_t v = active[i];
+                for (std::uint32_t e = m_triFirst[v]; e < m_triFirst[v + 1]; ++e) {
+                    const int k = m_watchSlot[m_triOf[e]];
+                    if (k >= 0 && areaOf(std::size_t(k)) < kFloor)
+                        for (int c = 0; c < 3; ++c)
+                            activate(mesh.indices[3 * m_triOf[e] + c]);
+                }
+            }
+            grow(before);
+        }
+        for (const std::uint32_t v : active) {
+            glm::vec3 x = p[v];
+            for (int newton = 0; newton < 2; ++newton) {
+                glm::vec3 g = x - target[v];
+                float diagonal = 1.0f;
+                glm::mat3 stretchH(0.0f);
+                for (std::uint32_t e = m_ringFirst[v]; e < m_ringFirst[v + 1]; ++e) {
+                    const std::uint32_t u = m_ring[e];
+                    g += kEdge * (x - p[u] - (target[v] - target[u]));
+                    diagonal += kEdge;
+                    const glm::vec3 d = x - p[u];
+                    const float len = glm::length(d);
+                    const float limit = kMaxStretch * std::max(m_ringLength[e], 1.0f);
+                    if (len > limit) {
+                        const glm::vec3 dir = d / len;
+                        g += (2.0f * kStiffness * (len - limit)) * dir;
+                        stretchH += (2.0f * kStiffness) * glm::outerProduct(dir, dir);
+                    }
+                }
+                glm::mat3 h = glm::mat3(diagonal) + stretchH;
+                for (std::uint32_t e = m_triFirst[v]; e < m_triFirst[v + 1]; ++e) {
+                    const int k = m_watchSlot[m_triOf[e]];
+                    if (k < 0)
+                        continue;
+                    const std::uint32_t* tri = &mesh.indices[3 * m_triOf[e]];
+                    const int c0 = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+                    const glm::vec3 b = p[tri[(c0 + 1) % 3]], c = p[tri[(c0 + 2) % 3]];
+                    const glm::vec3 n = reference[std::size_t(k)];
+                    const float inv = 0.5f * m_watchedInverseArea[std::size_t(k)];
+                    const float a = glm::dot(glm::cross(b - x, c - x), n) * inv;
+                    if (a >= kFloor)
+                        continue;
+                    // The area grows fastest along n x (c - b).
+                    const glm::vec3 ga = glm::cross(n, c - b) * inv;
+                    g -= (2.0f * kStiffness * (kFloor - a)) * ga;
+                    h += (2.0f * kStiffness) * glm::outerProduct(ga, ga);
+                }
+                glm::vec3 step = glm::inverse(h) * g;
+                const float length = glm::length(step);
+                if (!(length <= kMaxStep)) // also catches a NaN
+                    step *= length > 0 && std::isfinite(length) ? kMaxStep / length : 0.0f;
+                x -= step;
+            }
+            p[v] = x;
+        }
+    }
+    // The normals stay the blended ones: the moved skin is shaded as the smooth surface the
+    // blend meant, and a crease of near-degenerate triangles does not show as crumpled facets
+    // (their own normals did, in D's web seen from the side).
+    return active.size();
+}
+
 void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                   std::vector<glm::vec3>& normals) const {
+                   std::vector<glm::vec3>& normals, SkinCorrection upTo,
+                   std::size_t* untangled) const {
+    const bool relax = upTo != SkinCorrection::None;
     if (m_method == SkinningMethod::LinearBlend)
-        skinLinear(pose, positions, normals);
+        skinLinear(pose, positions, normals, relax);
     else
-        skinDualQuaternion(pose, positions, normals);
+        skinDualQuaternion(pose, positions, normals, relax);
+    const std::size_t moved = upTo == SkinCorrection::Untangle ? untangle(pose, positions) : 0;
+    if (untangled)
+        *untangled = moved;
 }
 
 void Skinner::smooth(std::vector<glm::vec3>& p) const {
@@ -106,7 +310,7 @@ void Skinner::smooth(std::vector<glm::vec3>& p) const {
 }
 
 void Skinner::skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                         std::vector<glm::vec3>& normals) const {
+                         std::vector<glm::vec3>& normals, bool relax) const {
     // Bind -> pose matrices without their constant last row: 12 floats per joint.
     std::array<glm::mat4x3, kJointCount> skinning;
     for (std::size_t j = 0; j < skinning.size(); ++j)
@@ -143,13 +347,15 @@ void Skinner::skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& po
             detail[static_cast<std::size_t>(s)] = m[0] * d.x + m[1] * d.y + m[2] * d.z;
         }
     }
+    if (!relax)
+        return;
     smooth(positions);
     for (std::size_t k = 0; k < m_relaxed.size(); ++k)
         positions[m_relaxed[k]] += detail[k];
 }
 
 void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                                 std::vector<glm::vec3>& normals) const {
+                                 std::vector<glm::vec3>& normals, bool relax) const {
     // Bind -> pose motions are rigid (the skeleton's frames are rotations and translations,
     // mirrored hands included), so each is exactly one unit dual quaternion.
     std::array<DualQuat, kJointCount> motion;
@@ -219,6 +425,8 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
         if (const int s = m_slot[i]; s >= 0)
             detail[static_cast<std::size_t>(s)] = rot * m_detail[static_cast<std::size_t>(s)];
     }
+    if (!relax)
+        return;
     smooth(positions);
     for (std::size_t k = 0; k < m_relaxed.size(); ++k)
         positions[m_relaxed[k]] += detail[k];

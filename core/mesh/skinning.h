@@ -16,7 +16,10 @@ enum class SkinningMethod {
 };
 
 enum class SkinCorrection {
-    Relax, ///< smooths the blend zones and adds back their rest detail (the default)
+    /// Relax, then moves the blend-zone vertices of every triangle the blend turned inside
+    /// out (or nearly) until none is: a crease instead of a fold (the default)
+    Untangle,
+    Relax, ///< smooths the blend zones and adds back their rest detail
     None,  ///< the plain blend
 };
 
@@ -25,10 +28,19 @@ class Skinner {
 public:
     Skinner(const HandModel& model, const HandMesh& mesh,
             SkinningMethod method = SkinningMethod::DualQuaternion,
-            SkinCorrection correction = SkinCorrection::Relax);
+            SkinCorrection correction = SkinCorrection::Untangle);
     /// Deforms the mesh to the joint transforms; outputs positions and unit normals.
     void skin(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-              std::vector<glm::vec3>& normals) const;
+              std::vector<glm::vec3>& normals) const {
+        skin(pose, positions, normals, m_correction);
+    }
+    /// The same with at most the correction `upTo` (Untangle > Relax > None; never more than
+    /// the one it was built with): a view in motion
+    /// skips the untangling (docs/rendering.md, "Untangling the folds"). `untangled`, if
+    /// given, receives how many vertices the untangling moved (0 when nothing was folded).
+    void skin(const JointTransforms& pose, std::vector<glm::vec3>& positions,
+              std::vector<glm::vec3>& normals, SkinCorrection upTo,
+              std::size_t* untangled = nullptr) const;
     const HandMesh& mesh() const { return *m_mesh; }
     SkinningMethod method() const { return m_method; }
     SkinCorrection correction() const { return m_correction; }
@@ -38,10 +50,13 @@ public:
 private:
     // Moves the relaxed vertices toward their neighbours' mean, in place (Gauss-Seidel).
     void smooth(std::vector<glm::vec3>& positions) const;
+    // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds").
+    std::size_t untangle(const JointTransforms& pose, std::vector<glm::vec3>& positions) const;
+    void prepareUntangle();
     void skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                    std::vector<glm::vec3>& normals) const;
+                    std::vector<glm::vec3>& normals, bool relax) const;
     void skinDualQuaternion(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                            std::vector<glm::vec3>& normals) const;
+                            std::vector<glm::vec3>& normals, bool relax) const;
 
     const HandMesh* m_mesh;
     SkinningMethod m_method;
@@ -53,6 +68,17 @@ private:
     std::vector<int> m_slot;
     std::vector<float> m_meanStep; // kRelaxStep / neighbour count
     std::vector<glm::vec3> m_detail;
+    // The untangling: the blended vertices (more than one influence) may move; the watched
+    // triangles are those with such a corner, each with its dominant bone, bind normal and
+    // 1 / bind area; per vertex its triangles and its neighbours (CSR over all vertices).
+    std::vector<char> m_movable;
+    std::vector<std::uint32_t> m_watched;
+    std::vector<std::uint16_t> m_watchedBone;
+    std::vector<glm::vec3> m_watchedNormal;
+    std::vector<float> m_watchedInverseArea;
+    std::vector<int> m_watchSlot; // triangle -> index into m_watched, or -1
+    std::vector<std::uint32_t> m_triFirst, m_triOf, m_ringFirst, m_ring;
+    std::vector<float> m_ringLength; // bind length of each m_ring edge
 };
 
 } // namespace hc

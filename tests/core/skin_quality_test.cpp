@@ -18,10 +18,10 @@
 namespace hc {
 namespace {
 
-// The bounds (not to be loosened to pass; see docs/rendering.md for the figures). The edge
-// stretch is met, and the radius bound beside the thenar; the flips (the thenar and web pressed
-// by the thumb, a few at the knuckles), the web dihedral and the thumb metacarpal's radius are
-// not: their tests are disabled, not relaxed, and the report prints the figures.
+// The bounds (not to be loosened to pass; see docs/rendering.md for the figures). The flips
+// (since the untangling), the edge stretch and the radius bound beside the thenar are met; the
+// web dihedral (the untangled web creases) and the thumb metacarpal's radius are not: their
+// tests are disabled, not relaxed, and the report prints the figures.
 constexpr int kMaxFlippedTriangles = 0;
 constexpr float kMaxEdgeStretch = 3.0f;          // skinned / bind edge length
 constexpr float kMaxWebDihedralChange = 60.0f;   // degrees
@@ -92,14 +92,22 @@ Worst measureAll(SkinningMethod method, SkinCorrection correction) {
     return w;
 }
 
-const Worst& worst(SkinningMethod method, SkinCorrection correction = SkinCorrection::Relax) {
-    static const Worst dq = measureAll(SkinningMethod::DualQuaternion, SkinCorrection::Relax);
-    static const Worst linear = measureAll(SkinningMethod::LinearBlend, SkinCorrection::Relax);
+// The shipped skinning is dual quaternions with the untangling (Skinner's defaults).
+const Worst& worst(SkinningMethod method, SkinCorrection correction = SkinCorrection::Untangle) {
+    static const Worst dq = measureAll(SkinningMethod::DualQuaternion, SkinCorrection::Untangle);
+    static const Worst linear = measureAll(SkinningMethod::LinearBlend, SkinCorrection::Untangle);
+    static const Worst relaxedDq =
+        measureAll(SkinningMethod::DualQuaternion, SkinCorrection::Relax);
+    static const Worst relaxedLinear =
+        measureAll(SkinningMethod::LinearBlend, SkinCorrection::Relax);
     static const Worst plainDq = measureAll(SkinningMethod::DualQuaternion, SkinCorrection::None);
     static const Worst plainLinear = measureAll(SkinningMethod::LinearBlend, SkinCorrection::None);
+    const bool dual = method == SkinningMethod::DualQuaternion;
     if (correction == SkinCorrection::None)
-        return method == SkinningMethod::DualQuaternion ? plainDq : plainLinear;
-    return method == SkinningMethod::DualQuaternion ? dq : linear;
+        return dual ? plainDq : plainLinear;
+    if (correction == SkinCorrection::Relax)
+        return dual ? relaxedDq : relaxedLinear;
+    return dual ? dq : linear;
 }
 
 TEST(SkinQuality, CoversEveryShippedEntryAndKey) {
@@ -111,12 +119,15 @@ TEST(SkinQuality, CoversEveryShippedEntryAndKey) {
 
 TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
     std::cout << shippedShapes().size() << " shipped poses (entries and animation keys)\n";
-    for (SkinCorrection c : {SkinCorrection::None, SkinCorrection::Relax})
+    for (SkinCorrection c : {SkinCorrection::None, SkinCorrection::Relax, SkinCorrection::Untangle})
         for (SkinningMethod m : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
             const Worst& w = worst(m, c);
             std::cout << (m == SkinningMethod::LinearBlend ? "linear blend" : "dual quaternion")
-                      << (c == SkinCorrection::None ? ", plain" : ", relaxed")
+                      << (c == SkinCorrection::None    ? ", plain"
+                          : c == SkinCorrection::Relax ? ", relaxed"
+                                                       : ", relaxed and untangled")
                       << ":\n  flipped triangles   " << w.q.flippedTriangles << "  (" << w.flipped
+                      << "; against the blended rotations " << w.q.flippedAgainstBlend
                       << ")\n  edge stretch        " << w.q.edgeStretch << "  (" << w.stretch
                       << ")\n  web dihedral change " << w.q.webDihedralChange << " deg  (" << w.web
                       << ")\n  web edge stretch    " << w.q.webEdgeStretch << "  (" << w.webStretch
@@ -126,8 +137,8 @@ TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
                       << ")\n  beside the thenar   " << 100 * w.q.radiusChangeBesideThenar
                       << " %  (" << w.radiusBeside << ")\n";
         }
-    // Where the worst pose's flips are (default skinning), by dominant bone.
-    const Worst& w = worst(SkinningMethod::DualQuaternion);
+    // Where the worst pose's flips are (before the untangling), by dominant bone.
+    const Worst& w = worst(SkinningMethod::DualQuaternion, SkinCorrection::Relax);
     std::cout << "flipped triangles of " << w.flipped << " by dominant bone:";
     for (int j = 0; j < kJointCount; ++j)
         if (w.q.flippedByBone[static_cast<std::size_t>(j)] > 0)
@@ -158,7 +169,7 @@ TEST(SkinQuality, FlippedListsTheTrianglesTheCountCounts) {
     }
 }
 
-TEST(SkinQuality, DISABLED_NoTriangleFlipsInAnyShippedShape) {
+TEST(SkinQuality, NoTriangleFlipsInAnyShippedShape) {
     const Worst& w = worst(SkinningMethod::DualQuaternion);
     EXPECT_LE(w.q.flippedTriangles, kMaxFlippedTriangles) << w.flipped;
 }

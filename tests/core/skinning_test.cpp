@@ -38,11 +38,12 @@ struct Skinned {
     std::vector<glm::vec3> positions, normals;
 };
 
-Skinned skin(const JointAngles& a, Handedness h = Handedness::Right) {
+Skinned skin(const JointAngles& a, Handedness h = Handedness::Right,
+             SkinCorrection upTo = SkinCorrection::Untangle, std::size_t* untangled = nullptr) {
     const HandModel model = baseToTip(h);
     const Skinner skinner(model, mesh(h));
     Skinned s;
-    skinner.skin(forwardKinematics(model, a), s.positions, s.normals);
+    skinner.skin(forwardKinematics(model, a), s.positions, s.normals, upTo, untangled);
     return s;
 }
 
@@ -176,14 +177,52 @@ TEST(Skinner, LeftHandSkinsToTheMirrorOfTheRight) {
     JointAngles a = fingers(50, 70, 20);
     a[bendDof(Digit::Thumb, 0)] = 20, a[spreadDof(Digit::Thumb)] = 10, a[kWristRollDof] = 40;
     a[kWristPitchDof] = 20, a[kWristYawDof] = -20, a[translationDof(0)] = 15;
-    const Skinned r = skin(a, Handedness::Right);
-    const Skinned l = skin(a, Handedness::Left);
-    ASSERT_EQ(l.positions.size(), r.positions.size());
-    for (std::size_t i = 0; i < r.positions.size(); ++i) {
-        ASSERT_NEAR(glm::length(l.positions[i] - r.positions[i] * glm::vec3(-1, 1, 1)), 0.0f,
-                    1e-3f);
-        ASSERT_NEAR(glm::length(l.normals[i] - r.normals[i] * glm::vec3(-1, 1, 1)), 0.0f, 1e-3f);
+    // The blend mirrors to rounding; the untangling (60 sweeps of a stiff solve, the left
+    // mesh's triangles wound the other way) to 10 micrometres.
+    for (const auto& [upTo, tolerance] :
+         {std::pair{SkinCorrection::Relax, 1e-3f}, std::pair{SkinCorrection::Untangle, 1e-2f}}) {
+        std::size_t moved = 0;
+        const Skinned r = skin(a, Handedness::Right, upTo, &moved);
+        const Skinned l = skin(a, Handedness::Left, upTo);
+        if (upTo == SkinCorrection::Untangle) {
+            EXPECT_GT(moved, 0u); // the pose folds something, so the mirror covers the solve
+        }
+        ASSERT_EQ(l.positions.size(), r.positions.size());
+        for (std::size_t i = 0; i < r.positions.size(); ++i) {
+            ASSERT_NEAR(glm::length(l.positions[i] - r.positions[i] * glm::vec3(-1, 1, 1)), 0.0f,
+                        tolerance);
+            ASSERT_NEAR(glm::length(l.normals[i] - r.normals[i] * glm::vec3(-1, 1, 1)), 0.0f,
+                        tolerance);
+        }
     }
+}
+
+// The untangling moves nothing where the blend folded nothing, and never a vertex that one
+// bone carries rigidly.
+TEST(Skinner, UntanglingLeavesUnfoldedSkinAndRigidVerticesAlone) {
+    const HandMesh& m = mesh(Handedness::Right);
+    JointAngles gentle = fingers(20, 20, 10);
+    std::size_t moved = 1;
+    const Skinned plain = skin(gentle, Handedness::Right, SkinCorrection::Relax);
+    const Skinned same = skin(gentle, Handedness::Right, SkinCorrection::Untangle, &moved);
+    EXPECT_EQ(moved, 0u);
+    EXPECT_EQ(plain.positions, same.positions);
+    EXPECT_EQ(plain.normals, same.normals);
+
+    JointAngles fist = fingers(90, 100, 70);
+    fist[bendDof(Digit::Thumb, 0)] = 60;
+    const Skinned relaxed = skin(fist, Handedness::Right, SkinCorrection::Relax);
+    const Skinned untangled = skin(fist, Handedness::Right, SkinCorrection::Untangle, &moved);
+    EXPECT_GT(moved, 0u);
+    std::size_t changed = 0;
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+        if (relaxed.positions[v] == untangled.positions[v])
+            continue;
+        ++changed;
+        EXPECT_GT(m.weights[v][1], 0.0f) << "vertex " << v << " has one influence";
+    }
+    EXPECT_GT(changed, 0u);
+    EXPECT_LE(changed, moved);
 }
 
 TEST(Skinner, ReusesTheOutputBuffers) {

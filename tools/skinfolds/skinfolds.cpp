@@ -2,26 +2,38 @@
 // or export files, at every key of an animation, for the shipped skinning and for corrections
 // that were tried against its folds and did not remove them (docs/rendering.md, "Why the folds
 // are left"). Built with -DHANDCODE_TOOLS=ON.
-//   build/tools/skinfolds [--method NAME] [--each] db/seed/*.tsv
+//   build/tools/skinfolds [--method NAME] [--each] [--where NAME] db/seed/*.tsv
+//   build/tools/skinfolds [--method NAME] --sweep
+// --where NAME prints the flipped triangles of the pose NAME (as --each names it): each corner's
+// index, bind position and weights.
+// --sweep moves each rotational DOF alone from the neutral pose, a step at a time, both ways to
+// the end of its range (core/hand/joint_limits.h), and prints the first angle at which a
+// triangle flips, the flips at the end of the range and the bone most of them belong to: where
+// a single joint's blend starts to fold the skin, before any contact between digits.
 // Methods:
-//   shipped  DQS + the relaxation of the blend zones (hc::Skinner's default)
+//   shipped  DQS + the relaxation + the untangling of the folds (hc::Skinner's default)
+//   relaxed  DQS + the relaxation of the blend zones (the default before the untangling)
 //   plain    DQS alone;  linear  linear blend + relaxation
 //   cor      centre-of-rotation skinning: the blended rotation about each vertex's centre, the
 //            centre moved by linear blend (centres: weight-similar triangles, sigma 0.1)
-//   smooth   shipped, then 6 passes: 4 rounds of Laplacian smoothing over the flipped
+//   smooth   relaxed, then 6 passes: 4 rounds of Laplacian smoothing over the flipped
 //            triangles' corners and 2 rings around them
-//   laplace  shipped, then 100 Gauss-Seidel rounds of Laplacian editing (neighbour mean plus
+//   laplace  relaxed, then 100 Gauss-Seidel rounds of Laplacian editing (neighbour mean plus
 //            the bind Laplacian turned by the vertex's blended rotation) over the thumb's blend
 //            zone (thumb CMC + MCP share in 0.02..0.98)
-//   pbd      shipped, then 50 rounds of position-based constraints over every blended vertex:
+//   pbd      relaxed, then 50 rounds of position-based constraints over every blended vertex:
 //            rest edge lengths (stiffness 0.5) and each triangle's orientation (signed area
 //            along its reference normal kept >= 0.2 of its rest area)
-//   arap     shipped, then as-rigid-as-possible over every blended vertex (uniform weights, the
+//   membrane relaxed, then 4 passes over the flipped triangles' corners and 6 rings around
+//            them: 300 Gauss-Seidel rounds moving each to the mean of its neighbours by its
+//            bind mean value coordinates (a fixed-boundary membrane, Tutte-like)
+//   arap     relaxed, then as-rigid-as-possible over every blended vertex (uniform weights, the
 //            rigidly skinned vertices fixed): a global step from the blended bone rotations,
 //            then 4 rounds of local rotation fits (iterative extraction) and global steps
 //            (conjugate gradients)
 // Prints the worst of each measure and the flipped triangles by dominant bone over all poses.
 #include "handmesh.h"
+#include "joint_limits.h"
 #include "kinematics.h"
 #include "motion.h"
 #include "profile.h"
@@ -72,6 +84,7 @@ class Experiment {
 public:
     Experiment(const hc::HandModel& model, const hc::HandMesh& mesh, std::string method)
         : m_mesh(mesh), m_method(std::move(method)), m_shipped(model, mesh),
+          m_relaxed(model, mesh, hc::SkinningMethod::DualQuaternion, hc::SkinCorrection::Relax),
           m_plain(model, mesh, hc::SkinningMethod::DualQuaternion, hc::SkinCorrection::None),
           m_linear(model, mesh, hc::SkinningMethod::LinearBlend), m_measure(model, mesh),
           m_bind(hc::forwardKinematics(model, hc::JointAngles{})) {
@@ -99,11 +112,13 @@ public:
             preparePbd();
         if (m_method == "arap")
             prepareArap();
+        if (m_method == "membrane")
+            prepareMembrane();
     }
 
     bool known() const {
-        for (const char* m :
-             {"shipped", "plain", "linear", "cor", "smooth", "laplace", "pbd", "arap"})
+        for (const char* m : {"shipped", "relaxed", "plain", "linear", "cor", "smooth", "laplace",
+                              "pbd", "arap", "membrane"})
             if (m_method == m)
                 return true;
         return false;
@@ -121,8 +136,10 @@ public:
             m_linear.skin(pose, p, normals);
         else if (m_method == "cor")
             skinCor(p);
-        else
+        else if (m_method == "shipped")
             m_shipped.skin(pose, p, normals);
+        else
+            m_relaxed.skin(pose, p, normals);
         if (m_method == "smooth")
             smoothFolds(pose, p);
         else if (m_method == "laplace")
@@ -131,6 +148,8 @@ public:
             pbd(p);
         else if (m_method == "arap")
             arap(p);
+        else if (m_method == "membrane")
+            membrane(pose, p);
     }
 
     const hc::SkinMeasure& measure() const { return m_measure; }
@@ -357,8 +376,9 @@ private:
                 const float target = 0.2f * m_restArea[i];
                 if (area >= target)
                     continue;
-                const glm::vec3 ga = 0.5f * glm::cross(c - b, n), gb = 0.5f * glm::cross(a - c, n),
-                                gc = 0.5f * glm::cross(b - a, n);
+                // The signed area grows fastest along n x (opposite edge) at each corner.
+                const glm::vec3 ga = 0.5f * glm::cross(n, c - b), gb = 0.5f * glm::cross(n, a - c),
+                                gc = 0.5f * glm::cross(n, b - a);
                 const float fa = m_free[tri[0]], fb = m_free[tri[1]], fc = m_free[tri[2]];
                 const float den =
                     fa * glm::dot(ga, ga) + fb * glm::dot(gb, gb) + fc * glm::dot(gc, gc);
@@ -466,9 +486,75 @@ private:
         }
     }
 
+    // Mean value coordinates of every vertex over its one-ring in the bind mesh.
+    void prepareMembrane() {
+        const std::size_t n = m_mesh.positions.size(), nt = m_mesh.indices.size() / 3;
+        std::vector<std::map<std::uint32_t, float>> w(n);
+        for (std::size_t t = 0; t < nt; ++t)
+            for (int c = 0; c < 3; ++c) {
+                const std::uint32_t v = m_mesh.indices[3 * t + c],
+                                    a = m_mesh.indices[3 * t + (c + 1) % 3],
+                                    b = m_mesh.indices[3 * t + (c + 2) % 3];
+                const glm::vec3 x = m_mesh.positions[v], ea = m_mesh.positions[a] - x,
+                                eb = m_mesh.positions[b] - x;
+                const float la = glm::length(ea), lb = glm::length(eb);
+                if (la < 1e-6f || lb < 1e-6f)
+                    continue;
+                const float cosA = std::clamp(glm::dot(ea, eb) / (la * lb), -1.0f, 1.0f);
+                const float t2 = std::tan(0.5f * std::acos(cosA));
+                w[v][a] += t2 / la;
+                w[v][b] += t2 / lb;
+            }
+        m_mvFirst.push_back(0);
+        for (std::size_t v = 0; v < n; ++v) {
+            float sum = 0;
+            for (const auto& [u, x] : w[v])
+                sum += x;
+            for (const auto& [u, x] : w[v]) {
+                m_mvNeighbour.push_back(u);
+                m_mvWeight.push_back(x / sum);
+            }
+            m_mvFirst.push_back(std::uint32_t(m_mvNeighbour.size()));
+        }
+    }
+
+    void membrane(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) const {
+        std::vector<char> inRegion(p.size(), 0);
+        std::vector<std::uint32_t> region;
+        for (int pass = 0; pass < 4; ++pass) {
+            std::vector<std::uint32_t> front;
+            for (std::uint32_t t : m_measure.flipped(pose, p))
+                for (int c = 0; c < 3; ++c) {
+                    const std::uint32_t v = m_mesh.indices[3 * t + c];
+                    if (!inRegion[v])
+                        inRegion[v] = 1, front.push_back(v), region.push_back(v);
+                }
+            if (front.empty())
+                return;
+            for (int ring = 0; ring < 6; ++ring) {
+                std::vector<std::uint32_t> next;
+                for (std::uint32_t v : front)
+                    for (std::uint32_t u : m_neighbours[v])
+                        if (!inRegion[u])
+                            inRegion[u] = 1, next.push_back(u), region.push_back(u);
+                front.swap(next);
+            }
+            for (int round = 0; round < 300; ++round)
+                for (std::uint32_t v : region) {
+                    glm::vec3 sum(0);
+                    for (std::uint32_t e = m_mvFirst[v]; e < m_mvFirst[v + 1]; ++e)
+                        sum += m_mvWeight[e] * p[m_mvNeighbour[e]];
+                    p[v] = sum;
+                }
+        }
+    }
+
+    std::vector<std::uint32_t> m_mvFirst, m_mvNeighbour;
+    std::vector<float> m_mvWeight;
+
     const hc::HandMesh& m_mesh;
     std::string m_method;
-    hc::Skinner m_shipped, m_plain, m_linear;
+    hc::Skinner m_shipped, m_relaxed, m_plain, m_linear;
     hc::SkinMeasure m_measure;
     hc::JointTransforms m_bind;
     std::array<glm::mat4, hc::kJointCount> m_motion{}; ///< bind -> pose, set by skin()
@@ -491,17 +577,67 @@ private:
 };
 
 int usage() {
-    std::fprintf(stderr,
-                 "usage: skinfolds [--method shipped|plain|linear|cor|smooth|laplace|pbd|arap] "
-                 "[--each] FILE.tsv...\n");
+    std::fprintf(stderr, "usage: skinfolds [--method "
+                         "shipped|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
+                         "[--each] [--where NAME] FILE.tsv... | --sweep\n");
     return 2;
+}
+
+// One DOF at a time from the neutral pose (see --sweep above).
+void sweep(const hc::HandModel& model, Experiment& experiment) {
+    const hc::Profile& profile = hc::paperProfile();
+    std::vector<glm::vec3> positions;
+    std::printf("%-3s %-28s %-12s %-18s %s\n", "dof", "joint", "range", "first flip",
+                "flips at the end (mostly)");
+    for (int dof = 0; dof < 23; ++dof) { // a..w: the rotations; x, y, z only translate
+        const hc::DofRange range = hc::dofRange(dof, model.bendOrder());
+        const double step = profile.step[static_cast<std::size_t>(dof)];
+        for (int sign : {1, -1}) {
+            const double end = sign > 0 ? range.max : range.min;
+            if (!std::isfinite(end))
+                continue;
+            const int steps = int(std::floor(std::abs(end) / step + 1e-9));
+            if (steps == 0)
+                continue;
+            double first = 0;
+            hc::SkinQuality last;
+            for (int k = 1; k <= steps; ++k) {
+                hc::PoseVector pose{};
+                pose[static_cast<std::size_t>(dof)] = sign * k;
+                const hc::JointTransforms fk =
+                    hc::forwardKinematics(model, hc::toAngles(pose, profile));
+                experiment.skin(fk, positions);
+                last = experiment.measure().measure(fk, positions);
+                if (last.flippedTriangles > 0 && first == 0)
+                    first = sign * k * step;
+            }
+            const auto most =
+                std::max_element(last.flippedByBone.begin(), last.flippedByBone.end());
+            const char letter[2] = {char((sign > 0 ? 'a' : 'A') + dof), 0};
+            char rangeText[32], firstText[32];
+            std::snprintf(rangeText, sizeof rangeText, "%.0f..%.0f", range.min, range.max);
+            if (first == 0)
+                std::snprintf(firstText, sizeof firstText, "none");
+            else
+                std::snprintf(firstText, sizeof firstText, "%+.0f deg", first);
+            std::printf("%-3s %-28s %-12s %-18s %d at %+.0f deg", letter,
+                        std::string(range.joint).c_str(), rangeText, firstText,
+                        last.flippedTriangles, sign * steps * step);
+            if (last.flippedTriangles > 0)
+                std::printf(
+                    " (%s %d)",
+                    std::string(hc::jointDef(int(most - last.flippedByBone.begin())).name).c_str(),
+                    *most);
+            std::printf("\n");
+        }
+    }
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string method = "shipped";
-    bool each = false;
+    std::string method = "shipped", where;
+    bool each = false, sweepDofs = false;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -509,23 +645,33 @@ int main(int argc, char** argv) {
             method = argv[++i];
         else if (a == "--each")
             each = true;
+        else if (a == "--sweep")
+            sweepDofs = true;
+        else if (a == "--where" && i + 1 < argc)
+            where = argv[++i];
         else if (!a.empty() && a[0] == '-')
             return usage();
         else
             files.push_back(a);
     }
     const std::vector<Shape> shapes = readShapes(files);
-    if (shapes.empty())
+    if (shapes.empty() && !sweepDofs)
         return usage();
     const hc::HandModel model = hc::HandModel::standard();
     const hc::HandMesh mesh = hc::buildHandMesh(model);
     Experiment experiment(model, mesh, method);
     if (!experiment.known())
         return usage();
+    if (sweepDofs) {
+        sweep(model, experiment);
+        return 0;
+    }
 
     hc::SkinQuality worst;
     std::string flippedAt, stretchAt, webAt, radiusAt, besideAt;
-    long total = 0;
+    long total = 0, againstTotal = 0;
+    int againstWorst = 0;
+    std::string againstAt;
     std::array<long, hc::kJointCount> byBone{};
     std::vector<glm::vec3> positions;
     for (const Shape& s : shapes) {
@@ -534,6 +680,24 @@ int main(int argc, char** argv) {
         experiment.skin(pose, positions);
         const hc::SkinQuality q = experiment.measure().measure(pose, positions);
         total += q.flippedTriangles;
+        againstTotal += q.flippedAgainstBlend;
+        if (q.flippedAgainstBlend > againstWorst)
+            againstWorst = q.flippedAgainstBlend, againstAt = s.name;
+        if (s.name == where)
+            for (std::uint32_t t : experiment.measure().flipped(pose, positions)) {
+                std::printf("triangle %u:", t);
+                for (int c = 0; c < 3; ++c) {
+                    const std::uint32_t v = mesh.indices[3 * t + c];
+                    const glm::vec3 x = mesh.positions[v];
+                    std::printf("  v%u (%.1f %.1f %.1f)", v, double(x.x), double(x.y), double(x.z));
+                    for (int k = 0; k < hc::kMaxInfluences; ++k)
+                        if (mesh.weights[v][k] > 0)
+                            std::printf(" %s %.2f",
+                                        std::string(hc::jointDef(mesh.joints[v][k]).name).c_str(),
+                                        double(mesh.weights[v][k]));
+                }
+                std::printf("\n");
+            }
         for (std::size_t j = 0; j < byBone.size(); ++j)
             byBone[j] += q.flippedByBone[j];
         if (q.flippedTriangles > worst.flippedTriangles || flippedAt.empty())
@@ -543,7 +707,11 @@ int main(int argc, char** argv) {
         if (q.webDihedralChange > worst.webDihedralChange)
             worst.webDihedralChange = q.webDihedralChange, webAt = s.name;
         if (q.segmentRadiusChange > worst.segmentRadiusChange)
-            worst.segmentRadiusChange = q.segmentRadiusChange, radiusAt = s.name;
+            worst.segmentRadiusChange = q.segmentRadiusChange,
+            radiusAt =
+                s.name + ", " +
+                (q.worstSegmentJoint >= 0 ? std::string(hc::jointDef(q.worstSegmentJoint).name)
+                                          : std::string("?"));
         if (q.radiusChangeBesideThenar > worst.radiusChangeBesideThenar)
             worst.radiusChangeBesideThenar = q.radiusChangeBesideThenar, besideAt = s.name;
         if (each)
@@ -562,6 +730,7 @@ int main(int argc, char** argv) {
     for (std::size_t j = 0; j < byBone.size(); ++j)
         if (byBone[j] > 0)
             std::printf(" %s %ld", std::string(hc::jointDef(int(j)).name).c_str(), byBone[j]);
-    std::printf("\n");
+    std::printf("\n  flipped against the corners' blended rotations: %d (%s), %ld in all\n",
+                againstWorst, againstAt.c_str(), againstTotal);
     return 0;
 }
