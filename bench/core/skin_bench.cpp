@@ -60,7 +60,8 @@ hc::JointAngles letterD() {
 
 // One pose of the default mesh: FK plus skinning of positions and normals. Arguments: the
 // method (0 dual quaternion, 1 linear blend), the correction (2 untangle, the default; 1 the
-// relaxation alone; 0 none) and the pose (0 a fist, 1 the letter D).
+// relaxation alone; 0 none) and the pose (0 a fist, 1 the letter D, 2 the neutral hand, which
+// nothing folds: the untangling only looks).
 void BM_FkAndSkinOnePose(benchmark::State& state) {
     const hc::HandModel model = hc::HandModel::standard();
     const hc::SkinCorrection correction = state.range(1) == 2   ? hc::SkinCorrection::Untangle
@@ -71,7 +72,9 @@ void BM_FkAndSkinOnePose(benchmark::State& state) {
                                                   : hc::SkinningMethod::LinearBlend,
                               correction);
     std::vector<glm::vec3> positions, normals;
-    const hc::JointAngles a = state.range(2) == 0 ? fist() : letterD();
+    const hc::JointAngles a = state.range(2) == 0   ? fist()
+                              : state.range(2) == 1 ? letterD()
+                                                    : hc::JointAngles{};
     std::size_t untangled = 0;
     for (auto _ : state) {
         skinner.skin(hc::forwardKinematics(model, a), positions, normals, correction, &untangled);
@@ -88,6 +91,8 @@ void BM_FkAndSkinOnePose(benchmark::State& state) {
 BENCHMARK(BM_FkAndSkinOnePose)
     ->Args({0, 2, 0})
     ->Args({0, 2, 1})
+    ->Args({0, 2, 2})
+    ->Args({0, 1, 2})
     ->Args({0, 1, 0})
     ->Args({0, 1, 1})
     ->Args({0, 0, 0})

@@ -37,9 +37,13 @@ constexpr float kEdge = 3.0f;
 constexpr int kSweeps = 60;
 constexpr int kRings = 2;
 constexpr int kRegrow = 5;
+// A vertex whose update moved it less than this (mm), with neighbours that did not move either,
+// has settled and is skipped.
+constexpr float kSettled = 1e-2f;
 // Edges are held under kMaxStretch times their bind length (bind lengths under 1 mm count as
 // 1 mm) with the same stiffness, or unfolding stretches the crease instead (D: 3.9x).
-constexpr float kMaxStretch = 2.7f;
+constexpr float kMaxStretch = 2.5f;
+constexpr float kStretchStiffness = 100.0f;
 // No vertex moves more than this in one update: the Newton step of a stiff penalty can
 // overshoot where several triangles fold at once.
 constexpr float kMaxStep = 5.0f;
@@ -149,6 +153,26 @@ void Skinner::prepareUntangle() {
         m_watchedNormal.push_back(normal / twiceArea);
         m_watchedInverseArea.push_back(2.0f / twiceArea);
     }
+    // Bone by bone (stable, so by triangle within a bone).
+    {
+        std::vector<std::size_t> order(m_watched.size());
+        for (std::size_t k = 0; k < order.size(); ++k)
+            order[k] = k;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+            return m_watchedBone[x] < m_watchedBone[y];
+        });
+        auto permute = [&order](auto& v) {
+            auto copy = v;
+            for (std::size_t k = 0; k < order.size(); ++k)
+                v[k] = copy[order[k]];
+        };
+        permute(m_watched);
+        permute(m_watchedBone);
+        permute(m_watchedNormal);
+        permute(m_watchedInverseArea);
+        for (std::size_t k = 0; k < m_watched.size(); ++k)
+            m_watchSlot[m_watched[k]] = int(k);
+    }
     m_triFirst.assign(n + 1, 0);
     for (std::size_t v = 0; v < n; ++v)
         m_triFirst[v + 1] = m_triFirst[v] + triCount[v];
@@ -163,14 +187,30 @@ void Skinner::prepareUntangle() {
         for (int k = 0; k < 3; ++k)
             m_triOf[fill[tri[k]]++] = std::uint32_t(t);
     }
+    // Per vertex, its watched triangles as the two other corners in winding order.
+    m_cornerFirst.assign(1, 0);
+    for (std::size_t v = 0; v < n; ++v) {
+        for (std::uint32_t e = m_triFirst[v]; e < m_triFirst[v + 1]; ++e) {
+            const int k = m_watchSlot[m_triOf[e]];
+            if (k < 0)
+                continue;
+            const std::uint32_t* tri = &mesh.indices[3 * m_triOf[e]];
+            const int c0 = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+            m_corners.push_back({tri[(c0 + 1) % 3], tri[(c0 + 2) % 3], std::uint32_t(k)});
+        }
+        m_cornerFirst.push_back(std::uint32_t(m_corners.size()));
+    }
     m_ringFirst.assign(1, 0);
     for (std::size_t v = 0; v < n; ++v) {
         std::vector<std::uint32_t>& a = around[v];
         std::sort(a.begin(), a.end());
         a.erase(std::unique(a.begin(), a.end()), a.end());
         m_ring.insert(m_ring.end(), a.begin(), a.end());
-        for (std::uint32_t u : a)
-            m_ringLength.push_back(glm::length(mesh.positions[u] - mesh.positions[v]));
+        for (std::uint32_t u : a) {
+            const float limit =
+                kMaxStretch * std::max(glm::length(mesh.positions[u] - mesh.positions[v]), 1.0f);
+            m_ringLimit2.push_back(limit * limit);
+        }
         m_ringFirst.push_back(std::uint32_t(m_ring.size()));
     }
 }
@@ -200,14 +240,26 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             active.push_back(v);
         }
     };
-    for (std::size_t k = 0; k < m_watched.size(); ++k) {
-        reference[k] = turn[m_watchedBone[k]] * m_watchedNormal[k];
-        if (areaOf(k) < kFloor)
-            for (int c = 0; c < 3; ++c)
-                activate(mesh.indices[3 * m_watched[k] + c]);
+    // The watched triangles come bone by bone (see prepareUntangle), each bone's rotation
+    // once per run.
+    for (std::size_t k = 0; k < m_watched.size();) {
+        const std::uint16_t bone = m_watchedBone[k];
+        const glm::mat3 r = turn[bone];
+        for (; k < m_watched.size() && m_watchedBone[k] == bone; ++k) {
+            const glm::vec3 n = r * m_watchedNormal[k];
+            reference[k] = n;
+            const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
+            const glm::vec3 a = p[tri[0]];
+            if (glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), n) *
+                    (0.5f * m_watchedInverseArea[k]) <
+                kFloor)
+                for (int c = 0; c < 3; ++c)
+                    activate(tri[c]);
+        }
     }
     if (active.empty())
         return 0;
+    std::sort(active.begin(), active.end()); // the sweeps' order, whatever found them first
     auto grow = [&](std::size_t from) {
         for (int r = 0; r < kRings; ++r) {
             const std::size_t to = active.size();
@@ -219,6 +271,10 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     };
     grow(0);
     const std::vector<glm::vec3> target = p;
+    std::vector<char> awake(p.size(), 0), awakeNext(p.size(), 0);
+    auto wake = [&](std::uint32_t v) { awakeNext[v] = 1; };
+    for (const std::uint32_t v : active)
+        awake[v] = 1;
     for (int sweep = 0; sweep < kSweeps; ++sweep) {
         if (sweep > 0 && sweep % kRegrow == 0) {
             const std::size_t before = active.size();
@@ -232,52 +288,69 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                 }
             }
             grow(before);
+            for (std::size_t i = before; i < active.size(); ++i)
+                awake[active[i]] = 1;
         }
         for (const std::uint32_t v : active) {
+            if (!awake[v])
+                continue;
+            awake[v] = 0;
             glm::vec3 x = p[v];
             for (int newton = 0; newton < 2; ++newton) {
                 glm::vec3 g = x - target[v];
                 float diagonal = 1.0f;
-                glm::mat3 stretchH(0.0f);
+                glm::mat3 penalty(0.0f);
+                bool penalised = false;
                 for (std::uint32_t e = m_ringFirst[v]; e < m_ringFirst[v + 1]; ++e) {
                     const std::uint32_t u = m_ring[e];
-                    g += kEdge * (x - p[u] - (target[v] - target[u]));
-                    diagonal += kEdge;
                     const glm::vec3 d = x - p[u];
-                    const float len = glm::length(d);
-                    const float limit = kMaxStretch * std::max(m_ringLength[e], 1.0f);
-                    if (len > limit) {
+                    g += kEdge * (d - (target[v] - target[u]));
+                    diagonal += kEdge;
+                    const float len2 = glm::dot(d, d);
+                    if (len2 > m_ringLimit2[e]) {
+                        const float len = std::sqrt(len2);
                         const glm::vec3 dir = d / len;
-                        g += (2.0f * kStiffness * (len - limit)) * dir;
-                        stretchH += (2.0f * kStiffness) * glm::outerProduct(dir, dir);
+                        g += (2.0f * kStretchStiffness * (len - std::sqrt(m_ringLimit2[e]))) * dir;
+                        penalty += (2.0f * kStretchStiffness) * glm::outerProduct(dir, dir);
+                        penalised = true;
                     }
                 }
-                glm::mat3 h = glm::mat3(diagonal) + stretchH;
-                for (std::uint32_t e = m_triFirst[v]; e < m_triFirst[v + 1]; ++e) {
-                    const int k = m_watchSlot[m_triOf[e]];
-                    if (k < 0)
-                        continue;
-                    const std::uint32_t* tri = &mesh.indices[3 * m_triOf[e]];
-                    const int c0 = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
-                    const glm::vec3 b = p[tri[(c0 + 1) % 3]], c = p[tri[(c0 + 2) % 3]];
-                    const glm::vec3 n = reference[std::size_t(k)];
-                    const float inv = 0.5f * m_watchedInverseArea[std::size_t(k)];
+                for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
+                    const Corner& t = m_corners[e];
+                    const glm::vec3 b = p[t.b], c = p[t.c];
+                    const glm::vec3 n = reference[t.slot];
+                    const float inv = 0.5f * m_watchedInverseArea[t.slot];
                     const float a = glm::dot(glm::cross(b - x, c - x), n) * inv;
                     if (a >= kFloor)
                         continue;
                     // The area grows fastest along n x (c - b).
                     const glm::vec3 ga = glm::cross(n, c - b) * inv;
                     g -= (2.0f * kStiffness * (kFloor - a)) * ga;
-                    h += (2.0f * kStiffness) * glm::outerProduct(ga, ga);
+                    penalty += (2.0f * kStiffness) * glm::outerProduct(ga, ga);
+                    penalised = true;
                 }
-                glm::vec3 step = glm::inverse(h) * g;
+                // Without a penalty the local energy is quadratic: one step solves it.
+                glm::vec3 step =
+                    penalised ? glm::inverse(glm::mat3(diagonal) + penalty) * g : g / diagonal;
                 const float length = glm::length(step);
                 if (!(length <= kMaxStep)) // also catches a NaN
                     step *= length > 0 && std::isfinite(length) ? kMaxStep / length : 0.0f;
                 x -= step;
+                if (!penalised)
+                    break;
+            }
+            // A vertex that moved wakes its neighbours for the next sweep; one that settled
+            // (and whose neighbours did) is not visited again.
+            if (glm::dot(x - p[v], x - p[v]) > kSettled * kSettled) {
+                wake(v);
+                for (std::uint32_t e = m_ringFirst[v]; e < m_ringFirst[v + 1]; ++e)
+                    wake(m_ring[e]);
             }
             p[v] = x;
         }
+        awake.swap(awakeNext);
+        for (const std::uint32_t v : active)
+            awakeNext[v] = 0;
     }
     // The normals stay the blended ones: the moved skin is shaded as the smooth surface the
     // blend meant, and a crease of near-degenerate triangles does not show as crumpled facets

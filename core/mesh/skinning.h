@@ -78,7 +78,12 @@ private:
     std::vector<float> m_watchedInverseArea;
     std::vector<int> m_watchSlot; // triangle -> index into m_watched, or -1
     std::vector<std::uint32_t> m_triFirst, m_triOf, m_ringFirst, m_ring;
-    std::vector<float> m_ringLength; // bind length of each m_ring edge
+    std::vector<float> m_ringLimit2; // squared longest length allowed for each m_ring edge
+    struct Corner {
+        std::uint32_t b, c, slot; // the other corners (winding order) and the m_watched index
+    };
+    std::vector<Corner> m_corners; // per vertex (CSR m_cornerFirst), its watched triangles
+    std::vector<std::uint32_t> m_cornerFirst;
 };
 
 } // namespace hc
