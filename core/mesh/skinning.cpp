@@ -147,6 +147,12 @@ void Skinner::prepareUntangle() {
         const float twiceArea = glm::length(normal);
         if (twiceArea < 1e-9f)
             continue;
+        std::uint32_t bones = 0;
+        for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < kMaxInfluences; ++k)
+                if (mesh.weights[tri[c]][k] > 0.0f)
+                    bones |= 1u << mesh.joints[tri[c]][k];
+        m_watchedBones.push_back(bones);
         m_watchSlot[t] = int(m_watched.size());
         m_watched.push_back(std::uint32_t(t));
         m_watchedBone.push_back(std::uint16_t(std::max_element(w.begin(), w.end()) - w.begin()));
@@ -170,6 +176,7 @@ void Skinner::prepareUntangle() {
         permute(m_watchedBone);
         permute(m_watchedNormal);
         permute(m_watchedInverseArea);
+        permute(m_watchedBones);
         for (std::size_t k = 0; k < m_watched.size(); ++k)
             m_watchSlot[m_watched[k]] = int(k);
     }
@@ -222,12 +229,22 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     std::array<glm::mat3, kJointCount> turn;
     for (std::size_t j = 0; j < kJointCount; ++j)
         turn[j] = glm::mat3(pose[j] * m_inverseBind[j]);
+    // Reference normals (bind normals turned by the dominant bone), computed for a triangle
+    // when first needed.
+    std::vector<glm::vec3> reference; // sized once something is folded
+    std::vector<char> known;
+    auto referenceOf = [&](std::size_t k) -> const glm::vec3& {
+        if (!known[k]) {
+            reference[k] = turn[m_watchedBone[k]] * m_watchedNormal[k];
+            known[k] = 1;
+        }
+        return reference[k];
+    };
     // Signed area along the reference normal, as a fraction of the bind area.
-    std::vector<glm::vec3> reference(m_watched.size());
     auto areaOf = [&](std::size_t k) {
         const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
         const glm::vec3 a = p[tri[0]];
-        return glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), reference[k]) * 0.5f *
+        return glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), referenceOf(k)) * 0.5f *
                m_watchedInverseArea[k];
     };
     std::vector<std::uint32_t> active;
@@ -240,14 +257,38 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             active.push_back(v);
         }
     };
+    // Bones whose joint between them is not bent move as one: a triangle all of whose bones
+    // move together is carried rigidly and cannot fold (the neutral hand skips every one).
+    std::array<std::uint32_t, kJointCount> together{};
+    {
+        std::array<int, kJointCount> group{};
+        for (int j = 0; j < kJointCount; ++j) {
+            const int parent = jointDef(j).parent;
+            const glm::mat4 mine = pose[std::size_t(j)] * m_inverseBind[std::size_t(j)];
+            bool same = parent >= 0 && parent < j;
+            if (same) {
+                const glm::mat4 theirs =
+                    pose[std::size_t(parent)] * m_inverseBind[std::size_t(parent)];
+                for (int c = 0; c < 4 && same; ++c)
+                    same = glm::length(mine[c] - theirs[c]) < 1e-5f;
+            }
+            group[std::size_t(j)] = same ? group[std::size_t(parent)] : j;
+        }
+        for (int j = 0; j < kJointCount; ++j)
+            together[std::size_t(group[std::size_t(j)])] |= 1u << j;
+        for (int j = 0; j < kJointCount; ++j)
+            together[std::size_t(j)] = together[std::size_t(group[std::size_t(j)])];
+    }
     // The watched triangles come bone by bone (see prepareUntangle), each bone's rotation
     // once per run.
     for (std::size_t k = 0; k < m_watched.size();) {
         const std::uint16_t bone = m_watchedBone[k];
         const glm::mat3 r = turn[bone];
+        const std::uint32_t rigid = together[bone];
         for (; k < m_watched.size() && m_watchedBone[k] == bone; ++k) {
+            if ((m_watchedBones[k] & ~rigid) == 0)
+                continue;
             const glm::vec3 n = r * m_watchedNormal[k];
-            reference[k] = n;
             const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
             const glm::vec3 a = p[tri[0]];
             if (glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), n) *
@@ -259,6 +300,8 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     }
     if (active.empty())
         return 0;
+    reference.resize(m_watched.size());
+    known.assign(m_watched.size(), 0);
     std::sort(active.begin(), active.end()); // the sweeps' order, whatever found them first
     auto grow = [&](std::size_t from) {
         for (int r = 0; r < kRings; ++r) {
@@ -318,7 +361,7 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                 for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
                     const Corner& t = m_corners[e];
                     const glm::vec3 b = p[t.b], c = p[t.c];
-                    const glm::vec3 n = reference[t.slot];
+                    const glm::vec3 n = referenceOf(t.slot);
                     const float inv = 0.5f * m_watchedInverseArea[t.slot];
                     const float a = glm::dot(glm::cross(b - x, c - x), n) * inv;
                     if (a >= kFloor)

@@ -76,7 +76,8 @@ private:
     std::vector<std::uint16_t> m_watchedBone;
     std::vector<glm::vec3> m_watchedNormal;
     std::vector<float> m_watchedInverseArea;
-    std::vector<int> m_watchSlot; // triangle -> index into m_watched, or -1
+    std::vector<std::uint32_t> m_watchedBones; // every bone of its corners, a bit each
+    std::vector<int> m_watchSlot;              // triangle -> index into m_watched, or -1
     std::vector<std::uint32_t> m_triFirst, m_triOf, m_ringFirst, m_ring;
     std::vector<float> m_ringLimit2; // squared longest length allowed for each m_ring edge
     struct Corner {
