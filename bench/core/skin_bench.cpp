@@ -51,6 +51,21 @@ void BM_LoadDefaultHandMesh(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadDefaultHandMesh)->Unit(benchmark::kMillisecond);
 
+// Setting up a Skinner (inverse bind matrices, the relaxation's and the untangling's tables):
+// paid once per view, at start-up. Argument: the correction (2 untangle, 1 relax, 0 none).
+void BM_SkinnerSetup(benchmark::State& state) {
+    const hc::HandModel model = hc::HandModel::standard();
+    const hc::SkinCorrection correction = state.range(0) == 2   ? hc::SkinCorrection::Untangle
+                                          : state.range(0) == 1 ? hc::SkinCorrection::Relax
+                                                                : hc::SkinCorrection::None;
+    for (auto _ : state) {
+        const hc::Skinner skinner(model, sharedMesh(), hc::SkinningMethod::DualQuaternion,
+                                  correction);
+        benchmark::DoNotOptimize(&skinner);
+    }
+}
+BENCHMARK(BM_SkinnerSetup)->Arg(2)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
 // The shipped shape the blend folds most (D of db/seed/fingerspelling.tsv: the thumb's web
 // turned inside out as the thumb crosses the palm), for the untangling's worst case.
 hc::JointAngles letterD() {

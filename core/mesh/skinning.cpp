@@ -73,8 +73,6 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
     m_slot.assign(n, -1);
     if (correction == SkinCorrection::None || mesh.weights.size() != n || mesh.joints.size() != n)
         return;
-    if (correction == SkinCorrection::Untangle)
-        prepareUntangle();
     std::vector<std::vector<std::uint32_t>> around(n);
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
         for (int k = 0; k < 3; ++k) {
@@ -87,11 +85,15 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
     std::vector<std::array<float, kJointCount>> w(n);
     for (std::size_t v = 0; v < n; ++v)
         w[v] = movingWeights(mesh, v);
-    m_first.push_back(0);
-    for (std::size_t v = 0; v < n; ++v) {
-        std::vector<std::uint32_t>& a = around[v];
+    for (std::vector<std::uint32_t>& a : around) {
         std::sort(a.begin(), a.end());
         a.erase(std::unique(a.begin(), a.end()), a.end());
+    }
+    if (correction == SkinCorrection::Untangle)
+        prepareUntangle(around);
+    m_first.push_back(0);
+    for (std::size_t v = 0; v < n; ++v) {
+        const std::vector<std::uint32_t>& a = around[v];
         const bool step = std::any_of(a.begin(), a.end(), [&](std::uint32_t u) {
             float d = 0;
             for (std::size_t j = 0; j < kJointCount; ++j)
@@ -116,7 +118,7 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
         m_detail[k] = mesh.positions[m_relaxed[k]] - smoothed[m_relaxed[k]];
 }
 
-void Skinner::prepareUntangle() {
+void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& around) {
     const HandMesh& mesh = *m_mesh;
     const std::size_t n = mesh.positions.size(), nt = mesh.indices.size() / 3;
     if (n == 0 || n > std::numeric_limits<std::uint32_t>::max())
@@ -126,22 +128,38 @@ void Skinner::prepareUntangle() {
         m_movable[v] = mesh.weights[v][1] > 0.0f;
     m_watchSlot.assign(nt, -1);
     std::vector<std::uint32_t> triCount(n + 1, 0);
-    std::vector<std::vector<std::uint32_t>> around(n);
     for (std::size_t t = 0; t < nt; ++t) {
         const std::uint32_t* tri = &mesh.indices[3 * t];
         if (tri[0] >= n || tri[1] >= n || tri[2] >= n)
             continue;
-        for (int k = 0; k < 3; ++k) {
+        for (int k = 0; k < 3; ++k)
             ++triCount[tri[k]];
-            around[tri[k]].push_back(tri[(k + 1) % 3]);
-            around[tri[k]].push_back(tri[(k + 2) % 3]);
-        }
         if (!m_movable[tri[0]] && !m_movable[tri[1]] && !m_movable[tri[2]])
             continue;
-        std::array<float, kJointCount> w{};
+        // The dominant bone: the most weight over the corners (at most 12 influences; a tie
+        // goes to the lower joint index, as a dense max_element would).
+        std::array<std::uint16_t, 3 * kMaxInfluences> bone{};
+        std::array<float, 3 * kMaxInfluences> sum{};
+        int used = 0;
         for (int c = 0; c < 3; ++c)
-            for (int k = 0; k < kMaxInfluences; ++k)
-                w[mesh.joints[tri[c]][k]] += mesh.weights[tri[c]][k];
+            for (int k = 0; k < kMaxInfluences; ++k) {
+                const float x = mesh.weights[tri[c]][k];
+                if (x <= 0.0f)
+                    continue;
+                const std::uint16_t j = mesh.joints[tri[c]][k];
+                int at = 0;
+                while (at < used && bone[std::size_t(at)] != j)
+                    ++at;
+                if (at == used)
+                    bone[std::size_t(used++)] = j;
+                sum[std::size_t(at)] += x;
+            }
+        int best = 0;
+        for (int i = 1; i < used; ++i)
+            if (sum[std::size_t(i)] > sum[std::size_t(best)] ||
+                (sum[std::size_t(i)] == sum[std::size_t(best)] &&
+                 bone[std::size_t(i)] < bone[std::size_t(best)]))
+                best = i;
         const glm::vec3 a = mesh.positions[tri[0]];
         const glm::vec3 normal = glm::cross(mesh.positions[tri[1]] - a, mesh.positions[tri[2]] - a);
         const float twiceArea = glm::length(normal);
@@ -155,7 +173,7 @@ void Skinner::prepareUntangle() {
         m_watchedBones.push_back(bones);
         m_watchSlot[t] = int(m_watched.size());
         m_watched.push_back(std::uint32_t(t));
-        m_watchedBone.push_back(std::uint16_t(std::max_element(w.begin(), w.end()) - w.begin()));
+        m_watchedBone.push_back(bone[std::size_t(best)]);
         m_watchedNormal.push_back(normal / twiceArea);
         m_watchedInverseArea.push_back(2.0f / twiceArea);
     }
@@ -209,9 +227,7 @@ void Skinner::prepareUntangle() {
     }
     m_ringFirst.assign(1, 0);
     for (std::size_t v = 0; v < n; ++v) {
-        std::vector<std::uint32_t>& a = around[v];
-        std::sort(a.begin(), a.end());
-        a.erase(std::unique(a.begin(), a.end()), a.end());
+        const std::vector<std::uint32_t>& a = around[v];
         m_ring.insert(m_ring.end(), a.begin(), a.end());
         for (std::uint32_t u : a) {
             const float limit =

@@ -52,7 +52,7 @@ private:
     void smooth(std::vector<glm::vec3>& positions) const;
     // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds").
     std::size_t untangle(const JointTransforms& pose, std::vector<glm::vec3>& positions) const;
-    void prepareUntangle();
+    void prepareUntangle(const std::vector<std::vector<std::uint32_t>>& around);
     void skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& positions,
                     std::vector<glm::vec3>& normals, bool relax) const;
     void skinDualQuaternion(const JointTransforms& pose, std::vector<glm::vec3>& positions,
