@@ -228,9 +228,15 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     s.ghostLayer = new QLayer(s.root);
     s.labelLayer = new QLayer(s.root);
 
-    // Frame graph. The capture node is the root, so a capture sees the complete frame.
-    s.capture = new QRenderCapture;
-    auto* surface = new QRenderSurfaceSelector(s.capture);
+    // Frame graph. The capture node sits above the last leaf only: Qt 3D 6.4 builds each
+    // leaf's render view in a job of its own, on its thread pool, and every leaf below a
+    // capture node checks for a request (locked) and then takes it (not locked). Two leaves
+    // below one node can both take the one request; the second takeFirst() on the empty list
+    // corrupts it and the heap ("Requested capture rectangle is outside framebuffer" from the
+    // garbage request, requests never answered, glibc aborts; docs/rendering.md, "The capture
+    // race"). The RHI renderer reads the capture back when the frame's render pass ends, so
+    // the picture is still of the whole frame.
+    auto* surface = new QRenderSurfaceSelector;
     surface->setSurface(s.window);
     auto* viewport = new QViewport(surface);
     viewport->setNormalizedRect(QRectF(0, 0, 1, 1));
@@ -241,10 +247,13 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     new QNoDraw(s.clear);
     // Draw order: background, opaque hand or skeleton, see-through hand, labels on top.
     for (QLayer* layer : {s.backgroundLayer, s.opaqueLayer, s.ghostLayer, s.labelLayer}) {
-        auto* filter = new QLayerFilter(cameraSelector);
+        QFrameGraphNode* parent = cameraSelector;
+        if (layer == s.labelLayer)
+            parent = s.capture = new QRenderCapture(cameraSelector);
+        auto* filter = new QLayerFilter(parent);
         filter->addLayer(layer);
     }
-    s.window->setActiveFrameGraph(s.capture);
+    s.window->setActiveFrameGraph(surface);
     delete previousGraph; // the frame graph of the view that parked the window
 
     s.backgroundMaterial = scene::makeBackgroundMaterial(s.root);

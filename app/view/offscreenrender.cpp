@@ -89,8 +89,8 @@ PoseRenderer::PoseRenderer(QSize size, double supersample)
       // Qt 6.4's RHI renderer returns OpenGL captures bottom row first.
       m_bottomUp(qgetenv("QT3D_RENDERER") == "rhi" && qgetenv("QSG_RHI_BACKEND") == "opengl") {
     auto* w = static_cast<Qt3DExtras::Qt3DWindow*>(m_view->window());
-    // HandView puts its QRenderCapture at the root of the frame graph.
-    m_capture = qobject_cast<Qt3DRender::QRenderCapture*>(w->activeFrameGraph());
+    // HandView's frame graph has one QRenderCapture (above its last leaf).
+    m_capture = w->activeFrameGraph()->findChild<Qt3DRender::QRenderCapture*>();
     w->setFlags(Qt::Tool | Qt::FramelessWindowHint | Qt::WindowDoesNotAcceptFocus);
     w->resize(QSize(int(std::lround(size.width() * m_supersample)),
                     int(std::lround(size.height() * m_supersample))));

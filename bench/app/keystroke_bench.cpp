@@ -124,8 +124,9 @@ int main(int argc, char** argv) {
         return 1;
     }
     auto* window3d = qobject_cast<Qt3DExtras::Qt3DWindow*>(window.view()->window());
-    auto* capture = window3d
-                        ? qobject_cast<Qt3DRender::QRenderCapture*>(window3d->activeFrameGraph())
+    // The view's frame graph has one capture node (above its last leaf).
+    auto* capture = window3d && window3d->activeFrameGraph()
+                        ? window3d->activeFrameGraph()->findChild<Qt3DRender::QRenderCapture*>()
                         : nullptr;
     if (!capture) {
         std::fputs("keystroke_bench: the view has no capture node\n", stderr);
