@@ -15,9 +15,10 @@ Q_LOGGING_CATEGORY(lcCapture, "handcode.render.capture", QtWarningMsg)
 
 } // namespace
 
-// Now and then Qt 3D 6.4 never answers a capture request although it goes on drawing frames
-// (a sheet of 21 pictures lost one in about 1 of 5 runs here; a new request is answered by
-// the next frame).
+// Qt 3D 6.4 lost about one request in five sheets of 21 pictures while a capture node had
+// several leaves below it (the capture race, handview.cpp); since it has one, none was lost
+// here. A request taken into a frame that is then not drawn is lost too, so one unanswered
+// for kCaptureStallMs is still asked again.
 QImage captureFrame(Qt3DRender::QRenderCapture& capture, const QTimer& deadline) {
     while (deadline.isActive()) {
         std::unique_ptr<Qt3DRender::QRenderCaptureReply> reply(capture.requestCapture());

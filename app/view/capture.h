@@ -1,6 +1,6 @@
 #pragma once
-// One frame from a QRenderCapture, with the workaround for captures that Qt 3D 6.4 loses
-// (docs/rendering.md, "Lost capture requests").
+// One frame from a QRenderCapture, with a safety net for a request that Qt 3D 6.4 never
+// answers (docs/rendering.md, "Lost capture requests" and "The capture race").
 
 #include <QImage>
 

@@ -724,6 +724,14 @@ QImage HandView::grabFrame(int timeoutMs) {
     return {};
 }
 
+int HandView::leavesBelowCapture() const {
+    const auto nodes = m_scene->capture->findChildren<Qt3DRender::QFrameGraphNode*>();
+    int leaves = 0;
+    for (const Qt3DRender::QFrameGraphNode* n : nodes)
+        leaves += n->findChildren<Qt3DRender::QFrameGraphNode*>().isEmpty();
+    return leaves;
+}
+
 void HandView::notifyFirstFrame(std::function<void()> done) {
     ensureModel();
     probeFrame(std::make_shared<std::function<void()>>(std::move(done)), 0);

@@ -93,10 +93,13 @@ public:
     /// scene, or a null image when there is none.
     QImage grabFrame(int timeoutMs = 30000);
     /// Waits (processing events, at most `timeoutMs`) until the window is on screen at its
-    /// size. Qt 3D 6.4 must not be asked for a capture before: a capture of a frame drawn
-    /// before the window is exposed reads a framebuffer of the wrong size ("Requested capture
-    /// rectangle is outside framebuffer", then heap corruption; docs/rendering.md).
+    /// size. Qt 3D 6.4 takes a capture request into the next frame it prepares, and a frame
+    /// prepared while the window cannot be drawn to is dropped with it: the request is never
+    /// answered (docs/rendering.md, "The capture race").
     bool waitUntilExposed(int timeoutMs = 10000);
+    /// How many frame-graph leaves lie below the capture node (for the tests: it must be one,
+    /// docs/rendering.md "The capture race").
+    int leavesBelowCapture() const;
     /// Calls `done` once, when the first frame showing the hand has been rendered.
     void notifyFirstFrame(std::function<void()> done);
 

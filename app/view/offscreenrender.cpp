@@ -130,7 +130,8 @@ Result<QImage> PoseRenderer::grab(bool keyed) {
     deadline.setSingleShot(true);
     deadline.start(kTimeoutMs);
     QImage frame;
-    // No capture before the window is on screen at its size (HandView::waitUntilExposed).
+    // No capture before the window is on screen at its size: it would be lost
+    // (HandView::waitUntilExposed).
     if (!m_exposed) {
         m_view->waitUntilExposed();
         m_exposed = true;

@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
     window.camera()->lens()->setPerspectiveProjection(35, float(width) / float(height), 0.1f, 100);
     window.camera()->setPosition(QVector3D(0, 0, 5));
     window.camera()->setViewCenter(QVector3D(0, 0, 0));
-    // Frame graph with the capture at its root, as app/view/handview.cpp builds it.
+    // Frame graph with one leaf and a capture node above it (app/view/handview.cpp puts its
+    // capture above the last of its leaves: two leaves below one capture node race in Qt 3D).
     auto* capture = new Qt3DRender::QRenderCapture;
     auto* surface = new Qt3DRender::QRenderSurfaceSelector(capture);
     surface->setSurface(&window);

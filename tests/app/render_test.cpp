@@ -188,6 +188,16 @@ TEST(RenderTeardown, AViewThatGoesParksItsWindowAndTheNextDrawsWithIt) {
     mallopt(M_PERTURB, 0);
 }
 
+// Qt 3D 6.4 builds each leaf's render view in a job of its own, and two leaves below one
+// capture node can both take the one request, which corrupts the heap (docs/rendering.md,
+// "The capture race"). So the view's capture node has one leaf below it, the last; the golden
+// images check that a picture still shows what the leaves before it drew.
+TEST(Render, TheCaptureNodeHasOneLeafBelowIt) {
+    HC_REQUIRE_RENDERING();
+    HandView view;
+    EXPECT_EQ(view.leavesBelowCapture(), 1);
+}
+
 TEST(Render, RejectsAbsurdSizes) {
     RenderOptions options;
     options.size = QSize(0, 100);
