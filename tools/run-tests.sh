@@ -14,17 +14,11 @@ HANDCODE_BUILD_DIR=$build "$root/tools/build.sh" -DHANDCODE_TOOLS=ON
 # Suites without a display first: core, db, scripting (the Lua sandbox), the fuzz replays.
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -LE "app|cli"
 # Then the suites that drive Qt 3D on the one Xvfb display, with glibc filling freed memory
-# (tests/CMakeLists.txt), so a use of freed memory crashes instead of passing by luck. The
-# teardown crash they had is gone (Qt 3D is never shut down), but a second Qt 3D 6.4 defect
-# remains: now and then a capture reads a framebuffer of the wrong size ("Requested capture
-# rectangle is outside framebuffer"), after which that view draws no more frames or the heap
-# is corrupted (1-2 of the 177 tests in 2 of 5 clean-clone runs; docs/rendering.md,
-# "Teardown"; captures that Qt 3D leaves unanswered are asked again, app/view/capture.h). So
-# these suites alone get one more run of a failed test: a real failure fails twice, and a
-# retried test shows in the log.
+# (tests/CMakeLists.txt), so a use of freed memory crashes instead of passing by luck. No
+# retry: the Qt 3D failures that needed one came from two frame-graph leaves taking one capture
+# request, fixed in app/view/handview.cpp (docs/rendering.md, "The capture race").
 xvfb-run -a -s "-screen 0 1280x1024x24" \
-  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -L "app|cli" \
-  --repeat until-pass:2
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -L "app|cli"
 
 asan=${HANDCODE_ASAN_DIR:-$root/build-asan}
 CC=clang CXX=clang++ cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
