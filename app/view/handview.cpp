@@ -732,28 +732,46 @@ int HandView::leavesBelowCapture() const {
     return leaves;
 }
 
+struct HandView::Probe {
+    std::function<void()> done;
+    bool fired = false;
+    int asked = 0;
+};
+
+// Qt 3D takes one capture request into each frame it prepares and answers it while it prepares
+// the next, so a probe that asked again only on an answer left every other frame without one:
+// the first frame showing the hand was seen one frame late. Two requests in flight put one
+// into every frame, as the baseline's polling does (bench/startup/qt3d_capture_baseline.cpp).
 void HandView::notifyFirstFrame(std::function<void()> done) {
     ensureModel();
-    probeFrame(std::make_shared<std::function<void()>>(std::move(done)), 0);
+    auto probe = std::make_shared<Probe>();
+    probe->done = std::move(done);
+    probeFrame(probe);
+    probeFrame(probe);
 }
 
-void HandView::probeFrame(std::shared_ptr<std::function<void()>> done, int attempt) {
+void HandView::probeFrame(std::shared_ptr<Probe> probe) {
+    ++probe->asked;
     Qt3DRender::QRenderCaptureReply* reply = m_scene->capture->requestCapture();
-    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply, done, attempt] {
+    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply, probe] {
         const bool shown = !isUniformImage(reply->image());
         reply->deleteLater();
-        if (shown || attempt > 200)
-            (*done)();
-        else
-            probeFrame(done, attempt + 1);
+        if (probe->fired)
+            return;
+        if (shown || probe->asked > 200) {
+            probe->fired = true;
+            probe->done();
+        } else {
+            probeFrame(probe);
+        }
     });
     // A request Qt 3D leaves unanswered is asked again (capture.h).
-    QTimer::singleShot(kCaptureStallMs, reply, [this, reply, done, attempt] {
-        if (reply->isComplete())
+    QTimer::singleShot(kCaptureStallMs, reply, [this, reply, probe] {
+        if (reply->isComplete() || probe->fired)
             return;
         // An answer now comes too late; the reply is left to the capture node (capture.h).
         QObject::disconnect(reply, nullptr, this, nullptr);
-        probeFrame(done, attempt + 1);
+        probeFrame(probe);
     });
 }
 

@@ -120,7 +120,8 @@ private:
     void applyTone();
     void applyOverlay();
     void ensureLabelTexture();
-    void probeFrame(std::shared_ptr<std::function<void()>> done, int attempt);
+    struct Probe;
+    void probeFrame(std::shared_ptr<Probe> probe);
 
     std::unique_ptr<Scene> m_scene;
     PoseVector m_pose{};

@@ -4,14 +4,16 @@
 #   xvfb-run -a -s "-screen 0 1280x1024x24" bench/startup/cpu_by_library.sh 4 \
 #       build/app/cli/handcode-cli render 0S0 -o /tmp/x.png --size 600x600
 # Under llvmpipe: libLLVM is shader compilation, "[JIT]" the compiled shaders drawing,
-# libQt6ShaderTools Qt's shader baking (docs/rendering.md, "Start-up").
+# libQt6ShaderTools Qt's shader baking (docs/rendering.md, "Start-up"). The desktop app up to
+# its first frame: STOP_AFTER="first frame" HANDCODE_STARTUP_TIMING=1 ... cpu_by_library.sh 4 \
+#     build/app/desktop/handcode (perf_until.sh)
 set -euo pipefail
 runs=$1
 shift
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for i in $(seq "$runs"); do
-    perf record -q -F 999 -o "$tmp/$i.data" -- "$@" >/dev/null 2>&1
+    "$(dirname "$0")/perf_until.sh" "$tmp/$i.data" -F 999 -- "$@"
     perf report -i "$tmp/$i.data" --sort dso --stdio -F sample,dso 2>/dev/null |
         grep -v '^#' | grep -v '^$' >>"$tmp/all"
 done

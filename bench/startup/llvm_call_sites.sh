@@ -5,11 +5,12 @@
 #   xvfb-run -a -s "-screen 0 1280x1024x24" bench/startup/llvm_call_sites.sh \
 #       build/app/cli/handcode-cli render 0S0 -o /tmp/x.png --size 600x600
 # A site inside QRhiGles2 (no exported name) is shown by its offset in libQt6Gui; the label
-# texture's mipmaps were found that way (docs/rendering.md, "Start-up").
+# texture's mipmaps were found that way (docs/rendering.md, "Start-up"). STOP_AFTER: as in
+# cpu_by_library.sh (perf_until.sh), for the desktop app.
 set -euo pipefail
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-perf record -q -F 499 --call-graph dwarf,32768 -o "$tmp/cg.data" -- "$@" >/dev/null 2>&1
+"$(dirname "$0")/perf_until.sh" "$tmp/cg.data" -F 499 --call-graph dwarf,32768 -- "$@"
 perf script -i "$tmp/cg.data" -F ip,sym,dso 2>/dev/null >"$tmp/cg.txt"
 python3 - "$tmp/cg.txt" <<'PY'
 import collections, re, sys
