@@ -3,7 +3,8 @@
 # pictures) RUNS times in a row, and counts the runs that failed and the runs in which a
 # capture request went unanswered and was asked again (app/view/capture.h). Usage:
 #   xvfb-run -a -s "-screen 0 1280x1024x24" tools/capture-stress.sh [BUILD_DIR] [RUNS]
-# Each run gets a fresh library in a temporary XDG_DATA_HOME.
+# Each run gets a fresh library in a temporary XDG_DATA_HOME. WIDEN=1 preloads
+# tools/capture-race/widen.c, as tools/test-stress.sh does.
 set -uo pipefail
 build=${1:-build}
 runs=${2:-20}
@@ -11,10 +12,15 @@ cli="$build/app/cli/handcode-cli"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 export XDG_DATA_HOME=$tmp/data XDG_CONFIG_HOME=$tmp/config XDG_RUNTIME_DIR=$tmp
+preload=
+if [ "${WIDEN:-0}" = 1 ]; then
+    cc -O2 -shared -fPIC -o "$tmp/widen.so" "$(dirname "$0")/capture-race/widen.c" -ldl || exit 1
+    preload=$tmp/widen.so
+fi
 failed=0
 asked=0
 for i in $(seq "$runs"); do
-    QT_LOGGING_RULES="handcode.render.capture.debug=true" timeout 120 "$cli" --verbose sheet \
+    LD_PRELOAD=$preload QT_LOGGING_RULES="handcode.render.capture.debug=true" timeout 120 "$cli" --verbose sheet \
         --category number -o "$tmp/sheet.png" --columns 7 --size 96x96 >/dev/null 2>"$tmp/err"
     rc=$?
     again=$(grep -c "asked again" "$tmp/err")
@@ -24,4 +30,4 @@ for i in $(seq "$runs"); do
         echo "run $i: exit $rc: $(grep -v 'asked again' "$tmp/err" | tail -1)"
     fi
 done
-echo "$runs runs: $failed failed, $asked asked a capture again"
+echo "$runs runs${preload:+ (race widened)}: $failed failed, $asked asked a capture again"
