@@ -228,9 +228,15 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     s.ghostLayer = new QLayer(s.root);
     s.labelLayer = new QLayer(s.root);
 
-    // Frame graph. The capture node is the root, so a capture sees the complete frame.
-    s.capture = new QRenderCapture;
-    auto* surface = new QRenderSurfaceSelector(s.capture);
+    // Frame graph. The capture node sits above the last leaf only: Qt 3D 6.4 builds each
+    // leaf's render view in a job of its own, on its thread pool, and every leaf below a
+    // capture node checks for a request (locked) and then takes it (not locked). Two leaves
+    // below one node can both take the one request; the second takeFirst() on the empty list
+    // corrupts it and the heap ("Requested capture rectangle is outside framebuffer" from the
+    // garbage request, requests never answered, glibc aborts; docs/rendering.md, "The capture
+    // race"). The RHI renderer reads the capture back when the frame's render pass ends, so
+    // the picture is still of the whole frame.
+    auto* surface = new QRenderSurfaceSelector;
     surface->setSurface(s.window);
     auto* viewport = new QViewport(surface);
     viewport->setNormalizedRect(QRectF(0, 0, 1, 1));
@@ -241,10 +247,13 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     new QNoDraw(s.clear);
     // Draw order: background, opaque hand or skeleton, see-through hand, labels on top.
     for (QLayer* layer : {s.backgroundLayer, s.opaqueLayer, s.ghostLayer, s.labelLayer}) {
-        auto* filter = new QLayerFilter(cameraSelector);
+        QFrameGraphNode* parent = cameraSelector;
+        if (layer == s.labelLayer)
+            parent = s.capture = new QRenderCapture(cameraSelector);
+        auto* filter = new QLayerFilter(parent);
         filter->addLayer(layer);
     }
-    s.window->setActiveFrameGraph(s.capture);
+    s.window->setActiveFrameGraph(surface);
     delete previousGraph; // the frame graph of the view that parked the window
 
     s.backgroundMaterial = scene::makeBackgroundMaterial(s.root);
@@ -724,28 +733,54 @@ QImage HandView::grabFrame(int timeoutMs) {
     return {};
 }
 
-void HandView::notifyFirstFrame(std::function<void()> done) {
-    ensureModel();
-    probeFrame(std::make_shared<std::function<void()>>(std::move(done)), 0);
+int HandView::leavesBelowCapture() const {
+    const auto nodes = m_scene->capture->findChildren<Qt3DRender::QFrameGraphNode*>();
+    int leaves = 0;
+    for (const Qt3DRender::QFrameGraphNode* n : nodes)
+        leaves += n->findChildren<Qt3DRender::QFrameGraphNode*>().isEmpty();
+    return leaves;
 }
 
-void HandView::probeFrame(std::shared_ptr<std::function<void()>> done, int attempt) {
+struct HandView::Probe {
+    std::function<void()> done;
+    bool fired = false;
+    int asked = 0;
+};
+
+// Qt 3D takes one capture request into each frame it prepares and answers it while it prepares
+// the next, so a probe that asked again only on an answer left every other frame without one:
+// the first frame showing the hand was seen one frame late. Two requests in flight put one
+// into every frame, as the baseline's polling does (bench/startup/qt3d_capture_baseline.cpp).
+void HandView::notifyFirstFrame(std::function<void()> done) {
+    ensureModel();
+    auto probe = std::make_shared<Probe>();
+    probe->done = std::move(done);
+    probeFrame(probe);
+    probeFrame(probe);
+}
+
+void HandView::probeFrame(std::shared_ptr<Probe> probe) {
+    ++probe->asked;
     Qt3DRender::QRenderCaptureReply* reply = m_scene->capture->requestCapture();
-    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply, done, attempt] {
+    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply, probe] {
         const bool shown = !isUniformImage(reply->image());
         reply->deleteLater();
-        if (shown || attempt > 200)
-            (*done)();
-        else
-            probeFrame(done, attempt + 1);
+        if (probe->fired)
+            return;
+        if (shown || probe->asked > 200) {
+            probe->fired = true;
+            probe->done();
+        } else {
+            probeFrame(probe);
+        }
     });
     // A request Qt 3D leaves unanswered is asked again (capture.h).
-    QTimer::singleShot(kCaptureStallMs, reply, [this, reply, done, attempt] {
-        if (reply->isComplete())
+    QTimer::singleShot(kCaptureStallMs, reply, [this, reply, probe] {
+        if (reply->isComplete() || probe->fired)
             return;
         // An answer now comes too late; the reply is left to the capture node (capture.h).
         QObject::disconnect(reply, nullptr, this, nullptr);
-        probeFrame(done, attempt + 1);
+        probeFrame(probe);
     });
 }
 
