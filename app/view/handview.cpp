@@ -418,25 +418,39 @@ void HandView::setJointAngles(const JointAngles& angles) {
                         ? int(std::clamp(steps, double(-kMaxSteps), double(kMaxSteps)))
                         : 0;
     }
+    // An animation holding a shape sends the same angles frame after frame: the hand is still
+    // then, so it is untangled once and not skinned again while the hold lasts.
+    // (Within a micro-degree: a spline's flat segment sums its basis to 1 only to rounding.)
+    bool held = m_moving;
+    for (std::size_t i = 0; i < angles.size() && held; ++i)
+        held = std::abs(angles[i] - m_angles[i]) < 1e-6;
+    if (held && m_heldUntangled)
+        return;
     m_angles = angles;
+    m_holding = held;
     applyPose();
+    m_holding = false;
+    m_heldUntangled = held;
 }
 
 void HandView::setMoving(bool moving) {
     if (moving == m_moving)
         return;
     m_moving = moving;
+    m_heldUntangled = false;
     if (!moving)
         applyPose(); // the still hand with its folds untangled
 }
 
 void HandView::applyPose() {
+    m_heldUntangled = false; // (setJointAngles sets it again for a held shape)
     Scene& s = *m_scene;
     if (!s.skinner)
         return; // applied by ensureModel() once the mesh is ready
     const JointTransforms t = forwardKinematics(s.model, m_angles);
     s.skinner->skin(t, s.positions, s.normals,
-                    m_moving ? SkinCorrection::Relax : SkinCorrection::Untangle, &m_untangled);
+                    m_moving && !m_holding ? SkinCorrection::Relax : SkinCorrection::Untangle,
+                    &m_untangled);
     const SkinColors colors{rgb(skinToneColor(m_appearance.tone)),
                             rgb(palmColor(m_appearance.tone)), rgb(nailColor(m_appearance.tone))};
     fillHandVertices(*s.mesh, s.positions, s.normals, colors, s.vertices);

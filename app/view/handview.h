@@ -55,8 +55,9 @@ public:
     /// The joint values shown (those of pose() after setPose).
     const JointAngles& jointAngles() const { return m_angles; }
     /// While moving (an animation playing), poses skip the skin's untangling, the costly part
-    /// (up to about 15 ms in a folded shape; docs/rendering.md, "Untangling the folds"): the
-    /// frames keep their rate and the still hand, drawn again when the motion stops, is clean.
+    /// (up to about 6 ms in a folded shape; docs/rendering.md, "Untangling the folds"): the
+    /// frames keep their rate. A shape the animation holds (the same angles twice in a row) and
+    /// the still hand, drawn again when the motion stops, are untangled.
     void setMoving(bool moving);
     bool isMoving() const { return m_moving; }
     /// Vertices the untangling moved in the pose drawn (0 in motion or without folds).
@@ -134,6 +135,8 @@ private:
     PoseVector m_pose{};
     JointAngles m_angles{}; ///< what is drawn; m_pose is its nearest step vector
     bool m_moving = false;
+    bool m_holding = false;       ///< applyPose() for a held shape: untangle though moving
+    bool m_heldUntangled = false; ///< the held shape is drawn untangled: nothing to redo
     std::size_t m_untangled = 0;
     Appearance m_appearance;
     OrbitCamera m_camera;

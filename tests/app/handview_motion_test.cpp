@@ -17,7 +17,7 @@ namespace {
 // D of db/seed/fingerspelling.tsv: the blend turns the thumb's web inside out.
 constexpr const char* kLetterD = "a5BcD4i4j7k5m8n8o2p2q4r7s5";
 
-TEST(HandViewMotion, FramesInMotionSkipTheUntanglingAndTheStillHandGetsIt) {
+TEST(HandViewMotion, FramesInMotionSkipTheUntanglingAndHeldOrStillHandsGetIt) {
     HC_REQUIRE_RENDERING();
     auto view = std::make_unique<HandView>();
     view->window()->resize(96, 96);
@@ -30,7 +30,16 @@ TEST(HandViewMotion, FramesInMotionSkipTheUntanglingAndTheStillHandGetsIt) {
 
     view->setMoving(true);
     EXPECT_TRUE(view->isMoving());
-    view->setJointAngles(view->jointAngles());
+    JointAngles moved = view->jointAngles();
+    moved[0] += 1; // a frame of the animation
+    view->setJointAngles(moved);
+    EXPECT_EQ(view->untangledVertices(), 0u);
+    view->setJointAngles(moved); // the animation holds the shape
+    EXPECT_GT(view->untangledVertices(), 0u);
+    view->setJointAngles(moved); // still held: not skinned again
+    EXPECT_GT(view->untangledVertices(), 0u);
+    moved[0] += 1; // moving on
+    view->setJointAngles(moved);
     EXPECT_EQ(view->untangledVertices(), 0u);
 
     view->setMoving(false); // drawn again, untangled
