@@ -41,7 +41,8 @@ constexpr int kRegrow = 5;
 // has settled and is skipped.
 constexpr float kSettled = 1e-2f;
 // Edges are held under kMaxStretch times their bind length (bind lengths under 1 mm count as
-// 1 mm) with the same stiffness, or unfolding stretches the crease instead (D: 3.9x).
+// 1 mm), softly, or unfolding stretches the crease instead (D: 3.9x without the limit). As
+// stiff as the area penalty, the two fought and left a few triangles turned over.
 constexpr float kMaxStretch = 2.5f;
 constexpr float kStretchStiffness = 100.0f;
 // No vertex moves more than this in one update: the Newton step of a stiff penalty can
