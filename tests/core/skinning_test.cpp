@@ -1,9 +1,12 @@
+#include "joint_limits.h"
+#include "skin_quality.h"
 #include "skinning.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace hc {
 namespace {
@@ -223,6 +226,42 @@ TEST(Skinner, UntanglingLeavesUnfoldedSkinAndRigidVerticesAlone) {
     }
     EXPECT_GT(changed, 0u);
     EXPECT_LE(changed, moved);
+}
+
+// Random poses anywhere within the joint limits (not only the shipped ones): the untangled skin
+// stays finite, never moves a vertex further than a few centimetres from the blend, and turns
+// over no more triangles than the blend did.
+TEST(Skinner, UntanglingStaysSaneOnRandomPosesWithinTheLimits) {
+    const HandModel model = baseToTip();
+    const HandMesh& m = mesh(Handedness::Right);
+    const Skinner skinner(model, m);
+    const SkinMeasure measure(model, m);
+    std::mt19937 random(2026);
+    std::vector<glm::vec3> relaxed, untangled, normals;
+    for (int i = 0; i < 40; ++i) {
+        JointAngles a{};
+        for (int dof = 0; dof < 23; ++dof) { // the rotations (x, y, z only translate)
+            const DofRange r = dofRange(dof, model.bendOrder());
+            const double lo = std::isfinite(r.min) ? r.min : -90,
+                         hi = std::isfinite(r.max) ? r.max : 90;
+            a[static_cast<std::size_t>(dof)] =
+                std::uniform_real_distribution<double>(lo, hi)(random);
+        }
+        const JointTransforms pose = forwardKinematics(model, a);
+        skinner.skin(pose, relaxed, normals, SkinCorrection::Relax);
+        skinner.skin(pose, untangled, normals, SkinCorrection::Untangle);
+        float furthest = 0;
+        for (std::size_t v = 0; v < untangled.size(); ++v) {
+            ASSERT_TRUE(std::isfinite(untangled[v].x) && std::isfinite(untangled[v].y) &&
+                        std::isfinite(untangled[v].z))
+                << "pose " << i << ", vertex " << v;
+            furthest = std::max(furthest, glm::length(untangled[v] - relaxed[v]));
+        }
+        EXPECT_LT(furthest, 30.0f) << "pose " << i;
+        EXPECT_LE(measure.measure(pose, untangled).flippedTriangles,
+                  measure.measure(pose, relaxed).flippedTriangles)
+            << "pose " << i;
+    }
 }
 
 TEST(Skinner, ReusesTheOutputBuffers) {
