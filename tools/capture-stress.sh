@@ -9,14 +9,7 @@ set -uo pipefail
 build=${1:-build}
 runs=${2:-20}
 cli="$build/app/cli/handcode-cli"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-export XDG_DATA_HOME=$tmp/data XDG_CONFIG_HOME=$tmp/config XDG_RUNTIME_DIR=$tmp
-preload=
-if [ "${WIDEN:-0}" = 1 ]; then
-    cc -O2 -shared -fPIC -o "$tmp/widen.so" "$(dirname "$0")/capture-race/widen.c" -ldl || exit 1
-    preload=$tmp/widen.so
-fi
+. "$(dirname "$0")/capture-race/stress-env.sh" # $tmp, a fresh library, $preload (WIDEN=1)
 failed=0
 asked=0
 for i in $(seq "$runs"); do

@@ -17,15 +17,8 @@ runs=${3:-40}
 bin="$build/tests/app_tests"
 keep=${KEEP_DIR:-$(mktemp -d)}
 mkdir -p "$keep"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-export XDG_DATA_HOME=$tmp/data XDG_CONFIG_HOME=$tmp/config XDG_RUNTIME_DIR=$tmp
+. "$(dirname "$0")/capture-race/stress-env.sh" # $tmp, a fresh library, $preload (WIDEN=1)
 export QT_LOGGING_RULES=${QT_LOGGING_RULES:-handcode.render.capture.debug=true}
-preload=
-if [ "${WIDEN:-0}" = 1 ]; then
-    cc -O2 -shared -fPIC -o "$tmp/widen.so" "$(dirname "$0")/capture-race/widen.c" -ldl || exit 1
-    preload=$tmp/widen.so
-fi
 failed=0
 warned=0
 asked=0

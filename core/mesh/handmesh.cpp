@@ -141,4 +141,33 @@ std::array<float, kJointCount> movingWeights(const HandMesh& mesh, std::size_t v
     return w;
 }
 
+int dominantBone(const HandMesh& mesh, std::size_t t) {
+    // At most 12 influences: summed per joint in corner order, without a joint-sized array.
+    std::array<int, 3 * kMaxInfluences> bone{};
+    std::array<float, 3 * kMaxInfluences> sum{};
+    int used = 0;
+    for (int c = 0; c < 3; ++c) {
+        const std::uint32_t v = mesh.indices[3 * t + std::size_t(c)];
+        for (int k = 0; k < kMaxInfluences; ++k) {
+            const float x = mesh.weights[v][k];
+            if (x <= 0.0f)
+                continue;
+            const int j = mesh.joints[v][k];
+            int at = 0;
+            while (at < used && bone[std::size_t(at)] != j)
+                ++at;
+            if (at == used)
+                bone[std::size_t(used++)] = j;
+            sum[std::size_t(at)] += x;
+        }
+    }
+    int best = 0;
+    for (int i = 1; i < used; ++i)
+        if (sum[std::size_t(i)] > sum[std::size_t(best)] ||
+            (sum[std::size_t(i)] == sum[std::size_t(best)] &&
+             bone[std::size_t(i)] < bone[std::size_t(best)]))
+            best = i;
+    return bone[std::size_t(best)];
+}
+
 } // namespace hc

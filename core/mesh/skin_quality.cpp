@@ -60,15 +60,8 @@ SkinMeasure::SkinMeasure(const HandModel& model, const HandMesh& mesh) : m_mesh(
 
     // Dominant bone of each triangle.
     m_triangleBone.resize(nt);
-    for (std::size_t t = 0; t < nt; ++t) {
-        std::array<float, kJointCount> w{};
-        for (int c = 0; c < 3; ++c) {
-            const std::uint32_t v = mesh.indices[3 * t + c];
-            for (int k = 0; k < kMaxInfluences; ++k)
-                w[mesh.joints[v][k]] += mesh.weights[v][k];
-        }
-        m_triangleBone[t] = int(std::max_element(w.begin(), w.end()) - w.begin());
-    }
+    for (std::size_t t = 0; t < nt; ++t)
+        m_triangleBone[t] = dominantBone(mesh, t);
 
     // The thumb-index web, by weights.
     std::vector<char> web(nv, 0);

@@ -127,7 +127,7 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
     m_movable.assign(n, 0);
     for (std::size_t v = 0; v < n; ++v)
         m_movable[v] = mesh.weights[v][1] > 0.0f;
-    m_watchSlot.assign(nt, -1);
+    std::vector<int> watchSlot(nt, -1); // triangle -> index into m_watched, or -1
     std::vector<std::uint32_t> triCount(n + 1, 0);
     for (std::size_t t = 0; t < nt; ++t) {
         const std::uint32_t* tri = &mesh.indices[3 * t];
@@ -137,30 +137,6 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
             ++triCount[tri[k]];
         if (!m_movable[tri[0]] && !m_movable[tri[1]] && !m_movable[tri[2]])
             continue;
-        // The dominant bone: the most weight over the corners (at most 12 influences; a tie
-        // goes to the lower joint index, as a dense max_element would).
-        std::array<std::uint16_t, 3 * kMaxInfluences> bone{};
-        std::array<float, 3 * kMaxInfluences> sum{};
-        int used = 0;
-        for (int c = 0; c < 3; ++c)
-            for (int k = 0; k < kMaxInfluences; ++k) {
-                const float x = mesh.weights[tri[c]][k];
-                if (x <= 0.0f)
-                    continue;
-                const std::uint16_t j = mesh.joints[tri[c]][k];
-                int at = 0;
-                while (at < used && bone[std::size_t(at)] != j)
-                    ++at;
-                if (at == used)
-                    bone[std::size_t(used++)] = j;
-                sum[std::size_t(at)] += x;
-            }
-        int best = 0;
-        for (int i = 1; i < used; ++i)
-            if (sum[std::size_t(i)] > sum[std::size_t(best)] ||
-                (sum[std::size_t(i)] == sum[std::size_t(best)] &&
-                 bone[std::size_t(i)] < bone[std::size_t(best)]))
-                best = i;
         const glm::vec3 a = mesh.positions[tri[0]];
         const glm::vec3 normal = glm::cross(mesh.positions[tri[1]] - a, mesh.positions[tri[2]] - a);
         const float twiceArea = glm::length(normal);
@@ -172,9 +148,9 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
                 if (mesh.weights[tri[c]][k] > 0.0f)
                     bones |= 1u << mesh.joints[tri[c]][k];
         m_watchedBones.push_back(bones);
-        m_watchSlot[t] = int(m_watched.size());
+        watchSlot[t] = int(m_watched.size());
         m_watched.push_back(std::uint32_t(t));
-        m_watchedBone.push_back(bone[std::size_t(best)]);
+        m_watchedBone.push_back(std::uint16_t(dominantBone(mesh, t)));
         m_watchedNormal.push_back(normal / twiceArea);
         m_watchedInverseArea.push_back(2.0f / twiceArea);
     }
@@ -197,30 +173,31 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
         permute(m_watchedInverseArea);
         permute(m_watchedBones);
         for (std::size_t k = 0; k < m_watched.size(); ++k)
-            m_watchSlot[m_watched[k]] = int(k);
+            watchSlot[m_watched[k]] = int(k);
     }
-    m_triFirst.assign(n + 1, 0);
+    // Per vertex, its triangles (CSR), then its watched ones as the two other corners in
+    // winding order.
+    std::vector<std::uint32_t> triFirst(n + 1, 0);
     for (std::size_t v = 0; v < n; ++v)
-        m_triFirst[v + 1] = m_triFirst[v] + triCount[v];
-    m_triOf.resize(m_triFirst[n]);
+        triFirst[v + 1] = triFirst[v] + triCount[v];
+    std::vector<std::uint32_t> triOf(triFirst[n]);
     std::vector<std::uint32_t> fill(n);
     for (std::size_t v = 0; v < n; ++v)
-        fill[v] = m_triFirst[v];
+        fill[v] = triFirst[v];
     for (std::size_t t = 0; t < nt; ++t) {
         const std::uint32_t* tri = &mesh.indices[3 * t];
         if (tri[0] >= n || tri[1] >= n || tri[2] >= n)
             continue;
         for (int k = 0; k < 3; ++k)
-            m_triOf[fill[tri[k]]++] = std::uint32_t(t);
+            triOf[fill[tri[k]]++] = std::uint32_t(t);
     }
-    // Per vertex, its watched triangles as the two other corners in winding order.
     m_cornerFirst.assign(1, 0);
     for (std::size_t v = 0; v < n; ++v) {
-        for (std::uint32_t e = m_triFirst[v]; e < m_triFirst[v + 1]; ++e) {
-            const int k = m_watchSlot[m_triOf[e]];
+        for (std::uint32_t e = triFirst[v]; e < triFirst[v + 1]; ++e) {
+            const int k = watchSlot[triOf[e]];
             if (k < 0)
                 continue;
-            const std::uint32_t* tri = &mesh.indices[3 * m_triOf[e]];
+            const std::uint32_t* tri = &mesh.indices[3 * triOf[e]];
             const int c0 = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
             m_corners.push_back({tri[(c0 + 1) % 3], tri[(c0 + 2) % 3], std::uint32_t(k)});
         }
@@ -243,9 +220,12 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     if (m_watched.empty())
         return 0;
     const HandMesh& mesh = *m_mesh;
+    std::array<glm::mat4, kJointCount> motion; // bind -> pose
     std::array<glm::mat3, kJointCount> turn;
-    for (std::size_t j = 0; j < kJointCount; ++j)
-        turn[j] = glm::mat3(pose[j] * m_inverseBind[j]);
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+        motion[j] = pose[j] * m_inverseBind[j];
+        turn[j] = glm::mat3(motion[j]);
+    }
     // Reference normals (bind normals turned by the dominant bone), computed for a triangle
     // when first needed.
     std::vector<glm::vec3> reference; // sized once something is folded
@@ -281,14 +261,10 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
         std::array<int, kJointCount> group{};
         for (int j = 0; j < kJointCount; ++j) {
             const int parent = jointDef(j).parent;
-            const glm::mat4 mine = pose[std::size_t(j)] * m_inverseBind[std::size_t(j)];
             bool same = parent >= 0 && parent < j;
-            if (same) {
-                const glm::mat4 theirs =
-                    pose[std::size_t(parent)] * m_inverseBind[std::size_t(parent)];
-                for (int c = 0; c < 4 && same; ++c)
-                    same = glm::length(mine[c] - theirs[c]) < 1e-5f;
-            }
+            for (int c = 0; c < 4 && same; ++c)
+                same =
+                    glm::length(motion[std::size_t(j)][c] - motion[std::size_t(parent)][c]) < 1e-5f;
             group[std::size_t(j)] = same ? group[std::size_t(parent)] : j;
         }
         for (int j = 0; j < kJointCount; ++j)
@@ -340,11 +316,11 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             const std::size_t before = active.size();
             for (std::size_t i = 0; i < before; ++i) {
                 const std::uint32_t v = active[i];
-                for (std::uint32_t e = m_triFirst[v]; e < m_triFirst[v + 1]; ++e) {
-                    const int k = m_watchSlot[m_triOf[e]];
-                    if (k >= 0 && areaOf(std::size_t(k)) < kFloor)
+                for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
+                    const std::size_t k = m_corners[e].slot;
+                    if (areaOf(k) < kFloor)
                         for (int c = 0; c < 3; ++c)
-                            activate(mesh.indices[3 * m_triOf[e] + c]);
+                            activate(mesh.indices[3 * m_watched[k] + c]);
                 }
             }
             grow(before);

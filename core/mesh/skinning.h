@@ -35,9 +35,9 @@ public:
         skin(pose, positions, normals, m_correction);
     }
     /// The same with at most the correction `upTo` (Untangle > Relax > None; never more than
-    /// the one it was built with): a view in motion
-    /// skips the untangling (docs/rendering.md, "Untangling the folds"). `untangled`, if
-    /// given, receives how many vertices the untangling moved (0 when nothing was folded).
+    /// the one it was built with): a view in motion skips the untangling (docs/rendering.md,
+    /// "Untangling the folds"). `untangled`, if given, receives how many vertices the
+    /// untangling moved (0 when nothing was folded).
     void skin(const JointTransforms& pose, std::vector<glm::vec3>& positions,
               std::vector<glm::vec3>& normals, SkinCorrection upTo,
               std::size_t* untangled = nullptr) const;
@@ -70,15 +70,15 @@ private:
     std::vector<glm::vec3> m_detail;
     // The untangling: the blended vertices (more than one influence) may move; the watched
     // triangles are those with such a corner, each with its dominant bone, bind normal and
-    // 1 / bind area; per vertex its triangles and its neighbours (CSR over all vertices).
+    // 1 / bind area, bone by bone; per vertex its watched triangles and its neighbours (CSR
+    // over all vertices).
     std::vector<char> m_movable;
     std::vector<std::uint32_t> m_watched;
     std::vector<std::uint16_t> m_watchedBone;
     std::vector<glm::vec3> m_watchedNormal;
     std::vector<float> m_watchedInverseArea;
     std::vector<std::uint32_t> m_watchedBones; // every bone of its corners, a bit each
-    std::vector<int> m_watchSlot;              // triangle -> index into m_watched, or -1
-    std::vector<std::uint32_t> m_triFirst, m_triOf, m_ringFirst, m_ring;
+    std::vector<std::uint32_t> m_ringFirst, m_ring;
     std::vector<float> m_ringLimit2; // squared longest length allowed for each m_ring edge
     struct Corner {
         std::uint32_t b, c, slot; // the other corners (winding order) and the m_watched index

@@ -332,17 +332,13 @@ private:
             }
             if (!any)
                 continue;
-            Weights w{};
-            for (int c = 0; c < 3; ++c)
-                for (int k = 0; k < hc::kMaxInfluences; ++k)
-                    w[m_mesh.joints[tri[c]][k]] += m_mesh.weights[tri[c]][k];
             const glm::vec3 normal =
                 glm::cross(m_mesh.positions[tri[1]] - m_mesh.positions[tri[0]],
                            m_mesh.positions[tri[2]] - m_mesh.positions[tri[0]]);
             if (glm::length(normal) < 1e-9f)
                 continue;
             m_triangles.push_back(std::uint32_t(t));
-            m_triangleBone.push_back(int(std::max_element(w.begin(), w.end()) - w.begin()));
+            m_triangleBone.push_back(hc::dominantBone(m_mesh, t));
             m_restNormal.push_back(glm::normalize(normal));
             m_restArea.push_back(0.5f * glm::length(normal));
         }
