@@ -27,3 +27,7 @@ target_link_libraries(handtransitions PRIVATE handcode_hand)
 #                skinning and for the fold corrections that were tried (docs/rendering.md)
 add_executable(skinfolds skinfolds/skinfolds.cpp)
 target_link_libraries(skinfolds PRIVATE handcode_mesh)
+#   correctives  how well the skin correctives (core/mesh/correctives.h) stand in for the
+#                untangling over seed/export files and random poses; refits them with options
+add_executable(correctives correctives/correctives.cpp)
+target_link_libraries(correctives PRIVATE handcode_mesh)

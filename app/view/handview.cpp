@@ -449,7 +449,7 @@ void HandView::applyPose() {
         return; // applied by ensureModel() once the mesh is ready
     const JointTransforms t = forwardKinematics(s.model, m_angles);
     s.skinner->skin(t, s.positions, s.normals,
-                    m_moving && !m_holding ? SkinCorrection::Relax : SkinCorrection::Untangle,
+                    m_moving && !m_holding ? SkinCorrection::Corrected : SkinCorrection::Untangle,
                     &m_untangled);
     const SkinColors colors{rgb(skinToneColor(m_appearance.tone)),
                             rgb(palmColor(m_appearance.tone)), rgb(nailColor(m_appearance.tone))};

@@ -54,9 +54,9 @@ public:
     void setJointAngles(const JointAngles& angles);
     /// The joint values shown (those of pose() after setPose).
     const JointAngles& jointAngles() const { return m_angles; }
-    /// While moving (an animation playing), poses skip the skin's untangling, the costly part
-    /// (up to about 6 ms in a folded shape; docs/rendering.md, "Untangling the folds"): the
-    /// frames keep their rate. A shape the animation holds (the same angles twice in a row) and
+    /// While moving (an animation playing), poses get the skin's correctives but skip what is
+    /// left of its untangling, the costly part (docs/rendering.md, "Correctives"): the frames
+    /// keep their rate. A shape the animation holds (the same angles twice in a row) and
     /// the still hand, drawn again when the motion stops, are untangled.
     void setMoving(bool moving);
     bool isMoving() const { return m_moving; }

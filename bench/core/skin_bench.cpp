@@ -2,7 +2,9 @@
 // loading the default mesh costs a copy, not a build).
 
 #include "code.h"
+#include "motion.h"
 #include "profile.h"
+#include "seed_codes.h"
 #include "skinning.h"
 
 #include <benchmark/benchmark.h>
@@ -73,15 +75,20 @@ hc::JointAngles letterD() {
     return pose.ok() ? hc::toAngles(pose.value(), hc::paperProfile()) : hc::JointAngles{};
 }
 
+// 3 the correctives, 2 untangle (after them: the default), 1 the relaxation alone, 0 none.
+hc::SkinCorrection correctionOf(std::int64_t arg) {
+    return arg == 3   ? hc::SkinCorrection::Corrected
+           : arg == 2 ? hc::SkinCorrection::Untangle
+           : arg == 1 ? hc::SkinCorrection::Relax
+                      : hc::SkinCorrection::None;
+}
+
 // One pose of the default mesh: FK plus skinning of positions and normals. Arguments: the
-// method (0 dual quaternion, 1 linear blend), the correction (2 untangle, the default; 1 the
-// relaxation alone; 0 none) and the pose (0 a fist, 1 the letter D, 2 the neutral hand, which
-// nothing folds: the untangling only looks).
+// method (0 dual quaternion, 1 linear blend), the correction (correctionOf) and the pose (0 a fist,
+// 1 the letter D, 2 the neutral hand, which nothing folds: the untangling only looks).
 void BM_FkAndSkinOnePose(benchmark::State& state) {
     const hc::HandModel model = hc::HandModel::standard();
-    const hc::SkinCorrection correction = state.range(1) == 2   ? hc::SkinCorrection::Untangle
-                                          : state.range(1) == 1 ? hc::SkinCorrection::Relax
-                                                                : hc::SkinCorrection::None;
+    const hc::SkinCorrection correction = correctionOf(state.range(1));
     const hc::Skinner skinner(model, sharedMesh(),
                               state.range(0) == 0 ? hc::SkinningMethod::DualQuaternion
                                                   : hc::SkinningMethod::LinearBlend,
@@ -104,6 +111,9 @@ void BM_FkAndSkinOnePose(benchmark::State& state) {
                              [](const glm::vec4& w) { return w.y == 0.0f; }));
 }
 BENCHMARK(BM_FkAndSkinOnePose)
+    ->Args({0, 3, 0})
+    ->Args({0, 3, 1})
+    ->Args({0, 3, 2})
     ->Args({0, 2, 0})
     ->Args({0, 2, 1})
     ->Args({0, 2, 2})
@@ -114,5 +124,47 @@ BENCHMARK(BM_FkAndSkinOnePose)
     ->Args({1, 1, 0})
     ->Args({1, 0, 0})
     ->Unit(benchmark::kMillisecond);
+
+// Every shipped pose in turn (each entry of db/seed/*.tsv, each key of each animation, as
+// tests/core/skin_quality_test.cpp measures them): the mean cost of FK + skinning per pose
+// over the library. Argument: the correction (correctionOf). Counters: the poses, and the
+// worst single pose in ms (timed once each, outside the loop).
+void BM_FkAndSkinEveryShippedPose(benchmark::State& state) {
+    const hc::HandModel model = hc::HandModel::standard();
+    const hc::SkinCorrection correction = correctionOf(state.range(0));
+    const hc::Skinner skinner(model, sharedMesh(), hc::SkinningMethod::DualQuaternion, correction);
+    std::vector<hc::JointAngles> poses;
+    hc::MotionOptions stored;
+    stored.ignoreWhitespace = false;
+    for (const std::string& file : hc::test::seedFiles())
+        for (const hc::test::SeedEntry& e : hc::test::readSeedEntries(file)) {
+            const hc::Result<hc::Motion> m = hc::parseMotion(e.code, stored);
+            if (!m.ok())
+                continue;
+            if (!m->isAnimation())
+                poses.push_back(hc::toAngles(m->pose(), hc::paperProfile()));
+            else
+                for (const hc::Keyframe& k : m->animation().keys())
+                    poses.push_back(hc::toAngles(k.pose, hc::paperProfile()));
+        }
+    if (poses.empty()) {
+        state.SkipWithError("no shipped poses");
+        return;
+    }
+    std::vector<glm::vec3> positions, normals;
+    for (auto _ : state) {
+        for (const hc::JointAngles& a : poses) {
+            skinner.skin(hc::forwardKinematics(model, a), positions, normals, correction);
+            benchmark::DoNotOptimize(positions.data());
+            benchmark::ClobberMemory();
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(poses.size()));
+    state.counters["poses"] = double(poses.size());
+    state.counters["per_pose_ms"] = benchmark::Counter(
+        double(poses.size()) * 1e-3,
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FkAndSkinEveryShippedPose)->Arg(2)->Arg(3)->Arg(1)->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -1,5 +1,5 @@
-# mesh: the generated hand mesh and skinning. Only handmesh.h, skinning.h and skin_quality.h
-# are public; the mesh_* internals (shape field, polygoniser, remesher, weights, blob) stay
+# mesh: the generated hand mesh and skinning. Only handmesh.h, skinning.h, skin_quality.h and
+# correctives.h are public; the mesh_* internals (shape field, polygoniser, remesher, weights, blob) stay
 # private to the targets.
 #
 # handcode_mesh_builder: the procedural generator (generateHandMesh). handcode_mesh_generator
@@ -23,10 +23,33 @@ add_custom_command(OUTPUT ${HANDCODE_DEFAULT_MESH}
   DEPENDS handcode_mesh_generator
   COMMENT "Generating the default hand mesh")
 
-add_library(handcode_mesh STATIC skinning.cpp skin_quality.cpp mesh_cache.cpp
-  ${HANDCODE_DEFAULT_MESH})
-target_include_directories(handcode_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+# handcode_mesh_skin: the skinning, its measures, the correctives and the embedded mesh, as
+# objects shared by handcode_mesh and handcode_corrective_generator, which fits the correctives
+# at build time to what the untangling does (about 30 s; core/mesh/generator/correctivegen.cpp)
+# and writes default_correctives.inc for handcode_mesh to embed. The generator links its own
+# defaultSkinCorrectives() (none), the library the embedded one.
+add_library(handcode_mesh_skin OBJECT skinning.cpp skin_quality.cpp mesh_cache.cpp
+  correctives.cpp ${HANDCODE_DEFAULT_MESH})
+target_include_directories(handcode_mesh_skin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(handcode_mesh_skin PUBLIC handcode_mesh_builder)
+
+add_executable(handcode_corrective_generator generator/correctivegen.cpp
+  generator/no_correctives.cpp $<TARGET_OBJECTS:handcode_mesh_skin>)
+target_link_libraries(handcode_corrective_generator PRIVATE handcode_mesh_builder)
+target_include_directories(handcode_corrective_generator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+set(HANDCODE_DEFAULT_CORRECTIVES ${CMAKE_CURRENT_BINARY_DIR}/generated/default_correctives.inc)
+add_custom_command(OUTPUT ${HANDCODE_DEFAULT_CORRECTIVES}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND handcode_corrective_generator ${HANDCODE_DEFAULT_CORRECTIVES}
+  DEPENDS handcode_corrective_generator
+  COMMENT "Fitting the skin correctives of the default hand mesh")
+
+add_library(handcode_mesh STATIC $<TARGET_OBJECTS:handcode_mesh_skin> correctives_cache.cpp
+  ${HANDCODE_DEFAULT_CORRECTIVES})
+target_include_directories(handcode_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(handcode_mesh PUBLIC handcode_mesh_builder)
 # The skinning runs once per pose on the UI thread (budget 0.5 ms, bench/core/skin_bench.cpp):
 # -O3 vectorises its loops, FK + DQS + relaxation 0.56 ms -> 0.40-0.44 ms here. Without

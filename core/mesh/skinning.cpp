@@ -32,6 +32,9 @@ constexpr float kRelaxStep = 0.5f;
 // new folds join. A rigidly skinned vertex never moves, nor does anything in a pose the blend
 // did not fold.
 constexpr float kFloor = 0.1f;
+// The correctives are fitted to an untangling with this floor, so that what they leave of a
+// fold is rarely turned over (docs/rendering.md, "Correctives").
+constexpr float kFittedFloor = 0.1f;
 constexpr float kStiffness = 3000.0f;
 constexpr float kEdge = 3.0f;
 constexpr int kSweeps = 60;
@@ -66,7 +69,8 @@ DualQuat toDualQuat(const glm::mat4& m) {
 
 Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod method,
                  SkinCorrection correction)
-    : m_mesh(&mesh), m_method(method), m_correction(correction) {
+    : m_mesh(&mesh), m_method(method), m_correction(correction),
+      m_mirrored(model.handedness() == Handedness::Left), m_floor(kFloor) {
     const JointTransforms bind = forwardKinematics(model, JointAngles{});
     for (std::size_t j = 0; j < bind.size(); ++j)
         m_inverseBind[j] = glm::inverse(bind[j]);
@@ -92,6 +96,7 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
     }
     if (correction == SkinCorrection::Untangle)
         prepareUntangle(around);
+    m_correctives = defaultSkinCorrectives(mesh);
     m_first.push_back(0);
     for (std::size_t v = 0; v < n; ++v) {
         const std::vector<std::uint32_t>& a = around[v];
@@ -216,7 +221,8 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
     }
 }
 
-std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3>& p) const {
+std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3>& p,
+                              float trigger) const {
     if (m_watched.empty())
         return 0;
     const HandMesh& mesh = *m_mesh;
@@ -286,7 +292,7 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             const glm::vec3 a = p[tri[0]];
             if (glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), n) *
                     (0.5f * m_watchedInverseArea[k]) <
-                kFloor)
+                trigger)
                 for (int c = 0; c < 3; ++c)
                     activate(tri[c]);
         }
@@ -318,7 +324,7 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                 const std::uint32_t v = active[i];
                 for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
                     const std::size_t k = m_corners[e].slot;
-                    if (areaOf(k) < kFloor)
+                    if (areaOf(k) < m_floor)
                         for (int c = 0; c < 3; ++c)
                             activate(mesh.indices[3 * m_watched[k] + c]);
                 }
@@ -357,11 +363,11 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                     const glm::vec3 n = referenceOf(t.slot);
                     const float inv = 0.5f * m_watchedInverseArea[t.slot];
                     const float a = glm::dot(glm::cross(b - x, c - x), n) * inv;
-                    if (a >= kFloor)
+                    if (a >= m_floor)
                         continue;
                     // The area grows fastest along n x (c - b).
                     const glm::vec3 ga = glm::cross(n, c - b) * inv;
-                    g -= (2.0f * kStiffness * (kFloor - a)) * ga;
+                    g -= (2.0f * kStiffness * (m_floor - a)) * ga;
                     penalty += (2.0f * kStiffness) * glm::outerProduct(ga, ga);
                     penalised = true;
                 }
@@ -402,9 +408,36 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
         skinLinear(pose, positions, normals, relax);
     else
         skinDualQuaternion(pose, positions, normals, relax);
-    const std::size_t moved = upTo == SkinCorrection::Untangle ? untangle(pose, positions) : 0;
+    const bool corrected =
+        (upTo == SkinCorrection::Untangle || upTo == SkinCorrection::Corrected) &&
+        (m_correction == SkinCorrection::Untangle || m_correction == SkinCorrection::Corrected) &&
+        m_correctives != nullptr;
+    if (corrected) {
+        BoneMotions motion;
+        for (std::size_t j = 0; j < kJointCount; ++j)
+            motion[j] = pose[j] * m_inverseBind[j];
+        if (m_mirrored) {
+            // The right hand's motions: S * M * S for the mirror S in x.
+            const glm::mat4 s = glm::scale(glm::mat4(1), glm::vec3(-1, 1, 1));
+            for (glm::mat4& m : motion)
+                m = s * m * s;
+        }
+        m_correctives->apply(motion, positions, m_mirrored);
+    }
+    // After the correctives only a triangle actually turned over starts an untangling (they
+    // were fitted to keep a margin, kFittedFloor); the plain blend starts one under the floor.
+    const std::size_t moved =
+        upTo == SkinCorrection::Untangle && m_correction == SkinCorrection::Untangle
+            ? untangle(pose, positions, corrected ? 0.0f : m_floor)
+            : 0;
     if (untangled)
         *untangled = moved;
+}
+
+void Skinner::setCorrectives(const SkinCorrectives* correctives) {
+    m_correctives = correctives && correctives->meshVertices() == m_mesh->positions.size()
+                        ? correctives
+                        : nullptr;
 }
 
 void Skinner::smooth(std::vector<glm::vec3>& p) const {
@@ -539,6 +572,34 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
     smooth(positions);
     for (std::size_t k = 0; k < m_relaxed.size(); ++k)
         positions[m_relaxed[k]] += detail[k];
+}
+
+SkinCorrectives fitCorrectives(const HandModel& model, const HandMesh& mesh,
+                               const std::vector<JointAngles>& angles,
+                               const SkinCorrectives::FitOptions& options) {
+    Skinner skinner(model, mesh, SkinningMethod::DualQuaternion, SkinCorrection::Untangle);
+    skinner.setCorrectives(nullptr);
+    skinner.m_floor = kFittedFloor;
+    std::vector<BoneMotions> motions;
+    std::vector<JointTransforms> poses;
+    for (const JointAngles& a : angles) {
+        const JointTransforms pose = forwardKinematics(model, a);
+        BoneMotions m;
+        for (std::size_t j = 0; j < kJointCount; ++j)
+            m[j] = pose[j] * skinner.inverseBind()[j];
+        poses.push_back(pose);
+        motions.push_back(m);
+    }
+    std::vector<glm::vec3> blended, untangled, normals;
+    return SkinCorrectives::fit(
+        mesh, motions,
+        [&](std::size_t i, std::vector<glm::vec3>& d) {
+            skinner.skin(poses[i], blended, normals, SkinCorrection::Relax);
+            skinner.skin(poses[i], untangled, normals, SkinCorrection::Untangle);
+            for (std::size_t v = 0; v < d.size(); ++v)
+                d[v] = untangled[v] - blended[v];
+        },
+        options);
 }
 
 } // namespace hc

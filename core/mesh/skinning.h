@@ -3,6 +3,7 @@
 // followed by a local relaxation of the joints' blend zones (backend-independent; see
 // docs/rendering.md, "Relaxing the blend zones").
 
+#include "correctives.h"
 #include "handmesh.h"
 #include "kinematics.h"
 
@@ -19,6 +20,10 @@ enum class SkinCorrection {
     /// Relax, then moves the blend-zone vertices of every triangle the blend turned inside
     /// out (or nearly) until none is: a crease instead of a fold (the default)
     Untangle,
+    /// Relax, then adds the pose-space correctives fitted to the untangling (core/mesh/
+    /// correctives.h), when the Skinner has them: most of the untangling at a fraction of its
+    /// cost
+    Corrected,
     Relax, ///< smooths the blend zones and adds back their rest detail
     None,  ///< the plain blend
 };
@@ -34,8 +39,8 @@ public:
               std::vector<glm::vec3>& normals) const {
         skin(pose, positions, normals, m_correction);
     }
-    /// The same with at most the correction `upTo` (Untangle > Relax > None; never more than
-    /// the one it was built with): a view in motion skips the untangling (docs/rendering.md,
+    /// The same with at most the correction `upTo` (Untangle > Corrected > Relax > None; never more
+    /// than the one it was built with): a view in motion skips the untangling (docs/rendering.md,
     /// "Untangling the folds"). `untangled`, if given, receives how many vertices the
     /// untangling moved (0 when nothing was folded).
     void skin(const JointTransforms& pose, std::vector<glm::vec3>& positions,
@@ -44,14 +49,25 @@ public:
     const HandMesh& mesh() const { return *m_mesh; }
     SkinningMethod method() const { return m_method; }
     SkinCorrection correction() const { return m_correction; }
+    /// Uses `correctives` (not owned; null for none) after the relaxation from now on. They
+    /// must be fitted for this mesh's right hand (a left hand gets them mirrored).
+    void setCorrectives(const SkinCorrectives* correctives);
+    const SkinCorrectives* correctives() const { return m_correctives; }
+    /// Inverse of each joint's bind transform.
+    const JointTransforms& inverseBind() const { return m_inverseBind; }
     /// Vertices the relaxation moves (the blend zones), 0 without it.
     std::size_t relaxedVertices() const { return m_relaxed.size(); }
 
 private:
+    friend SkinCorrectives fitCorrectives(const HandModel&, const HandMesh&,
+                                          const std::vector<JointAngles>&,
+                                          const SkinCorrectives::FitOptions&);
     // Moves the relaxed vertices toward their neighbours' mean, in place (Gauss-Seidel).
     void smooth(std::vector<glm::vec3>& positions) const;
-    // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds").
-    std::size_t untangle(const JointTransforms& pose, std::vector<glm::vec3>& positions) const;
+    // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds"): those
+    // whose area is under `trigger` start it, and it lifts them to the floor.
+    std::size_t untangle(const JointTransforms& pose, std::vector<glm::vec3>& positions,
+                         float trigger) const;
     void prepareUntangle(const std::vector<std::vector<std::uint32_t>>& around);
     void skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& positions,
                     std::vector<glm::vec3>& normals, bool relax) const;
@@ -61,6 +77,9 @@ private:
     const HandMesh* m_mesh;
     SkinningMethod m_method;
     SkinCorrection m_correction;
+    bool m_mirrored = false; // a left hand (the correctives are a right hand's)
+    const SkinCorrectives* m_correctives = nullptr;
+    float m_floor; // the untangling's floor (a share of the bind area)
     JointTransforms m_inverseBind{};
     // The relaxed vertices, their neighbours (CSR: m_first[k] .. m_first[k + 1] into
     // m_neighbours), each one's slot or -1, and its rest detail (bind minus smoothed bind).
@@ -86,5 +105,11 @@ private:
     std::vector<Corner> m_corners; // per vertex (CSR m_cornerFirst), its watched triangles
     std::vector<std::uint32_t> m_cornerFirst;
 };
+
+/// Correctives for `mesh` (a right hand's), fitted to what the untangling does to the relaxed
+/// blend over `poses` (the build's are in core/mesh/generator/correctivegen.cpp).
+SkinCorrectives fitCorrectives(const HandModel& model, const HandMesh& mesh,
+                               const std::vector<JointAngles>& poses,
+                               const SkinCorrectives::FitOptions& options = {});
 
 } // namespace hc

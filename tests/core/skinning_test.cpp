@@ -41,10 +41,15 @@ struct Skinned {
     std::vector<glm::vec3> positions, normals;
 };
 
+// `withCorrectives` false: the Skinner without the build's correctives (the untangling then
+// starts from the relaxed blend).
 Skinned skin(const JointAngles& a, Handedness h = Handedness::Right,
-             SkinCorrection upTo = SkinCorrection::Untangle, std::size_t* untangled = nullptr) {
+             SkinCorrection upTo = SkinCorrection::Untangle, std::size_t* untangled = nullptr,
+             bool withCorrectives = true) {
     const HandModel model = baseToTip(h);
-    const Skinner skinner(model, mesh(h));
+    Skinner skinner(model, mesh(h));
+    if (!withCorrectives)
+        skinner.setCorrectives(nullptr);
     Skinned s;
     skinner.skin(forwardKinematics(model, a), s.positions, s.normals, upTo, untangled);
     return s;
@@ -180,42 +185,62 @@ TEST(Skinner, LeftHandSkinsToTheMirrorOfTheRight) {
     JointAngles a = fingers(50, 70, 20);
     a[bendDof(Digit::Thumb, 0)] = 20, a[spreadDof(Digit::Thumb)] = 10, a[kWristRollDof] = 40;
     a[kWristPitchDof] = 20, a[kWristYawDof] = -20, a[translationDof(0)] = 15;
-    // The blend mirrors to rounding; the untangling (60 sweeps of a stiff solve, the left
-    // mesh's triangles wound the other way) to 10 micrometres.
-    for (const auto& [upTo, tolerance] :
-         {std::pair{SkinCorrection::Relax, 1e-3f}, std::pair{SkinCorrection::Untangle, 1e-2f}}) {
+    ASSERT_NE(defaultSkinCorrectives(mesh(Handedness::Left)), nullptr);
+    // The blend and the correctives mirror to rounding; the untangling (60 sweeps of a stiff
+    // solve, the left mesh's triangles wound the other way) to 10 micrometres.
+    struct Case {
+        SkinCorrection upTo;
+        bool correctives;
+        float tolerance;
+    };
+    for (const Case& c :
+         {Case{SkinCorrection::Relax, false, 1e-3f}, Case{SkinCorrection::Corrected, true, 1e-3f},
+          Case{SkinCorrection::Untangle, true, 1e-2f},
+          Case{SkinCorrection::Untangle, false, 1e-2f}}) {
         std::size_t moved = 0;
-        const Skinned r = skin(a, Handedness::Right, upTo, &moved);
-        const Skinned l = skin(a, Handedness::Left, upTo);
-        if (upTo == SkinCorrection::Untangle) {
+        const Skinned r = skin(a, Handedness::Right, c.upTo, &moved, c.correctives);
+        const Skinned l = skin(a, Handedness::Left, c.upTo, nullptr, c.correctives);
+        if (c.upTo == SkinCorrection::Untangle && !c.correctives) {
             EXPECT_GT(moved, 0u); // the pose folds something, so the mirror covers the solve
+        }
+        if (c.upTo == SkinCorrection::Corrected) { // the correctives did move something
+            const Skinned relaxed = skin(a, Handedness::Right, SkinCorrection::Relax);
+            EXPECT_NE(relaxed.positions, r.positions);
         }
         ASSERT_EQ(l.positions.size(), r.positions.size());
         for (std::size_t i = 0; i < r.positions.size(); ++i) {
             ASSERT_NEAR(glm::length(l.positions[i] - r.positions[i] * glm::vec3(-1, 1, 1)), 0.0f,
-                        tolerance);
+                        c.tolerance)
+                << int(c.upTo) << " " << c.correctives;
             ASSERT_NEAR(glm::length(l.normals[i] - r.normals[i] * glm::vec3(-1, 1, 1)), 0.0f,
-                        tolerance);
+                        c.tolerance);
         }
     }
 }
 
-// The untangling moves nothing where the blend folded nothing, and never a vertex that one
-// bone carries rigidly.
+// The untangling moves nothing where the blend (with or without the correctives) folded
+// nothing, and neither it nor the correctives move a vertex that one bone carries rigidly.
 TEST(Skinner, UntanglingLeavesUnfoldedSkinAndRigidVerticesAlone) {
     const HandMesh& m = mesh(Handedness::Right);
     JointAngles gentle = fingers(20, 20, 10);
-    std::size_t moved = 1;
-    const Skinned plain = skin(gentle, Handedness::Right, SkinCorrection::Relax);
-    const Skinned same = skin(gentle, Handedness::Right, SkinCorrection::Untangle, &moved);
-    EXPECT_EQ(moved, 0u);
-    EXPECT_EQ(plain.positions, same.positions);
-    EXPECT_EQ(plain.normals, same.normals);
+    for (bool correctives : {false, true}) {
+        std::size_t moved = 1;
+        const Skinned plain = skin(gentle, Handedness::Right,
+                                   correctives ? SkinCorrection::Corrected : SkinCorrection::Relax,
+                                   nullptr, correctives);
+        const Skinned same =
+            skin(gentle, Handedness::Right, SkinCorrection::Untangle, &moved, correctives);
+        EXPECT_EQ(moved, 0u);
+        EXPECT_EQ(plain.positions, same.positions);
+        EXPECT_EQ(plain.normals, same.normals);
+    }
 
     JointAngles fist = fingers(90, 100, 70);
     fist[bendDof(Digit::Thumb, 0)] = 60;
+    std::size_t moved = 0;
     const Skinned relaxed = skin(fist, Handedness::Right, SkinCorrection::Relax);
-    const Skinned untangled = skin(fist, Handedness::Right, SkinCorrection::Untangle, &moved);
+    const Skinned untangled =
+        skin(fist, Handedness::Right, SkinCorrection::Untangle, &moved, false);
     EXPECT_GT(moved, 0u);
     std::size_t changed = 0;
     for (std::size_t v = 0; v < m.positions.size(); ++v) {
@@ -226,6 +251,15 @@ TEST(Skinner, UntanglingLeavesUnfoldedSkinAndRigidVerticesAlone) {
     }
     EXPECT_GT(changed, 0u);
     EXPECT_LE(changed, moved);
+
+    const Skinned corrected = skin(fist, Handedness::Right, SkinCorrection::Untangle);
+    changed = 0;
+    for (std::size_t v = 0; v < m.positions.size(); ++v)
+        if (relaxed.positions[v] != corrected.positions[v]) {
+            ++changed;
+            EXPECT_GT(m.weights[v][1], 0.0f) << "vertex " << v << " has one influence";
+        }
+    EXPECT_GT(changed, 0u);
 }
 
 // Random poses anywhere within the joint limits (not only the shipped ones): the untangled skin

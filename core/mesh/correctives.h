@@ -1,0 +1,103 @@
+#pragma once
+// Pose-space correctives (docs/rendering.md, "Correctives"): per-vertex displacements added to
+// the blended skin, each a sum over the joints near the vertex of a piecewise multilinear
+// table of that joint's rotation, in the frame of the vertex's dominant bone. Fitted offline by
+// least squares to what an expensive solver (the untangling) does to the blend over many
+// sampled poses; applied at run time in a few tens of microseconds.
+
+#include "handmesh.h"
+#include "kinematics.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hc {
+
+/// Bind -> pose motion of each joint (pose transform times inverse bind transform).
+using BoneMotions = std::array<glm::mat4, kJointCount>;
+
+class SkinCorrectives {
+public:
+    /// Vertices with a corrective.
+    std::size_t vertexCount() const { return m_vertices.size(); }
+    bool empty() const { return m_vertices.empty(); }
+    /// The mesh vertex count the correctives were fitted for.
+    std::size_t meshVertices() const { return m_meshVertices; }
+    /// One line per joint table: the joint, its axes and knots (for tools and notes).
+    std::string summary() const;
+    /// Adds the pose's displacements to `positions`, the blended skin of a right hand (or,
+    /// `mirrored`, of the left hand mirrored from it, with `motion` the right hand's).
+    void apply(const BoneMotions& motion, std::vector<glm::vec3>& positions,
+               bool mirrored = false) const;
+
+    /// The flat form the build embeds (raw float bits: a round trip is exact).
+    std::vector<std::uint32_t> pack() const;
+    /// The correctives of `words`, or empty ones when the words are not a valid packing.
+    static SkinCorrectives unpack(const std::uint32_t* words, std::size_t count);
+
+    struct FitOptions {
+        float knotSpacing = 0.35f;     ///< radians between a joint table's knots (about 20 degrees)
+        double ridge = 1e-5;           ///< pull of each table value toward 0, per sample
+        double smooth = 1e-4;          ///< pull of neighbouring table values together, per sample
+        float minDisplacement = 0.05f; ///< mm: vertices the solver never moved further get none
+    };
+    /// Fits the correctives of `mesh` (a right hand) to samples: `motions[i]` is a pose and
+    /// `displacementOf(i, d)` fills d with each vertex's displacement from its blended position
+    /// (world, mm) that the correctives should reproduce for it.
+    static SkinCorrectives
+    fit(const HandMesh& mesh, const std::vector<BoneMotions>& motions,
+        const std::function<void(std::size_t, std::vector<glm::vec3>&)>& displacementOf,
+        const FitOptions& options);
+
+private:
+    // One joint's table axes: its rotation vector (relative to its parent's) projected on up
+    // to three principal axes, each cut by `knots` knots from `lo` in steps of `step`.
+    struct Grid {
+        std::uint32_t joint, dims;
+        std::array<glm::vec3, 3> axis;
+        std::array<float, 3> lo, step;
+        std::array<std::uint32_t, 3> knots;
+        std::uint32_t nodes() const;
+    };
+    struct Ref {
+        std::uint32_t grid, offset; // offset into m_table of the grid's nodes for one vertex
+    };
+    struct Vertex {
+        std::uint32_t index, bone, firstRef, refs;
+        glm::vec3 rest; // the tables' sum at the bind pose, taken off so the bind pose gets 0
+    };
+    struct Corners {
+        std::uint32_t count = 0;
+        std::array<std::uint32_t, 8> node{};
+        std::array<float, 8> weight{};
+    };
+    static glm::vec3 rotationOf(const BoneMotions& motion, int joint);
+    static Corners corners(const Grid& g, const glm::vec3& rotation);
+
+    std::size_t m_meshVertices = 0;
+    std::vector<Grid> m_grids;
+    std::vector<Ref> m_refs;
+    std::vector<Vertex> m_vertices;
+    std::vector<glm::vec3> m_table;
+};
+
+/// `count` poses to fit correctives on, seeded. A share `natural` of them are hand shapes:
+/// each finger's joints curled about one amount, spread a little, the thumb and wrist anywhere
+/// in their ranges. The others move every rotational DOF independently: each is 0 with
+/// probability 0.35, else uniform over its range (core/hand/joint_limits.h; +-90 degrees if
+/// unbounded).
+std::vector<JointAngles> correctiveSamplePoses(const HandModel& model, std::size_t count,
+                                               std::uint32_t seed, double natural = 0.5);
+
+/// A fingerprint of what the correctives depend on in a mesh: its size and its skin weights
+/// (not its positions, so a right hand and its mirrored left hand have the same).
+std::uint64_t skinFingerprint(const HandMesh& mesh);
+
+/// The correctives the build fitted for the default mesh (core/mesh/generator/correctivegen.cpp)
+/// when `mesh` is that mesh or its mirror image, else null. A Skinner uses them by default.
+const SkinCorrectives* defaultSkinCorrectives(const HandMesh& mesh);
+
+} // namespace hc

@@ -1,0 +1,200 @@
+// correctives: how well pose-space correctives (core/mesh/correctives.h) fitted to the
+// untangling stand in for it, over every entry of seed/export files and over random poses
+// they were not fitted on. Built with -DHANDCODE_TOOLS=ON.
+//   build/tools/correctives [--samples N] [--knot RAD] [--ridge R] [--smooth S] [--random N]
+//                           [--each] db/seed/*.tsv
+// Without --samples it evaluates the build's embedded correctives; with it, it fits its own
+// (seed 2026, as the build) with the given options. Per skinning it prints the worst flips,
+// web dihedral, segment radius and stretch over the files' poses, the total flips and the
+// mean time per pose, and the flips over N random poses (seed 7).
+#include "correctives.h"
+#include "joint_limits.h"
+#include "kinematics.h"
+#include "motion.h"
+#include "profile.h"
+#include "seed_entries.h"
+#include "skin_quality.h"
+#include "skinning.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Shape {
+    std::string name;
+    hc::JointAngles angles;
+};
+
+std::vector<Shape> readShapes(const std::vector<std::string>& files) {
+    std::vector<Shape> out;
+    hc::MotionOptions stored;
+    stored.ignoreWhitespace = false;
+    for (const std::string& file : files) {
+        std::vector<hc::tools::SeedEntry> entries;
+        if (!hc::tools::readSeedEntries(file, entries, stored))
+            std::fprintf(stderr, "correctives: cannot read %s\n", file.c_str());
+        for (const hc::tools::SeedEntry& e : entries) {
+            if (!e.error.empty())
+                std::fprintf(stderr, "%s:%d: %s: %s\n", file.c_str(), e.line, e.name.c_str(),
+                             e.error.c_str());
+            for (std::size_t k = 0; k < e.poses.size(); ++k)
+                out.push_back(
+                    {e.frames[k] < 0 ? e.name : e.name + " @" + std::to_string(e.frames[k]),
+                     hc::toAngles(e.poses[k], hc::paperProfile())});
+        }
+    }
+    return out;
+}
+
+struct Row {
+    const char* name;
+    hc::SkinCorrection correction;
+    bool correctives;
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> files;
+    long samples = 0, randoms = 100, withShipped = 0;
+    bool each = false;
+    hc::SkinCorrectives::FitOptions options;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto number = [&](double& out) {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "correctives: %s needs a value\n", a.c_str());
+                std::exit(2);
+            }
+            out = std::strtod(argv[++i], nullptr);
+        };
+        double x = 0;
+        if (a == "--samples")
+            number(x), samples = long(x);
+        else if (a == "--with-shipped")
+            number(x), withShipped = long(x);
+        else if (a == "--random")
+            number(x), randoms = long(x);
+        else if (a == "--knot")
+            number(x), options.knotSpacing = float(x);
+        else if (a == "--ridge")
+            number(options.ridge);
+        else if (a == "--smooth")
+            number(options.smooth);
+        else if (a == "--min")
+            number(x), options.minDisplacement = float(x);
+        else if (a == "--each")
+            each = true;
+        else
+            files.push_back(a);
+    }
+    hc::HandModel model = hc::HandModel::standard();
+    model.setHandedness(hc::Handedness::Right);
+    const hc::HandMesh mesh = hc::buildHandMesh(model);
+    hc::SkinCorrectives fitted;
+    const hc::SkinCorrectives* correctives = hc::defaultSkinCorrectives(mesh);
+    if (samples > 0) {
+        const auto t0 = std::chrono::steady_clock::now();
+        std::vector<hc::JointAngles> poses =
+            hc::correctiveSamplePoses(model, std::size_t(samples), 2026);
+        for (long k = 0; k < withShipped; ++k)
+            for (const Shape& s : readShapes(files))
+                poses.push_back(s.angles);
+        fitted = hc::fitCorrectives(model, mesh, poses, options);
+        std::printf("fitted on %ld poses in %.1f s: %zu vertices\n", samples,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                    fitted.vertexCount());
+        correctives = &fitted;
+        std::printf("%s", fitted.summary().c_str());
+    }
+    if (!correctives) {
+        std::fprintf(stderr, "correctives: the build has none for this mesh\n");
+        return 1;
+    }
+    hc::Skinner skinner(model, mesh);
+    skinner.setCorrectives(correctives);
+    const hc::SkinMeasure measure(model, mesh);
+    const std::vector<Shape> shapes = readShapes(files);
+    std::vector<Shape> random;
+    for (const hc::JointAngles& a : hc::correctiveSamplePoses(model, std::size_t(randoms), 7))
+        random.push_back({"random", a});
+
+    const Row rows[] = {
+        {"relaxed", hc::SkinCorrection::Relax, false},
+        {"untangled (no correctives)", hc::SkinCorrection::Untangle, false},
+        {"corrected", hc::SkinCorrection::Corrected, true},
+        {"corrected + untangled", hc::SkinCorrection::Untangle, true},
+    };
+    std::vector<glm::vec3> p, n;
+    for (const Row& row : rows) {
+        skinner.setCorrectives(row.correctives ? correctives : nullptr);
+        hc::SkinQuality worst;
+        std::string flippedAt, webAt, radiusAt;
+        int totalFlips = 0;
+        double seconds = 0;
+        std::size_t moved = 0;
+        for (const Shape& s : shapes) {
+            const hc::JointTransforms pose = hc::forwardKinematics(model, s.angles);
+            std::size_t untangled = 0;
+            const auto t0 = std::chrono::steady_clock::now();
+            skinner.skin(pose, p, n, row.correction, &untangled);
+            seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            moved += untangled;
+            const hc::SkinQuality q = measure.measure(pose, p);
+            totalFlips += q.flippedTriangles;
+            if (each)
+                std::printf("  %-28s flipped %4d  web %6.1f  radius %5.1f %%  moved %zu\n",
+                            s.name.c_str(), q.flippedTriangles, q.webDihedralChange,
+                            100 * q.segmentRadiusChange, untangled);
+            if (q.flippedTriangles > worst.flippedTriangles)
+                worst.flippedTriangles = q.flippedTriangles, flippedAt = s.name;
+            if (q.webDihedralChange > worst.webDihedralChange)
+                worst.webDihedralChange = q.webDihedralChange, webAt = s.name;
+            if (q.segmentRadiusChange > worst.segmentRadiusChange)
+                worst.segmentRadiusChange = q.segmentRadiusChange, radiusAt = s.name;
+            worst.edgeStretch = std::max(worst.edgeStretch, q.edgeStretch);
+            worst.radiusChangeBesideThenar =
+                std::max(worst.radiusChangeBesideThenar, q.radiusChangeBesideThenar);
+        }
+        if (row.correction == hc::SkinCorrection::Corrected || !row.correctives) {
+            std::array<int, hc::kJointCount> byBone{};
+            for (const Shape& s : shapes) {
+                const hc::JointTransforms pose = hc::forwardKinematics(model, s.angles);
+                skinner.skin(pose, p, n, row.correction);
+                const hc::SkinQuality q = measure.measure(pose, p);
+                for (int j = 0; j < hc::kJointCount; ++j)
+                    byBone[std::size_t(j)] += q.flippedByBone[std::size_t(j)];
+            }
+            std::printf("  flips by bone:");
+            for (int j = 0; j < hc::kJointCount; ++j)
+                if (byBone[std::size_t(j)])
+                    std::printf(" %s %d", std::string(hc::jointDef(j).name).c_str(),
+                                byBone[std::size_t(j)]);
+            std::printf("\n");
+        }
+        int randomFlips = 0, randomWorst = 0;
+        for (const Shape& s : random) {
+            const hc::JointTransforms pose = hc::forwardKinematics(model, s.angles);
+            skinner.skin(pose, p, n, row.correction);
+            const int f = measure.measure(pose, p).flippedTriangles;
+            randomFlips += f;
+            randomWorst = std::max(randomWorst, f);
+        }
+        std::printf("%s:\n  shipped (%zu poses): flips worst %d (%s) total %d;  web %.1f (%s);  "
+                    "radius %.1f %% (%s), beside thenar %.1f %%;  stretch %.2f\n"
+                    "  %.3f ms per pose, %.0f vertices untangled per pose\n"
+                    "  random (%zu poses): flips total %d, worst %d\n",
+                    row.name, shapes.size(), worst.flippedTriangles, flippedAt.c_str(), totalFlips,
+                    worst.webDihedralChange, webAt.c_str(), 100 * worst.segmentRadiusChange,
+                    radiusAt.c_str(), 100 * worst.radiusChangeBesideThenar, worst.edgeStretch,
+                    1e3 * seconds / double(std::max<std::size_t>(shapes.size(), 1)),
+                    double(moved) / double(std::max<std::size_t>(shapes.size(), 1)), random.size(),
+                    randomFlips, randomWorst);
+    }
+    return 0;
+}
