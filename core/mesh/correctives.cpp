@@ -119,6 +119,15 @@ SkinCorrectives::Corners SkinCorrectives::corners(const Grid& g, const glm::vec3
     return c;
 }
 
+std::vector<std::uint32_t> SkinCorrectives::vertices() const {
+    std::vector<std::uint32_t> out;
+    out.reserve(m_vertices.size());
+    for (const Vertex& v : m_vertices)
+        out.push_back(v.index);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 std::string SkinCorrectives::summary() const {
     std::string out;
     char line[160];

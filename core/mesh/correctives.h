@@ -23,6 +23,9 @@ class SkinCorrectives {
 public:
     /// Vertices with a corrective.
     std::size_t vertexCount() const { return m_vertices.size(); }
+    /// Their indices, ascending: the vertices the fitted solver moved in some sample (by
+    /// FitOptions::minDisplacement or more).
+    std::vector<std::uint32_t> vertices() const;
     bool empty() const { return m_vertices.empty(); }
     /// The mesh vertex count the correctives were fitted for.
     std::size_t meshVertices() const { return m_meshVertices; }

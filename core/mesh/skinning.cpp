@@ -38,6 +38,10 @@ constexpr float kFittedFloor = 0.1f;
 constexpr float kStiffness = 3000.0f;
 constexpr float kEdge = 3.0f;
 constexpr int kSweeps = 60;
+// A triangle still turned over after kSweeps (where unfolding one fold pushed a neighbour over
+// late; 1 of the shipped poses and 2 of 50 random ones after the correctives) gets kSweeps / 2
+// more, up to kMaxSweeps in all.
+constexpr int kMaxSweeps = 150;
 constexpr int kRings = 2;
 constexpr int kRegrow = 5;
 // A vertex whose update moved it less than this (mm), with neighbours that did not move either,
@@ -96,7 +100,7 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
     }
     if (correction == SkinCorrection::Untangle)
         prepareUntangle(around);
-    m_correctives = defaultSkinCorrectives(mesh);
+    setCorrectives(defaultSkinCorrectives(mesh));
     m_first.push_back(0);
     for (std::size_t v = 0; v < n; ++v) {
         const std::vector<std::uint32_t>& a = around[v];
@@ -208,6 +212,9 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
         }
         m_cornerFirst.push_back(std::uint32_t(m_corners.size()));
     }
+    m_checkAll.resize(m_watched.size());
+    for (std::size_t k = 0; k < m_watched.size(); ++k)
+        m_checkAll[k] = std::uint32_t(k);
     m_ringFirst.assign(1, 0);
     for (std::size_t v = 0; v < n; ++v) {
         const std::vector<std::uint32_t>& a = around[v];
@@ -278,24 +285,29 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
         for (int j = 0; j < kJointCount; ++j)
             together[std::size_t(j)] = together[std::size_t(group[std::size_t(j)])];
     }
-    // The watched triangles come bone by bone (see prepareUntangle), each bone's rotation
-    // once per run.
-    for (std::size_t k = 0; k < m_watched.size();) {
-        const std::uint16_t bone = m_watchedBone[k];
-        const glm::mat3 r = turn[bone];
-        const std::uint32_t rigid = together[bone];
-        for (; k < m_watched.size() && m_watchedBone[k] == bone; ++k) {
-            if ((m_watchedBones[k] & ~rigid) == 0)
-                continue;
-            const glm::vec3 n = r * m_watchedNormal[k];
-            const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
-            const glm::vec3 a = p[tri[0]];
-            if (glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), n) *
-                    (0.5f * m_watchedInverseArea[k]) <
-                trigger)
-                for (int c = 0; c < 3; ++c)
-                    activate(tri[c]);
+    // The triangles to check come bone by bone (see prepareUntangle), each bone's rotation
+    // once per run: every watched one, or after the correctives only those beside a vertex
+    // they correct (the others never came near a fold in all the poses they were fitted on).
+    const std::vector<std::uint32_t>& check = m_correctives ? m_checkCorrected : m_checkAll;
+    int bone = -1;
+    glm::mat3 r(1.0f);
+    std::uint32_t rigid = 0;
+    for (const std::uint32_t k : check) {
+        if (m_watchedBone[k] != bone) {
+            bone = m_watchedBone[k];
+            r = turn[std::size_t(bone)];
+            rigid = together[std::size_t(bone)];
         }
+        if ((m_watchedBones[k] & ~rigid) == 0)
+            continue;
+        const glm::vec3 n = r * m_watchedNormal[k];
+        const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
+        const glm::vec3 a = p[tri[0]];
+        if (glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), n) *
+                (0.5f * m_watchedInverseArea[k]) <
+            trigger)
+            for (int c = 0; c < 3; ++c)
+                activate(tri[c]);
     }
     if (active.empty())
         return 0;
@@ -317,7 +329,20 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     auto wake = [&](std::uint32_t v) { awakeNext[v] = 1; };
     for (const std::uint32_t v : active)
         awake[v] = 1;
-    for (int sweep = 0; sweep < kSweeps; ++sweep) {
+    for (int sweep = 0, last = kSweeps; sweep < last; ++sweep) {
+        // Anything still turned over at the end gets more sweeps (kMaxSweeps).
+        if (sweep + 1 == last && last < kMaxSweeps) {
+            bool flipped = false;
+            for (std::size_t i = 0; i < active.size() && !flipped; ++i)
+                for (std::uint32_t e = m_cornerFirst[active[i]];
+                     e < m_cornerFirst[active[i] + 1] && !flipped; ++e)
+                    flipped = areaOf(m_corners[e].slot) < 0.0f;
+            if (flipped) {
+                last = std::min(last + kSweeps / 2, kMaxSweeps);
+                for (const std::uint32_t v : active)
+                    awake[v] = 1;
+            }
+        }
         if (sweep > 0 && sweep % kRegrow == 0) {
             const std::size_t before = active.size();
             for (std::size_t i = 0; i < before; ++i) {
@@ -438,6 +463,17 @@ void Skinner::setCorrectives(const SkinCorrectives* correctives) {
     m_correctives = correctives && correctives->meshVertices() == m_mesh->positions.size()
                         ? correctives
                         : nullptr;
+    m_checkCorrected.clear();
+    if (!m_correctives)
+        return;
+    std::vector<char> corrected(m_mesh->positions.size(), 0);
+    for (const std::uint32_t v : m_correctives->vertices())
+        corrected[v] = 1;
+    for (const std::uint32_t k : m_checkAll) {
+        const std::uint32_t* tri = &m_mesh->indices[3 * m_watched[k]];
+        if (corrected[tri[0]] || corrected[tri[1]] || corrected[tri[2]])
+            m_checkCorrected.push_back(k);
+    }
 }
 
 void Skinner::smooth(std::vector<glm::vec3>& p) const {

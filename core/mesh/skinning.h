@@ -97,6 +97,9 @@ private:
     std::vector<glm::vec3> m_watchedNormal;
     std::vector<float> m_watchedInverseArea;
     std::vector<std::uint32_t> m_watchedBones; // every bone of its corners, a bit each
+    // The watched triangles the untangling checks (m_watched indices): all, or with the
+    // correctives those with a corner they correct.
+    std::vector<std::uint32_t> m_checkAll, m_checkCorrected;
     std::vector<std::uint32_t> m_ringFirst, m_ring;
     std::vector<float> m_ringLimit2; // squared longest length allowed for each m_ring edge
     struct Corner {
