@@ -15,7 +15,7 @@ namespace hc {
 namespace {
 
 constexpr std::uint32_t kMagic = 0x48435343; // "HCSC"
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 // A joint whose rotation varies less than this (radians, standard deviation along an axis)
 // over the samples, or less than kMinShare of its widest spread, gets no table axis there: a
 // hinge gets one axis, a knuckle two (the twist its two rotations compose to follows them).
@@ -91,14 +91,22 @@ glm::vec3 SkinCorrectives::rotationOf(const BoneMotions& motion, int joint) {
     return v * (2.0f * std::atan2(s, q.w) / s);
 }
 
-SkinCorrectives::Corners SkinCorrectives::corners(const Grid& g, const glm::vec3& rotation) {
+SkinCorrectives::Rotations SkinCorrectives::rotationsOf(const BoneMotions& motion) {
+    Rotations r{};
+    for (int j = 0; j < kJointCount; ++j)
+        if (jointDef(j).parent >= 0)
+            r[static_cast<std::size_t>(j)] = rotationOf(motion, j);
+    return r;
+}
+
+SkinCorrectives::Corners SkinCorrectives::corners(const Grid& g, const Rotations& rotation) {
     Corners c;
     std::array<std::uint32_t, 3> cell{};
     std::array<float, 3> t{};
     for (std::uint32_t d = 0; d < g.dims; ++d) {
         const float last = float(g.knots[d] - 1);
-        const float u =
-            std::clamp((glm::dot(rotation, g.axis[d]) - g.lo[d]) / g.step[d], 0.0f, last);
+        const float u = std::clamp(
+            (glm::dot(rotation[g.joint[d]], g.axis[d]) - g.lo[d]) / g.step[d], 0.0f, last);
         const std::uint32_t i = std::min(std::uint32_t(u), g.knots[d] - 2);
         cell[d] = i;
         t[d] = u - float(i);
@@ -132,11 +140,10 @@ std::string SkinCorrectives::summary() const {
     std::string out;
     char line[160];
     for (const Grid& g : m_grids) {
-        std::snprintf(line, sizeof line, "%-12s", std::string(jointDef(int(g.joint)).name).c_str());
-        out += line;
         for (std::uint32_t d = 0; d < g.dims; ++d) {
             std::snprintf(line, sizeof line,
-                          "  axis (%5.2f %5.2f %5.2f) %5.0f..%4.0f deg, %u knots", g.axis[d].x,
+                          "%s%-10s (%5.2f %5.2f %5.2f) %5.0f..%4.0f deg, %u knots", d ? "  " : "",
+                          std::string(jointDef(int(g.joint[d])).name).c_str(), g.axis[d].x,
                           g.axis[d].y, g.axis[d].z, glm::degrees(g.lo[d]),
                           glm::degrees(g.lo[d] + g.step[d] * float(g.knots[d] - 1)), g.knots[d]);
             out += line;
@@ -150,9 +157,10 @@ void SkinCorrectives::apply(const BoneMotions& motion, std::vector<glm::vec3>& p
                             bool mirrored) const {
     if (m_vertices.empty() || positions.size() != m_meshVertices)
         return;
+    const Rotations rotation = rotationsOf(motion);
     std::vector<Corners> at(m_grids.size());
     for (std::size_t g = 0; g < m_grids.size(); ++g)
-        at[g] = corners(m_grids[g], rotationOf(motion, int(m_grids[g].joint)));
+        at[g] = corners(m_grids[g], rotation);
     for (const Vertex& v : m_vertices) {
         glm::vec3 sum = -v.rest;
         for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs; ++r) {
@@ -209,12 +217,14 @@ SkinCorrectives SkinCorrectives::unpack(const std::uint32_t* words, std::size_t 
     take(out.m_table, table);
     out.m_meshVertices = words[2];
     // Every index in range, or nothing: a bad packing must not read out of bounds.
-    for (const Grid& g : out.m_grids)
-        if (g.joint >= std::uint32_t(kJointCount) || jointDef(int(g.joint)).parent < 0 ||
-            g.dims < 1 || g.dims > 3 ||
-            std::any_of(g.knots.begin(), g.knots.begin() + g.dims,
-                        [](std::uint32_t k) { return k < 2 || k > 64; }))
+    for (const Grid& g : out.m_grids) {
+        if (g.dims < 1 || g.dims > 3)
             return {};
+        for (std::uint32_t d = 0; d < g.dims; ++d)
+            if (g.joint[d] >= std::uint32_t(kJointCount) || jointDef(int(g.joint[d])).parent < 0 ||
+                g.knots[d] < 2 || g.knots[d] > 64 || !(g.step[d] > 0.0f))
+                return {};
+    }
     for (const Ref& r : out.m_refs)
         if (r.grid >= grids || std::size_t(r.offset) + out.m_grids[r.grid].nodes() > table)
             return {};
@@ -302,44 +312,76 @@ SkinCorrectives SkinCorrectives::fit(
     out.m_meshVertices = n;
 
     // The tables' axes: each movable joint's rotation over the samples, by principal axes.
-    std::vector<int> gridOf(kJointCount, -1);
+    std::vector<Rotations> rotations(samples);
+    for (std::size_t i = 0; i < samples; ++i)
+        rotations[i] = rotationsOf(motions[i]);
+    struct Axis {
+        std::uint32_t joint;
+        glm::vec3 axis;
+        float lo, hi;
+    };
+    std::vector<std::vector<Axis>> axesOf(kJointCount);
     for (int j = 0; j < kJointCount; ++j) {
         if (!jointDef(j).movable || jointDef(j).parent < 0)
             continue;
-        std::vector<glm::vec3> r(samples);
         glm::dmat3 cov(0.0);
-        for (std::size_t i = 0; i < samples; ++i) {
-            r[i] = rotationOf(motions[i], j);
-            cov += glm::outerProduct(glm::dvec3(r[i]), glm::dvec3(r[i]));
-        }
+        for (const Rotations& r : rotations)
+            cov += glm::outerProduct(glm::dvec3(r[std::size_t(j)]), glm::dvec3(r[std::size_t(j)]));
         cov /= double(samples);
         std::array<glm::vec3, 3> axis;
         std::array<double, 3> value;
         principalAxes(cov, axis, value);
-        Grid g{};
-        g.joint = std::uint32_t(j);
         const double widest = std::sqrt(std::max(value[0], 0.0));
         for (std::size_t d = 0; d < 3; ++d) {
             const double spread = std::sqrt(std::max(value[d], 0.0));
-            if (spread >= kMinSpread && spread >= kMinShare * widest)
-                g.axis[g.dims++] = axis[d];
-        }
-        if (g.dims == 0)
-            continue;
-        for (std::uint32_t d = 0; d < g.dims; ++d) {
-            float lo = 0, hi = 0; // the bind pose (0) always inside
-            for (const glm::vec3& x : r) {
-                lo = std::min(lo, glm::dot(x, g.axis[d]));
-                hi = std::max(hi, glm::dot(x, g.axis[d]));
+            if (spread < kMinSpread || spread < kMinShare * widest)
+                continue;
+            Axis x{std::uint32_t(j), axis[d], 0.0f, 0.0f}; // the bind pose (0) always inside
+            for (const Rotations& r : rotations) {
+                x.lo = std::min(x.lo, glm::dot(r[std::size_t(j)], axis[d]));
+                x.hi = std::max(x.hi, glm::dot(r[std::size_t(j)], axis[d]));
             }
-            lo -= 1e-3f, hi += 1e-3f;
-            g.knots[d] = std::clamp(std::uint32_t(std::ceil((hi - lo) / options.knotSpacing)) + 1,
-                                    2u, kMaxKnots[d]);
-            g.lo[d] = lo;
-            g.step[d] = (hi - lo) / float(g.knots[d] - 1);
+            x.lo -= 1e-3f, x.hi += 1e-3f;
+            axesOf[std::size_t(j)].push_back(x);
         }
-        gridOf[static_cast<std::size_t>(j)] = int(out.m_grids.size());
+    }
+    auto addGrid = [&](const std::vector<Axis>& axes) {
+        Grid g{};
+        for (const Axis& x : axes) {
+            if (g.dims == 3)
+                break;
+            const std::uint32_t d = g.dims++;
+            g.joint[d] = x.joint;
+            g.axis[d] = x.axis;
+            g.knots[d] =
+                std::clamp(std::uint32_t(std::ceil((x.hi - x.lo) / options.knotSpacing)) + 1, 2u,
+                           kMaxKnots[d]);
+            g.lo[d] = x.lo;
+            g.step[d] = (x.hi - x.lo) / float(g.knots[d] - 1);
+        }
         out.m_grids.push_back(g);
+        return int(out.m_grids.size() - 1);
+    };
+    std::vector<int> gridOf(kJointCount, -1);
+    for (int j = 0; j < kJointCount; ++j)
+        if (!axesOf[std::size_t(j)].empty())
+            gridOf[std::size_t(j)] = addGrid(axesOf[std::size_t(j)]);
+    // Pairs: where the thumb crosses the palm, how its web folds depends on its CMC and MCP
+    // together and on the index knuckle (most of what the single tables leave is there).
+    struct Pair {
+        JointId a, b;
+        int grid = -1;
+    };
+    std::vector<Pair> pairs = {{JointId::ThumbCmc, JointId::ThumbMcp},
+                               {JointId::ThumbCmc, JointId::IndexMcp}};
+    for (Pair& pr : pairs) {
+        std::vector<Axis> axes = axesOf[std::size_t(idx(pr.a))];
+        const std::vector<Axis>& second = axesOf[std::size_t(idx(pr.b))];
+        if (axes.empty() || second.empty() || !options.pairs)
+            continue;
+        axes.resize(std::min<std::size_t>(axes.size(), 2));
+        axes.push_back(second[0]);
+        pr.grid = addGrid(axes);
     }
 
     // Each blended vertex's tables: the joints between the bones that move it or its
@@ -387,13 +429,18 @@ SkinCorrectives SkinCorrectives::fit(
                 break;
             }
         std::vector<int> grids;
+        std::uint32_t between = 0; // the joints on the paths, a bit each
         for (const std::vector<int>& l : lines)
             for (int j : l) {
                 if (j == common)
                     break;
+                between |= 1u << j;
                 if (gridOf[static_cast<std::size_t>(j)] >= 0)
                     grids.push_back(gridOf[static_cast<std::size_t>(j)]);
             }
+        for (const Pair& pr : pairs)
+            if (pr.grid >= 0 && (between >> idx(pr.a) & 1u) && (between >> idx(pr.b) & 1u))
+                grids.push_back(pr.grid);
         std::sort(grids.begin(), grids.end());
         grids.erase(std::unique(grids.begin(), grids.end()), grids.end());
         if (grids.empty())
@@ -425,7 +472,7 @@ SkinCorrectives SkinCorrectives::fit(
         if (vertexGroup[v] != SIZE_MAX)
             rhs[v].assign(size[vertexGroup[v]] * 3, 0.0);
 
-    const glm::vec3 bindRotation(0);
+    const Rotations bindRotation{};
     std::vector<Corners> rest(out.m_grids.size());
     for (std::size_t g = 0; g < out.m_grids.size(); ++g)
         rest[g] = corners(out.m_grids[g], bindRotation);
@@ -439,8 +486,7 @@ SkinCorrectives SkinCorrectives::fit(
             return {};
         // Each table's features: its interpolation weights now minus at the bind pose.
         for (std::size_t g = 0; g < out.m_grids.size(); ++g) {
-            const Corners now =
-                corners(out.m_grids[g], rotationOf(motions[i], int(out.m_grids[g].joint)));
+            const Corners now = corners(out.m_grids[g], rotations[i]);
             std::map<std::uint32_t, float> f;
             for (std::uint32_t k = 0; k < now.count; ++k)
                 f[now.node[k]] += now.weight[k];

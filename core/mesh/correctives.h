@@ -46,6 +46,7 @@ public:
         double ridge = 1e-5;           ///< pull of each table value toward 0, per sample
         double smooth = 1e-4;          ///< pull of neighbouring table values together, per sample
         float minDisplacement = 0.05f; ///< mm: vertices the solver never moved further get none
+        bool pairs = true; ///< tables of two joints together where the thumb crosses the palm
     };
     /// Fits the correctives of `mesh` (a right hand) to samples: `motions[i]` is a pose and
     /// `displacementOf(i, d)` fills d with each vertex's displacement from its blended position
@@ -56,10 +57,12 @@ public:
         const FitOptions& options);
 
 private:
-    // One joint's table axes: its rotation vector (relative to its parent's) projected on up
-    // to three principal axes, each cut by `knots` knots from `lo` in steps of `step`.
+    // A table's axes: each a joint's rotation vector (relative to its parent's) projected on
+    // one of its principal axes, cut by `knots` knots from `lo` in steps of `step`. Most tables
+    // are one joint's (one axis for a hinge, two for a knuckle); a few pair two joints.
     struct Grid {
-        std::uint32_t joint, dims;
+        std::uint32_t dims;
+        std::array<std::uint32_t, 3> joint;
         std::array<glm::vec3, 3> axis;
         std::array<float, 3> lo, step;
         std::array<std::uint32_t, 3> knots;
@@ -77,8 +80,10 @@ private:
         std::array<std::uint32_t, 8> node{};
         std::array<float, 8> weight{};
     };
+    using Rotations = std::array<glm::vec3, kJointCount>;
     static glm::vec3 rotationOf(const BoneMotions& motion, int joint);
-    static Corners corners(const Grid& g, const glm::vec3& rotation);
+    static Rotations rotationsOf(const BoneMotions& motion);
+    static Corners corners(const Grid& g, const Rotations& rotation);
 
     std::size_t m_meshVertices = 0;
     std::vector<Grid> m_grids;

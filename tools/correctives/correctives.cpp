@@ -88,6 +88,8 @@ int main(int argc, char** argv) {
             number(options.smooth);
         else if (a == "--min")
             number(x), options.minDisplacement = float(x);
+        else if (a == "--no-pairs")
+            options.pairs = false;
         else if (a == "--each")
             each = true;
         else
