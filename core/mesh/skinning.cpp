@@ -100,7 +100,9 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
     }
     if (correction == SkinCorrection::Untangle)
         prepareUntangle(around);
-    setCorrectives(defaultSkinCorrectives(mesh));
+    // (Fitted to the dual-quaternion blend: linear blend goes without.)
+    if (method == SkinningMethod::DualQuaternion)
+        setCorrectives(defaultSkinCorrectives(mesh));
     m_first.push_back(0);
     for (std::size_t v = 0; v < n; ++v) {
         const std::vector<std::uint32_t>& a = around[v];

@@ -100,9 +100,13 @@ const Worst& worst(SkinningMethod method, SkinCorrection correction = SkinCorrec
         measureAll(SkinningMethod::DualQuaternion, SkinCorrection::Relax);
     static const Worst relaxedLinear =
         measureAll(SkinningMethod::LinearBlend, SkinCorrection::Relax);
+    static const Worst correctedDq =
+        measureAll(SkinningMethod::DualQuaternion, SkinCorrection::Corrected);
     static const Worst plainDq = measureAll(SkinningMethod::DualQuaternion, SkinCorrection::None);
     static const Worst plainLinear = measureAll(SkinningMethod::LinearBlend, SkinCorrection::None);
     const bool dual = method == SkinningMethod::DualQuaternion;
+    if (correction == SkinCorrection::Corrected)
+        return dual ? correctedDq : relaxedLinear; // (the correctives are fitted to DQS)
     if (correction == SkinCorrection::None)
         return dual ? plainDq : plainLinear;
     if (correction == SkinCorrection::Relax)
@@ -119,13 +123,17 @@ TEST(SkinQuality, CoversEveryShippedEntryAndKey) {
 
 TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
     std::cout << shippedShapes().size() << " shipped poses (entries and animation keys)\n";
-    for (SkinCorrection c : {SkinCorrection::None, SkinCorrection::Relax, SkinCorrection::Untangle})
+    for (SkinCorrection c : {SkinCorrection::None, SkinCorrection::Relax,
+                             SkinCorrection::Corrected, SkinCorrection::Untangle})
         for (SkinningMethod m : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
+            if (c == SkinCorrection::Corrected && m == SkinningMethod::LinearBlend)
+                continue;
             const Worst& w = worst(m, c);
             std::cout << (m == SkinningMethod::LinearBlend ? "linear blend" : "dual quaternion")
-                      << (c == SkinCorrection::None    ? ", plain"
-                          : c == SkinCorrection::Relax ? ", relaxed"
-                                                       : ", relaxed and untangled")
+                      << (c == SkinCorrection::None        ? ", plain"
+                          : c == SkinCorrection::Relax     ? ", relaxed"
+                          : c == SkinCorrection::Corrected ? ", relaxed and corrected (in motion)"
+                                                           : ", corrected and untangled")
                       << ":\n  flipped triangles   " << w.q.flippedTriangles << "  (" << w.flipped
                       << "; against the blended rotations " << w.q.flippedAgainstBlend
                       << ")\n  edge stretch        " << w.q.edgeStretch << "  (" << w.stretch

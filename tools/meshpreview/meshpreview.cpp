@@ -4,6 +4,7 @@
 //
 //   meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] [--yaw D --pitch D]
 //               [--size WxH] [--order tip|base] [--left] [--wire] [--flips]
+//               [--skin untangled|corrected|relaxed|plain]
 //               [--joint NAME | --center X,Y,Z] [--span MM] -o out.png
 //
 // CODE is compact or raw code text (letters with optional counts, upper case = minus).
@@ -176,6 +177,7 @@ int usage() {
     std::fprintf(
         stderr, "usage: meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] "
                 "[--yaw D] [--pitch D] [--size WxH] [--order tip|base] [--left] [--wire] [--flips] "
+                "[--skin untangled|corrected|relaxed|plain] "
                 "[--joint NAME | --center X,Y,Z] [--span MM] -o out.png\n");
     return 2;
 }
@@ -187,6 +189,9 @@ int main(int argc, char** argv) {
     int width = 800, height = 1000;
     float yaw = 0, pitch = 0;
     bool left = false, wire = false, baseToTip = false, flips = false;
+    // The skinning up to this correction: the shipped one (untangled) by default, "corrected"
+    // as a view in motion draws it.
+    hc::SkinCorrection correction = hc::SkinCorrection::Untangle;
     Zoom zoom;
     std::string zoomJoint;
     for (int i = 1; i < argc; ++i) {
@@ -213,7 +218,19 @@ int main(int argc, char** argv) {
             wire = true;
         else if (a == "--flips")
             flips = true;
-        else if (a == "--center") {
+        else if (a == "--skin") {
+            const std::string k = next();
+            if (k == "untangled")
+                correction = hc::SkinCorrection::Untangle;
+            else if (k == "corrected")
+                correction = hc::SkinCorrection::Corrected;
+            else if (k == "relaxed")
+                correction = hc::SkinCorrection::Relax;
+            else if (k == "plain")
+                correction = hc::SkinCorrection::None;
+            else
+                return usage();
+        } else if (a == "--center") {
             zoom.on = std::sscanf(next().c_str(), "%f,%f,%f", &zoom.center.x, &zoom.center.y,
                                   &zoom.center.z) == 3;
         } else if (a == "--joint")
@@ -239,7 +256,7 @@ int main(int argc, char** argv) {
     const hc::Skinner skinner(model, mesh);
     std::vector<glm::vec3> pos, nrm;
     const hc::JointTransforms fk = hc::forwardKinematics(model, pose);
-    skinner.skin(fk, pos, nrm);
+    skinner.skin(fk, pos, nrm, correction);
     for (int j = 0; j < hc::kJointCount; ++j)
         if (hc::jointDef(j).name == zoomJoint) {
             zoom.on = true;
