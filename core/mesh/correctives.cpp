@@ -159,9 +159,21 @@ void SkinCorrectives::apply(const BoneMotions& motion, std::vector<glm::vec3>& p
         return;
     const Rotations rotation = rotationsOf(motion);
     std::vector<Corners> at(m_grids.size());
-    for (std::size_t g = 0; g < m_grids.size(); ++g)
+    // A table whose joints are all at their bind rotation adds nothing (its rest value is
+    // taken off): a vertex whose tables all are gets exactly 0 and is skipped.
+    std::vector<char> still(m_grids.size(), 1);
+    for (std::size_t g = 0; g < m_grids.size(); ++g) {
         at[g] = corners(m_grids[g], rotation);
+        for (std::uint32_t d = 0; d < m_grids[g].dims; ++d)
+            still[g] &= glm::dot(rotation[m_grids[g].joint[d]], rotation[m_grids[g].joint[d]]) <
+                        1e-12f;
+    }
     for (const Vertex& v : m_vertices) {
+        bool moves = false;
+        for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs && !moves; ++r)
+            moves = !still[m_refs[r].grid];
+        if (!moves)
+            continue;
         glm::vec3 sum = -v.rest;
         for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs; ++r) {
             const Corners& c = at[m_refs[r].grid];

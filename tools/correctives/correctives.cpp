@@ -1,12 +1,15 @@
 // correctives: how well pose-space correctives (core/mesh/correctives.h) fitted to the
 // untangling stand in for it, over every entry of seed/export files and over random poses
 // they were not fitted on. Built with -DHANDCODE_TOOLS=ON.
-//   build/tools/correctives [--samples N] [--knot RAD] [--ridge R] [--smooth S] [--random N]
-//                           [--each] db/seed/*.tsv
+//   build/tools/correctives [--samples N] [--knot RAD] [--ridge R] [--smooth S] [--min MM]
+//                           [--no-pairs] [--with-shipped K] [--random N [--corners]] [--each]
+//                           db/seed/*.tsv
 // Without --samples it evaluates the build's embedded correctives; with it, it fits its own
 // (seed 2026, as the build) with the given options. Per skinning it prints the worst flips,
 // web dihedral, segment radius and stretch over the files' poses, the total flips and the
-// mean time per pose, and the flips over N random poses (seed 7).
+// mean time per pose, and the flips over N random poses (seed 7; --corners: every DOF at one
+// end of its range). --with-shipped K adds the files' poses K times to the fit (in-sample:
+// for comparison only; the build never fits on them).
 #include "correctives.h"
 #include "joint_limits.h"
 #include "kinematics.h"
@@ -18,8 +21,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -62,7 +67,7 @@ struct Row {
 int main(int argc, char** argv) {
     std::vector<std::string> files;
     long samples = 0, randoms = 100, withShipped = 0;
-    bool each = false;
+    bool each = false, corners = false;
     hc::SkinCorrectives::FitOptions options;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -90,6 +95,8 @@ int main(int argc, char** argv) {
             number(x), options.minDisplacement = float(x);
         else if (a == "--no-pairs")
             options.pairs = false;
+        else if (a == "--corners")
+            corners = true;
         else if (a == "--each")
             each = true;
         else
@@ -125,6 +132,17 @@ int main(int argc, char** argv) {
     std::vector<Shape> random;
     for (const hc::JointAngles& a : hc::correctiveSamplePoses(model, std::size_t(randoms), 7))
         random.push_back({"random", a});
+    if (corners) {
+        // Every rotational DOF at one end of its range or the other (seeded): the extremes.
+        std::mt19937 pick(11);
+        for (Shape& s : random)
+            for (int dof = 0; dof <= hc::kWristYawDof; ++dof) {
+                const hc::DofRange r = hc::dofRange(dof, model.bendOrder());
+                const double lo = std::isfinite(r.min) ? r.min : -90,
+                             hi = std::isfinite(r.max) ? r.max : 90;
+                s.angles[std::size_t(dof)] = pick() % 2 ? hi : lo;
+            }
+    }
 
     const Row rows[] = {
         {"relaxed", hc::SkinCorrection::Relax, false},
