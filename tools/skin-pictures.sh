@@ -28,5 +28,9 @@ if [ -x "$build/tools/meshpreview" ]; then
     "$build/tools/meshpreview" --code a5BcD4i4j7k5m8n8o2p2q4r7s5 --flips --view side \
         --size 600x600 -o "$tmp/flips.png" >/dev/null
     convert "$tmp/flips.png" -crop 300x400+150+120 +repage "$out/d-flips-$suffix.png"
+    # The same as a view in motion draws it: the correctives without the untangling.
+    "$build/tools/meshpreview" --code a5BcD4i4j7k5m8n8o2p2q4r7s5 --flips --view side \
+        --skin corrected --size 600x600 -o "$tmp/motion.png" >/dev/null
+    convert "$tmp/motion.png" -crop 300x400+150+120 +repage "$out/d-flips-motion-$suffix.png"
 fi
-echo "wrote $out/{s,u,d,fist,d-side,rings,d-flips}-$suffix.png"
+echo "wrote $out/{s,u,d,fist,d-side,rings,d-flips,d-flips-motion}-$suffix.png"
