@@ -27,3 +27,10 @@ target_link_libraries(handtransitions PRIVATE handcode_hand)
 #                skinning and for the fold corrections that were tried (docs/rendering.md)
 add_executable(skinfolds skinfolds/skinfolds.cpp)
 target_link_libraries(skinfolds PRIVATE handcode_mesh)
+#   skintarget   the offline skin target (core/mesh/internal/mesh_skin_target.h) of every entry
+#                of seed/export files or of random poses: the skin measures before and after
+add_executable(skintarget skintarget/skintarget.cpp)
+target_link_libraries(skintarget PRIVATE handcode_mesh)
+target_include_directories(skintarget PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)
+# meshpreview --target draws the skin target too.
+target_include_directories(meshpreview PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)

@@ -4,12 +4,15 @@
 //
 //   meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] [--yaw D --pitch D]
 //               [--size WxH] [--order tip|base] [--left] [--wire] [--flips]
-//               [--joint NAME | --center X,Y,Z] [--span MM] -o out.png
+//               [--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png
 //
+// --target draws the offline skin target (core/mesh/internal/mesh_skin_target.h) of the
+// shipped skin, shaded with its own area-weighted vertex normals.
 // CODE is compact or raw code text (letters with optional counts, upper case = minus).
 
 #include "handmesh.h"
 #include "kinematics.h"
+#include "mesh_skin_target.h"
 #include "skin_quality.h"
 #include "skinning.h"
 
@@ -176,7 +179,7 @@ int usage() {
     std::fprintf(
         stderr, "usage: meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] "
                 "[--yaw D] [--pitch D] [--size WxH] [--order tip|base] [--left] [--wire] [--flips] "
-                "[--joint NAME | --center X,Y,Z] [--span MM] -o out.png\n");
+                "[--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png\n");
     return 2;
 }
 
@@ -186,7 +189,7 @@ int main(int argc, char** argv) {
     std::string code, view = "front", out;
     int width = 800, height = 1000;
     float yaw = 0, pitch = 0;
-    bool left = false, wire = false, baseToTip = false, flips = false;
+    bool left = false, wire = false, baseToTip = false, flips = false, target = false;
     Zoom zoom;
     std::string zoomJoint;
     for (int i = 1; i < argc; ++i) {
@@ -213,6 +216,8 @@ int main(int argc, char** argv) {
             wire = true;
         else if (a == "--flips")
             flips = true;
+        else if (a == "--target")
+            target = true;
         else if (a == "--center") {
             zoom.on = std::sscanf(next().c_str(), "%f,%f,%f", &zoom.center.x, &zoom.center.y,
                                   &zoom.center.z) == 3;
@@ -240,6 +245,18 @@ int main(int argc, char** argv) {
     std::vector<glm::vec3> pos, nrm;
     const hc::JointTransforms fk = hc::forwardKinematics(model, pose);
     skinner.skin(fk, pos, nrm);
+    if (target) {
+        hc::mesh::SkinTargetSolver(model, mesh).solve(fk, pos);
+        nrm.assign(pos.size(), glm::vec3(0));
+        for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+            const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1],
+                                c = mesh.indices[i + 2];
+            const glm::vec3 n = glm::cross(pos[b] - pos[a], pos[c] - pos[a]);
+            nrm[a] += n, nrm[b] += n, nrm[c] += n;
+        }
+        for (glm::vec3& n : nrm)
+            n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
+    }
     for (int j = 0; j < hc::kJointCount; ++j)
         if (hc::jointDef(j).name == zoomJoint) {
             zoom.on = true;
