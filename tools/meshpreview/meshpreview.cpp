@@ -7,7 +7,8 @@
 //               [--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png
 //
 // --target draws the offline skin target (core/mesh/internal/mesh_skin_target.h) of the
-// shipped skin, shaded with its own area-weighted vertex normals.
+// shipped skin, shaded with its own area-weighted vertex normals; the flags of
+// tools/skintarget (--sweeps N, --fit W, ...) set its options.
 // CODE is compact or raw code text (letters with optional counts, upper case = minus).
 
 #include "handmesh.h"
@@ -190,6 +191,7 @@ int main(int argc, char** argv) {
     int width = 800, height = 1000;
     float yaw = 0, pitch = 0;
     bool left = false, wire = false, baseToTip = false, flips = false, target = false;
+    hc::mesh::SkinTargetOptions targetOptions;
     Zoom zoom;
     std::string zoomJoint;
     for (int i = 1; i < argc; ++i) {
@@ -218,6 +220,9 @@ int main(int argc, char** argv) {
             flips = true;
         else if (a == "--target")
             target = true;
+        else if (a.rfind("--", 0) == 0 && i + 1 < argc &&
+                 hc::mesh::setSkinTargetOption(targetOptions, a, std::strtof(argv[i + 1], nullptr)))
+            ++i;
         else if (a == "--center") {
             zoom.on = std::sscanf(next().c_str(), "%f,%f,%f", &zoom.center.x, &zoom.center.y,
                                   &zoom.center.z) == 3;
@@ -246,7 +251,7 @@ int main(int argc, char** argv) {
     const hc::JointTransforms fk = hc::forwardKinematics(model, pose);
     skinner.skin(fk, pos, nrm);
     if (target) {
-        hc::mesh::SkinTargetSolver(model, mesh).solve(fk, pos);
+        hc::mesh::SkinTargetSolver(model, mesh, targetOptions).solve(fk, pos);
         nrm.assign(pos.size(), glm::vec3(0));
         for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
             const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1],

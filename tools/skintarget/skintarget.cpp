@@ -4,7 +4,8 @@
 // skinning and of the target, and the solver's time. Built with -DHANDCODE_TOOLS=ON.
 //   build/tools/skintarget [--each] [OPTIONS] db/seed/*.tsv
 //   build/tools/skintarget --random N [--seed S] [OPTIONS]
-// OPTIONS override SkinTargetOptions: --sweeps N --free N --rings N --fit W --laplacian W --radius
+// OPTIONS override SkinTargetOptions: --sweeps N --free N --smooth N --smooth-bending W --rings N
+// --fit W --laplacian W --radius
 // W
 //   --floor F --flip K --stretch S --stretch-stiffness K --softness T --max-step MM
 // --where NAME prints that pose's worst web edges; --only NAME solves that pose alone; --each
@@ -201,30 +202,8 @@ int main(int argc, char** argv) {
             seed = unsigned(number());
         else if (a == "--only" && value)
             only = argv[++i];
-        else if (a == "--sweeps" && value)
-            o.sweeps = int(number());
-        else if (a == "--free" && value)
-            o.freeSweeps = int(number());
-        else if (a == "--rings" && value)
-            o.rings = int(number());
-        else if (a == "--fit" && value)
-            o.fit = number();
-        else if (a == "--laplacian" && value)
-            o.laplacian = number();
-        else if (a == "--radius" && value)
-            o.radius = number();
-        else if (a == "--floor" && value)
-            o.floor = number();
-        else if (a == "--flip" && value)
-            o.flipStiffness = number();
-        else if (a == "--stretch" && value)
-            o.maxStretch = number();
-        else if (a == "--stretch-stiffness" && value)
-            o.stretchStiffness = number();
-        else if (a == "--softness" && value)
-            o.softness = number();
-        else if (a == "--max-step" && value)
-            o.maxStep = number();
+        else if (value && hc::mesh::setSkinTargetOption(o, a, float(std::atof(argv[i + 1]))))
+            ++i;
         else if (!a.empty() && a[0] == '-')
             return usage();
         else
@@ -270,7 +249,16 @@ int main(int argc, char** argv) {
             furthest = std::max(furthest, glm::length(target[v] - positions[v]));
         }
         nonFinite += !finite;
+        const hc::SkinQuality qb = measure.measure(pose, positions);
+        const hc::SkinQuality qa = measure.measure(pose, target);
         if (s.name == where) {
+            std::printf("%s flipped by dominant bone:", s.name.c_str());
+            for (int j = 0; j < hc::kJointCount; ++j)
+                if (qa.flippedByBone[std::size_t(j)] > 0)
+                    std::printf(" %s %d", std::string(hc::jointDef(j).name).c_str(),
+                                qa.flippedByBone[std::size_t(j)]);
+            std::printf("; against the blended rotations %d -> %d\n", qb.flippedAgainstBlend,
+                        qa.flippedAgainstBlend);
             std::vector<char> inZone(mesh.positions.size(), 0);
             for (std::uint32_t v : solver.zone())
                 inZone[v] = 1;
@@ -280,8 +268,6 @@ int main(int argc, char** argv) {
             printWorstWebEdges(mesh, target, inZone);
         }
         moved.take(furthest, s.name);
-        const hc::SkinQuality qb = measure.measure(pose, positions);
-        const hc::SkinQuality qa = measure.measure(pose, target);
         worse += qa.flippedTriangles > qb.flippedTriangles;
         before.take(qb, s.name);
         after.take(qa, s.name);

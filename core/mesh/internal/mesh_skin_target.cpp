@@ -81,11 +81,23 @@ SkinTargetSolver::SkinTargetSolver(const HandModel& model, const HandMesh& mesh,
         a.erase(std::unique(a.begin(), a.end()), a.end());
     }
 
+    m_allFirst.push_back(0);
+    for (std::size_t v = 0; v < n; ++v) {
+        glm::vec3 mean(0);
+        for (std::uint32_t u : around[v]) {
+            m_all.push_back(u);
+            mean += mesh.positions[u];
+        }
+        m_allFirst.push_back(std::uint32_t(m_all.size()));
+        m_allLaplacian.push_back(
+            around[v].empty() ? glm::vec3(0) : mesh.positions[v] - mean / float(around[v].size()));
+    }
+
     // The zone: the blended vertices with a share of the thumb's CMC or MCP (the web, the
     // thenar, the thumb's own bends) and `rings` rings of blended vertices around them.
     std::vector<char> in(n, 0);
     for (std::size_t v = 0; v < n; ++v) {
-        if (!(mesh.weights[v][1] > 0.0f))
+        if (!(mesh.weights[v][1] > 0.0f) && !options.moveRigid)
             continue;
         const std::array<float, kJointCount> w = movingWeights(mesh, v);
         in[v] =
@@ -96,28 +108,56 @@ SkinTargetSolver::SkinTargetSolver(const HandModel& model, const HandMesh& mesh,
         for (std::size_t v = 0; v < n; ++v)
             if (in[v])
                 for (std::uint32_t u : around[v])
-                    if (mesh.weights[u][1] > 0.0f)
+                    if (mesh.weights[u][1] > 0.0f || options.moveRigid)
                         next[u] = 1;
         in.swap(next);
     }
 
+    m_slot.assign(n, -1);
+    std::vector<char> row(n, 0);
+    for (std::size_t v = 0, k = 0; v < n; ++v)
+        if (in[v]) {
+            m_slot[v] = int(k++);
+            row[v] = 1;
+            for (std::uint32_t u : around[v])
+                row[u] = 1;
+        }
+    for (std::size_t v = 0; v < n; ++v)
+        if (row[v])
+            m_rows.push_back(std::uint32_t(v));
+
     const std::array<glm::ivec2, kJointCount> segments = segmentsByBone();
+    std::array<int, kJointCount> segmentOf;
+    segmentOf.fill(-1);
+    for (std::size_t j = 0; j < segments.size(); ++j)
+        if (segments[j].x >= 0) {
+            segmentOf[j] = int(m_segments.size());
+            m_segments.push_back({segments[j].x, segments[j].y, 0.0f, {}});
+        }
+    for (std::size_t v = 0; v < n; ++v) {
+        const int s = segmentOf[mesh.joints[v][0]];
+        if (s < 0)
+            continue;
+        Segment& seg = m_segments[std::size_t(s)];
+        seg.members.push_back(std::uint32_t(v));
+        const glm::vec3 x = mesh.positions[v];
+        seg.restMean += glm::length(x - closestOnSegment(x, at(bind, seg.from), at(bind, seg.to)));
+    }
+    for (Segment& seg : m_segments)
+        seg.restMean /= float(std::max<std::size_t>(seg.members.size(), 1));
     m_first.push_back(0);
     m_cornerFirst.push_back(0);
+    m_axisFirst.push_back(0);
     for (std::size_t v = 0; v < n; ++v) {
         if (!in[v])
             continue;
         m_zone.push_back(std::uint32_t(v));
-        glm::vec3 mean(0);
         for (std::uint32_t u : around[v]) {
             m_neighbours.push_back(u);
             m_bindLength.push_back(
                 std::max(1.0f, glm::length(mesh.positions[u] - mesh.positions[v])));
-            mean += mesh.positions[u];
         }
         m_first.push_back(std::uint32_t(m_neighbours.size()));
-        m_bindLaplacian.push_back(
-            around[v].empty() ? glm::vec3(0) : mesh.positions[v] - mean / float(around[v].size()));
         for (std::uint32_t t : trianglesOf[v]) {
             const std::uint32_t* tri = &mesh.indices[3 * t];
             const int k = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
@@ -134,13 +174,17 @@ SkinTargetSolver::SkinTargetSolver(const HandModel& model, const HandMesh& mesh,
             m_corners.push_back(corner);
         }
         m_cornerFirst.push_back(std::uint32_t(m_corners.size()));
-        const glm::ivec2 axis = segments[mesh.joints[v][0]];
-        m_axis.push_back(axis);
-        m_restRadius.push_back(
-            axis.x < 0 ? 0.0f
-                       : glm::length(mesh.positions[v] - closestOnSegment(mesh.positions[v],
-                                                                          at(bind, axis.x),
-                                                                          at(bind, axis.y))));
+        for (int i = 0; i < kMaxInfluences; ++i) {
+            const glm::ivec2 axis = segments[mesh.joints[v][i]];
+            if (mesh.weights[v][i] <= 0.0f || axis.x < 0)
+                continue;
+            const glm::vec3 x = mesh.positions[v];
+            m_axes.push_back(
+                {axis.x, axis.y,
+                 glm::length(x - closestOnSegment(x, at(bind, axis.x), at(bind, axis.y))),
+                 mesh.weights[v][i], segmentOf[mesh.joints[v][i]]});
+        }
+        m_axisFirst.push_back(std::uint32_t(m_axes.size()));
     }
 }
 
@@ -155,14 +199,16 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
         turn[j] = glm::mat3(pose[j] * m_inverseBind[j]);
         q[j] = glm::normalize(glm::quat_cast(turn[j]));
     }
-    // Per zone vertex: its input position and its blended rotation (quaternions summed in the
-    // first influence's hemisphere, normalised: continuous in the pose).
-    const std::size_t nz = m_zone.size();
+    // Per zone vertex its input position; per vertex its blended rotation (quaternions summed
+    // in the first influence's hemisphere, normalised: continuous in the pose).
+    const std::size_t nz = m_zone.size(), nv = p.size();
     std::vector<glm::vec3> input(nz);
-    std::vector<glm::mat3> rotation(nz);
-    for (std::size_t k = 0; k < nz; ++k) {
-        const std::uint32_t v = m_zone[k];
-        input[k] = p[v];
+    for (std::size_t k = 0; k < nz; ++k)
+        input[k] = p[m_zone[k]];
+    // The bind Laplacian of every vertex turned by its blended rotation, scaled by `detail`.
+    std::vector<glm::vec3> detail(nv);
+    std::vector<glm::mat3> rotation(nv);
+    for (std::size_t v = 0; v < nv; ++v) {
         const glm::quat first = q[mesh.joints[v][0]];
         glm::quat sum(0, 0, 0, 0);
         for (int i = 0; i < kMaxInfluences; ++i) {
@@ -174,10 +220,52 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
                 r = -r;
             sum = sum + r * w;
         }
-        rotation[k] = glm::mat3_cast(glm::normalize(sum));
+        rotation[v] = glm::mat3_cast(glm::normalize(sum));
+        detail[v] = o.detail * (rotation[v] * m_allLaplacian[v]);
+        if (o.bulge != 0.0f && m_slot[v] >= 0) {
+            const std::size_t k = std::size_t(m_slot[v]);
+            float now = 0, rest = 0;
+            for (std::uint32_t c = m_cornerFirst[k]; c < m_cornerFirst[k + 1]; ++c) {
+                const Corner& corner = m_corners[c];
+                if (corner.inverseArea <= 0.0f)
+                    continue;
+                now += 0.5f * glm::length(glm::cross(p[corner.b] - p[v], p[corner.c] - p[v]));
+                rest += 1.0f / corner.inverseArea;
+            }
+            const float shrink = rest > 0 ? std::clamp(1.0f - now / rest, 0.0f, 1.0f) : 0.0f;
+            detail[v] += o.bulge * shrink * (glm::normalize(sum) * mesh.normals[v]);
+        }
     }
+    // The residual of vertex u's Laplacian from its target.
+    auto residual = [&](std::uint32_t u) {
+        glm::vec3 mean(0);
+        const std::uint32_t a = m_allFirst[u], b = m_allFirst[u + 1];
+        for (std::uint32_t e = a; e < b; ++e)
+            mean += p[m_all[e]];
+        return b > a ? p[u] - mean / float(b - a) - detail[u] : glm::vec3(0);
+    };
 
-    for (int sweep = 0; sweep < o.sweeps; ++sweep)
+    if (o.smoothIterations > 0)
+        smooth(detail, rotation, p);
+    for (std::size_t k = 0; k < nz && o.smoothIterations > 0; ++k)
+        input[k] = p[m_zone[k]];
+
+    std::vector<float> pressure(m_segments.size(), 0.0f);
+    std::vector<char> pressed(m_segments.size(), 0);
+    for (const AxisTerm& t : m_axes)
+        pressed[std::size_t(t.segment)] = 1;
+    for (int sweep = 0; sweep < o.sweeps; ++sweep) {
+        for (std::size_t s = 0; s < m_segments.size() && o.pressure > 0; ++s) {
+            const Segment& seg = m_segments[s];
+            if (!pressed[s] || seg.members.empty() || seg.restMean <= 0)
+                continue;
+            const glm::vec3 a = at(pose, seg.from), b = at(pose, seg.to);
+            double sum = 0;
+            for (std::uint32_t v : seg.members)
+                sum += glm::length(p[v] - closestOnSegment(p[v], a, b));
+            const float mean = float(sum / double(seg.members.size()));
+            pressure[s] += o.pressure * (seg.restMean - mean) / seg.restMean;
+        }
         for (std::size_t k = 0; k < nz; ++k) {
             const std::uint32_t v = m_zone[k];
             const glm::vec3 x = p[v];
@@ -188,20 +276,38 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
                 mean += p[m_neighbours[e]];
             if (n1 > n0)
                 mean /= float(n1 - n0);
-            const glm::vec3 target = mean + rotation[k] * m_bindLaplacian[k];
+            const glm::vec3 target = mean + detail[v];
             glm::vec3 g = o.fit * (x - input[k]) + o.laplacian * (x - target);
             glm::mat3 h(o.fit + o.laplacian);
+            if (o.bending > 0) {
+                glm::vec3 gb = residual(v);
+                float hb = 1;
+                for (std::uint32_t e = n0; e < n1; ++e) {
+                    const std::uint32_t u = m_neighbours[e];
+                    const float share = 1.0f / float(m_allFirst[u + 1] - m_allFirst[u]);
+                    gb -= share * residual(u);
+                    hb += share * share;
+                }
+                g += o.bending * gb;
+                h += glm::mat3(o.bending * hb);
+            }
 
-            if (m_axis[k].x >= 0 && o.radius > 0) {
-                const glm::vec3 c =
-                    closestOnSegment(x, at(pose, m_axis[k].x), at(pose, m_axis[k].y));
-                const glm::vec3 d = x - c;
+            for (std::uint32_t a = m_axisFirst[k]; o.radius > 0 && a < m_axisFirst[k + 1]; ++a) {
+                const AxisTerm& t = m_axes[a];
+                const glm::vec3 d = x - closestOnSegment(x, at(pose, t.from), at(pose, t.to));
                 const float r = glm::length(d);
                 if (r > 1e-4f) {
                     const glm::vec3 u = d / r;
-                    g += o.radius * (r - m_restRadius[k]) * u;
-                    h += o.radius * glm::outerProduct(u, u);
+                    g += o.radius * t.weight * (r - t.restRadius) * u;
+                    h += o.radius * t.weight * glm::outerProduct(u, u);
                 }
+            }
+            for (std::uint32_t a = m_axisFirst[k]; o.pressure > 0 && a < m_axisFirst[k + 1]; ++a) {
+                const AxisTerm& t = m_axes[a];
+                const glm::vec3 d = x - closestOnSegment(x, at(pose, t.from), at(pose, t.to));
+                const float r = glm::length(d);
+                if (r > 1e-4f)
+                    g -= pressure[std::size_t(t.segment)] * t.weight * (d / r);
             }
             for (std::uint32_t e = n0; e < n1; ++e) {
                 const glm::vec3 d = x - p[m_neighbours[e]];
@@ -239,6 +345,130 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
             if (std::isfinite(step.x) && std::isfinite(step.y) && std::isfinite(step.z))
                 p[v] = x + step;
         }
+    }
+}
+
+void SkinTargetSolver::smooth(const std::vector<glm::vec3>& detail,
+                              const std::vector<glm::mat3>& rotation,
+                              std::vector<glm::vec3>& p) const {
+    // Minimises fit / 2 |x - input|^2 + bending / 2 sum over the rows |L x - detail|^2 over the
+    // zone's positions by conjugate gradients: (fit + bending L^T L) x = fit input +
+    // bending L^T (detail - L x_fixed). A fixed iteration count from the input: a continuous
+    // function of it and of the pose.
+    const SkinTargetOptions& o = m_options;
+    const std::size_t nz = m_zone.size();
+    const float fit = o.fit, bend = o.smoothBending, grad = o.smoothGradient;
+    const HandMesh& mesh = *m_mesh;
+    std::vector<glm::vec3> input(nz);
+    for (std::size_t k = 0; k < nz; ++k)
+        input[k] = p[m_zone[k]];
+    std::vector<glm::vec3> y(p.size(), glm::vec3(0)); // per row vertex, scratch
+    // out = fit * x + bend * L^T (L x - rhs) over the zone, for x given on the whole mesh.
+    auto apply = [&](const std::vector<glm::vec3>& x, bool withDetail,
+                     std::vector<glm::vec3>& out) {
+        for (std::uint32_t u : m_rows) {
+            glm::vec3 mean(0);
+            const std::uint32_t a = m_allFirst[u], b = m_allFirst[u + 1];
+            for (std::uint32_t e = a; e < b; ++e)
+                mean += x[m_all[e]];
+            y[u] = b > a ? x[u] - mean / float(b - a) : glm::vec3(0);
+            if (withDetail)
+                y[u] -= detail[u];
+        }
+        for (std::size_t k = 0; k < nz; ++k) {
+            const std::uint32_t v = m_zone[k];
+            glm::vec3 lt = y[v];
+            for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e) {
+                const std::uint32_t u = m_neighbours[e];
+                lt -= y[u] / float(m_allFirst[u + 1] - m_allFirst[u]);
+            }
+            out[k] = fit * x[v] + bend * lt;
+            if (grad > 0) {
+                glm::vec3 gsum(0);
+                for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e) {
+                    const std::uint32_t u = m_neighbours[e];
+                    gsum += x[v] - x[u];
+                    if (withDetail)
+                        gsum -= 0.5f * ((rotation[v] + rotation[u]) *
+                                        (mesh.positions[v] - mesh.positions[u]));
+                }
+                out[k] += grad * gsum;
+            }
+        }
+    };
+    // Residual r = -gradient at the input: fit (input - x) - bend L^T (L x - detail) = -apply.
+    std::vector<glm::vec3> r(nz), d(nz), ad(nz);
+    apply(p, true, r);
+    for (std::size_t k = 0; k < nz; ++k)
+        r[k] = fit * input[k] - r[k];
+    d = r;
+    auto dot = [&](const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
+        double s = 0;
+        for (std::size_t k = 0; k < nz; ++k)
+            s += double(a[k].x) * b[k].x + double(a[k].y) * b[k].y + double(a[k].z) * b[k].z;
+        return s;
+    };
+    double rr = dot(r, r);
+    std::vector<glm::vec3> full(p.size(), glm::vec3(0)); // the direction on the whole mesh
+    for (int it = 0; it < o.smoothIterations && rr > 0; ++it) {
+        for (std::size_t k = 0; k < nz; ++k)
+            full[m_zone[k]] = d[k];
+        apply(full, false, ad);
+        const double dad = dot(d, ad);
+        if (!(dad > 0))
+            break;
+        const float alpha = float(rr / dad);
+        for (std::size_t k = 0; k < nz; ++k) {
+            p[m_zone[k]] += alpha * d[k];
+            r[k] -= alpha * ad[k];
+        }
+        const double next = dot(r, r);
+        const float beta = float(next / rr);
+        rr = next;
+        for (std::size_t k = 0; k < nz; ++k)
+            d[k] = r[k] + beta * d[k];
+    }
+}
+
+bool setSkinTargetOption(SkinTargetOptions& o, const std::string& name, float value) {
+    const struct {
+        const char* name;
+        float* f;
+        int* i;
+    } table[] = {
+        {"--sweeps", nullptr, &o.sweeps},
+        {"--smooth", nullptr, &o.smoothIterations},
+        {"--smooth-bending", &o.smoothBending, nullptr},
+        {"--smooth-gradient", &o.smoothGradient, nullptr},
+        {"--free", nullptr, &o.freeSweeps},
+        {"--rings", nullptr, &o.rings},
+        {"--fit", &o.fit, nullptr},
+        {"--laplacian", &o.laplacian, nullptr},
+        {"--bending", &o.bending, nullptr},
+        {"--detail", &o.detail, nullptr},
+        {"--bulge", &o.bulge, nullptr},
+        {"--radius", &o.radius, nullptr},
+        {"--floor", &o.floor, nullptr},
+        {"--pressure", &o.pressure, nullptr},
+        {"--flip", &o.flipStiffness, nullptr},
+        {"--stretch", &o.maxStretch, nullptr},
+        {"--stretch-stiffness", &o.stretchStiffness, nullptr},
+        {"--softness", &o.softness, nullptr},
+        {"--max-step", &o.maxStep, nullptr},
+    };
+    if (name == "--move-rigid") {
+        o.moveRigid = value != 0;
+        return true;
+    }
+    for (const auto& t : table)
+        if (name == t.name) {
+            if (t.f)
+                *t.f = value;
+            else
+                *t.i = int(value);
+            return true;
+        }
+    return false;
 }
 
 void solveSkinTarget(const HandModel& model, const HandMesh& mesh, const JointTransforms& pose,

@@ -9,25 +9,58 @@
 #include "handmesh.h"
 #include "kinematics.h"
 
+#include <string>
 #include <vector>
 
 namespace hc::mesh {
 
 struct SkinTargetOptions {
     /// Gauss-Seidel sweeps over the zone (fixed: no convergence test that could switch).
-    int sweeps = 120;
+    int sweeps = 60;
+    /// Before the sweeps: conjugate-gradient iterations (fixed count) on the quadratic part
+    /// alone, `fit` plus `smoothBending` times the bending energy: a global solve that smooths
+    /// the input's creases, which local sweeps only shuffle. The sweeps then anchor their fit
+    /// term to its result. 0 skips it.
+    int smoothIterations = 0;
+    float smoothBending = 1.0f;
+    /// And this weight of a gradient-domain term in that solve: each edge's squared distance
+    /// from its bind vector turned by its corners' mean blended rotation.
+    float smoothGradient = 0.0f;
     /// Of those, the first sweeps without the flip penalty: Laplacian editing alone first
     /// smooths out the creases the input's untangling left, which the penalty would lock in.
     int freeSweeps = 0;
     /// Rings of blended vertices added around the thumb-weighted ones.
     int rings = 2;
+    /// An experiment, off for the target: lets the thumb's rigidly skinned vertices (one
+    /// influence) move too, to see what the fixed rigid skin costs the web.
+    bool moveRigid = false;
     /// Weight of the squared distance from the input position.
     float fit = 0.02f;
     /// Weight of the squared distance from the Laplacian target: the neighbours' mean plus
     /// the bind Laplacian turned by the vertex's blended rotation (Laplacian editing).
-    float laplacian = 1.0f;
-    /// Weight of the squared change of a vertex's distance from its segment's bone axis.
-    float radius = 0.3f;
+    float laplacian = 0.0f;
+    /// Weight of the bending energy: the squared distance of each vertex's Laplacian (position
+    /// minus the neighbours' mean) from the bind one turned by its blended rotation, summed
+    /// over the zone and its first ring (least-squares Laplacian editing, a thin plate).
+    float bending = 1.0f;
+    /// Scale of the bind Laplacian in the Laplacian and bending targets (0: a membrane/plate
+    /// that forgets the rest detail).
+    float detail = 1.0f;
+    /// Outward bulge where the input is compressed: added to each zone vertex's Laplacian
+    /// target along its blended normal (the bind normal turned by its blended rotation), in mm
+    /// times the fraction by which the area of its triangles shrank (0..1).
+    float bulge = 0.0f;
+    /// Weight of the squared change of a vertex's distance from the bone axis of each of its
+    /// influences that has a segment (a phalanx, a finger's palm segment, the thumb's
+    /// metacarpal), each term scaled by that influence's weight: continuous across the zone,
+    /// where the measure's one segment per vertex is not.
+    float radius = 0.0f;
+    /// Volume as a pressure: every sweep, each segment's relative mean-radius deficit (the
+    /// measure's: mean distance of the vertices it dominates from its axis, posed vs bind)
+    /// times this gain (mm) is added to the segment's pressure, which pushes each zone vertex
+    /// away from the axis by its weight on that bone. A smooth inflation rather than
+    /// per-vertex radii.
+    float pressure = 1.0f;
     /// Triangles' signed area along their reference normal is kept above this fraction of the
     /// bind area by a softplus-squared penalty of this stiffness.
     float floor = 0.15f;
@@ -41,6 +74,10 @@ struct SkinTargetOptions {
     /// Longest move of one update (mm); the step is scaled down, continuously, past it.
     float maxStep = 3.0f;
 };
+
+/// Sets the option a tool's flag names ("--sweeps", "--fit", ...; the list in
+/// tools/skintarget/skintarget.cpp) to `value`; false for an unknown name.
+bool setSkinTargetOption(SkinTargetOptions& options, const std::string& name, float value);
 
 /// Precomputed topology and rest data of a mesh; solve() is const and may be called for many
 /// poses (from one thread at a time per solver... it keeps no state, so from several too).
@@ -56,6 +93,10 @@ public:
     const SkinTargetOptions& options() const { return m_options; }
 
 private:
+    // The conjugate-gradient smoothing (SkinTargetOptions::smoothIterations).
+    void smooth(const std::vector<glm::vec3>& detail, const std::vector<glm::mat3>& rotation,
+                std::vector<glm::vec3>& positions) const;
+
     const HandMesh* m_mesh;
     SkinTargetOptions m_options;
     JointTransforms m_inverseBind{};
@@ -71,9 +112,28 @@ private:
         float inverseArea;    // 1 / bind area (0 for degenerate)
     };
     std::vector<Corner> m_corners;
-    std::vector<glm::vec3> m_bindLaplacian; // bind position minus the neighbours' bind mean
-    std::vector<glm::ivec2> m_axis;         // segment joints (from, to) or (-1, -1)
-    std::vector<float> m_restRadius;        // bind distance from that axis
+    // Every vertex's neighbours (CSR) and bind Laplacian, for the bending energy.
+    std::vector<std::uint32_t> m_allFirst, m_all;
+    std::vector<glm::vec3> m_allLaplacian;
+    // The zone slot of each vertex (or -1) and the rows of the bending energy: the zone and
+    // its first ring.
+    std::vector<int> m_slot;
+    std::vector<std::uint32_t> m_rows;
+    // Per zone vertex (CSR m_axisFirst): the bone axes it keeps its distance from.
+    struct AxisTerm {
+        int from, to;     // the segment's joints
+        float restRadius; // bind distance from the axis
+        float weight;     // the influence's weight
+        int segment;      // index into m_segments
+    };
+    struct Segment {
+        int from, to;
+        float restMean = 0;                 // bind mean radius of its members
+        std::vector<std::uint32_t> members; // the vertices whose first influence is its bone
+    };
+    std::vector<Segment> m_segments;
+    std::vector<AxisTerm> m_axes;
+    std::vector<std::uint32_t> m_axisFirst;
 };
 
 /// One-off convenience: builds a solver and solves one pose.
