@@ -57,3 +57,5 @@ if(TARGET handcode-cli)
   endif()
 endif()
 add_subdirectory(fuzz)
+# tests/core/skin_target_test.cpp tests the offline skin target, a private header of core/mesh.
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)

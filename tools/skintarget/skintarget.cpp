@@ -8,8 +8,11 @@
 // --fit W --laplacian W --radius
 // W
 //   --floor F --flip K --stretch S --stretch-stiffness K --softness T --max-step MM
-// --where NAME prints that pose's worst web edges; --only NAME solves that pose alone; --each
-// prints every pose; the summary prints the worst of each measure before -> after.
+// --input relaxed feeds the solver the relaxed blend without the untangling (the shipped
+// skin's untangling is not continuous in the pose). --continuity DEG solves each pose again with
+// every rotation DEG further and prints how much further than its input the target moves. --where
+// NAME prints that pose's worst web edges; --only NAME solves that pose alone; --each prints every
+// pose; the summary prints the worst of each measure before -> after.
 #include "handmesh.h"
 #include "joint_limits.h"
 #include "kinematics.h"
@@ -186,13 +189,19 @@ int main(int argc, char** argv) {
     int randomCount = 0;
     unsigned seed = 2026;
     std::string only, where;
+    float continuity = 0;
+    std::string input = "shipped";
     hc::mesh::SkinTargetOptions o;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const bool value = i + 1 < argc;
         auto number = [&]() { return float(std::atof(argv[++i])); };
-        if (a == "--where" && value)
+        if (a == "--input" && value)
+            input = argv[++i];
+        else if (a == "--continuity" && value)
+            continuity = number();
+        else if (a == "--where" && value)
             where = argv[++i];
         else if (a == "--each")
             each = true;
@@ -215,7 +224,10 @@ int main(int argc, char** argv) {
     if (shapes.empty())
         return usage();
     const hc::HandMesh mesh = hc::buildHandMesh(model);
-    const hc::Skinner skinner(model, mesh);
+    // The solver's input: the shipped skin, or the blend relaxed but not untangled.
+    const hc::Skinner skinner(model, mesh, hc::SkinningMethod::DualQuaternion,
+                              input == "relaxed" ? hc::SkinCorrection::Relax
+                                                 : hc::SkinCorrection::Untangle);
     const hc::SkinMeasure measure(model, mesh);
     const auto setupStart = std::chrono::steady_clock::now();
     const hc::mesh::SkinTargetSolver solver(model, mesh, o);
@@ -249,6 +261,30 @@ int main(int argc, char** argv) {
             furthest = std::max(furthest, glm::length(target[v] - positions[v]));
         }
         nonFinite += !finite;
+        if (continuity > 0) {
+            // The same pose with every rotation turned `continuity` degrees further: how much
+            // further than its input each target vertex moves.
+            hc::JointAngles turned = s.angles;
+            for (int dof = 0; dof < 23; ++dof)
+                turned[std::size_t(dof)] += continuity;
+            const hc::JointTransforms pose2 = hc::forwardKinematics(model, turned);
+            std::vector<glm::vec3> positions2, target2;
+            skinner.skin(pose2, positions2, normals);
+            target2 = positions2;
+            solver.solve(pose2, target2);
+            float extra = 0, input = 0;
+            std::size_t at = 0;
+            for (std::size_t v = 0; v < target.size(); ++v) {
+                const float d =
+                    glm::length(target2[v] - target[v]) - glm::length(positions2[v] - positions[v]);
+                input = std::max(input, glm::length(positions2[v] - positions[v]));
+                if (d > extra)
+                    extra = d, at = v;
+            }
+            std::printf("%-24s %.3f deg further: the target moves up to %.3f mm more than its "
+                        "input (vertex %zu); the input up to %.3f mm\n",
+                        s.name.c_str(), double(continuity), double(extra), at, double(input));
+        }
         const hc::SkinQuality qb = measure.measure(pose, positions);
         const hc::SkinQuality qa = measure.measure(pose, target);
         if (s.name == where) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace hc::mesh {
 namespace {
@@ -28,6 +29,21 @@ glm::vec3 closestOnSegment(const glm::vec3& p, const glm::vec3& a, const glm::ve
     const glm::vec3 e = b - a;
     const float t = std::clamp(glm::dot(p - a, e) / std::max(glm::dot(e, e), 1e-9f), 0.0f, 1.0f);
     return a + e * t;
+}
+
+float weightOf(const HandMesh& m, std::size_t v, JointId j) {
+    float w = 0;
+    for (int k = 0; k < kMaxInfluences; ++k)
+        if (m.joints[v][k] == idx(j))
+            w += m.weights[v][k];
+    return w;
+}
+
+// The angle between two triangles' normals (radians), as SkinMeasure measures it.
+float normalAngle(const std::vector<glm::vec3>& p, const std::uint32_t* a, const std::uint32_t* b) {
+    const glm::vec3 n = glm::cross(p[a[1]] - p[a[0]], p[a[2]] - p[a[0]]);
+    const glm::vec3 m = glm::cross(p[b[1]] - p[b[0]], p[b[2]] - p[b[0]]);
+    return std::atan2(glm::length(glm::cross(n, m)), glm::dot(n, m));
 }
 
 glm::vec3 at(const JointTransforms& f, int joint) {
@@ -125,6 +141,65 @@ SkinTargetSolver::SkinTargetSolver(const HandModel& model, const HandMesh& mesh,
     for (std::size_t v = 0; v < n; ++v)
         if (row[v])
             m_rows.push_back(std::uint32_t(v));
+
+    // The web edges, picked as SkinMeasure picks them (by weights), and per zone vertex the
+    // ones whose angle it changes (it is a corner of either triangle).
+    {
+        std::vector<char> web(n, 0);
+        const DigitJoints thumb = digitJoints(Digit::Thumb), index = digitJoints(Digit::Index);
+        for (std::size_t v = 0; v < n; ++v) {
+            const float t = weightOf(mesh, v, thumb.base) + weightOf(mesh, v, thumb.mid);
+            const float palm = weightOf(mesh, v, JointId::Wrist) +
+                               weightOf(mesh, v, JointId(jointDef(idx(index.base)).parent)) +
+                               weightOf(mesh, v, index.base);
+            web[v] = t >= 0.1f && t <= 0.9f && palm >= 0.1f && palm <= 0.9f;
+        }
+        std::unordered_map<std::uint64_t, std::pair<int, int>> sides;
+        for (std::size_t t = 0; t < nt; ++t)
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t a = mesh.indices[3 * t + std::size_t(k)],
+                                    b = mesh.indices[3 * t + std::size_t(k + 1) % 3];
+                const std::uint64_t key =
+                    (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
+                auto [it, fresh] = sides.try_emplace(key, int(t), -1);
+                if (!fresh)
+                    it->second.second = int(t);
+            }
+        auto webTriangle = [&](int t) {
+            return t >= 0 && web[mesh.indices[3 * std::size_t(t)]] &&
+                   web[mesh.indices[3 * std::size_t(t) + 1]] &&
+                   web[mesh.indices[3 * std::size_t(t) + 2]];
+        };
+        std::vector<std::vector<std::uint32_t>> of(n);
+        std::vector<std::pair<std::uint64_t, std::pair<int, int>>> sorted(sides.begin(),
+                                                                          sides.end());
+        std::sort(sorted.begin(), sorted.end()); // a fixed order, whatever the hash map's
+        for (const auto& [key, lr] : sorted) {
+            if (!webTriangle(lr.first) || !webTriangle(lr.second))
+                continue;
+            WebEdge e;
+            for (int c = 0; c < 3; ++c) {
+                e.left[c] = mesh.indices[3 * std::size_t(lr.first) + std::size_t(c)];
+                e.right[c] = mesh.indices[3 * std::size_t(lr.second) + std::size_t(c)];
+            }
+            e.restAngle = normalAngle(mesh.positions, e.left, e.right);
+            const std::uint32_t id = std::uint32_t(m_webEdges.size());
+            m_webEdges.push_back(e);
+            for (int c = 0; c < 3; ++c) {
+                of[e.left[c]].push_back(id);
+                of[e.right[c]].push_back(id);
+            }
+        }
+        m_webFirst.push_back(0);
+        for (std::size_t v = 0; v < n; ++v)
+            if (in[v]) {
+                std::vector<std::uint32_t>& list = of[v];
+                std::sort(list.begin(), list.end());
+                list.erase(std::unique(list.begin(), list.end()), list.end());
+                m_webOf.insert(m_webOf.end(), list.begin(), list.end());
+                m_webFirst.push_back(std::uint32_t(m_webOf.size()));
+            }
+    }
 
     const std::array<glm::ivec2, kJointCount> segments = segmentsByBone();
     std::array<int, kJointCount> segmentOf;
@@ -338,6 +413,30 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
                 g += o.flipStiffness * s.h * s.dh * du;
                 h += o.flipStiffness * s.curvature * glm::outerProduct(du, du);
             }
+            if (o.web > 0 && m_webFirst[k + 1] > m_webFirst[k]) {
+                // Each watched edge's residual softplus(|angle - rest| - limit) and its
+                // derivative in x by central differences (0.01 mm).
+                const float limit = glm::radians(o.webAngle), tau = 0.05f, hstep = 0.01f;
+                auto residual = [&](const WebEdge& e) {
+                    const float change = std::abs(normalAngle(p, e.left, e.right) - e.restAngle);
+                    return softplus(change - limit, tau).h;
+                };
+                for (std::uint32_t w = m_webFirst[k]; w < m_webFirst[k + 1]; ++w) {
+                    const WebEdge& e = m_webEdges[m_webOf[w]];
+                    const float r = residual(e);
+                    glm::vec3 jac;
+                    for (int c = 0; c < 3; ++c) {
+                        p[v][c] = x[c] + hstep;
+                        const float up = residual(e);
+                        p[v][c] = x[c] - hstep;
+                        const float down = residual(e);
+                        p[v][c] = x[c];
+                        jac[c] = (up - down) / (2 * hstep);
+                    }
+                    g += o.web * r * jac;
+                    h += o.web * glm::outerProduct(jac, jac);
+                }
+            }
             glm::vec3 step = -(glm::inverse(h) * g);
             const float len = glm::length(step);
             if (len > o.maxStep)
@@ -450,6 +549,8 @@ bool setSkinTargetOption(SkinTargetOptions& o, const std::string& name, float va
         {"--radius", &o.radius, nullptr},
         {"--floor", &o.floor, nullptr},
         {"--pressure", &o.pressure, nullptr},
+        {"--web", &o.web, nullptr},
+        {"--web-angle", &o.webAngle, nullptr},
         {"--flip", &o.flipStiffness, nullptr},
         {"--stretch", &o.maxStretch, nullptr},
         {"--stretch-stiffness", &o.stretchStiffness, nullptr},

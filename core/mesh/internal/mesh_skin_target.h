@@ -61,6 +61,12 @@ struct SkinTargetOptions {
     /// away from the axis by its weight on that bone. A smooth inflation rather than
     /// per-vertex radii.
     float pressure = 1.0f;
+    /// Weight of a direct penalty on the thumb-index web's dihedral angles (the edges
+    /// SkinMeasure::webDihedralChange watches): softplus-squared of each edge's change from
+    /// its bind angle past `webAngle` degrees, in radians. Gauss-Newton with a finite-difference
+    /// Jacobian (fixed step: smooth).
+    float web = 0.0f;
+    float webAngle = 40.0f;
     /// Triangles' signed area along their reference normal is kept above this fraction of the
     /// bind area by a softplus-squared penalty of this stiffness.
     float floor = 0.15f;
@@ -132,6 +138,12 @@ private:
         std::vector<std::uint32_t> members; // the vertices whose first influence is its bone
     };
     std::vector<Segment> m_segments;
+    struct WebEdge {
+        std::uint32_t left[3], right[3]; // the two triangles' corners
+        float restAngle;                 // radians
+    };
+    std::vector<WebEdge> m_webEdges;
+    std::vector<std::uint32_t> m_webFirst, m_webOf; // per zone vertex (CSR): the web edges it moves
     std::vector<AxisTerm> m_axes;
     std::vector<std::uint32_t> m_axisFirst;
 };
