@@ -153,8 +153,8 @@ TEST(SkinTarget, FingerSegmentsKeepTheirVolume) {
         << shippedWorst().radius;
 }
 
-// Not met yet: the target's web still creases (137.8 degrees worst, Ten (paper), against
-// 171.7 for the shipped skin); disabled, not relaxed.
+// Not met yet: the target's web still creases (149.3 degrees worst, Infant CPR Compression,
+// against 171.7 for the shipped skin); disabled, not relaxed.
 TEST(SkinTarget, DISABLED_ThumbIndexWebKeepsItsDihedralAngles) {
     EXPECT_LE(shippedWorst().q.webDihedralChange, kMaxWebDihedralChange) << shippedWorst().web;
 }
@@ -237,23 +237,26 @@ std::vector<JointAngles> shippedAngles(std::initializer_list<const char*> names)
     return out;
 }
 
-// Continuous in the pose where its input is (the shipped skin of a pose the blend does not
-// fold, which the untangling leaves alone): every rotation turned 0.5 degrees further moves no
-// target vertex more than 0.25 mm beyond its input's move (0.13 mm measured, A), and 0.1
-// degrees no more than 0.05 mm (0.02 mm): the excess shrinks with the step.
+// Continuous in the pose where its input is: the shipped skin of poses the blend does not
+// fold (the untangling leaves them alone; A, S and B do fold, at the finger knuckles). Every
+// rotation turned 0.5 degrees further moves no target vertex more than 0.15 mm beyond its
+// input's move (0.04 mm measured), 0.1 degrees no more than 0.03 mm
+// (0.008 mm): the excess shrinks with the step.
 TEST(SkinTarget, IsContinuousWhereItsInputIs) {
-    const std::vector<JointAngles> starts = shippedAngles({"A", "B", "S", "Five"});
+    const std::vector<JointAngles> starts =
+        shippedAngles({"C", "F", "OK", "Flattened O", "Cylinder Grasp", "Five"});
     const float half = extraMove(starts, 0.5), tenth = extraMove(starts, 0.1);
     std::cout << "largest extra move of the target, unfolded poses: " << half
               << " mm over 0.5 degrees, " << tenth << " mm over 0.1\n";
-    EXPECT_LE(half, 0.25f);
-    EXPECT_LE(tenth, 0.05f);
+    EXPECT_LE(half, 0.15f);
+    EXPECT_LE(tenth, 0.03f);
 }
 
 // Where the blend folds (D, W, O, U) the shipped untangling that makes the input is not
 // continuous itself (its folds join in rounds, settled vertices stop): W's input moves 2.6 mm
-// for 0.06 degrees, 0.17 mm for 0.01. The target follows it within 2.5 mm over 0.5 degrees
-// (1.97 mm measured over every shipped pose, tools/skintarget --continuity 0.5).
+// for 0.06 degrees, 0.17 mm for 0.01; D's 0.46 mm for 0.004. The target follows it within
+// 2.5 mm over 0.5 degrees (1.9 mm measured over every shipped pose, K;
+// tools/skintarget --continuity 0.5).
 TEST(SkinTarget, FollowsItsInputWhereTheBlendFolds) {
     const float half = extraMove(shippedAngles({"D", "W", "O", "U"}), 0.5);
     std::cout << "largest extra move of the target, folded poses: " << half

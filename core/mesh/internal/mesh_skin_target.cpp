@@ -257,7 +257,13 @@ SkinTargetSolver::SkinTargetSolver(const HandModel& model, const HandMesh& mesh,
             m_axes.push_back(
                 {axis.x, axis.y,
                  glm::length(x - closestOnSegment(x, at(bind, axis.x), at(bind, axis.y))),
-                 mesh.weights[v][i], segmentOf[mesh.joints[v][i]]});
+                 mesh.weights[v][i], segmentOf[mesh.joints[v][i]], 0.0f});
+            // Its weight times the vertex's weight on other digits' and the palm's bones.
+            float other = 0;
+            for (int q = 0; q < kMaxInfluences; ++q)
+                if (jointDef(mesh.joints[v][q]).digit != jointDef(mesh.joints[v][i]).digit)
+                    other += mesh.weights[v][q];
+            m_axes.back().across = 4.0f * mesh.weights[v][i] * other;
         }
         m_axisFirst.push_back(std::uint32_t(m_axes.size()));
     }
@@ -381,8 +387,16 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
                 const AxisTerm& t = m_axes[a];
                 const glm::vec3 d = x - closestOnSegment(x, at(pose, t.from), at(pose, t.to));
                 const float r = glm::length(d);
-                if (r > 1e-4f)
-                    g -= pressure[std::size_t(t.segment)] * t.weight * (d / r);
+                if (r <= 1e-4f || t.restRadius <= 0)
+                    continue;
+                // With pressureLocal, only as far as the vertex itself came nearer the axis than
+                // at rest (softly): a vertex at its rest radius is not inflated.
+                const float share =
+                    o.pressureLocal > 0
+                        ? softplus((t.restRadius - r) / t.restRadius, o.pressureLocal).h
+                        : 1.0f;
+                g -= pressure[std::size_t(t.segment)] * (o.pressureAcross ? t.across : t.weight) *
+                     share * (d / r);
             }
             for (std::uint32_t e = n0; e < n1; ++e) {
                 const glm::vec3 d = x - p[m_neighbours[e]];
@@ -549,6 +563,8 @@ bool setSkinTargetOption(SkinTargetOptions& o, const std::string& name, float va
         {"--radius", &o.radius, nullptr},
         {"--floor", &o.floor, nullptr},
         {"--pressure", &o.pressure, nullptr},
+        {"--pressure-local", &o.pressureLocal, nullptr},
+        {"--pressure-across", &o.pressureAcross, nullptr},
         {"--web", &o.web, nullptr},
         {"--web-angle", &o.webAngle, nullptr},
         {"--flip", &o.flipStiffness, nullptr},

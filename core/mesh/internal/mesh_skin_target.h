@@ -60,7 +60,14 @@ struct SkinTargetOptions {
     /// times this gain (mm) is added to the segment's pressure, which pushes each zone vertex
     /// away from the axis by its weight on that bone. A smooth inflation rather than
     /// per-vertex radii.
-    float pressure = 1.0f;
+    float pressure = 0.5f;
+    /// If > 0, the push on each vertex is also scaled by how much nearer its axis it came than
+    /// at rest (softplus of the relative shortfall, this wide): only the thinned flesh swells.
+    float pressureLocal = 0.0f;
+    /// If > 0, the push is scaled by `across` instead of the bone's weight: the flesh the bone
+    /// shares with the palm or another digit (the thenar and the web for the thumb's
+    /// metacarpal) swells, not its blend with its own digit's next bone.
+    float pressureAcross = 1.0f;
     /// Weight of a direct penalty on the thumb-index web's dihedral angles (the edges
     /// SkinMeasure::webDihedralChange watches): softplus-squared of each edge's change from
     /// its bind angle past `webAngle` degrees, in radians. Gauss-Newton with a finite-difference
@@ -131,6 +138,7 @@ private:
         float restRadius; // bind distance from the axis
         float weight;     // the influence's weight
         int segment;      // index into m_segments
+        float across;     // 4 x weight x the weight on other digits' and the palm's bones
     };
     struct Segment {
         int from, to;
