@@ -153,10 +153,31 @@ TEST(SkinTarget, FingerSegmentsKeepTheirVolume) {
         << shippedWorst().radius;
 }
 
-// Not met yet: the target's web still creases (149.3 degrees worst, Infant CPR Compression,
+// Not met yet: the target's web still creases (148.6 degrees worst, Infant CPR Compression,
 // against 171.7 for the shipped skin); disabled, not relaxed.
 TEST(SkinTarget, DISABLED_ThumbIndexWebKeepsItsDihedralAngles) {
     EXPECT_LE(shippedWorst().q.webDihedralChange, kMaxWebDihedralChange) << shippedWorst().web;
+}
+
+// The other preset, SkinTargetOptions::smoothWeb(), brings O's web within the bound (the
+// defaults leave 112 degrees) and Ten (paper)'s (138): 49 and 55 degrees measured, no flip.
+TEST(SkinTarget, TheWebPresetSmoothsTheWebOfOAndTen) {
+    const Fixture& f = fixture();
+    const mesh::SkinTargetSolver web(f.model, f.mesh, mesh::SkinTargetOptions::smoothWeb());
+    std::vector<glm::vec3> skinned, normals;
+    int checked = 0;
+    for (const Shape& s : shippedShapes()) {
+        if (s.name != "O" && s.name != "Ten (paper) @0")
+            continue;
+        ++checked;
+        const JointTransforms pose = forwardKinematics(f.model, toAngles(s.pose, paperProfile()));
+        f.skinner.skin(pose, skinned, normals);
+        web.solve(pose, skinned);
+        const SkinQuality q = f.measure.measure(pose, skinned);
+        EXPECT_LE(q.webDihedralChange, kMaxWebDihedralChange) << s.name;
+        EXPECT_EQ(q.flippedTriangles, 0) << s.name;
+    }
+    EXPECT_EQ(checked, 2);
 }
 
 TEST(SkinTarget, MovesOnlyBlendedVertices) {

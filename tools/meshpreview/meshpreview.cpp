@@ -8,7 +8,8 @@
 //
 // --target draws the offline skin target (core/mesh/internal/mesh_skin_target.h) of the
 // shipped skin, shaded with its own area-weighted vertex normals; the flags of
-// tools/skintarget (--sweeps N, --fit W, ...) set its options.
+// tools/skintarget (--sweeps N, --fit W, ...) set its options; --target-web starts from
+// SkinTargetOptions::smoothWeb().
 // CODE is compact or raw code text (letters with optional counts, upper case = minus).
 
 #include "handmesh.h"
@@ -220,8 +221,12 @@ int main(int argc, char** argv) {
             flips = true;
         else if (a == "--target")
             target = true;
-        else if (a.rfind("--", 0) == 0 && i + 1 < argc &&
-                 hc::mesh::setSkinTargetOption(targetOptions, a, std::strtof(argv[i + 1], nullptr)))
+        else if (a == "--target-web") {
+            target = true;
+            targetOptions = hc::mesh::SkinTargetOptions::smoothWeb();
+        } else if (a.rfind("--", 0) == 0 && i + 1 < argc &&
+                   hc::mesh::setSkinTargetOption(targetOptions, a,
+                                                 std::strtof(argv[i + 1], nullptr)))
             ++i;
         else if (a == "--center") {
             zoom.on = std::sscanf(next().c_str(), "%f,%f,%f", &zoom.center.x, &zoom.center.y,

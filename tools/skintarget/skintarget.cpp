@@ -4,15 +4,15 @@
 // skinning and of the target, and the solver's time. Built with -DHANDCODE_TOOLS=ON.
 //   build/tools/skintarget [--each] [OPTIONS] db/seed/*.tsv
 //   build/tools/skintarget --random N [--seed S] [OPTIONS]
-// OPTIONS override SkinTargetOptions: --sweeps N --free N --smooth N --smooth-bending W --rings N
-// --fit W --laplacian W --radius
-// W
-//   --floor F --flip K --stretch S --stretch-stiffness K --softness T --max-step MM
+// OPTIONS set SkinTargetOptions by name (mesh_skin_target.cpp, setSkinTargetOption; the usage
+// message lists them), each with a number. --preset web starts from
+// SkinTargetOptions::smoothWeb() (give it first: later OPTIONS override it).
+// --each prints every pose; the summary prints the worst of each measure before -> after.
+// --only NAME solves that pose alone; --where NAME prints that pose's worst web edges.
+// --continuity DEG solves each pose again with every rotation DEG further and prints how much
+// further than its input the target moves.
 // --input relaxed feeds the solver the relaxed blend without the untangling (the shipped
-// skin's untangling is not continuous in the pose). --continuity DEG solves each pose again with
-// every rotation DEG further and prints how much further than its input the target moves. --where
-// NAME prints that pose's worst web edges; --only NAME solves that pose alone; --each prints every
-// pose; the summary prints the worst of each measure before -> after.
+// skin's untangling is not continuous in the pose where the blend folds).
 #include "handmesh.h"
 #include "joint_limits.h"
 #include "kinematics.h"
@@ -175,10 +175,16 @@ void printWorstWebEdges(const hc::HandMesh& mesh, const std::vector<glm::vec3>& 
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: skintarget [--each] [--random N [--seed S]] [--sweeps N] "
-                         "[--rings N] [--fit W] [--laplacian W] [--radius W] [--floor F] "
-                         "[--flip K] [--stretch S] [--stretch-stiffness K] [--softness T] "
-                         "[--max-step MM] [seed files...]\n");
+    std::fprintf(stderr,
+                 "usage: skintarget [--each] [--only NAME] [--where NAME] [--continuity DEG] "
+                 "[--input shipped|relaxed] [--preset web] [OPTIONS] seed files...\n"
+                 "       skintarget --random N [--seed S] [...]\n"
+                 "OPTIONS (SkinTargetOptions): --sweeps --smooth --smooth-bending "
+                 "--smooth-gradient --global --global-iterations --global-pressure --free "
+                 "--rings --move-rigid --fit --laplacian --bending --detail --bulge --radius "
+                 "--floor --pressure --pressure-local --pressure-across --web --web-angle "
+                 "--flip --stretch --stretch-stiffness --softness --max-step, each with a "
+                 "number\n");
     return 2;
 }
 
@@ -197,7 +203,10 @@ int main(int argc, char** argv) {
         const std::string a = argv[i];
         const bool value = i + 1 < argc;
         auto number = [&]() { return float(std::atof(argv[++i])); };
-        if (a == "--input" && value)
+        if (a == "--preset" && value) {
+            if (std::string(argv[++i]) == "web")
+                o = hc::mesh::SkinTargetOptions::smoothWeb();
+        } else if (a == "--input" && value)
             input = argv[++i];
         else if (a == "--continuity" && value)
             continuity = number();

@@ -201,6 +201,22 @@ SkinTargetSolver::SkinTargetSolver(const HandModel& model, const HandMesh& mesh,
             }
     }
 
+    for (std::size_t t = 0; t < nt; ++t) {
+        const std::uint32_t* tri = &mesh.indices[3 * t];
+        if (tri[0] >= n || tri[1] >= n || tri[2] >= n || !(in[tri[0]] || in[tri[1]] || in[tri[2]]))
+            continue;
+        const glm::vec3 cross = glm::cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
+                                           mesh.positions[tri[2]] - mesh.positions[tri[0]]);
+        const float area = 0.5f * glm::length(cross);
+        Triangle T;
+        for (int c = 0; c < 3; ++c)
+            T.v[c] = tri[c];
+        T.bone = std::uint16_t(dominantBone(mesh, t));
+        T.bindNormal = area > 1e-6f ? cross / (2.0f * area) : glm::vec3(0);
+        T.inverseArea = area > 1e-6f ? 1.0f / area : 0.0f;
+        m_triangles.push_back(T);
+    }
+
     const std::array<glm::ivec2, kJointCount> segments = segmentsByBone();
     std::array<int, kJointCount> segmentOf;
     segmentOf.fill(-1);
@@ -328,7 +344,9 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
 
     if (o.smoothIterations > 0)
         smooth(detail, rotation, p);
-    for (std::size_t k = 0; k < nz && o.smoothIterations > 0; ++k)
+    if (o.globalRounds > 0)
+        globalSolve(pose, detail, turn, p);
+    for (std::size_t k = 0; k < nz && (o.smoothIterations > 0 || o.globalRounds > 0); ++k)
         input[k] = p[m_zone[k]];
 
     std::vector<float> pressure(m_segments.size(), 0.0f);
@@ -395,8 +413,18 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
                     o.pressureLocal > 0
                         ? softplus((t.restRadius - r) / t.restRadius, o.pressureLocal).h
                         : 1.0f;
+                // With pressureRadial, away from the axis' line, not from the segment's end: no
+                // ball around the CMC joint beyond the segment.
+                glm::vec3 dir = d / r;
+                if (o.pressureRadial > 0) {
+                    const glm::vec3 axis = glm::normalize(at(pose, t.to) - at(pose, t.from));
+                    const glm::vec3 off =
+                        (x - at(pose, t.from)) - glm::dot(x - at(pose, t.from), axis) * axis;
+                    const float len = glm::length(off);
+                    dir = len > 1e-4f ? off / len : glm::vec3(0);
+                }
                 g -= pressure[std::size_t(t.segment)] * (o.pressureAcross ? t.across : t.weight) *
-                     share * (d / r);
+                     share * dir;
             }
             for (std::uint32_t e = n0; e < n1; ++e) {
                 const glm::vec3 d = x - p[m_neighbours[e]];
@@ -543,6 +571,159 @@ void SkinTargetSolver::smooth(const std::vector<glm::vec3>& detail,
     }
 }
 
+void SkinTargetSolver::globalSolve(const JointTransforms& pose,
+                                   const std::vector<glm::vec3>& detail,
+                                   const std::array<glm::mat3, kJointCount>& turn,
+                                   std::vector<glm::vec3>& p) const {
+    // Each round: at the current x, the gradient g of fit / 2 |x - input|^2 + bending / 2
+    // sum |L x - detail|^2 + flip / 2 sum softplus(floor - area / bind area)^2 and its
+    // Gauss-Newton matrix A; a fixed number of conjugate-gradient iterations on A dx = -g;
+    // x += dx, each vertex's step scaled down past maxStep (continuously).
+    const SkinTargetOptions& o = m_options;
+    const std::size_t nz = m_zone.size(), nt = m_triangles.size();
+    const float fit = o.fit, bend = o.bending;
+    std::vector<glm::vec3> input(nz);
+    for (std::size_t k = 0; k < nz; ++k)
+        input[k] = p[m_zone[k]];
+    std::vector<glm::vec3> y(p.size(), glm::vec3(0)), full(p.size(), glm::vec3(0));
+    auto quadratic = [&](const std::vector<glm::vec3>& x, bool withDetail,
+                         std::vector<glm::vec3>& out) {
+        for (std::uint32_t u : m_rows) {
+            glm::vec3 mean(0);
+            const std::uint32_t a = m_allFirst[u], b = m_allFirst[u + 1];
+            for (std::uint32_t e = a; e < b; ++e)
+                mean += x[m_all[e]];
+            y[u] = b > a ? x[u] - mean / float(b - a) : glm::vec3(0);
+            if (withDetail)
+                y[u] -= detail[u];
+        }
+        for (std::size_t k = 0; k < nz; ++k) {
+            const std::uint32_t v = m_zone[k];
+            glm::vec3 lt = y[v];
+            for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e) {
+                const std::uint32_t u = m_neighbours[e];
+                lt -= y[u] / float(m_allFirst[u + 1] - m_allFirst[u]);
+            }
+            out[k] = fit * x[v] + bend * lt;
+        }
+    };
+    auto dot = [&](const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
+        double s = 0;
+        for (std::size_t k = 0; k < nz; ++k)
+            s += double(a[k].x) * b[k].x + double(a[k].y) * b[k].y + double(a[k].z) * b[k].z;
+        return s;
+    };
+    std::vector<std::array<glm::vec3, 3>> jac(nt);
+    std::vector<float> gradScale(nt), hessScale(nt);
+    std::vector<glm::vec3> g(nz), r(nz), d(nz), ad(nz), dx(nz);
+    // out += sum over triangles of hessScale J (J . x), x given on the zone (by slot).
+    auto flipHessian = [&](const std::vector<glm::vec3>& x, std::vector<glm::vec3>& out) {
+        for (std::size_t t = 0; t < nt; ++t) {
+            if (hessScale[t] <= 0)
+                continue;
+            float jx = 0;
+            for (int c = 0; c < 3; ++c) {
+                const int k = m_slot[m_triangles[t].v[c]];
+                if (k >= 0)
+                    jx += glm::dot(jac[t][std::size_t(c)], x[std::size_t(k)]);
+            }
+            for (int c = 0; c < 3; ++c) {
+                const int k = m_slot[m_triangles[t].v[c]];
+                if (k >= 0)
+                    out[std::size_t(k)] += hessScale[t] * jx * jac[t][std::size_t(c)];
+            }
+        }
+    };
+    // The volume pressure, as in the sweeps (one update per round, gain globalPressure).
+    std::vector<float> pressure(m_segments.size(), 0.0f);
+    std::vector<char> pressed(m_segments.size(), 0);
+    for (const AxisTerm& t : m_axes)
+        pressed[std::size_t(t.segment)] = 1;
+    for (int round = 0; round < o.globalRounds; ++round) {
+        for (std::size_t s = 0; s < m_segments.size() && o.globalPressure > 0; ++s) {
+            const Segment& seg = m_segments[s];
+            if (!pressed[s] || seg.members.empty() || seg.restMean <= 0)
+                continue;
+            const glm::vec3 a = at(pose, seg.from), b = at(pose, seg.to);
+            double sum = 0;
+            for (std::uint32_t v : seg.members)
+                sum += glm::length(p[v] - closestOnSegment(p[v], a, b));
+            pressure[s] += o.globalPressure *
+                           (seg.restMean - float(sum / double(seg.members.size()))) / seg.restMean;
+        }
+        for (std::size_t t = 0; t < nt; ++t) {
+            const Triangle& T = m_triangles[t];
+            hessScale[t] = gradScale[t] = 0;
+            if (T.inverseArea <= 0)
+                continue;
+            const glm::vec3 n = turn[T.bone] * T.bindNormal;
+            const glm::vec3 a = p[T.v[0]], b = p[T.v[1]], c = p[T.v[2]];
+            const float area = 0.5f * glm::dot(n, glm::cross(b - a, c - a));
+            const Soft s = softplus(o.floor - area * T.inverseArea, o.softness);
+            if (s.dh <= 0)
+                continue;
+            gradScale[t] = o.flipStiffness * s.h * s.dh;
+            hessScale[t] = o.flipStiffness * s.curvature;
+            const float q = -0.5f * T.inverseArea;
+            jac[t] = {q * glm::cross(b - c, n), q * glm::cross(c - a, n), q * glm::cross(a - b, n)};
+        }
+        quadratic(p, true, g);
+        for (std::size_t k = 0; k < nz; ++k) {
+            g[k] -= fit * input[k];
+            const glm::vec3 x = p[m_zone[k]];
+            for (std::uint32_t a = m_axisFirst[k]; o.globalPressure > 0 && a < m_axisFirst[k + 1];
+                 ++a) {
+                const AxisTerm& t = m_axes[a];
+                const glm::vec3 off = x - closestOnSegment(x, at(pose, t.from), at(pose, t.to));
+                const float len = glm::length(off);
+                if (len > 1e-4f)
+                    g[k] -= pressure[std::size_t(t.segment)] *
+                            (o.pressureAcross > 0 ? t.across : t.weight) * (off / len);
+            }
+        }
+        for (std::size_t t = 0; t < nt; ++t) {
+            if (gradScale[t] <= 0)
+                continue;
+            for (int c = 0; c < 3; ++c) {
+                const int k = m_slot[m_triangles[t].v[c]];
+                if (k >= 0)
+                    g[std::size_t(k)] += gradScale[t] * jac[t][std::size_t(c)];
+            }
+        }
+        // CG on A dx = -g from dx = 0.
+        std::fill(dx.begin(), dx.end(), glm::vec3(0));
+        for (std::size_t k = 0; k < nz; ++k)
+            r[k] = -g[k];
+        d = r;
+        double rr = dot(r, r);
+        for (int it = 0; it < o.globalIterations && rr > 0; ++it) {
+            for (std::size_t k = 0; k < nz; ++k)
+                full[m_zone[k]] = d[k];
+            quadratic(full, false, ad);
+            flipHessian(d, ad);
+            const double dad = dot(d, ad);
+            if (!(dad > 0))
+                break;
+            const float alpha = float(rr / dad);
+            for (std::size_t k = 0; k < nz; ++k) {
+                dx[k] += alpha * d[k];
+                r[k] -= alpha * ad[k];
+            }
+            const double next = dot(r, r);
+            const float beta = float(next / rr);
+            rr = next;
+            for (std::size_t k = 0; k < nz; ++k)
+                d[k] = r[k] + beta * d[k];
+        }
+        for (std::size_t k = 0; k < nz; ++k) {
+            const float len = glm::length(dx[k]);
+            const glm::vec3 step = len > o.maxStep ? dx[k] * (o.maxStep / len) : dx[k];
+            if (std::isfinite(step.x) && std::isfinite(step.y) && std::isfinite(step.z))
+                p[m_zone[k]] += step;
+        }
+    }
+}
+
 bool setSkinTargetOption(SkinTargetOptions& o, const std::string& name, float value) {
     const struct {
         const char* name;
@@ -554,6 +735,9 @@ bool setSkinTargetOption(SkinTargetOptions& o, const std::string& name, float va
         {"--smooth-bending", &o.smoothBending, nullptr},
         {"--smooth-gradient", &o.smoothGradient, nullptr},
         {"--free", nullptr, &o.freeSweeps},
+        {"--global", nullptr, &o.globalRounds},
+        {"--global-iterations", nullptr, &o.globalIterations},
+        {"--global-pressure", &o.globalPressure, nullptr},
         {"--rings", nullptr, &o.rings},
         {"--fit", &o.fit, nullptr},
         {"--laplacian", &o.laplacian, nullptr},
@@ -565,6 +749,7 @@ bool setSkinTargetOption(SkinTargetOptions& o, const std::string& name, float va
         {"--pressure", &o.pressure, nullptr},
         {"--pressure-local", &o.pressureLocal, nullptr},
         {"--pressure-across", &o.pressureAcross, nullptr},
+        {"--pressure-radial", &o.pressureRadial, nullptr},
         {"--web", &o.web, nullptr},
         {"--web-angle", &o.webAngle, nullptr},
         {"--flip", &o.flipStiffness, nullptr},

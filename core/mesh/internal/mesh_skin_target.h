@@ -1,10 +1,19 @@
 #pragma once
 // The offline skin target (issue 10): an "ideal" skin of a pose for fitting pose-space
 // correctives at build time, with no runtime budget. It takes the shipped skinning's output
-// (hc::Skinner's default) and moves the blended vertices of the thumb's blend zone so that the
-// thumb-index web keeps its shape (no near-flat creases) and the thenar keeps its volume. Not
-// called at run time. Deterministic and continuous in the pose: continuous energies with
-// smooth penalties (softplus, no activation sets), a fixed vertex order and fixed sweep count.
+// (hc::Skinner's default) and moves the blended vertices of the thumb's blend zone (the
+// vertices with a thumb CMC or MCP share and two rings around them; never a rigidly skinned
+// one) to lower a continuous energy. The defaults: 60 Gauss-Seidel sweeps of a local Newton
+// step on the distance from the input (`fit`), a thin-plate bending energy (`bending`), a
+// softplus-squared penalty on triangles whose signed area falls under `floor` of the bind
+// area (`flipStiffness`) and on edges past `maxStretch`, and a per-segment volume pressure
+// (`pressure`) that swells the flesh a bone shares with the palm. Measured over the shipped
+// poses (tools/skintarget): no flips, stretch and every segment's radius within the bounds,
+// the web's dihedral still over its bound. Deterministic (fixed vertex order and iteration
+// counts) and continuous in the pose where its input is (no activation sets: softplus
+// penalties, steps scaled down continuously); the shipped untangling that makes its input
+// is not continuous itself, where the blend folds. The options marked "tried" are off: they
+// did not help, and tools/skintarget keeps them for the figures.
 
 #include "handmesh.h"
 #include "kinematics.h"
@@ -17,16 +26,23 @@ namespace hc::mesh {
 struct SkinTargetOptions {
     /// Gauss-Seidel sweeps over the zone (fixed: no convergence test that could switch).
     int sweeps = 60;
-    /// Before the sweeps: conjugate-gradient iterations (fixed count) on the quadratic part
+    /// Tried: before the sweeps, conjugate-gradient iterations (fixed count) on the quadratic part
     /// alone, `fit` plus `smoothBending` times the bending energy: a global solve that smooths
     /// the input's creases, which local sweeps only shuffle. The sweeps then anchor their fit
     /// term to its result. 0 skips it.
     int smoothIterations = 0;
     float smoothBending = 1.0f;
-    /// And this weight of a gradient-domain term in that solve: each edge's squared distance
+    /// Tried: and this weight of a gradient-domain term in that solve: each edge's squared distance
     /// from its bind vector turned by its corners' mean blended rotation.
     float smoothGradient = 0.0f;
-    /// Of those, the first sweeps without the flip penalty: Laplacian editing alone first
+    /// Tried: before the sweeps (after the smoothing), Gauss-Newton rounds on fit + bending + the
+    /// flip penalty over the whole zone at once, each a fixed number of conjugate-gradient
+    /// iterations. 0 skips them.
+    int globalRounds = 0;
+    int globalIterations = 100;
+    /// The volume pressure's gain per round in them (see `pressure`), 0 for none.
+    float globalPressure = 0.0f;
+    /// Tried: of the sweeps, the first ones without the flip penalty: Laplacian editing alone first
     /// smooths out the creases the input's untangling left, which the penalty would lock in.
     int freeSweeps = 0;
     /// Rings of blended vertices added around the thumb-weighted ones.
@@ -36,7 +52,7 @@ struct SkinTargetOptions {
     bool moveRigid = false;
     /// Weight of the squared distance from the input position.
     float fit = 0.02f;
-    /// Weight of the squared distance from the Laplacian target: the neighbours' mean plus
+    /// Tried: weight of the squared distance from the Laplacian target: the neighbours' mean plus
     /// the bind Laplacian turned by the vertex's blended rotation (Laplacian editing).
     float laplacian = 0.0f;
     /// Weight of the bending energy: the squared distance of each vertex's Laplacian (position
@@ -46,11 +62,11 @@ struct SkinTargetOptions {
     /// Scale of the bind Laplacian in the Laplacian and bending targets (0: a membrane/plate
     /// that forgets the rest detail).
     float detail = 1.0f;
-    /// Outward bulge where the input is compressed: added to each zone vertex's Laplacian
+    /// Tried: outward bulge where the input is compressed: added to each zone vertex's Laplacian
     /// target along its blended normal (the bind normal turned by its blended rotation), in mm
     /// times the fraction by which the area of its triangles shrank (0..1).
     float bulge = 0.0f;
-    /// Weight of the squared change of a vertex's distance from the bone axis of each of its
+    /// Tried: weight of the squared change of a vertex's distance from the bone axis of each of its
     /// influences that has a segment (a phalanx, a finger's palm segment, the thumb's
     /// metacarpal), each term scaled by that influence's weight: continuous across the zone,
     /// where the measure's one segment per vertex is not.
@@ -61,14 +77,17 @@ struct SkinTargetOptions {
     /// away from the axis by its weight on that bone. A smooth inflation rather than
     /// per-vertex radii.
     float pressure = 0.5f;
-    /// If > 0, the push on each vertex is also scaled by how much nearer its axis it came than
-    /// at rest (softplus of the relative shortfall, this wide): only the thinned flesh swells.
+    /// Tried: if > 0, the push on each vertex is also scaled by how much nearer its axis it came
+    /// than at rest (softplus of the relative shortfall, this wide): only the thinned flesh swells.
     float pressureLocal = 0.0f;
     /// If > 0, the push is scaled by `across` instead of the bone's weight: the flesh the bone
     /// shares with the palm or another digit (the thenar and the web for the thumb's
     /// metacarpal) swells, not its blend with its own digit's next bone.
     float pressureAcross = 1.0f;
-    /// Weight of a direct penalty on the thumb-index web's dihedral angles (the edges
+    /// If > 0, the push is away from the axis' line rather than from the nearest point of the
+    /// segment (which, past the segment's end, is the joint: a ball around it).
+    float pressureRadial = 1.0f;
+    /// Tried: weight of a direct penalty on the thumb-index web's dihedral angles (the edges
     /// SkinMeasure::webDihedralChange watches): softplus-squared of each edge's change from
     /// its bind angle past `webAngle` degrees, in radians. Gauss-Newton with a finite-difference
     /// Jacobian (fixed step: smooth).
@@ -86,14 +105,30 @@ struct SkinTargetOptions {
     float softness = 0.02f;
     /// Longest move of one update (mm); the step is scaled down, continuously, past it.
     float maxStep = 3.0f;
+
+    /// The other end of the trade-off the defaults make: the web smoothed first, the volume
+    /// not kept. A thin plate over the zone (300 conjugate-gradient iterations, fit 0.001, no
+    /// rest detail), then 30 Gauss-Newton rounds with the flip penalty, no sweeps and no
+    /// pressure: the web within 60 degrees on 124 of the 139 shipped poses (D 130, W 124,
+    /// 64.5 in H, R, U, V), but the thumb metacarpal's radius as the shipped skin's (13 % in
+    /// D), and about 8 times slower. Adding the pressure back creases the web again.
+    static SkinTargetOptions smoothWeb() {
+        SkinTargetOptions o;
+        o.smoothIterations = 300;
+        o.fit = 0.001f;
+        o.detail = 0.0f;
+        o.globalRounds = 30;
+        o.sweeps = 0;
+        return o;
+    }
 };
 
 /// Sets the option a tool's flag names ("--sweeps", "--fit", ...; the list in
 /// tools/skintarget/skintarget.cpp) to `value`; false for an unknown name.
 bool setSkinTargetOption(SkinTargetOptions& options, const std::string& name, float value);
 
-/// Precomputed topology and rest data of a mesh; solve() is const and may be called for many
-/// poses (from one thread at a time per solver... it keeps no state, so from several too).
+/// Precomputed topology and rest data of a mesh (set up once, about 10 ms); solve() keeps no
+/// state, so one solver serves any number of poses.
 class SkinTargetSolver {
 public:
     SkinTargetSolver(const HandModel& model, const HandMesh& mesh,
@@ -109,6 +144,11 @@ private:
     // The conjugate-gradient smoothing (SkinTargetOptions::smoothIterations).
     void smooth(const std::vector<glm::vec3>& detail, const std::vector<glm::mat3>& rotation,
                 std::vector<glm::vec3>& positions) const;
+
+    // The Gauss-Newton rounds (SkinTargetOptions::globalRounds).
+    void globalSolve(const JointTransforms& pose, const std::vector<glm::vec3>& detail,
+                     const std::array<glm::mat3, kJointCount>& turn,
+                     std::vector<glm::vec3>& positions) const;
 
     const HandMesh* m_mesh;
     SkinTargetOptions m_options;
@@ -146,6 +186,14 @@ private:
         std::vector<std::uint32_t> members; // the vertices whose first influence is its bone
     };
     std::vector<Segment> m_segments;
+    // The triangles with a zone corner, for the Gauss-Newton rounds.
+    struct Triangle {
+        std::uint32_t v[3];
+        std::uint16_t bone;
+        glm::vec3 bindNormal; // unit
+        float inverseArea;    // 0 for degenerate
+    };
+    std::vector<Triangle> m_triangles;
     struct WebEdge {
         std::uint32_t left[3], right[3]; // the two triangles' corners
         float restAngle;                 // radians
