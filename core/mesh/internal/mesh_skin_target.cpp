@@ -676,9 +676,17 @@ void SkinTargetSolver::globalSolve(const JointTransforms& pose,
                 const AxisTerm& t = m_axes[a];
                 const glm::vec3 off = x - closestOnSegment(x, at(pose, t.from), at(pose, t.to));
                 const float len = glm::length(off);
-                if (len > 1e-4f)
-                    g[k] -= pressure[std::size_t(t.segment)] *
-                            (o.pressureAcross > 0 ? t.across : t.weight) * (off / len);
+                glm::vec3 dir = len > 1e-4f ? off / len : glm::vec3(0);
+                if (o.pressureNormal > 0) {
+                    // Along the surface's own normal: an inflation, no shear along the skin.
+                    glm::vec3 nrm(0);
+                    for (std::uint32_t c = m_cornerFirst[k]; c < m_cornerFirst[k + 1]; ++c)
+                        nrm += glm::cross(p[m_corners[c].b] - x, p[m_corners[c].c] - x);
+                    const float nl = glm::length(nrm);
+                    dir = nl > 1e-8f ? nrm / nl : glm::vec3(0);
+                }
+                g[k] -= pressure[std::size_t(t.segment)] *
+                        (o.pressureAcross > 0 ? t.across : t.weight) * dir;
             }
         }
         for (std::size_t t = 0; t < nt; ++t) {
@@ -750,6 +758,7 @@ bool setSkinTargetOption(SkinTargetOptions& o, const std::string& name, float va
         {"--pressure-local", &o.pressureLocal, nullptr},
         {"--pressure-across", &o.pressureAcross, nullptr},
         {"--pressure-radial", &o.pressureRadial, nullptr},
+        {"--pressure-normal", &o.pressureNormal, nullptr},
         {"--web", &o.web, nullptr},
         {"--web-angle", &o.webAngle, nullptr},
         {"--flip", &o.flipStiffness, nullptr},

@@ -87,6 +87,9 @@ struct SkinTargetOptions {
     /// If > 0, the push is away from the axis' line rather than from the nearest point of the
     /// segment (which, past the segment's end, is the joint: a ball around it).
     float pressureRadial = 1.0f;
+    /// Tried, in the Gauss-Newton rounds only: if > 0, the push is along the surface's
+    /// current normal at the vertex instead.
+    float pressureNormal = 0.0f;
     /// Tried: weight of a direct penalty on the thumb-index web's dihedral angles (the edges
     /// SkinMeasure::webDihedralChange watches): softplus-squared of each edge's change from
     /// its bind angle past `webAngle` degrees, in radians. Gauss-Newton with a finite-difference
