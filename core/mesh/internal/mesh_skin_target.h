@@ -112,7 +112,7 @@ struct SkinTargetOptions {
     /// The other end of the trade-off the defaults make: the web smoothed first, the volume
     /// not kept. A thin plate over the zone (300 conjugate-gradient iterations, fit 0.001, no
     /// rest detail), then 30 Gauss-Newton rounds with the flip penalty, no sweeps and no
-    /// pressure: the web within 60 degrees on 124 of the 139 shipped poses (D 130, W 124,
+    /// pressure: the web within 60 degrees on 126 of the 139 shipped poses (D 130, W 124,
     /// 64.5 in H, R, U, V), but the thumb metacarpal's radius as the shipped skin's (13 % in
     /// D), and about 8 times slower. Adding the pressure back creases the web again.
     static SkinTargetOptions smoothWeb() {
