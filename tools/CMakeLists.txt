@@ -31,3 +31,10 @@ target_link_libraries(skinfolds PRIVATE handcode_mesh)
 #                untangling over seed/export files and random poses; refits them with options
 add_executable(correctives correctives/correctives.cpp)
 target_link_libraries(correctives PRIVATE handcode_mesh)
+#   skintarget   the offline skin target (core/mesh/internal/mesh_skin_target.h) of every entry
+#                of seed/export files or of random poses: the skin measures before and after
+add_executable(skintarget skintarget/skintarget.cpp)
+target_link_libraries(skintarget PRIVATE handcode_mesh)
+target_include_directories(skintarget PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)
+# meshpreview --target draws the skin target too.
+target_include_directories(meshpreview PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)

@@ -5,12 +5,17 @@
 //   meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] [--yaw D --pitch D]
 //               [--size WxH] [--order tip|base] [--left] [--wire] [--flips]
 //               [--skin untangled|corrected|relaxed|plain]
-//               [--joint NAME | --center X,Y,Z] [--span MM] -o out.png
+//               [--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png
 //
+// --target draws the offline skin target (core/mesh/internal/mesh_skin_target.h) of the
+// shipped skin, shaded with its own area-weighted vertex normals; the flags of
+// tools/skintarget (--sweeps N, --fit W, ...) set its options; --target-web starts from
+// SkinTargetOptions::smoothWeb().
 // CODE is compact or raw code text (letters with optional counts, upper case = minus).
 
 #include "handmesh.h"
 #include "kinematics.h"
+#include "mesh_skin_target.h"
 #include "skin_quality.h"
 #include "skinning.h"
 
@@ -178,7 +183,7 @@ int usage() {
         stderr, "usage: meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] "
                 "[--yaw D] [--pitch D] [--size WxH] [--order tip|base] [--left] [--wire] [--flips] "
                 "[--skin untangled|corrected|relaxed|plain] "
-                "[--joint NAME | --center X,Y,Z] [--span MM] -o out.png\n");
+                "[--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png\n");
     return 2;
 }
 
@@ -188,7 +193,8 @@ int main(int argc, char** argv) {
     std::string code, view = "front", out;
     int width = 800, height = 1000;
     float yaw = 0, pitch = 0;
-    bool left = false, wire = false, baseToTip = false, flips = false;
+    bool left = false, wire = false, baseToTip = false, flips = false, target = false;
+    hc::mesh::SkinTargetOptions targetOptions;
     // The skinning up to this correction: the shipped one (untangled) by default, "corrected"
     // as a view in motion draws it.
     hc::SkinCorrection correction = hc::SkinCorrection::Untangle;
@@ -230,7 +236,16 @@ int main(int argc, char** argv) {
                 correction = hc::SkinCorrection::None;
             else
                 return usage();
-        } else if (a == "--center") {
+        } else if (a == "--target")
+            target = true;
+        else if (a == "--target-web") {
+            target = true;
+            targetOptions = hc::mesh::SkinTargetOptions::smoothWeb();
+        } else if (a.rfind("--", 0) == 0 && i + 1 < argc &&
+                   hc::mesh::setSkinTargetOption(targetOptions, a,
+                                                 std::strtof(argv[i + 1], nullptr)))
+            ++i;
+        else if (a == "--center") {
             zoom.on = std::sscanf(next().c_str(), "%f,%f,%f", &zoom.center.x, &zoom.center.y,
                                   &zoom.center.z) == 3;
         } else if (a == "--joint")
@@ -257,6 +272,18 @@ int main(int argc, char** argv) {
     std::vector<glm::vec3> pos, nrm;
     const hc::JointTransforms fk = hc::forwardKinematics(model, pose);
     skinner.skin(fk, pos, nrm, correction);
+    if (target) {
+        hc::mesh::SkinTargetSolver(model, mesh, targetOptions).solve(fk, pos);
+        nrm.assign(pos.size(), glm::vec3(0));
+        for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+            const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1],
+                                c = mesh.indices[i + 2];
+            const glm::vec3 n = glm::cross(pos[b] - pos[a], pos[c] - pos[a]);
+            nrm[a] += n, nrm[b] += n, nrm[c] += n;
+        }
+        for (glm::vec3& n : nrm)
+            n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
+    }
     for (int j = 0; j < hc::kJointCount; ++j)
         if (hc::jointDef(j).name == zoomJoint) {
             zoom.on = true;
