@@ -1,5 +1,7 @@
 #include "skinning.h"
 
+#include "mesh_skin_target.h"
+
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
@@ -52,6 +54,9 @@ constexpr float kSettled = 1e-2f;
 // stiff as the area penalty, the two fought and left a few triangles turned over.
 constexpr float kMaxStretch = 2.5f;
 constexpr float kStretchStiffness = 100.0f;
+// After the correctives an edge longer than this times its bind length starts an untangling
+// as a fold does (the stretch bound of tests/core/skin_quality_test.cpp is 3).
+constexpr float kStretchTrigger = 2.8f;
 // No vertex moves more than this in one update: the Newton step of a stiff penalty can
 // overshoot where several triangles fold at once.
 constexpr float kMaxStep = 5.0f;
@@ -164,6 +169,13 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
         m_watchedBone.push_back(std::uint16_t(dominantBone(mesh, t)));
         m_watchedNormal.push_back(normal / twiceArea);
         m_watchedInverseArea.push_back(2.0f / twiceArea);
+        glm::vec3 limit2;
+        for (int c = 0; c < 3; ++c) {
+            const float bind = std::max(
+                glm::length(mesh.positions[tri[(c + 1) % 3]] - mesh.positions[tri[c]]), 1.0f);
+            limit2[c] = kStretchTrigger * kStretchTrigger * bind * bind;
+        }
+        m_watchedStretch2.push_back(limit2);
     }
     // Bone by bone (stable, so by triangle within a bone).
     {
@@ -183,6 +195,7 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
         permute(m_watchedNormal);
         permute(m_watchedInverseArea);
         permute(m_watchedBones);
+        permute(m_watchedStretch2);
         for (std::size_t k = 0; k < m_watched.size(); ++k)
             watchSlot[m_watched[k]] = int(k);
     }
@@ -214,9 +227,6 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
         }
         m_cornerFirst.push_back(std::uint32_t(m_corners.size()));
     }
-    m_checkAll.resize(m_watched.size());
-    for (std::size_t k = 0; k < m_watched.size(); ++k)
-        m_checkAll[k] = std::uint32_t(k);
     m_ringFirst.assign(1, 0);
     for (std::size_t v = 0; v < n; ++v) {
         const std::vector<std::uint32_t>& a = around[v];
@@ -287,14 +297,13 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
         for (int j = 0; j < kJointCount; ++j)
             together[std::size_t(j)] = together[std::size_t(group[std::size_t(j)])];
     }
-    // The triangles to check come bone by bone (see prepareUntangle), each bone's rotation
-    // once per run: every watched one, or after the correctives only those beside a vertex
-    // they correct (the others never came near a fold in all the poses they were fitted on).
-    const std::vector<std::uint32_t>& check = m_correctives ? m_checkCorrected : m_checkAll;
+    // The watched triangles come bone by bone (see prepareUntangle), each bone's rotation
+    // once per run. All are checked, also after the correctives: a fold their samples never
+    // had (the wrist of Infant CPR Compression) is theirs to miss.
     int bone = -1;
     glm::mat3 r(1.0f);
     std::uint32_t rigid = 0;
-    for (const std::uint32_t k : check) {
+    for (std::size_t k = 0; k < m_watched.size(); ++k) {
         if (m_watchedBone[k] != bone) {
             bone = m_watchedBone[k];
             r = turn[std::size_t(bone)];
@@ -305,9 +314,19 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
         const glm::vec3 n = r * m_watchedNormal[k];
         const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
         const glm::vec3 a = p[tri[0]];
-        if (glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), n) *
-                (0.5f * m_watchedInverseArea[k]) <
-            trigger)
+        bool start = glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), n) *
+                         (0.5f * m_watchedInverseArea[k]) <
+                     trigger;
+        // After the correctives an edge stretched past kStretchTrigger starts it too (their
+        // fit can overshoot where the thumb's web is pushed out: P).
+        if (!start && m_correctives) {
+            const glm::vec3& limit2 = m_watchedStretch2[k];
+            for (int c = 0; c < 3 && !start; ++c) {
+                const glm::vec3 e = p[tri[(c + 1) % 3]] - p[tri[c]];
+                start = glm::dot(e, e) > limit2[c];
+            }
+        }
+        if (start)
             for (int c = 0; c < 3; ++c)
                 activate(tri[c]);
     }
@@ -465,17 +484,6 @@ void Skinner::setCorrectives(const SkinCorrectives* correctives) {
     m_correctives = correctives && correctives->meshVertices() == m_mesh->positions.size()
                         ? correctives
                         : nullptr;
-    m_checkCorrected.clear();
-    if (!m_correctives)
-        return;
-    std::vector<char> corrected(m_mesh->positions.size(), 0);
-    for (const std::uint32_t v : m_correctives->vertices())
-        corrected[v] = 1;
-    for (const std::uint32_t k : m_checkAll) {
-        const std::uint32_t* tri = &m_mesh->indices[3 * m_watched[k]];
-        if (corrected[tri[0]] || corrected[tri[1]] || corrected[tri[2]])
-            m_checkCorrected.push_back(k);
-    }
 }
 
 void Skinner::smooth(std::vector<glm::vec3>& p) const {
@@ -613,7 +621,7 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
 }
 
 SkinCorrectives fitCorrectives(const HandModel& model, const HandMesh& mesh,
-                               const std::vector<JointAngles>& angles,
+                               const std::vector<JointAngles>& angles, CorrectiveTarget to,
                                const SkinCorrectives::FitOptions& options) {
     Skinner skinner(model, mesh, SkinningMethod::DualQuaternion, SkinCorrection::Untangle);
     skinner.setCorrectives(nullptr);
@@ -629,11 +637,15 @@ SkinCorrectives fitCorrectives(const HandModel& model, const HandMesh& mesh,
         motions.push_back(m);
     }
     std::vector<glm::vec3> blended, untangled, normals;
+    const bool toTarget = to == CorrectiveTarget::SkinTarget;
+    const mesh::SkinTargetSolver target(model, mesh);
     return SkinCorrectives::fit(
         mesh, motions,
         [&](std::size_t i, std::vector<glm::vec3>& d) {
             skinner.skin(poses[i], blended, normals, SkinCorrection::Relax);
             skinner.skin(poses[i], untangled, normals, SkinCorrection::Untangle);
+            if (toTarget)
+                target.solve(poses[i], untangled);
             for (std::size_t v = 0; v < d.size(); ++v)
                 d[v] = untangled[v] - blended[v];
         },

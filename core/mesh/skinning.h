@@ -28,6 +28,16 @@ enum class SkinCorrection {
     None,  ///< the plain blend
 };
 
+/// What correctives are fitted to reproduce, from the relaxed blend.
+enum class CorrectiveTarget {
+    /// The untangled skin.
+    Untangle,
+    /// The untangled skin moved to the offline skin target
+    /// (core/mesh/internal/mesh_skin_target.h: the web bent smoothly, the thenar's volume kept;
+    /// about 60 ms a pose).
+    SkinTarget,
+};
+
 /// Precomputed inverse bind matrices of a model's neutral pose and the relaxation's rest data.
 class Skinner {
 public:
@@ -60,7 +70,7 @@ public:
 
 private:
     friend SkinCorrectives fitCorrectives(const HandModel&, const HandMesh&,
-                                          const std::vector<JointAngles>&,
+                                          const std::vector<JointAngles>&, CorrectiveTarget,
                                           const SkinCorrectives::FitOptions&);
     // Moves the relaxed vertices toward their neighbours' mean, in place (Gauss-Seidel).
     void smooth(std::vector<glm::vec3>& positions) const;
@@ -97,9 +107,7 @@ private:
     std::vector<glm::vec3> m_watchedNormal;
     std::vector<float> m_watchedInverseArea;
     std::vector<std::uint32_t> m_watchedBones; // every bone of its corners, a bit each
-    // The watched triangles the untangling checks (m_watched indices): all, or with the
-    // correctives those with a corner they correct.
-    std::vector<std::uint32_t> m_checkAll, m_checkCorrected;
+    std::vector<glm::vec3> m_watchedStretch2;  // squared longest edges (from corner c to c + 1)
     std::vector<std::uint32_t> m_ringFirst, m_ring;
     std::vector<float> m_ringLimit2; // squared longest length allowed for each m_ring edge
     struct Corner {
@@ -109,10 +117,10 @@ private:
     std::vector<std::uint32_t> m_cornerFirst;
 };
 
-/// Correctives for `mesh` (a right hand's), fitted to what the untangling does to the relaxed
-/// blend over `poses` (the build's are in core/mesh/generator/correctivegen.cpp).
+/// Correctives for `mesh` (a right hand's), fitted to `to` over `poses` (the build's are in
+/// core/mesh/generator/correctivegen.cpp).
 SkinCorrectives fitCorrectives(const HandModel& model, const HandMesh& mesh,
-                               const std::vector<JointAngles>& poses,
+                               const std::vector<JointAngles>& poses, CorrectiveTarget to,
                                const SkinCorrectives::FitOptions& options = {});
 
 } // namespace hc

@@ -60,14 +60,22 @@ std::vector<Shape> shippedShapes() {
     return out;
 }
 
+// The solver's input is what the build fits the correctives from: the untangled skin without
+// them.
+Skinner untangling(const HandModel& model, const HandMesh& mesh) {
+    Skinner s(model, mesh);
+    s.setCorrectives(nullptr);
+    return s;
+}
+
 struct Fixture {
     HandModel model = HandModel::standard();
     HandMesh mesh = buildHandMesh(model);
-    Skinner skinner{model, mesh};
+    Skinner skinner = untangling(model, mesh);
     SkinMeasure measure{model, mesh};
     mesh::SkinTargetSolver solver{model, mesh};
 
-    // The shipped skin of `angles` and its target.
+    // The untangled skin of `angles` and its target.
     void solve(const JointAngles& angles, std::vector<glm::vec3>& skinned,
                std::vector<glm::vec3>& target, JointTransforms& pose) const {
         pose = forwardKinematics(model, angles);

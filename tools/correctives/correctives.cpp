@@ -2,10 +2,11 @@
 // untangling stand in for it, over every entry of seed/export files and over random poses
 // they were not fitted on. Built with -DHANDCODE_TOOLS=ON.
 //   build/tools/correctives [--samples N] [--knot RAD] [--ridge R] [--smooth S] [--min MM]
-//                           [--no-pairs] [--with-shipped K] [--random N [--corners]] [--each]
-//                           db/seed/*.tsv
+//                           [--to target|untangle] [--no-pairs] [--with-shipped K] [--random N
+//                           [--corners]] [--each] db/seed/*.tsv
 // Without --samples it evaluates the build's embedded correctives; with it, it fits its own
-// (seed 2026, as the build) with the given options. Per skinning it prints the worst flips,
+// (seed 2026, as the build) with the given options, to the untangling (the build's) or to the
+// offline skin target (--to target). Per skinning it prints the worst flips,
 // web dihedral, segment radius and stretch over the files' poses, the total flips and the
 // mean time per pose, and the flips over N random poses (seed 7; --corners: every DOF at one
 // end of its range). --with-shipped K adds the files' poses K times to the fit (in-sample:
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> files;
     long samples = 0, randoms = 100, withShipped = 0;
     bool each = false, corners = false;
+    hc::CorrectiveTarget to = hc::CorrectiveTarget::Untangle;
     hc::SkinCorrectives::FitOptions options;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -93,7 +95,11 @@ int main(int argc, char** argv) {
             number(options.smooth);
         else if (a == "--min")
             number(x), options.minDisplacement = float(x);
-        else if (a == "--no-pairs")
+        else if (a == "--to" && i + 1 < argc) {
+            const std::string t = argv[++i];
+            to =
+                t == "untangle" ? hc::CorrectiveTarget::Untangle : hc::CorrectiveTarget::SkinTarget;
+        } else if (a == "--no-pairs")
             options.pairs = false;
         else if (a == "--corners")
             corners = true;
@@ -114,7 +120,7 @@ int main(int argc, char** argv) {
         for (long k = 0; k < withShipped; ++k)
             for (const Shape& s : readShapes(files))
                 poses.push_back(s.angles);
-        fitted = hc::fitCorrectives(model, mesh, poses, options);
+        fitted = hc::fitCorrectives(model, mesh, poses, to, options);
         std::printf("fitted on %ld poses in %.1f s: %zu vertices\n", samples,
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                     fitted.vertexCount());
@@ -168,9 +174,10 @@ int main(int argc, char** argv) {
             const hc::SkinQuality q = measure.measure(pose, p);
             totalFlips += q.flippedTriangles;
             if (each)
-                std::printf("  %-28s flipped %4d  web %6.1f  radius %5.1f %%  moved %zu\n",
-                            s.name.c_str(), q.flippedTriangles, q.webDihedralChange,
-                            100 * q.segmentRadiusChange, untangled);
+                std::printf(
+                    "  %-28s flipped %4d  web %6.1f  radius %5.1f %%  stretch %4.2f  moved %zu\n",
+                    s.name.c_str(), q.flippedTriangles, q.webDihedralChange,
+                    100 * q.segmentRadiusChange, q.edgeStretch, untangled);
             if (q.flippedTriangles > worst.flippedTriangles)
                 worst.flippedTriangles = q.flippedTriangles, flippedAt = s.name;
             if (q.webDihedralChange > worst.webDihedralChange)

@@ -233,10 +233,12 @@ int main(int argc, char** argv) {
     if (shapes.empty())
         return usage();
     const hc::HandMesh mesh = hc::buildHandMesh(model);
-    // The solver's input: the shipped skin, or the blend relaxed but not untangled.
-    const hc::Skinner skinner(model, mesh, hc::SkinningMethod::DualQuaternion,
-                              input == "relaxed" ? hc::SkinCorrection::Relax
-                                                 : hc::SkinCorrection::Untangle);
+    // The solver's input: the untangled skin without the correctives (what the build fits
+    // them from), or the blend relaxed but not untangled.
+    hc::Skinner skinner(model, mesh, hc::SkinningMethod::DualQuaternion,
+                        input == "relaxed" ? hc::SkinCorrection::Relax
+                                           : hc::SkinCorrection::Untangle);
+    skinner.setCorrectives(nullptr);
     const hc::SkinMeasure measure(model, mesh);
     const auto setupStart = std::chrono::steady_clock::now();
     const hc::mesh::SkinTargetSolver solver(model, mesh, o);

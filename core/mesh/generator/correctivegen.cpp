@@ -1,8 +1,8 @@
 // Build-time fitter of core/mesh/correctives_cache.cpp's embedded correctives: samples poses of
 // HandModel::standard() (right hand), skins each with the relaxation alone and with the
-// untangling, fits the correctives to the difference (core/mesh/correctives.h) and writes them
-// as C++ (default_correctives.inc).
-// Usage: handcode_corrective_generator OUTPUT.inc [SAMPLES]
+// untangling (or with the untangling moved to the offline skin target), fits the correctives
+// to the difference (core/mesh/correctives.h) and writes them as C++ (default_correctives.inc).
+// Usage: handcode_corrective_generator OUTPUT.inc [SAMPLES [target|untangle]]
 
 #include "correctives.h"
 #include "skinning.h"
@@ -11,19 +11,25 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace {
 constexpr std::uint32_t kSeed = 2026;
-}
+// Fitted to the untangling (about 3 ms a pose): 3000 poses take 10 s. The skin target
+// (about 60 ms a pose) keeps the thenar's volume but leaves a fold the untangling after the
+// correctives does not undo (docs/rendering.md, "Correctives"); `target` fits to it.
+constexpr long kSamples = 3000;
+} // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 2 && argc != 3) {
-        std::fprintf(stderr, "usage: %s OUTPUT.inc [SAMPLES]\n", argv[0]);
+    if (argc < 2 || argc > 4) {
+        std::fprintf(stderr, "usage: %s OUTPUT.inc [SAMPLES [target|untangle]]\n", argv[0]);
         return 2;
     }
-    const long samples = argc == 3 ? std::strtol(argv[2], nullptr, 10) : 3000;
-    if (samples <= 0) {
-        std::fprintf(stderr, "%s: SAMPLES must be a positive number\n", argv[0]);
+    const long samples = argc >= 3 ? std::strtol(argv[2], nullptr, 10) : kSamples;
+    const std::string to = argc == 4 ? argv[3] : "untangle";
+    if (samples <= 0 || (to != "target" && to != "untangle")) {
+        std::fprintf(stderr, "usage: %s OUTPUT.inc [SAMPLES [target|untangle]]\n", argv[0]);
         return 2;
     }
     const auto start = std::chrono::steady_clock::now();
@@ -31,7 +37,8 @@ int main(int argc, char** argv) {
     model.setHandedness(hc::Handedness::Right);
     const hc::HandMesh mesh = hc::buildHandMesh(model);
     const hc::SkinCorrectives correctives = hc::fitCorrectives(
-        model, mesh, hc::correctiveSamplePoses(model, std::size_t(samples), kSeed));
+        model, mesh, hc::correctiveSamplePoses(model, std::size_t(samples), kSeed),
+        to == "target" ? hc::CorrectiveTarget::SkinTarget : hc::CorrectiveTarget::Untangle);
     const std::vector<std::uint32_t> words = correctives.pack();
     std::FILE* f = std::fopen(argv[1], "w");
     if (!f) {
@@ -48,7 +55,7 @@ int main(int argc, char** argv) {
     std::fprintf(f, "};\n");
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("correctives: %zu vertices, %zu words, %ld samples, %.1f s\n",
+    std::printf("correctives (%s): %zu vertices, %zu words, %ld samples, %.1f s\n", to.c_str(),
                 correctives.vertexCount(), words.size(), samples, seconds);
     return std::fclose(f) == 0 ? 0 : 1;
 }
