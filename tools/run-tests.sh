@@ -21,8 +21,11 @@ xvfb-run -a -s "-screen 0 1280x1024x24" \
   ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -L "app|cli"
 
 asan=${HANDCODE_ASAN_DIR:-$root/build-asan}
+# The skin correctives are the plain build's (fitting them under the sanitizers takes minutes;
+# core/mesh/CMakeLists.txt, HANDCODE_PREBUILT_CORRECTIVES).
 CC=clang CXX=clang++ cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DHANDCODE_APP=OFF -DHANDCODE_BENCH=OFF -DHANDCODE_SANITIZE=ON -DHANDCODE_FUZZ=ON >/dev/null
+  -DHANDCODE_APP=OFF -DHANDCODE_BENCH=OFF -DHANDCODE_SANITIZE=ON -DHANDCODE_FUZZ=ON \
+  -DHANDCODE_PREBUILT_CORRECTIVES="$build/core/mesh/generated/default_correctives.inc" >/dev/null
 cmake --build "$asan" -j "$(nproc)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 300 -L "core|db|scripting|fuzz"

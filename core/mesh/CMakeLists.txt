@@ -25,7 +25,7 @@ add_custom_command(OUTPUT ${HANDCODE_DEFAULT_MESH}
 
 # handcode_mesh_skin: the skinning, its measures, the correctives and the embedded mesh, as
 # objects shared by handcode_mesh and handcode_corrective_generator, which fits the correctives
-# at build time to what the untangling does (about 30 s; core/mesh/generator/correctivegen.cpp)
+# at build time to the offline skin target (under a minute; core/mesh/generator/correctivegen.cpp)
 # and writes default_correctives.inc for handcode_mesh to embed. The generator links its own
 # defaultSkinCorrectives() (none), the library the embedded one.
 add_library(handcode_mesh_skin OBJECT skinning.cpp skin_quality.cpp mesh_cache.cpp
@@ -40,11 +40,25 @@ target_link_libraries(handcode_corrective_generator PRIVATE handcode_mesh_builde
 target_include_directories(handcode_corrective_generator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 set(HANDCODE_DEFAULT_CORRECTIVES ${CMAKE_CURRENT_BINARY_DIR}/generated/default_correctives.inc)
-add_custom_command(OUTPUT ${HANDCODE_DEFAULT_CORRECTIVES}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
-  COMMAND handcode_corrective_generator ${HANDCODE_DEFAULT_CORRECTIVES}
-  DEPENDS handcode_corrective_generator
-  COMMENT "Fitting the skin correctives of the default hand mesh")
+# HANDCODE_PREBUILT_CORRECTIVES: a default_correctives.inc another build of the same sources
+# fitted (the sanitizer build of tools/run-tests.sh takes the plain build's: the fit under
+# ASan takes minutes, and both compilers generate the same mesh, which the embedded
+# fingerprint checks at run time).
+set(HANDCODE_PREBUILT_CORRECTIVES "" CACHE FILEPATH
+  "default_correctives.inc to embed instead of fitting the correctives")
+if(HANDCODE_PREBUILT_CORRECTIVES)
+  add_custom_command(OUTPUT ${HANDCODE_DEFAULT_CORRECTIVES}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+    COMMAND ${CMAKE_COMMAND} -E copy ${HANDCODE_PREBUILT_CORRECTIVES} ${HANDCODE_DEFAULT_CORRECTIVES}
+    DEPENDS ${HANDCODE_PREBUILT_CORRECTIVES}
+    COMMENT "Taking the skin correctives of ${HANDCODE_PREBUILT_CORRECTIVES}")
+else()
+  add_custom_command(OUTPUT ${HANDCODE_DEFAULT_CORRECTIVES}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+    COMMAND handcode_corrective_generator ${HANDCODE_DEFAULT_CORRECTIVES}
+    DEPENDS handcode_corrective_generator
+    COMMENT "Fitting the skin correctives of the default hand mesh")
+endif()
 
 add_library(handcode_mesh STATIC $<TARGET_OBJECTS:handcode_mesh_skin> correctives_cache.cpp
   ${HANDCODE_DEFAULT_CORRECTIVES})

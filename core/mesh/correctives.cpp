@@ -154,7 +154,9 @@ std::string SkinCorrectives::summary() const {
 }
 
 void SkinCorrectives::apply(const BoneMotions& motion, std::vector<glm::vec3>& positions,
-                            bool mirrored) const {
+                            bool mirrored, std::vector<char>* moved) const {
+    if (moved)
+        moved->assign(positions.size(), 0);
     if (m_vertices.empty() || positions.size() != m_meshVertices)
         return;
     const Rotations rotation = rotationsOf(motion);
@@ -165,8 +167,8 @@ void SkinCorrectives::apply(const BoneMotions& motion, std::vector<glm::vec3>& p
     for (std::size_t g = 0; g < m_grids.size(); ++g) {
         at[g] = corners(m_grids[g], rotation);
         for (std::uint32_t d = 0; d < m_grids[g].dims; ++d)
-            still[g] &= glm::dot(rotation[m_grids[g].joint[d]], rotation[m_grids[g].joint[d]]) <
-                        1e-12f;
+            still[g] &=
+                glm::dot(rotation[m_grids[g].joint[d]], rotation[m_grids[g].joint[d]]) < 1e-12f;
     }
     for (const Vertex& v : m_vertices) {
         bool moves = false;
@@ -185,6 +187,8 @@ void SkinCorrectives::apply(const BoneMotions& motion, std::vector<glm::vec3>& p
         if (mirrored)
             d.x = -d.x;
         positions[v.index] += d;
+        if (moved)
+            (*moved)[v.index] = 1;
     }
 }
 

@@ -33,8 +33,9 @@ public:
     std::string summary() const;
     /// Adds the pose's displacements to `positions`, the blended skin of a right hand (or,
     /// `mirrored`, of the left hand mirrored from it, with `motion` the right hand's).
-    void apply(const BoneMotions& motion, std::vector<glm::vec3>& positions,
-               bool mirrored = false) const;
+    /// `moved`, if given, is sized to the mesh and marks (1) each vertex displaced.
+    void apply(const BoneMotions& motion, std::vector<glm::vec3>& positions, bool mirrored = false,
+               std::vector<char>* moved = nullptr) const;
 
     /// The flat form the build embeds (raw float bits: a round trip is exact).
     std::vector<std::uint32_t> pack() const;
@@ -45,8 +46,10 @@ public:
         float knotSpacing = 0.35f;     ///< radians between a joint table's knots (about 20 degrees)
         double ridge = 1e-5;           ///< pull of each table value toward 0, per sample
         double smooth = 1e-4;          ///< pull of neighbouring table values together, per sample
-        float minDisplacement = 0.05f; ///< mm: vertices the solver never moved further get none
-        bool pairs = true; ///< tables of two joints together where the thumb crosses the palm
+        float minDisplacement = 0.15f; ///< mm: vertices the solver never moved further get none
+        /// Tables of two joints together where the thumb crosses the palm (off: they cost more
+        /// to apply than they save the untangling; docs/rendering.md, "Correctives").
+        bool pairs = false;
     };
     /// Fits the correctives of `mesh` (a right hand) to samples: `motions[i]` is a pose and
     /// `displacementOf(i, d)` fills d with each vertex's displacement from its blended position

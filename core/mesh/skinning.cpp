@@ -240,8 +240,8 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
     }
 }
 
-std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3>& p,
-                              float trigger) const {
+std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3>& p, float trigger,
+                              const std::vector<char>* corrected) const {
     if (m_watched.empty())
         return 0;
     const HandMesh& mesh = *m_mesh;
@@ -309,10 +309,12 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             r = turn[std::size_t(bone)];
             rigid = together[std::size_t(bone)];
         }
-        if ((m_watchedBones[k] & ~rigid) == 0)
+        const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
+        // (Unless the correctives moved a corner: they follow the joints of the neighbours.)
+        if ((m_watchedBones[k] & ~rigid) == 0 &&
+            (!corrected || !((*corrected)[tri[0]] | (*corrected)[tri[1]] | (*corrected)[tri[2]])))
             continue;
         const glm::vec3 n = r * m_watchedNormal[k];
-        const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
         const glm::vec3 a = p[tri[0]];
         bool start = glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), n) *
                          (0.5f * m_watchedInverseArea[k]) <
@@ -351,19 +353,6 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     for (const std::uint32_t v : active)
         awake[v] = 1;
     for (int sweep = 0, last = kSweeps; sweep < last; ++sweep) {
-        // Anything still turned over at the end gets more sweeps (kMaxSweeps).
-        if (sweep + 1 == last && last < kMaxSweeps) {
-            bool flipped = false;
-            for (std::size_t i = 0; i < active.size() && !flipped; ++i)
-                for (std::uint32_t e = m_cornerFirst[active[i]];
-                     e < m_cornerFirst[active[i] + 1] && !flipped; ++e)
-                    flipped = areaOf(m_corners[e].slot) < 0.0f;
-            if (flipped) {
-                last = std::min(last + kSweeps / 2, kMaxSweeps);
-                for (const std::uint32_t v : active)
-                    awake[v] = 1;
-            }
-        }
         if (sweep > 0 && sweep % kRegrow == 0) {
             const std::size_t before = active.size();
             for (std::size_t i = 0; i < before; ++i) {
@@ -439,6 +428,19 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
         awake.swap(awakeNext);
         for (const std::uint32_t v : active)
             awakeNext[v] = 0;
+        // Anything still turned over after the last sweep gets more sweeps (kMaxSweeps).
+        if (sweep + 1 == last && last < kMaxSweeps) {
+            bool flipped = false;
+            for (std::size_t i = 0; i < active.size() && !flipped; ++i)
+                for (std::uint32_t e = m_cornerFirst[active[i]];
+                     e < m_cornerFirst[active[i] + 1] && !flipped; ++e)
+                    flipped = areaOf(m_corners[e].slot) < 0.0f;
+            if (flipped) {
+                last = std::min(last + kSweeps / 2, kMaxSweeps);
+                for (const std::uint32_t v : active)
+                    awake[v] = 1;
+            }
+        }
     }
     // The normals stay the blended ones: the moved skin is shaded as the smooth surface the
     // blend meant, and a crease of near-degenerate triangles does not show as crumpled facets
@@ -458,6 +460,7 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
         (upTo == SkinCorrection::Untangle || upTo == SkinCorrection::Corrected) &&
         (m_correction == SkinCorrection::Untangle || m_correction == SkinCorrection::Corrected) &&
         m_correctives != nullptr;
+    std::vector<char> movedByCorrectives;
     if (corrected) {
         BoneMotions motion;
         for (std::size_t j = 0; j < kJointCount; ++j)
@@ -468,13 +471,14 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
             for (glm::mat4& m : motion)
                 m = s * m * s;
         }
-        m_correctives->apply(motion, positions, m_mirrored);
+        m_correctives->apply(motion, positions, m_mirrored, &movedByCorrectives);
     }
     // After the correctives only a triangle actually turned over starts an untangling (they
     // were fitted to keep a margin, kFittedFloor); the plain blend starts one under the floor.
     const std::size_t moved =
         upTo == SkinCorrection::Untangle && m_correction == SkinCorrection::Untangle
-            ? untangle(pose, positions, corrected ? 0.0f : m_floor)
+            ? untangle(pose, positions, corrected ? 0.0f : m_floor,
+                       corrected ? &movedByCorrectives : nullptr)
             : 0;
     if (untangled)
         *untangled = moved;

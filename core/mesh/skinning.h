@@ -75,9 +75,10 @@ private:
     // Moves the relaxed vertices toward their neighbours' mean, in place (Gauss-Seidel).
     void smooth(std::vector<glm::vec3>& positions) const;
     // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds"): those
-    // whose area is under `trigger` start it, and it lifts them to the floor.
+    // whose area is under `trigger` start it, and it lifts them to the floor. `corrected`, if
+    // given, marks the vertices the correctives moved.
     std::size_t untangle(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                         float trigger) const;
+                         float trigger, const std::vector<char>* corrected) const;
     void prepareUntangle(const std::vector<std::vector<std::uint32_t>>& around);
     void skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& positions,
                     std::vector<glm::vec3>& normals, bool relax) const;

@@ -19,9 +19,10 @@ namespace hc {
 namespace {
 
 // The bounds (not to be loosened to pass; see docs/rendering.md for the figures). The flips
-// (since the untangling), the edge stretch and the radius bound beside the thenar are met; the
-// web dihedral (the untangled web creases) and the thumb metacarpal's radius are not: their
-// tests are disabled, not relaxed, and the report prints the figures.
+// (since the untangling), the edge stretch and the segment radius (since the correctives fitted
+// to the offline skin target keep the thenar's volume) are met; the web dihedral (the web
+// creases where the thumb crosses the palm) is not: its test is disabled, not relaxed, and the
+// report prints the figures.
 constexpr int kMaxFlippedTriangles = 0;
 constexpr float kMaxEdgeStretch = 3.0f;          // skinned / bind edge length
 constexpr float kMaxWebDihedralChange = 60.0f;   // degrees
@@ -192,13 +193,14 @@ TEST(SkinQuality, DISABLED_ThumbIndexWebKeepsItsDihedralAngles) {
     EXPECT_LE(w.q.webDihedralChange, kMaxWebDihedralChange) << w.web;
 }
 
-TEST(SkinQuality, DISABLED_FingerSegmentsKeepTheirVolume) {
+TEST(SkinQuality, FingerSegmentsKeepTheirVolume) {
     const Worst& w = worst(SkinningMethod::DualQuaternion);
     EXPECT_LE(w.q.segmentRadiusChange, kMaxSegmentRadiusChange) << w.radius;
 }
 
-// The same bound over every segment but the thumb's metacarpal, which alone misses it (its
-// thenar and web vertices move partly with the palm as the thumb crosses it).
+// The same bound over every segment but the thumb's metacarpal (its thenar and web vertices
+// move partly with the palm as the thumb crosses it; it alone missed the bound before the
+// correctives).
 TEST(SkinQuality, SegmentsBesideTheThenarKeepTheirVolume) {
     const Worst& w = worst(SkinningMethod::DualQuaternion);
     EXPECT_LE(w.q.radiusChangeBesideThenar, kMaxSegmentRadiusChange) << w.radiusBeside;

@@ -2,11 +2,11 @@
 // untangling stand in for it, over every entry of seed/export files and over random poses
 // they were not fitted on. Built with -DHANDCODE_TOOLS=ON.
 //   build/tools/correctives [--samples N] [--knot RAD] [--ridge R] [--smooth S] [--min MM]
-//                           [--to target|untangle] [--no-pairs] [--with-shipped K] [--random N
+//                           [--to target|untangle] [--pairs] [--with-shipped K] [--random N
 //                           [--corners]] [--each] db/seed/*.tsv
 // Without --samples it evaluates the build's embedded correctives; with it, it fits its own
-// (seed 2026, as the build) with the given options, to the untangling (the build's) or to the
-// offline skin target (--to target). Per skinning it prints the worst flips,
+// (seed 2026, as the build) with the given options, to the offline skin target (the build's)
+// or to the untangling alone (--to untangle). Per skinning it prints the worst flips,
 // web dihedral, segment radius and stretch over the files' poses, the total flips and the
 // mean time per pose, and the flips over N random poses (seed 7; --corners: every DOF at one
 // end of its range). --with-shipped K adds the files' poses K times to the fit (in-sample:
@@ -69,7 +69,8 @@ int main(int argc, char** argv) {
     std::vector<std::string> files;
     long samples = 0, randoms = 100, withShipped = 0;
     bool each = false, corners = false;
-    hc::CorrectiveTarget to = hc::CorrectiveTarget::Untangle;
+    std::string where;
+    hc::CorrectiveTarget to = hc::CorrectiveTarget::SkinTarget;
     hc::SkinCorrectives::FitOptions options;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -103,6 +104,8 @@ int main(int argc, char** argv) {
             options.pairs = false;
         else if (a == "--corners")
             corners = true;
+        else if (a == "--where" && i + 1 < argc)
+            where = argv[++i];
         else if (a == "--each")
             each = true;
         else
@@ -150,6 +153,36 @@ int main(int argc, char** argv) {
             }
     }
 
+    if (!where.empty()) {
+        // The flipped triangles of one pose: after the correctives, and after the untangling.
+        for (const Shape& s : shapes) {
+            if (s.name != where)
+                continue;
+            const hc::JointTransforms pose = hc::forwardKinematics(model, s.angles);
+            std::vector<glm::vec3> relaxed, corrected, untangled, n;
+            skinner.skin(pose, relaxed, n, hc::SkinCorrection::Relax);
+            skinner.skin(pose, corrected, n, hc::SkinCorrection::Corrected);
+            std::size_t moved = 0;
+            skinner.skin(pose, untangled, n, hc::SkinCorrection::Untangle, &moved);
+            const hc::HandMesh& m = mesh;
+            auto show = [&](const char* what, const std::vector<glm::vec3>& p) {
+                for (std::uint32_t t : measure.flipped(pose, p)) {
+                    std::printf("%s: triangle %u", what, t);
+                    for (int c = 0; c < 3; ++c) {
+                        const std::uint32_t v = m.indices[3 * t + std::uint32_t(c)];
+                        std::printf("  v%u corrected by %.2f mm, untangled %.2f mm", v,
+                                    glm::length(corrected[v] - relaxed[v]),
+                                    glm::length(untangled[v] - corrected[v]));
+                    }
+                    std::printf("\n");
+                }
+            };
+            show("corrected", corrected);
+            show("untangled", untangled);
+            std::printf("%zu vertices untangled\n", moved);
+        }
+        return 0;
+    }
     const Row rows[] = {
         {"relaxed", hc::SkinCorrection::Relax, false},
         {"untangled (no correctives)", hc::SkinCorrection::Untangle, false},

@@ -1,6 +1,6 @@
 // Build-time fitter of core/mesh/correctives_cache.cpp's embedded correctives: samples poses of
 // HandModel::standard() (right hand), skins each with the relaxation alone and with the
-// untangling (or with the untangling moved to the offline skin target), fits the correctives
+// untangling moved to the offline skin target (or the untangling alone), fits the correctives
 // to the difference (core/mesh/correctives.h) and writes them as C++ (default_correctives.inc).
 // Usage: handcode_corrective_generator OUTPUT.inc [SAMPLES [target|untangle]]
 
@@ -15,10 +15,10 @@
 
 namespace {
 constexpr std::uint32_t kSeed = 2026;
-// Fitted to the untangling (about 3 ms a pose): 3000 poses take 10 s. The skin target
-// (about 60 ms a pose) keeps the thenar's volume but leaves a fold the untangling after the
-// correctives does not undo (docs/rendering.md, "Correctives"); `target` fits to it.
-constexpr long kSamples = 3000;
+// Fitted to the offline skin target (about 60 ms a pose: 800 poses take under a minute), which
+// keeps the thenar's volume; `untangle` fits to the untangling alone (docs/rendering.md,
+// "Correctives").
+constexpr long kSamples = 800;
 } // namespace
 
 int main(int argc, char** argv) {
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     const long samples = argc >= 3 ? std::strtol(argv[2], nullptr, 10) : kSamples;
-    const std::string to = argc == 4 ? argv[3] : "untangle";
+    const std::string to = argc == 4 ? argv[3] : "target";
     if (samples <= 0 || (to != "target" && to != "untangle")) {
         std::fprintf(stderr, "usage: %s OUTPUT.inc [SAMPLES [target|untangle]]\n", argv[0]);
         return 2;
