@@ -130,6 +130,14 @@ void mirrorHandMesh(HandMesh& mesh) {
         std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
 }
 
+float weightOf(const HandMesh& mesh, std::size_t v, JointId j) {
+    float w = 0;
+    for (int k = 0; k < kMaxInfluences; ++k)
+        if (mesh.joints[v][k] == idx(j))
+            w += mesh.weights[v][k];
+    return w;
+}
+
 std::array<float, kJointCount> movingWeights(const HandMesh& mesh, std::size_t v) {
     std::array<float, kJointCount> w{};
     for (int k = 0; k < kMaxInfluences; ++k) {

@@ -37,6 +37,8 @@ void mirrorHandMesh(HandMesh& mesh);
 /// Vertex v's weight per joint, each fixed joint's share given to its nearest movable
 /// ancestor (a fixed finger CMC moves exactly as the wrist).
 std::array<float, kJointCount> movingWeights(const HandMesh& mesh, std::size_t v);
+/// Vertex v's weight on joint j (0 if j does not move it).
+float weightOf(const HandMesh& mesh, std::size_t v, JointId j);
 /// Triangle t's dominant bone: the joint with the most weight over its three corners (a tie
 /// goes to the lower joint index). The skin's flip measure and its untangling both turn a
 /// triangle's bind normal by this bone.

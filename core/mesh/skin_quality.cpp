@@ -28,14 +28,6 @@ float angleDegrees(const glm::vec3& a, const glm::vec3& b) {
     return glm::degrees(std::acos(std::clamp(glm::dot(a, b) / len, -1.0f, 1.0f)));
 }
 
-float weightOf(const HandMesh& m, std::size_t v, JointId j) {
-    float w = 0;
-    for (int k = 0; k < kMaxInfluences; ++k)
-        if (m.joints[v][k] == idx(j))
-            w += m.weights[v][k];
-    return w;
-}
-
 } // namespace
 
 SkinMeasure::SkinMeasure(const HandModel& model, const HandMesh& mesh) : m_mesh(&mesh) {

@@ -5,7 +5,7 @@
 
 #include "motion.h"
 #include "profile.h"
-#include "seed_codes.h"
+#include "shipped_poses.h"
 #include "skin_quality.h"
 #include "skinning.h"
 
@@ -28,31 +28,8 @@ constexpr float kMaxEdgeStretch = 3.0f;          // skinned / bind edge length
 constexpr float kMaxWebDihedralChange = 60.0f;   // degrees
 constexpr float kMaxSegmentRadiusChange = 0.06f; // +-6 % of the bind mean radius
 
-struct Shape {
-    std::string name; // "S", "Ten @10"
-    PoseVector pose;
-};
-
-// Every key pose of every seed entry (fields: name, category, code or animation, notes, ...).
-std::vector<Shape> shippedShapes() {
-    std::vector<Shape> out;
-    MotionOptions stored;
-    stored.ignoreWhitespace = false;
-    for (const std::string& file : test::seedFiles())
-        for (const test::SeedEntry& e : test::readSeedEntries(file)) {
-            const Result<Motion> m = parseMotion(e.code, stored);
-            EXPECT_TRUE(m.ok()) << file << ": " << e.name << ": " << m.error().describe();
-            if (!m.ok())
-                continue;
-            if (!m->isAnimation()) {
-                out.push_back({e.name, m->pose()});
-                continue;
-            }
-            for (const Keyframe& k : m->animation().keys())
-                out.push_back({e.name + " @" + std::to_string(int(k.frame)), k.pose});
-        }
-    return out;
-}
+using test::Shape;
+using test::shippedShapes;
 
 struct Worst {
     SkinQuality q;

@@ -9,7 +9,7 @@
 #include "mesh_skin_target.h"
 #include "motion.h"
 #include "profile.h"
-#include "seed_codes.h"
+#include "shipped_poses.h"
 #include "skin_quality.h"
 #include "skinning.h"
 
@@ -33,32 +33,8 @@ constexpr float kMaxSegmentRadiusChange = 0.06f; // +-6 % of the bind mean radiu
 // moves more than this (mm) further than the same vertex of its input moves.
 constexpr float kMaxJump = 2.5f;
 
-struct Shape {
-    std::string name; // "S", "Ten @10"
-    PoseVector pose;
-};
-
-// Every key pose of every seed entry (fields: name, category, code or animation, notes, ...):
-// a copy of tests/core/skin_quality_test.cpp's list.
-std::vector<Shape> shippedShapes() {
-    std::vector<Shape> out;
-    MotionOptions stored;
-    stored.ignoreWhitespace = false;
-    for (const std::string& file : test::seedFiles())
-        for (const test::SeedEntry& e : test::readSeedEntries(file)) {
-            const Result<Motion> m = parseMotion(e.code, stored);
-            EXPECT_TRUE(m.ok()) << file << ": " << e.name << ": " << m.error().describe();
-            if (!m.ok())
-                continue;
-            if (!m->isAnimation()) {
-                out.push_back({e.name, m->pose()});
-                continue;
-            }
-            for (const Keyframe& k : m->animation().keys())
-                out.push_back({e.name + " @" + std::to_string(int(k.frame)), k.pose});
-        }
-    return out;
-}
+using test::Shape;
+using test::shippedShapes;
 
 // The solver's input is what the build fits the correctives from: the untangled skin without
 // them.

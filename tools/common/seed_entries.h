@@ -4,6 +4,7 @@
 
 #include "motion.h"
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -50,6 +51,37 @@ inline bool readSeedEntries(const std::string& file, std::vector<SeedEntry>& out
         out.push_back(std::move(e));
     }
     return true;
+}
+
+/// A pose of a file's entry: "S", or an animation's key "Ten @10".
+struct NamedPose {
+    std::string name;
+    PoseVector pose;
+};
+
+/// Every pose of every entry of `files` as stored (whitespace kept), in file order. A file
+/// that cannot be read, and each entry that does not parse (file:line: name: error), are
+/// reported on stderr under `tool`'s name and skipped.
+inline std::vector<NamedPose> readNamedPoses(const std::vector<std::string>& files,
+                                             const char* tool) {
+    std::vector<NamedPose> out;
+    MotionOptions stored;
+    stored.ignoreWhitespace = false;
+    for (const std::string& file : files) {
+        std::vector<SeedEntry> entries;
+        if (!readSeedEntries(file, entries, stored))
+            std::fprintf(stderr, "%s: cannot read %s\n", tool, file.c_str());
+        for (const SeedEntry& e : entries) {
+            if (!e.error.empty())
+                std::fprintf(stderr, "%s:%d: %s: %s\n", file.c_str(), e.line, e.name.c_str(),
+                             e.error.c_str());
+            for (std::size_t k = 0; k < e.poses.size(); ++k)
+                out.push_back(
+                    {e.frames[k] < 0 ? e.name : e.name + " @" + std::to_string(e.frames[k]),
+                     e.poses[k]});
+        }
+    }
+    return out;
 }
 
 } // namespace hc::tools

@@ -38,22 +38,8 @@ struct Shape {
 
 std::vector<Shape> readShapes(const std::vector<std::string>& files) {
     std::vector<Shape> out;
-    hc::MotionOptions stored;
-    stored.ignoreWhitespace = false;
-    for (const std::string& file : files) {
-        std::vector<hc::tools::SeedEntry> entries;
-        if (!hc::tools::readSeedEntries(file, entries, stored))
-            std::fprintf(stderr, "correctives: cannot read %s\n", file.c_str());
-        for (const hc::tools::SeedEntry& e : entries) {
-            if (!e.error.empty())
-                std::fprintf(stderr, "%s:%d: %s: %s\n", file.c_str(), e.line, e.name.c_str(),
-                             e.error.c_str());
-            for (std::size_t k = 0; k < e.poses.size(); ++k)
-                out.push_back(
-                    {e.frames[k] < 0 ? e.name : e.name + " @" + std::to_string(e.frames[k]),
-                     hc::toAngles(e.poses[k], hc::paperProfile())});
-        }
-    }
+    for (const hc::tools::NamedPose& p : hc::tools::readNamedPoses(files, "correctives"))
+        out.push_back({p.name, hc::toAngles(p.pose, hc::paperProfile())});
     return out;
 }
 

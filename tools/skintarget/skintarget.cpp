@@ -42,22 +42,8 @@ struct Shape {
 
 std::vector<Shape> readShapes(const std::vector<std::string>& files) {
     std::vector<Shape> out;
-    hc::MotionOptions stored;
-    stored.ignoreWhitespace = false;
-    for (const std::string& file : files) {
-        std::vector<hc::tools::SeedEntry> entries;
-        if (!hc::tools::readSeedEntries(file, entries, stored))
-            std::fprintf(stderr, "skintarget: cannot read %s\n", file.c_str());
-        for (const hc::tools::SeedEntry& e : entries) {
-            if (!e.error.empty())
-                std::fprintf(stderr, "%s:%d: %s: %s\n", file.c_str(), e.line, e.name.c_str(),
-                             e.error.c_str());
-            for (std::size_t k = 0; k < e.poses.size(); ++k)
-                out.push_back(
-                    {e.frames[k] < 0 ? e.name : e.name + " @" + std::to_string(e.frames[k]),
-                     hc::toAngles(e.poses[k], hc::paperProfile())});
-        }
-    }
+    for (const hc::tools::NamedPose& p : hc::tools::readNamedPoses(files, "skintarget"))
+        out.push_back({p.name, hc::toAngles(p.pose, hc::paperProfile())});
     return out;
 }
 
@@ -100,14 +86,6 @@ struct Worsts {
     }
 };
 
-float weightOf(const hc::HandMesh& m, std::size_t v, hc::JointId j) {
-    float w = 0;
-    for (int k = 0; k < hc::kMaxInfluences; ++k)
-        if (m.joints[v][k] == hc::idx(j))
-            w += m.weights[v][k];
-    return w;
-}
-
 float angleDegrees(const glm::vec3& a, const glm::vec3& b) {
     const float len = glm::length(a) * glm::length(b);
     if (len <= 1e-20f)
@@ -123,11 +101,11 @@ void printWorstWebEdges(const hc::HandMesh& mesh, const std::vector<glm::vec3>& 
     const hc::DigitJoints thumb = hc::digitJoints(hc::Digit::Thumb),
                           index = hc::digitJoints(hc::Digit::Index);
     for (std::size_t v = 0; v < nv; ++v) {
-        const float t = weightOf(mesh, v, thumb.base) + weightOf(mesh, v, thumb.mid);
+        const float t = hc::weightOf(mesh, v, thumb.base) + hc::weightOf(mesh, v, thumb.mid);
         const float palm =
-            weightOf(mesh, v, hc::JointId::Wrist) +
-            weightOf(mesh, v, hc::JointId(hc::jointDef(hc::idx(index.base)).parent)) +
-            weightOf(mesh, v, index.base);
+            hc::weightOf(mesh, v, hc::JointId::Wrist) +
+            hc::weightOf(mesh, v, hc::JointId(hc::jointDef(hc::idx(index.base)).parent)) +
+            hc::weightOf(mesh, v, index.base);
         web[v] = t >= 0.1f && t <= 0.9f && palm >= 0.1f && palm <= 0.9f;
     }
     std::map<std::uint64_t, std::pair<int, int>> edges;

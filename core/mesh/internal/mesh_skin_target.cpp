@@ -31,14 +31,6 @@ glm::vec3 closestOnSegment(const glm::vec3& p, const glm::vec3& a, const glm::ve
     return a + e * t;
 }
 
-float weightOf(const HandMesh& m, std::size_t v, JointId j) {
-    float w = 0;
-    for (int k = 0; k < kMaxInfluences; ++k)
-        if (m.joints[v][k] == idx(j))
-            w += m.weights[v][k];
-    return w;
-}
-
 // The angle between two triangles' normals (radians), as SkinMeasure measures it.
 float normalAngle(const std::vector<glm::vec3>& p, const std::uint32_t* a, const std::uint32_t* b) {
     const glm::vec3 n = glm::cross(p[a[1]] - p[a[0]], p[a[2]] - p[a[0]]);
@@ -489,6 +481,31 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
     }
 }
 
+void SkinTargetSolver::bendingOperator(const std::vector<glm::vec3>& x,
+                                       const std::vector<glm::vec3>* detail, float fit, float bend,
+                                       std::vector<glm::vec3>& y,
+                                       std::vector<glm::vec3>& out) const {
+    // y = L x (- detail) on the rows, then out = fit x + bend L^T y on the zone.
+    for (std::uint32_t u : m_rows) {
+        glm::vec3 mean(0);
+        const std::uint32_t a = m_allFirst[u], b = m_allFirst[u + 1];
+        for (std::uint32_t e = a; e < b; ++e)
+            mean += x[m_all[e]];
+        y[u] = b > a ? x[u] - mean / float(b - a) : glm::vec3(0);
+        if (detail)
+            y[u] -= (*detail)[u];
+    }
+    for (std::size_t k = 0; k < m_zone.size(); ++k) {
+        const std::uint32_t v = m_zone[k];
+        glm::vec3 lt = y[v];
+        for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e) {
+            const std::uint32_t u = m_neighbours[e];
+            lt -= y[u] / float(m_allFirst[u + 1] - m_allFirst[u]);
+        }
+        out[k] = fit * x[v] + bend * lt;
+    }
+}
+
 void SkinTargetSolver::smooth(const std::vector<glm::vec3>& detail,
                               const std::vector<glm::mat3>& rotation,
                               std::vector<glm::vec3>& p) const {
@@ -507,34 +524,20 @@ void SkinTargetSolver::smooth(const std::vector<glm::vec3>& detail,
     // out = fit * x + bend * L^T (L x - rhs) over the zone, for x given on the whole mesh.
     auto apply = [&](const std::vector<glm::vec3>& x, bool withDetail,
                      std::vector<glm::vec3>& out) {
-        for (std::uint32_t u : m_rows) {
-            glm::vec3 mean(0);
-            const std::uint32_t a = m_allFirst[u], b = m_allFirst[u + 1];
-            for (std::uint32_t e = a; e < b; ++e)
-                mean += x[m_all[e]];
-            y[u] = b > a ? x[u] - mean / float(b - a) : glm::vec3(0);
-            if (withDetail)
-                y[u] -= detail[u];
-        }
+        bendingOperator(x, withDetail ? &detail : nullptr, fit, bend, y, out);
+        if (!(grad > 0))
+            return;
         for (std::size_t k = 0; k < nz; ++k) {
             const std::uint32_t v = m_zone[k];
-            glm::vec3 lt = y[v];
+            glm::vec3 gsum(0);
             for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e) {
                 const std::uint32_t u = m_neighbours[e];
-                lt -= y[u] / float(m_allFirst[u + 1] - m_allFirst[u]);
+                gsum += x[v] - x[u];
+                if (withDetail)
+                    gsum -= 0.5f *
+                            ((rotation[v] + rotation[u]) * (mesh.positions[v] - mesh.positions[u]));
             }
-            out[k] = fit * x[v] + bend * lt;
-            if (grad > 0) {
-                glm::vec3 gsum(0);
-                for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e) {
-                    const std::uint32_t u = m_neighbours[e];
-                    gsum += x[v] - x[u];
-                    if (withDetail)
-                        gsum -= 0.5f * ((rotation[v] + rotation[u]) *
-                                        (mesh.positions[v] - mesh.positions[u]));
-                }
-                out[k] += grad * gsum;
-            }
+            out[k] += grad * gsum;
         }
     };
     // Residual r = -gradient at the input: fit (input - x) - bend L^T (L x - detail) = -apply.
@@ -588,24 +591,7 @@ void SkinTargetSolver::globalSolve(const JointTransforms& pose,
     std::vector<glm::vec3> y(p.size(), glm::vec3(0)), full(p.size(), glm::vec3(0));
     auto quadratic = [&](const std::vector<glm::vec3>& x, bool withDetail,
                          std::vector<glm::vec3>& out) {
-        for (std::uint32_t u : m_rows) {
-            glm::vec3 mean(0);
-            const std::uint32_t a = m_allFirst[u], b = m_allFirst[u + 1];
-            for (std::uint32_t e = a; e < b; ++e)
-                mean += x[m_all[e]];
-            y[u] = b > a ? x[u] - mean / float(b - a) : glm::vec3(0);
-            if (withDetail)
-                y[u] -= detail[u];
-        }
-        for (std::size_t k = 0; k < nz; ++k) {
-            const std::uint32_t v = m_zone[k];
-            glm::vec3 lt = y[v];
-            for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e) {
-                const std::uint32_t u = m_neighbours[e];
-                lt -= y[u] / float(m_allFirst[u + 1] - m_allFirst[u]);
-            }
-            out[k] = fit * x[v] + bend * lt;
-        }
+        bendingOperator(x, withDetail ? &detail : nullptr, fit, bend, y, out);
     };
     auto dot = [&](const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
         double s = 0;

@@ -144,6 +144,11 @@ public:
     const SkinTargetOptions& options() const { return m_options; }
 
 private:
+    // out = fit x + bend L^T (L x - detail) over the zone (detail null: 0), for x given on the
+    // whole mesh; y is scratch sized to the mesh.
+    void bendingOperator(const std::vector<glm::vec3>& x, const std::vector<glm::vec3>* detail,
+                         float fit, float bend, std::vector<glm::vec3>& y,
+                         std::vector<glm::vec3>& out) const;
     // The conjugate-gradient smoothing (SkinTargetOptions::smoothIterations).
     void smooth(const std::vector<glm::vec3>& detail, const std::vector<glm::mat3>& rotation,
                 std::vector<glm::vec3>& positions) const;
