@@ -3,6 +3,7 @@
 // code or animation text, ...): every entry with its pose, or each key's pose.
 
 #include "motion.h"
+#include "profile.h"
 
 #include <cstdio>
 #include <fstream>
@@ -81,6 +82,19 @@ inline std::vector<NamedPose> readNamedPoses(const std::vector<std::string>& fil
                      e.poses[k]});
         }
     }
+    return out;
+}
+
+/// The same as joint angles under the paper profile.
+struct NamedAngles {
+    std::string name;
+    JointAngles angles;
+};
+inline std::vector<NamedAngles> readNamedAngles(const std::vector<std::string>& files,
+                                                const char* tool) {
+    std::vector<NamedAngles> out;
+    for (const NamedPose& p : readNamedPoses(files, tool))
+        out.push_back({p.name, toAngles(p.pose, paperProfile())});
     return out;
 }
 

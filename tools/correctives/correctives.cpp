@@ -31,16 +31,10 @@
 
 namespace {
 
-struct Shape {
-    std::string name;
-    hc::JointAngles angles;
-};
+using Shape = hc::tools::NamedAngles;
 
 std::vector<Shape> readShapes(const std::vector<std::string>& files) {
-    std::vector<Shape> out;
-    for (const hc::tools::NamedPose& p : hc::tools::readNamedPoses(files, "correctives"))
-        out.push_back({p.name, hc::toAngles(p.pose, hc::paperProfile())});
-    return out;
+    return hc::tools::readNamedAngles(files, "correctives");
 }
 
 struct Row {

@@ -346,17 +346,8 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
     for (const AxisTerm& t : m_axes)
         pressed[std::size_t(t.segment)] = 1;
     for (int sweep = 0; sweep < o.sweeps; ++sweep) {
-        for (std::size_t s = 0; s < m_segments.size() && o.pressure > 0; ++s) {
-            const Segment& seg = m_segments[s];
-            if (!pressed[s] || seg.members.empty() || seg.restMean <= 0)
-                continue;
-            const glm::vec3 a = at(pose, seg.from), b = at(pose, seg.to);
-            double sum = 0;
-            for (std::uint32_t v : seg.members)
-                sum += glm::length(p[v] - closestOnSegment(p[v], a, b));
-            const float mean = float(sum / double(seg.members.size()));
-            pressure[s] += o.pressure * (seg.restMean - mean) / seg.restMean;
-        }
+        if (o.pressure > 0)
+            addPressure(pose, p, o.pressure, pressed, pressure);
         for (std::size_t k = 0; k < nz; ++k) {
             const std::uint32_t v = m_zone[k];
             const glm::vec3 x = p[v];
@@ -478,6 +469,22 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
             if (std::isfinite(step.x) && std::isfinite(step.y) && std::isfinite(step.z))
                 p[v] = x + step;
         }
+    }
+}
+
+void SkinTargetSolver::addPressure(const JointTransforms& pose, const std::vector<glm::vec3>& p,
+                                   float gain, const std::vector<char>& pressed,
+                                   std::vector<float>& pressure) const {
+    for (std::size_t s = 0; s < m_segments.size(); ++s) {
+        const Segment& seg = m_segments[s];
+        if (!pressed[s] || seg.members.empty() || seg.restMean <= 0)
+            continue;
+        const glm::vec3 a = at(pose, seg.from), b = at(pose, seg.to);
+        double sum = 0;
+        for (std::uint32_t v : seg.members)
+            sum += glm::length(p[v] - closestOnSegment(p[v], a, b));
+        const float mean = float(sum / double(seg.members.size()));
+        pressure[s] += gain * (seg.restMean - mean) / seg.restMean;
     }
 }
 
@@ -626,17 +633,8 @@ void SkinTargetSolver::globalSolve(const JointTransforms& pose,
     for (const AxisTerm& t : m_axes)
         pressed[std::size_t(t.segment)] = 1;
     for (int round = 0; round < o.globalRounds; ++round) {
-        for (std::size_t s = 0; s < m_segments.size() && o.globalPressure > 0; ++s) {
-            const Segment& seg = m_segments[s];
-            if (!pressed[s] || seg.members.empty() || seg.restMean <= 0)
-                continue;
-            const glm::vec3 a = at(pose, seg.from), b = at(pose, seg.to);
-            double sum = 0;
-            for (std::uint32_t v : seg.members)
-                sum += glm::length(p[v] - closestOnSegment(p[v], a, b));
-            pressure[s] += o.globalPressure *
-                           (seg.restMean - float(sum / double(seg.members.size()))) / seg.restMean;
-        }
+        if (o.globalPressure > 0)
+            addPressure(pose, p, o.globalPressure, pressed, pressure);
         for (std::size_t t = 0; t < nt; ++t) {
             const Triangle& T = m_triangles[t];
             hessScale[t] = gradScale[t] = 0;

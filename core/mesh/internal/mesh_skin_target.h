@@ -144,6 +144,10 @@ public:
     const SkinTargetOptions& options() const { return m_options; }
 
 private:
+    // Adds gain times each pressed segment's relative mean-radius deficit to its pressure.
+    void addPressure(const JointTransforms& pose, const std::vector<glm::vec3>& positions,
+                     float gain, const std::vector<char>& pressed,
+                     std::vector<float>& pressure) const;
     // out = fit x + bend L^T (L x - detail) over the zone (detail null: 0), for x given on the
     // whole mesh; y is scratch sized to the mesh.
     void bendingOperator(const std::vector<glm::vec3>& x, const std::vector<glm::vec3>* detail,
