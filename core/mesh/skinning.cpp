@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
+#include <optional>
 
 namespace hc {
 namespace {
@@ -34,9 +34,6 @@ constexpr float kRelaxStep = 0.5f;
 // new folds join. A rigidly skinned vertex never moves, nor does anything in a pose the blend
 // did not fold.
 constexpr float kFloor = 0.1f;
-// The correctives are fitted to an untangling with this floor, so that what they leave of a
-// fold is rarely turned over (docs/rendering.md, "Correctives").
-constexpr float kFittedFloor = 0.1f;
 constexpr float kStiffness = 3000.0f;
 constexpr float kEdge = 3.0f;
 constexpr int kSweeps = 60;
@@ -79,7 +76,7 @@ DualQuat toDualQuat(const glm::mat4& m) {
 Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod method,
                  SkinCorrection correction)
     : m_mesh(&mesh), m_method(method), m_correction(correction),
-      m_mirrored(model.handedness() == Handedness::Left), m_floor(kFloor) {
+      m_mirrored(model.handedness() == Handedness::Left) {
     const JointTransforms bind = forwardKinematics(model, JointAngles{});
     for (std::size_t j = 0; j < bind.size(); ++j)
         m_inverseBind[j] = glm::inverse(bind[j]);
@@ -298,8 +295,8 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             together[std::size_t(j)] = together[std::size_t(group[std::size_t(j)])];
     }
     // The watched triangles come bone by bone (see prepareUntangle), each bone's rotation
-    // once per run. All are checked, also after the correctives: a fold their samples never
-    // had (the wrist of Infant CPR Compression) is theirs to miss.
+    // once per run. All are checked, also after the correctives (a fold their samples never
+    // had is theirs to miss).
     int bone = -1;
     glm::mat3 r(1.0f);
     std::uint32_t rigid = 0;
@@ -359,7 +356,7 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                 const std::uint32_t v = active[i];
                 for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
                     const std::size_t k = m_corners[e].slot;
-                    if (areaOf(k) < m_floor)
+                    if (areaOf(k) < kFloor)
                         for (int c = 0; c < 3; ++c)
                             activate(mesh.indices[3 * m_watched[k] + c]);
                 }
@@ -398,11 +395,11 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                     const glm::vec3 n = referenceOf(t.slot);
                     const float inv = 0.5f * m_watchedInverseArea[t.slot];
                     const float a = glm::dot(glm::cross(b - x, c - x), n) * inv;
-                    if (a >= m_floor)
+                    if (a >= kFloor)
                         continue;
                     // The area grows fastest along n x (c - b).
                     const glm::vec3 ga = glm::cross(n, c - b) * inv;
-                    g -= (2.0f * kStiffness * (m_floor - a)) * ga;
+                    g -= (2.0f * kStiffness * (kFloor - a)) * ga;
                     penalty += (2.0f * kStiffness) * glm::outerProduct(ga, ga);
                     penalised = true;
                 }
@@ -460,7 +457,9 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
         (upTo == SkinCorrection::Untangle || upTo == SkinCorrection::Corrected) &&
         (m_correction == SkinCorrection::Untangle || m_correction == SkinCorrection::Corrected) &&
         m_correctives != nullptr;
-    std::vector<char> movedByCorrectives;
+    const bool untangling =
+        upTo == SkinCorrection::Untangle && m_correction == SkinCorrection::Untangle;
+    std::vector<char> movedByCorrectives; // only the untangling reads it
     if (corrected) {
         BoneMotions motion;
         for (std::size_t j = 0; j < kJointCount; ++j)
@@ -471,15 +470,14 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
             for (glm::mat4& m : motion)
                 m = s * m * s;
         }
-        m_correctives->apply(motion, positions, m_mirrored, &movedByCorrectives);
+        m_correctives->apply(motion, positions, m_mirrored,
+                             untangling ? &movedByCorrectives : nullptr);
     }
-    // After the correctives only a triangle actually turned over starts an untangling (they
-    // were fitted to keep a margin, kFittedFloor); the plain blend starts one under the floor.
-    const std::size_t moved =
-        upTo == SkinCorrection::Untangle && m_correction == SkinCorrection::Untangle
-            ? untangle(pose, positions, corrected ? 0.0f : m_floor,
-                       corrected ? &movedByCorrectives : nullptr)
-            : 0;
+    // After the correctives only a triangle actually turned over starts an untangling (what
+    // they leave near the floor is not a fold); the plain blend starts one under the floor.
+    const std::size_t moved = untangling ? untangle(pose, positions, corrected ? 0.0f : kFloor,
+                                                    corrected ? &movedByCorrectives : nullptr)
+                                         : 0;
     if (untangled)
         *untangled = moved;
 }
@@ -629,7 +627,6 @@ SkinCorrectives fitCorrectives(const HandModel& model, const HandMesh& mesh,
                                const SkinCorrectives::FitOptions& options) {
     Skinner skinner(model, mesh, SkinningMethod::DualQuaternion, SkinCorrection::Untangle);
     skinner.setCorrectives(nullptr);
-    skinner.m_floor = kFittedFloor;
     std::vector<BoneMotions> motions;
     std::vector<JointTransforms> poses;
     for (const JointAngles& a : angles) {
@@ -641,15 +638,16 @@ SkinCorrectives fitCorrectives(const HandModel& model, const HandMesh& mesh,
         motions.push_back(m);
     }
     std::vector<glm::vec3> blended, untangled, normals;
-    const bool toTarget = to == CorrectiveTarget::SkinTarget;
-    const mesh::SkinTargetSolver target(model, mesh);
+    std::optional<mesh::SkinTargetSolver> target; // set up only when fitted to
+    if (to == CorrectiveTarget::SkinTarget)
+        target.emplace(model, mesh);
     return SkinCorrectives::fit(
         mesh, motions,
         [&](std::size_t i, std::vector<glm::vec3>& d) {
             skinner.skin(poses[i], blended, normals, SkinCorrection::Relax);
             skinner.skin(poses[i], untangled, normals, SkinCorrection::Untangle);
-            if (toTarget)
-                target.solve(poses[i], untangled);
+            if (target)
+                target->solve(poses[i], untangled);
             for (std::size_t v = 0; v < d.size(); ++v)
                 d[v] = untangled[v] - blended[v];
         },

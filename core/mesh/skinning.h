@@ -69,9 +69,6 @@ public:
     std::size_t relaxedVertices() const { return m_relaxed.size(); }
 
 private:
-    friend SkinCorrectives fitCorrectives(const HandModel&, const HandMesh&,
-                                          const std::vector<JointAngles>&, CorrectiveTarget,
-                                          const SkinCorrectives::FitOptions&);
     // Moves the relaxed vertices toward their neighbours' mean, in place (Gauss-Seidel).
     void smooth(std::vector<glm::vec3>& positions) const;
     // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds"): those
@@ -90,7 +87,6 @@ private:
     SkinCorrection m_correction;
     bool m_mirrored = false; // a left hand (the correctives are a right hand's)
     const SkinCorrectives* m_correctives = nullptr;
-    float m_floor; // the untangling's floor (a share of the bind area)
     JointTransforms m_inverseBind{};
     // The relaxed vertices, their neighbours (CSR: m_first[k] .. m_first[k + 1] into
     // m_neighbours), each one's slot or -1, and its rest detail (bind minus smoothed bind).

@@ -1,16 +1,17 @@
-// correctives: how well pose-space correctives (core/mesh/correctives.h) fitted to the
-// untangling stand in for it, over every entry of seed/export files and over random poses
-// they were not fitted on. Built with -DHANDCODE_TOOLS=ON.
+// correctives: how well the pose-space correctives (core/mesh/correctives.h) do, with and
+// without the untangling after them, over every entry of seed/export files and over random
+// poses they were not fitted on. Built with -DHANDCODE_TOOLS=ON.
 //   build/tools/correctives [--samples N] [--knot RAD] [--ridge R] [--smooth S] [--min MM]
 //                           [--to target|untangle] [--pairs] [--with-shipped K] [--random N
-//                           [--corners]] [--each] db/seed/*.tsv
+//                           [--corners]] [--each] [--where NAME] db/seed/*.tsv
 // Without --samples it evaluates the build's embedded correctives; with it, it fits its own
 // (seed 2026, as the build) with the given options, to the offline skin target (the build's)
 // or to the untangling alone (--to untangle). Per skinning it prints the worst flips,
 // web dihedral, segment radius and stretch over the files' poses, the total flips and the
 // mean time per pose, and the flips over N random poses (seed 7; --corners: every DOF at one
 // end of its range). --with-shipped K adds the files' poses K times to the fit (in-sample:
-// for comparison only; the build never fits on them).
+// for comparison only; the build never fits on them). --where NAME lists the pose's flipped
+// triangles after the correctives and after the untangling.
 #include "correctives.h"
 #include "joint_limits.h"
 #include "kinematics.h"
