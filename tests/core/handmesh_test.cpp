@@ -192,24 +192,17 @@ TEST(HandMesh, FingerVerticesAreWeightedToTheirOwnDigitOnly) {
     EXPECT_GT(fingerVertices, m.positions.size() / 5);
 }
 
-float weightTo(const HandMesh& m, std::size_t v, JointId j) {
-    float w = 0;
-    for (int k = 0; k < kMaxInfluences; ++k)
-        if (m.joints[v][k] == idx(j))
-            w += m.weights[v][k];
-    return w;
-}
 
 // The thumb-index web: a step in the thumb's CMC or MCP share between neighbouring vertices
 // becomes a stretched edge (and a fin) when the thumb crosses the palm.
 TEST(HandMesh, ThumbWebWeightsChangeGraduallyBetweenNeighbours) {
     const HandMesh& m = rightMesh();
     auto inWeb = [&](std::size_t v) {
-        const float thumb = weightTo(m, v, JointId::ThumbCmc) + weightTo(m, v, JointId::ThumbMcp);
-        bool moved = weightTo(m, v, JointId::ThumbIp) > 0;
+        const float thumb = weightOf(m, v, JointId::ThumbCmc) + weightOf(m, v, JointId::ThumbMcp);
+        bool moved = weightOf(m, v, JointId::ThumbIp) > 0;
         for (Digit d : kDigits)
             if (d != Digit::Thumb)
-                moved |= weightTo(m, v, digitJoints(d).base) > 0;
+                moved |= weightOf(m, v, digitJoints(d).base) > 0;
         return !moved && thumb > 0.01f && thumb < 0.99f;
     };
     float cmcStep = 0, mcpStep = 0;
@@ -220,10 +213,10 @@ TEST(HandMesh, ThumbWebWeightsChangeGraduallyBetweenNeighbours) {
             if (!inWeb(a) || !inWeb(b))
                 continue;
             ++webEdges;
-            cmcStep = std::max(cmcStep, std::abs(weightTo(m, a, JointId::ThumbCmc) -
-                                                 weightTo(m, b, JointId::ThumbCmc)));
-            mcpStep = std::max(mcpStep, std::abs(weightTo(m, a, JointId::ThumbMcp) -
-                                                 weightTo(m, b, JointId::ThumbMcp)));
+            cmcStep = std::max(cmcStep, std::abs(weightOf(m, a, JointId::ThumbCmc) -
+                                                 weightOf(m, b, JointId::ThumbCmc)));
+            mcpStep = std::max(mcpStep, std::abs(weightOf(m, a, JointId::ThumbMcp) -
+                                                 weightOf(m, b, JointId::ThumbMcp)));
         }
     std::cout << webEdges << " web edges, largest step: CMC " << cmcStep << ", MCP " << mcpStep
               << "\n";
