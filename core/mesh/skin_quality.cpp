@@ -193,4 +193,22 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
     return q;
 }
 
+std::vector<SkinMeasure::WebEdge> SkinMeasure::webCreases(const std::vector<glm::vec3>& p,
+                                                          float minChange) const {
+    const HandMesh& mesh = *m_mesh;
+    std::vector<WebEdge> out;
+    for (std::size_t k = 0; k < m_webEdges.size(); ++k) {
+        const Edge& e = m_edges[m_webEdges[k]];
+        const float now = angleDegrees(faceNormal(p, &mesh.indices[3 * e.left]),
+                                       faceNormal(p, &mesh.indices[3 * e.right]));
+        if (std::abs(now - m_webRestAngle[k]) > minChange)
+            out.push_back(
+                {e.a, e.b, std::uint32_t(e.left), std::uint32_t(e.right), m_webRestAngle[k], now});
+    }
+    std::sort(out.begin(), out.end(), [](const WebEdge& x, const WebEdge& y) {
+        return std::abs(x.now - x.rest) > std::abs(y.now - y.rest);
+    });
+    return out;
+}
+
 } // namespace hc

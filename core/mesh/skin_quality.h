@@ -51,6 +51,15 @@ public:
     std::vector<std::uint32_t> flipped(const JointTransforms& pose,
                                        const std::vector<glm::vec3>& positions) const;
 
+    /// An edge of the thumb-index web (as webDihedralChange counts them) and its dihedral.
+    struct WebEdge {
+        std::uint32_t a, b;        ///< its vertices
+        std::uint32_t left, right; ///< the triangles on either side
+        float rest, now;           ///< dihedral angle (degrees) in the bind mesh and posed
+    };
+    /// The web edges whose dihedral changed by more than `minChange` degrees, worst first.
+    std::vector<WebEdge> webCreases(const std::vector<glm::vec3>& positions, float minChange) const;
+
 private:
     /// Bind -> pose rotation of each joint.
     std::array<glm::mat3, kJointCount> turns(const JointTransforms& pose) const;

@@ -6,6 +6,8 @@
 //   build/tools/skinfolds [--method NAME] --sweep
 // --where NAME prints the flipped triangles of the pose NAME (as --each names it): each corner's
 // index, bind position and weights.
+// --web NAME prints the web edges of the pose NAME whose dihedral angle changed by more than
+// 60 degrees (skin_quality.h, webDihedralChange): the two triangles' areas, bind and posed.
 // --sweep moves each rotational DOF alone from the neutral pose, a step at a time, both ways to
 // the end of its range (core/hand/joint_limits.h), and prints the first angle at which a
 // triangle flips, the flips at the end of the range and the bone most of them belong to: where
@@ -558,10 +560,31 @@ private:
     std::vector<int> m_slot;
 };
 
+float area(const std::vector<glm::vec3>& p, const hc::HandMesh& mesh, std::uint32_t t) {
+    const std::uint32_t* i = &mesh.indices[3 * t];
+    return 0.5f * glm::length(glm::cross(p[i[1]] - p[i[0]], p[i[2]] - p[i[0]]));
+}
+
+void printWebCreases(const hc::HandMesh& mesh, const std::vector<hc::SkinMeasure::WebEdge>& edges,
+                     const std::vector<glm::vec3>& posed) {
+    std::printf("%zu web edges changed by more than 60 deg\n", edges.size());
+    for (const hc::SkinMeasure::WebEdge& e : edges) {
+        const glm::vec3 x = mesh.positions[e.a];
+        std::printf("edge v%u-v%u at (%.1f %.1f %.1f): %.1f -> %.1f deg; areas %.2f/%.2f -> "
+                    "%.2f/%.2f mm2; length %.2f -> %.2f mm\n",
+                    e.a, e.b, double(x.x), double(x.y), double(x.z), double(e.rest), double(e.now),
+                    double(area(mesh.positions, mesh, e.left)),
+                    double(area(mesh.positions, mesh, e.right)), double(area(posed, mesh, e.left)),
+                    double(area(posed, mesh, e.right)),
+                    double(glm::length(mesh.positions[e.a] - mesh.positions[e.b])),
+                    double(glm::length(posed[e.a] - posed[e.b])));
+    }
+}
+
 int usage() {
     std::fprintf(stderr, "usage: skinfolds [--method "
                          "shipped|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
-                         "[--each] [--where NAME] FILE.tsv... | --sweep\n");
+                         "[--each] [--where NAME] [--web NAME] FILE.tsv... | --sweep\n");
     return 2;
 }
 
@@ -618,7 +641,7 @@ void sweep(const hc::HandModel& model, Experiment& experiment) {
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string method = "shipped", where;
+    std::string method = "shipped", where, webOf;
     bool each = false, sweepDofs = false;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
@@ -631,6 +654,8 @@ int main(int argc, char** argv) {
             sweepDofs = true;
         else if (a == "--where" && i + 1 < argc)
             where = argv[++i];
+        else if (a == "--web" && i + 1 < argc)
+            webOf = argv[++i];
         else if (!a.empty() && a[0] == '-')
             return usage();
         else
@@ -680,6 +705,8 @@ int main(int argc, char** argv) {
                 }
                 std::printf("\n");
             }
+        if (s.name == webOf)
+            printWebCreases(mesh, experiment.measure().webCreases(positions, 60.0f), positions);
         for (std::size_t j = 0; j < byBone.size(); ++j)
             byBone[j] += q.flippedByBone[j];
         if (q.flippedTriangles > worst.flippedTriangles || flippedAt.empty())
