@@ -44,8 +44,12 @@ constexpr int kMaxSweeps = 150;
 constexpr int kRings = 2;
 constexpr int kRegrow = 5;
 // A vertex whose update moved it less than this (mm), with neighbours that did not move either,
-// has settled and is skipped.
+// has settled and is skipped: kSettled where the untangling is all there is (the skin the
+// correctives are fitted from, kept converged so the fit's target is continuous in the pose:
+// tests/core/skin_target_test.cpp), kSettledAfterCorrectives after them (what they leave is
+// small; a tenth of a pixel at 600 px, and a third of the updates).
 constexpr float kSettled = 1e-2f;
+constexpr float kSettledAfterCorrectives = 3e-2f;
 // Edges are held under kMaxStretch times their bind length (bind lengths under 1 mm count as
 // 1 mm), softly, or unfolding stretches the crease instead (D: 3.9x without the limit). As
 // stiff as the area penalty, the two fought and left a few triangles turned over.
@@ -82,8 +86,10 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
         m_inverseBind[j] = glm::inverse(bind[j]);
     const std::size_t n = mesh.positions.size();
     m_slot.assign(n, -1);
-    if (correction == SkinCorrection::None || mesh.weights.size() != n || mesh.joints.size() != n)
+    if (correction == SkinCorrection::None || mesh.weights.size() != n || mesh.joints.size() != n) {
+        prepareBlend();
         return;
+    }
     std::vector<std::vector<std::uint32_t>> around(n);
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
         for (int k = 0; k < 3; ++k) {
@@ -130,6 +136,29 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
     m_detail.resize(m_relaxed.size());
     for (std::size_t k = 0; k < m_relaxed.size(); ++k)
         m_detail[k] = mesh.positions[m_relaxed[k]] - smoothed[m_relaxed[k]];
+    prepareBlend();
+}
+
+void Skinner::prepareBlend() {
+    const HandMesh& mesh = *m_mesh;
+    const std::size_t n = mesh.positions.size();
+    for (std::size_t v = 0; v < n; ++v) {
+        Influenced e{std::uint32_t(v), m_slot[v], glm::u16vec4(0), glm::vec4(1, 0, 0, 0)};
+        int count = 1;
+        if (v < mesh.weights.size() && v < mesh.joints.size()) {
+            // The non-zero influences, first to last (a vertex without any keeps the wrist's).
+            count = 0;
+            for (int k = 0; k < kMaxInfluences; ++k)
+                if (mesh.weights[v][k] != 0.0f && mesh.joints[v][k] < kJointCount) {
+                    e.joints[count] = mesh.joints[v][k];
+                    e.weights[count] = mesh.weights[v][k];
+                    ++count;
+                }
+            if (count == 0)
+                e.weights.x = 1, count = 1;
+        }
+        (count == 1 ? m_single : m_blended[std::size_t(count - 2)]).push_back(e);
+    }
 }
 
 void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& around) {
@@ -196,6 +225,10 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
         for (std::size_t k = 0; k < m_watched.size(); ++k)
             watchSlot[m_watched[k]] = int(k);
     }
+    m_watchedCorners.resize(m_watched.size());
+    for (std::size_t k = 0; k < m_watched.size(); ++k)
+        for (int c = 0; c < 3; ++c)
+            m_watchedCorners[k][std::size_t(c)] = mesh.indices[3 * m_watched[k] + std::size_t(c)];
     // Per vertex, its triangles (CSR), then its watched ones as the two other corners in
     // winding order.
     std::vector<std::uint32_t> triFirst(n + 1, 0);
@@ -306,24 +339,23 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             r = turn[std::size_t(bone)];
             rigid = together[std::size_t(bone)];
         }
-        const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
+        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
         // (Unless the correctives moved a corner: they follow the joints of the neighbours.)
         if ((m_watchedBones[k] & ~rigid) == 0 &&
             (!corrected || !((*corrected)[tri[0]] | (*corrected)[tri[1]] | (*corrected)[tri[2]])))
             continue;
-        const glm::vec3 n = r * m_watchedNormal[k];
-        const glm::vec3 a = p[tri[0]];
-        bool start = glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), n) *
+        const glm::vec3 a = p[tri[0]], b = p[tri[1]], c = p[tri[2]];
+        const glm::vec3 ab = b - a, ac = c - a;
+        bool start = glm::dot(glm::cross(ab, ac), r * m_watchedNormal[k]) *
                          (0.5f * m_watchedInverseArea[k]) <
                      trigger;
         // After the correctives an edge stretched past kStretchTrigger starts it too (their
         // fit can overshoot where the thumb's web is pushed out: P).
-        if (!start && m_correctives) {
+        if (m_correctives) {
             const glm::vec3& limit2 = m_watchedStretch2[k];
-            for (int c = 0; c < 3 && !start; ++c) {
-                const glm::vec3 e = p[tri[(c + 1) % 3]] - p[tri[c]];
-                start = glm::dot(e, e) > limit2[c];
-            }
+            const glm::vec3 bc = c - b;
+            start |= (glm::dot(ab, ab) > limit2[0]) | (glm::dot(bc, bc) > limit2[1]) |
+                     (glm::dot(ac, ac) > limit2[2]);
         }
         if (start)
             for (int c = 0; c < 3; ++c)
@@ -345,15 +377,33 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     };
     grow(0);
     const std::vector<glm::vec3> target = p;
+    // (The coarser step keeps a vertex of a fold awake: its steps can be short while it
+    // unfolds.)
+    const bool coarse = corrected != nullptr;
+    const float settle = coarse ? kSettledAfterCorrectives : kSettled, settle2 = settle * settle;
     std::vector<char> awake(p.size(), 0), awakeNext(p.size(), 0);
     auto wake = [&](std::uint32_t v) { awakeNext[v] = 1; };
-    for (const std::uint32_t v : active)
+    // Vertices whose triangles the next regrowth checks: those moved since the last one and
+    // those it added (a triangle none of whose corners moved keeps its area).
+    std::vector<char> dirty(p.size(), 0);
+    std::vector<std::uint32_t> dirtyList;
+    auto touch = [&](std::uint32_t v) {
+        if (!dirty[v]) {
+            dirty[v] = 1;
+            dirtyList.push_back(v);
+        }
+    };
+    for (const std::uint32_t v : active) {
         awake[v] = 1;
+        touch(v);
+    }
     for (int sweep = 0, last = kSweeps; sweep < last; ++sweep) {
-        if (sweep > 0 && sweep % kRegrow == 0) {
+        if (sweep > 0 && sweep % kRegrow == 0 && !dirtyList.empty()) {
             const std::size_t before = active.size();
-            for (std::size_t i = 0; i < before; ++i) {
-                const std::uint32_t v = active[i];
+            std::vector<std::uint32_t> check;
+            check.swap(dirtyList);
+            for (const std::uint32_t v : check) {
+                dirty[v] = 0;
                 for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
                     const std::size_t k = m_corners[e].slot;
                     if (areaOf(k) < kFloor)
@@ -362,14 +412,18 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                 }
             }
             grow(before);
-            for (std::size_t i = before; i < active.size(); ++i)
+            for (std::size_t i = before; i < active.size(); ++i) {
                 awake[active[i]] = 1;
+                touch(active[i]);
+            }
         }
+        bool moving = false;
         for (const std::uint32_t v : active) {
             if (!awake[v])
                 continue;
             awake[v] = 0;
             glm::vec3 x = p[v];
+            bool folded = false; // a triangle of its still turned over
             for (int newton = 0; newton < 2; ++newton) {
                 glm::vec3 g = x - target[v];
                 float diagonal = 1.0f;
@@ -397,6 +451,7 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                     const float a = glm::dot(glm::cross(b - x, c - x), n) * inv;
                     if (a >= kFloor)
                         continue;
+                    folded |= a < 0.0f;
                     // The area grows fastest along n x (c - b).
                     const glm::vec3 ga = glm::cross(n, c - b) * inv;
                     g -= (2.0f * kStiffness * (kFloor - a)) * ga;
@@ -414,25 +469,41 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                     break;
             }
             // A vertex that moved wakes its neighbours for the next sweep; one that settled
-            // (and whose neighbours did) is not visited again.
-            if (glm::dot(x - p[v], x - p[v]) > kSettled * kSettled) {
+            // (and whose neighbours did) is not visited again, unless (coarse) a triangle of its
+            // is still turned over.
+            const bool moved = glm::dot(x - p[v], x - p[v]) > settle2;
+            if (moved || (folded && coarse)) {
+                moving = true;
                 wake(v);
+                touch(v);
+            }
+            if (moved)
                 for (std::uint32_t e = m_ringFirst[v]; e < m_ringFirst[v + 1]; ++e)
                     wake(m_ring[e]);
-            }
             p[v] = x;
         }
         awake.swap(awakeNext);
         for (const std::uint32_t v : active)
             awakeNext[v] = 0;
-        // Anything still turned over after the last sweep gets more sweeps (kMaxSweeps).
-        if (sweep + 1 == last && last < kMaxSweeps) {
+        // Settled, with nothing left for a regrowth to find: the remaining sweeps would change
+        // nothing.
+        const bool settled = !moving && dirtyList.empty();
+        // Anything still turned over after the last sweep (or once settled) gets more sweeps
+        // (kMaxSweeps).
+        if (settled || sweep + 1 == last) {
             bool flipped = false;
             for (std::size_t i = 0; i < active.size() && !flipped; ++i)
                 for (std::uint32_t e = m_cornerFirst[active[i]];
                      e < m_cornerFirst[active[i] + 1] && !flipped; ++e)
                     flipped = areaOf(m_corners[e].slot) < 0.0f;
-            if (flipped) {
+            if (!flipped) {
+                if (settled)
+                    break;
+                continue; // (the last sweep)
+            }
+            if (settled)
+                sweep = last - 1; // the idle sweeps before the extension would change nothing
+            if (sweep + 1 == last && last < kMaxSweeps) {
                 last = std::min(last + kSweeps / 2, kMaxSweeps);
                 for (const std::uint32_t v : active)
                     awake[v] = 1;
@@ -555,6 +626,12 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
         motion[j] = toDualQuat(m);
         rigid[j] = glm::mat4x3(m);
     }
+    // The sign each joint's quaternion takes in the hemisphere of another's.
+    std::array<float, kJointCount * kJointCount> hemisphere;
+    for (std::size_t a = 0; a < kJointCount; ++a)
+        for (std::size_t b = 0; b < kJointCount; ++b)
+            hemisphere[a * kJointCount + b] =
+                glm::dot(motion[a].real, motion[b].real) < 0 ? -1.0f : 1.0f;
 
     const HandMesh& mesh = *m_mesh;
     const std::size_t n = mesh.positions.size();
@@ -562,59 +639,64 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
     normals.resize(n);
     const glm::vec3* src = mesh.positions.data();
     const glm::vec3* srcNormal = mesh.normals.data();
-    const glm::u16vec4* joints = mesh.joints.data();
-    const glm::vec4* weights = mesh.weights.data();
-    std::vector<glm::vec3> detail(m_relaxed.size());
-    for (std::size_t i = 0; i < n; ++i) {
-        const glm::u16vec4 j = joints[i];
-        const glm::vec4 w = weights[i];
-        if (w.y == 0.0f) {
-            // One influence (almost half the vertices): its rigid motion, no blend to normalise.
-            const glm::mat4x3& m = rigid[j.x];
-            const glm::vec3 p = src[i], v = srcNormal[i];
-            positions[i] = m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3];
-            normals[i] = m[0] * v.x + m[1] * v.y + m[2] * v.z;
-            if (const int s = m_slot[i]; s >= 0) {
-                const glm::vec3 d = m_detail[static_cast<std::size_t>(s)];
-                detail[static_cast<std::size_t>(s)] = m[0] * d.x + m[1] * d.y + m[2] * d.z;
-            }
-            continue;
-        }
-        const DualQuat& first = motion[j.x];
-        glm::vec4 real = first.real * w.x, dual = first.dual * w.x;
-        // q and -q are the same motion: blend each in the hemisphere of the first, or a
-        // vertex between two joints turned past 180 degrees apart would take the long way.
-        for (int k = 1; k < kMaxInfluences; ++k) {
-            if (w[k] == 0.0f)
-                continue;
-            const DualQuat& q = motion[j[k]];
-            const float s = glm::dot(q.real, first.real) < 0 ? -w[k] : w[k];
-            real += q.real * s;
-            dual += q.dual * s;
-        }
-        const float len = glm::length(real);
-        if (len < 1e-12f) {
-            positions[i] = src[i];
-            normals[i] = srcNormal[i];
-            if (m_slot[i] >= 0)
-                detail[static_cast<std::size_t>(m_slot[i])] =
-                    m_detail[static_cast<std::size_t>(m_slot[i])];
-            continue;
-        }
-        real /= len;
-        dual /= len;
-        // Rotation of the blended motion as a matrix, then its translation 2 * dual * conj(real).
-        const float x = real.x, y = real.y, z = real.z, r = real.w;
-        const glm::mat3 rot(1 - 2 * (y * y + z * z), 2 * (x * y + r * z), 2 * (x * z - r * y),
-                            2 * (x * y - r * z), 1 - 2 * (x * x + z * z), 2 * (y * z + r * x),
-                            2 * (x * z + r * y), 2 * (y * z - r * x), 1 - 2 * (x * x + y * y));
-        const glm::vec3 rv(x, y, z), dv(dual.x, dual.y, dual.z);
-        const glm::vec3 t = 2.0f * (r * dv - dual.w * rv + glm::cross(rv, dv));
-        positions[i] = rot * src[i] + t;
-        normals[i] = rot * srcNormal[i]; // a rotation keeps unit normals unit
-        if (const int s = m_slot[i]; s >= 0)
-            detail[static_cast<std::size_t>(s)] = rot * m_detail[static_cast<std::size_t>(s)];
+    // One more than the relaxed vertices: the others write their (unused) detail to the last.
+    std::vector<glm::vec3> detail(m_relaxed.size() + 1);
+    const glm::vec3 noDetail(0);
+    auto restDetail = [&](std::int32_t slot) -> const glm::vec3& {
+        return slot >= 0 ? m_detail[std::size_t(slot)] : noDetail;
+    };
+    auto detailOut = [&](std::int32_t slot) -> glm::vec3& {
+        return detail[slot >= 0 ? std::size_t(slot) : m_relaxed.size()];
+    };
+    // One influence (almost half the vertices): its rigid motion, no blend to normalise.
+    for (const Influenced& e : m_single) {
+        const glm::mat4x3& m = rigid[e.joints.x];
+        const glm::vec3 p = src[e.vertex], v = srcNormal[e.vertex], d = restDetail(e.slot);
+        positions[e.vertex] = m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3];
+        normals[e.vertex] = m[0] * v.x + m[1] * v.y + m[2] * v.z;
+        detailOut(e.slot) = m[0] * d.x + m[1] * d.y + m[2] * d.z;
     }
+    // Two, three or four: each count in a loop of its own, with no branch on empty slots.
+    auto blend = [&](const std::vector<Influenced>& list, auto influences) {
+        constexpr int count = decltype(influences)::value;
+        for (const Influenced& e : list) {
+            // q and -q are the same motion: each is blended in the hemisphere of the first,
+            // or a vertex between two joints turned past 180 degrees apart would take the long
+            // way.
+            const float* side = &hemisphere[std::size_t(e.joints.x) * kJointCount];
+            const DualQuat& first = motion[e.joints.x];
+            glm::vec4 real = first.real * e.weights.x, dual = first.dual * e.weights.x;
+            for (int k = 1; k < count; ++k) {
+                const DualQuat& q = motion[e.joints[k]];
+                const float s = side[e.joints[k]] * e.weights[k];
+                real += q.real * s;
+                dual += q.dual * s;
+            }
+            const float len = glm::length(real);
+            if (len < 1e-12f) {
+                positions[e.vertex] = src[e.vertex];
+                normals[e.vertex] = srcNormal[e.vertex];
+                detailOut(e.slot) = restDetail(e.slot);
+                continue;
+            }
+            real /= len;
+            dual /= len;
+            // Rotation of the blended motion as a matrix, then its translation
+            // 2 * dual * conj(real).
+            const float x = real.x, y = real.y, z = real.z, r = real.w;
+            const glm::mat3 rot(1 - 2 * (y * y + z * z), 2 * (x * y + r * z), 2 * (x * z - r * y),
+                                2 * (x * y - r * z), 1 - 2 * (x * x + z * z), 2 * (y * z + r * x),
+                                2 * (x * z + r * y), 2 * (y * z - r * x), 1 - 2 * (x * x + y * y));
+            const glm::vec3 rv(x, y, z), dv(dual.x, dual.y, dual.z);
+            positions[e.vertex] =
+                rot * src[e.vertex] + 2.0f * (r * dv - dual.w * rv + glm::cross(rv, dv));
+            normals[e.vertex] = rot * srcNormal[e.vertex]; // a rotation keeps unit normals unit
+            detailOut(e.slot) = rot * restDetail(e.slot);
+        }
+    };
+    blend(m_blended[0], std::integral_constant<int, 2>{});
+    blend(m_blended[1], std::integral_constant<int, 3>{});
+    blend(m_blended[2], std::integral_constant<int, 4>{});
     if (!relax)
         return;
     smooth(positions);

@@ -82,6 +82,9 @@ private:
     void skinDualQuaternion(const JointTransforms& pose, std::vector<glm::vec3>& positions,
                             std::vector<glm::vec3>& normals, bool relax) const;
 
+    // Sorts the vertices by their number of influences (after m_slot is known).
+    void prepareBlend();
+
     const HandMesh* m_mesh;
     SkinningMethod m_method;
     SkinCorrection m_correction;
@@ -94,12 +97,23 @@ private:
     std::vector<int> m_slot;
     std::vector<float> m_meanStep; // kRelaxStep / neighbour count
     std::vector<glm::vec3> m_detail;
+    // The vertices by number of influences: one, then two, three and four; each with its
+    // relaxation slot (m_slot) and its joints and weights.
+    struct Influenced {
+        std::uint32_t vertex;
+        std::int32_t slot;
+        glm::u16vec4 joints;
+        glm::vec4 weights;
+    };
+    std::vector<Influenced> m_single;
+    std::array<std::vector<Influenced>, kMaxInfluences - 1> m_blended;
     // The untangling: the blended vertices (more than one influence) may move; the watched
     // triangles are those with such a corner, each with its dominant bone, bind normal and
     // 1 / bind area, bone by bone; per vertex its watched triangles and its neighbours (CSR
     // over all vertices).
     std::vector<char> m_movable;
     std::vector<std::uint32_t> m_watched;
+    std::vector<std::array<std::uint32_t, 3>> m_watchedCorners; // its vertices
     std::vector<std::uint16_t> m_watchedBone;
     std::vector<glm::vec3> m_watchedNormal;
     std::vector<float> m_watchedInverseArea;
