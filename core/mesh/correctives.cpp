@@ -1,6 +1,7 @@
 #include "correctives.h"
 
 #include "joint_limits.h"
+#include "mesh_parallel.h"
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -170,26 +171,33 @@ void SkinCorrectives::apply(const BoneMotions& motion, std::vector<glm::vec3>& p
             still[g] &=
                 glm::dot(rotation[m_grids[g].joint[d]], rotation[m_grids[g].joint[d]]) < 1e-12f;
     }
-    for (const Vertex& v : m_vertices) {
-        bool moves = false;
-        for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs && !moves; ++r)
-            moves = !still[m_refs[r].grid];
-        if (!moves)
-            continue;
-        glm::vec3 sum = -v.rest;
-        for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs; ++r) {
-            const Corners& c = at[m_refs[r].grid];
-            const glm::vec3* table = &m_table[m_refs[r].offset];
-            for (std::uint32_t k = 0; k < c.count; ++k)
-                sum += c.weight[k] * table[c.node[k]];
+    // In chunks, shared with the helper thread (mesh_parallel.h): each vertex is its own.
+    constexpr std::size_t kChunks = 4;
+    mesh::runChunks(kChunks, [&](std::size_t chunk) {
+        const std::size_t first = m_vertices.size() * chunk / kChunks,
+                          last = m_vertices.size() * (chunk + 1) / kChunks;
+        for (std::size_t i = first; i < last; ++i) {
+            const Vertex& v = m_vertices[i];
+            bool moves = false;
+            for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs && !moves; ++r)
+                moves = !still[m_refs[r].grid];
+            if (!moves)
+                continue;
+            glm::vec3 sum = -v.rest;
+            for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs; ++r) {
+                const Corners& c = at[m_refs[r].grid];
+                const glm::vec3* table = &m_table[m_refs[r].offset];
+                for (std::uint32_t k = 0; k < c.count; ++k)
+                    sum += c.weight[k] * table[c.node[k]];
+            }
+            glm::vec3 d = glm::mat3(motion[v.bone]) * sum;
+            if (mirrored)
+                d.x = -d.x;
+            positions[v.index] += d;
+            if (moved)
+                (*moved)[v.index] = 1;
         }
-        glm::vec3 d = glm::mat3(motion[v.bone]) * sum;
-        if (mirrored)
-            d.x = -d.x;
-        positions[v.index] += d;
-        if (moved)
-            (*moved)[v.index] = 1;
-    }
+    });
 }
 
 std::vector<std::uint32_t> SkinCorrectives::pack() const {

@@ -1,5 +1,6 @@
 #include "skinning.h"
 
+#include "mesh_parallel.h"
 #include "mesh_skin_target.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -61,6 +62,10 @@ constexpr float kStretchTrigger = 2.8f;
 // No vertex moves more than this in one update: the Newton step of a stiff penalty can
 // overshoot where several triangles fold at once.
 constexpr float kMaxStep = 5.0f;
+
+// The independent loops are cut into this many chunks for the helper thread (mesh_parallel.h):
+// a few per thread, so that one slow to start leaves the other less to wait for.
+constexpr std::size_t kDetectChunks = 4;
 
 // A unit dual quaternion as 8 floats: real part (x, y, z, w), then dual part (x, y, z, w).
 struct DualQuat {
@@ -330,37 +335,49 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     // The watched triangles come bone by bone (see prepareUntangle), each bone's rotation
     // once per run. All are checked, also after the correctives (a fold their samples never
     // had is theirs to miss).
-    int bone = -1;
-    glm::mat3 r(1.0f);
-    std::uint32_t rigid = 0;
-    for (std::size_t k = 0; k < m_watched.size(); ++k) {
-        if (m_watchedBone[k] != bone) {
-            bone = m_watchedBone[k];
-            r = turn[std::size_t(bone)];
-            rigid = together[std::size_t(bone)];
+    // In chunks, split with the helper thread (mesh_parallel.h); each lists the triangles that
+    // start it, and they join in order.
+    std::array<std::vector<std::uint32_t>, kDetectChunks> starts;
+    mesh::runChunks(kDetectChunks, [&](std::size_t chunk) {
+        const std::size_t first = m_watched.size() * chunk / kDetectChunks,
+                          last = m_watched.size() * (chunk + 1) / kDetectChunks;
+        int bone = -1;
+        glm::mat3 r(1.0f);
+        std::uint32_t rigid = 0;
+        for (std::size_t k = first; k < last; ++k) {
+            if (m_watchedBone[k] != bone) {
+                bone = m_watchedBone[k];
+                r = turn[std::size_t(bone)];
+                rigid = together[std::size_t(bone)];
+            }
+            const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
+            // (Unless the correctives moved a corner: they follow the joints of the
+            // neighbours.)
+            if ((m_watchedBones[k] & ~rigid) == 0 &&
+                (!corrected ||
+                 !((*corrected)[tri[0]] | (*corrected)[tri[1]] | (*corrected)[tri[2]])))
+                continue;
+            const glm::vec3 a = p[tri[0]], b = p[tri[1]], c = p[tri[2]];
+            const glm::vec3 ab = b - a, ac = c - a;
+            bool start = glm::dot(glm::cross(ab, ac), r * m_watchedNormal[k]) *
+                             (0.5f * m_watchedInverseArea[k]) <
+                         trigger;
+            // After the correctives an edge stretched past kStretchTrigger starts it too
+            // (their fit can overshoot where the thumb's web is pushed out: P).
+            if (m_correctives) {
+                const glm::vec3& limit2 = m_watchedStretch2[k];
+                const glm::vec3 bc = c - b;
+                start |= (glm::dot(ab, ab) > limit2[0]) | (glm::dot(bc, bc) > limit2[1]) |
+                         (glm::dot(ac, ac) > limit2[2]);
+            }
+            if (start)
+                starts[chunk].push_back(std::uint32_t(k));
         }
-        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
-        // (Unless the correctives moved a corner: they follow the joints of the neighbours.)
-        if ((m_watchedBones[k] & ~rigid) == 0 &&
-            (!corrected || !((*corrected)[tri[0]] | (*corrected)[tri[1]] | (*corrected)[tri[2]])))
-            continue;
-        const glm::vec3 a = p[tri[0]], b = p[tri[1]], c = p[tri[2]];
-        const glm::vec3 ab = b - a, ac = c - a;
-        bool start = glm::dot(glm::cross(ab, ac), r * m_watchedNormal[k]) *
-                         (0.5f * m_watchedInverseArea[k]) <
-                     trigger;
-        // After the correctives an edge stretched past kStretchTrigger starts it too (their
-        // fit can overshoot where the thumb's web is pushed out: P).
-        if (m_correctives) {
-            const glm::vec3& limit2 = m_watchedStretch2[k];
-            const glm::vec3 bc = c - b;
-            start |= (glm::dot(ab, ab) > limit2[0]) | (glm::dot(bc, bc) > limit2[1]) |
-                     (glm::dot(ac, ac) > limit2[2]);
-        }
-        if (start)
-            for (int c = 0; c < 3; ++c)
-                activate(tri[c]);
-    }
+    });
+    for (const std::vector<std::uint32_t>& list : starts)
+        for (const std::uint32_t k : list)
+            for (const std::uint32_t v : m_watchedCorners[k])
+                activate(v);
     if (active.empty())
         return 0;
     reference.resize(m_watched.size());
@@ -639,44 +656,42 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
     normals.resize(n);
     const glm::vec3* src = mesh.positions.data();
     const glm::vec3* srcNormal = mesh.normals.data();
-    // One more than the relaxed vertices: the others write their (unused) detail to the last.
-    std::vector<glm::vec3> detail(m_relaxed.size() + 1);
-    const glm::vec3 noDetail(0);
-    auto restDetail = [&](std::int32_t slot) -> const glm::vec3& {
-        return slot >= 0 ? m_detail[std::size_t(slot)] : noDetail;
-    };
-    auto detailOut = [&](std::int32_t slot) -> glm::vec3& {
-        return detail[slot >= 0 ? std::size_t(slot) : m_relaxed.size()];
-    };
+    std::vector<glm::vec3> detail(m_relaxed.size());
     // One influence (almost half the vertices): its rigid motion, no blend to normalise.
-    for (const Influenced& e : m_single) {
-        const glm::mat4x3& m = rigid[e.joints.x];
-        const glm::vec3 p = src[e.vertex], v = srcNormal[e.vertex], d = restDetail(e.slot);
-        positions[e.vertex] = m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3];
-        normals[e.vertex] = m[0] * v.x + m[1] * v.y + m[2] * v.z;
-        detailOut(e.slot) = m[0] * d.x + m[1] * d.y + m[2] * d.z;
-    }
+    auto single = [&](const Influenced* from, const Influenced* to) {
+        for (const Influenced* e = from; e != to; ++e) {
+            const glm::mat4x3& m = rigid[e->joints.x];
+            const glm::vec3 p = src[e->vertex], v = srcNormal[e->vertex];
+            positions[e->vertex] = m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3];
+            normals[e->vertex] = m[0] * v.x + m[1] * v.y + m[2] * v.z;
+            if (e->slot >= 0) {
+                const glm::vec3 d = m_detail[std::size_t(e->slot)];
+                detail[std::size_t(e->slot)] = m[0] * d.x + m[1] * d.y + m[2] * d.z;
+            }
+        }
+    };
     // Two, three or four: each count in a loop of its own, with no branch on empty slots.
-    auto blend = [&](const std::vector<Influenced>& list, auto influences) {
+    auto blend = [&](const Influenced* from, const Influenced* to, auto influences) {
         constexpr int count = decltype(influences)::value;
-        for (const Influenced& e : list) {
+        for (const Influenced* e = from; e != to; ++e) {
             // q and -q are the same motion: each is blended in the hemisphere of the first,
             // or a vertex between two joints turned past 180 degrees apart would take the long
             // way.
-            const float* side = &hemisphere[std::size_t(e.joints.x) * kJointCount];
-            const DualQuat& first = motion[e.joints.x];
-            glm::vec4 real = first.real * e.weights.x, dual = first.dual * e.weights.x;
+            const float* side = &hemisphere[std::size_t(e->joints.x) * kJointCount];
+            const DualQuat& first = motion[e->joints.x];
+            glm::vec4 real = first.real * e->weights.x, dual = first.dual * e->weights.x;
             for (int k = 1; k < count; ++k) {
-                const DualQuat& q = motion[e.joints[k]];
-                const float s = side[e.joints[k]] * e.weights[k];
+                const DualQuat& q = motion[e->joints[k]];
+                const float s = side[e->joints[k]] * e->weights[k];
                 real += q.real * s;
                 dual += q.dual * s;
             }
             const float len = glm::length(real);
             if (len < 1e-12f) {
-                positions[e.vertex] = src[e.vertex];
-                normals[e.vertex] = srcNormal[e.vertex];
-                detailOut(e.slot) = restDetail(e.slot);
+                positions[e->vertex] = src[e->vertex];
+                normals[e->vertex] = srcNormal[e->vertex];
+                if (e->slot >= 0)
+                    detail[std::size_t(e->slot)] = m_detail[std::size_t(e->slot)];
                 continue;
             }
             real /= len;
@@ -688,15 +703,34 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
                                 2 * (x * y - r * z), 1 - 2 * (x * x + z * z), 2 * (y * z + r * x),
                                 2 * (x * z + r * y), 2 * (y * z - r * x), 1 - 2 * (x * x + y * y));
             const glm::vec3 rv(x, y, z), dv(dual.x, dual.y, dual.z);
-            positions[e.vertex] =
-                rot * src[e.vertex] + 2.0f * (r * dv - dual.w * rv + glm::cross(rv, dv));
-            normals[e.vertex] = rot * srcNormal[e.vertex]; // a rotation keeps unit normals unit
-            detailOut(e.slot) = rot * restDetail(e.slot);
+            positions[e->vertex] =
+                rot * src[e->vertex] + 2.0f * (r * dv - dual.w * rv + glm::cross(rv, dv));
+            normals[e->vertex] = rot * srcNormal[e->vertex]; // a rotation keeps unit normals unit
+            if (e->slot >= 0)
+                detail[std::size_t(e->slot)] = rot * m_detail[std::size_t(e->slot)];
         }
     };
-    blend(m_blended[0], std::integral_constant<int, 2>{});
-    blend(m_blended[1], std::integral_constant<int, 3>{});
-    blend(m_blended[2], std::integral_constant<int, 4>{});
+    // Each list in halves, shared with the helper thread (mesh_parallel.h).
+    mesh::runChunks(2 * kMaxInfluences, [&](std::size_t chunk) {
+        const std::size_t count = chunk / 2 + 1;
+        const std::vector<Influenced>& list = count == 1 ? m_single : m_blended[count - 2];
+        const Influenced* from = list.data() + list.size() * (chunk % 2) / 2;
+        const Influenced* to = list.data() + list.size() * (chunk % 2 + 1) / 2;
+        switch (count) {
+        case 1:
+            single(from, to);
+            break;
+        case 2:
+            blend(from, to, std::integral_constant<int, 2>{});
+            break;
+        case 3:
+            blend(from, to, std::integral_constant<int, 3>{});
+            break;
+        default:
+            blend(from, to, std::integral_constant<int, 4>{});
+            break;
+        }
+    });
     if (!relax)
         return;
     smooth(positions);
