@@ -111,8 +111,6 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
         std::sort(a.begin(), a.end());
         a.erase(std::unique(a.begin(), a.end()), a.end());
     }
-    if (correction == SkinCorrection::Untangle)
-        prepareUntangle(around);
     // (Fitted to the dual-quaternion blend: linear blend goes without.)
     if (method == SkinningMethod::DualQuaternion)
         setCorrectives(defaultSkinCorrectives(mesh));
@@ -141,6 +139,8 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
     m_detail.resize(m_relaxed.size());
     for (std::size_t k = 0; k < m_relaxed.size(); ++k)
         m_detail[k] = mesh.positions[m_relaxed[k]] - smoothed[m_relaxed[k]];
+    if (correction == SkinCorrection::Untangle)
+        prepareUntangle(around);
     prepareBlend();
 }
 
@@ -171,9 +171,11 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
     const std::size_t n = mesh.positions.size(), nt = mesh.indices.size() / 3;
     if (n == 0 || n > std::numeric_limits<std::uint32_t>::max())
         return; // (vertex indices are 32-bit)
+    // 1: blended (more than one influence); 2: one influence but relaxed, so moved off its
+    // bone by its neighbours, free only after the correctives (coarse).
     m_movable.assign(n, 0);
     for (std::size_t v = 0; v < n; ++v)
-        m_movable[v] = mesh.weights[v][1] > 0.0f;
+        m_movable[v] = mesh.weights[v][1] > 0.0f ? 1 : m_slot[v] >= 0 ? 2 : 0;
     std::vector<int> watchSlot(nt, -1); // triangle -> index into m_watched, or -1
     std::vector<std::uint32_t> triCount(n + 1, 0);
     for (std::size_t t = 0; t < nt; ++t) {
@@ -189,12 +191,23 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
         const float twiceArea = glm::length(normal);
         if (twiceArea < 1e-9f)
             continue;
-        std::uint32_t bones = 0;
-        for (int c = 0; c < 3; ++c)
+        std::uint32_t bones = 0, reach = 0;
+        auto bonesOf = [&](std::uint32_t v) {
+            std::uint32_t b = 0;
             for (int k = 0; k < kMaxInfluences; ++k)
-                if (mesh.weights[tri[c]][k] > 0.0f)
-                    bones |= 1u << mesh.joints[tri[c]][k];
+                if (mesh.weights[v][k] > 0.0f)
+                    b |= 1u << mesh.joints[v][k];
+            return b;
+        };
+        for (int c = 0; c < 3; ++c) {
+            bones |= bonesOf(tri[c]);
+            reach |= bonesOf(tri[c]);
+            if (m_slot[tri[c]] >= 0) // (the relaxation moves it with its neighbours)
+                for (std::uint32_t u : around[tri[c]])
+                    reach |= bonesOf(u);
+        }
         m_watchedBones.push_back(bones);
+        m_watchedReach.push_back(reach);
         watchSlot[t] = int(m_watched.size());
         m_watched.push_back(std::uint32_t(t));
         m_watchedBone.push_back(std::uint16_t(dominantBone(mesh, t)));
@@ -226,6 +239,7 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
         permute(m_watchedNormal);
         permute(m_watchedInverseArea);
         permute(m_watchedBones);
+        permute(m_watchedReach);
         permute(m_watchedStretch2);
         for (std::size_t k = 0; k < m_watched.size(); ++k)
             watchSlot[m_watched[k]] = int(k);
@@ -279,6 +293,10 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                               const std::vector<char>* corrected) const {
     if (m_watched.empty())
         return 0;
+    // After the correctives (coarse) the relaxed vertices of one influence may move too, and
+    // vertices settle at a coarser step; the skin the correctives are fitted from keeps the
+    // finer settings it was fitted with.
+    const bool coarse = corrected != nullptr;
     const HandMesh& mesh = *m_mesh;
     std::array<glm::mat4, kJointCount> motion; // bind -> pose
     std::array<glm::mat3, kJointCount> turn;
@@ -309,7 +327,7 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     auto activate = [&](std::uint32_t v) {
         if (isActive.empty())
             isActive.assign(p.size(), 0);
-        if (m_movable[v] && !isActive[v]) {
+        if ((m_movable[v] == 1 || (coarse && m_movable[v] == 2)) && !isActive[v]) {
             isActive[v] = 1;
             active.push_back(v);
         }
@@ -353,7 +371,7 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
             // (Unless the correctives moved a corner: they follow the joints of the
             // neighbours.)
-            if ((m_watchedBones[k] & ~rigid) == 0 &&
+            if (((coarse ? m_watchedReach[k] : m_watchedBones[k]) & ~rigid) == 0 &&
                 (!corrected ||
                  !((*corrected)[tri[0]] | (*corrected)[tri[1]] | (*corrected)[tri[2]])))
                 continue;
@@ -396,7 +414,6 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     const std::vector<glm::vec3> target = p;
     // (The coarser step keeps a vertex of a fold awake: its steps can be short while it
     // unfolds.)
-    const bool coarse = corrected != nullptr;
     const float settle = coarse ? kSettledAfterCorrectives : kSettled, settle2 = settle * settle;
     std::vector<char> awake(p.size(), 0), awakeNext(p.size(), 0);
     auto wake = [&](std::uint32_t v) { awakeNext[v] = 1; };

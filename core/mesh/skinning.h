@@ -118,6 +118,7 @@ private:
     std::vector<glm::vec3> m_watchedNormal;
     std::vector<float> m_watchedInverseArea;
     std::vector<std::uint32_t> m_watchedBones; // every bone of its corners, a bit each
+    std::vector<std::uint32_t> m_watchedReach; // and of the neighbours of its relaxed corners
     std::vector<glm::vec3> m_watchedStretch2;  // squared longest edges (from corner c to c + 1)
     std::vector<std::uint32_t> m_ringFirst, m_ring;
     std::vector<float> m_ringLimit2; // squared longest length allowed for each m_ring edge

@@ -220,6 +220,7 @@ TEST(Skinner, LeftHandSkinsToTheMirrorOfTheRight) {
 
 // The untangling moves nothing where the blend (with or without the correctives) folded
 // nothing, and neither it nor the correctives move a vertex that one bone carries rigidly.
+// (Without the correctives it moves only blended vertices.)
 TEST(Skinner, UntanglingLeavesUnfoldedSkinAndRigidVerticesAlone) {
     const HandMesh& m = mesh(Handedness::Right);
     JointAngles gentle = fingers(20, 20, 10);
@@ -252,12 +253,25 @@ TEST(Skinner, UntanglingLeavesUnfoldedSkinAndRigidVerticesAlone) {
     EXPECT_GT(changed, 0u);
     EXPECT_LE(changed, moved);
 
+    // After the correctives a vertex of one influence that the relaxation moves (a neighbour
+    // has other weights) may be untangled too; one whose neighbours all share its one bone
+    // never moves.
+    std::vector<char> carried(m.positions.size(), 1);
+    for (std::size_t v = 0; v < m.positions.size(); ++v)
+        carried[v] = m.weights[v][1] == 0.0f;
+    for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = m.indices[i + k], b = m.indices[i + (k + 1) % 3];
+            if (m.weights[a][1] != 0.0f || m.weights[b][1] != 0.0f ||
+                m.joints[a][0] != m.joints[b][0])
+                carried[a] = carried[b] = 0;
+        }
     const Skinned corrected = skin(fist, Handedness::Right, SkinCorrection::Untangle);
     changed = 0;
     for (std::size_t v = 0; v < m.positions.size(); ++v)
         if (relaxed.positions[v] != corrected.positions[v]) {
             ++changed;
-            EXPECT_GT(m.weights[v][1], 0.0f) << "vertex " << v << " has one influence";
+            EXPECT_FALSE(carried[v]) << "vertex " << v << " is carried by one bone";
         }
     EXPECT_GT(changed, 0u);
 }
