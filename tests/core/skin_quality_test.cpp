@@ -3,6 +3,8 @@
 // both skinning methods, with and without the relaxation (docs/rendering.md quotes them):
 //     build/tests/core_tests --gtest_filter='SkinQuality.*'
 
+#include "correctives.h"
+#include "joint_limits.h"
 #include "motion.h"
 #include "profile.h"
 #include "shipped_poses.h"
@@ -12,7 +14,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <random>
 #include <string>
 
 namespace hc {
@@ -101,8 +105,8 @@ TEST(SkinQuality, CoversEveryShippedEntryAndKey) {
 
 TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
     std::cout << shippedShapes().size() << " shipped poses (entries and animation keys)\n";
-    for (SkinCorrection c : {SkinCorrection::None, SkinCorrection::Relax,
-                             SkinCorrection::Corrected, SkinCorrection::Untangle})
+    for (SkinCorrection c : {SkinCorrection::None, SkinCorrection::Relax, SkinCorrection::Corrected,
+                             SkinCorrection::Untangle})
         for (SkinningMethod m : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
             if (c == SkinCorrection::Corrected && m == SkinningMethod::LinearBlend)
                 continue;
@@ -181,6 +185,38 @@ TEST(SkinQuality, FingerSegmentsKeepTheirVolume) {
 TEST(SkinQuality, SegmentsBesideTheThenarKeepTheirVolume) {
     const Worst& w = worst(SkinningMethod::DualQuaternion);
     EXPECT_LE(w.q.radiusChangeBesideThenar, kMaxSegmentRadiusChange) << w.radiusBeside;
+}
+
+// Beyond the library, poses none of it holds: 100 random hand shapes within the joint limits
+// (hc::correctiveSamplePoses, seed 7: not the build's fit, seed 2026) and 200 with every
+// rotation at one end of its range (seed 11). The default skin turns no triangle over in
+// any (tools/correctives --random 100, and --random 200 --corners, print the same).
+TEST(SkinQuality, NoTriangleFlipsInRandomOrExtremePoses) {
+    const HandModel model = HandModel::standard();
+    const HandMesh mesh = buildHandMesh(model);
+    const Skinner skinner(model, mesh);
+    const SkinMeasure measure(model, mesh);
+    std::vector<JointAngles> poses = correctiveSamplePoses(model, 100, 7);
+    std::vector<JointAngles> extremes = correctiveSamplePoses(model, 200, 7);
+    std::mt19937 pick(11);
+    for (JointAngles& a : extremes)
+        for (int dof = 0; dof <= kWristYawDof; ++dof) {
+            const DofRange r = dofRange(dof, model.bendOrder());
+            const double lo = std::isfinite(r.min) ? r.min : -90,
+                         hi = std::isfinite(r.max) ? r.max : 90;
+            a[std::size_t(dof)] = pick() % 2 ? hi : lo;
+        }
+    poses.insert(poses.end(), extremes.begin(), extremes.end());
+    std::vector<glm::vec3> positions, normals;
+    int flipped = 0;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        const JointTransforms pose = forwardKinematics(model, poses[i]);
+        skinner.skin(pose, positions, normals);
+        const int f = measure.measure(pose, positions).flippedTriangles;
+        EXPECT_EQ(f, 0) << (i < 100 ? "random pose " : "extreme pose ") << i;
+        flipped += f;
+    }
+    EXPECT_EQ(flipped, kMaxFlippedTriangles);
 }
 
 } // namespace
