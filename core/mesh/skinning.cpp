@@ -43,6 +43,10 @@ constexpr int kSweeps = 60;
 // more, up to kMaxSweeps in all.
 constexpr int kMaxSweeps = 150;
 constexpr int kRings = 2;
+// After the correctives what is left to untangle is small: one ring around it is enough (0
+// flips over the shipped, random and extreme poses of tests/core/skin_quality_test.cpp, with
+// 30 % fewer updates than two).
+constexpr int kRingsAfterCorrectives = 1;
 constexpr int kRegrow = 5;
 // A vertex whose update moved it less than this (mm), with neighbours that did not move either,
 // has settled and is skipped: kSettled where the untangling is all there is (the skin the
@@ -402,7 +406,7 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     known.assign(m_watched.size(), 0);
     std::sort(active.begin(), active.end()); // the sweeps' order, whatever found them first
     auto grow = [&](std::size_t from) {
-        for (int r = 0; r < kRings; ++r) {
+        for (int r = 0, rings = coarse ? kRingsAfterCorrectives : kRings; r < rings; ++r) {
             const std::size_t to = active.size();
             for (std::size_t i = from; i < to; ++i)
                 for (std::uint32_t e = m_ringFirst[active[i]]; e < m_ringFirst[active[i] + 1]; ++e)

@@ -4,7 +4,7 @@
 //
 //   meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] [--yaw D --pitch D]
 //               [--size WxH] [--order tip|base] [--left] [--wire] [--flips]
-//               [--skin untangled|corrected|relaxed|plain]
+//               [--skin untangled|untangled-alone|corrected|relaxed|plain]
 //               [--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png
 //
 // --target draws the offline skin target (core/mesh/internal/mesh_skin_target.h) of the
@@ -182,7 +182,7 @@ int usage() {
     std::fprintf(
         stderr, "usage: meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] "
                 "[--yaw D] [--pitch D] [--size WxH] [--order tip|base] [--left] [--wire] [--flips] "
-                "[--skin untangled|corrected|relaxed|plain] "
+                "[--skin untangled|untangled-alone|corrected|relaxed|plain] "
                 "[--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png\n");
     return 2;
 }
@@ -198,6 +198,7 @@ int main(int argc, char** argv) {
     // The skinning up to this correction: the shipped one (untangled) by default, "corrected"
     // as a view in motion draws it.
     hc::SkinCorrection correction = hc::SkinCorrection::Untangle;
+    bool alone = false; // the untangling without the correctives (what they are fitted from)
     Zoom zoom;
     std::string zoomJoint;
     for (int i = 1; i < argc; ++i) {
@@ -228,6 +229,8 @@ int main(int argc, char** argv) {
             const std::string k = next();
             if (k == "untangled")
                 correction = hc::SkinCorrection::Untangle;
+            else if (k == "untangled-alone")
+                correction = hc::SkinCorrection::Untangle, alone = true;
             else if (k == "corrected")
                 correction = hc::SkinCorrection::Corrected;
             else if (k == "relaxed")
@@ -268,7 +271,9 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     const hc::HandMesh mesh = hc::buildHandMesh(model);
     const auto t1 = Clock::now();
-    const hc::Skinner skinner(model, mesh);
+    hc::Skinner skinner(model, mesh);
+    if (alone)
+        skinner.setCorrectives(nullptr);
     std::vector<glm::vec3> pos, nrm;
     const hc::JointTransforms fk = hc::forwardKinematics(model, pose);
     skinner.skin(fk, pos, nrm, correction);

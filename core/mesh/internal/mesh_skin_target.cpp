@@ -345,6 +345,8 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
     std::vector<char> pressed(m_segments.size(), 0);
     for (const AxisTerm& t : m_axes)
         pressed[std::size_t(t.segment)] = 1;
+    // Out of the palm (+z at rest: core/hand/skeleton.h), as the palm turns.
+    const glm::vec3 palmFront = glm::normalize(turn[idx(JointId::Wrist)] * glm::vec3(0, 0, 1));
     for (int sweep = 0; sweep < o.sweeps; ++sweep) {
         if (o.pressure > 0)
             addPressure(pose, p, o.pressure, pressed, pressure);
@@ -406,8 +408,14 @@ void SkinTargetSolver::solve(const JointTransforms& pose, std::vector<glm::vec3>
                     const float len = glm::length(off);
                     dir = len > 1e-4f ? off / len : glm::vec3(0);
                 }
+                // With pressurePalmar, only the part of the push toward the palm's front (the
+                // thenar eminence swells there, not around the thumb's base).
+                const float palmar =
+                    o.pressurePalmar > 0
+                        ? std::pow(std::max(0.0f, glm::dot(dir, palmFront)), o.pressurePalmar)
+                        : 1.0f;
                 g -= pressure[std::size_t(t.segment)] * (o.pressureAcross ? t.across : t.weight) *
-                     share * dir;
+                     share * palmar * dir;
             }
             for (std::uint32_t e = n0; e < n1; ++e) {
                 const glm::vec3 d = x - p[m_neighbours[e]];
@@ -742,6 +750,7 @@ bool setSkinTargetOption(SkinTargetOptions& o, const std::string& name, float va
         {"--pressure-local", &o.pressureLocal, nullptr},
         {"--pressure-across", &o.pressureAcross, nullptr},
         {"--pressure-radial", &o.pressureRadial, nullptr},
+        {"--pressure-palmar", &o.pressurePalmar, nullptr},
         {"--pressure-normal", &o.pressureNormal, nullptr},
         {"--web", &o.web, nullptr},
         {"--web-angle", &o.webAngle, nullptr},

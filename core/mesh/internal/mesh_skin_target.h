@@ -87,6 +87,12 @@ struct SkinTargetOptions {
     /// If > 0, the push is away from the axis' line rather than from the nearest point of the
     /// segment (which, past the segment's end, is the joint: a ball around it).
     float pressureRadial = 1.0f;
+    /// Tried (session 8): if > 0, the push is scaled by the cosine (to this power, 0 behind)
+    /// between it and the palm's front, so that the thenar swells toward the palm rather than
+    /// into the round bulge at the thumb's base that D, U and S show. The radius bound holds
+    /// (5.96 %) and the web is a little smoother (142 degrees against 149), but the bulge only
+    /// moves palmward: as round, and as visible from the front.
+    float pressurePalmar = 0.0f;
     /// Tried, in the Gauss-Newton rounds only: if > 0, the push is along the surface's
     /// current normal at the vertex instead.
     float pressureNormal = 0.0f;
