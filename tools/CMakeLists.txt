@@ -27,6 +27,7 @@ target_link_libraries(handtransitions PRIVATE handcode_hand)
 #                skinning and for the fold corrections that were tried (docs/rendering.md)
 add_executable(skinfolds skinfolds/skinfolds.cpp)
 target_link_libraries(skinfolds PRIVATE handcode_mesh)
+target_include_directories(skinfolds PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)
 #   correctives  how well the skin correctives (core/mesh/correctives.h) stand in for the
 #                untangling over seed/export files and random poses; refits them with options
 add_executable(correctives correctives/correctives.cpp)

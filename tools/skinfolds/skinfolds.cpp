@@ -6,6 +6,8 @@
 //   build/tools/skinfolds [--method NAME] --sweep
 // --where NAME prints the flipped triangles of the pose NAME (as --each names it): each corner's
 // index, bind position and weights.
+// --crease-NAME VALUE sets an option of the crease smoother (core/mesh/internal/mesh_crease.h,
+// hc::mesh::setCreaseOption: --crease-sweeps 12, --crease-fit 0.05, ...).
 // --web NAME prints the web edges of the pose NAME whose dihedral angle changed by more than
 // 60 degrees (skin_quality.h, webDihedralChange): the two triangles' areas, bind and posed.
 // --sweep moves each rotational DOF alone from the neutral pose, a step at a time, both ways to
@@ -14,6 +16,8 @@
 // a single joint's blend starts to fold the skin, before any contact between digits.
 // Methods:
 //   shipped  DQS + the relaxation + the untangling of the folds (hc::Skinner's default)
+//   crease   shipped, then the crease smoother (core/mesh/internal/mesh_crease.h); also prints
+//            its cost per pose (mean and worst of 20 runs each, and how many poses it moved)
 //   relaxed  DQS + the relaxation of the blend zones (the default before the untangling)
 //   plain    DQS alone;  linear  linear blend + relaxation
 //   cor      centre-of-rotation skinning: the blended rotation about each vertex's centre, the
@@ -37,6 +41,7 @@
 #include "handmesh.h"
 #include "joint_limits.h"
 #include "kinematics.h"
+#include "mesh_crease.h"
 #include "motion.h"
 #include "profile.h"
 #include "seed_entries.h"
@@ -46,8 +51,10 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -70,8 +77,10 @@ std::vector<Shape> readShapes(const std::vector<std::string>& files) {
 
 class Experiment {
 public:
-    Experiment(const hc::HandModel& model, const hc::HandMesh& mesh, std::string method)
-        : m_mesh(mesh), m_method(std::move(method)), m_shipped(model, mesh),
+    Experiment(const hc::HandModel& model, const hc::HandMesh& mesh, std::string method,
+               const hc::mesh::CreaseOptions& crease = {})
+        : m_crease(model, mesh, crease), m_mesh(mesh), m_method(std::move(method)),
+          m_shipped(model, mesh),
           m_relaxed(model, mesh, hc::SkinningMethod::DualQuaternion, hc::SkinCorrection::Relax),
           m_plain(model, mesh, hc::SkinningMethod::DualQuaternion, hc::SkinCorrection::None),
           m_linear(model, mesh, hc::SkinningMethod::LinearBlend), m_measure(model, mesh),
@@ -105,8 +114,8 @@ public:
     }
 
     bool known() const {
-        for (const char* m : {"shipped", "relaxed", "plain", "linear", "cor", "smooth", "laplace",
-                              "pbd", "arap", "membrane"})
+        for (const char* m : {"shipped", "crease", "relaxed", "plain", "linear", "cor", "smooth",
+                              "laplace", "pbd", "arap", "membrane"})
             if (m_method == m)
                 return true;
         return false;
@@ -124,7 +133,7 @@ public:
             m_linear.skin(pose, p, normals);
         else if (m_method == "cor")
             skinCor(p);
-        else if (m_method == "shipped")
+        else if (m_method == "shipped" || m_method == "crease")
             m_shipped.skin(pose, p, normals);
         else
             m_relaxed.skin(pose, p, normals);
@@ -138,7 +147,20 @@ public:
             arap(p);
         else if (m_method == "membrane")
             membrane(pose, p);
+        else if (m_method == "crease")
+            crease(pose, p);
     }
+
+    // The crease smoother's cost over the poses skin() was given (crease only).
+    void printCost() const {
+        if (m_method != "crease" || m_creaseRuns == 0)
+            return;
+        std::printf("  crease smoother: %.4f ms mean, %.4f ms worst (%s) per pose; moved %ld "
+                    "vertices in %d of %d poses; gave the input back in %d\n",
+                    m_creaseTotal / m_creaseRuns, m_creaseWorst, m_creaseWorstAt.c_str(),
+                    m_creaseMoved, m_creasePoses, m_creaseRuns, m_creaseReverted);
+    }
+    std::string current; // the name of the pose being skinned (for printCost)
 
     const hc::SkinMeasure& measure() const { return m_measure; }
 
@@ -533,6 +555,37 @@ private:
         }
     }
 
+    // Times 20 runs of the smoother on copies of the input and keeps the last result.
+    void crease(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) {
+        constexpr int kRuns = 20;
+        std::vector<glm::vec3> copy;
+        std::size_t moved = 0, freed = 0;
+        double best = 1e30;
+        for (int run = 0; run < kRuns; ++run) {
+            copy = p;
+            const auto start = std::chrono::steady_clock::now();
+            moved = m_crease.apply(pose, copy, &freed);
+            const double ms =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count();
+            best = std::min(best, ms);
+        }
+        p = copy;
+        m_creaseTotal += best;
+        if (best > m_creaseWorst)
+            m_creaseWorst = best, m_creaseWorstAt = current;
+        ++m_creaseRuns;
+        m_creaseMoved += long(moved);
+        m_creasePoses += moved > 0;
+        m_creaseReverted += freed > moved;
+    }
+
+    hc::mesh::CreaseSmoother m_crease;
+    double m_creaseTotal = 0, m_creaseWorst = 0;
+    std::string m_creaseWorstAt;
+    int m_creaseRuns = 0, m_creasePoses = 0, m_creaseReverted = 0;
+    long m_creaseMoved = 0;
+
     std::vector<std::uint32_t> m_mvFirst, m_mvNeighbour;
     std::vector<float> m_mvWeight;
 
@@ -582,9 +635,11 @@ void printWebCreases(const hc::HandMesh& mesh, const std::vector<hc::SkinMeasure
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: skinfolds [--method "
-                         "shipped|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
-                         "[--each] [--where NAME] [--web NAME] FILE.tsv... | --sweep\n");
+    std::fprintf(stderr,
+                 "usage: skinfolds [--method "
+                 "shipped|crease|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
+                 "[--crease-NAME VALUE] [--each] [--where NAME] [--web NAME] FILE.tsv... "
+                 "| --sweep\n");
     return 2;
 }
 
@@ -642,6 +697,7 @@ void sweep(const hc::HandModel& model, Experiment& experiment) {
 
 int main(int argc, char** argv) {
     std::string method = "shipped", where, webOf;
+    hc::mesh::CreaseOptions crease;
     bool each = false, sweepDofs = false;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
@@ -656,7 +712,10 @@ int main(int argc, char** argv) {
             where = argv[++i];
         else if (a == "--web" && i + 1 < argc)
             webOf = argv[++i];
-        else if (!a.empty() && a[0] == '-')
+        else if (a.rfind("--crease-", 0) == 0 && i + 1 < argc) {
+            if (!hc::mesh::setCreaseOption(crease, a.substr(9), std::strtof(argv[++i], nullptr)))
+                return usage();
+        } else if (!a.empty() && a[0] == '-')
             return usage();
         else
             files.push_back(a);
@@ -666,7 +725,7 @@ int main(int argc, char** argv) {
         return usage();
     const hc::HandModel model = hc::HandModel::standard();
     const hc::HandMesh mesh = hc::buildHandMesh(model);
-    Experiment experiment(model, mesh, method);
+    Experiment experiment(model, mesh, method, crease);
     if (!experiment.known())
         return usage();
     if (sweepDofs) {
@@ -684,6 +743,7 @@ int main(int argc, char** argv) {
     for (const Shape& s : shapes) {
         const hc::JointTransforms pose =
             hc::forwardKinematics(model, hc::toAngles(s.pose, hc::paperProfile()));
+        experiment.current = s.name;
         experiment.skin(pose, positions);
         const hc::SkinQuality q = experiment.measure().measure(pose, positions);
         total += q.flippedTriangles;
@@ -741,5 +801,6 @@ int main(int argc, char** argv) {
             std::printf(" %s %ld", std::string(hc::jointDef(int(j)).name).c_str(), byBone[j]);
     std::printf("\n  flipped against the corners' blended rotations: %d (%s), %ld in all\n",
                 againstWorst, againstAt.c_str(), againstTotal);
+    experiment.printCost();
     return 0;
 }

@@ -1,0 +1,342 @@
+#include "mesh_crease.h"
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
+
+namespace hc::mesh {
+namespace {
+
+float thumbShare(const std::array<float, kJointCount>& w) {
+    return w[std::size_t(idx(JointId::ThumbCmc))] + w[std::size_t(idx(JointId::ThumbMcp))];
+}
+
+glm::vec3 unitNormal(const std::vector<glm::vec3>& p, const std::array<std::uint32_t, 3>& tri) {
+    const glm::vec3 n = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
+    const float len2 = glm::dot(n, n);
+    return len2 > 1e-20f ? n / std::sqrt(len2) : glm::vec3(0);
+}
+
+} // namespace
+
+bool setCreaseOption(CreaseOptions& o, const std::string& name, float value) {
+    if (name == "trigger")
+        o.trigger = value;
+    else if (name == "rings")
+        o.rings = int(value);
+    else if (name == "sweeps")
+        o.sweeps = int(value);
+    else if (name == "fit")
+        o.fit = value;
+    else if (name == "bend")
+        o.bend = value;
+    else if (name == "detail")
+        o.detail = value;
+    else if (name == "floor")
+        o.floor = value;
+    else if (name == "stiffness")
+        o.stiffness = value;
+    else if (name == "max-stretch")
+        o.maxStretch = value;
+    else if (name == "stretch-stiffness")
+        o.stretchStiffness = value;
+    else if (name == "max-step")
+        o.maxStep = value;
+    else
+        return false;
+    return true;
+}
+
+CreaseSmoother::CreaseSmoother(const HandModel& model, const HandMesh& mesh,
+                               const CreaseOptions& options)
+    : m_options(options) {
+    const JointTransforms bind = forwardKinematics(model, JointAngles{});
+    for (std::size_t j = 0; j < bind.size(); ++j)
+        m_inverseBind[j] = glm::inverse(bind[j]);
+    const std::size_t n = mesh.positions.size(), nt = mesh.indices.size() / 3;
+    if (n == 0 || n > std::numeric_limits<std::uint32_t>::max() || mesh.weights.size() != n ||
+        mesh.joints.size() != n)
+        return; // nothing to smooth (apply() leaves the positions alone)
+    for (std::size_t t = 0; t < nt; ++t)
+        for (int k = 0; k < 3; ++k)
+            if (mesh.indices[3 * t + std::size_t(k)] >= n)
+                return;
+    m_vertices = n;
+    m_joints = mesh.joints;
+    m_weights = mesh.weights;
+
+    m_movable.assign(n, 0);
+    std::vector<char> zone(n, 0); // blended, with a thumb share
+    for (std::size_t v = 0; v < n; ++v) {
+        m_movable[v] = mesh.weights[v][1] > 0.0f;
+        const float s = thumbShare(movingWeights(mesh, v));
+        zone[v] = m_movable[v] && s > 0.0f && s < 1.0f;
+    }
+
+    // One-rings, corners, edges.
+    std::vector<std::vector<std::uint32_t>> around(n);
+    std::vector<std::uint32_t> cornerCount(n + 1, 0);
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<int, int>> edges;
+    m_triangleBone.resize(nt);
+    m_bindNormal.resize(nt);
+    m_inverseArea.resize(nt);
+    for (std::size_t t = 0; t < nt; ++t) {
+        const std::uint32_t* tri = &mesh.indices[3 * t];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+            around[a].push_back(b);
+            around[b].push_back(a);
+            ++cornerCount[a];
+            auto [it, fresh] = edges.try_emplace({std::min(a, b), std::max(a, b)}, int(t), -1);
+            if (!fresh)
+                it->second.second = int(t);
+        }
+        const glm::vec3 normal = glm::cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
+                                            mesh.positions[tri[2]] - mesh.positions[tri[0]]);
+        const float twiceArea = glm::length(normal);
+        m_triangleBone[t] = std::uint16_t(dominantBone(mesh, t));
+        m_bindNormal[t] = twiceArea > 1e-9f ? normal / twiceArea : glm::vec3(0);
+        m_inverseArea[t] = twiceArea > 1e-9f ? 2.0f / twiceArea : 0.0f;
+    }
+    m_cornerFirst.assign(n + 1, 0);
+    for (std::size_t v = 0; v < n; ++v)
+        m_cornerFirst[v + 1] = m_cornerFirst[v] + cornerCount[v];
+    m_corners.resize(m_cornerFirst[n]);
+    {
+        std::vector<std::uint32_t> fill(m_cornerFirst.begin(), m_cornerFirst.end() - 1);
+        for (std::size_t t = 0; t < nt; ++t) {
+            const std::uint32_t* tri = &mesh.indices[3 * t];
+            for (int k = 0; k < 3; ++k)
+                m_corners[fill[tri[k]]++] = {tri[(k + 1) % 3], tri[(k + 2) % 3], std::uint32_t(t)};
+        }
+    }
+    m_ringFirst.push_back(0);
+    m_laplacian.resize(n);
+    for (std::size_t v = 0; v < n; ++v) {
+        std::vector<std::uint32_t>& a = around[v];
+        std::sort(a.begin(), a.end());
+        a.erase(std::unique(a.begin(), a.end()), a.end());
+        glm::vec3 sum(0);
+        for (const std::uint32_t u : a) {
+            sum += mesh.positions[u];
+            m_ring.push_back(u);
+            const float bind = std::max(glm::length(mesh.positions[u] - mesh.positions[v]), 1.0f);
+            m_ringLimit2.push_back(m_options.maxStretch * m_options.maxStretch * bind * bind);
+        }
+        m_ringFirst.push_back(std::uint32_t(m_ring.size()));
+        m_laplacian[v] = a.empty() ? glm::vec3(0) : mesh.positions[v] - sum / float(a.size());
+    }
+
+    // The watched edges: both triangles have a corner in the zone.
+    std::vector<int> slot(nt, -1);
+    auto inZone = [&](int t) {
+        const std::uint32_t* tri = &mesh.indices[3 * std::size_t(t)];
+        return zone[tri[0]] || zone[tri[1]] || zone[tri[2]];
+    };
+    auto slotOf = [&](int t) {
+        if (slot[std::size_t(t)] < 0) {
+            slot[std::size_t(t)] = int(m_watchedTriangles.size());
+            m_watchedTriangles.push_back(std::uint32_t(t));
+            const std::uint32_t* tri = &mesh.indices[3 * std::size_t(t)];
+            m_watchedCorners.push_back({tri[0], tri[1], tri[2]});
+        }
+        return std::uint32_t(slot[std::size_t(t)]);
+    };
+    for (const auto& [key, sides] : edges) {
+        const auto [left, right] = sides;
+        if (right < 0 || !inZone(left) || !inZone(right) ||
+            m_inverseArea[std::size_t(left)] == 0.0f || m_inverseArea[std::size_t(right)] == 0.0f)
+            continue;
+        const float rest = glm::degrees(std::acos(
+            std::clamp(glm::dot(m_bindNormal[std::size_t(left)], m_bindNormal[std::size_t(right)]),
+                       -1.0f, 1.0f)));
+        m_edgeCorners.push_back({slotOf(left), slotOf(right)});
+        m_cosMax.push_back(std::cos(glm::radians(std::max(rest - m_options.trigger, 0.0f))));
+        m_cosMin.push_back(std::cos(glm::radians(std::min(rest + m_options.trigger, 180.0f))));
+        m_restAngle.push_back(glm::radians(rest));
+    }
+}
+
+std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::vec3>& p,
+                                  std::size_t* freed) const {
+    if (freed)
+        *freed = 0;
+    if (m_vertices == 0 || p.size() != m_vertices)
+        return 0;
+    // The unit normals of the watched edges' triangles, then the edges that creased: their
+    // triangles' blended corners start the region.
+    std::vector<glm::vec3> normal(m_watchedTriangles.size());
+    for (std::size_t k = 0; k < normal.size(); ++k)
+        normal[k] = unitNormal(p, m_watchedCorners[k]);
+    std::vector<char> inRegion(m_vertices, 0);
+    std::vector<std::uint32_t> region;
+    auto add = [&](std::uint32_t v) {
+        if (m_movable[v] && !inRegion[v]) {
+            inRegion[v] = 1;
+            region.push_back(v);
+        }
+    };
+    for (std::size_t e = 0; e < m_edgeCorners.size(); ++e) {
+        const EdgeTriangles& s = m_edgeCorners[e];
+        const float c = glm::dot(normal[s.left], normal[s.right]);
+        if (c >= m_cosMin[e] && c <= m_cosMax[e])
+            continue; // (a degenerate triangle's zero normal gives 0: a right angle)
+        for (const std::uint32_t t : {s.left, s.right})
+            for (const std::uint32_t v : m_watchedCorners[t])
+                add(v);
+    }
+    if (region.empty())
+        return 0;
+    for (int r = 0, from = 0; r < m_options.rings; ++r) {
+        const int to = int(region.size());
+        for (int i = from; i < to; ++i)
+            for (std::uint32_t e = m_ringFirst[region[std::size_t(i)]];
+                 e < m_ringFirst[region[std::size_t(i)] + 1]; ++e)
+                add(m_ring[e]);
+        from = to;
+    }
+    std::sort(region.begin(), region.end()); // the sweeps' order, whatever found them first
+    if (freed)
+        *freed = region.size();
+
+    // Bind -> pose rotation of each joint, as quaternions (for the blended rotations) and
+    // matrices (for the triangles' reference normals).
+    std::array<glm::quat, kJointCount> turn;
+    std::array<glm::mat3, kJointCount> turnMatrix;
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+        turnMatrix[j] = glm::mat3(pose[j] * m_inverseBind[j]);
+        turn[j] = glm::normalize(glm::quat_cast(turnMatrix[j]));
+    }
+    // Per region vertex: its input position and its turned bind Laplacian.
+    const std::size_t m = region.size();
+    std::vector<glm::vec3> input(m), detail(m);
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t v = region[k];
+        input[k] = p[v];
+        const glm::u16vec4 j = m_joints[v];
+        const glm::vec4 w = m_weights[v];
+        const glm::quat first = turn[j[0]];
+        glm::quat sum = first * w[0];
+        for (int i = 1; i < kMaxInfluences; ++i) {
+            if (w[i] == 0.0f)
+                continue;
+            const glm::quat q = turn[j[i]];
+            sum = sum + q * (glm::dot(q, first) < 0 ? -w[i] : w[i]);
+        }
+        const float len = glm::length(sum);
+        const glm::vec3 rest = m_options.detail * m_laplacian[v];
+        detail[k] = len > 1e-12f ? glm::mat3_cast(sum / len) * rest : rest;
+    }
+    auto reference = [&](std::uint32_t t) {
+        return turnMatrix[m_triangleBone[t]] * m_bindNormal[t];
+    };
+    auto signedArea = [&](const Corner& t, const glm::vec3& x) {
+        return glm::dot(glm::cross(p[t.b] - x, p[t.c] - x), reference(t.t)) *
+               (0.5f * m_inverseArea[t.t]);
+    };
+    // Which triangles were turned over in the input (those the stage must not add to).
+    std::vector<char> wasFlipped(m_cornerFirst[region.back() + 1] - m_cornerFirst[region[0]], 0);
+    const std::uint32_t cornerBase = m_cornerFirst[region[0]];
+    for (const std::uint32_t v : region)
+        for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e)
+            wasFlipped[e - cornerBase] =
+                m_inverseArea[m_corners[e].t] > 0 && signedArea(m_corners[e], p[v]) < 0.0f;
+
+    for (int sweep = 0; sweep < m_options.sweeps; ++sweep)
+        for (std::size_t k = 0; k < m; ++k) {
+            const std::uint32_t v = region[k];
+            const std::uint32_t r0 = m_ringFirst[v], r1 = m_ringFirst[v + 1];
+            glm::vec3 mean(0);
+            for (std::uint32_t e = r0; e < r1; ++e)
+                mean += p[m_ring[e]];
+            const glm::vec3 goal = mean / float(r1 - r0) + detail[k];
+            glm::vec3 x = p[v];
+            for (int newton = 0; newton < 2; ++newton) {
+                glm::vec3 g = m_options.fit * (x - input[k]) + m_options.bend * (x - goal);
+                glm::mat3 h(m_options.fit + m_options.bend);
+                bool penalised = false;
+                for (std::uint32_t e = r0; e < r1; ++e) {
+                    const glm::vec3 d = x - p[m_ring[e]];
+                    const float len2 = glm::dot(d, d);
+                    if (len2 <= m_ringLimit2[e])
+                        continue;
+                    const float len = std::sqrt(len2);
+                    const glm::vec3 dir = d / len;
+                    g += (2.0f * m_options.stretchStiffness * (len - std::sqrt(m_ringLimit2[e]))) *
+                         dir;
+                    h += (2.0f * m_options.stretchStiffness) * glm::outerProduct(dir, dir);
+                    penalised = true;
+                }
+                for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
+                    const Corner& t = m_corners[e];
+                    const float inv = 0.5f * m_inverseArea[t.t];
+                    if (inv == 0.0f)
+                        continue;
+                    const glm::vec3 n = reference(t.t);
+                    const float a = glm::dot(glm::cross(p[t.b] - x, p[t.c] - x), n) * inv;
+                    if (a >= m_options.floor)
+                        continue;
+                    // The area grows fastest along n x (c - b).
+                    const glm::vec3 ga = glm::cross(n, p[t.c] - p[t.b]) * inv;
+                    g -= (2.0f * m_options.stiffness * (m_options.floor - a)) * ga;
+                    h += (2.0f * m_options.stiffness) * glm::outerProduct(ga, ga);
+                    penalised = true;
+                }
+                glm::vec3 step =
+                    penalised ? glm::inverse(h) * g : g / (m_options.fit + m_options.bend);
+                const float length = glm::length(step);
+                if (!(length <= m_options.maxStep)) // also catches a NaN
+                    step *= length > 0 && std::isfinite(length) ? m_options.maxStep / length : 0.0f;
+                x -= step;
+                if (!penalised)
+                    break;
+            }
+            p[v] = x;
+        }
+
+    // A safety net, not a step of the method: if the sweeps turned a triangle over that was
+    // not, left a non-finite position or made the worst dihedral change of the watched edges
+    // beside the moved vertices worse (where the skin is pressed into a fold that local
+    // smoothing cannot lay flat), the input is given back.
+    bool bad = false;
+    auto worstChange = [&](const std::vector<glm::vec3>& normals) {
+        float worst = 0;
+        for (std::size_t e = 0; e < m_edgeCorners.size(); ++e) {
+            const EdgeTriangles& s = m_edgeCorners[e];
+            const std::array<std::uint32_t, 3>&l = m_watchedCorners[s.left],
+                                            &r = m_watchedCorners[s.right];
+            if (!(inRegion[l[0]] | inRegion[l[1]] | inRegion[l[2]] | inRegion[r[0]] |
+                  inRegion[r[1]] | inRegion[r[2]]))
+                continue;
+            const float c = std::clamp(glm::dot(normals[s.left], normals[s.right]), -1.0f, 1.0f);
+            worst = std::max(worst, std::abs(std::acos(c) - m_restAngle[e]));
+        }
+        return worst;
+    };
+    const float worstBefore = worstChange(normal);
+    for (std::size_t k = 0; k < normal.size(); ++k) {
+        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
+        if (inRegion[tri[0]] | inRegion[tri[1]] | inRegion[tri[2]])
+            normal[k] = unitNormal(p, tri);
+    }
+    bad = !(worstChange(normal) <= worstBefore);
+    for (std::size_t k = 0; k < m && !bad; ++k) {
+        const std::uint32_t v = region[k];
+        bad = !std::isfinite(p[v].x) || !std::isfinite(p[v].y) || !std::isfinite(p[v].z);
+        for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1] && !bad; ++e)
+            bad = m_inverseArea[m_corners[e].t] > 0 && !wasFlipped[e - cornerBase] &&
+                  signedArea(m_corners[e], p[v]) < 0.0f;
+    }
+    if (bad) {
+        for (std::size_t k = 0; k < m; ++k)
+            p[region[k]] = input[k];
+        return 0;
+    }
+    return m;
+}
+
+} // namespace hc::mesh

@@ -1,0 +1,108 @@
+#pragma once
+// The crease smoother: a cheap stage after the untangling (core/mesh/skinning.cpp) that takes
+// the accordion-like creases out of the thumb's blend zone. Where the thumb crossing the palm
+// compresses the web, the untangled skin keeps every triangle the right way out but zigzags:
+// neighbouring triangles fold 120-177 degrees against each other. This stage finds the edges
+// of the thumb's blend zone whose dihedral angle changed by more than a trigger from the bind
+// mesh, frees their blended vertices and rings around them, and runs a few Gauss-Seidel sweeps
+// of a local Newton step on Laplacian editing (each vertex toward its neighbours' mean plus its
+// bind Laplacian turned by its blended rotation), a weak pull to its input position, a floor
+// under each triangle's signed area (nothing turns over) and a stretch limit on its edges.
+// A pose without such an edge is left exactly as it came (bit for bit); a rigidly skinned
+// vertex never moves. Deterministic: fixed order and iteration counts, no threads.
+
+#include "handmesh.h"
+#include "kinematics.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hc::mesh {
+
+/// The smoother's parameters (the defaults are the shipped ones; tools/skinfolds sets them
+/// with --crease-NAME VALUE for experiments).
+struct CreaseOptions {
+    /// An edge whose dihedral angle changed by more than this (degrees) from the bind mesh
+    /// starts the smoothing (the web's bound is 60).
+    float trigger = 45.0f;
+    /// Rings of blended vertices freed around the triggering edges' blended corners.
+    int rings = 2;
+    /// Gauss-Seidel sweeps over the freed vertices.
+    int sweeps = 12;
+    /// Weight of the squared distance from the input position (weak: compressed skin must be
+    /// free to slide and even out).
+    float fit = 0.05f;
+    /// Weight of the squared distance from the neighbours' mean plus the bind Laplacian turned
+    /// by the vertex's blended rotation (Laplacian editing).
+    float bend = 1.0f;
+    /// Scale of the bind Laplacian in that target (0: a membrane that forgets the rest detail).
+    float detail = 0.5f;
+    /// Each triangle's signed area along its reference normal (the bind normal turned by its
+    /// dominant bone) is held above this fraction of its bind area, with this stiffness.
+    float floor = 0.1f;
+    float stiffness = 3000.0f;
+    /// Edges are held under this multiple of their bind length (at least 1 mm), softly.
+    float maxStretch = 2.5f;
+    float stretchStiffness = 100.0f;
+    /// Longest move of one update (mm).
+    float maxStep = 2.0f;
+};
+
+/// Sets the option named `name` ("trigger", "rings", ...) to `value`; false for an unknown one.
+bool setCreaseOption(CreaseOptions& options, const std::string& name, float value);
+
+class CreaseSmoother {
+public:
+    /// Precomputes the zone's edges, the one-rings and the rest data of `mesh` (the mesh the
+    /// positions passed to apply() are skinned from, either hand).
+    CreaseSmoother(const HandModel& model, const HandMesh& mesh, const CreaseOptions& options = {});
+    /// Smooths the creases of `positions` (the mesh skinned to `pose`, after the untangling) in
+    /// place; returns how many vertices it moved (0: `positions` untouched). `freed`, if given,
+    /// receives how many vertices it freed (more than it moved only if the safety net gave the
+    /// input back).
+    std::size_t apply(const JointTransforms& pose, std::vector<glm::vec3>& positions,
+                      std::size_t* freed = nullptr) const;
+    const CreaseOptions& options() const { return m_options; }
+    /// The edges whose dihedral angle is watched.
+    std::size_t watchedEdges() const { return m_edgeCorners.size(); }
+
+private:
+    CreaseOptions m_options;
+    JointTransforms m_inverseBind{};
+    std::size_t m_vertices = 0;
+    std::vector<char> m_movable;        // more than one influence
+    std::vector<glm::u16vec4> m_joints; // the mesh's influences (for the blended rotations)
+    std::vector<glm::vec4> m_weights;
+    // Per vertex (CSR m_ringFirst): its neighbours; its bind Laplacian (position minus the
+    // neighbours' mean).
+    std::vector<std::uint32_t> m_ringFirst, m_ring;
+    std::vector<glm::vec3> m_laplacian;
+    std::vector<float> m_ringLimit2; // per m_ring entry: squared longest length allowed
+    // Per vertex (CSR m_cornerFirst): its triangles as the other two corners (winding order)
+    // and the triangle's index.
+    struct Corner {
+        std::uint32_t b, c, t;
+    };
+    std::vector<std::uint32_t> m_cornerFirst;
+    std::vector<Corner> m_corners;
+    // Per triangle: dominant bone, unit bind normal, 1 / bind area (0 if degenerate).
+    std::vector<std::uint16_t> m_triangleBone;
+    std::vector<glm::vec3> m_bindNormal;
+    std::vector<float> m_inverseArea;
+    // The watched edges: the triangles on either side, and the range of the cosine of the
+    // angle between their normals within the trigger of the bind angle.
+    // (The triangles as indices into m_watchedTriangles: the triangles the watched edges
+    // border, whose normals are computed once per pose.)
+    struct EdgeTriangles {
+        std::uint32_t left, right;
+    };
+    std::vector<EdgeTriangles> m_edgeCorners;
+    std::vector<float> m_cosMin, m_cosMax;
+    std::vector<float> m_restAngle; // radians
+    std::vector<std::uint32_t> m_watchedTriangles;
+    std::vector<std::array<std::uint32_t, 3>> m_watchedCorners;
+};
+
+} // namespace hc::mesh

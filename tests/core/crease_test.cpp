@@ -1,0 +1,142 @@
+// The crease smoother (core/mesh/internal/mesh_crease.h) after the shipped skinning: it takes the
+// creases out of the web of the poses it can lay flat, leaves a pose without creases bit for bit,
+// never turns a triangle over, never moves a rigidly skinned vertex and never makes the web worse.
+//     build/tests/core_tests --gtest_filter='Crease.*'
+
+#include "mesh_crease.h"
+#include "profile.h"
+#include "shipped_poses.h"
+#include "skin_quality.h"
+#include "skinning.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+namespace hc {
+namespace {
+
+// The bound of tests/core/skin_quality_test.cpp (not to be loosened to pass).
+constexpr float kMaxWebDihedralChange = 60.0f; // degrees
+
+struct Fixture {
+    HandModel model = HandModel::standard();
+    HandMesh mesh = buildHandMesh(model);
+    Skinner skinner{model, mesh};
+    SkinMeasure measure{model, mesh};
+    mesh::CreaseSmoother smoother{model, mesh};
+};
+
+const Fixture& fixture() {
+    static const Fixture f;
+    return f;
+}
+
+JointTransforms poseOf(const std::string& name) {
+    for (const test::Shape& s : test::shippedShapes())
+        if (s.name == name)
+            return forwardKinematics(fixture().model, toAngles(s.pose, paperProfile()));
+    ADD_FAILURE() << "no shipped pose " << name;
+    return forwardKinematics(fixture().model, JointAngles{});
+}
+
+TEST(Crease, WatchesTheThumbsBlendZone) {
+    EXPECT_GT(fixture().smoother.watchedEdges(), 1000u);
+}
+
+TEST(Crease, LeavesAPoseWithoutCreasesBitForBit) {
+    const Fixture& f = fixture();
+    const JointTransforms pose = forwardKinematics(f.model, JointAngles{});
+    std::vector<glm::vec3> p, normals;
+    f.skinner.skin(pose, p, normals);
+    const std::vector<glm::vec3> before = p;
+    EXPECT_EQ(f.smoother.apply(pose, p), 0u);
+    ASSERT_EQ(p.size(), before.size());
+    for (std::size_t v = 0; v < p.size(); ++v)
+        ASSERT_EQ(std::memcmp(&p[v], &before[v], sizeof(glm::vec3)), 0) << v;
+}
+
+// Poses whose web creases past the bound in the shipped skin and comes under it with the stage.
+TEST(Crease, TakesTheWebsCreaseOutOfMilderPoses) {
+    const Fixture& f = fixture();
+    for (const std::string name : {"Victory", "Bent", "Eight", "Curved 3"}) {
+        const JointTransforms pose = poseOf(name);
+        std::vector<glm::vec3> p, normals;
+        f.skinner.skin(pose, p, normals);
+        const SkinQuality shipped = f.measure.measure(pose, p);
+        EXPECT_GT(f.smoother.apply(pose, p), 0u) << name;
+        const SkinQuality q = f.measure.measure(pose, p);
+        EXPECT_GT(shipped.webDihedralChange, kMaxWebDihedralChange) << name;
+        EXPECT_LE(q.webDihedralChange, kMaxWebDihedralChange) << name;
+        EXPECT_EQ(q.flippedTriangles, 0) << name;
+    }
+}
+
+// Over every shipped pose: no flips added, no rigid vertex moved, the web no worse, finite.
+TEST(Crease, NeverMakesAShippedPoseWorse) {
+    const Fixture& f = fixture();
+    int improved = 0;
+    for (const test::Shape& s : test::shippedShapes()) {
+        const JointTransforms pose = forwardKinematics(f.model, toAngles(s.pose, paperProfile()));
+        std::vector<glm::vec3> p, normals;
+        f.skinner.skin(pose, p, normals);
+        const std::vector<glm::vec3> before = p;
+        const SkinQuality shipped = f.measure.measure(pose, p);
+        f.smoother.apply(pose, p);
+        const SkinQuality q = f.measure.measure(pose, p);
+        EXPECT_LE(q.flippedTriangles, shipped.flippedTriangles) << s.name;
+        EXPECT_LE(q.webDihedralChange, shipped.webDihedralChange + 1e-3f) << s.name;
+        improved += q.webDihedralChange < shipped.webDihedralChange - 1.0f;
+        for (std::size_t v = 0; v < p.size(); ++v) {
+            ASSERT_TRUE(std::isfinite(p[v].x) && std::isfinite(p[v].y) && std::isfinite(p[v].z))
+                << s.name << " v" << v;
+            if (f.mesh.weights[v][1] == 0.0f) {
+                ASSERT_EQ(p[v], before[v]) << s.name << " v" << v;
+            }
+        }
+    }
+    EXPECT_GT(improved, 20);
+}
+
+TEST(Crease, IsDeterministic) {
+    const Fixture& f = fixture();
+    const JointTransforms pose = poseOf("Victory");
+    std::vector<glm::vec3> a, b, normals;
+    f.skinner.skin(pose, a, normals);
+    b = a;
+    f.smoother.apply(pose, a);
+    f.smoother.apply(pose, b);
+    ASSERT_EQ(a, b);
+}
+
+TEST(Crease, BadInputNeitherCrashesNorSpreads) {
+    const Fixture& f = fixture();
+    const JointTransforms pose = poseOf("Victory");
+    std::vector<glm::vec3> wrongSize(10, glm::vec3(1));
+    EXPECT_EQ(f.smoother.apply(pose, wrongSize), 0u);
+    EXPECT_EQ(wrongSize, std::vector<glm::vec3>(10, glm::vec3(1)));
+    // A NaN in the input: the stage gives back what it was given or stays finite elsewhere.
+    std::vector<glm::vec3> p, normals;
+    f.skinner.skin(pose, p, normals);
+    const std::size_t bad = 0;
+    p[bad] = glm::vec3(std::numeric_limits<float>::quiet_NaN());
+    const std::vector<glm::vec3> before = p;
+    f.smoother.apply(pose, p);
+    for (std::size_t v = 0; v < p.size(); ++v)
+        if (v != bad && std::isfinite(before[v].x)) {
+            EXPECT_TRUE(std::isfinite(p[v].x) && std::isfinite(p[v].y) && std::isfinite(p[v].z))
+                << v;
+        }
+    // An empty mesh: nothing to do.
+    const HandMesh empty;
+    const mesh::CreaseSmoother none(f.model, empty);
+    std::vector<glm::vec3> nothing;
+    EXPECT_EQ(none.apply(pose, nothing), 0u);
+    EXPECT_EQ(none.watchedEdges(), 0u);
+}
+
+} // namespace
+} // namespace hc
