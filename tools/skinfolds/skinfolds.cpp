@@ -9,7 +9,8 @@
 // --crease-NAME VALUE sets an option of the crease smoother (core/mesh/internal/mesh_crease.h,
 // hc::mesh::setCreaseOption: --crease-sweeps 12, --crease-fit 0.05, ...).
 // --web NAME prints the web edges of the pose NAME whose dihedral angle changed by more than
-// 60 degrees (skin_quality.h, webDihedralChange): the two triangles' areas, bind and posed.
+// 60 degrees (skin_quality.h, webDihedralChange): bind and posed position, the two triangles'
+// areas, bind and posed.
 // --sweep moves each rotational DOF alone from the neutral pose, a step at a time, both ways to
 // the end of its range (core/hand/joint_limits.h), and prints the first angle at which a
 // triangle flips, the flips at the end of the range and the bone most of them belong to: where
@@ -156,9 +157,10 @@ public:
         if (m_method != "crease" || m_creaseRuns == 0)
             return;
         std::printf("  crease smoother: %.4f ms mean, %.4f ms worst (%s) per pose; moved %ld "
-                    "vertices in %d of %d poses; gave the input back in %d\n",
+                    "vertices in %d of %d poses; gave the input back in %d; %zu watched edges\n",
                     m_creaseTotal / m_creaseRuns, m_creaseWorst, m_creaseWorstAt.c_str(),
-                    m_creaseMoved, m_creasePoses, m_creaseRuns, m_creaseReverted);
+                    m_creaseMoved, m_creasePoses, m_creaseRuns, m_creaseReverted,
+                    m_crease.watchedEdges());
     }
     std::string current; // the name of the pose being skinned (for printCost)
 
@@ -578,8 +580,13 @@ private:
         m_creaseMoved += long(moved);
         m_creasePoses += moved > 0;
         m_creaseReverted += freed > moved;
+        lastMoved = moved, lastFreed = freed;
     }
 
+public:
+    std::size_t lastMoved = 0, lastFreed = 0; // the crease smoother's, in the last pose
+
+private:
     hc::mesh::CreaseSmoother m_crease;
     double m_creaseTotal = 0, m_creaseWorst = 0;
     std::string m_creaseWorstAt;
@@ -623,9 +630,11 @@ void printWebCreases(const hc::HandMesh& mesh, const std::vector<hc::SkinMeasure
     std::printf("%zu web edges changed by more than 60 deg\n", edges.size());
     for (const hc::SkinMeasure::WebEdge& e : edges) {
         const glm::vec3 x = mesh.positions[e.a];
-        std::printf("edge v%u-v%u at (%.1f %.1f %.1f): %.1f -> %.1f deg; areas %.2f/%.2f -> "
-                    "%.2f/%.2f mm2; length %.2f -> %.2f mm\n",
-                    e.a, e.b, double(x.x), double(x.y), double(x.z), double(e.rest), double(e.now),
+        const glm::vec3 y = posed[e.a];
+        std::printf("edge v%u-v%u at (%.1f %.1f %.1f), posed (%.1f %.1f %.1f): %.1f -> %.1f deg; "
+                    "areas %.2f/%.2f -> %.2f/%.2f mm2; length %.2f -> %.2f mm\n",
+                    e.a, e.b, double(x.x), double(x.y), double(x.z), double(y.x), double(y.y),
+                    double(y.z), double(e.rest), double(e.now),
                     double(area(mesh.positions, mesh, e.left)),
                     double(area(mesh.positions, mesh, e.right)), double(area(posed, mesh, e.left)),
                     double(area(posed, mesh, e.right)),
@@ -783,7 +792,13 @@ int main(int argc, char** argv) {
                                           : std::string("?"));
         if (q.radiusChangeBesideThenar > worst.radiusChangeBesideThenar)
             worst.radiusChangeBesideThenar = q.radiusChangeBesideThenar, besideAt = s.name;
-        if (each)
+        if (each && method == "crease")
+            std::printf("%-30s flipped %4d  stretch %.2f  web %5.1f  radius %4.1f %%  crease "
+                        "moved %zu of %zu\n",
+                        s.name.c_str(), q.flippedTriangles, double(q.edgeStretch),
+                        double(q.webDihedralChange), 100.0 * double(q.segmentRadiusChange),
+                        experiment.lastMoved, experiment.lastFreed);
+        else if (each)
             std::printf("%-30s flipped %4d  stretch %.2f  web %5.1f  radius %4.1f %%\n",
                         s.name.c_str(), q.flippedTriangles, double(q.edgeStretch),
                         double(q.webDihedralChange), 100.0 * double(q.segmentRadiusChange));

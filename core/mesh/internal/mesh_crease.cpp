@@ -11,14 +11,10 @@
 namespace hc::mesh {
 namespace {
 
-float thumbShare(const std::array<float, kJointCount>& w) {
-    return w[std::size_t(idx(JointId::ThumbCmc))] + w[std::size_t(idx(JointId::ThumbMcp))];
-}
-
-glm::vec3 unitNormal(const std::vector<glm::vec3>& p, const std::array<std::uint32_t, 3>& tri) {
-    const glm::vec3 n = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
-    const float len2 = glm::dot(n, n);
-    return len2 > 1e-20f ? n / std::sqrt(len2) : glm::vec3(0);
+// Whether the cosine of the angle between a and b is above c, from d = a . b and
+// l = |a|^2 |b|^2 (> 0), without a square root.
+bool cosineAbove(float d, float l, float c) {
+    return c >= 0.0f ? d > 0.0f && d * d > c * c * l : d >= 0.0f || d * d < c * c * l;
 }
 
 } // namespace
@@ -36,6 +32,14 @@ bool setCreaseOption(CreaseOptions& o, const std::string& name, float value) {
         o.bend = value;
     else if (name == "detail")
         o.detail = value;
+    else if (name == "scale-detail")
+        o.scaleDetail = value != 0;
+    else if (name == "blend-floor")
+        o.blendFloor = value;
+    else if (name == "safety-net")
+        o.safetyNet = value != 0;
+    else if (name == "give-up")
+        o.giveUp = value;
     else if (name == "floor")
         o.floor = value;
     else if (name == "stiffness")
@@ -73,8 +77,12 @@ CreaseSmoother::CreaseSmoother(const HandModel& model, const HandMesh& mesh,
     std::vector<char> zone(n, 0); // blended, with a thumb share
     for (std::size_t v = 0; v < n; ++v) {
         m_movable[v] = mesh.weights[v][1] > 0.0f;
-        const float s = thumbShare(movingWeights(mesh, v));
-        zone[v] = m_movable[v] && s > 0.0f && s < 1.0f;
+        // The thumb's blend with the palm, the wrist and the index (not with its own IP).
+        const std::array<float, kJointCount> w = movingWeights(mesh, v);
+        const DigitJoints thumb = digitJoints(Digit::Thumb);
+        const float base = w[std::size_t(idx(thumb.base))] + w[std::size_t(idx(thumb.mid))];
+        const float own = base + w[std::size_t(idx(thumb.end))] + w[std::size_t(idx(thumb.tip))];
+        zone[v] = m_movable[v] && base > 0.0f && own < 1.0f;
     }
 
     // One-rings, corners, edges.
@@ -116,6 +124,7 @@ CreaseSmoother::CreaseSmoother(const HandModel& model, const HandMesh& mesh,
     }
     m_ringFirst.push_back(0);
     m_laplacian.resize(n);
+    m_meanLength.resize(n);
     for (std::size_t v = 0; v < n; ++v) {
         std::vector<std::uint32_t>& a = around[v];
         std::sort(a.begin(), a.end());
@@ -129,6 +138,10 @@ CreaseSmoother::CreaseSmoother(const HandModel& model, const HandMesh& mesh,
         }
         m_ringFirst.push_back(std::uint32_t(m_ring.size()));
         m_laplacian[v] = a.empty() ? glm::vec3(0) : mesh.positions[v] - sum / float(a.size());
+        float length = 0;
+        for (const std::uint32_t u : a)
+            length += glm::length(mesh.positions[u] - mesh.positions[v]);
+        m_meanLength[v] = a.empty() ? 0.0f : length / float(a.size());
     }
 
     // The watched edges: both triangles have a corner in the zone.
@@ -155,8 +168,13 @@ CreaseSmoother::CreaseSmoother(const HandModel& model, const HandMesh& mesh,
             std::clamp(glm::dot(m_bindNormal[std::size_t(left)], m_bindNormal[std::size_t(right)]),
                        -1.0f, 1.0f)));
         m_edgeCorners.push_back({slotOf(left), slotOf(right)});
-        m_cosMax.push_back(std::cos(glm::radians(std::max(rest - m_options.trigger, 0.0f))));
-        m_cosMin.push_back(std::cos(glm::radians(std::min(rest + m_options.trigger, 180.0f))));
+        // (Past 0 or 180 degrees no change triggers: 2 and -2, beyond any rounding of a cosine.)
+        m_cosMax.push_back(rest - m_options.trigger <= 0.0f
+                               ? 2.0f
+                               : std::cos(glm::radians(rest - m_options.trigger)));
+        m_cosMin.push_back(rest + m_options.trigger >= 180.0f
+                               ? -2.0f
+                               : std::cos(glm::radians(rest + m_options.trigger)));
         m_restAngle.push_back(glm::radians(rest));
     }
 }
@@ -167,12 +185,17 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
         *freed = 0;
     if (m_vertices == 0 || p.size() != m_vertices)
         return 0;
-    // The unit normals of the watched edges' triangles, then the edges that creased: their
-    // triangles' blended corners start the region.
+    // The normals of the watched edges' triangles (not unit), then the edges that creased:
+    // their triangles' blended corners start the region.
     std::vector<glm::vec3> normal(m_watchedTriangles.size());
-    for (std::size_t k = 0; k < normal.size(); ++k)
-        normal[k] = unitNormal(p, m_watchedCorners[k]);
+    std::vector<float> length2(normal.size());
+    for (std::size_t k = 0; k < normal.size(); ++k) {
+        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
+        normal[k] = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
+        length2[k] = glm::dot(normal[k], normal[k]);
+    }
     std::vector<char> inRegion(m_vertices, 0);
+    float worst = 0; // radians
     std::vector<std::uint32_t> region;
     auto add = [&](std::uint32_t v) {
         if (m_movable[v] && !inRegion[v]) {
@@ -182,14 +205,21 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
     };
     for (std::size_t e = 0; e < m_edgeCorners.size(); ++e) {
         const EdgeTriangles& s = m_edgeCorners[e];
-        const float c = glm::dot(normal[s.left], normal[s.right]);
-        if (c >= m_cosMin[e] && c <= m_cosMax[e])
-            continue; // (a degenerate triangle's zero normal gives 0: a right angle)
+        const float l = length2[s.left] * length2[s.right];
+        if (!(l > 1e-30f))
+            continue; // a degenerate triangle has no angle to keep
+        const float d = glm::dot(normal[s.left], normal[s.right]);
+        if (!cosineAbove(d, l, m_cosMax[e]) && cosineAbove(d, l, m_cosMin[e]))
+            continue;
+        worst = std::max(
+            worst, std::abs(std::acos(std::clamp(d / std::sqrt(l), -1.0f, 1.0f)) - m_restAngle[e]));
         for (const std::uint32_t t : {s.left, s.right})
             for (const std::uint32_t v : m_watchedCorners[t])
                 add(v);
     }
-    if (region.empty())
+    // A fold past giveUp is skin pressed against skin where the thumb crosses the palm: local
+    // smoothing cannot lay it flat (it only ever made such poses worse), so it is left alone.
+    if (region.empty() || worst > glm::radians(m_options.giveUp))
         return 0;
     for (int r = 0, from = 0; r < m_options.rings; ++r) {
         const int to = int(region.size());
@@ -211,12 +241,7 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
         turnMatrix[j] = glm::mat3(pose[j] * m_inverseBind[j]);
         turn[j] = glm::normalize(glm::quat_cast(turnMatrix[j]));
     }
-    // Per region vertex: its input position and its turned bind Laplacian.
-    const std::size_t m = region.size();
-    std::vector<glm::vec3> input(m), detail(m);
-    for (std::size_t k = 0; k < m; ++k) {
-        const std::uint32_t v = region[k];
-        input[k] = p[v];
+    auto blendedTurn = [&](std::uint32_t v) {
         const glm::u16vec4 j = m_joints[v];
         const glm::vec4 w = m_weights[v];
         const glm::quat first = turn[j[0]];
@@ -228,25 +253,78 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
             sum = sum + q * (glm::dot(q, first) < 0 ? -w[i] : w[i]);
         }
         const float len = glm::length(sum);
-        const glm::vec3 rest = m_options.detail * m_laplacian[v];
-        detail[k] = len > 1e-12f ? glm::mat3_cast(sum / len) * rest : rest;
+        return len > 1e-12f ? sum / len : glm::quat(1, 0, 0, 0);
+    };
+    // Per region vertex: its input position and its turned bind Laplacian (scaled by how much
+    // its edges shrank or grew, if asked: compressed skin keeps its shape at its new size).
+    const std::size_t m = region.size();
+    std::vector<glm::vec3> input(m), detail(m);
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t v = region[k];
+        input[k] = p[v];
+        float scale = m_options.detail;
+        if (m_options.scaleDetail && m_meanLength[v] > 0) {
+            float sum = 0;
+            for (std::uint32_t e = m_ringFirst[v]; e < m_ringFirst[v + 1]; ++e)
+                sum += glm::length(p[m_ring[e]] - p[v]);
+            scale *= sum / float(m_ringFirst[v + 1] - m_ringFirst[v]) / m_meanLength[v];
+        }
+        detail[k] = glm::mat3_cast(blendedTurn(v)) * (scale * m_laplacian[v]);
     }
-    auto reference = [&](std::uint32_t t) {
-        return turnMatrix[m_triangleBone[t]] * m_bindNormal[t];
+    // Per region vertex (CSR first), its triangles: the other corners, 1 / (2 bind area), the
+    // reference normals (the bind normal turned by the dominant bone, the flip measure's; and
+    // turned by the mean of its corners' blended rotations, smooth where the dominant bone
+    // changes from one triangle to the next), and whether the input had it turned over.
+    struct Local {
+        std::uint32_t b, c;
+        float inv;
+        glm::vec3 dominant, blended;
+        bool wasFlipped;
     };
-    auto signedArea = [&](const Corner& t, const glm::vec3& x) {
-        return glm::dot(glm::cross(p[t.b] - x, p[t.c] - x), reference(t.t)) *
-               (0.5f * m_inverseArea[t.t]);
-    };
-    // Which triangles were turned over in the input (those the stage must not add to).
-    std::vector<char> wasFlipped(m_cornerFirst[region.back() + 1] - m_cornerFirst[region[0]], 0);
-    const std::uint32_t cornerBase = m_cornerFirst[region[0]];
-    for (const std::uint32_t v : region)
-        for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e)
-            wasFlipped[e - cornerBase] =
-                m_inverseArea[m_corners[e].t] > 0 && signedArea(m_corners[e], p[v]) < 0.0f;
+    std::vector<std::uint32_t> first(m + 1, 0);
+    std::vector<Local> local;
+    local.reserve(7 * m);
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t v = region[k];
+        for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
+            const Corner& t = m_corners[e];
+            if (m_inverseArea[t.t] == 0.0f)
+                continue;
+            Local l{t.b,
+                    t.c,
+                    0.5f * m_inverseArea[t.t],
+                    turnMatrix[m_triangleBone[t.t]] * m_bindNormal[t.t],
+                    glm::vec3(0),
+                    false};
+            if (m_options.blendFloor > 0) {
+                const glm::quat q0 = blendedTurn(v);
+                glm::quat q1 = blendedTurn(t.b), q2 = blendedTurn(t.c);
+                if (glm::dot(q1, q0) < 0)
+                    q1 = -q1;
+                if (glm::dot(q2, q0) < 0)
+                    q2 = -q2;
+                l.blended = glm::mat3_cast(glm::normalize(q0 + q1 + q2)) * m_bindNormal[t.t];
+            }
+            l.wasFlipped = glm::dot(glm::cross(p[t.b] - p[v], p[t.c] - p[v]), l.dominant) < 0.0f;
+            local.push_back(l);
+        }
+        first[k + 1] = std::uint32_t(local.size());
+    }
 
-    for (int sweep = 0; sweep < m_options.sweeps; ++sweep)
+    const CreaseOptions& o = m_options;
+    // One floor term: kStiffness times the squared shortfall of the signed area along n.
+    auto floorTerm = [&](const Local& t, const glm::vec3& x, const glm::vec3& n, float floor,
+                         glm::vec3& g, glm::mat3& h) {
+        const float a = glm::dot(glm::cross(p[t.b] - x, p[t.c] - x), n) * t.inv;
+        if (a >= floor)
+            return false;
+        // The area grows fastest along n x (c - b).
+        const glm::vec3 ga = glm::cross(n, p[t.c] - p[t.b]) * t.inv;
+        g -= (2.0f * o.stiffness * (floor - a)) * ga;
+        h += (2.0f * o.stiffness) * glm::outerProduct(ga, ga);
+        return true;
+    };
+    for (int sweep = 0; sweep < o.sweeps; ++sweep)
         for (std::size_t k = 0; k < m; ++k) {
             const std::uint32_t v = region[k];
             const std::uint32_t r0 = m_ringFirst[v], r1 = m_ringFirst[v + 1];
@@ -256,8 +334,8 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
             const glm::vec3 goal = mean / float(r1 - r0) + detail[k];
             glm::vec3 x = p[v];
             for (int newton = 0; newton < 2; ++newton) {
-                glm::vec3 g = m_options.fit * (x - input[k]) + m_options.bend * (x - goal);
-                glm::mat3 h(m_options.fit + m_options.bend);
+                glm::vec3 g = o.fit * (x - input[k]) + o.bend * (x - goal);
+                glm::mat3 h(o.fit + o.bend);
                 bool penalised = false;
                 for (std::uint32_t e = r0; e < r1; ++e) {
                     const glm::vec3 d = x - p[m_ring[e]];
@@ -266,31 +344,20 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
                         continue;
                     const float len = std::sqrt(len2);
                     const glm::vec3 dir = d / len;
-                    g += (2.0f * m_options.stretchStiffness * (len - std::sqrt(m_ringLimit2[e]))) *
-                         dir;
-                    h += (2.0f * m_options.stretchStiffness) * glm::outerProduct(dir, dir);
+                    g += (2.0f * o.stretchStiffness * (len - std::sqrt(m_ringLimit2[e]))) * dir;
+                    h += (2.0f * o.stretchStiffness) * glm::outerProduct(dir, dir);
                     penalised = true;
                 }
-                for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
-                    const Corner& t = m_corners[e];
-                    const float inv = 0.5f * m_inverseArea[t.t];
-                    if (inv == 0.0f)
-                        continue;
-                    const glm::vec3 n = reference(t.t);
-                    const float a = glm::dot(glm::cross(p[t.b] - x, p[t.c] - x), n) * inv;
-                    if (a >= m_options.floor)
-                        continue;
-                    // The area grows fastest along n x (c - b).
-                    const glm::vec3 ga = glm::cross(n, p[t.c] - p[t.b]) * inv;
-                    g -= (2.0f * m_options.stiffness * (m_options.floor - a)) * ga;
-                    h += (2.0f * m_options.stiffness) * glm::outerProduct(ga, ga);
-                    penalised = true;
+                for (std::uint32_t e = first[k]; e < first[k + 1]; ++e) {
+                    const Local& t = local[e];
+                    penalised |= floorTerm(t, x, t.dominant, o.floor, g, h);
+                    if (o.blendFloor > 0)
+                        penalised |= floorTerm(t, x, t.blended, o.blendFloor, g, h);
                 }
-                glm::vec3 step =
-                    penalised ? glm::inverse(h) * g : g / (m_options.fit + m_options.bend);
+                glm::vec3 step = penalised ? glm::inverse(h) * g : g / (o.fit + o.bend);
                 const float length = glm::length(step);
-                if (!(length <= m_options.maxStep)) // also catches a NaN
-                    step *= length > 0 && std::isfinite(length) ? m_options.maxStep / length : 0.0f;
+                if (!(length <= o.maxStep)) // also catches a NaN
+                    step *= length > 0 && std::isfinite(length) ? o.maxStep / length : 0.0f;
                 x -= step;
                 if (!penalised)
                     break;
@@ -303,7 +370,7 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
     // beside the moved vertices worse (where the skin is pressed into a fold that local
     // smoothing cannot lay flat), the input is given back.
     bool bad = false;
-    auto worstChange = [&](const std::vector<glm::vec3>& normals) {
+    auto worstChange = [&]() {
         float worst = 0;
         for (std::size_t e = 0; e < m_edgeCorners.size(); ++e) {
             const EdgeTriangles& s = m_edgeCorners[e];
@@ -312,26 +379,34 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
             if (!(inRegion[l[0]] | inRegion[l[1]] | inRegion[l[2]] | inRegion[r[0]] |
                   inRegion[r[1]] | inRegion[r[2]]))
                 continue;
-            const float c = std::clamp(glm::dot(normals[s.left], normals[s.right]), -1.0f, 1.0f);
+            const float l2 = length2[s.left] * length2[s.right];
+            if (!(l2 > 1e-30f))
+                continue;
+            const float c =
+                std::clamp(glm::dot(normal[s.left], normal[s.right]) / std::sqrt(l2), -1.0f, 1.0f);
             worst = std::max(worst, std::abs(std::acos(c) - m_restAngle[e]));
         }
         return worst;
     };
-    const float worstBefore = worstChange(normal);
+    const float worstBefore = worstChange();
     for (std::size_t k = 0; k < normal.size(); ++k) {
         const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
-        if (inRegion[tri[0]] | inRegion[tri[1]] | inRegion[tri[2]])
-            normal[k] = unitNormal(p, tri);
+        if (inRegion[tri[0]] | inRegion[tri[1]] | inRegion[tri[2]]) {
+            normal[k] = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
+            length2[k] = glm::dot(normal[k], normal[k]);
+        }
     }
-    bad = !(worstChange(normal) <= worstBefore);
+    bad = !(worstChange() <= worstBefore);
     for (std::size_t k = 0; k < m && !bad; ++k) {
         const std::uint32_t v = region[k];
         bad = !std::isfinite(p[v].x) || !std::isfinite(p[v].y) || !std::isfinite(p[v].z);
-        for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1] && !bad; ++e)
-            bad = m_inverseArea[m_corners[e].t] > 0 && !wasFlipped[e - cornerBase] &&
-                  signedArea(m_corners[e], p[v]) < 0.0f;
+        for (std::uint32_t e = first[k]; e < first[k + 1] && !bad; ++e) {
+            const Local& t = local[e];
+            bad = !t.wasFlipped &&
+                  glm::dot(glm::cross(p[t.b] - p[v], p[t.c] - p[v]), t.dominant) < 0.0f;
+        }
     }
-    if (bad) {
+    if (bad && o.safetyNet) {
         for (std::size_t k = 0; k < m; ++k)
             p[region[k]] = input[k];
         return 0;

@@ -27,25 +27,40 @@ struct CreaseOptions {
     /// An edge whose dihedral angle changed by more than this (degrees) from the bind mesh
     /// starts the smoothing (the web's bound is 60).
     float trigger = 45.0f;
+    /// A pose whose worst triggering edge changed by more than this (degrees) is left alone:
+    /// there the thumb presses the skin into a fold that local smoothing cannot lay flat
+    /// (over the shipped poses it never made one better).
+    float giveUp = 120.0f;
     /// Rings of blended vertices freed around the triggering edges' blended corners.
     int rings = 2;
     /// Gauss-Seidel sweeps over the freed vertices.
-    int sweeps = 12;
+    int sweeps = 20;
     /// Weight of the squared distance from the input position (weak: compressed skin must be
     /// free to slide and even out).
-    float fit = 0.05f;
+    float fit = 0.02f;
     /// Weight of the squared distance from the neighbours' mean plus the bind Laplacian turned
     /// by the vertex's blended rotation (Laplacian editing).
     float bend = 1.0f;
     /// Scale of the bind Laplacian in that target (0: a membrane that forgets the rest detail).
     float detail = 0.5f;
+    /// Whether that bind Laplacian is also scaled by how much the vertex's edges shrank or grew
+    /// (their mean length, posed / bind).
+    bool scaleDetail = false;
     /// Each triangle's signed area along its reference normal (the bind normal turned by its
     /// dominant bone) is held above this fraction of its bind area, with this stiffness.
     float floor = 0.1f;
     float stiffness = 3000.0f;
+    /// If > 0, each triangle's signed area along its bind normal turned by the mean of its
+    /// corners' blended rotations is also held above this fraction (same stiffness): a
+    /// reference that does not jump where the dominant bone changes between neighbours.
+    float blendFloor = 0.0f;
     /// Edges are held under this multiple of their bind length (at least 1 mm), softly.
     float maxStretch = 2.5f;
     float stretchStiffness = 100.0f;
+    /// Whether the input is given back when the sweeps made a pose worse (turned a triangle
+    /// over, left a non-finite position or worsened the watched edges' worst dihedral
+    /// change); off only to see what the sweeps do.
+    bool safetyNet = true;
     /// Longest move of one update (mm).
     float maxStep = 2.0f;
 };
@@ -79,6 +94,7 @@ private:
     // neighbours' mean).
     std::vector<std::uint32_t> m_ringFirst, m_ring;
     std::vector<glm::vec3> m_laplacian;
+    std::vector<float> m_meanLength; // bind mean length of its edges
     std::vector<float> m_ringLimit2; // per m_ring entry: squared longest length allowed
     // Per vertex (CSR m_cornerFirst): its triangles as the other two corners (winding order)
     // and the triangle's index.
