@@ -3,10 +3,13 @@
 // -DHANDCODE_TOOLS=ON (tools/CMakeLists.txt).
 //
 //   meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] [--yaw D --pitch D]
-//               [--size WxH] [--order tip|base] [--left] [--wire] [--flips]
-//               [--skin untangled|corrected|relaxed|plain]
+//               [--size WxH] [--order tip|base] [--left] [--wire] [--flips] [--crease]
+//               [--own-normals] [--skin untangled|corrected|relaxed|plain]
 //               [--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png
 //
+// --crease applies the crease smoother (core/mesh/internal/mesh_crease.h) after the skin;
+// --own-normals shades with the area-weighted vertex normals of the skinned positions instead
+// of the skinning's blended normals (which hide a crease).
 // --target draws the offline skin target (core/mesh/internal/mesh_skin_target.h) of the
 // shipped skin, shaded with its own area-weighted vertex normals; the flags of
 // tools/skintarget (--sweeps N, --fit W, ...) set its options; --target-web starts from
@@ -15,6 +18,7 @@
 
 #include "handmesh.h"
 #include "kinematics.h"
+#include "mesh_crease.h"
 #include "mesh_skin_target.h"
 #include "skin_quality.h"
 #include "skinning.h"
@@ -179,11 +183,12 @@ void render(const hc::HandMesh& mesh, const std::vector<glm::vec3>& pos,
 }
 
 int usage() {
-    std::fprintf(
-        stderr, "usage: meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] "
-                "[--yaw D] [--pitch D] [--size WxH] [--order tip|base] [--left] [--wire] [--flips] "
-                "[--skin untangled|corrected|relaxed|plain] "
-                "[--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png\n");
+    std::fprintf(stderr,
+                 "usage: meshpreview [--code CODE] [--view front|back|side|ulnar|top|three] "
+                 "[--yaw D] [--pitch D] [--size WxH] [--order tip|base] [--left] [--wire] "
+                 "[--flips] [--crease] [--own-normals] "
+                 "[--skin untangled|corrected|relaxed|plain] "
+                 "[--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png\n");
     return 2;
 }
 
@@ -194,6 +199,7 @@ int main(int argc, char** argv) {
     int width = 800, height = 1000;
     float yaw = 0, pitch = 0;
     bool left = false, wire = false, baseToTip = false, flips = false, target = false;
+    bool crease = false, ownNormals = false;
     hc::mesh::SkinTargetOptions targetOptions;
     // The skinning up to this correction: the shipped one (untangled) by default, "corrected"
     // as a view in motion draws it.
@@ -224,6 +230,10 @@ int main(int argc, char** argv) {
             wire = true;
         else if (a == "--flips")
             flips = true;
+        else if (a == "--crease")
+            crease = true;
+        else if (a == "--own-normals")
+            ownNormals = true;
         else if (a == "--skin") {
             const std::string k = next();
             if (k == "untangled")
@@ -272,8 +282,12 @@ int main(int argc, char** argv) {
     std::vector<glm::vec3> pos, nrm;
     const hc::JointTransforms fk = hc::forwardKinematics(model, pose);
     skinner.skin(fk, pos, nrm, correction);
-    if (target) {
+    if (crease)
+        std::printf("crease smoother moved %zu vertices\n",
+                    hc::mesh::CreaseSmoother(model, mesh).apply(fk, pos));
+    if (target)
         hc::mesh::SkinTargetSolver(model, mesh, targetOptions).solve(fk, pos);
+    if (target || ownNormals) {
         nrm.assign(pos.size(), glm::vec3(0));
         for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
             const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1],

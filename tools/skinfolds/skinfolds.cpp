@@ -6,6 +6,8 @@
 //   build/tools/skinfolds [--method NAME] --sweep
 // --where NAME prints the flipped triangles of the pose NAME (as --each names it): each corner's
 // index, bind position and weights.
+// --random N adds N random poses (hc::correctiveSamplePoses, seed 7, as tools/correctives
+// samples them), named "random K".
 // --crease-NAME VALUE sets an option of the crease smoother (core/mesh/internal/mesh_crease.h,
 // hc::mesh::setCreaseOption: --crease-sweeps 12, --crease-fit 0.05, ...).
 // --web NAME prints the web edges of the pose NAME whose dihedral angle changed by more than
@@ -39,6 +41,7 @@
 //            then 4 rounds of local rotation fits (iterative extraction) and global steps
 //            (conjugate gradients)
 // Prints the worst of each measure and the flipped triangles by dominant bone over all poses.
+#include "correctives.h"
 #include "handmesh.h"
 #include "joint_limits.h"
 #include "kinematics.h"
@@ -57,6 +60,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,12 +71,13 @@ using Weights = std::array<float, hc::kJointCount>;
 struct Shape {
     std::string name;
     hc::PoseVector pose;
+    std::optional<hc::JointAngles> angles; // a random pose's (--random), instead of `pose`
 };
 
 std::vector<Shape> readShapes(const std::vector<std::string>& files) {
     std::vector<Shape> out;
     for (const hc::tools::NamedPose& p : hc::tools::readNamedPoses(files, "skinfolds"))
-        out.push_back({p.name, p.pose});
+        out.push_back({p.name, p.pose, std::nullopt});
     return out;
 }
 
@@ -644,11 +649,12 @@ void printWebCreases(const hc::HandMesh& mesh, const std::vector<hc::SkinMeasure
 }
 
 int usage() {
-    std::fprintf(stderr,
-                 "usage: skinfolds [--method "
-                 "shipped|crease|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
-                 "[--crease-NAME VALUE] [--each] [--where NAME] [--web NAME] FILE.tsv... "
-                 "| --sweep\n");
+    std::fprintf(
+        stderr,
+        "usage: skinfolds [--method "
+        "shipped|crease|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
+        "[--crease-NAME VALUE] [--random N] [--each] [--where NAME] [--web NAME] FILE.tsv... "
+        "| --sweep\n");
     return 2;
 }
 
@@ -707,6 +713,7 @@ void sweep(const hc::HandModel& model, Experiment& experiment) {
 int main(int argc, char** argv) {
     std::string method = "shipped", where, webOf;
     hc::mesh::CreaseOptions crease;
+    long randoms = 0;
     bool each = false, sweepDofs = false;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
@@ -721,6 +728,8 @@ int main(int argc, char** argv) {
             where = argv[++i];
         else if (a == "--web" && i + 1 < argc)
             webOf = argv[++i];
+        else if (a == "--random" && i + 1 < argc)
+            randoms = std::max(0L, std::strtol(argv[++i], nullptr, 10));
         else if (a.rfind("--crease-", 0) == 0 && i + 1 < argc) {
             if (!hc::mesh::setCreaseOption(crease, a.substr(9), std::strtof(argv[++i], nullptr)))
                 return usage();
@@ -729,10 +738,12 @@ int main(int argc, char** argv) {
         else
             files.push_back(a);
     }
-    const std::vector<Shape> shapes = readShapes(files);
+    std::vector<Shape> shapes = readShapes(files);
+    const hc::HandModel model = hc::HandModel::standard();
+    for (const hc::JointAngles& a : hc::correctiveSamplePoses(model, std::size_t(randoms), 7))
+        shapes.push_back({"random " + std::to_string(shapes.size()), {}, a});
     if (shapes.empty() && !sweepDofs)
         return usage();
-    const hc::HandModel model = hc::HandModel::standard();
     const hc::HandMesh mesh = hc::buildHandMesh(model);
     Experiment experiment(model, mesh, method, crease);
     if (!experiment.known())
@@ -750,8 +761,8 @@ int main(int argc, char** argv) {
     std::array<long, hc::kJointCount> byBone{};
     std::vector<glm::vec3> positions;
     for (const Shape& s : shapes) {
-        const hc::JointTransforms pose =
-            hc::forwardKinematics(model, hc::toAngles(s.pose, hc::paperProfile()));
+        const hc::JointTransforms pose = hc::forwardKinematics(
+            model, s.angles ? *s.angles : hc::toAngles(s.pose, hc::paperProfile()));
         experiment.current = s.name;
         experiment.skin(pose, positions);
         const hc::SkinQuality q = experiment.measure().measure(pose, positions);

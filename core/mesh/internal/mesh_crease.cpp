@@ -367,18 +367,27 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
 
     // A safety net, not a step of the method: if the sweeps turned a triangle over that was
     // not, left a non-finite position or made the worst dihedral change of the watched edges
-    // beside the moved vertices worse (where the skin is pressed into a fold that local
-    // smoothing cannot lay flat), the input is given back.
-    bool bad = false;
+    // beside the moved vertices worse, half and then a quarter of their moves are tried, and
+    // failing those the input is given back.
+    if (!o.safetyNet)
+        return m;
+    std::vector<std::uint32_t> nearEdges, nearTriangles;
+    for (std::size_t e = 0; e < m_edgeCorners.size(); ++e) {
+        const std::array<std::uint32_t, 3>&l = m_watchedCorners[m_edgeCorners[e].left],
+                                        &r = m_watchedCorners[m_edgeCorners[e].right];
+        if (inRegion[l[0]] | inRegion[l[1]] | inRegion[l[2]] | inRegion[r[0]] | inRegion[r[1]] |
+            inRegion[r[2]])
+            nearEdges.push_back(std::uint32_t(e));
+    }
+    for (std::size_t k = 0; k < m_watchedCorners.size(); ++k) {
+        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
+        if (inRegion[tri[0]] | inRegion[tri[1]] | inRegion[tri[2]])
+            nearTriangles.push_back(std::uint32_t(k));
+    }
     auto worstChange = [&]() {
         float worst = 0;
-        for (std::size_t e = 0; e < m_edgeCorners.size(); ++e) {
+        for (const std::uint32_t e : nearEdges) {
             const EdgeTriangles& s = m_edgeCorners[e];
-            const std::array<std::uint32_t, 3>&l = m_watchedCorners[s.left],
-                                            &r = m_watchedCorners[s.right];
-            if (!(inRegion[l[0]] | inRegion[l[1]] | inRegion[l[2]] | inRegion[r[0]] |
-                  inRegion[r[1]] | inRegion[r[2]]))
-                continue;
             const float l2 = length2[s.left] * length2[s.right];
             if (!(l2 > 1e-30f))
                 continue;
@@ -388,30 +397,42 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
         }
         return worst;
     };
-    const float worstBefore = worstChange();
-    for (std::size_t k = 0; k < normal.size(); ++k) {
-        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
-        if (inRegion[tri[0]] | inRegion[tri[1]] | inRegion[tri[2]]) {
+    const float worstBefore = worstChange(); // (the normals are still the input's)
+    auto passes = [&]() {
+        for (const std::uint32_t k : nearTriangles) {
+            const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
             normal[k] = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
             length2[k] = glm::dot(normal[k], normal[k]);
         }
-    }
-    bad = !(worstChange() <= worstBefore);
-    for (std::size_t k = 0; k < m && !bad; ++k) {
-        const std::uint32_t v = region[k];
-        bad = !std::isfinite(p[v].x) || !std::isfinite(p[v].y) || !std::isfinite(p[v].z);
-        for (std::uint32_t e = first[k]; e < first[k + 1] && !bad; ++e) {
-            const Local& t = local[e];
-            bad = !t.wasFlipped &&
-                  glm::dot(glm::cross(p[t.b] - p[v], p[t.c] - p[v]), t.dominant) < 0.0f;
+        if (!(worstChange() <= worstBefore))
+            return false;
+        for (std::size_t k = 0; k < m; ++k) {
+            const std::uint32_t v = region[k];
+            if (!std::isfinite(p[v].x) || !std::isfinite(p[v].y) || !std::isfinite(p[v].z))
+                return false;
+            for (std::uint32_t e = first[k]; e < first[k + 1]; ++e) {
+                const Local& t = local[e];
+                if (!t.wasFlipped &&
+                    glm::dot(glm::cross(p[t.b] - p[v], p[t.c] - p[v]), t.dominant) < 0.0f)
+                    return false;
+            }
         }
-    }
-    if (bad && o.safetyNet) {
+        return true;
+    };
+    if (passes())
+        return m;
+    std::vector<glm::vec3> result(m);
+    for (std::size_t k = 0; k < m; ++k)
+        result[k] = p[region[k]];
+    for (const float t : {0.5f, 0.25f}) {
         for (std::size_t k = 0; k < m; ++k)
-            p[region[k]] = input[k];
-        return 0;
+            p[region[k]] = input[k] + t * (result[k] - input[k]);
+        if (passes())
+            return m;
     }
-    return m;
+    for (std::size_t k = 0; k < m; ++k)
+        p[region[k]] = input[k];
+    return 0;
 }
 
 } // namespace hc::mesh
