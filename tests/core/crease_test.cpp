@@ -3,6 +3,7 @@
 // never turns a triangle over, never moves a rigidly skinned vertex and never makes the web worse.
 //     build/tests/core_tests --gtest_filter='Crease.*'
 
+#include "correctives.h"
 #include "mesh_crease.h"
 #include "profile.h"
 #include "shipped_poses.h"
@@ -99,6 +100,52 @@ TEST(Crease, NeverMakesAShippedPoseWorse) {
         }
     }
     EXPECT_GT(improved, 20);
+}
+
+// Out-of-sample poses (the correctives' sampler, another seed than their fit's): no flip added,
+// the web no worse.
+TEST(Crease, RandomPosesGetNoNewFlips) {
+    const Fixture& f = fixture();
+    int moved = 0;
+    for (const JointAngles& a : correctiveSamplePoses(f.model, 40, 3)) {
+        const JointTransforms pose = forwardKinematics(f.model, a);
+        std::vector<glm::vec3> p, normals;
+        f.skinner.skin(pose, p, normals);
+        const SkinQuality shipped = f.measure.measure(pose, p);
+        moved += f.smoother.apply(pose, p) > 0;
+        const SkinQuality q = f.measure.measure(pose, p);
+        EXPECT_LE(q.flippedTriangles, shipped.flippedTriangles);
+        EXPECT_LE(q.webDihedralChange, shipped.webDihedralChange + 1e-3f);
+    }
+    EXPECT_GT(moved, 0);
+}
+
+// A left hand (the mirrored mesh, its own bind normals and bone rotations) smooths to the
+// mirror of the right.
+TEST(Crease, LeftHandSmoothsToTheMirrorOfTheRight) {
+    HandModel leftModel = HandModel::standard();
+    leftModel.setHandedness(Handedness::Left);
+    const HandMesh leftMesh = buildHandMesh(leftModel);
+    const Skinner leftSkinner(leftModel, leftMesh);
+    const mesh::CreaseSmoother leftSmoother(leftModel, leftMesh);
+    const Fixture& f = fixture();
+    for (const std::string name : {"Victory", "Curved 3"}) {
+        const JointTransforms right = poseOf(name);
+        JointAngles angles{};
+        for (const test::Shape& s : test::shippedShapes())
+            if (s.name == name)
+                angles = toAngles(s.pose, paperProfile());
+        const JointTransforms left = forwardKinematics(leftModel, angles);
+        std::vector<glm::vec3> r, l, normals;
+        f.skinner.skin(right, r, normals);
+        leftSkinner.skin(left, l, normals);
+        EXPECT_GT(f.smoother.apply(right, r), 0u) << name;
+        EXPECT_GT(leftSmoother.apply(left, l), 0u) << name;
+        ASSERT_EQ(l.size(), r.size());
+        for (std::size_t v = 0; v < r.size(); ++v)
+            ASSERT_NEAR(glm::length(l[v] - r[v] * glm::vec3(-1, 1, 1)), 0.0f, 0.05f)
+                << name << " v" << v;
+    }
 }
 
 TEST(Crease, IsDeterministic) {

@@ -324,10 +324,28 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
         h += (2.0f * o.stiffness) * glm::outerProduct(ga, ga);
         return true;
     };
-    for (int sweep = 0; sweep < o.sweeps; ++sweep)
+    // A vertex that moved less than kSettled (mm), with neighbours that did not move either,
+    // has settled and is skipped (the region's slots of each one's neighbours wake them).
+    constexpr float kSettled = 1e-3f;
+    std::vector<std::uint32_t> ringSlot; // per region vertex's ring entry: its slot, or m
+    ringSlot.reserve(7 * m);
+    for (std::size_t k = 0; k < m; ++k)
+        for (std::uint32_t e = m_ringFirst[region[k]]; e < m_ringFirst[region[k] + 1]; ++e) {
+            const auto it = std::lower_bound(region.begin(), region.end(), m_ring[e]);
+            ringSlot.push_back(it != region.end() && *it == m_ring[e]
+                                   ? std::uint32_t(it - region.begin())
+                                   : std::uint32_t(m));
+        }
+    std::vector<char> awake(m + 1, 1), awakeNext(m + 1, 0);
+    for (int sweep = 0; sweep < o.sweeps; ++sweep) {
+        std::size_t slot = 0; // into ringSlot
         for (std::size_t k = 0; k < m; ++k) {
             const std::uint32_t v = region[k];
             const std::uint32_t r0 = m_ringFirst[v], r1 = m_ringFirst[v + 1];
+            const std::size_t slots = slot;
+            slot += r1 - r0;
+            if (!awake[k])
+                continue;
             glm::vec3 mean(0);
             for (std::uint32_t e = r0; e < r1; ++e)
                 mean += p[m_ring[e]];
@@ -362,8 +380,16 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
                 if (!penalised)
                     break;
             }
+            if (glm::dot(x - p[v], x - p[v]) > kSettled * kSettled) {
+                awakeNext[k] = 1;
+                for (std::size_t i = slots; i < slot; ++i)
+                    awakeNext[ringSlot[i]] = 1;
+            }
             p[v] = x;
         }
+        awake.swap(awakeNext);
+        std::fill(awakeNext.begin(), awakeNext.end(), 0);
+    }
 
     // A safety net, not a step of the method: if the sweeps turned a triangle over that was
     // not, left a non-finite position or made the worst dihedral change of the watched edges
