@@ -152,8 +152,7 @@ CreaseSmoother::CreaseSmoother(const HandModel& model, const HandMesh& mesh,
     };
     auto slotOf = [&](int t) {
         if (slot[std::size_t(t)] < 0) {
-            slot[std::size_t(t)] = int(m_watchedTriangles.size());
-            m_watchedTriangles.push_back(std::uint32_t(t));
+            slot[std::size_t(t)] = int(m_watchedCorners.size());
             const std::uint32_t* tri = &mesh.indices[3 * std::size_t(t)];
             m_watchedCorners.push_back({tri[0], tri[1], tri[2]});
         }
@@ -187,7 +186,7 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
         return 0;
     // The normals of the watched edges' triangles (not unit), then the edges that creased:
     // their triangles' blended corners start the region.
-    std::vector<glm::vec3> normal(m_watchedTriangles.size());
+    std::vector<glm::vec3> normal(m_watchedCorners.size());
     std::vector<float> length2(normal.size());
     for (std::size_t k = 0; k < normal.size(); ++k) {
         const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];

@@ -1,15 +1,23 @@
 #pragma once
 // The crease smoother: a cheap stage after the untangling (core/mesh/skinning.cpp) that takes
-// the accordion-like creases out of the thumb's blend zone. Where the thumb crossing the palm
-// compresses the web, the untangled skin keeps every triangle the right way out but zigzags:
-// neighbouring triangles fold 120-177 degrees against each other. This stage finds the edges
-// of the thumb's blend zone whose dihedral angle changed by more than a trigger from the bind
-// mesh, frees their blended vertices and rings around them, and runs a few Gauss-Seidel sweeps
-// of a local Newton step on Laplacian editing (each vertex toward its neighbours' mean plus its
-// bind Laplacian turned by its blended rotation), a weak pull to its input position, a floor
-// under each triangle's signed area (nothing turns over) and a stretch limit on its edges.
-// A pose without such an edge is left exactly as it came (bit for bit); a rigidly skinned
-// vertex never moves. Deterministic: fixed order and iteration counts, no threads.
+// the accordion-like creases out of the thumb's blend zone. Where the thumb bends toward the
+// palm it compresses the web, and the untangled skin keeps every triangle the right way out
+// but zigzags: neighbouring triangles fold up to 177 degrees against each other. This stage
+// checks every edge of the thumb's blend with the palm, the wrist and the index (both triangles
+// with a corner there; not only the web edges SkinMeasure counts). If an edge's dihedral angle
+// changed by more than `trigger` from the bind mesh, the stage frees the blended vertices of
+// its two triangles and rings of blended vertices around them. Then a few Gauss-Seidel sweeps
+// run a local Newton step on: Laplacian editing (each vertex toward its neighbours' mean plus
+// its bind Laplacian, halved, turned by its blended rotation), a weak pull to its input
+// position, a floor under each triangle's signed area along the flip measure's reference
+// normal, and a stretch limit on its edges. A safety net gives back half, a quarter or none of
+// the moves if the sweeps turned a triangle over or made the worst dihedral change near the
+// moved vertices worse. Some poses are left alone: those whose worst edge folded past `giveUp`
+// (the thumb pressing the skin into a pocket, D, H, P, U, V, W, ...), where local smoothing
+// never made one better.
+// A pose with no such edge is left exactly as it came (bit for bit); a rigidly skinned vertex
+// never moves. Deterministic: fixed order and iteration counts, no threads; apply() keeps no
+// state, so one smoother may serve several threads.
 
 #include "handmesh.h"
 #include "kinematics.h"
@@ -43,16 +51,16 @@ struct CreaseOptions {
     float bend = 1.0f;
     /// Scale of the bind Laplacian in that target (0: a membrane that forgets the rest detail).
     float detail = 0.5f;
-    /// Whether that bind Laplacian is also scaled by how much the vertex's edges shrank or grew
-    /// (their mean length, posed / bind).
+    /// Tried (no better): whether that bind Laplacian is also scaled by how much the vertex's
+    /// edges shrank or grew (their mean length, posed / bind).
     bool scaleDetail = false;
     /// Each triangle's signed area along its reference normal (the bind normal turned by its
     /// dominant bone) is held above this fraction of its bind area, with this stiffness.
     float floor = 0.1f;
     float stiffness = 3000.0f;
-    /// If > 0, each triangle's signed area along its bind normal turned by the mean of its
-    /// corners' blended rotations is also held above this fraction (same stiffness): a
-    /// reference that does not jump where the dominant bone changes between neighbours.
+    /// Tried (no better, slower): if > 0, each triangle's signed area along its bind normal
+    /// turned by the mean of its corners' blended rotations is also held above this fraction
+    /// (same stiffness): a reference that does not jump where the dominant bone changes.
     float blendFloor = 0.0f;
     /// Edges are held under this multiple of their bind length (at least 1 mm), softly.
     float maxStretch = 2.5f;
@@ -107,17 +115,16 @@ private:
     std::vector<std::uint16_t> m_triangleBone;
     std::vector<glm::vec3> m_bindNormal;
     std::vector<float> m_inverseArea;
-    // The watched edges: the triangles on either side, and the range of the cosine of the
-    // angle between their normals within the trigger of the bind angle.
-    // (The triangles as indices into m_watchedTriangles: the triangles the watched edges
-    // border, whose normals are computed once per pose.)
+    // The watched edges: the triangles on either side (as indices into m_watchedCorners, the
+    // corners of the triangles the watched edges border, whose normals apply() computes once),
+    // the range of the cosine of the angle between their normals within the trigger of the
+    // bind angle, and the bind angle.
     struct EdgeTriangles {
         std::uint32_t left, right;
     };
     std::vector<EdgeTriangles> m_edgeCorners;
     std::vector<float> m_cosMin, m_cosMax;
     std::vector<float> m_restAngle; // radians
-    std::vector<std::uint32_t> m_watchedTriangles;
     std::vector<std::array<std::uint32_t, 3>> m_watchedCorners;
 };
 
