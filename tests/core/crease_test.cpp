@@ -63,7 +63,7 @@ TEST(Crease, LeavesAPoseWithoutCreasesBitForBit) {
 // Poses whose web creases past the bound in the shipped skin and comes under it with the stage.
 TEST(Crease, TakesTheWebsCreaseOutOfMilderPoses) {
     const Fixture& f = fixture();
-    for (const std::string name : {"Victory", "Bent", "Eight", "Curved 3"}) {
+    for (const std::string name : {"Victory", "Bent", "Eight", "X", "G", "Nine", "Curved 3"}) {
         const JointTransforms pose = poseOf(name);
         std::vector<glm::vec3> p, normals;
         f.skinner.skin(pose, p, normals);
@@ -76,7 +76,9 @@ TEST(Crease, TakesTheWebsCreaseOutOfMilderPoses) {
     }
 }
 
-// Over every shipped pose: no flips added, no rigid vertex moved, the web no worse, finite.
+// Over every shipped pose: no flips added, no rigid vertex moved, the web no worse, finite; and
+// every pose it works on (does not give up on: the thumb pressing the skin into a pocket) ends
+// within the web's bound.
 TEST(Crease, NeverMakesAShippedPoseWorse) {
     const Fixture& f = fixture();
     int improved = 0;
@@ -86,8 +88,12 @@ TEST(Crease, NeverMakesAShippedPoseWorse) {
         f.skinner.skin(pose, p, normals);
         const std::vector<glm::vec3> before = p;
         const SkinQuality shipped = f.measure.measure(pose, p);
-        f.smoother.apply(pose, p);
+        std::size_t freed = 0;
+        f.smoother.apply(pose, p, &freed);
         const SkinQuality q = f.measure.measure(pose, p);
+        if (freed > 0) {
+            EXPECT_LE(q.webDihedralChange, kMaxWebDihedralChange) << s.name;
+        }
         EXPECT_LE(q.flippedTriangles, shipped.flippedTriangles) << s.name;
         EXPECT_LE(q.webDihedralChange, shipped.webDihedralChange + 1e-3f) << s.name;
         improved += q.webDihedralChange < shipped.webDihedralChange - 1.0f;

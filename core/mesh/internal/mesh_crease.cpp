@@ -40,6 +40,8 @@ bool setCreaseOption(CreaseOptions& o, const std::string& name, float value) {
         o.safetyNet = value != 0;
     else if (name == "give-up")
         o.giveUp = value;
+    else if (name == "passes")
+        o.passes = int(value);
     else if (name == "floor")
         o.floor = value;
     else if (name == "stiffness")
@@ -184,6 +186,21 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
         *freed = 0;
     if (m_vertices == 0 || p.size() != m_vertices)
         return 0;
+    std::size_t moved = 0;
+    for (int pass = 0; pass < std::max(m_options.passes, 1); ++pass) {
+        std::size_t f = 0;
+        const std::size_t m = smoothOnce(pose, p, f);
+        if (freed)
+            *freed += f;
+        moved += m;
+        if (m == 0)
+            break; // nothing left to trigger, or the pass gave the input back
+    }
+    return moved;
+}
+
+std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<glm::vec3>& p,
+                                       std::size_t& freed) const {
     // The normals of the watched edges' triangles (not unit), then the edges that creased:
     // their triangles' blended corners start the region.
     std::vector<glm::vec3> normal(m_watchedCorners.size());
@@ -229,8 +246,7 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
         from = to;
     }
     std::sort(region.begin(), region.end()); // the sweeps' order, whatever found them first
-    if (freed)
-        *freed = region.size();
+    freed = region.size();
 
     // Bind -> pose rotation of each joint, as quaternions (for the blended rotations) and
     // matrices (for the triangles' reference normals).

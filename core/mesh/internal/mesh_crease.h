@@ -8,7 +8,7 @@
 // changed by more than `trigger` from the bind mesh, the stage frees the blended vertices of
 // its two triangles and rings of blended vertices around them. Then a few Gauss-Seidel sweeps
 // run a local Newton step on: Laplacian editing (each vertex toward its neighbours' mean plus
-// its bind Laplacian, halved, turned by its blended rotation), a weak pull to its input
+// its bind Laplacian, a quarter of it, turned by its blended rotation), a weak pull to its input
 // position, a floor under each triangle's signed area along the flip measure's reference
 // normal, and a stretch limit on its edges. A safety net gives back half, a quarter or none of
 // the moves if the sweeps turned a triangle over or made the worst dihedral change near the
@@ -41,6 +41,9 @@ struct CreaseOptions {
     float giveUp = 120.0f;
     /// Rings of blended vertices freed around the triggering edges' blended corners.
     int rings = 2;
+    /// Passes of the whole stage: each finds the edges still creased (the second takes the
+    /// last few shipped poses the first leaves over 60 degrees under it).
+    int passes = 2;
     /// Gauss-Seidel sweeps over the freed vertices.
     int sweeps = 20;
     /// Weight of the squared distance from the input position (weak: compressed skin must be
@@ -50,7 +53,7 @@ struct CreaseOptions {
     /// by the vertex's blended rotation (Laplacian editing).
     float bend = 1.0f;
     /// Scale of the bind Laplacian in that target (0: a membrane that forgets the rest detail).
-    float detail = 0.5f;
+    float detail = 0.25f;
     /// Tried (no better): whether that bind Laplacian is also scaled by how much the vertex's
     /// edges shrank or grew (their mean length, posed / bind).
     bool scaleDetail = false;
@@ -92,6 +95,10 @@ public:
     std::size_t watchedEdges() const { return m_edgeCorners.size(); }
 
 private:
+    // One pass: detection, the sweeps and the safety net; `freed` receives the freed count.
+    std::size_t smoothOnce(const JointTransforms& pose, std::vector<glm::vec3>& positions,
+                           std::size_t& freed) const;
+
     CreaseOptions m_options;
     JointTransforms m_inverseBind{};
     std::size_t m_vertices = 0;
