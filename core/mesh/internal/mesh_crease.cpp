@@ -407,9 +407,10 @@ std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<
     }
 
     // A safety net, not a step of the method: if the sweeps turned a triangle over that was
-    // not, left a non-finite position or made the worst dihedral change of the watched edges
-    // beside the moved vertices worse, half and then a quarter of their moves are tried, and
-    // failing those the input is given back.
+    // not, left a non-finite position or left a watched edge beside the moved vertices changed
+    // by more than the trigger and more than before (edge by edge: a crease made elsewhere
+    // must not pass for the one smoothed), half and then a quarter of their moves are tried,
+    // and failing those the input is given back.
     if (!o.safetyNet)
         return m;
     std::vector<std::uint32_t> nearEdges, nearTriangles;
@@ -425,28 +426,27 @@ std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<
         if (inRegion[tri[0]] | inRegion[tri[1]] | inRegion[tri[2]])
             nearTriangles.push_back(std::uint32_t(k));
     }
-    auto worstChange = [&]() {
-        float worst = 0;
-        for (const std::uint32_t e : nearEdges) {
-            const EdgeTriangles& s = m_edgeCorners[e];
-            const float l2 = length2[s.left] * length2[s.right];
-            if (!(l2 > 1e-30f))
-                continue;
-            const float c =
-                std::clamp(glm::dot(normal[s.left], normal[s.right]) / std::sqrt(l2), -1.0f, 1.0f);
-            worst = std::max(worst, std::abs(std::acos(c) - m_restAngle[e]));
-        }
-        return worst;
+    auto changeOf = [&](std::uint32_t e) {
+        const EdgeTriangles& s = m_edgeCorners[e];
+        const float l2 = length2[s.left] * length2[s.right];
+        if (!(l2 > 1e-30f))
+            return 0.0f;
+        const float c =
+            std::clamp(glm::dot(normal[s.left], normal[s.right]) / std::sqrt(l2), -1.0f, 1.0f);
+        return std::abs(std::acos(c) - m_restAngle[e]);
     };
-    const float worstBefore = worstChange(); // (the normals are still the input's)
+    std::vector<float> before(nearEdges.size()); // (the normals are still the input's)
+    for (std::size_t i = 0; i < nearEdges.size(); ++i)
+        before[i] = std::max(changeOf(nearEdges[i]), glm::radians(o.trigger));
     auto passes = [&]() {
         for (const std::uint32_t k : nearTriangles) {
             const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
             normal[k] = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
             length2[k] = glm::dot(normal[k], normal[k]);
         }
-        if (!(worstChange() <= worstBefore))
-            return false;
+        for (std::size_t i = 0; i < nearEdges.size(); ++i)
+            if (!(changeOf(nearEdges[i]) <= before[i]))
+                return false;
         for (std::size_t k = 0; k < m; ++k) {
             const std::uint32_t v = region[k];
             if (!std::isfinite(p[v].x) || !std::isfinite(p[v].y) || !std::isfinite(p[v].z))

@@ -2,22 +2,23 @@
 // The crease smoother: a cheap stage after the untangling (core/mesh/skinning.cpp) that takes
 // the accordion-like creases out of the thumb's blend zone. Where the thumb bends toward the
 // palm it compresses the web, and the untangled skin keeps every triangle the right way out
-// but zigzags: neighbouring triangles fold up to 177 degrees against each other. This stage
-// checks every edge of the thumb's blend with the palm, the wrist and the index (both triangles
-// with a corner there; not only the web edges SkinMeasure counts). If an edge's dihedral angle
-// changed by more than `trigger` from the bind mesh, the stage frees the blended vertices of
-// its two triangles and rings of blended vertices around them. Then a few Gauss-Seidel sweeps
-// run a local Newton step on: Laplacian editing (each vertex toward its neighbours' mean plus
-// its bind Laplacian, a quarter of it, turned by its blended rotation), a weak pull to its input
-// position, a floor under each triangle's signed area along the flip measure's reference
+// but zigzags: neighbouring triangles fold up to 177 degrees against each other.
+// The stage checks every edge of the thumb's blend with the palm, the wrist and the index (both
+// triangles with a corner there; not only the web edges SkinMeasure counts). If an edge's
+// dihedral angle changed by more than `trigger` from the bind mesh, it frees the blended
+// vertices of the edge's two triangles and a ring of blended vertices around them. Gauss-Seidel
+// sweeps then run a local Newton step on: Laplacian editing (each vertex toward its neighbours'
+// mean plus a quarter of its bind Laplacian turned by its blended rotation), a weak pull to its
+// input position, a floor under each triangle's signed area along the flip measure's reference
 // normal, and a stretch limit on its edges. A safety net gives back half, a quarter or none of
-// the moves if the sweeps turned a triangle over or made the worst dihedral change near the
-// moved vertices worse. Some poses are left alone: those whose worst edge folded past `giveUp`
-// (the thumb pressing the skin into a pocket, D, H, P, U, V, W, ...), where local smoothing
-// never made one better.
-// A pose with no such edge is left exactly as it came (bit for bit); a rigidly skinned vertex
-// never moves. Deterministic: fixed order and iteration counts, no threads; apply() keeps no
-// state, so one smoother may serve several threads.
+// the moves if the sweeps turned a triangle over or left an edge near the moved vertices
+// changed by more than the trigger and more than before. Up to three passes each find the
+// edges still creased.
+// Some poses are left alone: those whose worst edge folded past `giveUp` (the thumb pressing
+// the skin into a pocket, skin through skin: D, H, P, U, V, W, ...), where local smoothing never
+// made one better. A pose with no creased edge is left exactly as it came (bit for bit); a
+// rigidly skinned vertex never moves. Deterministic: fixed order and iteration counts, no
+// threads; apply() keeps no state, so one smoother may serve several threads.
 
 #include "handmesh.h"
 #include "kinematics.h"
@@ -39,13 +40,14 @@ struct CreaseOptions {
     /// there the thumb presses the skin into a fold that local smoothing cannot lay flat
     /// (over the shipped poses it never made one better).
     float giveUp = 120.0f;
-    /// Rings of blended vertices freed around the triggering edges' blended corners.
-    int rings = 2;
-    /// Passes of the whole stage: each finds the edges still creased (the second takes the
-    /// last few shipped poses the first leaves over 60 degrees under it).
-    int passes = 2;
+    /// Rings of blended vertices freed around the triggering edges' blended corners (2 was no
+    /// better and slower).
+    int rings = 1;
+    /// Passes of the whole stage, each finding the edges still creased (over the shipped poses
+    /// the first leaves a few over 60 degrees that the later ones take under it).
+    int passes = 3;
     /// Gauss-Seidel sweeps over the freed vertices.
-    int sweeps = 20;
+    int sweeps = 15;
     /// Weight of the squared distance from the input position (weak: compressed skin must be
     /// free to slide and even out).
     float fit = 0.02f;
