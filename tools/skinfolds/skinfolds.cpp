@@ -6,6 +6,8 @@
 //   build/tools/skinfolds [--method NAME] --sweep
 // --where NAME prints the flipped triangles of the pose NAME (as --each names it): each corner's
 // index, bind position and weights.
+// --contacts (implies --each) adds to each pose's line the pairs of triangles with a corner in
+// the thumb's blend with the palm that pass through other skin (thumbContacts below).
 // --random N adds N random poses (hc::correctiveSamplePoses, seed 7, as tools/correctives
 // samples them), named "random K".
 // --crease-NAME VALUE sets an option of the crease smoother (core/mesh/internal/mesh_crease.h,
@@ -61,6 +63,7 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -648,12 +651,74 @@ void printWebCreases(const hc::HandMesh& mesh, const std::vector<hc::SkinMeasure
     }
 }
 
+// Whether the segment o..e crosses triangle abc (Moller-Trumbore, the ends excluded).
+bool segmentCrosses(glm::vec3 o, glm::vec3 e, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    const glm::vec3 d = e - o, e1 = b - a, e2 = c - a, h = glm::cross(d, e2);
+    const float det = glm::dot(e1, h);
+    if (std::abs(det) < 1e-12f)
+        return false;
+    const glm::vec3 s = o - a, q = glm::cross(s, e1);
+    const float u = glm::dot(s, h) / det, v = glm::dot(d, q) / det, t = glm::dot(e2, q) / det;
+    return u >= 0 && v >= 0 && u + v <= 1 && t > 0 && t < 1;
+}
+
+// Pairs of triangles (sharing no corner) that pass through each other in `p`, with a corner in
+// the thumb's blend with the palm (thumb CMC + MCP share strictly between 0 and 1): skin the
+// thumb presses through skin, which no smoothing of the blend zone alone can lay flat. A
+// uniform grid of 3 mm cells finds the candidates.
+int thumbContacts(const hc::HandMesh& mesh, const std::vector<glm::vec3>& p) {
+    const std::size_t nt = mesh.indices.size() / 3;
+    std::vector<char> zone(mesh.positions.size());
+    for (std::size_t v = 0; v < zone.size(); ++v) {
+        const Weights w = hc::movingWeights(mesh, v);
+        const float thumb = w[std::size_t(hc::idx(hc::JointId::ThumbCmc))] +
+                            w[std::size_t(hc::idx(hc::JointId::ThumbMcp))];
+        zone[v] = thumb > 0 && thumb < 1;
+    }
+    constexpr float kCell = 3.0f;
+    auto cellOf = [](float x) { return int(std::floor(x / kCell)); };
+    std::map<std::array<int, 3>, std::vector<std::uint32_t>> grid;
+    for (std::uint32_t t = 0; t < nt; ++t) {
+        const std::uint32_t* i = &mesh.indices[3 * t];
+        const glm::vec3 lo = glm::min(p[i[0]], glm::min(p[i[1]], p[i[2]]));
+        const glm::vec3 hi = glm::max(p[i[0]], glm::max(p[i[1]], p[i[2]]));
+        for (int x = cellOf(lo.x); x <= cellOf(hi.x); ++x)
+            for (int y = cellOf(lo.y); y <= cellOf(hi.y); ++y)
+                for (int z = cellOf(lo.z); z <= cellOf(hi.z); ++z)
+                    grid[{x, y, z}].push_back(t);
+    }
+    std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
+    int count = 0;
+    for (const auto& [cell, list] : grid)
+        for (std::size_t x = 0; x < list.size(); ++x)
+            for (std::size_t y = x + 1; y < list.size(); ++y) {
+                const std::uint32_t ta = std::min(list[x], list[y]),
+                                    tb = std::max(list[x], list[y]);
+                const std::uint32_t *a = &mesh.indices[3 * ta], *b = &mesh.indices[3 * tb];
+                bool near = false, shared = false;
+                for (int i = 0; i < 3; ++i) {
+                    near = near || zone[a[i]] || zone[b[i]];
+                    for (int j = 0; j < 3; ++j)
+                        shared = shared || a[i] == b[j];
+                }
+                if (!near || shared || !seen.insert({ta, tb}).second)
+                    continue;
+                bool hit = false;
+                for (int e = 0; e < 3 && !hit; ++e)
+                    hit = segmentCrosses(p[a[e]], p[a[(e + 1) % 3]], p[b[0]], p[b[1]], p[b[2]]) ||
+                          segmentCrosses(p[b[e]], p[b[(e + 1) % 3]], p[a[0]], p[a[1]], p[a[2]]);
+                count += hit;
+            }
+    return count;
+}
+
 int usage() {
     std::fprintf(
         stderr,
         "usage: skinfolds [--method "
         "shipped|crease|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
-        "[--crease-NAME VALUE] [--random N] [--each] [--where NAME] [--web NAME] FILE.tsv... "
+        "[--crease-NAME VALUE] [--random N] [--each] [--contacts] [--where NAME] [--web NAME] "
+        "FILE.tsv... "
         "| --sweep\n");
     return 2;
 }
@@ -714,7 +779,7 @@ int main(int argc, char** argv) {
     std::string method = "shipped", where, webOf;
     hc::mesh::CreaseOptions crease;
     long randoms = 0;
-    bool each = false, sweepDofs = false;
+    bool each = false, sweepDofs = false, contacts = false;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -722,6 +787,8 @@ int main(int argc, char** argv) {
             method = argv[++i];
         else if (a == "--each")
             each = true;
+        else if (a == "--contacts")
+            contacts = each = true;
         else if (a == "--sweep")
             sweepDofs = true;
         else if (a == "--where" && i + 1 < argc)
@@ -803,16 +870,21 @@ int main(int argc, char** argv) {
                                           : std::string("?"));
         if (q.radiusChangeBesideThenar > worst.radiusChangeBesideThenar)
             worst.radiusChangeBesideThenar = q.radiusChangeBesideThenar, besideAt = s.name;
+        const int touching = contacts ? thumbContacts(mesh, positions) : 0;
         if (each && method == "crease")
             std::printf("%-30s flipped %4d  stretch %.2f  web %5.1f  radius %4.1f %%  crease "
-                        "moved %zu of %zu\n",
+                        "moved %zu of %zu",
                         s.name.c_str(), q.flippedTriangles, double(q.edgeStretch),
                         double(q.webDihedralChange), 100.0 * double(q.segmentRadiusChange),
                         experiment.lastMoved, experiment.lastFreed);
         else if (each)
-            std::printf("%-30s flipped %4d  stretch %.2f  web %5.1f  radius %4.1f %%\n",
+            std::printf("%-30s flipped %4d  stretch %.2f  web %5.1f  radius %4.1f %%",
                         s.name.c_str(), q.flippedTriangles, double(q.edgeStretch),
                         double(q.webDihedralChange), 100.0 * double(q.segmentRadiusChange));
+        if (each && contacts)
+            std::printf("  thumb contacts %d", touching);
+        if (each)
+            std::printf("\n");
     }
     std::printf("%s over %zu poses:\n  flipped triangles   %d (%s), %ld in all\n"
                 "  edge stretch        %.2f (%s)\n  web dihedral change %.1f deg (%s)\n"
