@@ -77,8 +77,8 @@ TEST(Crease, TakesTheWebsCreaseOutOfMilderPoses) {
 }
 
 // Over every shipped pose: no flips added, no rigid vertex moved, the web no worse, finite; and
-// every pose it works on (does not give up on: the thumb pressing the skin into a pocket) ends
-// within the web's bound.
+// every pose it changes (it gives up on, or gives back, those where the thumb presses the skin
+// into a pocket) ends within the web's bound.
 TEST(Crease, NeverMakesAShippedPoseWorse) {
     const Fixture& f = fixture();
     int improved = 0;
@@ -88,10 +88,9 @@ TEST(Crease, NeverMakesAShippedPoseWorse) {
         f.skinner.skin(pose, p, normals);
         const std::vector<glm::vec3> before = p;
         const SkinQuality shipped = f.measure.measure(pose, p);
-        std::size_t freed = 0;
-        f.smoother.apply(pose, p, &freed);
+        const std::size_t moved = f.smoother.apply(pose, p);
         const SkinQuality q = f.measure.measure(pose, p);
-        if (freed > 0) {
+        if (moved > 0) {
             EXPECT_LE(q.webDihedralChange, kMaxWebDihedralChange) << s.name;
         }
         EXPECT_LE(q.flippedTriangles, shipped.flippedTriangles) << s.name;
