@@ -38,9 +38,9 @@ struct CreaseOptions {
     float trigger = 45.0f;
     /// A pose whose worst triggering edge changed by more than this (degrees) is left alone:
     /// there the thumb presses the skin into a fold that local smoothing cannot lay flat (over
-    /// the shipped poses and 100 random ones it never took one past 150 under 60; 120 left
-    /// one random pose it could).
-    float giveUp = 150.0f;
+    /// the shipped poses it never made one past 120 better; 150 takes one more of 100 random
+    /// poses under 60 degrees, but spends 0.7 ms on D to give it back).
+    float giveUp = 120.0f;
     /// Rings of blended vertices freed around the triggering edges' blended corners (2 was no
     /// better and slower).
     int rings = 1;
