@@ -187,9 +187,13 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
     if (m_vertices == 0 || p.size() != m_vertices)
         return 0;
     std::size_t moved = 0;
+    // After the first pass only the edges beside the vertices it moved (and those that
+    // creased) can have changed: the next pass checks those alone.
+    std::vector<std::uint32_t> check, next;
     for (int pass = 0; pass < std::max(m_options.passes, 1); ++pass) {
         std::size_t f = 0;
-        const std::size_t m = smoothOnce(pose, p, f);
+        const std::size_t m = smoothOnce(pose, p, f, pass == 0 ? nullptr : &check, next);
+        check.swap(next);
         if (freed)
             *freed += f;
         moved += m;
@@ -200,16 +204,30 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
 }
 
 std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<glm::vec3>& p,
-                                       std::size_t& freed) const {
+                                       std::size_t& freed, const std::vector<std::uint32_t>* only,
+                                       std::vector<std::uint32_t>& next) const {
+    next.clear();
     // The normals of the watched edges' triangles (not unit), then the edges that creased:
     // their triangles' blended corners start the region.
     std::vector<glm::vec3> normal(m_watchedCorners.size());
     std::vector<float> length2(normal.size());
-    for (std::size_t k = 0; k < normal.size(); ++k) {
+    auto normalOf = [&](std::size_t k) {
         const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
         normal[k] = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
         length2[k] = glm::dot(normal[k], normal[k]);
-    }
+    };
+    if (only)
+        for (const std::uint32_t e : *only) {
+            normalOf(m_edgeCorners[e].left);
+            normalOf(m_edgeCorners[e].right);
+        }
+    else
+        for (std::size_t k = 0; k < normal.size(); ++k) {
+            // (Written out: the loops of every pose, kept free of calls.)
+            const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
+            normal[k] = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
+            length2[k] = glm::dot(normal[k], normal[k]);
+        }
     std::vector<char> inRegion(m_vertices, 0);
     float worst = 0; // radians
     std::vector<std::uint32_t> region;
@@ -219,20 +237,32 @@ std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<
             region.push_back(v);
         }
     };
-    for (std::size_t e = 0; e < m_edgeCorners.size(); ++e) {
+    auto detect = [&](std::uint32_t e) {
         const EdgeTriangles& s = m_edgeCorners[e];
         const float l = length2[s.left] * length2[s.right];
         if (!(l > 1e-30f))
-            continue; // a degenerate triangle has no angle to keep
+            return; // a degenerate triangle has no angle to keep
         const float d = glm::dot(normal[s.left], normal[s.right]);
         if (!cosineAbove(d, l, m_cosMax[e]) && cosineAbove(d, l, m_cosMin[e]))
-            continue;
+            return;
+        next.push_back(e);
         worst = std::max(
             worst, std::abs(std::acos(std::clamp(d / std::sqrt(l), -1.0f, 1.0f)) - m_restAngle[e]));
         for (const std::uint32_t t : {s.left, s.right})
             for (const std::uint32_t v : m_watchedCorners[t])
                 add(v);
-    }
+    };
+    if (only)
+        for (const std::uint32_t e : *only)
+            detect(e);
+    else
+        for (std::uint32_t e = 0; e < m_edgeCorners.size(); ++e) {
+            const EdgeTriangles& s = m_edgeCorners[e];
+            const float l = length2[s.left] * length2[s.right];
+            const float d = glm::dot(normal[s.left], normal[s.right]);
+            if (l > 1e-30f && (cosineAbove(d, l, m_cosMax[e]) || !cosineAbove(d, l, m_cosMin[e])))
+                detect(e);
+        }
     // A fold past giveUp is skin pressed against skin where the thumb crosses the palm: local
     // smoothing cannot lay it flat (it only ever made such poses worse), so it is left alone.
     if (region.empty() || worst > glm::radians(m_options.giveUp))
@@ -247,6 +277,39 @@ std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<
     }
     std::sort(region.begin(), region.end()); // the sweeps' order, whatever found them first
     freed = region.size();
+    // The watched edges and triangles beside the freed vertices, and each edge's change in the
+    // input (for the safety net below).
+    std::vector<std::uint32_t> nearEdges, nearTriangles;
+    for (std::size_t e = 0; e < m_edgeCorners.size(); ++e) {
+        const std::array<std::uint32_t, 3>&l = m_watchedCorners[m_edgeCorners[e].left],
+                                        &r = m_watchedCorners[m_edgeCorners[e].right];
+        if (inRegion[l[0]] | inRegion[l[1]] | inRegion[l[2]] | inRegion[r[0]] | inRegion[r[1]] |
+            inRegion[r[2]])
+            nearEdges.push_back(std::uint32_t(e));
+    }
+    for (std::size_t k = 0; k < m_watchedCorners.size(); ++k) {
+        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
+        if (inRegion[tri[0]] | inRegion[tri[1]] | inRegion[tri[2]])
+            nearTriangles.push_back(std::uint32_t(k));
+    }
+    auto changeOf = [&](std::uint32_t e) {
+        const EdgeTriangles& s = m_edgeCorners[e];
+        const float l2 = length2[s.left] * length2[s.right];
+        if (!(l2 > 1e-30f))
+            return 0.0f;
+        const float c =
+            std::clamp(glm::dot(normal[s.left], normal[s.right]) / std::sqrt(l2), -1.0f, 1.0f);
+        return std::abs(std::acos(c) - m_restAngle[e]);
+    };
+    if (only) // (the other passes have every watched triangle's input normal)
+        for (const std::uint32_t k : nearTriangles)
+            normalOf(k);
+    next.insert(next.end(), nearEdges.begin(), nearEdges.end());
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    std::vector<float> before(nearEdges.size());
+    for (std::size_t i = 0; i < nearEdges.size(); ++i)
+        before[i] = std::max(changeOf(nearEdges[i]), glm::radians(m_options.trigger));
 
     // Bind -> pose rotation of each joint, as quaternions (for the blended rotations) and
     // matrices (for the triangles' reference normals).
@@ -413,31 +476,6 @@ std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<
     // and failing those the input is given back.
     if (!o.safetyNet)
         return m;
-    std::vector<std::uint32_t> nearEdges, nearTriangles;
-    for (std::size_t e = 0; e < m_edgeCorners.size(); ++e) {
-        const std::array<std::uint32_t, 3>&l = m_watchedCorners[m_edgeCorners[e].left],
-                                        &r = m_watchedCorners[m_edgeCorners[e].right];
-        if (inRegion[l[0]] | inRegion[l[1]] | inRegion[l[2]] | inRegion[r[0]] | inRegion[r[1]] |
-            inRegion[r[2]])
-            nearEdges.push_back(std::uint32_t(e));
-    }
-    for (std::size_t k = 0; k < m_watchedCorners.size(); ++k) {
-        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
-        if (inRegion[tri[0]] | inRegion[tri[1]] | inRegion[tri[2]])
-            nearTriangles.push_back(std::uint32_t(k));
-    }
-    auto changeOf = [&](std::uint32_t e) {
-        const EdgeTriangles& s = m_edgeCorners[e];
-        const float l2 = length2[s.left] * length2[s.right];
-        if (!(l2 > 1e-30f))
-            return 0.0f;
-        const float c =
-            std::clamp(glm::dot(normal[s.left], normal[s.right]) / std::sqrt(l2), -1.0f, 1.0f);
-        return std::abs(std::acos(c) - m_restAngle[e]);
-    };
-    std::vector<float> before(nearEdges.size()); // (the normals are still the input's)
-    for (std::size_t i = 0; i < nearEdges.size(); ++i)
-        before[i] = std::max(changeOf(nearEdges[i]), glm::radians(o.trigger));
     auto passes = [&]() {
         for (const std::uint32_t k : nearTriangles) {
             const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];

@@ -98,9 +98,12 @@ public:
     std::size_t watchedEdges() const { return m_edgeCorners.size(); }
 
 private:
-    // One pass: detection, the sweeps and the safety net; `freed` receives the freed count.
+    // One pass: detection (over `only`'s watched edges, or all), the sweeps and the safety
+    // net; `freed` receives the freed count, `next` the edges the next pass must check (those
+    // that creased and those beside the freed vertices).
     std::size_t smoothOnce(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                           std::size_t& freed) const;
+                           std::size_t& freed, const std::vector<std::uint32_t>* only,
+                           std::vector<std::uint32_t>& next) const;
 
     CreaseOptions m_options;
     JointTransforms m_inverseBind{};
