@@ -6,14 +6,23 @@
 //   build/tools/skinfolds [--method NAME] --sweep
 // --where NAME prints the flipped triangles of the pose NAME (as --each names it): each corner's
 // index, bind position and weights.
+// --contacts (implies --each) adds to each pose's line the pairs of triangles with a corner in
+// the thumb's blend with the palm that pass through other skin (thumbContacts below).
+// --random N adds N random poses (hc::correctiveSamplePoses, seed 7, as tools/correctives
+// samples them), named "random K".
+// --crease-NAME VALUE sets an option of the crease smoother (core/mesh/internal/mesh_crease.h,
+// hc::mesh::setCreaseOption: --crease-sweeps 12, --crease-fit 0.05, ...).
 // --web NAME prints the web edges of the pose NAME whose dihedral angle changed by more than
-// 60 degrees (skin_quality.h, webDihedralChange): the two triangles' areas, bind and posed.
+// 60 degrees (skin_quality.h, webDihedralChange): bind and posed position, the two triangles'
+// areas, bind and posed.
 // --sweep moves each rotational DOF alone from the neutral pose, a step at a time, both ways to
 // the end of its range (core/hand/joint_limits.h), and prints the first angle at which a
 // triangle flips, the flips at the end of the range and the bone most of them belong to: where
 // a single joint's blend starts to fold the skin, before any contact between digits.
 // Methods:
 //   shipped  DQS + the relaxation + the untangling of the folds (hc::Skinner's default)
+//   crease   shipped, then the crease smoother (core/mesh/internal/mesh_crease.h); also prints
+//            its cost per pose (mean and worst of 20 runs each, and how many poses it moved)
 //   relaxed  DQS + the relaxation of the blend zones (the default before the untangling)
 //   plain    DQS alone;  linear  linear blend + relaxation
 //   cor      centre-of-rotation skinning: the blended rotation about each vertex's centre, the
@@ -34,9 +43,11 @@
 //            then 4 rounds of local rotation fits (iterative extraction) and global steps
 //            (conjugate gradients)
 // Prints the worst of each measure and the flipped triangles by dominant bone over all poses.
+#include "correctives.h"
 #include "handmesh.h"
 #include "joint_limits.h"
 #include "kinematics.h"
+#include "mesh_crease.h"
 #include "motion.h"
 #include "profile.h"
 #include "seed_entries.h"
@@ -46,9 +57,13 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -59,19 +74,22 @@ using Weights = std::array<float, hc::kJointCount>;
 struct Shape {
     std::string name;
     hc::PoseVector pose;
+    std::optional<hc::JointAngles> angles; // a random pose's (--random), instead of `pose`
 };
 
 std::vector<Shape> readShapes(const std::vector<std::string>& files) {
     std::vector<Shape> out;
     for (const hc::tools::NamedPose& p : hc::tools::readNamedPoses(files, "skinfolds"))
-        out.push_back({p.name, p.pose});
+        out.push_back({p.name, p.pose, std::nullopt});
     return out;
 }
 
 class Experiment {
 public:
-    Experiment(const hc::HandModel& model, const hc::HandMesh& mesh, std::string method)
-        : m_mesh(mesh), m_method(std::move(method)), m_shipped(model, mesh),
+    Experiment(const hc::HandModel& model, const hc::HandMesh& mesh, std::string method,
+               const hc::mesh::CreaseOptions& crease = {})
+        : m_crease(model, mesh, crease), m_mesh(mesh), m_method(std::move(method)),
+          m_shipped(model, mesh),
           m_relaxed(model, mesh, hc::SkinningMethod::DualQuaternion, hc::SkinCorrection::Relax),
           m_plain(model, mesh, hc::SkinningMethod::DualQuaternion, hc::SkinCorrection::None),
           m_linear(model, mesh, hc::SkinningMethod::LinearBlend), m_measure(model, mesh),
@@ -105,8 +123,8 @@ public:
     }
 
     bool known() const {
-        for (const char* m : {"shipped", "relaxed", "plain", "linear", "cor", "smooth", "laplace",
-                              "pbd", "arap", "membrane"})
+        for (const char* m : {"shipped", "crease", "relaxed", "plain", "linear", "cor", "smooth",
+                              "laplace", "pbd", "arap", "membrane"})
             if (m_method == m)
                 return true;
         return false;
@@ -124,7 +142,7 @@ public:
             m_linear.skin(pose, p, normals);
         else if (m_method == "cor")
             skinCor(p);
-        else if (m_method == "shipped")
+        else if (m_method == "shipped" || m_method == "crease")
             m_shipped.skin(pose, p, normals);
         else
             m_relaxed.skin(pose, p, normals);
@@ -138,7 +156,21 @@ public:
             arap(p);
         else if (m_method == "membrane")
             membrane(pose, p);
+        else if (m_method == "crease")
+            crease(pose, p);
     }
+
+    // The crease smoother's cost over the poses skin() was given (crease only).
+    void printCost() const {
+        if (m_method != "crease" || m_creaseRuns == 0)
+            return;
+        std::printf("  crease smoother: %.4f ms mean, %.4f ms worst (%s) per pose; moved %ld "
+                    "vertices in %d of %d poses; gave the input back in %d; %zu watched edges\n",
+                    m_creaseTotal / m_creaseRuns, m_creaseWorst, m_creaseWorstAt.c_str(),
+                    m_creaseMoved, m_creasePoses, m_creaseRuns, m_creaseReverted,
+                    m_crease.watchedEdges());
+    }
+    std::string current; // the name of the pose being skinned (for printCost)
 
     const hc::SkinMeasure& measure() const { return m_measure; }
 
@@ -533,6 +565,42 @@ private:
         }
     }
 
+    // Times 20 runs of the smoother on copies of the input and keeps the last result.
+    void crease(const hc::JointTransforms& pose, std::vector<glm::vec3>& p) {
+        constexpr int kRuns = 20;
+        std::vector<glm::vec3> copy;
+        std::size_t moved = 0, freed = 0;
+        double best = 1e30;
+        for (int run = 0; run < kRuns; ++run) {
+            copy = p;
+            const auto start = std::chrono::steady_clock::now();
+            moved = m_crease.apply(pose, copy, &freed);
+            const double ms =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count();
+            best = std::min(best, ms);
+        }
+        p = copy;
+        m_creaseTotal += best;
+        if (best > m_creaseWorst)
+            m_creaseWorst = best, m_creaseWorstAt = current;
+        ++m_creaseRuns;
+        m_creaseMoved += long(moved);
+        m_creasePoses += moved > 0;
+        m_creaseReverted += freed > moved;
+        lastMoved = moved, lastFreed = freed;
+    }
+
+public:
+    std::size_t lastMoved = 0, lastFreed = 0; // the crease smoother's, in the last pose
+
+private:
+    hc::mesh::CreaseSmoother m_crease;
+    double m_creaseTotal = 0, m_creaseWorst = 0;
+    std::string m_creaseWorstAt;
+    int m_creaseRuns = 0, m_creasePoses = 0, m_creaseReverted = 0;
+    long m_creaseMoved = 0;
+
     std::vector<std::uint32_t> m_mvFirst, m_mvNeighbour;
     std::vector<float> m_mvWeight;
 
@@ -570,9 +638,11 @@ void printWebCreases(const hc::HandMesh& mesh, const std::vector<hc::SkinMeasure
     std::printf("%zu web edges changed by more than 60 deg\n", edges.size());
     for (const hc::SkinMeasure::WebEdge& e : edges) {
         const glm::vec3 x = mesh.positions[e.a];
-        std::printf("edge v%u-v%u at (%.1f %.1f %.1f): %.1f -> %.1f deg; areas %.2f/%.2f -> "
-                    "%.2f/%.2f mm2; length %.2f -> %.2f mm\n",
-                    e.a, e.b, double(x.x), double(x.y), double(x.z), double(e.rest), double(e.now),
+        const glm::vec3 y = posed[e.a];
+        std::printf("edge v%u-v%u at (%.1f %.1f %.1f), posed (%.1f %.1f %.1f): %.1f -> %.1f deg; "
+                    "areas %.2f/%.2f -> %.2f/%.2f mm2; length %.2f -> %.2f mm\n",
+                    e.a, e.b, double(x.x), double(x.y), double(x.z), double(y.x), double(y.y),
+                    double(y.z), double(e.rest), double(e.now),
                     double(area(mesh.positions, mesh, e.left)),
                     double(area(mesh.positions, mesh, e.right)), double(area(posed, mesh, e.left)),
                     double(area(posed, mesh, e.right)),
@@ -581,10 +651,75 @@ void printWebCreases(const hc::HandMesh& mesh, const std::vector<hc::SkinMeasure
     }
 }
 
+// Whether the segment o..e crosses triangle abc (Moller-Trumbore, the ends excluded).
+bool segmentCrosses(glm::vec3 o, glm::vec3 e, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    const glm::vec3 d = e - o, e1 = b - a, e2 = c - a, h = glm::cross(d, e2);
+    const float det = glm::dot(e1, h);
+    if (std::abs(det) < 1e-12f)
+        return false;
+    const glm::vec3 s = o - a, q = glm::cross(s, e1);
+    const float u = glm::dot(s, h) / det, v = glm::dot(d, q) / det, t = glm::dot(e2, q) / det;
+    return u >= 0 && v >= 0 && u + v <= 1 && t > 0 && t < 1;
+}
+
+// Pairs of triangles (sharing no corner) that pass through each other in `p`, with a corner in
+// the thumb's blend with the palm (thumb CMC + MCP share strictly between 0 and 1): skin the
+// thumb presses through skin, which no smoothing of the blend zone alone can lay flat. A
+// uniform grid of 3 mm cells finds the candidates.
+int thumbContacts(const hc::HandMesh& mesh, const std::vector<glm::vec3>& p) {
+    const std::size_t nt = mesh.indices.size() / 3;
+    std::vector<char> zone(mesh.positions.size());
+    for (std::size_t v = 0; v < zone.size(); ++v) {
+        const Weights w = hc::movingWeights(mesh, v);
+        const float thumb = w[std::size_t(hc::idx(hc::JointId::ThumbCmc))] +
+                            w[std::size_t(hc::idx(hc::JointId::ThumbMcp))];
+        zone[v] = thumb > 0 && thumb < 1;
+    }
+    constexpr float kCell = 3.0f;
+    auto cellOf = [](float x) { return int(std::floor(x / kCell)); };
+    std::map<std::array<int, 3>, std::vector<std::uint32_t>> grid;
+    for (std::uint32_t t = 0; t < nt; ++t) {
+        const std::uint32_t* i = &mesh.indices[3 * t];
+        const glm::vec3 lo = glm::min(p[i[0]], glm::min(p[i[1]], p[i[2]]));
+        const glm::vec3 hi = glm::max(p[i[0]], glm::max(p[i[1]], p[i[2]]));
+        for (int x = cellOf(lo.x); x <= cellOf(hi.x); ++x)
+            for (int y = cellOf(lo.y); y <= cellOf(hi.y); ++y)
+                for (int z = cellOf(lo.z); z <= cellOf(hi.z); ++z)
+                    grid[{x, y, z}].push_back(t);
+    }
+    std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
+    int count = 0;
+    for (const auto& [cell, list] : grid)
+        for (std::size_t x = 0; x < list.size(); ++x)
+            for (std::size_t y = x + 1; y < list.size(); ++y) {
+                const std::uint32_t ta = std::min(list[x], list[y]),
+                                    tb = std::max(list[x], list[y]);
+                const std::uint32_t *a = &mesh.indices[3 * ta], *b = &mesh.indices[3 * tb];
+                bool near = false, shared = false;
+                for (int i = 0; i < 3; ++i) {
+                    near = near || zone[a[i]] || zone[b[i]];
+                    for (int j = 0; j < 3; ++j)
+                        shared = shared || a[i] == b[j];
+                }
+                if (!near || shared || !seen.insert({ta, tb}).second)
+                    continue;
+                bool hit = false;
+                for (int e = 0; e < 3 && !hit; ++e)
+                    hit = segmentCrosses(p[a[e]], p[a[(e + 1) % 3]], p[b[0]], p[b[1]], p[b[2]]) ||
+                          segmentCrosses(p[b[e]], p[b[(e + 1) % 3]], p[a[0]], p[a[1]], p[a[2]]);
+                count += hit;
+            }
+    return count;
+}
+
 int usage() {
-    std::fprintf(stderr, "usage: skinfolds [--method "
-                         "shipped|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
-                         "[--each] [--where NAME] [--web NAME] FILE.tsv... | --sweep\n");
+    std::fprintf(
+        stderr,
+        "usage: skinfolds [--method "
+        "shipped|crease|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
+        "[--crease-NAME VALUE] [--random N] [--each] [--contacts] [--where NAME] [--web NAME] "
+        "FILE.tsv... "
+        "| --sweep\n");
     return 2;
 }
 
@@ -642,7 +777,9 @@ void sweep(const hc::HandModel& model, Experiment& experiment) {
 
 int main(int argc, char** argv) {
     std::string method = "shipped", where, webOf;
-    bool each = false, sweepDofs = false;
+    hc::mesh::CreaseOptions crease;
+    long randoms = 0;
+    bool each = false, sweepDofs = false, contacts = false;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -650,23 +787,32 @@ int main(int argc, char** argv) {
             method = argv[++i];
         else if (a == "--each")
             each = true;
+        else if (a == "--contacts")
+            contacts = each = true;
         else if (a == "--sweep")
             sweepDofs = true;
         else if (a == "--where" && i + 1 < argc)
             where = argv[++i];
         else if (a == "--web" && i + 1 < argc)
             webOf = argv[++i];
-        else if (!a.empty() && a[0] == '-')
+        else if (a == "--random" && i + 1 < argc)
+            randoms = std::max(0L, std::strtol(argv[++i], nullptr, 10));
+        else if (a.rfind("--crease-", 0) == 0 && i + 1 < argc) {
+            if (!hc::mesh::setCreaseOption(crease, a.substr(9), std::strtof(argv[++i], nullptr)))
+                return usage();
+        } else if (!a.empty() && a[0] == '-')
             return usage();
         else
             files.push_back(a);
     }
-    const std::vector<Shape> shapes = readShapes(files);
+    std::vector<Shape> shapes = readShapes(files);
+    const hc::HandModel model = hc::HandModel::standard();
+    for (const hc::JointAngles& a : hc::correctiveSamplePoses(model, std::size_t(randoms), 7))
+        shapes.push_back({"random " + std::to_string(shapes.size()), {}, a});
     if (shapes.empty() && !sweepDofs)
         return usage();
-    const hc::HandModel model = hc::HandModel::standard();
     const hc::HandMesh mesh = hc::buildHandMesh(model);
-    Experiment experiment(model, mesh, method);
+    Experiment experiment(model, mesh, method, crease);
     if (!experiment.known())
         return usage();
     if (sweepDofs) {
@@ -682,8 +828,9 @@ int main(int argc, char** argv) {
     std::array<long, hc::kJointCount> byBone{};
     std::vector<glm::vec3> positions;
     for (const Shape& s : shapes) {
-        const hc::JointTransforms pose =
-            hc::forwardKinematics(model, hc::toAngles(s.pose, hc::paperProfile()));
+        const hc::JointTransforms pose = hc::forwardKinematics(
+            model, s.angles ? *s.angles : hc::toAngles(s.pose, hc::paperProfile()));
+        experiment.current = s.name;
         experiment.skin(pose, positions);
         const hc::SkinQuality q = experiment.measure().measure(pose, positions);
         total += q.flippedTriangles;
@@ -723,10 +870,21 @@ int main(int argc, char** argv) {
                                           : std::string("?"));
         if (q.radiusChangeBesideThenar > worst.radiusChangeBesideThenar)
             worst.radiusChangeBesideThenar = q.radiusChangeBesideThenar, besideAt = s.name;
-        if (each)
-            std::printf("%-30s flipped %4d  stretch %.2f  web %5.1f  radius %4.1f %%\n",
+        const int touching = contacts ? thumbContacts(mesh, positions) : 0;
+        if (each && method == "crease")
+            std::printf("%-30s flipped %4d  stretch %.2f  web %5.1f  radius %4.1f %%  crease "
+                        "moved %zu of %zu",
+                        s.name.c_str(), q.flippedTriangles, double(q.edgeStretch),
+                        double(q.webDihedralChange), 100.0 * double(q.segmentRadiusChange),
+                        experiment.lastMoved, experiment.lastFreed);
+        else if (each)
+            std::printf("%-30s flipped %4d  stretch %.2f  web %5.1f  radius %4.1f %%",
                         s.name.c_str(), q.flippedTriangles, double(q.edgeStretch),
                         double(q.webDihedralChange), 100.0 * double(q.segmentRadiusChange));
+        if (each && contacts)
+            std::printf("  thumb contacts %d", touching);
+        if (each)
+            std::printf("\n");
     }
     std::printf("%s over %zu poses:\n  flipped triangles   %d (%s), %ld in all\n"
                 "  edge stretch        %.2f (%s)\n  web dihedral change %.1f deg (%s)\n"
@@ -741,5 +899,6 @@ int main(int argc, char** argv) {
             std::printf(" %s %ld", std::string(hc::jointDef(int(j)).name).c_str(), byBone[j]);
     std::printf("\n  flipped against the corners' blended rotations: %d (%s), %ld in all\n",
                 againstWorst, againstAt.c_str(), againstTotal);
+    experiment.printCost();
     return 0;
 }
