@@ -10,7 +10,9 @@ file(GLOB HANDCODE_MESH_INTERNAL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/i
 add_library(handcode_mesh_builder STATIC handmesh.cpp mesh_key.cpp ${HANDCODE_MESH_INTERNAL})
 target_include_directories(handcode_mesh_builder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
-target_link_libraries(handcode_mesh_builder PUBLIC handcode_hand)
+# (The skinning's loops are shared with a helper thread: internal/mesh_parallel.h.)
+find_package(Threads REQUIRED)
+target_link_libraries(handcode_mesh_builder PUBLIC handcode_hand Threads::Threads)
 
 add_executable(handcode_mesh_generator generator/meshgen.cpp)
 target_include_directories(handcode_mesh_generator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
@@ -29,12 +31,10 @@ add_custom_command(OUTPUT ${HANDCODE_DEFAULT_MESH}
 # and writes default_correctives.inc for handcode_mesh to embed. The generator links its own
 # defaultSkinCorrectives() (none), the library the embedded one.
 add_library(handcode_mesh_skin OBJECT skinning.cpp skin_quality.cpp mesh_cache.cpp
-  correctives.cpp internal/mesh_parallel.cpp ${HANDCODE_DEFAULT_MESH})
+  correctives.cpp ${HANDCODE_DEFAULT_MESH})
 target_include_directories(handcode_mesh_skin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# (The skinning's loops are shared with a helper thread: internal/mesh_parallel.h.)
-find_package(Threads REQUIRED)
-target_link_libraries(handcode_mesh_skin PUBLIC handcode_mesh_builder Threads::Threads)
+target_link_libraries(handcode_mesh_skin PUBLIC handcode_mesh_builder)
 
 add_executable(handcode_corrective_generator generator/correctivegen.cpp
   generator/no_correctives.cpp $<TARGET_OBJECTS:handcode_mesh_skin>)

@@ -1,5 +1,6 @@
 #include "skinning.h"
 
+#include "mesh_crease.h"
 #include "mesh_parallel.h"
 #include "mesh_skin_target.h"
 
@@ -143,8 +144,11 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
     m_detail.resize(m_relaxed.size());
     for (std::size_t k = 0; k < m_relaxed.size(); ++k)
         m_detail[k] = mesh.positions[m_relaxed[k]] - smoothed[m_relaxed[k]];
-    if (correction == SkinCorrection::Untangle)
+    if (correction == SkinCorrection::Untangle) {
         prepareUntangle(around);
+        if (method == SkinningMethod::DualQuaternion)
+            m_crease = std::make_shared<const mesh::CreaseSmoother>(model, mesh);
+    }
     prepareBlend();
 }
 
@@ -587,6 +591,10 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
     const std::size_t moved = untangling ? untangle(pose, positions, corrected ? 0.0f : kFloor,
                                                     corrected ? &movedByCorrectives : nullptr)
                                          : 0;
+    // Then, after the correctives, the creases they and the untangling leave in the thumb's
+    // web are evened out (the skin the correctives are fitted from goes without).
+    if (untangling && corrected && m_crease && m_smoothsCreases)
+        m_crease->apply(pose, positions);
     if (untangled)
         *untangled = moved;
 }

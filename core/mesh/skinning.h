@@ -7,9 +7,14 @@
 #include "handmesh.h"
 #include "kinematics.h"
 
+#include <memory>
 #include <vector>
 
 namespace hc {
+
+namespace mesh {
+class CreaseSmoother; // core/mesh/internal/mesh_crease.h
+}
 
 enum class SkinningMethod {
     DualQuaternion, ///< blends rigid motions: no collapse at bent joints (the default)
@@ -63,6 +68,9 @@ public:
     /// must be fitted for this mesh's right hand (a left hand gets them mirrored).
     void setCorrectives(const SkinCorrectives* correctives);
     const SkinCorrectives* correctives() const { return m_correctives; }
+    /// Whether a still pose's creases are evened out after the untangling (on by default; the
+    /// crease smoother's tests and tools turn it off to see what it is given).
+    void setSmoothsCreases(bool on) { m_smoothsCreases = on; }
     /// Inverse of each joint's bind transform.
     const JointTransforms& inverseBind() const { return m_inverseBind; }
     /// Vertices the relaxation moves (the blend zones), 0 without it.
@@ -86,6 +94,10 @@ private:
     void prepareBlend();
 
     const HandMesh* m_mesh;
+    // After the correctives and the untangling of a still pose: the creases of the thumb's
+    // blend zone evened out (docs/rendering.md, "Creases"); shared by copies.
+    std::shared_ptr<const mesh::CreaseSmoother> m_crease;
+    bool m_smoothsCreases = true;
     SkinningMethod m_method;
     SkinCorrection m_correction;
     bool m_mirrored = false; // a left hand (the correctives are a right hand's)

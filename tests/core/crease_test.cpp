@@ -23,10 +23,17 @@ namespace {
 // The bound of tests/core/skin_quality_test.cpp (not to be loosened to pass).
 constexpr float kMaxWebDihedralChange = 60.0f; // degrees
 
+// The smoother's input: the shipped skin without its own crease smoothing.
+Skinner uncreased(const HandModel& model, const HandMesh& mesh) {
+    Skinner s(model, mesh);
+    s.setSmoothsCreases(false);
+    return s;
+}
+
 struct Fixture {
     HandModel model = HandModel::standard();
     HandMesh mesh = buildHandMesh(model);
-    Skinner skinner{model, mesh};
+    Skinner skinner = uncreased(model, mesh);
     SkinMeasure measure{model, mesh};
     mesh::CreaseSmoother smoother{model, mesh};
 };
@@ -131,7 +138,7 @@ TEST(Crease, LeftHandSmoothsToTheMirrorOfTheRight) {
     HandModel leftModel = HandModel::standard();
     leftModel.setHandedness(Handedness::Left);
     const HandMesh leftMesh = buildHandMesh(leftModel);
-    const Skinner leftSkinner(leftModel, leftMesh);
+    const Skinner leftSkinner = uncreased(leftModel, leftMesh);
     const mesh::CreaseSmoother leftSmoother(leftModel, leftMesh);
     const Fixture& f = fixture();
     for (const std::string name : {"Victory", "Curved 3"}) {

@@ -7,7 +7,8 @@
 //               [--own-normals] [--skin untangled|untangled-alone|corrected|relaxed|plain]
 //               [--joint NAME | --center X,Y,Z] [--span MM] [--target] -o out.png
 //
-// --crease applies the crease smoother (core/mesh/internal/mesh_crease.h) after the skin;
+// --crease applies the crease smoother (core/mesh/internal/mesh_crease.h) after the skin
+// (which then goes without its own, and it prints how many vertices it moved);
 // --own-normals shades with the area-weighted vertex normals of the skinned positions instead
 // of the skinning's blended normals (which hide a crease).
 // --target draws the offline skin target (core/mesh/internal/mesh_skin_target.h) of the
@@ -284,6 +285,7 @@ int main(int argc, char** argv) {
     hc::Skinner skinner(model, mesh);
     if (alone)
         skinner.setCorrectives(nullptr);
+    skinner.setSmoothsCreases(!crease); // (--crease applies it below, once)
     std::vector<glm::vec3> pos, nrm;
     const hc::JointTransforms fk = hc::forwardKinematics(model, pose);
     skinner.skin(fk, pos, nrm, correction);

@@ -20,9 +20,12 @@
 // triangle flips, the flips at the end of the range and the bone most of them belong to: where
 // a single joint's blend starts to fold the skin, before any contact between digits.
 // Methods:
-//   shipped  DQS + the relaxation + the untangling of the folds (hc::Skinner's default)
-//   crease   shipped, then the crease smoother (core/mesh/internal/mesh_crease.h); also prints
-//            its cost per pose (mean and worst of 20 runs each, and how many poses it moved)
+//   shipped  DQS + the relaxation + the correctives + the untangling of the folds + the
+//            crease smoother (hc::Skinner's default)
+//   uncreased  shipped without the crease smoother (Skinner::setSmoothsCreases(false))
+//   crease   uncreased, then the crease smoother with the --crease-NAME options
+//            (core/mesh/internal/mesh_crease.h); also prints its cost per pose (mean and worst
+//            of 20 runs each, and how many poses it moved)
 //   relaxed  DQS + the relaxation of the blend zones (the default before the untangling)
 //   plain    DQS alone;  linear  linear blend + relaxation
 //   cor      centre-of-rotation skinning: the blended rotation about each vertex's centre, the
@@ -89,11 +92,12 @@ public:
     Experiment(const hc::HandModel& model, const hc::HandMesh& mesh, std::string method,
                const hc::mesh::CreaseOptions& crease = {})
         : m_crease(model, mesh, crease), m_mesh(mesh), m_method(std::move(method)),
-          m_shipped(model, mesh),
+          m_shipped(model, mesh), m_uncreased(model, mesh),
           m_relaxed(model, mesh, hc::SkinningMethod::DualQuaternion, hc::SkinCorrection::Relax),
           m_plain(model, mesh, hc::SkinningMethod::DualQuaternion, hc::SkinCorrection::None),
           m_linear(model, mesh, hc::SkinningMethod::LinearBlend), m_measure(model, mesh),
           m_bind(hc::forwardKinematics(model, hc::JointAngles{})) {
+        m_uncreased.setSmoothsCreases(false);
         const std::size_t n = mesh.positions.size(), nt = mesh.indices.size() / 3;
         m_neighbours.resize(n);
         for (std::size_t t = 0; t < nt; ++t)
@@ -123,8 +127,8 @@ public:
     }
 
     bool known() const {
-        for (const char* m : {"shipped", "crease", "relaxed", "plain", "linear", "cor", "smooth",
-                              "laplace", "pbd", "arap", "membrane"})
+        for (const char* m : {"shipped", "uncreased", "crease", "relaxed", "plain", "linear", "cor",
+                              "smooth", "laplace", "pbd", "arap", "membrane"})
             if (m_method == m)
                 return true;
         return false;
@@ -142,8 +146,10 @@ public:
             m_linear.skin(pose, p, normals);
         else if (m_method == "cor")
             skinCor(p);
-        else if (m_method == "shipped" || m_method == "crease")
+        else if (m_method == "shipped")
             m_shipped.skin(pose, p, normals);
+        else if (m_method == "uncreased" || m_method == "crease")
+            m_uncreased.skin(pose, p, normals);
         else
             m_relaxed.skin(pose, p, normals);
         if (m_method == "smooth")
@@ -606,7 +612,7 @@ private:
 
     const hc::HandMesh& m_mesh;
     std::string m_method;
-    hc::Skinner m_shipped, m_relaxed, m_plain, m_linear;
+    hc::Skinner m_shipped, m_uncreased, m_relaxed, m_plain, m_linear;
     hc::SkinMeasure m_measure;
     hc::JointTransforms m_bind;
     std::array<glm::mat4, hc::kJointCount> m_motion{}; ///< bind -> pose, set by skin()
@@ -716,7 +722,7 @@ int usage() {
     std::fprintf(
         stderr,
         "usage: skinfolds [--method "
-        "shipped|crease|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
+        "shipped|uncreased|crease|relaxed|plain|linear|cor|smooth|laplace|pbd|arap|membrane] "
         "[--crease-NAME VALUE] [--random N] [--each] [--contacts] [--where NAME] [--web NAME] "
         "FILE.tsv... "
         "| --sweep\n");

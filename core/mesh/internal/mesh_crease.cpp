@@ -1,8 +1,11 @@
 #include "mesh_crease.h"
 
+#include "mesh_parallel.h"
+
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -10,6 +13,9 @@
 
 namespace hc::mesh {
 namespace {
+
+// The detection's loops, in chunks for the helper thread (mesh_parallel.h).
+constexpr std::size_t kChunks = 4;
 
 // Whether the cosine of the angle between a and b is above c, from d = a . b and
 // l = |a|^2 |b|^2 (> 0), without a square root.
@@ -222,12 +228,17 @@ std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<
             normalOf(m_edgeCorners[e].right);
         }
     else
-        for (std::size_t k = 0; k < normal.size(); ++k) {
-            // (Written out: the loops of every pose, kept free of calls.)
-            const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
-            normal[k] = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
-            length2[k] = glm::dot(normal[k], normal[k]);
-        }
+        // In chunks shared with the helper thread (mesh_parallel.h).
+        runChunks(kChunks, [&](std::size_t chunk) {
+            const std::size_t first = normal.size() * chunk / kChunks,
+                              last = normal.size() * (chunk + 1) / kChunks;
+            for (std::size_t k = first; k < last; ++k) {
+                // (Written out: the loops of every pose, kept free of calls.)
+                const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
+                normal[k] = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
+                length2[k] = glm::dot(normal[k], normal[k]);
+            }
+        });
     std::vector<char> inRegion(m_vertices, 0);
     float worst = 0; // radians
     std::vector<std::uint32_t> region;
@@ -255,14 +266,25 @@ std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<
     if (only)
         for (const std::uint32_t e : *only)
             detect(e);
-    else
-        for (std::uint32_t e = 0; e < m_edgeCorners.size(); ++e) {
-            const EdgeTriangles& s = m_edgeCorners[e];
-            const float l = length2[s.left] * length2[s.right];
-            const float d = glm::dot(normal[s.left], normal[s.right]);
-            if (l > 1e-30f && (cosineAbove(d, l, m_cosMax[e]) || !cosineAbove(d, l, m_cosMin[e])))
+    else {
+        // The edges out of range, found in chunks, taken in order.
+        std::array<std::vector<std::uint32_t>, kChunks> hits;
+        runChunks(kChunks, [&](std::size_t chunk) {
+            const std::size_t first = m_edgeCorners.size() * chunk / kChunks,
+                              last = m_edgeCorners.size() * (chunk + 1) / kChunks;
+            for (std::size_t e = first; e < last; ++e) {
+                const EdgeTriangles& s = m_edgeCorners[e];
+                const float l = length2[s.left] * length2[s.right];
+                const float d = glm::dot(normal[s.left], normal[s.right]);
+                if (l > 1e-30f &&
+                    (cosineAbove(d, l, m_cosMax[e]) || !cosineAbove(d, l, m_cosMin[e])))
+                    hits[chunk].push_back(std::uint32_t(e));
+            }
+        });
+        for (const std::vector<std::uint32_t>& list : hits)
+            for (const std::uint32_t e : list)
                 detect(e);
-        }
+    }
     // A fold past giveUp is skin pressed against skin where the thumb crosses the palm: local
     // smoothing cannot lay it flat (it only ever made such poses worse), so it is left alone.
     if (region.empty() || worst > glm::radians(m_options.giveUp))

@@ -7,8 +7,8 @@
 // triangles with a corner there; not only the web edges SkinMeasure counts). If an edge's
 // dihedral angle changed by more than `trigger` from the bind mesh, it frees the blended
 // vertices of the edge's two triangles and a ring of blended vertices around them. Gauss-Seidel
-// sweeps then run a local Newton step on: Laplacian editing (each vertex toward its neighbours'
-// mean plus a quarter of its bind Laplacian turned by its blended rotation), a weak pull to its
+// sweeps then run a local Newton step on: a membrane (each vertex toward its neighbours' mean;
+// `detail` adds back some of its bind Laplacian turned by its blended rotation), a weak pull to its
 // input position, a floor under each triangle's signed area along the flip measure's reference
 // normal, and a stretch limit on its edges. A safety net gives back half, a quarter or none of
 // the moves if the sweeps turned a triangle over or left an edge near the moved vertices
@@ -56,7 +56,9 @@ struct CreaseOptions {
     /// by the vertex's blended rotation (Laplacian editing).
     float bend = 1.0f;
     /// Scale of the bind Laplacian in that target (0: a membrane that forgets the rest detail).
-    float detail = 0.25f;
+    /// 0 since session 8's untangling (one ring after the correctives): with 0.25, G stayed at
+    /// 69 degrees; with 0, 20 shipped poses over the web's bound instead of 21, G 54.
+    float detail = 0.0f;
     /// Tried (no better): whether that bind Laplacian is also scaled by how much the vertex's
     /// edges shrank or grew (their mean length, posed / bind).
     bool scaleDetail = false;

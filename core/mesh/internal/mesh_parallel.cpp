@@ -93,10 +93,13 @@ private:
     void loop() {
         std::uint64_t seen = 0;
         for (;;) {
+            // (The clock is read every few dozen pauses: reading it is dearer than a pause.)
             const auto until = std::chrono::steady_clock::now() + kSpin;
-            while (m_posted.load(std::memory_order_acquire) == seen &&
-                   std::chrono::steady_clock::now() < until)
+            for (int spin = 0; m_posted.load(std::memory_order_acquire) == seen; ++spin) {
                 relax();
+                if (spin % 32 == 31 && std::chrono::steady_clock::now() >= until)
+                    break;
+            }
             Job* job = nullptr;
             {
                 std::unique_lock<std::mutex> lock(m_mutex);
