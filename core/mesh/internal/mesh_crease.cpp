@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <utility>
 
 namespace hc::mesh {
@@ -96,7 +95,10 @@ CreaseSmoother::CreaseSmoother(const HandModel& model, const HandMesh& mesh,
     // One-rings, corners, edges.
     std::vector<std::vector<std::uint32_t>> around(n);
     std::vector<std::uint32_t> cornerCount(n + 1, 0);
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<int, int>> edges;
+    // Every triangle's edges as (smaller vertex, larger vertex, triangle), sorted below: each
+    // edge's first triangle is its left, its last its right.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> halfEdges;
+    halfEdges.reserve(3 * nt);
     m_triangleBone.resize(nt);
     m_bindNormal.resize(nt);
     m_inverseArea.resize(nt);
@@ -107,9 +109,8 @@ CreaseSmoother::CreaseSmoother(const HandModel& model, const HandMesh& mesh,
             around[a].push_back(b);
             around[b].push_back(a);
             ++cornerCount[a];
-            auto [it, fresh] = edges.try_emplace({std::min(a, b), std::max(a, b)}, int(t), -1);
-            if (!fresh)
-                it->second.second = int(t);
+            halfEdges.push_back(
+                {(std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), std::uint32_t(t)});
         }
         const glm::vec3 normal = glm::cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
                                             mesh.positions[tri[2]] - mesh.positions[tri[0]]);
@@ -166,8 +167,12 @@ CreaseSmoother::CreaseSmoother(const HandModel& model, const HandMesh& mesh,
         }
         return std::uint32_t(slot[std::size_t(t)]);
     };
-    for (const auto& [key, sides] : edges) {
-        const auto [left, right] = sides;
+    std::sort(halfEdges.begin(), halfEdges.end());
+    for (std::size_t first = 0, last = 0; first < halfEdges.size(); first = last) {
+        while (last < halfEdges.size() && halfEdges[last].first == halfEdges[first].first)
+            ++last;
+        const int left = int(halfEdges[first].second),
+                  right = last - first > 1 ? int(halfEdges[last - 1].second) : -1;
         if (right < 0 || !inZone(left) || !inZone(right) ||
             m_inverseArea[std::size_t(left)] == 0.0f || m_inverseArea[std::size_t(right)] == 0.0f)
             continue;
