@@ -305,6 +305,10 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     // vertices settle at a coarser step; the skin the correctives are fitted from keeps the
     // finer settings it was fitted with.
     const bool coarse = corrected != nullptr;
+    // (Where the correctives moved nothing, as in a pose with no joint bent, no triangle needs
+    // its corners looked up.)
+    const bool anyCorrected =
+        corrected && std::find(corrected->begin(), corrected->end(), 1) != corrected->end();
     const HandMesh& mesh = *m_mesh;
     std::array<glm::mat4, kJointCount> motion; // bind -> pose
     std::array<glm::mat3, kJointCount> turn;
@@ -380,7 +384,7 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             // (Unless the correctives moved a corner: they follow the joints of the
             // neighbours.)
             if (((coarse ? m_watchedReach[k] : m_watchedBones[k]) & ~rigid) == 0 &&
-                (!corrected ||
+                (!anyCorrected ||
                  !((*corrected)[tri[0]] | (*corrected)[tri[1]] | (*corrected)[tri[2]])))
                 continue;
             const glm::vec3 a = p[tri[0]], b = p[tri[1]], c = p[tri[2]];

@@ -131,6 +131,23 @@ CreaseSmoother::CreaseSmoother(const HandModel& model, const HandMesh& mesh,
                 m_corners[fill[tri[k]]++] = {tri[(k + 1) % 3], tri[(k + 2) % 3], std::uint32_t(t)};
         }
     }
+    // The bones of the zone and of two rings around it: while they all move as one (no joint
+    // between them bent), the zone is carried rigidly and nothing can crease.
+    {
+        std::vector<char> near = zone;
+        for (int ring = 0; ring < 2; ++ring) {
+            std::vector<char> grown = near;
+            for (std::size_t v = 0; v < n; ++v)
+                if (near[v])
+                    for (const std::uint32_t u : around[v])
+                        grown[u] = 1;
+            near.swap(grown);
+        }
+        for (std::size_t v = 0; v < n; ++v)
+            for (int k = 0; k < kMaxInfluences && near[v]; ++k)
+                if (mesh.weights[v][k] > 0.0f)
+                    m_zoneBones |= 1u << mesh.joints[v][k];
+    }
     m_ringFirst.push_back(0);
     m_laplacian.resize(n);
     m_meanLength.resize(n);
@@ -197,6 +214,22 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
         *freed = 0;
     if (m_vertices == 0 || p.size() != m_vertices)
         return 0;
+    {
+        int first = -1;
+        glm::mat4 motion(1.0f);
+        bool rigid = true;
+        for (int j = 0; j < kJointCount && rigid; ++j) {
+            if (!(m_zoneBones >> j & 1u))
+                continue;
+            const glm::mat4 m = pose[std::size_t(j)] * m_inverseBind[std::size_t(j)];
+            if (first < 0)
+                first = j, motion = m;
+            for (int col = 0; col < 4 && rigid; ++col)
+                rigid = glm::length(m[col] - motion[col]) < 1e-5f;
+        }
+        if (rigid)
+            return 0;
+    }
     std::size_t moved = 0;
     // After the first pass only the edges beside the vertices it moved (and those that
     // creased) can have changed: the next pass checks those alone.

@@ -111,6 +111,7 @@ private:
     JointTransforms m_inverseBind{};
     std::size_t m_vertices = 0;
     std::vector<char> m_movable;        // more than one influence
+    std::uint32_t m_zoneBones = 0;      // the bones near the zone, a bit each
     std::vector<glm::u16vec4> m_joints; // the mesh's influences (for the blended rotations)
     std::vector<glm::vec4> m_weights;
     // Per vertex (CSR m_ringFirst): its neighbours; its bind Laplacian (position minus the
