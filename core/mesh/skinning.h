@@ -1,7 +1,8 @@
 #pragma once
 // CPU skinning of the hand mesh: dual-quaternion by default, linear blend for comparison, each
 // followed by a local relaxation of the joints' blend zones (backend-independent; see
-// docs/rendering.md, "Relaxing the blend zones").
+// docs/rendering.md, "Relaxing the blend zones"). Its loops share the work with one helper
+// thread (docs/rendering.md, "Session 8"); skin() keeps no state between calls.
 
 #include "correctives.h"
 #include "handmesh.h"
@@ -23,7 +24,8 @@ enum class SkinningMethod {
 
 enum class SkinCorrection {
     /// Relax, then moves the blend-zone vertices of every triangle the blend turned inside
-    /// out (or nearly) until none is: a crease instead of a fold (the default)
+    /// out (or nearly) until none is: a crease instead of a fold; after the correctives, the
+    /// creases of the thumb's blend zone are evened out (the default, for a still pose)
     Untangle,
     /// Relax, then adds the pose-space correctives fitted to the untangling (core/mesh/
     /// correctives.h), when the Skinner has them: most of the untangling at a fraction of its
