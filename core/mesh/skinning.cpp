@@ -100,6 +100,22 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
         prepareBlend();
         return;
     }
+    // The crease smoother sets itself up from the mesh alone: on the helper thread, while this
+    // one prepares the relaxation and the untangling (mesh_parallel.h; half the set-up time).
+    const bool crease =
+        correction == SkinCorrection::Untangle && method == SkinningMethod::DualQuaternion;
+    mesh::runChunks(crease ? 2 : 1, [&](std::size_t chunk) {
+        if (chunk == 1)
+            m_crease = std::make_shared<const mesh::CreaseSmoother>(model, mesh);
+        else
+            prepareCorrections();
+    });
+    prepareBlend();
+}
+
+void Skinner::prepareCorrections() {
+    const HandMesh& mesh = *m_mesh;
+    const std::size_t n = mesh.positions.size();
     std::vector<std::vector<std::uint32_t>> around(n);
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
         for (int k = 0; k < 3; ++k) {
@@ -117,7 +133,7 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
         a.erase(std::unique(a.begin(), a.end()), a.end());
     }
     // (Fitted to the dual-quaternion blend: linear blend goes without.)
-    if (method == SkinningMethod::DualQuaternion)
+    if (m_method == SkinningMethod::DualQuaternion)
         setCorrectives(defaultSkinCorrectives(mesh));
     m_first.push_back(0);
     for (std::size_t v = 0; v < n; ++v) {
@@ -144,12 +160,8 @@ Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod me
     m_detail.resize(m_relaxed.size());
     for (std::size_t k = 0; k < m_relaxed.size(); ++k)
         m_detail[k] = mesh.positions[m_relaxed[k]] - smoothed[m_relaxed[k]];
-    if (correction == SkinCorrection::Untangle) {
+    if (m_correction == SkinCorrection::Untangle)
         prepareUntangle(around);
-        if (method == SkinningMethod::DualQuaternion)
-            m_crease = std::make_shared<const mesh::CreaseSmoother>(model, mesh);
-    }
-    prepareBlend();
 }
 
 void Skinner::prepareBlend() {

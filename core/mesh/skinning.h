@@ -94,6 +94,8 @@ private:
 
     // Sorts the vertices by their number of influences (after m_slot is known).
     void prepareBlend();
+    // The relaxation's tables, the correctives and the untangling's tables.
+    void prepareCorrections();
 
     const HandMesh* m_mesh;
     // After the correctives and the untangling of a still pose: the creases of the thumb's
