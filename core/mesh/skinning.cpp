@@ -409,8 +409,8 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             if (m_correctives) {
                 const glm::vec3& limit2 = m_watchedStretch2[k];
                 const glm::vec3 bc = c - b;
-                start |= (glm::dot(ab, ab) > limit2[0]) | (glm::dot(bc, bc) > limit2[1]) |
-                         (glm::dot(ac, ac) > limit2[2]);
+                start = start || glm::dot(ab, ab) > limit2[0] || glm::dot(bc, bc) > limit2[1] ||
+                        glm::dot(ac, ac) > limit2[2];
             }
             if (start)
                 starts[chunk].push_back(std::uint32_t(k));
