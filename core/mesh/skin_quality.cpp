@@ -163,12 +163,9 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
         if (m_webVertex[e.a] || m_webVertex[e.b])
             q.webEdgeStretch = std::max(q.webEdgeStretch, stretch);
     }
-    for (std::size_t k = 0; k < m_webEdges.size(); ++k) {
-        const Edge& e = m_edges[m_webEdges[k]];
-        const float now = angleDegrees(faceNormal(p, &mesh.indices[3 * e.left]),
-                                       faceNormal(p, &mesh.indices[3 * e.right]));
-        q.webDihedralChange = std::max(q.webDihedralChange, std::abs(now - m_webRestAngle[k]));
-    }
+    for (std::size_t k = 0; k < m_webEdges.size(); ++k)
+        q.webDihedralChange =
+            std::max(q.webDihedralChange, std::abs(webAngle(k, p) - m_webRestAngle[k]));
     std::vector<double> sum(m_segments.size(), 0.0);
     for (std::size_t v = 0; v < p.size(); ++v) {
         const int s = m_vertexSegment[v];
@@ -193,14 +190,18 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
     return q;
 }
 
+float SkinMeasure::webAngle(std::size_t k, const std::vector<glm::vec3>& p) const {
+    const Edge& e = m_edges[m_webEdges[k]];
+    return angleDegrees(faceNormal(p, &m_mesh->indices[3 * e.left]),
+                        faceNormal(p, &m_mesh->indices[3 * e.right]));
+}
+
 std::vector<SkinMeasure::WebEdge> SkinMeasure::webCreases(const std::vector<glm::vec3>& p,
                                                           float minChange) const {
-    const HandMesh& mesh = *m_mesh;
     std::vector<WebEdge> out;
     for (std::size_t k = 0; k < m_webEdges.size(); ++k) {
         const Edge& e = m_edges[m_webEdges[k]];
-        const float now = angleDegrees(faceNormal(p, &mesh.indices[3 * e.left]),
-                                       faceNormal(p, &mesh.indices[3 * e.right]));
+        const float now = webAngle(k, p);
         if (std::abs(now - m_webRestAngle[k]) > minChange)
             out.push_back(
                 {e.a, e.b, std::uint32_t(e.left), std::uint32_t(e.right), m_webRestAngle[k], now});

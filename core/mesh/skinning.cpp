@@ -196,7 +196,8 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
     m_movable.assign(n, 0);
     for (std::size_t v = 0; v < n; ++v)
         m_movable[v] = mesh.weights[v][1] > 0.0f ? 1 : m_slot[v] >= 0 ? 2 : 0;
-    std::vector<int> watchSlot(nt, -1); // triangle -> index into m_watched, or -1
+    std::vector<std::uint32_t> watched; // the watched triangles (their index in the mesh)
+    std::vector<int> watchSlot(nt, -1); // triangle -> index into watched, or -1
     std::vector<std::uint32_t> triCount(n + 1, 0);
     for (std::size_t t = 0; t < nt; ++t) {
         const std::uint32_t* tri = &mesh.indices[3 * t];
@@ -220,16 +221,17 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
             return b;
         };
         for (int c = 0; c < 3; ++c) {
-            bones |= bonesOf(tri[c]);
-            reach |= bonesOf(tri[c]);
+            const std::uint32_t own = bonesOf(tri[c]);
+            bones |= own;
+            reach |= own;
             if (m_slot[tri[c]] >= 0) // (the relaxation moves it with its neighbours)
                 for (std::uint32_t u : around[tri[c]])
                     reach |= bonesOf(u);
         }
         m_watchedBones.push_back(bones);
         m_watchedReach.push_back(reach);
-        watchSlot[t] = int(m_watched.size());
-        m_watched.push_back(std::uint32_t(t));
+        watchSlot[t] = int(watched.size());
+        watched.push_back(std::uint32_t(t));
         m_watchedBone.push_back(std::uint16_t(dominantBone(mesh, t)));
         m_watchedNormal.push_back(normal / twiceArea);
         m_watchedInverseArea.push_back(2.0f / twiceArea);
@@ -243,7 +245,7 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
     }
     // Bone by bone (stable, so by triangle within a bone).
     {
-        std::vector<std::size_t> order(m_watched.size());
+        std::vector<std::size_t> order(watched.size());
         for (std::size_t k = 0; k < order.size(); ++k)
             order[k] = k;
         std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
@@ -254,20 +256,20 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
             for (std::size_t k = 0; k < order.size(); ++k)
                 v[k] = copy[order[k]];
         };
-        permute(m_watched);
+        permute(watched);
         permute(m_watchedBone);
         permute(m_watchedNormal);
         permute(m_watchedInverseArea);
         permute(m_watchedBones);
         permute(m_watchedReach);
         permute(m_watchedStretch2);
-        for (std::size_t k = 0; k < m_watched.size(); ++k)
-            watchSlot[m_watched[k]] = int(k);
+        for (std::size_t k = 0; k < watched.size(); ++k)
+            watchSlot[watched[k]] = int(k);
     }
-    m_watchedCorners.resize(m_watched.size());
-    for (std::size_t k = 0; k < m_watched.size(); ++k)
+    m_watchedCorners.resize(watched.size());
+    for (std::size_t k = 0; k < watched.size(); ++k)
         for (int c = 0; c < 3; ++c)
-            m_watchedCorners[k][std::size_t(c)] = mesh.indices[3 * m_watched[k] + std::size_t(c)];
+            m_watchedCorners[k][std::size_t(c)] = mesh.indices[3 * watched[k] + std::size_t(c)];
     // Per vertex, its triangles (CSR), then its watched ones as the two other corners in
     // winding order.
     std::vector<std::uint32_t> triFirst(n + 1, 0);
@@ -311,7 +313,7 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
 
 std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3>& p, float trigger,
                               const std::vector<char>* corrected) const {
-    if (m_watched.empty())
+    if (m_watchedCorners.empty())
         return 0;
     // After the correctives (coarse) the relaxed vertices of one influence may move too, and
     // vertices settle at a coarser step; the skin the correctives are fitted from keeps the
@@ -321,7 +323,6 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     // its corners looked up.)
     const bool anyCorrected =
         corrected && std::find(corrected->begin(), corrected->end(), 1) != corrected->end();
-    const HandMesh& mesh = *m_mesh;
     std::array<glm::mat4, kJointCount> motion; // bind -> pose
     std::array<glm::mat3, kJointCount> turn;
     for (std::size_t j = 0; j < kJointCount; ++j) {
@@ -341,7 +342,7 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     };
     // Signed area along the reference normal, as a fraction of the bind area.
     auto areaOf = [&](std::size_t k) {
-        const std::uint32_t* tri = &mesh.indices[3 * m_watched[k]];
+        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
         const glm::vec3 a = p[tri[0]];
         return glm::dot(glm::cross(p[tri[1]] - a, p[tri[2]] - a), referenceOf(k)) * 0.5f *
                m_watchedInverseArea[k];
@@ -381,8 +382,8 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
     // start it, and they join in order.
     std::array<std::vector<std::uint32_t>, kDetectChunks> starts;
     mesh::runChunks(kDetectChunks, [&](std::size_t chunk) {
-        const std::size_t first = m_watched.size() * chunk / kDetectChunks,
-                          last = m_watched.size() * (chunk + 1) / kDetectChunks;
+        const std::size_t first = m_watchedCorners.size() * chunk / kDetectChunks,
+                          last = m_watchedCorners.size() * (chunk + 1) / kDetectChunks;
         int bone = -1;
         glm::mat3 r(1.0f);
         std::uint32_t rigid = 0;
@@ -422,8 +423,8 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                 activate(v);
     if (active.empty())
         return 0;
-    reference.resize(m_watched.size());
-    known.assign(m_watched.size(), 0);
+    reference.resize(m_watchedCorners.size());
+    known.assign(m_watchedCorners.size(), 0);
     std::sort(active.begin(), active.end()); // the sweeps' order, whatever found them first
     auto grow = [&](std::size_t from) {
         for (int r = 0, rings = coarse ? kRingsAfterCorrectives : kRings; r < rings; ++r) {
@@ -465,8 +466,8 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
                 for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
                     const std::size_t k = m_corners[e].slot;
                     if (areaOf(k) < kFloor)
-                        for (int c = 0; c < 3; ++c)
-                            activate(mesh.indices[3 * m_watched[k] + c]);
+                        for (const std::uint32_t c : m_watchedCorners[k])
+                            activate(c);
                 }
             }
             grow(before);

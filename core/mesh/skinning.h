@@ -128,8 +128,7 @@ private:
     // 1 / bind area, bone by bone; per vertex its watched triangles and its neighbours (CSR
     // over all vertices).
     std::vector<char> m_movable;
-    std::vector<std::uint32_t> m_watched;
-    std::vector<std::array<std::uint32_t, 3>> m_watchedCorners; // its vertices
+    std::vector<std::array<std::uint32_t, 3>> m_watchedCorners; // each one's vertices
     std::vector<std::uint16_t> m_watchedBone;
     std::vector<glm::vec3> m_watchedNormal;
     std::vector<float> m_watchedInverseArea;
@@ -139,7 +138,7 @@ private:
     std::vector<std::uint32_t> m_ringFirst, m_ring;
     std::vector<float> m_ringLimit2; // squared longest length allowed for each m_ring edge
     struct Corner {
-        std::uint32_t b, c, slot; // the other corners (winding order) and the m_watched index
+        std::uint32_t b, c, slot; // the other corners (winding order) and the watched index
     };
     std::vector<Corner> m_corners; // per vertex (CSR m_cornerFirst), its watched triangles
     std::vector<std::uint32_t> m_cornerFirst;
