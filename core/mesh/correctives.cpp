@@ -160,44 +160,79 @@ void SkinCorrectives::apply(const BoneMotions& motion, std::vector<glm::vec3>& p
         moved->assign(positions.size(), 0);
     if (m_vertices.empty() || positions.size() != m_meshVertices)
         return;
-    const Rotations rotation = rotationsOf(motion);
-    std::vector<Corners> at(m_grids.size());
-    // A table whose joints are all at their bind rotation adds nothing (its rest value is
-    // taken off): a vertex whose tables all are gets exactly 0 and is skipped.
-    std::vector<char> still(m_grids.size(), 1);
-    for (std::size_t g = 0; g < m_grids.size(); ++g) {
-        at[g] = corners(m_grids[g], rotation);
-        for (std::uint32_t d = 0; d < m_grids[g].dims; ++d)
-            still[g] &=
-                glm::dot(rotation[m_grids[g].joint[d]], rotation[m_grids[g].joint[d]]) < 1e-12f;
-    }
+    Pending pending;
+    begin(motion, mirrored, pending);
     // In chunks, shared with the helper thread (mesh_parallel.h): each vertex is its own.
     constexpr std::size_t kChunks = 4;
-    mesh::runChunks(kChunks, [&](std::size_t chunk) {
-        const std::size_t first = m_vertices.size() * chunk / kChunks,
-                          last = m_vertices.size() * (chunk + 1) / kChunks;
-        for (std::size_t i = first; i < last; ++i) {
-            const Vertex& v = m_vertices[i];
-            bool moves = false;
-            for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs && !moves; ++r)
-                moves = !still[m_refs[r].grid];
-            if (!moves)
-                continue;
-            glm::vec3 sum = -v.rest;
-            for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs; ++r) {
-                const Corners& c = at[m_refs[r].grid];
-                const glm::vec3* table = &m_table[m_refs[r].offset];
-                for (std::uint32_t k = 0; k < c.count; ++k)
-                    sum += c.weight[k] * table[c.node[k]];
-            }
-            glm::vec3 d = glm::mat3(motion[v.bone]) * sum;
-            if (mirrored)
-                d.x = -d.x;
-            positions[v.index] += d;
-            if (moved)
-                (*moved)[v.index] = 1;
+    mesh::runChunks(kChunks, [&](std::size_t chunk) { compute(pending, chunk, kChunks); });
+    add(pending, positions, moved);
+}
+
+void SkinCorrectives::begin(const BoneMotions& motion, bool mirrored, Pending& pending) const {
+    pending.m_motion = motion;
+    pending.m_mirrored = mirrored;
+    pending.m_offset.resize(m_vertices.size());
+    pending.m_moves.assign(m_vertices.size(), 0);
+    const Rotations rotation = rotationsOf(motion);
+    const std::size_t grids = m_grids.size();
+    pending.m_node.resize(grids);
+    pending.m_weight.resize(grids);
+    pending.m_count.resize(grids);
+    // A table whose joints are all at their bind rotation adds nothing (its rest value is
+    // taken off): a vertex whose tables all are gets exactly 0 and is skipped.
+    pending.m_still.assign(grids, 1);
+    for (std::size_t g = 0; g < grids; ++g) {
+        const Corners at = corners(m_grids[g], rotation);
+        pending.m_node[g] = at.node;
+        pending.m_weight[g] = at.weight;
+        pending.m_count[g] = at.count;
+        for (std::uint32_t d = 0; d < m_grids[g].dims; ++d)
+            pending.m_still[g] &=
+                glm::dot(rotation[m_grids[g].joint[d]], rotation[m_grids[g].joint[d]]) < 1e-12f;
+    }
+}
+
+void SkinCorrectives::compute(Pending& pending, std::size_t chunk, std::size_t chunks) const {
+    if (pending.m_offset.size() != m_vertices.size() || chunks == 0)
+        return;
+    const std::size_t first = m_vertices.size() * chunk / chunks,
+                      last = m_vertices.size() * (chunk + 1) / chunks;
+    for (std::size_t i = first; i < last; ++i) {
+        const Vertex& v = m_vertices[i];
+        bool moves = false;
+        for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs && !moves; ++r)
+            moves = !pending.m_still[m_refs[r].grid];
+        if (!moves)
+            continue;
+        glm::vec3 sum = -v.rest;
+        for (std::uint32_t r = v.firstRef; r < v.firstRef + v.refs; ++r) {
+            const std::uint32_t g = m_refs[r].grid;
+            const std::array<std::uint32_t, 8>& node = pending.m_node[g];
+            const std::array<float, 8>& weight = pending.m_weight[g];
+            const glm::vec3* table = &m_table[m_refs[r].offset];
+            for (std::uint32_t k = 0; k < pending.m_count[g]; ++k)
+                sum += weight[k] * table[node[k]];
         }
-    });
+        glm::vec3 d = glm::mat3(pending.m_motion[v.bone]) * sum;
+        if (pending.m_mirrored)
+            d.x = -d.x;
+        pending.m_offset[i] = d;
+        pending.m_moves[i] = 1;
+    }
+}
+
+void SkinCorrectives::add(const Pending& pending, std::vector<glm::vec3>& positions,
+                          std::vector<char>* moved) const {
+    if (moved)
+        moved->assign(positions.size(), 0);
+    if (pending.m_offset.size() != m_vertices.size() || positions.size() != m_meshVertices)
+        return;
+    for (std::size_t i = 0; i < m_vertices.size(); ++i)
+        if (pending.m_moves[i]) {
+            positions[m_vertices[i].index] += pending.m_offset[i];
+            if (moved)
+                (*moved)[m_vertices[i].index] = 1;
+        }
 }
 
 std::vector<std::uint32_t> SkinCorrectives::pack() const {

@@ -37,6 +37,26 @@ public:
     void apply(const BoneMotions& motion, std::vector<glm::vec3>& positions, bool mirrored = false,
                std::vector<char>* moved = nullptr) const;
 
+    /// The same in three steps, for a caller that computes the displacements apart from the
+    /// skin they are added to (Skinner does while it relaxes the blend): begin() once per pose,
+    /// compute() for each chunk of [0, chunks) (the chunks write disjoint data: they may run on
+    /// different threads), then add(). The floats are apply()'s.
+    class Pending {
+        friend class SkinCorrectives;
+        BoneMotions m_motion{};
+        bool m_mirrored = false;
+        std::vector<glm::vec3> m_offset; // per corrective vertex (m_vertices order)
+        std::vector<char> m_moves;       // 1 where it is displaced
+        std::vector<char> m_still;       // per table: all its joints at their bind rotation
+        std::vector<std::array<std::uint32_t, 8>> m_node;
+        std::vector<std::array<float, 8>> m_weight;
+        std::vector<std::uint32_t> m_count;
+    };
+    void begin(const BoneMotions& motion, bool mirrored, Pending& pending) const;
+    void compute(Pending& pending, std::size_t chunk, std::size_t chunks) const;
+    void add(const Pending& pending, std::vector<glm::vec3>& positions,
+             std::vector<char>* moved = nullptr) const;
+
     /// The flat form the build embeds (raw float bits: a round trip is exact).
     std::vector<std::uint32_t> pack() const;
     /// The correctives of `words`, or empty ones when the words are not a valid packing.

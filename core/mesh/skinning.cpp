@@ -6,6 +6,10 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -71,6 +75,10 @@ constexpr float kMaxStep = 5.0f;
 // The independent loops are cut into this many chunks for the helper thread (mesh_parallel.h):
 // a few per thread, so that one slow to start leaves the other less to wait for.
 constexpr std::size_t kDetectChunks = 4;
+// While the blend is relaxed: the correctives' displacements in this many chunks, and the
+// search among the triangles neither moves in this many.
+constexpr std::size_t kDisplaceChunks = 4;
+constexpr std::size_t kEarlyChunks = 2;
 
 // A unit dual quaternion as 8 floats: real part (x, y, z, w), then dual part (x, y, z, w).
 struct DualQuat {
@@ -233,23 +241,39 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
         watchSlot[t] = int(watched.size());
         watched.push_back(std::uint32_t(t));
         m_watchedBone.push_back(std::uint16_t(dominantBone(mesh, t)));
-        m_watchedNormal.push_back(normal / twiceArea);
+        const glm::vec3 unit = normal / twiceArea;
+        for (int axis = 0; axis < 3; ++axis)
+            m_watchedNormal[std::size_t(axis)].push_back(unit[axis]);
         m_watchedInverseArea.push_back(2.0f / twiceArea);
-        glm::vec3 limit2;
         for (int c = 0; c < 3; ++c) {
             const float bind = std::max(
                 glm::length(mesh.positions[tri[(c + 1) % 3]] - mesh.positions[tri[c]]), 1.0f);
-            limit2[c] = kStretchTrigger * kStretchTrigger * bind * bind;
+            m_watchedStretch2[std::size_t(c)].push_back(kStretchTrigger * kStretchTrigger * bind *
+                                                        bind);
         }
-        m_watchedStretch2.push_back(limit2);
     }
-    // Bone by bone (stable, so by triangle within a bone).
+    // First those whose corners neither the relaxation nor the correctives move (their search
+    // runs while the blend is relaxed: skin()), then the others; each part bone by bone
+    // (stable, so by triangle within a bone).
     {
+        std::vector<char> displaced(n, 0);
+        if (m_correctives)
+            for (const std::uint32_t v : m_correctives->vertices())
+                if (v < n)
+                    displaced[v] = 1;
+        std::vector<char> late(watched.size(), 0);
+        for (std::size_t k = 0; k < watched.size(); ++k)
+            for (int c = 0; c < 3; ++c) {
+                const std::uint32_t v = mesh.indices[3 * watched[k] + std::size_t(c)];
+                late[k] |= char(m_slot[v] >= 0 || displaced[v]);
+            }
+        m_early = std::size_t(std::count(late.begin(), late.end(), 0));
+        m_earlyFor = m_correctives;
         std::vector<std::size_t> order(watched.size());
         for (std::size_t k = 0; k < order.size(); ++k)
             order[k] = k;
         std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-            return m_watchedBone[x] < m_watchedBone[y];
+            return late[x] != late[y] ? late[x] < late[y] : m_watchedBone[x] < m_watchedBone[y];
         });
         auto permute = [&order](auto& v) {
             auto copy = v;
@@ -258,11 +282,13 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
         };
         permute(watched);
         permute(m_watchedBone);
-        permute(m_watchedNormal);
+        for (int axis = 0; axis < 3; ++axis) {
+            permute(m_watchedNormal[std::size_t(axis)]);
+            permute(m_watchedStretch2[std::size_t(axis)]);
+        }
         permute(m_watchedInverseArea);
         permute(m_watchedBones);
         permute(m_watchedReach);
-        permute(m_watchedStretch2);
         for (std::size_t k = 0; k < watched.size(); ++k)
             watchSlot[watched[k]] = int(k);
     }
@@ -311,31 +337,161 @@ void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& aro
     }
 }
 
-std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3>& p, float trigger,
-                              const std::vector<char>* corrected) const {
+Skinner::UntangleFrame Skinner::untangleFrame(const JointTransforms& pose) const {
+    UntangleFrame f;
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+        const glm::mat4 motion = pose[j] * m_inverseBind[j]; // bind -> pose
+        f.motion[j] = motion;
+        f.turn[j] = glm::mat3(motion);
+    }
+    // Bones whose joint between them is not bent move as one: a triangle all of whose bones
+    // move together is carried rigidly and cannot fold (the neutral hand skips every one).
+    std::array<int, kJointCount> group{};
+    for (int j = 0; j < kJointCount; ++j) {
+        const int parent = jointDef(j).parent;
+        bool same = parent >= 0 && parent < j;
+        for (int c = 0; c < 4 && same; ++c)
+            same =
+                glm::length(f.motion[std::size_t(j)][c] - f.motion[std::size_t(parent)][c]) < 1e-5f;
+        group[std::size_t(j)] = same ? group[std::size_t(parent)] : j;
+    }
+    f.together.fill(0);
+    for (int j = 0; j < kJointCount; ++j)
+        f.together[std::size_t(group[std::size_t(j)])] |= 1u << j;
+    for (int j = 0; j < kJointCount; ++j)
+        f.together[std::size_t(j)] = f.together[std::size_t(group[std::size_t(j)])];
+    return f;
+}
+
+void Skinner::findFolds(const UntangleFrame& frame, const std::vector<glm::vec3>& p, float trigger,
+                        bool coarse, const std::vector<char>* corrected, std::size_t first,
+                        std::size_t last, std::vector<std::uint32_t>& starts) const {
+    // The watched triangles come bone by bone (see prepareUntangle), each bone's rotation
+    // once per run. All are checked, also after the correctives (a fold their samples never
+    // had is theirs to miss).
+    const std::vector<std::uint32_t>& bonesOf = coarse ? m_watchedReach : m_watchedBones;
+    // Whether a triangle is carried rigidly, unless the correctives moved a corner (they follow
+    // the joints of the neighbours).
+    auto rigid = [&](std::size_t k) {
+        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
+        return (bonesOf[k] & ~frame.together[m_watchedBone[k]]) == 0 &&
+               (!corrected ||
+                !((*corrected)[tri[0]] | (*corrected)[tri[1]] | (*corrected)[tri[2]]));
+    };
+    // After the correctives an edge stretched past kStretchTrigger starts it too (their fit
+    // can overshoot where the thumb's web is pushed out: P).
+    const bool stretch = m_correctives != nullptr;
+    const float* nx = m_watchedNormal[0].data();
+    const float* ny = m_watchedNormal[1].data();
+    const float* nz = m_watchedNormal[2].data();
+    auto one = [&](std::size_t k) {
+        const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
+        const glm::vec3 a = p[tri[0]], b = p[tri[1]], c = p[tri[2]];
+        const glm::vec3 ab = b - a, ac = c - a;
+        const glm::vec3 n(nx[k], ny[k], nz[k]);
+        bool start = glm::dot(glm::cross(ab, ac), frame.turn[m_watchedBone[k]] * n) *
+                         (0.5f * m_watchedInverseArea[k]) <
+                     trigger;
+        if (stretch) {
+            const glm::vec3 bc = c - b;
+            start = start || glm::dot(ab, ab) > m_watchedStretch2[0][k] ||
+                    glm::dot(bc, bc) > m_watchedStretch2[1][k] ||
+                    glm::dot(ac, ac) > m_watchedStretch2[2][k];
+        }
+        if (start)
+            starts.push_back(std::uint32_t(k));
+    };
+    std::size_t k = first;
+#if defined(__SSE2__)
+    // Four triangles of one bone at a time, the same operations in the same order as one():
+    // the same floats, lane by lane.
+    const __m128 half = _mm_set1_ps(0.5f), below = _mm_set1_ps(trigger);
+    for (; k + 4 <= last; k += 4) {
+        int live = 0;
+        for (int l = 0; l < 4; ++l)
+            if (!rigid(k + std::size_t(l)))
+                live |= 1 << l;
+        if (live == 0)
+            continue;
+        if (m_watchedBone[k] != m_watchedBone[k + 3]) { // (where one bone's run ends)
+            for (int l = 0; l < 4; ++l)
+                if (live & (1 << l))
+                    one(k + std::size_t(l));
+            continue;
+        }
+        const glm::mat3& r = frame.turn[m_watchedBone[k]];
+        const std::array<std::uint32_t, 3>* tri = &m_watchedCorners[k];
+        auto gather = [&](int corner, int axis) {
+            return _mm_setr_ps(
+                p[tri[0][std::size_t(corner)]][axis], p[tri[1][std::size_t(corner)]][axis],
+                p[tri[2][std::size_t(corner)]][axis], p[tri[3][std::size_t(corner)]][axis]);
+        };
+        const __m128 ax = gather(0, 0), ay = gather(0, 1), az = gather(0, 2);
+        const __m128 bx = gather(1, 0), by = gather(1, 1), bz = gather(1, 2);
+        const __m128 cx = gather(2, 0), cy = gather(2, 1), cz = gather(2, 2);
+        const __m128 abx = _mm_sub_ps(bx, ax), aby = _mm_sub_ps(by, ay), abz = _mm_sub_ps(bz, az);
+        const __m128 acx = _mm_sub_ps(cx, ax), acy = _mm_sub_ps(cy, ay), acz = _mm_sub_ps(cz, az);
+        // glm::cross(ab, ac)
+        const __m128 crx = _mm_sub_ps(_mm_mul_ps(aby, acz), _mm_mul_ps(acy, abz));
+        const __m128 cry = _mm_sub_ps(_mm_mul_ps(abz, acx), _mm_mul_ps(acz, abx));
+        const __m128 crz = _mm_sub_ps(_mm_mul_ps(abx, acy), _mm_mul_ps(acx, aby));
+        // r * n, row by row
+        const __m128 mx = _mm_loadu_ps(nx + k), my = _mm_loadu_ps(ny + k),
+                     mz = _mm_loadu_ps(nz + k);
+        auto row = [&](int i) {
+            return _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(r[0][i]), mx),
+                                         _mm_mul_ps(_mm_set1_ps(r[1][i]), my)),
+                              _mm_mul_ps(_mm_set1_ps(r[2][i]), mz));
+        };
+        const __m128 rx = row(0), ry = row(1), rz = row(2);
+        const __m128 dot =
+            _mm_add_ps(_mm_add_ps(_mm_mul_ps(crx, rx), _mm_mul_ps(cry, ry)), _mm_mul_ps(crz, rz));
+        const __m128 area =
+            _mm_mul_ps(dot, _mm_mul_ps(half, _mm_loadu_ps(m_watchedInverseArea.data() + k)));
+        __m128 start = _mm_cmplt_ps(area, below);
+        if (stretch) {
+            auto length2 = [](__m128 x, __m128 y, __m128 z) {
+                return _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(z, z));
+            };
+            const __m128 bcx = _mm_sub_ps(cx, bx), bcy = _mm_sub_ps(cy, by),
+                         bcz = _mm_sub_ps(cz, bz);
+            start = _mm_or_ps(start, _mm_cmpgt_ps(length2(abx, aby, abz),
+                                                  _mm_loadu_ps(m_watchedStretch2[0].data() + k)));
+            start = _mm_or_ps(start, _mm_cmpgt_ps(length2(bcx, bcy, bcz),
+                                                  _mm_loadu_ps(m_watchedStretch2[1].data() + k)));
+            start = _mm_or_ps(start, _mm_cmpgt_ps(length2(acx, acy, acz),
+                                                  _mm_loadu_ps(m_watchedStretch2[2].data() + k)));
+        }
+        const int found = _mm_movemask_ps(start) & live;
+        for (int l = 0; l < 4; ++l)
+            if (found & (1 << l))
+                starts.push_back(std::uint32_t(k + std::size_t(l)));
+    }
+#endif
+    for (; k < last; ++k)
+        if (!rigid(k))
+            one(k);
+}
+
+std::size_t Skinner::untangle(const UntangleFrame& frame, std::vector<glm::vec3>& p,
+                              const std::vector<char>* corrected,
+                              const std::vector<std::vector<std::uint32_t>>& starts) const {
     if (m_watchedCorners.empty())
         return 0;
     // After the correctives (coarse) the relaxed vertices of one influence may move too, and
     // vertices settle at a coarser step; the skin the correctives are fitted from keeps the
     // finer settings it was fitted with.
     const bool coarse = corrected != nullptr;
-    // (Where the correctives moved nothing, as in a pose with no joint bent, no triangle needs
-    // its corners looked up.)
-    const bool anyCorrected =
-        corrected && std::find(corrected->begin(), corrected->end(), 1) != corrected->end();
-    std::array<glm::mat4, kJointCount> motion; // bind -> pose
-    std::array<glm::mat3, kJointCount> turn;
-    for (std::size_t j = 0; j < kJointCount; ++j) {
-        motion[j] = pose[j] * m_inverseBind[j];
-        turn[j] = glm::mat3(motion[j]);
-    }
+    const std::array<glm::mat3, kJointCount>& turn = frame.turn;
     // Reference normals (bind normals turned by the dominant bone), computed for a triangle
     // when first needed.
     std::vector<glm::vec3> reference; // sized once something is folded
     std::vector<char> known;
     auto referenceOf = [&](std::size_t k) -> const glm::vec3& {
         if (!known[k]) {
-            reference[k] = turn[m_watchedBone[k]] * m_watchedNormal[k];
+            reference[k] =
+                turn[m_watchedBone[k]] *
+                glm::vec3(m_watchedNormal[0][k], m_watchedNormal[1][k], m_watchedNormal[2][k]);
             known[k] = 1;
         }
         return reference[k];
@@ -357,66 +513,6 @@ std::size_t Skinner::untangle(const JointTransforms& pose, std::vector<glm::vec3
             active.push_back(v);
         }
     };
-    // Bones whose joint between them is not bent move as one: a triangle all of whose bones
-    // move together is carried rigidly and cannot fold (the neutral hand skips every one).
-    std::array<std::uint32_t, kJointCount> together{};
-    {
-        std::array<int, kJointCount> group{};
-        for (int j = 0; j < kJointCount; ++j) {
-            const int parent = jointDef(j).parent;
-            bool same = parent >= 0 && parent < j;
-            for (int c = 0; c < 4 && same; ++c)
-                same =
-                    glm::length(motion[std::size_t(j)][c] - motion[std::size_t(parent)][c]) < 1e-5f;
-            group[std::size_t(j)] = same ? group[std::size_t(parent)] : j;
-        }
-        for (int j = 0; j < kJointCount; ++j)
-            together[std::size_t(group[std::size_t(j)])] |= 1u << j;
-        for (int j = 0; j < kJointCount; ++j)
-            together[std::size_t(j)] = together[std::size_t(group[std::size_t(j)])];
-    }
-    // The watched triangles come bone by bone (see prepareUntangle), each bone's rotation
-    // once per run. All are checked, also after the correctives (a fold their samples never
-    // had is theirs to miss).
-    // In chunks, split with the helper thread (mesh_parallel.h); each lists the triangles that
-    // start it, and they join in order.
-    std::array<std::vector<std::uint32_t>, kDetectChunks> starts;
-    mesh::runChunks(kDetectChunks, [&](std::size_t chunk) {
-        const std::size_t first = m_watchedCorners.size() * chunk / kDetectChunks,
-                          last = m_watchedCorners.size() * (chunk + 1) / kDetectChunks;
-        int bone = -1;
-        glm::mat3 r(1.0f);
-        std::uint32_t rigid = 0;
-        for (std::size_t k = first; k < last; ++k) {
-            if (m_watchedBone[k] != bone) {
-                bone = m_watchedBone[k];
-                r = turn[std::size_t(bone)];
-                rigid = together[std::size_t(bone)];
-            }
-            const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
-            // (Unless the correctives moved a corner: they follow the joints of the
-            // neighbours.)
-            if (((coarse ? m_watchedReach[k] : m_watchedBones[k]) & ~rigid) == 0 &&
-                (!anyCorrected ||
-                 !((*corrected)[tri[0]] | (*corrected)[tri[1]] | (*corrected)[tri[2]])))
-                continue;
-            const glm::vec3 a = p[tri[0]], b = p[tri[1]], c = p[tri[2]];
-            const glm::vec3 ab = b - a, ac = c - a;
-            bool start = glm::dot(glm::cross(ab, ac), r * m_watchedNormal[k]) *
-                             (0.5f * m_watchedInverseArea[k]) <
-                         trigger;
-            // After the correctives an edge stretched past kStretchTrigger starts it too
-            // (their fit can overshoot where the thumb's web is pushed out: P).
-            if (m_correctives) {
-                const glm::vec3& limit2 = m_watchedStretch2[k];
-                const glm::vec3 bc = c - b;
-                start = start || glm::dot(ab, ab) > limit2[0] || glm::dot(bc, bc) > limit2[1] ||
-                        glm::dot(ac, ac) > limit2[2];
-            }
-            if (start)
-                starts[chunk].push_back(std::uint32_t(k));
-        }
-    });
     for (const std::vector<std::uint32_t>& list : starts)
         for (const std::uint32_t k : list)
             for (const std::uint32_t v : m_watchedCorners[k])
@@ -579,17 +675,18 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
                    std::vector<glm::vec3>& normals, SkinCorrection upTo,
                    std::size_t* untangled) const {
     const bool relax = upTo != SkinCorrection::None;
+    std::vector<glm::vec3> detail; // the relaxed vertices' rest detail, turned
     if (m_method == SkinningMethod::LinearBlend)
-        skinLinear(pose, positions, normals, relax);
+        skinLinear(pose, positions, normals, relax ? &detail : nullptr);
     else
-        skinDualQuaternion(pose, positions, normals, relax);
+        skinDualQuaternion(pose, positions, normals, relax ? &detail : nullptr);
     const bool corrected =
         (upTo == SkinCorrection::Untangle || upTo == SkinCorrection::Corrected) &&
         (m_correction == SkinCorrection::Untangle || m_correction == SkinCorrection::Corrected) &&
         m_correctives != nullptr;
-    const bool untangling =
-        upTo == SkinCorrection::Untangle && m_correction == SkinCorrection::Untangle;
-    std::vector<char> movedByCorrectives; // only the untangling reads it
+    const bool untangling = upTo == SkinCorrection::Untangle &&
+                            m_correction == SkinCorrection::Untangle && !m_watchedCorners.empty();
+    SkinCorrectives::Pending pending;
     if (corrected) {
         BoneMotions motion;
         for (std::size_t j = 0; j < kJointCount; ++j)
@@ -600,14 +697,62 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
             for (glm::mat4& m : motion)
                 m = s * m * s;
         }
-        m_correctives->apply(motion, positions, m_mirrored,
-                             untangling ? &movedByCorrectives : nullptr);
+        m_correctives->begin(motion, m_mirrored, pending);
     }
+    std::optional<UntangleFrame> frame;
+    if (untangling)
+        frame = untangleFrame(pose);
     // After the correctives only a triangle actually turned over starts an untangling (what
     // they leave near the floor is not a fold); the plain blend starts one under the floor.
-    const std::size_t moved = untangling ? untangle(pose, positions, corrected ? 0.0f : kFloor,
-                                                    corrected ? &movedByCorrectives : nullptr)
-                                         : 0;
+    const float trigger = corrected ? 0.0f : kFloor;
+    // The correctives' displacements, and the search for folds among the triangles whose
+    // corners neither the relaxation nor the correctives move, need only the blend: the helper
+    // thread computes them while this one relaxes it (mesh_parallel.h; the same floats).
+    const std::size_t early =
+        untangling && (!corrected || m_correctives == m_earlyFor) ? m_early : 0;
+    const std::size_t relaxChunks = relax && !m_relaxed.empty() ? 1 : 0,
+                      displaceChunks = corrected ? kDisplaceChunks : 0,
+                      earlyChunks = early ? kEarlyChunks : 0;
+    std::vector<std::vector<std::uint32_t>> starts(earlyChunks + (untangling ? kDetectChunks : 0));
+    mesh::runChunks(
+        relaxChunks + displaceChunks + earlyChunks,
+        [&](std::size_t chunk) {
+            if (chunk < relaxChunks) {
+                smooth(positions);
+                for (std::size_t k = 0; k < m_relaxed.size(); ++k)
+                    positions[m_relaxed[k]] += detail[k];
+                return;
+            }
+            chunk -= relaxChunks;
+            if (chunk < displaceChunks) {
+                m_correctives->compute(pending, chunk, displaceChunks);
+                return;
+            }
+            chunk -= displaceChunks;
+            findFolds(*frame, positions, trigger, corrected, nullptr, early * chunk / earlyChunks,
+                      early * (chunk + 1) / earlyChunks, starts[chunk]);
+        },
+        /*callerFirst=*/relaxChunks == 1);
+    std::vector<char> movedByCorrectives; // only the untangling reads it
+    if (corrected)
+        m_correctives->add(pending, positions, untangling ? &movedByCorrectives : nullptr);
+    std::size_t moved = 0;
+    if (untangling) {
+        // The rest of the search, in chunks shared with the helper thread; each lists the
+        // triangles that start the untangling, and they join in order.
+        const std::vector<char>* flags = corrected ? &movedByCorrectives : nullptr;
+        // (Where the correctives moved nothing, as in a pose with no joint bent, no triangle
+        // needs its corners looked up.)
+        if (flags && std::find(flags->begin(), flags->end(), 1) == flags->end())
+            flags = nullptr;
+        const std::size_t rest = m_watchedCorners.size() - early;
+        mesh::runChunks(kDetectChunks, [&](std::size_t chunk) {
+            findFolds(*frame, positions, trigger, corrected, flags,
+                      early + rest * chunk / kDetectChunks,
+                      early + rest * (chunk + 1) / kDetectChunks, starts[earlyChunks + chunk]);
+        });
+        moved = untangle(*frame, positions, corrected ? &movedByCorrectives : nullptr, starts);
+    }
     // Then, after the correctives, the creases they and the untangling leave in the thumb's
     // web are evened out (the skin the correctives are fitted from goes without).
     if (untangling && corrected && m_crease && m_smoothsCreases)
@@ -634,7 +779,7 @@ void Skinner::smooth(std::vector<glm::vec3>& p) const {
 }
 
 void Skinner::skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                         std::vector<glm::vec3>& normals, bool relax) const {
+                         std::vector<glm::vec3>& normals, std::vector<glm::vec3>* turned) const {
     // Bind -> pose matrices without their constant last row: 12 floats per joint.
     std::array<glm::mat4x3, kJointCount> skinning;
     for (std::size_t j = 0; j < skinning.size(); ++j)
@@ -648,7 +793,9 @@ void Skinner::skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& po
     const glm::vec3* srcNormal = mesh.normals.data();
     const glm::u16vec4* joints = mesh.joints.data();
     const glm::vec4* weights = mesh.weights.data();
-    std::vector<glm::vec3> detail(m_relaxed.size());
+    std::vector<glm::vec3> scratch;
+    std::vector<glm::vec3>& detail = turned ? *turned : scratch;
+    detail.resize(m_relaxed.size());
     for (std::size_t i = 0; i < n; ++i) {
         const glm::u16vec4 j = joints[i];
         const glm::vec4 w = weights[i];
@@ -671,15 +818,11 @@ void Skinner::skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& po
             detail[static_cast<std::size_t>(s)] = m[0] * d.x + m[1] * d.y + m[2] * d.z;
         }
     }
-    if (!relax)
-        return;
-    smooth(positions);
-    for (std::size_t k = 0; k < m_relaxed.size(); ++k)
-        positions[m_relaxed[k]] += detail[k];
 }
 
 void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                                 std::vector<glm::vec3>& normals, bool relax) const {
+                                 std::vector<glm::vec3>& normals,
+                                 std::vector<glm::vec3>* turned) const {
     // Bind -> pose motions are rigid (the skeleton's frames are rotations and translations,
     // mirrored hands included), so each is exactly one unit dual quaternion.
     std::array<DualQuat, kJointCount> motion;
@@ -702,7 +845,9 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
     normals.resize(n);
     const glm::vec3* src = mesh.positions.data();
     const glm::vec3* srcNormal = mesh.normals.data();
-    std::vector<glm::vec3> detail(m_relaxed.size());
+    std::vector<glm::vec3> scratch;
+    std::vector<glm::vec3>& detail = turned ? *turned : scratch;
+    detail.resize(m_relaxed.size());
     // One influence (almost half the vertices): its rigid motion, no blend to normalise.
     auto single = [&](const Influenced* from, const Influenced* to) {
         for (const Influenced* e = from; e != to; ++e) {
@@ -777,11 +922,6 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
             break;
         }
     });
-    if (!relax)
-        return;
-    smooth(positions);
-    for (std::size_t k = 0; k < m_relaxed.size(); ++k)
-        positions[m_relaxed[k]] += detail[k];
 }
 
 SkinCorrectives fitCorrectives(const HandModel& model, const HandMesh& mesh,

@@ -82,15 +82,29 @@ private:
     // Moves the relaxed vertices toward their neighbours' mean, in place (Gauss-Seidel).
     void smooth(std::vector<glm::vec3>& positions) const;
     // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds"): those
-    // whose area is under `trigger` start it, and it lifts them to the floor. `corrected`, if
-    // given, marks the vertices the correctives moved.
-    std::size_t untangle(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                         float trigger, const std::vector<char>* corrected) const;
+    // whose area is under a trigger start it (findFolds lists them), and it lifts them to the
+    // floor. `corrected`, if given, marks the vertices the correctives moved.
+    struct UntangleFrame {
+        std::array<glm::mat4, kJointCount> motion;       // bind -> pose
+        std::array<glm::mat3, kJointCount> turn;         // its rotation
+        std::array<std::uint32_t, kJointCount> together; // the bones moving with each, a bit each
+    };
+    UntangleFrame untangleFrame(const JointTransforms& pose) const;
+    // Appends to `starts` the watched triangles of [first, last) that start the untangling.
+    // `corrected`, if given, marks the vertices the correctives moved (null: none).
+    void findFolds(const UntangleFrame& frame, const std::vector<glm::vec3>& positions,
+                   float trigger, bool coarse, const std::vector<char>* corrected,
+                   std::size_t first, std::size_t last, std::vector<std::uint32_t>& starts) const;
+    std::size_t untangle(const UntangleFrame& frame, std::vector<glm::vec3>& positions,
+                         const std::vector<char>* corrected,
+                         const std::vector<std::vector<std::uint32_t>>& starts) const;
     void prepareUntangle(const std::vector<std::vector<std::uint32_t>>& around);
+    // The blend alone; `turned`, if given, receives the relaxed vertices' rest detail turned
+    // by their blended rotation (for the relaxation).
     void skinLinear(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                    std::vector<glm::vec3>& normals, bool relax) const;
+                    std::vector<glm::vec3>& normals, std::vector<glm::vec3>* turned) const;
     void skinDualQuaternion(const JointTransforms& pose, std::vector<glm::vec3>& positions,
-                            std::vector<glm::vec3>& normals, bool relax) const;
+                            std::vector<glm::vec3>& normals, std::vector<glm::vec3>* turned) const;
 
     // Sorts the vertices by their number of influences (after m_slot is known).
     void prepareBlend();
@@ -130,11 +144,17 @@ private:
     std::vector<char> m_movable;
     std::vector<std::array<std::uint32_t, 3>> m_watchedCorners; // each one's vertices
     std::vector<std::uint16_t> m_watchedBone;
-    std::vector<glm::vec3> m_watchedNormal;
+    // (Per axis, each its own array: the search for folds reads four triangles at a time.)
+    std::array<std::vector<float>, 3> m_watchedNormal;
     std::vector<float> m_watchedInverseArea;
     std::vector<std::uint32_t> m_watchedBones; // every bone of its corners, a bit each
     std::vector<std::uint32_t> m_watchedReach; // and of the neighbours of its relaxed corners
-    std::vector<glm::vec3> m_watchedStretch2;  // squared longest edges (from corner c to c + 1)
+    // Squared longest edges (from corner c to c + 1), edge c in array c.
+    std::array<std::vector<float>, 3> m_watchedStretch2;
+    // The watched triangles [0, m_early) have no corner the relaxation or the correctives
+    // m_earlyFor (those set when the tables were made) move.
+    std::size_t m_early = 0;
+    const SkinCorrectives* m_earlyFor = nullptr;
     std::vector<std::uint32_t> m_ringFirst, m_ring;
     std::vector<float> m_ringLimit2; // squared longest length allowed for each m_ring edge
     struct Corner {

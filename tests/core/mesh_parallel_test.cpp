@@ -3,11 +3,14 @@
 // skin comes out the same float for float.
 
 #include "mesh_parallel.h"
+#include "profile.h"
+#include "shipped_poses.h"
 #include "skinning.h"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <iostream>
 #include <thread>
 #include <vector>
 
@@ -35,6 +38,29 @@ TEST(MeshParallel, ManyCallsInARowNeitherLoseNorRepeatAChunk) {
         if (call % 500 == 0)
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
+}
+
+// With callerFirst, chunk 0 (the skinning's relaxation) is the caller's own, and runs first;
+// the others still run exactly once.
+TEST(MeshParallel, TheCallersFirstChunkRunsOnTheCaller) {
+    const std::thread::id caller = std::this_thread::get_id();
+    for (int call = 0; call < 500; ++call) {
+        const std::size_t chunks = std::size_t(1 + call % 6);
+        std::vector<std::atomic<int>> runs(chunks);
+        std::atomic<bool> firstHere{false};
+        mesh::runChunks(
+            chunks,
+            [&](std::size_t k) {
+                if (k == 0)
+                    firstHere = std::this_thread::get_id() == caller;
+                runs[k].fetch_add(1);
+            },
+            /*callerFirst=*/true);
+        ASSERT_TRUE(firstHere.load()) << "call " << call;
+        for (std::size_t k = 0; k < chunks; ++k)
+            ASSERT_EQ(runs[k].load(), 1) << "chunk " << k << " of " << chunks;
+    }
+    expectEachChunkOnce(0);
 }
 
 TEST(MeshParallel, CallersOnSeveralThreadsEachGetTheirOwnChunks) {
@@ -97,6 +123,35 @@ TEST(MeshParallel, SkinsTheSameOnEveryThread) {
         t.join();
     EXPECT_EQ(differ.load(), 0);
     std::cout << "helper thread " << (mesh::chunksRunInParallel() ? "on" : "off") << "\n";
+}
+
+// The search for folds among the triangles neither the relaxation nor the correctives move
+// runs while the blend is relaxed (Skinner::skin). With other correctives than those its
+// tables were made for (here an equal copy) it runs after them with the rest: every shipped
+// pose comes out the same float for float either way.
+TEST(MeshParallel, TheSearchDuringTheRelaxationFindsWhatItWouldAfterIt) {
+    const HandModel model = HandModel::standard();
+    const HandMesh mesh = buildHandMesh(model);
+    const SkinCorrectives* shipped = defaultSkinCorrectives(mesh);
+    ASSERT_NE(shipped, nullptr);
+    const SkinCorrectives copy = *shipped;
+    const Skinner early(model, mesh);
+    Skinner late(model, mesh);
+    late.setCorrectives(&copy);
+    ASSERT_EQ(late.correctives(), &copy);
+    std::vector<glm::vec3> a, an, b, bn;
+    std::size_t poses = 0, untangled = 0, moved = 0;
+    for (const test::Shape& s : test::shippedShapes()) {
+        const JointTransforms pose = forwardKinematics(model, toAngles(s.pose, paperProfile()));
+        early.skin(pose, a, an, SkinCorrection::Untangle, &moved);
+        late.skin(pose, b, bn);
+        ASSERT_EQ(a, b) << s.name;
+        ASSERT_EQ(an, bn) << s.name;
+        ++poses;
+        untangled += moved > 0;
+    }
+    EXPECT_GT(untangled, 10u); // (the untangling did run in some of them)
+    std::cout << poses << " poses, " << untangled << " untangled\n";
 }
 
 } // namespace

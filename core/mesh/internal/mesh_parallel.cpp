@@ -30,6 +30,16 @@ struct Job {
     std::size_t chunks = 0;
     const std::function<void(std::size_t)>* body = nullptr;
     std::atomic<std::size_t> next{0}, done{0};
+    bool callerFirst = false; // chunk 0 is the caller's (next starts at 1)
+
+    // The caller's part: its own chunk 0, if any, then claims as the helper does.
+    void call() {
+        if (callerFirst) {
+            (*body)(0);
+            done.fetch_add(1, std::memory_order_release);
+        }
+        work();
+    }
 
     // Claims and runs chunks until none is left.
     void work() {
@@ -78,7 +88,7 @@ public:
             m_posted.store(generation, std::memory_order_release);
         }
         m_wake.notify_one();
-        job.work();
+        job.call();
         while (job.done.load(std::memory_order_acquire) < job.chunks)
             relax();
         // The helper may still be between chunks (finding none left): wait until it is out.
@@ -134,14 +144,16 @@ bool chunksRunInParallel() {
     return Helper::instance() != nullptr;
 }
 
-void runChunks(std::size_t chunks, const std::function<void(std::size_t)>& body) {
+void runChunks(std::size_t chunks, const std::function<void(std::size_t)>& body, bool callerFirst) {
     Job job;
     job.chunks = chunks;
     job.body = &body;
+    job.callerFirst = callerFirst && chunks > 0;
+    job.next.store(job.callerFirst ? 1 : 0, std::memory_order_relaxed);
     Helper* helper = chunks > 1 ? Helper::instance() : nullptr;
     if (helper && helper->run(job))
         return;
-    job.work();
+    job.call();
 }
 
 } // namespace hc::mesh
