@@ -93,6 +93,43 @@ DualQuat toDualQuat(const glm::mat4& m) {
     return {glm::vec4(r.x, r.y, r.z, r.w), glm::vec4(d.x, d.y, d.z, d.w)};
 }
 
+#if defined(__SSE2__)
+// A vec3 in an SSE register (the last lane 0), read and written as 8 + 4 bytes: never past the
+// end of an array.
+inline __m128 load3(const glm::vec3& v) {
+    return _mm_movelh_ps(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&v.x)),
+                         _mm_load_ss(&v.z));
+}
+inline void store3(glm::vec3& out, __m128 v) {
+    _mm_storel_pi(reinterpret_cast<__m64*>(&out.x), v);
+    _mm_store_ss(&out.z, _mm_movehl_ps(v, v));
+}
+// glm::dot's order: (x + y) + z.
+inline float dot3(__m128 a, __m128 b) {
+    const __m128 m = _mm_mul_ps(a, b);
+    return _mm_cvtss_f32(_mm_add_ss(_mm_add_ss(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 1, 1, 1))),
+                                    _mm_movehl_ps(m, m)));
+}
+// glm::cross: (a.y b.z - b.y a.z, a.z b.x - b.z a.x, a.x b.y - b.x a.y).
+inline __m128 cross3(__m128 a, __m128 b) {
+    const __m128 ayzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1)),
+                 bzxy = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2)),
+                 byzx = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1)),
+                 azxy = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 1, 0, 2));
+    return _mm_sub_ps(_mm_mul_ps(ayzx, bzxy), _mm_mul_ps(byzx, azxy));
+}
+// Columns += s * glm::outerProduct(v, v): column i is (v * v[i]) * s.
+inline void addOuter(__m128& c0, __m128& c1, __m128& c2, __m128 v, float s) {
+    const __m128 k = _mm_set1_ps(s);
+    c0 =
+        _mm_add_ps(c0, _mm_mul_ps(_mm_mul_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(0, 0, 0, 0))), k));
+    c1 =
+        _mm_add_ps(c1, _mm_mul_ps(_mm_mul_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 1, 1, 1))), k));
+    c2 =
+        _mm_add_ps(c2, _mm_mul_ps(_mm_mul_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2))), k));
+}
+#endif
+
 } // namespace
 
 Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod method,
@@ -579,6 +616,78 @@ std::size_t Skinner::untangle(const UntangleFrame& frame, std::vector<glm::vec3>
             awake[v] = 0;
             glm::vec3 x = p[v];
             bool folded = false; // a triangle of its still turned over
+#if defined(__SSE2__)
+            // The same Newton steps with each vector in one SSE register: lane by lane the
+            // operations and their order are the scalar code's below (glm's), so the floats are
+            // the same; the 3x3 solve stays scalar.
+            {
+                const __m128 tv = load3(target[v]);
+                __m128 xv = load3(x);
+                for (int newton = 0; newton < 2; ++newton) {
+                    __m128 g = _mm_sub_ps(xv, tv);
+                    float diagonal = 1.0f;
+                    __m128 pen0 = _mm_setzero_ps(), pen1 = pen0, pen2 = pen0;
+                    bool penalised = false;
+                    const __m128 edge = _mm_set1_ps(kEdge);
+                    for (std::uint32_t e = m_ringFirst[v]; e < m_ringFirst[v + 1]; ++e) {
+                        const std::uint32_t u = m_ring[e];
+                        const __m128 d = _mm_sub_ps(xv, load3(p[u]));
+                        g = _mm_add_ps(
+                            g, _mm_mul_ps(edge, _mm_sub_ps(d, _mm_sub_ps(tv, load3(target[u])))));
+                        diagonal += kEdge;
+                        const float len2 = dot3(d, d);
+                        if (len2 > m_ringLimit2[e]) {
+                            const float len = std::sqrt(len2);
+                            const __m128 dir = _mm_div_ps(d, _mm_set1_ps(len));
+                            g = _mm_add_ps(
+                                g, _mm_mul_ps(_mm_set1_ps(2.0f * kStretchStiffness *
+                                                          (len - std::sqrt(m_ringLimit2[e]))),
+                                              dir));
+                            addOuter(pen0, pen1, pen2, dir, 2.0f * kStretchStiffness);
+                            penalised = true;
+                        }
+                    }
+                    for (std::uint32_t e = m_cornerFirst[v]; e < m_cornerFirst[v + 1]; ++e) {
+                        const Corner& t = m_corners[e];
+                        const __m128 b = load3(p[t.b]), cc = load3(p[t.c]);
+                        const __m128 n = load3(referenceOf(t.slot));
+                        const float inv = 0.5f * m_watchedInverseArea[t.slot];
+                        const float a =
+                            dot3(cross3(_mm_sub_ps(b, xv), _mm_sub_ps(cc, xv)), n) * inv;
+                        if (a >= kFloor)
+                            continue;
+                        folded |= a < 0.0f;
+                        // The area grows fastest along n x (c - b).
+                        const __m128 ga =
+                            _mm_mul_ps(cross3(n, _mm_sub_ps(cc, b)), _mm_set1_ps(inv));
+                        g = _mm_sub_ps(
+                            g, _mm_mul_ps(_mm_set1_ps(2.0f * kStiffness * (kFloor - a)), ga));
+                        addOuter(pen0, pen1, pen2, ga, 2.0f * kStiffness);
+                        penalised = true;
+                    }
+                    // Without a penalty the local energy is quadratic: one step solves it.
+                    glm::vec3 step;
+                    if (penalised) {
+                        glm::mat3 penalty;
+                        store3(penalty[0], pen0);
+                        store3(penalty[1], pen1);
+                        store3(penalty[2], pen2);
+                        glm::vec3 gs;
+                        store3(gs, g);
+                        step = glm::inverse(glm::mat3(diagonal) + penalty) * gs;
+                    } else {
+                        store3(step, _mm_div_ps(g, _mm_set1_ps(diagonal)));
+                    }
+                    const float length = glm::length(step);
+                    if (!(length <= kMaxStep)) // also catches a NaN
+                        step *= length > 0 && std::isfinite(length) ? kMaxStep / length : 0.0f;
+                    xv = _mm_sub_ps(xv, load3(step));
+                    if (!penalised)
+                        break;
+                }
+                store3(x, xv);
+            }
+#else
             for (int newton = 0; newton < 2; ++newton) {
                 glm::vec3 g = x - target[v];
                 float diagonal = 1.0f;
@@ -623,6 +732,7 @@ std::size_t Skinner::untangle(const UntangleFrame& frame, std::vector<glm::vec3>
                 if (!penalised)
                     break;
             }
+#endif
             // A vertex that moved wakes its neighbours for the next sweep; one that settled
             // (and whose neighbours did) is not visited again, unless (coarse) a triangle of its
             // is still turned over.
