@@ -1,0 +1,56 @@
+#pragma once
+// The per-vertex loops of the dual-quaternion skinning (core/mesh/skinning.cpp): a vertex with
+// one influence takes its joint's rigid matrix; one with 2, 3 or 4 blends their unit dual
+// quaternions in the hemisphere of the first, normalises the blend and applies its rotation and
+// translation. With SSE2 four vertices go through at a time; the results are the same floats as
+// the scalar reference bit for bit (the same IEEE operations in the same order per lane, nothing
+// contracted), since the build fits the pose-space correctives to this skin
+// (core/mesh/generator/correctivegen.cpp). tests/core/dq_blend_test.cpp checks it.
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+
+namespace hc::mesh {
+
+/// A unit dual quaternion as 8 floats: real part (x, y, z, w), then dual part (x, y, z, w).
+struct DualQuat {
+    glm::vec4 real, dual;
+};
+
+/// A vertex with its relaxation slot (-1 for none), its non-zero influences first to last
+/// (unused ones 0) and their weights.
+struct Influenced {
+    std::uint32_t vertex;
+    std::int32_t slot;
+    glm::u16vec4 joints;
+    glm::vec4 weights;
+};
+
+/// What the loops read and write (none owned). Vertices index src, srcNormal, positions and
+/// normals; slots index restDetail and detail.
+struct BlendTargets {
+    const glm::vec3* src;        ///< bind positions
+    const glm::vec3* srcNormal;  ///< bind normals
+    const glm::vec3* restDetail; ///< per slot: the rest detail to turn
+    glm::vec3* positions;
+    glm::vec3* normals;
+    glm::vec3* detail;        ///< per slot: the rest detail turned by the vertex's rotation
+    const DualQuat* motion;   ///< per joint: bind -> pose
+    const float* hemisphere;  ///< kJointCount x kJointCount signs (row: the first joint)
+    const glm::mat4x3* rigid; ///< per joint: the same motion as a matrix
+};
+
+/// One influence each: the rigid matrix of joints.x on position, normal and (slot >= 0) detail.
+void blendSingle(const Influenced* from, const Influenced* to, const BlendTargets& t);
+/// `count` (2, 3 or 4; others do nothing) influences each: the normalised dual-quaternion
+/// blend; a blend shorter than 1e-12 leaves the vertex its bind position, normal and detail.
+void blendDualQuaternions(int count, const Influenced* from, const Influenced* to,
+                          const BlendTargets& t);
+
+/// The scalar code both are bit-identical to (and the fallback without SSE2).
+void blendSingleReference(const Influenced* from, const Influenced* to, const BlendTargets& t);
+void blendDualQuaternionsReference(int count, const Influenced* from, const Influenced* to,
+                                   const BlendTargets& t);
+
+} // namespace hc::mesh
