@@ -9,8 +9,10 @@ function(handcode_add_bench module)
   target_link_libraries(${module}_bench PRIVATE ${ARGN} benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 handcode_add_bench(core handcode_core)
-# The skinning benchmark reads the shipped shapes as the tests do (tests/core/seed_codes.h).
-target_include_directories(core_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+# The skinning benchmark reads the shipped shapes as the tests do (tests/core/seed_codes.h), and
+# times the blend loops of core/mesh/internal/mesh_dq_blend.h, a private header of core/mesh.
+target_include_directories(core_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core
+  ${PROJECT_SOURCE_DIR}/core/mesh/internal)
 target_compile_definitions(core_bench PRIVATE HANDCODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET handcode_db)
   handcode_add_bench(db handcode_db handcode_core)

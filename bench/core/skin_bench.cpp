@@ -2,6 +2,7 @@
 // loading the default mesh costs a copy, not a build).
 
 #include "code.h"
+#include "mesh_dq_blend.h"
 #include "motion.h"
 #include "profile.h"
 #include "seed_codes.h"
@@ -10,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace {
 
@@ -166,5 +168,96 @@ void BM_FkAndSkinEveryShippedPose(benchmark::State& state) {
         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FkAndSkinEveryShippedPose)->Arg(2)->Arg(3)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The dual-quaternion skinning's per-vertex loops (core/mesh/internal/mesh_dq_blend.h) over the
+// default mesh in the fist, on one thread: the scalar reference against the SSE2 loops (the
+// same floats). Arguments: the loops (0 the vertices with one influence, 1 those with 2 to 4,
+// every list in turn), then 0 the reference or 1 the SSE2 loops. Counter: ns per vertex.
+void BM_DqBlendLoops(benchmark::State& state) {
+    using hc::mesh::Influenced;
+    const hc::HandModel model = hc::HandModel::standard();
+    const hc::HandMesh& mesh = sharedMesh();
+    const std::size_t n = mesh.positions.size();
+    // The relaxed vertices have a slot, as in the Skinner (a neighbour's moving weights differ
+    // by more than 0.1, L1): those also turn their rest detail.
+    std::vector<std::vector<std::uint32_t>> around(n);
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = mesh.indices[i + k], b = mesh.indices[i + (k + 1) % 3];
+            around[a].push_back(b);
+            around[b].push_back(a);
+        }
+    std::vector<std::array<float, hc::kJointCount>> moving(n);
+    for (std::size_t v = 0; v < n; ++v)
+        moving[v] = hc::movingWeights(mesh, v);
+    std::array<std::vector<Influenced>, hc::kMaxInfluences> lists;
+    std::vector<glm::vec3> restDetail;
+    for (std::size_t v = 0; v < n; ++v) {
+        const bool relaxed = std::any_of(around[v].begin(), around[v].end(), [&](std::uint32_t u) {
+            float d = 0;
+            for (std::size_t j = 0; j < hc::kJointCount; ++j)
+                d += std::abs(moving[v][j] - moving[u][j]);
+            return d > 0.1f;
+        });
+        Influenced e{std::uint32_t(v), relaxed ? std::int32_t(restDetail.size()) : -1,
+                     glm::u16vec4(0), glm::vec4(1, 0, 0, 0)};
+        if (relaxed)
+            restDetail.push_back(0.1f * mesh.normals[v]);
+        int count = 0;
+        for (int k = 0; k < hc::kMaxInfluences; ++k)
+            if (mesh.weights[v][k] != 0.0f && mesh.joints[v][k] < hc::kJointCount) {
+                e.joints[count] = mesh.joints[v][k];
+                e.weights[count] = mesh.weights[v][k];
+                ++count;
+            }
+        if (count == 0)
+            e.weights.x = 1, count = 1;
+        lists[std::size_t(count - 1)].push_back(e);
+    }
+    // The fist's motions as Skinner::skinDualQuaternion tabulates them.
+    const hc::JointTransforms bind = hc::forwardKinematics(model, hc::JointAngles{});
+    const hc::JointTransforms pose = hc::forwardKinematics(model, fist());
+    std::array<hc::mesh::DualQuat, hc::kJointCount> motion;
+    std::array<glm::mat4x3, hc::kJointCount> rigid;
+    std::array<float, hc::kJointCount * hc::kJointCount> hemisphere;
+    for (std::size_t j = 0; j < hc::kJointCount; ++j) {
+        const glm::mat4 m = pose[j] * glm::inverse(bind[j]);
+        const glm::quat r = glm::normalize(glm::quat_cast(glm::mat3(m)));
+        const glm::quat d = glm::quat(0, m[3].x, m[3].y, m[3].z) * r * 0.5f;
+        motion[j] = {glm::vec4(r.x, r.y, r.z, r.w), glm::vec4(d.x, d.y, d.z, d.w)};
+        rigid[j] = glm::mat4x3(m);
+    }
+    for (std::size_t a = 0; a < hc::kJointCount; ++a)
+        for (std::size_t b = 0; b < hc::kJointCount; ++b)
+            hemisphere[a * hc::kJointCount + b] =
+                glm::dot(motion[a].real, motion[b].real) < 0 ? -1.0f : 1.0f;
+    std::vector<glm::vec3> positions(n), normals(n), detail(restDetail.size());
+    const hc::mesh::BlendTargets t{mesh.positions.data(), mesh.normals.data(), restDetail.data(),
+                                   positions.data(),      normals.data(),      detail.data(),
+                                   motion.data(),         hemisphere.data(),   rigid.data()};
+    const bool blended = state.range(0) == 1, simd = state.range(1) == 1;
+    std::size_t vertices = 0;
+    for (int count = blended ? 2 : 1; count <= (blended ? hc::kMaxInfluences : 1); ++count)
+        vertices += lists[std::size_t(count - 1)].size();
+    for (auto _ : state) {
+        if (!blended) {
+            const std::vector<Influenced>& l = lists[0];
+            (simd ? hc::mesh::blendSingle : hc::mesh::blendSingleReference)(l.data(),
+                                                                            l.data() + l.size(), t);
+        } else
+            for (int count = 2; count <= hc::kMaxInfluences; ++count) {
+                const std::vector<Influenced>& l = lists[std::size_t(count - 1)];
+                (simd ? hc::mesh::blendDualQuaternions : hc::mesh::blendDualQuaternionsReference)(
+                    count, l.data(), l.data() + l.size(), t);
+            }
+        benchmark::DoNotOptimize(positions.data());
+        benchmark::ClobberMemory();
+    }
+    state.counters["vertices"] = double(vertices);
+    state.counters["ns_per_vertex"] =
+        benchmark::Counter(double(vertices) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                        benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_DqBlendLoops)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1});
 
 } // namespace

@@ -53,8 +53,24 @@ void blendReference(const Influenced* from, const Influenced* to, const BlendTar
 
 #if defined(__SSE2__)
 
-// Twelve bytes in and out (an 8-byte and a 4-byte access): a 16-byte access at the last
-// vec3 of an array would reach past its end.
+// Plain per-lane IEEE operations (correctly rounded, nothing fused: x86-64 has no FMA without
+// -mfma), so each lane's float is the scalar code's when the operations and their order are.
+inline __m128 add(__m128 a, __m128 b) {
+    return _mm_add_ps(a, b);
+}
+inline __m128 sub(__m128 a, __m128 b) {
+    return _mm_sub_ps(a, b);
+}
+inline __m128 mul(__m128 a, __m128 b) {
+    return _mm_mul_ps(a, b);
+}
+
+template <int lane> inline __m128 splat(__m128 a) {
+    return _mm_shuffle_ps(a, a, _MM_SHUFFLE(lane, lane, lane, lane));
+}
+
+// Twelve bytes in and out as an 8-byte and a 4-byte access: a 16-byte access at the last vec3
+// of an array would reach past its end.
 inline __m128 load3(const glm::vec3& v) {
     const __m128 xy = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&v.x));
     return _mm_movelh_ps(xy, _mm_load_ss(&v.z));
@@ -65,53 +81,70 @@ inline void store3(glm::vec3& v, __m128 a) {
     _mm_store_ss(&v.z, _mm_movehl_ps(a, a));
 }
 
-inline __m128 splat(__m128 a, int lane) {
-    switch (lane) {
-    case 0:
-        return _mm_shuffle_ps(a, a, _MM_SHUFFLE(0, 0, 0, 0));
-    case 1:
-        return _mm_shuffle_ps(a, a, _MM_SHUFFLE(1, 1, 1, 1));
-    case 2:
-        return _mm_shuffle_ps(a, a, _MM_SHUFFLE(2, 2, 2, 2));
-    default:
-        return _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 3, 3, 3));
-    }
-}
-
-// Four vec3 in SoA form (x, y, z of four vertices).
-struct Soa3 {
+// Four vec3 across the lanes: x, y and z of four vertices.
+struct Vec3x4 {
     __m128 x, y, z;
 };
 
-inline Soa3 loadSoa(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-                    const glm::vec3& d) {
-    __m128 r0 = load3(a), r1 = load3(b), r2 = load3(c), r3 = load3(d);
-    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-    return {r0, r1, r2};
+// (x, y) pairs two by two, then the z: 8 loads of 8 or 4 bytes and 5 shuffles.
+inline Vec3x4 gather(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                     const glm::vec3& d) {
+    const __m128 ab =
+        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&a.x)),
+                     reinterpret_cast<const __m64*>(&b.x));
+    const __m128 cd =
+        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&c.x)),
+                     reinterpret_cast<const __m64*>(&d.x));
+    const __m128 zab = _mm_unpacklo_ps(_mm_load_ss(&a.z), _mm_load_ss(&b.z));
+    const __m128 zcd = _mm_unpacklo_ps(_mm_load_ss(&c.z), _mm_load_ss(&d.z));
+    return {_mm_shuffle_ps(ab, cd, _MM_SHUFFLE(2, 0, 2, 0)),
+            _mm_shuffle_ps(ab, cd, _MM_SHUFFLE(3, 1, 3, 1)), _mm_movelh_ps(zab, zcd)};
 }
 
-// Rows of four lanes back to (x, y, z, 0) per vertex.
-inline void toAos(const Soa3& s, __m128 out[4]) {
-    out[0] = s.x;
-    out[1] = s.y;
-    out[2] = s.z;
-    out[3] = _mm_setzero_ps();
-    _MM_TRANSPOSE4_PS(out[0], out[1], out[2], out[3]);
+// The inverse of gather(), lane `lane` to one vec3.
+template <int lane> inline void scatter(glm::vec3& out, const Vec3x4& v) {
+    const __m128 xy = lane < 2 ? _mm_unpacklo_ps(v.x, v.y) : _mm_unpackhi_ps(v.x, v.y);
+    if constexpr (lane % 2 == 0)
+        _mm_storel_pi(reinterpret_cast<__m64*>(&out.x), xy);
+    else
+        _mm_storeh_pi(reinterpret_cast<__m64*>(&out.x), xy);
+    _mm_store_ss(&out.z, splat<lane>(v.z));
 }
 
-// The 3x3 rotation of four blended quaternions, column by column as glm::mat3 holds it.
+inline void scatter(glm::vec3* out, const std::uint32_t (&at)[4], const Vec3x4& v) {
+    scatter<0>(out[at[0]], v);
+    scatter<1>(out[at[1]], v);
+    scatter<2>(out[at[2]], v);
+    scatter<3>(out[at[3]], v);
+}
+
+// The 3x3 rotation of four blended quaternions, m[column][row] as glm::mat3 holds it.
 struct Rotation {
-    __m128 m[3][3];
+    __m128 m00, m01, m02, m10, m11, m12, m20, m21, m22;
 };
 
-// glm's mat3 * vec3, row by row: m[0][i] * v.x + m[1][i] * v.y + m[2][i] * v.z.
-inline Soa3 rotate(const Rotation& r, const Soa3& v) {
-    Soa3 o;
-    __m128* out[3] = {&o.x, &o.y, &o.z};
-    for (int i = 0; i < 3; ++i)
-        *out[i] = _mm_add_ps(_mm_add_ps(_mm_mul_ps(r.m[0][i], v.x), _mm_mul_ps(r.m[1][i], v.y)),
-                             _mm_mul_ps(r.m[2][i], v.z));
-    return o;
+// glm's mat3 * vec3, row by row: (m[0][i] * v.x + m[1][i] * v.y) + m[2][i] * v.z.
+inline Vec3x4 rotate(const Rotation& r, const Vec3x4& v) {
+    return {add(add(mul(r.m00, v.x), mul(r.m10, v.y)), mul(r.m20, v.z)),
+            add(add(mul(r.m01, v.x), mul(r.m11, v.y)), mul(r.m21, v.z)),
+            add(add(mul(r.m02, v.x), mul(r.m12, v.y)), mul(r.m22, v.z))};
+}
+
+// One vertex's blend as glm does it per component (x, y, z, w in the lanes): real = first.real
+// * w.x, then real += q.real * (side * w[k]); the same for dual.
+template <int count>
+inline void blendOne(const Influenced& v, const BlendTargets& t, __m128& real, __m128& dual) {
+    const float* side = &t.hemisphere[std::size_t(v.joints.x) * kJointCount];
+    const DualQuat& first = t.motion[v.joints.x];
+    const __m128 w = _mm_set1_ps(v.weights.x);
+    real = mul(_mm_loadu_ps(&first.real.x), w);
+    dual = mul(_mm_loadu_ps(&first.dual.x), w);
+    for (int k = 1; k < count; ++k) {
+        const DualQuat& q = t.motion[v.joints[k]];
+        const __m128 s = _mm_set1_ps(side[v.joints[k]] * v.weights[k]);
+        real = add(real, mul(_mm_loadu_ps(&q.real.x), s));
+        dual = add(dual, mul(_mm_loadu_ps(&q.dual.x), s));
+    }
 }
 
 template <int count>
@@ -120,121 +153,86 @@ void blendSimd(const Influenced* from, const Influenced* to, const BlendTargets&
     const __m128 tiny = _mm_set1_ps(1e-12f);
     const Influenced* e = from;
     for (; to - e >= 4; e += 4) {
-        // The blend itself one vertex per register (x, y, z, w), as glm does it per component.
-        __m128 real[4], dual[4];
-        for (int l = 0; l < 4; ++l) {
-            const Influenced& v = e[l];
-            const float* side = &t.hemisphere[std::size_t(v.joints.x) * kJointCount];
-            const DualQuat& first = t.motion[v.joints.x];
-            const __m128 w = _mm_set1_ps(v.weights.x);
-            __m128 r = _mm_mul_ps(_mm_loadu_ps(&first.real.x), w);
-            __m128 d = _mm_mul_ps(_mm_loadu_ps(&first.dual.x), w);
-            for (int k = 1; k < count; ++k) {
-                const DualQuat& q = t.motion[v.joints[k]];
-                const __m128 s = _mm_set1_ps(side[v.joints[k]] * v.weights[k]);
-                r = _mm_add_ps(r, _mm_mul_ps(_mm_loadu_ps(&q.real.x), s));
-                d = _mm_add_ps(d, _mm_mul_ps(_mm_loadu_ps(&q.dual.x), s));
-            }
-            real[l] = r;
-            dual[l] = d;
-        }
-        // The rest four vertices per register.
-        _MM_TRANSPOSE4_PS(real[0], real[1], real[2], real[3]);
-        _MM_TRANSPOSE4_PS(dual[0], dual[1], dual[2], dual[3]);
-        __m128 x = real[0], y = real[1], z = real[2], r = real[3];
+        __m128 x, y, z, r, dx, dy, dz, dw;
+        blendOne<count>(e[0], t, x, dx);
+        blendOne<count>(e[1], t, y, dy);
+        blendOne<count>(e[2], t, z, dz);
+        blendOne<count>(e[3], t, r, dw);
+        // Four vertices per register from here on.
+        _MM_TRANSPOSE4_PS(x, y, z, r);
+        _MM_TRANSPOSE4_PS(dx, dy, dz, dw);
         // glm::length: sqrt((x * x + y * y) + (z * z + w * w)).
-        const __m128 len = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)),
-                                                  _mm_add_ps(_mm_mul_ps(z, z), _mm_mul_ps(r, r))));
-        // Lanes under 1e-12 keep their bind data; they divide by 1 meanwhile.
+        const __m128 len = _mm_sqrt_ps(add(add(mul(x, x), mul(y, y)), add(mul(z, z), mul(r, r))));
+        // Lanes under 1e-12 keep their bind data (below); they divide by 1 meanwhile.
         const __m128 degenerate = _mm_cmplt_ps(len, tiny);
-        const int kept = _mm_movemask_ps(degenerate);
         const __m128 divisor =
             _mm_or_ps(_mm_andnot_ps(degenerate, len), _mm_and_ps(degenerate, one));
         x = _mm_div_ps(x, divisor);
         y = _mm_div_ps(y, divisor);
         z = _mm_div_ps(z, divisor);
         r = _mm_div_ps(r, divisor);
-        const __m128 dx = _mm_div_ps(dual[0], divisor), dy = _mm_div_ps(dual[1], divisor);
-        const __m128 dz = _mm_div_ps(dual[2], divisor), dw = _mm_div_ps(dual[3], divisor);
+        dx = _mm_div_ps(dx, divisor);
+        dy = _mm_div_ps(dy, divisor);
+        dz = _mm_div_ps(dz, divisor);
+        dw = _mm_div_ps(dw, divisor);
 
-        const __m128 xx = _mm_mul_ps(x, x), yy = _mm_mul_ps(y, y), zz = _mm_mul_ps(z, z);
-        const __m128 xy = _mm_mul_ps(x, y), xz = _mm_mul_ps(x, z), yz = _mm_mul_ps(y, z);
-        const __m128 rx = _mm_mul_ps(r, x), ry = _mm_mul_ps(r, y), rz = _mm_mul_ps(r, z);
-        Rotation rot;
-        rot.m[0][0] = _mm_sub_ps(one, _mm_mul_ps(two, _mm_add_ps(yy, zz)));
-        rot.m[0][1] = _mm_mul_ps(two, _mm_add_ps(xy, rz));
-        rot.m[0][2] = _mm_mul_ps(two, _mm_sub_ps(xz, ry));
-        rot.m[1][0] = _mm_mul_ps(two, _mm_sub_ps(xy, rz));
-        rot.m[1][1] = _mm_sub_ps(one, _mm_mul_ps(two, _mm_add_ps(xx, zz)));
-        rot.m[1][2] = _mm_mul_ps(two, _mm_add_ps(yz, rx));
-        rot.m[2][0] = _mm_mul_ps(two, _mm_add_ps(xz, ry));
-        rot.m[2][1] = _mm_mul_ps(two, _mm_sub_ps(yz, rx));
-        rot.m[2][2] = _mm_sub_ps(one, _mm_mul_ps(two, _mm_add_ps(xx, yy)));
-        // 2 * ((r * dv - dw * rv) + cross(rv, dv)), glm::cross's terms in its order.
-        const __m128 tx =
-            _mm_mul_ps(two, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(r, dx), _mm_mul_ps(dw, x)),
-                                       _mm_sub_ps(_mm_mul_ps(y, dz), _mm_mul_ps(dy, z))));
-        const __m128 ty =
-            _mm_mul_ps(two, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(r, dy), _mm_mul_ps(dw, y)),
-                                       _mm_sub_ps(_mm_mul_ps(z, dx), _mm_mul_ps(dz, x))));
-        const __m128 tz =
-            _mm_mul_ps(two, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(r, dz), _mm_mul_ps(dw, z)),
-                                       _mm_sub_ps(_mm_mul_ps(x, dy), _mm_mul_ps(dx, y))));
-
-        const std::uint32_t v0 = e[0].vertex, v1 = e[1].vertex, v2 = e[2].vertex, v3 = e[3].vertex;
-        Soa3 p = rotate(rot, loadSoa(t.src[v0], t.src[v1], t.src[v2], t.src[v3]));
-        p.x = _mm_add_ps(p.x, tx);
-        p.y = _mm_add_ps(p.y, ty);
-        p.z = _mm_add_ps(p.z, tz);
-        const Soa3 n = rotate(
-            rot, loadSoa(t.srcNormal[v0], t.srcNormal[v1], t.srcNormal[v2], t.srcNormal[v3]));
-        __m128 pos[4], nor[4];
-        toAos(p, pos);
-        toAos(n, nor);
-        for (int l = 0; l < 4; ++l) {
-            const std::uint32_t v = e[l].vertex;
-            if (kept & (1 << l)) {
-                t.positions[v] = t.src[v];
-                t.normals[v] = t.srcNormal[v];
-            } else {
-                store3(t.positions[v], pos[l]);
-                store3(t.normals[v], nor[l]);
-            }
+        const __m128 xx = mul(x, x), yy = mul(y, y), zz = mul(z, z);
+        const __m128 xy = mul(x, y), xz = mul(x, z), yz = mul(y, z);
+        const __m128 rx = mul(r, x), ry = mul(r, y), rz = mul(r, z);
+        const Rotation rot{sub(one, mul(two, add(yy, zz))), mul(two, add(xy, rz)),
+                           mul(two, sub(xz, ry)),           mul(two, sub(xy, rz)),
+                           sub(one, mul(two, add(xx, zz))), mul(two, add(yz, rx)),
+                           mul(two, add(xz, ry)),           mul(two, sub(yz, rx)),
+                           sub(one, mul(two, add(xx, yy)))};
+        const std::uint32_t at[4] = {e[0].vertex, e[1].vertex, e[2].vertex, e[3].vertex};
+        // rot * src + 2 * ((r * dv - dw * rv) + cross(rv, dv)), glm::cross's terms in its order.
+        Vec3x4 p = rotate(rot, gather(t.src[at[0]], t.src[at[1]], t.src[at[2]], t.src[at[3]]));
+        p.x = add(p.x, mul(two, add(sub(mul(r, dx), mul(dw, x)), sub(mul(y, dz), mul(dy, z)))));
+        p.y = add(p.y, mul(two, add(sub(mul(r, dy), mul(dw, y)), sub(mul(z, dx), mul(dz, x)))));
+        p.z = add(p.z, mul(two, add(sub(mul(r, dz), mul(dw, z)), sub(mul(x, dy), mul(dx, y)))));
+        scatter(t.positions, at, p);
+        scatter(t.normals, at,
+                rotate(rot, gather(t.srcNormal[at[0]], t.srcNormal[at[1]], t.srcNormal[at[2]],
+                                   t.srcNormal[at[3]])));
+        const bool detail = e[0].slot >= 0 || e[1].slot >= 0 || e[2].slot >= 0 || e[3].slot >= 0;
+        if (detail) {
+            // The rest detail of the lanes that have one (a zero in the others, not stored).
+            __m128 rest[4];
+            for (int l = 0; l < 4; ++l)
+                rest[l] =
+                    e[l].slot >= 0 ? load3(t.restDetail[std::size_t(e[l].slot)]) : _mm_setzero_ps();
+            _MM_TRANSPOSE4_PS(rest[0], rest[1], rest[2], rest[3]);
+            const Vec3x4 turned = rotate(rot, {rest[0], rest[1], rest[2]});
+            if (e[0].slot >= 0)
+                scatter<0>(t.detail[std::size_t(e[0].slot)], turned);
+            if (e[1].slot >= 0)
+                scatter<1>(t.detail[std::size_t(e[1].slot)], turned);
+            if (e[2].slot >= 0)
+                scatter<2>(t.detail[std::size_t(e[2].slot)], turned);
+            if (e[3].slot >= 0)
+                scatter<3>(t.detail[std::size_t(e[3].slot)], turned);
         }
-        if (e[0].slot < 0 && e[1].slot < 0 && e[2].slot < 0 && e[3].slot < 0)
-            continue;
-        // The rest detail of the lanes that have one (zero in the others, not stored).
-        __m128 rest[4];
-        for (int l = 0; l < 4; ++l)
-            rest[l] =
-                e[l].slot >= 0 ? load3(t.restDetail[std::size_t(e[l].slot)]) : _mm_setzero_ps();
-        _MM_TRANSPOSE4_PS(rest[0], rest[1], rest[2], rest[3]);
-        __m128 turned[4];
-        toAos(rotate(rot, {rest[0], rest[1], rest[2]}), turned);
-        for (int l = 0; l < 4; ++l) {
-            if (e[l].slot < 0)
-                continue;
-            const std::size_t s = std::size_t(e[l].slot);
-            if (kept & (1 << l))
-                t.detail[s] = t.restDetail[s];
-            else
-                store3(t.detail[s], turned[l]);
-        }
+        if (const int kept = _mm_movemask_ps(degenerate); kept != 0)
+            for (int l = 0; l < 4; ++l)
+                if (kept & (1 << l)) {
+                    const std::uint32_t v = at[l];
+                    t.positions[v] = t.src[v];
+                    t.normals[v] = t.srcNormal[v];
+                    if (e[l].slot >= 0)
+                        t.detail[std::size_t(e[l].slot)] = t.restDetail[std::size_t(e[l].slot)];
+                }
     }
     blendReference<count>(e, to, t);
 }
 
 // glm's mat4x3 * point: ((m[0] * p.x + m[1] * p.y) + m[2] * p.z) + m[3], per component.
 inline __m128 transform(const __m128 m[4], __m128 p) {
-    return _mm_add_ps(
-        _mm_add_ps(_mm_add_ps(_mm_mul_ps(m[0], splat(p, 0)), _mm_mul_ps(m[1], splat(p, 1))),
-                   _mm_mul_ps(m[2], splat(p, 2))),
-        m[3]);
+    return add(add(add(mul(m[0], splat<0>(p)), mul(m[1], splat<1>(p))), mul(m[2], splat<2>(p))),
+               m[3]);
 }
 
 inline __m128 turn(const __m128 m[4], __m128 v) {
-    return _mm_add_ps(_mm_add_ps(_mm_mul_ps(m[0], splat(v, 0)), _mm_mul_ps(m[1], splat(v, 1))),
-                      _mm_mul_ps(m[2], splat(v, 2)));
+    return add(add(mul(m[0], splat<0>(v)), mul(m[1], splat<1>(v))), mul(m[2], splat<2>(v)));
 }
 
 #endif
