@@ -2,6 +2,7 @@
 
 #include "skeleton.h"
 
+#include <algorithm>
 #include <cstddef>
 
 #if defined(__SSE2__)
@@ -147,80 +148,104 @@ inline void blendOne(const Influenced& v, const BlendTargets& t, __m128& real, _
     }
 }
 
+// Four vertices' blends normalised, four per register: the rotation's quaternion (x, y, z, r),
+// the dual part and which lanes were too short to normalise.
+struct Normalised {
+    __m128 x, y, z, r, dx, dy, dz, dw, degenerate;
+};
+
+template <int count> inline Normalised normalise(const Influenced* e, const BlendTargets& t) {
+    Normalised q;
+    blendOne<count>(e[0], t, q.x, q.dx);
+    blendOne<count>(e[1], t, q.y, q.dy);
+    blendOne<count>(e[2], t, q.z, q.dz);
+    blendOne<count>(e[3], t, q.r, q.dw);
+    _MM_TRANSPOSE4_PS(q.x, q.y, q.z, q.r);
+    _MM_TRANSPOSE4_PS(q.dx, q.dy, q.dz, q.dw);
+    // glm::length: sqrt((x * x + y * y) + (z * z + w * w)).
+    const __m128 len =
+        _mm_sqrt_ps(add(add(mul(q.x, q.x), mul(q.y, q.y)), add(mul(q.z, q.z), mul(q.r, q.r))));
+    // Lanes under 1e-12 keep their bind data (apply()); they divide by 1 meanwhile.
+    q.degenerate = _mm_cmplt_ps(len, _mm_set1_ps(1e-12f));
+    const __m128 divisor =
+        _mm_or_ps(_mm_andnot_ps(q.degenerate, len), _mm_and_ps(q.degenerate, _mm_set1_ps(1.0f)));
+    q.x = _mm_div_ps(q.x, divisor);
+    q.y = _mm_div_ps(q.y, divisor);
+    q.z = _mm_div_ps(q.z, divisor);
+    q.r = _mm_div_ps(q.r, divisor);
+    q.dx = _mm_div_ps(q.dx, divisor);
+    q.dy = _mm_div_ps(q.dy, divisor);
+    q.dz = _mm_div_ps(q.dz, divisor);
+    q.dw = _mm_div_ps(q.dw, divisor);
+    return q;
+}
+
+// The normalised blends of e[0..3] applied to their position, normal and detail.
+inline void apply(const Influenced* e, const Normalised& q, const BlendTargets& t) {
+    const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
+    const __m128 x = q.x, y = q.y, z = q.z, r = q.r;
+    const __m128 xx = mul(x, x), yy = mul(y, y), zz = mul(z, z);
+    const __m128 xy = mul(x, y), xz = mul(x, z), yz = mul(y, z);
+    const __m128 rx = mul(r, x), ry = mul(r, y), rz = mul(r, z);
+    const Rotation rot{sub(one, mul(two, add(yy, zz))), mul(two, add(xy, rz)),
+                       mul(two, sub(xz, ry)),           mul(two, sub(xy, rz)),
+                       sub(one, mul(two, add(xx, zz))), mul(two, add(yz, rx)),
+                       mul(two, add(xz, ry)),           mul(two, sub(yz, rx)),
+                       sub(one, mul(two, add(xx, yy)))};
+    const std::uint32_t at[4] = {e[0].vertex, e[1].vertex, e[2].vertex, e[3].vertex};
+    // rot * src + 2 * ((r * dv - dw * rv) + cross(rv, dv)), glm::cross's terms in its order.
+    const __m128 dx = q.dx, dy = q.dy, dz = q.dz, dw = q.dw;
+    Vec3x4 p = rotate(rot, gather(t.src[at[0]], t.src[at[1]], t.src[at[2]], t.src[at[3]]));
+    p.x = add(p.x, mul(two, add(sub(mul(r, dx), mul(dw, x)), sub(mul(y, dz), mul(dy, z)))));
+    p.y = add(p.y, mul(two, add(sub(mul(r, dy), mul(dw, y)), sub(mul(z, dx), mul(dz, x)))));
+    p.z = add(p.z, mul(two, add(sub(mul(r, dz), mul(dw, z)), sub(mul(x, dy), mul(dx, y)))));
+    scatter(t.positions, at, p);
+    scatter(t.normals, at,
+            rotate(rot, gather(t.srcNormal[at[0]], t.srcNormal[at[1]], t.srcNormal[at[2]],
+                               t.srcNormal[at[3]])));
+    if (e[0].slot >= 0 || e[1].slot >= 0 || e[2].slot >= 0 || e[3].slot >= 0) {
+        // The rest detail of the lanes that have one (a zero in the others, not stored).
+        __m128 rest[4];
+        for (int l = 0; l < 4; ++l)
+            rest[l] =
+                e[l].slot >= 0 ? load3(t.restDetail[std::size_t(e[l].slot)]) : _mm_setzero_ps();
+        _MM_TRANSPOSE4_PS(rest[0], rest[1], rest[2], rest[3]);
+        const Vec3x4 turned = rotate(rot, {rest[0], rest[1], rest[2]});
+        if (e[0].slot >= 0)
+            scatter<0>(t.detail[std::size_t(e[0].slot)], turned);
+        if (e[1].slot >= 0)
+            scatter<1>(t.detail[std::size_t(e[1].slot)], turned);
+        if (e[2].slot >= 0)
+            scatter<2>(t.detail[std::size_t(e[2].slot)], turned);
+        if (e[3].slot >= 0)
+            scatter<3>(t.detail[std::size_t(e[3].slot)], turned);
+    }
+    if (const int kept = _mm_movemask_ps(q.degenerate); kept != 0)
+        for (int l = 0; l < 4; ++l)
+            if (kept & (1 << l)) {
+                const std::uint32_t v = at[l];
+                t.positions[v] = t.src[v];
+                t.normals[v] = t.srcNormal[v];
+                if (e[l].slot >= 0)
+                    t.detail[std::size_t(e[l].slot)] = t.restDetail[std::size_t(e[l].slot)];
+            }
+}
+
+// In two passes over blocks of kBlock groups of four: the normalisation's square root and
+// divisions are a long chain of latency, which the processor overlaps only across groups close
+// together in the instruction stream (half as fast in one pass).
 template <int count>
 void blendSimd(const Influenced* from, const Influenced* to, const BlendTargets& t) {
-    const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
-    const __m128 tiny = _mm_set1_ps(1e-12f);
+    constexpr std::ptrdiff_t kBlock = 16;
+    Normalised block[kBlock];
     const Influenced* e = from;
-    for (; to - e >= 4; e += 4) {
-        __m128 x, y, z, r, dx, dy, dz, dw;
-        blendOne<count>(e[0], t, x, dx);
-        blendOne<count>(e[1], t, y, dy);
-        blendOne<count>(e[2], t, z, dz);
-        blendOne<count>(e[3], t, r, dw);
-        // Four vertices per register from here on.
-        _MM_TRANSPOSE4_PS(x, y, z, r);
-        _MM_TRANSPOSE4_PS(dx, dy, dz, dw);
-        // glm::length: sqrt((x * x + y * y) + (z * z + w * w)).
-        const __m128 len = _mm_sqrt_ps(add(add(mul(x, x), mul(y, y)), add(mul(z, z), mul(r, r))));
-        // Lanes under 1e-12 keep their bind data (below); they divide by 1 meanwhile.
-        const __m128 degenerate = _mm_cmplt_ps(len, tiny);
-        const __m128 divisor =
-            _mm_or_ps(_mm_andnot_ps(degenerate, len), _mm_and_ps(degenerate, one));
-        x = _mm_div_ps(x, divisor);
-        y = _mm_div_ps(y, divisor);
-        z = _mm_div_ps(z, divisor);
-        r = _mm_div_ps(r, divisor);
-        dx = _mm_div_ps(dx, divisor);
-        dy = _mm_div_ps(dy, divisor);
-        dz = _mm_div_ps(dz, divisor);
-        dw = _mm_div_ps(dw, divisor);
-
-        const __m128 xx = mul(x, x), yy = mul(y, y), zz = mul(z, z);
-        const __m128 xy = mul(x, y), xz = mul(x, z), yz = mul(y, z);
-        const __m128 rx = mul(r, x), ry = mul(r, y), rz = mul(r, z);
-        const Rotation rot{sub(one, mul(two, add(yy, zz))), mul(two, add(xy, rz)),
-                           mul(two, sub(xz, ry)),           mul(two, sub(xy, rz)),
-                           sub(one, mul(two, add(xx, zz))), mul(two, add(yz, rx)),
-                           mul(two, add(xz, ry)),           mul(two, sub(yz, rx)),
-                           sub(one, mul(two, add(xx, yy)))};
-        const std::uint32_t at[4] = {e[0].vertex, e[1].vertex, e[2].vertex, e[3].vertex};
-        // rot * src + 2 * ((r * dv - dw * rv) + cross(rv, dv)), glm::cross's terms in its order.
-        Vec3x4 p = rotate(rot, gather(t.src[at[0]], t.src[at[1]], t.src[at[2]], t.src[at[3]]));
-        p.x = add(p.x, mul(two, add(sub(mul(r, dx), mul(dw, x)), sub(mul(y, dz), mul(dy, z)))));
-        p.y = add(p.y, mul(two, add(sub(mul(r, dy), mul(dw, y)), sub(mul(z, dx), mul(dz, x)))));
-        p.z = add(p.z, mul(two, add(sub(mul(r, dz), mul(dw, z)), sub(mul(x, dy), mul(dx, y)))));
-        scatter(t.positions, at, p);
-        scatter(t.normals, at,
-                rotate(rot, gather(t.srcNormal[at[0]], t.srcNormal[at[1]], t.srcNormal[at[2]],
-                                   t.srcNormal[at[3]])));
-        const bool detail = e[0].slot >= 0 || e[1].slot >= 0 || e[2].slot >= 0 || e[3].slot >= 0;
-        if (detail) {
-            // The rest detail of the lanes that have one (a zero in the others, not stored).
-            __m128 rest[4];
-            for (int l = 0; l < 4; ++l)
-                rest[l] =
-                    e[l].slot >= 0 ? load3(t.restDetail[std::size_t(e[l].slot)]) : _mm_setzero_ps();
-            _MM_TRANSPOSE4_PS(rest[0], rest[1], rest[2], rest[3]);
-            const Vec3x4 turned = rotate(rot, {rest[0], rest[1], rest[2]});
-            if (e[0].slot >= 0)
-                scatter<0>(t.detail[std::size_t(e[0].slot)], turned);
-            if (e[1].slot >= 0)
-                scatter<1>(t.detail[std::size_t(e[1].slot)], turned);
-            if (e[2].slot >= 0)
-                scatter<2>(t.detail[std::size_t(e[2].slot)], turned);
-            if (e[3].slot >= 0)
-                scatter<3>(t.detail[std::size_t(e[3].slot)], turned);
-        }
-        if (const int kept = _mm_movemask_ps(degenerate); kept != 0)
-            for (int l = 0; l < 4; ++l)
-                if (kept & (1 << l)) {
-                    const std::uint32_t v = at[l];
-                    t.positions[v] = t.src[v];
-                    t.normals[v] = t.srcNormal[v];
-                    if (e[l].slot >= 0)
-                        t.detail[std::size_t(e[l].slot)] = t.restDetail[std::size_t(e[l].slot)];
-                }
+    while (to - e >= 4) {
+        const std::ptrdiff_t groups = std::min<std::ptrdiff_t>((to - e) / 4, kBlock);
+        for (std::ptrdiff_t g = 0; g < groups; ++g)
+            block[g] = normalise<count>(e + 4 * g, t);
+        for (std::ptrdiff_t g = 0; g < groups; ++g)
+            apply(e + 4 * g, block[g], t);
+        e += 4 * groups;
     }
     blendReference<count>(e, to, t);
 }
