@@ -205,12 +205,11 @@ inline void apply(const Influenced* e, const Normalised& q, const BlendTargets& 
                                t.srcNormal[at[3]])));
     if (e[0].slot >= 0 || e[1].slot >= 0 || e[2].slot >= 0 || e[3].slot >= 0) {
         // The rest detail of the lanes that have one (a zero in the others, not stored).
-        __m128 rest[4];
-        for (int l = 0; l < 4; ++l)
-            rest[l] =
-                e[l].slot >= 0 ? load3(t.restDetail[std::size_t(e[l].slot)]) : _mm_setzero_ps();
-        _MM_TRANSPOSE4_PS(rest[0], rest[1], rest[2], rest[3]);
-        const Vec3x4 turned = rotate(rot, {rest[0], rest[1], rest[2]});
+        static const glm::vec3 none(0.0f);
+        const auto rest = [&](int l) -> const glm::vec3& {
+            return e[l].slot >= 0 ? t.restDetail[std::size_t(e[l].slot)] : none;
+        };
+        const Vec3x4 turned = rotate(rot, gather(rest(0), rest(1), rest(2), rest(3)));
         if (e[0].slot >= 0)
             scatter<0>(t.detail[std::size_t(e[0].slot)], turned);
         if (e[1].slot >= 0)
