@@ -232,7 +232,8 @@ inline void apply(const Influenced* e, const Normalised& q, const BlendTargets& 
 
 // In two passes over blocks of kBlock groups of four: the normalisation's square root and
 // divisions are a long chain of latency, which the processor overlaps only across groups close
-// together in the instruction stream (half as fast in one pass).
+// together in the instruction stream (BM_DqBlendLoops/1/1, best of 5: 12.3 ns a vertex, 14.2
+// with kBlock = 1; the divider's throughput bounds the normalisation at about 8 cycles a vertex).
 template <int count>
 void blendSimd(const Influenced* from, const Influenced* to, const BlendTargets& t) {
     constexpr std::ptrdiff_t kBlock = 16;
