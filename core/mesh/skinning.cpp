@@ -1,6 +1,7 @@
 #include "skinning.h"
 
 #include "mesh_crease.h"
+#include "mesh_dq_blend.h"
 #include "mesh_parallel.h"
 #include "mesh_skin_target.h"
 
@@ -80,10 +81,7 @@ constexpr std::size_t kDetectChunks = 4;
 constexpr std::size_t kDisplaceChunks = 4;
 constexpr std::size_t kEarlyChunks = 2;
 
-// A unit dual quaternion as 8 floats: real part (x, y, z, w), then dual part (x, y, z, w).
-struct DualQuat {
-    glm::vec4 real, dual;
-};
+using mesh::DualQuat;
 
 DualQuat toDualQuat(const glm::mat4& m) {
     const glm::quat r = glm::normalize(glm::quat_cast(glm::mat3(m)));
@@ -210,10 +208,11 @@ void Skinner::prepareCorrections() {
 }
 
 void Skinner::prepareBlend() {
+    auto lists = std::make_shared<hc::mesh::BlendLists>();
     const HandMesh& mesh = *m_mesh;
     const std::size_t n = mesh.positions.size();
     for (std::size_t v = 0; v < n; ++v) {
-        Influenced e{std::uint32_t(v), m_slot[v], glm::u16vec4(0), glm::vec4(1, 0, 0, 0)};
+        hc::mesh::Influenced e{std::uint32_t(v), m_slot[v], glm::u16vec4(0), glm::vec4(1, 0, 0, 0)};
         int count = 1;
         if (v < mesh.weights.size() && v < mesh.joints.size()) {
             // The non-zero influences, first to last (a vertex without any keeps the wrist's).
@@ -227,8 +226,9 @@ void Skinner::prepareBlend() {
             if (count == 0)
                 e.weights.x = 1, count = 1;
         }
-        (count == 1 ? m_single : m_blended[std::size_t(count - 2)]).push_back(e);
+        (count == 1 ? lists->single : lists->blended[std::size_t(count - 2)]).push_back(e);
     }
+    m_lists = std::move(lists);
 }
 
 void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& around) {
@@ -958,79 +958,21 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
     std::vector<glm::vec3> scratch;
     std::vector<glm::vec3>& detail = turned ? *turned : scratch;
     detail.resize(m_relaxed.size());
-    // One influence (almost half the vertices): its rigid motion, no blend to normalise.
-    auto single = [&](const Influenced* from, const Influenced* to) {
-        for (const Influenced* e = from; e != to; ++e) {
-            const glm::mat4x3& m = rigid[e->joints.x];
-            const glm::vec3 p = src[e->vertex], v = srcNormal[e->vertex];
-            positions[e->vertex] = m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3];
-            normals[e->vertex] = m[0] * v.x + m[1] * v.y + m[2] * v.z;
-            if (e->slot >= 0) {
-                const glm::vec3 d = m_detail[std::size_t(e->slot)];
-                detail[std::size_t(e->slot)] = m[0] * d.x + m[1] * d.y + m[2] * d.z;
-            }
-        }
-    };
-    // Two, three or four: each count in a loop of its own, with no branch on empty slots.
-    auto blend = [&](const Influenced* from, const Influenced* to, auto influences) {
-        constexpr int count = decltype(influences)::value;
-        for (const Influenced* e = from; e != to; ++e) {
-            // q and -q are the same motion: each is blended in the hemisphere of the first,
-            // or a vertex between two joints turned past 180 degrees apart would take the long
-            // way.
-            const float* side = &hemisphere[std::size_t(e->joints.x) * kJointCount];
-            const DualQuat& first = motion[e->joints.x];
-            glm::vec4 real = first.real * e->weights.x, dual = first.dual * e->weights.x;
-            for (int k = 1; k < count; ++k) {
-                const DualQuat& q = motion[e->joints[k]];
-                const float s = side[e->joints[k]] * e->weights[k];
-                real += q.real * s;
-                dual += q.dual * s;
-            }
-            const float len = glm::length(real);
-            if (len < 1e-12f) {
-                positions[e->vertex] = src[e->vertex];
-                normals[e->vertex] = srcNormal[e->vertex];
-                if (e->slot >= 0)
-                    detail[std::size_t(e->slot)] = m_detail[std::size_t(e->slot)];
-                continue;
-            }
-            real /= len;
-            dual /= len;
-            // Rotation of the blended motion as a matrix, then its translation
-            // 2 * dual * conj(real).
-            const float x = real.x, y = real.y, z = real.z, r = real.w;
-            const glm::mat3 rot(1 - 2 * (y * y + z * z), 2 * (x * y + r * z), 2 * (x * z - r * y),
-                                2 * (x * y - r * z), 1 - 2 * (x * x + z * z), 2 * (y * z + r * x),
-                                2 * (x * z + r * y), 2 * (y * z - r * x), 1 - 2 * (x * x + y * y));
-            const glm::vec3 rv(x, y, z), dv(dual.x, dual.y, dual.z);
-            positions[e->vertex] =
-                rot * src[e->vertex] + 2.0f * (r * dv - dual.w * rv + glm::cross(rv, dv));
-            normals[e->vertex] = rot * srcNormal[e->vertex]; // a rotation keeps unit normals unit
-            if (e->slot >= 0)
-                detail[std::size_t(e->slot)] = rot * m_detail[std::size_t(e->slot)];
-        }
-    };
+    const mesh::BlendTargets targets{
+        src,           srcNormal,     m_detail.data(),   positions.data(), normals.data(),
+        detail.data(), motion.data(), hemisphere.data(), rigid.data()};
     // Each list in halves, shared with the helper thread (mesh_parallel.h).
     mesh::runChunks(2 * kMaxInfluences, [&](std::size_t chunk) {
         const std::size_t count = chunk / 2 + 1;
-        const std::vector<Influenced>& list = count == 1 ? m_single : m_blended[count - 2];
-        const Influenced* from = list.data() + list.size() * (chunk % 2) / 2;
-        const Influenced* to = list.data() + list.size() * (chunk % 2 + 1) / 2;
-        switch (count) {
-        case 1:
-            single(from, to);
-            break;
-        case 2:
-            blend(from, to, std::integral_constant<int, 2>{});
-            break;
-        case 3:
-            blend(from, to, std::integral_constant<int, 3>{});
-            break;
-        default:
-            blend(from, to, std::integral_constant<int, 4>{});
-            break;
-        }
+        const std::vector<mesh::Influenced>& list =
+            count == 1 ? m_lists->single : m_lists->blended[count - 2];
+        const mesh::Influenced* from = list.data() + list.size() * (chunk % 2) / 2;
+        const mesh::Influenced* to = list.data() + list.size() * (chunk % 2 + 1) / 2;
+        // (mesh_dq_blend.h: four vertices at a time, the scalar code's floats.)
+        if (count == 1)
+            mesh::blendSingle(from, to, targets);
+        else
+            mesh::blendDualQuaternions(int(count), from, to, targets);
     });
 }
 

@@ -15,7 +15,8 @@ namespace hc {
 
 namespace mesh {
 class CreaseSmoother; // core/mesh/internal/mesh_crease.h
-}
+struct BlendLists;    // core/mesh/internal/mesh_dq_blend.h
+} // namespace mesh
 
 enum class SkinningMethod {
     DualQuaternion, ///< blends rigid motions: no collapse at bent joints (the default)
@@ -129,14 +130,7 @@ private:
     std::vector<glm::vec3> m_detail;
     // The vertices by number of influences: one, then two, three and four; each with its
     // relaxation slot (m_slot) and its joints and weights.
-    struct Influenced {
-        std::uint32_t vertex;
-        std::int32_t slot;
-        glm::u16vec4 joints;
-        glm::vec4 weights;
-    };
-    std::vector<Influenced> m_single;
-    std::array<std::vector<Influenced>, kMaxInfluences - 1> m_blended;
+    std::shared_ptr<const mesh::BlendLists> m_lists; // (shared by copies)
     // The untangling: the blended vertices (more than one influence) may move; the watched
     // triangles are those with such a corner, each with its dominant bone, bind normal and
     // 1 / bind area, bone by bone; per vertex its watched triangles and its neighbours (CSR

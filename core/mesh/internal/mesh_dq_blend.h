@@ -11,7 +11,9 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
+#include <vector>
 
 namespace hc::mesh {
 
@@ -27,6 +29,12 @@ struct Influenced {
     std::int32_t slot;
     glm::u16vec4 joints;
     glm::vec4 weights;
+};
+
+/// A mesh's vertices by influence count: one, then two, three and four (Skinner's lists).
+struct BlendLists {
+    std::vector<Influenced> single;
+    std::array<std::vector<Influenced>, 3> blended;
 };
 
 /// What the loops read and write (none owned). Vertices index src, srcNormal, positions and
