@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 
 namespace hc {
@@ -522,7 +523,7 @@ std::size_t Skinner::untangle(const UntangleFrame& frame, std::vector<glm::vec3>
     const std::array<glm::mat3, kJointCount>& turn = frame.turn;
     // Reference normals (bind normals turned by the dominant bone), computed for a triangle
     // when first needed.
-    std::vector<glm::vec3> reference; // sized once something is folded
+    std::unique_ptr<glm::vec3[]> reference; // sized once something is folded (not zeroed)
     std::vector<char> known;
     auto referenceOf = [&](std::size_t k) -> const glm::vec3& {
         if (!known[k]) {
@@ -542,12 +543,29 @@ std::size_t Skinner::untangle(const UntangleFrame& frame, std::vector<glm::vec3>
     };
     std::vector<std::uint32_t> active;
     std::vector<char> isActive;
+    // Each active vertex's position before any sweep, and its neighbours' (what its edges keep
+    // to), taken when it joins: a vertex that joins late has not moved, and a neighbour that
+    // has moved joined earlier.
+    std::unique_ptr<glm::vec3[]> target;
+    std::vector<char> captured;
+    auto capture = [&](std::uint32_t v) {
+        if (!captured[v]) {
+            captured[v] = 1;
+            target[v] = p[v];
+        }
+    };
     auto activate = [&](std::uint32_t v) {
-        if (isActive.empty())
+        if (isActive.empty()) {
             isActive.assign(p.size(), 0);
+            captured.assign(p.size(), 0);
+            target.reset(new glm::vec3[p.size()]);
+        }
         if ((m_movable[v] == 1 || (coarse && m_movable[v] == 2)) && !isActive[v]) {
             isActive[v] = 1;
             active.push_back(v);
+            capture(v);
+            for (std::uint32_t e = m_ringFirst[v]; e < m_ringFirst[v + 1]; ++e)
+                capture(m_ring[e]);
         }
     };
     for (const std::vector<std::uint32_t>& list : starts)
@@ -556,7 +574,7 @@ std::size_t Skinner::untangle(const UntangleFrame& frame, std::vector<glm::vec3>
                 activate(v);
     if (active.empty())
         return 0;
-    reference.resize(m_watchedCorners.size());
+    reference.reset(new glm::vec3[m_watchedCorners.size()]);
     known.assign(m_watchedCorners.size(), 0);
     std::sort(active.begin(), active.end()); // the sweeps' order, whatever found them first
     auto grow = [&](std::size_t from) {
@@ -569,7 +587,6 @@ std::size_t Skinner::untangle(const UntangleFrame& frame, std::vector<glm::vec3>
         }
     };
     grow(0);
-    const std::vector<glm::vec3> target = p;
     // (The coarser step keeps a vertex of a fold awake: its steps can be short while it
     // unfolds.)
     const float settle = coarse ? kSettledAfterCorrectives : kSettled, settle2 = settle * settle;
