@@ -74,6 +74,13 @@ constexpr float kStretchTrigger = 2.8f;
 // overshoot where several triangles fold at once.
 constexpr float kMaxStep = 5.0f;
 
+// Two bones move together when their motions' rotation columns differ by less than
+// kTogetherTurn and their translations by less than kTogetherShift (mm): above the rounding of
+// the kinematics (up to 1.5e-5 mm in the neutral hand, whose bones are all together), far
+// below a visible move.
+constexpr float kTogetherTurn = 1e-5f;
+constexpr float kTogetherShift = 1e-3f;
+
 // The independent loops are cut into this many chunks for the helper thread (mesh_parallel.h):
 // a few per thread, so that one slow to start leaves the other less to wait for.
 constexpr std::size_t kDetectChunks = 4;
@@ -389,8 +396,8 @@ Skinner::UntangleFrame Skinner::untangleFrame(const JointTransforms& pose) const
         const int parent = jointDef(j).parent;
         bool same = parent >= 0 && parent < j;
         for (int c = 0; c < 4 && same; ++c)
-            same =
-                glm::length(f.motion[std::size_t(j)][c] - f.motion[std::size_t(parent)][c]) < 1e-5f;
+            same = glm::length(f.motion[std::size_t(j)][c] - f.motion[std::size_t(parent)][c]) <
+                   (c < 3 ? kTogetherTurn : kTogetherShift);
         group[std::size_t(j)] = same ? group[std::size_t(parent)] : j;
     }
     f.together.fill(0);

@@ -224,8 +224,10 @@ std::size_t CreaseSmoother::apply(const JointTransforms& pose, std::vector<glm::
             const glm::mat4 m = pose[std::size_t(j)] * m_inverseBind[std::size_t(j)];
             if (first < 0)
                 first = j, motion = m;
+            // (Rotation columns within 1e-5, translations within 1e-3 mm: the neutral hand's
+            // kinematics round to 1.5e-5 mm.)
             for (int col = 0; col < 4 && rigid; ++col)
-                rigid = glm::length(m[col] - motion[col]) < 1e-5f;
+                rigid = glm::length(m[col] - motion[col]) < (col < 3 ? 1e-5f : 1e-3f);
         }
         if (rigid)
             return 0;
