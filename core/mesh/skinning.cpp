@@ -4,12 +4,9 @@
 #include "mesh_dq_blend.h"
 #include "mesh_parallel.h"
 #include "mesh_skin_target.h"
+#include "mesh_sse.h"
 
 #include <glm/gtc/quaternion.hpp>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +16,10 @@
 
 namespace hc {
 namespace {
+
+#if defined(__SSE2__)
+using namespace mesh::sse;
+#endif
 
 // The relaxation (docs/rendering.md, "Relaxing the blend zones"): the vertices whose weights
 // differ from a neighbour's by more than kRelaxWeightStep (L1, a fixed finger CMC counted as
@@ -98,43 +99,6 @@ DualQuat toDualQuat(const glm::mat4& m) {
     const glm::quat d = glm::quat(0, t.x, t.y, t.z) * r * 0.5f;
     return {glm::vec4(r.x, r.y, r.z, r.w), glm::vec4(d.x, d.y, d.z, d.w)};
 }
-
-#if defined(__SSE2__)
-// A vec3 in an SSE register (the last lane 0), read and written as 8 + 4 bytes: never past the
-// end of an array.
-inline __m128 load3(const glm::vec3& v) {
-    return _mm_movelh_ps(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&v.x)),
-                         _mm_load_ss(&v.z));
-}
-inline void store3(glm::vec3& out, __m128 v) {
-    _mm_storel_pi(reinterpret_cast<__m64*>(&out.x), v);
-    _mm_store_ss(&out.z, _mm_movehl_ps(v, v));
-}
-// glm::dot's order: (x + y) + z.
-inline float dot3(__m128 a, __m128 b) {
-    const __m128 m = _mm_mul_ps(a, b);
-    return _mm_cvtss_f32(_mm_add_ss(_mm_add_ss(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 1, 1, 1))),
-                                    _mm_movehl_ps(m, m)));
-}
-// glm::cross: (a.y b.z - b.y a.z, a.z b.x - b.z a.x, a.x b.y - b.x a.y).
-inline __m128 cross3(__m128 a, __m128 b) {
-    const __m128 ayzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1)),
-                 bzxy = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2)),
-                 byzx = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1)),
-                 azxy = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 1, 0, 2));
-    return _mm_sub_ps(_mm_mul_ps(ayzx, bzxy), _mm_mul_ps(byzx, azxy));
-}
-// Columns += s * glm::outerProduct(v, v): column i is (v * v[i]) * s.
-inline void addOuter(__m128& c0, __m128& c1, __m128& c2, __m128 v, float s) {
-    const __m128 k = _mm_set1_ps(s);
-    c0 =
-        _mm_add_ps(c0, _mm_mul_ps(_mm_mul_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(0, 0, 0, 0))), k));
-    c1 =
-        _mm_add_ps(c1, _mm_mul_ps(_mm_mul_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 1, 1, 1))), k));
-    c2 =
-        _mm_add_ps(c2, _mm_mul_ps(_mm_mul_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2))), k));
-}
-#endif
 
 } // namespace
 

@@ -1,6 +1,7 @@
 #include "mesh_crease.h"
 
 #include "mesh_parallel.h"
+#include "mesh_sse.h"
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -272,7 +273,35 @@ std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<
         runChunks(kChunks, [&](std::size_t chunk) {
             const std::size_t first = normal.size() * chunk / kChunks,
                               last = normal.size() * (chunk + 1) / kChunks;
-            for (std::size_t k = first; k < last; ++k) {
+            std::size_t k = first;
+#if defined(__SSE2__)
+            // Four triangles at a time: glm's operations in glm's order, the same floats.
+            for (; k + 4 <= last; k += 4) {
+                const std::array<std::uint32_t, 3>* tri = &m_watchedCorners[k];
+                auto gather = [&](int corner, int axis) {
+                    return _mm_setr_ps(
+                        p[tri[0][std::size_t(corner)]][axis], p[tri[1][std::size_t(corner)]][axis],
+                        p[tri[2][std::size_t(corner)]][axis], p[tri[3][std::size_t(corner)]][axis]);
+                };
+                const __m128 ax = gather(0, 0), ay = gather(0, 1), az = gather(0, 2);
+                const __m128 abx = _mm_sub_ps(gather(1, 0), ax), aby = _mm_sub_ps(gather(1, 1), ay),
+                             abz = _mm_sub_ps(gather(1, 2), az);
+                const __m128 acx = _mm_sub_ps(gather(2, 0), ax), acy = _mm_sub_ps(gather(2, 1), ay),
+                             acz = _mm_sub_ps(gather(2, 2), az);
+                __m128 nx = _mm_sub_ps(_mm_mul_ps(aby, acz), _mm_mul_ps(acy, abz));
+                __m128 ny = _mm_sub_ps(_mm_mul_ps(abz, acx), _mm_mul_ps(acz, abx));
+                __m128 nz = _mm_sub_ps(_mm_mul_ps(abx, acy), _mm_mul_ps(acx, aby));
+                __m128 l2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, nx), _mm_mul_ps(ny, ny)),
+                                       _mm_mul_ps(nz, nz));
+                _mm_storeu_ps(&length2[k], l2);
+                _MM_TRANSPOSE4_PS(nx, ny, nz, l2); // (now one triangle's normal per register)
+                sse::store3(normal[k], nx);
+                sse::store3(normal[k + 1], ny);
+                sse::store3(normal[k + 2], nz);
+                sse::store3(normal[k + 3], l2);
+            }
+#endif
+            for (; k < last; ++k) {
                 // (Written out: the loops of every pose, kept free of calls.)
                 const std::array<std::uint32_t, 3>& tri = m_watchedCorners[k];
                 normal[k] = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
@@ -312,7 +341,48 @@ std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<
         runChunks(kChunks, [&](std::size_t chunk) {
             const std::size_t first = m_edgeCorners.size() * chunk / kChunks,
                               last = m_edgeCorners.size() * (chunk + 1) / kChunks;
-            for (std::size_t e = first; e < last; ++e) {
+            std::size_t e = first;
+#if defined(__SSE2__)
+            // Four edges at a time, cosineAbove() lane by lane: the same hits.
+            const __m128 zero = _mm_setzero_ps(), tiny = _mm_set1_ps(1e-30f);
+            auto above = [&](__m128 d, __m128 dd, __m128 l, __m128 cos) {
+                const __m128 ccl = _mm_mul_ps(_mm_mul_ps(cos, cos), l);
+                const __m128 whenPositive =
+                    _mm_and_ps(_mm_cmpgt_ps(d, zero), _mm_cmpgt_ps(dd, ccl));
+                const __m128 whenNegative = _mm_or_ps(_mm_cmpge_ps(d, zero), _mm_cmplt_ps(dd, ccl));
+                const __m128 positive = _mm_cmpge_ps(cos, zero);
+                return _mm_or_ps(_mm_and_ps(positive, whenPositive),
+                                 _mm_andnot_ps(positive, whenNegative));
+            };
+            for (; e + 4 <= last; e += 4) {
+                const EdgeTriangles* s = &m_edgeCorners[e];
+                __m128 m0 =
+                    _mm_mul_ps(sse::load3(normal[s[0].left]), sse::load3(normal[s[0].right]));
+                __m128 m1 =
+                    _mm_mul_ps(sse::load3(normal[s[1].left]), sse::load3(normal[s[1].right]));
+                __m128 m2 =
+                    _mm_mul_ps(sse::load3(normal[s[2].left]), sse::load3(normal[s[2].right]));
+                __m128 m3 =
+                    _mm_mul_ps(sse::load3(normal[s[3].left]), sse::load3(normal[s[3].right]));
+                _MM_TRANSPOSE4_PS(m0, m1, m2, m3); // (m0: the four products' x, and so on)
+                const __m128 d = _mm_add_ps(_mm_add_ps(m0, m1), m2);
+                const __m128 l = _mm_mul_ps(_mm_setr_ps(length2[s[0].left], length2[s[1].left],
+                                                        length2[s[2].left], length2[s[3].left]),
+                                            _mm_setr_ps(length2[s[0].right], length2[s[1].right],
+                                                        length2[s[2].right], length2[s[3].right]));
+                const __m128 dd = _mm_mul_ps(d, d);
+                const __m128 hit =
+                    _mm_and_ps(_mm_cmpgt_ps(l, tiny),
+                               _mm_or_ps(above(d, dd, l, _mm_loadu_ps(&m_cosMax[e])),
+                                         _mm_andnot_ps(above(d, dd, l, _mm_loadu_ps(&m_cosMin[e])),
+                                                       _mm_castsi128_ps(_mm_set1_epi32(-1)))));
+                const int found = _mm_movemask_ps(hit);
+                for (int lane = 0; lane < 4; ++lane)
+                    if (found & (1 << lane))
+                        hits[chunk].push_back(std::uint32_t(e + std::size_t(lane)));
+            }
+#endif
+            for (; e < last; ++e) {
                 const EdgeTriangles& s = m_edgeCorners[e];
                 const float l = length2[s.left] * length2[s.right];
                 const float d = glm::dot(normal[s.left], normal[s.right]);
