@@ -169,9 +169,43 @@ void Skinner::prepareCorrections() {
     m_meanStep.resize(m_relaxed.size());
     for (std::size_t k = 0; k < m_relaxed.size(); ++k)
         m_meanStep[k] = kRelaxStep / float(m_first[k + 1] - m_first[k]);
+    // The relaxed vertices in connected parts (a part reads and writes none of another's
+    // relaxed vertices, so each can be relaxed on its own, in its own order, with the same
+    // floats): the largest first (the palm, wrist and thumb: about two thirds), then the others.
+    {
+        std::vector<int> part(m_relaxed.size(), -1);
+        std::vector<std::vector<std::uint32_t>> parts;
+        for (std::size_t k0 = 0; k0 < m_relaxed.size(); ++k0) {
+            if (part[k0] >= 0)
+                continue;
+            const int id = int(parts.size());
+            parts.emplace_back();
+            std::vector<std::uint32_t> stack{std::uint32_t(k0)};
+            part[k0] = id;
+            while (!stack.empty()) {
+                const std::uint32_t k = stack.back();
+                stack.pop_back();
+                parts.back().push_back(k);
+                for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e)
+                    if (const int s = m_slot[m_neighbours[e]]; s >= 0 && part[std::size_t(s)] < 0) {
+                        part[std::size_t(s)] = id;
+                        stack.push_back(std::uint32_t(s));
+                    }
+            }
+            std::sort(parts.back().begin(), parts.back().end()); // (Gauss-Seidel's order)
+        }
+        std::stable_sort(parts.begin(), parts.end(),
+                         [](const auto& a, const auto& b) { return a.size() > b.size(); });
+        m_relaxOrder.clear();
+        for (const std::vector<std::uint32_t>& q : parts) {
+            m_relaxOrder.insert(m_relaxOrder.end(), q.begin(), q.end());
+            if (&q == &parts.front())
+                m_relaxLargest = q.size();
+        }
+    }
     // The rest detail: what the same smoothing takes off the bind mesh.
     std::vector<glm::vec3> smoothed = mesh.positions;
-    smooth(smoothed);
+    smooth(smoothed, 0, m_relaxOrder.size());
     m_detail.resize(m_relaxed.size());
     for (std::size_t k = 0; k < m_relaxed.size(); ++k)
         m_detail[k] = mesh.positions[m_relaxed[k]] - smoothed[m_relaxed[k]];
@@ -808,7 +842,7 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
     // thread computes them while this one relaxes it (mesh_parallel.h; the same floats).
     const std::size_t early =
         untangling && (!corrected || m_correctives == m_earlyFor) ? m_early : 0;
-    const std::size_t relaxChunks = relax && !m_relaxed.empty() ? 1 : 0,
+    const std::size_t relaxChunks = relax && !m_relaxed.empty() ? 2 : 0,
                       displaceChunks = corrected ? kDisplaceChunks : 0,
                       earlyChunks = early ? kEarlyChunks : 0;
     std::vector<std::vector<std::uint32_t>> starts(earlyChunks + (untangling ? kDetectChunks : 0));
@@ -816,9 +850,12 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
         relaxChunks + displaceChunks + earlyChunks,
         [&](std::size_t chunk) {
             if (chunk < relaxChunks) {
-                smooth(positions);
-                for (std::size_t k = 0; k < m_relaxed.size(); ++k)
-                    positions[m_relaxed[k]] += detail[k];
+                // The largest part on this thread, the others on the helper (or after it).
+                const std::size_t from = chunk == 0 ? 0 : m_relaxLargest,
+                                  to = chunk == 0 ? m_relaxLargest : m_relaxOrder.size();
+                smooth(positions, from, to);
+                for (std::size_t i = from; i < to; ++i)
+                    positions[m_relaxed[m_relaxOrder[i]]] += detail[m_relaxOrder[i]];
                 return;
             }
             chunk -= relaxChunks;
@@ -830,7 +867,7 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
             findFolds(*frame, positions, trigger, corrected, nullptr, early * chunk / earlyChunks,
                       early * (chunk + 1) / earlyChunks, starts[chunk]);
         },
-        /*callerFirst=*/relaxChunks == 1);
+        /*callerFirst=*/relaxChunks > 0);
     std::vector<char> movedByCorrectives; // only the untangling reads it
     if (corrected)
         m_correctives->add(pending, positions, untangling ? &movedByCorrectives : nullptr);
@@ -865,9 +902,10 @@ void Skinner::setCorrectives(const SkinCorrectives* correctives) {
                         : nullptr;
 }
 
-void Skinner::smooth(std::vector<glm::vec3>& p) const {
+void Skinner::smooth(std::vector<glm::vec3>& p, std::size_t from, std::size_t to) const {
     for (int round = 0; round < kRelaxRounds; ++round)
-        for (std::size_t k = 0; k < m_relaxed.size(); ++k) {
+        for (std::size_t i = from; i < to; ++i) {
+            const std::uint32_t k = m_relaxOrder[i];
             glm::vec3 sum(0);
             for (std::uint32_t e = m_first[k]; e < m_first[k + 1]; ++e)
                 sum += p[m_neighbours[e]];

@@ -80,8 +80,9 @@ public:
     std::size_t relaxedVertices() const { return m_relaxed.size(); }
 
 private:
-    // Moves the relaxed vertices toward their neighbours' mean, in place (Gauss-Seidel).
-    void smooth(std::vector<glm::vec3>& positions) const;
+    // Moves the relaxed vertices m_relaxOrder[from, to) toward their neighbours' mean, in place
+    // (Gauss-Seidel).
+    void smooth(std::vector<glm::vec3>& positions, std::size_t from, std::size_t to) const;
     // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds"): those
     // whose area is under a trigger start it (findFolds lists them), and it lifts them to the
     // floor. `corrected`, if given, marks the vertices the correctives moved.
@@ -127,6 +128,9 @@ private:
     std::vector<std::uint32_t> m_relaxed, m_first, m_neighbours;
     std::vector<int> m_slot;
     std::vector<float> m_meanStep; // kRelaxStep / neighbour count
+    // The relaxed slots by connected part, the largest (m_relaxLargest of them) first.
+    std::vector<std::uint32_t> m_relaxOrder;
+    std::size_t m_relaxLargest = 0;
     std::vector<glm::vec3> m_detail;
     // The vertices by number of influences: one, then two, three and four; each with its
     // relaxation slot (m_slot) and its joints and weights.
