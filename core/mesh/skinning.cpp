@@ -837,9 +837,10 @@ void Skinner::skin(const JointTransforms& pose, std::vector<glm::vec3>& position
     // After the correctives only a triangle actually turned over starts an untangling (what
     // they leave near the floor is not a fold); the plain blend starts one under the floor.
     const float trigger = corrected ? 0.0f : kFloor;
-    // The correctives' displacements, and the search for folds among the triangles whose
-    // corners neither the relaxation nor the correctives move, need only the blend: the helper
-    // thread computes them while this one relaxes it (mesh_parallel.h; the same floats).
+    // The relaxation's smaller parts, the correctives' displacements and the search for folds
+    // among the triangles whose corners neither the relaxation nor the correctives move need
+    // only the blend: the helper thread does them while this one relaxes the largest part
+    // (mesh_parallel.h; the same floats whoever runs what).
     const std::size_t early =
         untangling && (!corrected || m_correctives == m_earlyFor) ? m_early : 0;
     const std::size_t relaxChunks = relax && !m_relaxed.empty() ? 2 : 0,
