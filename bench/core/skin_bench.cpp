@@ -167,7 +167,16 @@ void BM_FkAndSkinEveryShippedPose(benchmark::State& state) {
         double(poses.size()) * 1e-3,
         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_FkAndSkinEveryShippedPose)->Arg(2)->Arg(3)->Arg(1)->Unit(benchmark::kMillisecond);
+// With --benchmark_repetitions, a "min" row beside the mean and median: this shared machine's
+// speed varies by a third within minutes, and the best repetition is the code's cost.
+BENCHMARK(BM_FkAndSkinEveryShippedPose)
+    ->Arg(2)
+    ->Arg(3)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", [](const std::vector<double>& v) {
+        return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+    });
 
 // The dual-quaternion skinning's per-vertex loops (core/mesh/internal/mesh_dq_blend.h) over the
 // default mesh in the fist, on one thread: the scalar reference against the SSE2 loops (the
