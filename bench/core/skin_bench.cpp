@@ -199,7 +199,7 @@ void BM_DqBlendLoops(benchmark::State& state) {
     std::vector<std::array<float, hc::kJointCount>> moving(n);
     for (std::size_t v = 0; v < n; ++v)
         moving[v] = hc::movingWeights(mesh, v);
-    std::array<std::vector<Influenced>, hc::kMaxInfluences> lists;
+    std::vector<int> slot(n, -1);
     std::vector<glm::vec3> restDetail;
     for (std::size_t v = 0; v < n; ++v) {
         const bool relaxed = std::any_of(around[v].begin(), around[v].end(), [&](std::uint32_t u) {
@@ -208,54 +208,38 @@ void BM_DqBlendLoops(benchmark::State& state) {
                 d += std::abs(moving[v][j] - moving[u][j]);
             return d > 0.1f;
         });
-        Influenced e{std::uint32_t(v), relaxed ? std::int32_t(restDetail.size()) : -1,
-                     glm::u16vec4(0), glm::vec4(1, 0, 0, 0)};
-        if (relaxed)
+        if (relaxed) {
+            slot[v] = int(restDetail.size());
             restDetail.push_back(0.1f * mesh.normals[v]);
-        int count = 0;
-        for (int k = 0; k < hc::kMaxInfluences; ++k)
-            if (mesh.weights[v][k] != 0.0f && mesh.joints[v][k] < hc::kJointCount) {
-                e.joints[count] = mesh.joints[v][k];
-                e.weights[count] = mesh.weights[v][k];
-                ++count;
-            }
-        if (count == 0)
-            e.weights.x = 1, count = 1;
-        lists[std::size_t(count - 1)].push_back(e);
+        }
     }
+    const hc::mesh::BlendLists sorted = hc::mesh::blendLists(mesh, slot);
+    auto listOf = [&](int count) -> const std::vector<Influenced>& {
+        return count == 1 ? sorted.single : sorted.blended[std::size_t(count - 2)];
+    };
     // The fist's motions as Skinner::skinDualQuaternion tabulates them.
     const hc::JointTransforms bind = hc::forwardKinematics(model, hc::JointAngles{});
     const hc::JointTransforms pose = hc::forwardKinematics(model, fist());
-    std::array<hc::mesh::DualQuat, hc::kJointCount> motion;
-    std::array<glm::mat4x3, hc::kJointCount> rigid;
-    std::array<float, hc::kJointCount * hc::kJointCount> hemisphere;
-    for (std::size_t j = 0; j < hc::kJointCount; ++j) {
-        const glm::mat4 m = pose[j] * glm::inverse(bind[j]);
-        const glm::quat r = glm::normalize(glm::quat_cast(glm::mat3(m)));
-        const glm::quat d = glm::quat(0, m[3].x, m[3].y, m[3].z) * r * 0.5f;
-        motion[j] = {glm::vec4(r.x, r.y, r.z, r.w), glm::vec4(d.x, d.y, d.z, d.w)};
-        rigid[j] = glm::mat4x3(m);
-    }
-    for (std::size_t a = 0; a < hc::kJointCount; ++a)
-        for (std::size_t b = 0; b < hc::kJointCount; ++b)
-            hemisphere[a * hc::kJointCount + b] =
-                glm::dot(motion[a].real, motion[b].real) < 0 ? -1.0f : 1.0f;
+    std::array<glm::mat4, hc::kJointCount> bindToPose;
+    for (std::size_t j = 0; j < hc::kJointCount; ++j)
+        bindToPose[j] = pose[j] * glm::inverse(bind[j]);
+    const hc::mesh::PoseMotions m = hc::mesh::poseMotions(bindToPose);
     std::vector<glm::vec3> positions(n), normals(n), detail(restDetail.size());
     const hc::mesh::BlendTargets t{mesh.positions.data(), mesh.normals.data(), restDetail.data(),
                                    positions.data(),      normals.data(),      detail.data(),
-                                   motion.data(),         hemisphere.data(),   rigid.data()};
+                                   m.motion.data(),       m.hemisphere.data(), m.rigid.data()};
     const bool blended = state.range(0) == 1, simd = state.range(1) == 1;
     std::size_t vertices = 0;
     for (int count = blended ? 2 : 1; count <= (blended ? hc::kMaxInfluences : 1); ++count)
-        vertices += lists[std::size_t(count - 1)].size();
+        vertices += listOf(count).size();
     for (auto _ : state) {
         if (!blended) {
-            const std::vector<Influenced>& l = lists[0];
+            const std::vector<Influenced>& l = listOf(1);
             (simd ? hc::mesh::blendSingle : hc::mesh::blendSingleReference)(l.data(),
                                                                             l.data() + l.size(), t);
         } else
             for (int count = 2; count <= hc::kMaxInfluences; ++count) {
-                const std::vector<Influenced>& l = lists[std::size_t(count - 1)];
+                const std::vector<Influenced>& l = listOf(count);
                 (simd ? hc::mesh::blendDualQuaternions : hc::mesh::blendDualQuaternionsReference)(
                     count, l.data(), l.data() + l.size(), t);
             }

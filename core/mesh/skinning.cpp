@@ -90,16 +90,6 @@ constexpr std::size_t kDetectChunks = 4;
 constexpr std::size_t kDisplaceChunks = 4;
 constexpr std::size_t kEarlyChunks = 2;
 
-using mesh::DualQuat;
-
-DualQuat toDualQuat(const glm::mat4& m) {
-    const glm::quat r = glm::normalize(glm::quat_cast(glm::mat3(m)));
-    const glm::vec3 t(m[3]);
-    // dual = 0.5 * (0, t) * r
-    const glm::quat d = glm::quat(0, t.x, t.y, t.z) * r * 0.5f;
-    return {glm::vec4(r.x, r.y, r.z, r.w), glm::vec4(d.x, d.y, d.z, d.w)};
-}
-
 } // namespace
 
 Skinner::Skinner(const HandModel& model, const HandMesh& mesh, SkinningMethod method,
@@ -214,27 +204,7 @@ void Skinner::prepareCorrections() {
 }
 
 void Skinner::prepareBlend() {
-    auto lists = std::make_shared<hc::mesh::BlendLists>();
-    const HandMesh& mesh = *m_mesh;
-    const std::size_t n = mesh.positions.size();
-    for (std::size_t v = 0; v < n; ++v) {
-        hc::mesh::Influenced e{std::uint32_t(v), m_slot[v], glm::u16vec4(0), glm::vec4(1, 0, 0, 0)};
-        int count = 1;
-        if (v < mesh.weights.size() && v < mesh.joints.size()) {
-            // The non-zero influences, first to last (a vertex without any keeps the wrist's).
-            count = 0;
-            for (int k = 0; k < kMaxInfluences; ++k)
-                if (mesh.weights[v][k] != 0.0f && mesh.joints[v][k] < kJointCount) {
-                    e.joints[count] = mesh.joints[v][k];
-                    e.weights[count] = mesh.weights[v][k];
-                    ++count;
-                }
-            if (count == 0)
-                e.weights.x = 1, count = 1;
-        }
-        (count == 1 ? lists->single : lists->blended[std::size_t(count - 2)]).push_back(e);
-    }
-    m_lists = std::move(lists);
+    m_lists = std::make_shared<const mesh::BlendLists>(mesh::blendLists(*m_mesh, m_slot));
 }
 
 void Skinner::prepareUntangle(const std::vector<std::vector<std::uint32_t>>& around) {
@@ -463,15 +433,10 @@ void Skinner::findFolds(const UntangleFrame& frame, const std::vector<glm::vec3>
             continue;
         }
         const glm::mat3& r = frame.turn[m_watchedBone[k]];
-        const std::array<std::uint32_t, 3>* tri = &m_watchedCorners[k];
-        auto gather = [&](int corner, int axis) {
-            return _mm_setr_ps(
-                p[tri[0][std::size_t(corner)]][axis], p[tri[1][std::size_t(corner)]][axis],
-                p[tri[2][std::size_t(corner)]][axis], p[tri[3][std::size_t(corner)]][axis]);
-        };
-        const __m128 ax = gather(0, 0), ay = gather(0, 1), az = gather(0, 2);
-        const __m128 bx = gather(1, 0), by = gather(1, 1), bz = gather(1, 2);
-        const __m128 cx = gather(2, 0), cy = gather(2, 1), cz = gather(2, 2);
+        const Corners4 t = gatherCorners(p.data(), &m_watchedCorners[k]);
+        const __m128 ax = t.x[0], ay = t.y[0], az = t.z[0];
+        const __m128 bx = t.x[1], by = t.y[1], bz = t.z[1];
+        const __m128 cx = t.x[2], cy = t.y[2], cz = t.z[2];
         const __m128 abx = _mm_sub_ps(bx, ax), aby = _mm_sub_ps(by, ay), abz = _mm_sub_ps(bz, az);
         const __m128 acx = _mm_sub_ps(cx, ax), acy = _mm_sub_ps(cy, ay), acz = _mm_sub_ps(cz, az);
         // glm::cross(ab, ac)
@@ -962,19 +927,10 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
                                  std::vector<glm::vec3>* turned) const {
     // Bind -> pose motions are rigid (the skeleton's frames are rotations and translations,
     // mirrored hands included), so each is exactly one unit dual quaternion.
-    std::array<DualQuat, kJointCount> motion;
-    std::array<glm::mat4x3, kJointCount> rigid; // the same motions as matrices
-    for (std::size_t j = 0; j < motion.size(); ++j) {
-        const glm::mat4 m = pose[j] * m_inverseBind[j];
-        motion[j] = toDualQuat(m);
-        rigid[j] = glm::mat4x3(m);
-    }
-    // The sign each joint's quaternion takes in the hemisphere of another's.
-    std::array<float, kJointCount * kJointCount> hemisphere;
-    for (std::size_t a = 0; a < kJointCount; ++a)
-        for (std::size_t b = 0; b < kJointCount; ++b)
-            hemisphere[a * kJointCount + b] =
-                glm::dot(motion[a].real, motion[b].real) < 0 ? -1.0f : 1.0f;
+    std::array<glm::mat4, kJointCount> bindToPose;
+    for (std::size_t j = 0; j < kJointCount; ++j)
+        bindToPose[j] = pose[j] * m_inverseBind[j];
+    const mesh::PoseMotions motions = mesh::poseMotions(bindToPose);
 
     const HandMesh& mesh = *m_mesh;
     const std::size_t n = mesh.positions.size();
@@ -985,9 +941,15 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
     std::vector<glm::vec3> scratch;
     std::vector<glm::vec3>& detail = turned ? *turned : scratch;
     detail.resize(m_relaxed.size());
-    const mesh::BlendTargets targets{
-        src,           srcNormal,     m_detail.data(),   positions.data(), normals.data(),
-        detail.data(), motion.data(), hemisphere.data(), rigid.data()};
+    const mesh::BlendTargets targets{src,
+                                     srcNormal,
+                                     m_detail.data(),
+                                     positions.data(),
+                                     normals.data(),
+                                     detail.data(),
+                                     motions.motion.data(),
+                                     motions.hemisphere.data(),
+                                     motions.rigid.data()};
     // Each list in halves, shared with the helper thread (mesh_parallel.h).
     mesh::runChunks(2 * kMaxInfluences, [&](std::size_t chunk) {
         const std::size_t count = chunk / 2 + 1;

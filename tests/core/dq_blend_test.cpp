@@ -29,32 +29,14 @@ using mesh::BlendTargets;
 using mesh::DualQuat;
 using mesh::Influenced;
 
-// As core/mesh/skinning.cpp turns a bind -> pose matrix into a unit dual quaternion.
-DualQuat toDualQuat(const glm::mat4& m) {
-    const glm::quat r = glm::normalize(glm::quat_cast(glm::mat3(m)));
-    const glm::vec3 t(m[3]);
-    const glm::quat d = glm::quat(0, t.x, t.y, t.z) * r * 0.5f;
-    return {glm::vec4(r.x, r.y, r.z, r.w), glm::vec4(d.x, d.y, d.z, d.w)};
-}
-
 // The per-pose tables the loops read, as Skinner::skinDualQuaternion makes them.
-struct Motions {
-    std::array<DualQuat, kJointCount> motion;
-    std::array<glm::mat4x3, kJointCount> rigid;
-    std::array<float, kJointCount * kJointCount> hemisphere;
+struct Motions : mesh::PoseMotions {
     int opposed = 0; // pairs of joints in opposite hemispheres
 
-    explicit Motions(const std::array<glm::mat4, kJointCount>& m) {
-        for (std::size_t j = 0; j < kJointCount; ++j) {
-            motion[j] = toDualQuat(m[j]);
-            rigid[j] = glm::mat4x3(m[j]);
-        }
-        for (std::size_t a = 0; a < kJointCount; ++a)
-            for (std::size_t b = 0; b < kJointCount; ++b) {
-                const bool opposite = glm::dot(motion[a].real, motion[b].real) < 0;
-                hemisphere[a * kJointCount + b] = opposite ? -1.0f : 1.0f;
-                opposed += opposite;
-            }
+    explicit Motions(const std::array<glm::mat4, kJointCount>& m)
+        : mesh::PoseMotions(mesh::poseMotions(m)) {
+        for (const float sign : hemisphere)
+            opposed += sign < 0;
     }
 };
 
@@ -67,23 +49,16 @@ struct Lists {
     std::vector<glm::vec3> restDetail;
 
     Lists() {
-        for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-            const std::int32_t slot = v % 3 == 0 ? std::int32_t(restDetail.size()) : -1;
-            if (slot >= 0)
-                restDetail.push_back(0.3f * mesh.normals[v] +
-                                     glm::vec3(0.01f * float(v % 7), -0.02f, 0.005f));
-            Influenced e{std::uint32_t(v), slot, glm::u16vec4(0), glm::vec4(1, 0, 0, 0)};
-            int count = 0;
-            for (int k = 0; k < kMaxInfluences; ++k)
-                if (mesh.weights[v][k] != 0.0f && mesh.joints[v][k] < kJointCount) {
-                    e.joints[count] = mesh.joints[v][k];
-                    e.weights[count] = mesh.weights[v][k];
-                    ++count;
-                }
-            if (count == 0)
-                e.weights.x = 1, count = 1;
-            byCount[std::size_t(count - 1)].push_back(e);
+        std::vector<int> slot(mesh.positions.size(), -1);
+        for (std::size_t v = 0; v < mesh.positions.size(); v += 3) {
+            slot[v] = int(restDetail.size());
+            restDetail.push_back(0.3f * mesh.normals[v] +
+                                 glm::vec3(0.01f * float(v % 7), -0.02f, 0.005f));
         }
+        mesh::BlendLists sorted = mesh::blendLists(mesh, slot);
+        byCount[0] = std::move(sorted.single);
+        for (std::size_t k = 0; k < sorted.blended.size(); ++k)
+            byCount[k + 1] = std::move(sorted.blended[k]);
     }
 };
 

@@ -277,17 +277,12 @@ std::size_t CreaseSmoother::smoothOnce(const JointTransforms& pose, std::vector<
 #if defined(__SSE2__)
             // Four triangles at a time: glm's operations in glm's order, the same floats.
             for (; k + 4 <= last; k += 4) {
-                const std::array<std::uint32_t, 3>* tri = &m_watchedCorners[k];
-                auto gather = [&](int corner, int axis) {
-                    return _mm_setr_ps(
-                        p[tri[0][std::size_t(corner)]][axis], p[tri[1][std::size_t(corner)]][axis],
-                        p[tri[2][std::size_t(corner)]][axis], p[tri[3][std::size_t(corner)]][axis]);
-                };
-                const __m128 ax = gather(0, 0), ay = gather(0, 1), az = gather(0, 2);
-                const __m128 abx = _mm_sub_ps(gather(1, 0), ax), aby = _mm_sub_ps(gather(1, 1), ay),
-                             abz = _mm_sub_ps(gather(1, 2), az);
-                const __m128 acx = _mm_sub_ps(gather(2, 0), ax), acy = _mm_sub_ps(gather(2, 1), ay),
-                             acz = _mm_sub_ps(gather(2, 2), az);
+                const sse::Corners4 t = sse::gatherCorners(p.data(), &m_watchedCorners[k]);
+                const __m128 ax = t.x[0], ay = t.y[0], az = t.z[0];
+                const __m128 abx = _mm_sub_ps(t.x[1], ax), aby = _mm_sub_ps(t.y[1], ay),
+                             abz = _mm_sub_ps(t.z[1], az);
+                const __m128 acx = _mm_sub_ps(t.x[2], ax), acy = _mm_sub_ps(t.y[2], ay),
+                             acz = _mm_sub_ps(t.z[2], az);
                 __m128 nx = _mm_sub_ps(_mm_mul_ps(aby, acz), _mm_mul_ps(acy, abz));
                 __m128 ny = _mm_sub_ps(_mm_mul_ps(abz, acx), _mm_mul_ps(acz, abx));
                 __m128 nz = _mm_sub_ps(_mm_mul_ps(abx, acy), _mm_mul_ps(acx, aby));

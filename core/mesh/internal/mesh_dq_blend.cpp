@@ -2,6 +2,8 @@
 
 #include "skeleton.h"
 
+#include <glm/gtc/quaternion.hpp>
+
 #include <algorithm>
 #include <cstddef>
 
@@ -263,6 +265,49 @@ inline __m128 turn(const __m128 m[4], __m128 v) {
 #endif
 
 } // namespace
+
+BlendLists blendLists(const HandMesh& mesh, const std::vector<int>& slot) {
+    BlendLists lists;
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        Influenced e{std::uint32_t(v), v < slot.size() ? slot[v] : -1, glm::u16vec4(0),
+                     glm::vec4(1, 0, 0, 0)};
+        int count = 1;
+        if (v < mesh.weights.size() && v < mesh.joints.size()) {
+            count = 0;
+            for (int k = 0; k < kMaxInfluences; ++k)
+                if (mesh.weights[v][k] != 0.0f && mesh.joints[v][k] < kJointCount) {
+                    e.joints[count] = mesh.joints[v][k];
+                    e.weights[count] = mesh.weights[v][k];
+                    ++count;
+                }
+            if (count == 0)
+                e.weights.x = 1, count = 1;
+        }
+        (count == 1 ? lists.single : lists.blended[std::size_t(count - 2)]).push_back(e);
+    }
+    return lists;
+}
+
+DualQuat toDualQuat(const glm::mat4& m) {
+    const glm::quat r = glm::normalize(glm::quat_cast(glm::mat3(m)));
+    const glm::vec3 t(m[3]);
+    // dual = 0.5 * (0, t) * r
+    const glm::quat d = glm::quat(0, t.x, t.y, t.z) * r * 0.5f;
+    return {glm::vec4(r.x, r.y, r.z, r.w), glm::vec4(d.x, d.y, d.z, d.w)};
+}
+
+PoseMotions poseMotions(const std::array<glm::mat4, kJointCount>& motion) {
+    PoseMotions out;
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+        out.motion[j] = toDualQuat(motion[j]);
+        out.rigid[j] = glm::mat4x3(motion[j]);
+    }
+    for (std::size_t a = 0; a < kJointCount; ++a)
+        for (std::size_t b = 0; b < kJointCount; ++b)
+            out.hemisphere[a * kJointCount + b] =
+                glm::dot(out.motion[a].real, out.motion[b].real) < 0 ? -1.0f : 1.0f;
+    return out;
+}
 
 void blendSingleReference(const Influenced* from, const Influenced* to, const BlendTargets& t) {
     for (const Influenced* e = from; e != to; ++e) {

@@ -9,6 +9,9 @@
 // BM_DqBlendLoops in bench/core/skin_bench.cpp (the blends at 2.2 to 2.5 times the reference's
 // speed, the rigid vertices at 1.2 times).
 
+#include "handmesh.h"
+#include "skeleton.h"
+
 #include <glm/glm.hpp>
 
 #include <array>
@@ -36,6 +39,24 @@ struct BlendLists {
     std::vector<Influenced> single;
     std::array<std::vector<Influenced>, 3> blended;
 };
+
+/// The vertices of `mesh` by influence count, each with its non-zero influences first to last
+/// (a vertex without any keeps the first joint's) and its relaxation slot `slot[v]` (-1 for none;
+/// `slot` is sized to the mesh).
+BlendLists blendLists(const HandMesh& mesh, const std::vector<int>& slot);
+
+/// A rigid bind -> pose matrix as its unit dual quaternion.
+DualQuat toDualQuat(const glm::mat4& m);
+
+/// One pose's tables for the loops: each joint's bind -> pose motion as a dual quaternion and as
+/// a matrix, and the sign each joint's quaternion takes in the hemisphere of another's.
+struct PoseMotions {
+    std::array<DualQuat, kJointCount> motion;
+    std::array<glm::mat4x3, kJointCount> rigid;
+    std::array<float, kJointCount * kJointCount> hemisphere;
+};
+/// `motion[j]`: joint j's bind -> pose matrix (rigid: mirrored hands included).
+PoseMotions poseMotions(const std::array<glm::mat4, kJointCount>& motion);
 
 /// What the loops read and write (none owned). Vertices index src, srcNormal, positions and
 /// normals; slots index restDetail and detail.

@@ -5,6 +5,10 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 
@@ -43,6 +47,22 @@ inline void addOuter(__m128& c0, __m128& c1, __m128& c2, __m128 v, float s) {
         _mm_add_ps(c1, _mm_mul_ps(_mm_mul_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 1, 1, 1))), k));
     c2 =
         _mm_add_ps(c2, _mm_mul_ps(_mm_mul_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2))), k));
+}
+
+// Four triangles' corners (tri[0..3], indices into p), coordinate by coordinate: x[c] holds
+// the x of corner c of the four.
+struct Corners4 {
+    __m128 x[3], y[3], z[3];
+};
+inline Corners4 gatherCorners(const glm::vec3* p, const std::array<std::uint32_t, 3>* tri) {
+    Corners4 out;
+    for (std::size_t c = 0; c < 3; ++c) {
+        const glm::vec3 &a = p[tri[0][c]], &b = p[tri[1][c]], &d = p[tri[2][c]], &e = p[tri[3][c]];
+        out.x[c] = _mm_setr_ps(a.x, b.x, d.x, e.x);
+        out.y[c] = _mm_setr_ps(a.y, b.y, d.y, e.y);
+        out.z[c] = _mm_setr_ps(a.z, b.z, d.z, e.z);
+    }
+    return out;
 }
 
 } // namespace hc::mesh::sse
