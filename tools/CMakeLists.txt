@@ -28,6 +28,10 @@ target_link_libraries(handtransitions PRIVATE handcode_hand)
 add_executable(skinfolds skinfolds/skinfolds.cpp)
 target_link_libraries(skinfolds PRIVATE handcode_mesh)
 target_include_directories(skinfolds PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)
+#   skinhash     hashes of the skin's float bits (the still skin and the skin in motion of
+#                every entry of seed/export files): two builds agree when they print the same
+add_executable(skinhash skinhash/skinhash.cpp)
+target_link_libraries(skinhash PRIVATE handcode_mesh)
 #   correctives  how well the skin correctives (core/mesh/correctives.h) stand in for the
 #                untangling over seed/export files and random poses; refits them with options
 add_executable(correctives correctives/correctives.cpp)
