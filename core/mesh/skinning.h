@@ -83,9 +83,7 @@ private:
     // Moves the relaxed vertices m_relaxOrder[from, to) toward their neighbours' mean, in place
     // (Gauss-Seidel).
     void smooth(std::vector<glm::vec3>& positions, std::size_t from, std::size_t to) const;
-    // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds"): those
-    // whose area is under a trigger start it (findFolds lists them), and it lifts them to the
-    // floor. `corrected`, if given, marks the vertices the correctives moved.
+    // One pose's bone motions for the untangling.
     struct UntangleFrame {
         std::array<glm::mat4, kJointCount> motion;       // bind -> pose
         std::array<glm::mat3, kJointCount> turn;         // its rotation
@@ -97,6 +95,9 @@ private:
     void findFolds(const UntangleFrame& frame, const std::vector<glm::vec3>& positions,
                    float trigger, bool coarse, const std::vector<char>* corrected,
                    std::size_t first, std::size_t last, std::vector<std::uint32_t>& starts) const;
+    // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds"): those
+    // whose area is under a trigger start it (findFolds lists them), and it lifts them to the
+    // floor. `corrected`, if given, marks the vertices the correctives moved.
     std::size_t untangle(const UntangleFrame& frame, std::vector<glm::vec3>& positions,
                          const std::vector<char>* corrected,
                          const std::vector<std::vector<std::uint32_t>>& starts) const;
