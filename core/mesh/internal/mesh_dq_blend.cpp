@@ -1,5 +1,7 @@
 #include "mesh_dq_blend.h"
 
+#include "mesh_sse.h"
+
 #include "skeleton.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -56,6 +58,11 @@ void blendReference(const Influenced* from, const Influenced* to, const BlendTar
 
 #if defined(__SSE2__)
 
+using sse::gather;
+using sse::load3;
+using sse::store3;
+using sse::Vec3x4;
+
 // Plain per-lane IEEE operations (correctly rounded, nothing fused: x86-64 has no FMA without
 // -mfma), so each lane's float is the scalar code's when the operations and their order are.
 inline __m128 add(__m128 a, __m128 b) {
@@ -70,38 +77,6 @@ inline __m128 mul(__m128 a, __m128 b) {
 
 template <int lane> inline __m128 splat(__m128 a) {
     return _mm_shuffle_ps(a, a, _MM_SHUFFLE(lane, lane, lane, lane));
-}
-
-// Twelve bytes in and out as an 8-byte and a 4-byte access: a 16-byte access at the last vec3
-// of an array would reach past its end.
-inline __m128 load3(const glm::vec3& v) {
-    const __m128 xy = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&v.x));
-    return _mm_movelh_ps(xy, _mm_load_ss(&v.z));
-}
-
-inline void store3(glm::vec3& v, __m128 a) {
-    _mm_storel_pi(reinterpret_cast<__m64*>(&v.x), a);
-    _mm_store_ss(&v.z, _mm_movehl_ps(a, a));
-}
-
-// Four vec3 across the lanes: x, y and z of four vertices.
-struct Vec3x4 {
-    __m128 x, y, z;
-};
-
-// (x, y) pairs two by two, then the z: 8 loads of 8 or 4 bytes and 5 shuffles.
-inline Vec3x4 gather(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-                     const glm::vec3& d) {
-    const __m128 ab =
-        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&a.x)),
-                     reinterpret_cast<const __m64*>(&b.x));
-    const __m128 cd =
-        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&c.x)),
-                     reinterpret_cast<const __m64*>(&d.x));
-    const __m128 zab = _mm_unpacklo_ps(_mm_load_ss(&a.z), _mm_load_ss(&b.z));
-    const __m128 zcd = _mm_unpacklo_ps(_mm_load_ss(&c.z), _mm_load_ss(&d.z));
-    return {_mm_shuffle_ps(ab, cd, _MM_SHUFFLE(2, 0, 2, 0)),
-            _mm_shuffle_ps(ab, cd, _MM_SHUFFLE(3, 1, 3, 1)), _mm_movelh_ps(zab, zcd)};
 }
 
 // The inverse of gather(), lane `lane` to one vec3.

@@ -1,7 +1,8 @@
 #pragma once
-// Small SSE2 helpers for the skinning's loops (core/mesh/skinning.cpp, mesh_crease.cpp): a
-// glm::vec3 in one register, and glm's dot and cross products in glm's order of operations, so
-// that code written with them gives the scalar code's floats lane by lane.
+// Small SSE2 helpers for the skinning's loops (core/mesh/skinning.cpp, mesh_dq_blend.cpp,
+// mesh_crease.cpp): a glm::vec3 in one register or four across the lanes, and glm's dot and
+// cross products in glm's order of operations, so that code written with them gives the scalar
+// code's floats lane by lane.
 
 #include <glm/glm.hpp>
 
@@ -49,6 +50,26 @@ inline void addOuter(__m128& c0, __m128& c1, __m128& c2, __m128 v, float s) {
         _mm_add_ps(c2, _mm_mul_ps(_mm_mul_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2))), k));
 }
 
+// Four vec3 across the lanes: x, y and z of four vertices.
+struct Vec3x4 {
+    __m128 x, y, z;
+};
+
+// (x, y) pairs two by two, then the z: 8 loads of 8 or 4 bytes and 5 shuffles.
+inline Vec3x4 gather(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                     const glm::vec3& d) {
+    const __m128 ab =
+        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&a.x)),
+                     reinterpret_cast<const __m64*>(&b.x));
+    const __m128 cd =
+        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&c.x)),
+                     reinterpret_cast<const __m64*>(&d.x));
+    const __m128 zab = _mm_unpacklo_ps(_mm_load_ss(&a.z), _mm_load_ss(&b.z));
+    const __m128 zcd = _mm_unpacklo_ps(_mm_load_ss(&c.z), _mm_load_ss(&d.z));
+    return {_mm_shuffle_ps(ab, cd, _MM_SHUFFLE(2, 0, 2, 0)),
+            _mm_shuffle_ps(ab, cd, _MM_SHUFFLE(3, 1, 3, 1)), _mm_movelh_ps(zab, zcd)};
+}
+
 // Four triangles' corners (tri[0..3], indices into p), coordinate by coordinate: x[c] holds
 // the x of corner c of the four.
 struct Corners4 {
@@ -57,10 +78,10 @@ struct Corners4 {
 inline Corners4 gatherCorners(const glm::vec3* p, const std::array<std::uint32_t, 3>* tri) {
     Corners4 out;
     for (std::size_t c = 0; c < 3; ++c) {
-        const glm::vec3 &a = p[tri[0][c]], &b = p[tri[1][c]], &d = p[tri[2][c]], &e = p[tri[3][c]];
-        out.x[c] = _mm_setr_ps(a.x, b.x, d.x, e.x);
-        out.y[c] = _mm_setr_ps(a.y, b.y, d.y, e.y);
-        out.z[c] = _mm_setr_ps(a.z, b.z, d.z, e.z);
+        const Vec3x4 v = gather(p[tri[0][c]], p[tri[1][c]], p[tri[2][c]], p[tri[3][c]]);
+        out.x[c] = v.x;
+        out.y[c] = v.y;
+        out.z[c] = v.z;
     }
     return out;
 }
