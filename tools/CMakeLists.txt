@@ -19,6 +19,10 @@ target_link_libraries(handcollisions PRIVATE handcode_core)
 #                optionally keeping shipped shapes free of collisions (--collide FILE)
 add_executable(handtune tune/main.cpp tune/criteria.cpp tune/search.cpp)
 target_link_libraries(handtune PRIVATE handcode_hand)
+#   thumbfit     the nearest poses to a code (the thumb's four DOF varied) whose thumb-index
+#                web stays within a bound, with the shipped skinning (docs/rendering.md)
+add_executable(thumbfit thumbfit/thumbfit.cpp)
+target_link_libraries(thumbfit PRIVATE handcode_mesh)
 #   handtransitions  worst collision between fingerspelled letter pairs, straight vs planned
 #                    (docs/fingerspelling.md)
 add_executable(handtransitions transitions/transitions.cpp)
