@@ -69,14 +69,27 @@ SkinMeasure::SkinMeasure(const HandModel& model, const HandMesh& mesh) : m_mesh(
         return t >= 0 && web[mesh.indices[3 * t]] && web[mesh.indices[3 * t + 1]] &&
                web[mesh.indices[3 * t + 2]];
     };
-    m_webVertex = web;
+    // Where the thumb's blend with the palm also takes in the forearm's, the skin is the ring
+    // around the thumb's base at the wrist joint, not the web between the thumb and the index.
+    auto atWrist = [&](int t) {
+        for (int c = 0; c < 3; ++c)
+            if (weightOf(mesh, mesh.indices[3 * std::size_t(t) + std::size_t(c)],
+                         JointId::Forearm) > 0.0f)
+                return true;
+        return false;
+    };
     for (std::size_t e = 0; e < m_edges.size(); ++e)
         if (webTriangle(m_edges[e].left) && webTriangle(m_edges[e].right)) {
-            m_webEdges.push_back(e);
-            m_webRestAngle.push_back(
+            const float rest =
                 angleDegrees(faceNormal(mesh.positions, &mesh.indices[3 * m_edges[e].left]),
-                             faceNormal(mesh.positions, &mesh.indices[3 * m_edges[e].right])));
+                             faceNormal(mesh.positions, &mesh.indices[3 * m_edges[e].right]));
+            const bool wrist = atWrist(m_edges[e].left) || atWrist(m_edges[e].right);
+            (wrist ? m_wristEdges : m_webEdges).push_back(e);
+            (wrist ? m_wristRestAngle : m_webRestAngle).push_back(rest);
         }
+    for (std::size_t v = 0; v < nv; ++v)
+        web[v] = web[v] && weightOf(mesh, v, JointId::Forearm) <= 0.0f;
+    m_webVertex = web;
 
     // Segments: each phalanx, and each finger's palm segment (its CMC joint to its knuckle).
     std::vector<int> segmentOfBone(kJointCount, -1);
@@ -166,6 +179,13 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
     for (std::size_t k = 0; k < m_webEdges.size(); ++k)
         q.webDihedralChange =
             std::max(q.webDihedralChange, std::abs(webAngle(k, p) - m_webRestAngle[k]));
+    for (std::size_t k = 0; k < m_wristEdges.size(); ++k) {
+        const Edge& e = m_edges[m_wristEdges[k]];
+        const float now = angleDegrees(faceNormal(p, &mesh.indices[3 * e.left]),
+                                       faceNormal(p, &mesh.indices[3 * e.right]));
+        q.thumbWristDihedralChange =
+            std::max(q.thumbWristDihedralChange, std::abs(now - m_wristRestAngle[k]));
+    }
     std::vector<double> sum(m_segments.size(), 0.0);
     for (std::size_t v = 0; v < p.size(); ++v) {
         const int s = m_vertexSegment[v];

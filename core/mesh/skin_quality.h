@@ -26,8 +26,14 @@ struct SkinQuality {
     float edgeStretch = 0;
     /// Largest change of the dihedral angle (degrees) at an edge inside the thumb-index web:
     /// the edges whose both triangles have every corner weighted partly to the thumb (CMC or
-    /// MCP) and partly to the palm or index (wrist, index CMC/MCP), each share in 0.1..0.9.
+    /// MCP) and partly to the palm or index (wrist, index CMC/MCP), each share in 0.1..0.9, and
+    /// no corner weighted to the forearm.
     float webDihedralChange = 0;
+    /// The same at the edges of that blend whose triangles have a corner weighted to the
+    /// forearm too: the ring around the thumb's base at the wrist joint (bind y -12..23 mm, the
+    /// web itself 12..73), where a bent or deviated wrist creases real skin. Reported, not
+    /// bounded (docs/rendering.md, "Session 10").
+    float thumbWristDihedralChange = 0;
     /// Largest edge stretch (as edgeStretch) over the edges with a corner in that web.
     float webEdgeStretch = 0;
     /// Largest relative change of a segment's mean radius: the mean distance of the vertices
@@ -80,6 +86,8 @@ private:
     std::vector<int> m_triangleBone;
     std::vector<std::size_t> m_webEdges;
     std::vector<float> m_webRestAngle;
+    std::vector<std::size_t> m_wristEdges; // the blend's edges at the wrist (see SkinQuality)
+    std::vector<float> m_wristRestAngle;
     std::vector<char> m_webVertex;
     // Per vertex: the segment it belongs to (index into m_segments) or -1.
     std::vector<int> m_vertexSegment;

@@ -827,7 +827,7 @@ int main(int argc, char** argv) {
     }
 
     hc::SkinQuality worst;
-    std::string flippedAt, stretchAt, webAt, radiusAt, besideAt;
+    std::string flippedAt, stretchAt, webAt, wristAt, radiusAt, besideAt;
     long total = 0, againstTotal = 0;
     int againstWorst = 0;
     std::string againstAt;
@@ -868,6 +868,8 @@ int main(int argc, char** argv) {
             worst.edgeStretch = q.edgeStretch, stretchAt = s.name;
         if (q.webDihedralChange > worst.webDihedralChange)
             worst.webDihedralChange = q.webDihedralChange, webAt = s.name;
+        if (q.thumbWristDihedralChange > worst.thumbWristDihedralChange)
+            worst.thumbWristDihedralChange = q.thumbWristDihedralChange, wristAt = s.name;
         if (q.segmentRadiusChange > worst.segmentRadiusChange)
             worst.segmentRadiusChange = q.segmentRadiusChange,
             radiusAt =
@@ -894,11 +896,13 @@ int main(int argc, char** argv) {
     }
     std::printf("%s over %zu poses:\n  flipped triangles   %d (%s), %ld in all\n"
                 "  edge stretch        %.2f (%s)\n  web dihedral change %.1f deg (%s)\n"
+                "  at the wrist        %.1f deg (%s)\n"
                 "  segment radius      %.1f %% (%s)\n  beside the thenar   %.1f %% (%s)\n"
                 "  flipped by dominant bone:",
                 method.c_str(), shapes.size(), worst.flippedTriangles, flippedAt.c_str(), total,
                 double(worst.edgeStretch), stretchAt.c_str(), double(worst.webDihedralChange),
-                webAt.c_str(), 100.0 * double(worst.segmentRadiusChange), radiusAt.c_str(),
+                webAt.c_str(), double(worst.thumbWristDihedralChange), wristAt.c_str(),
+                100.0 * double(worst.segmentRadiusChange), radiusAt.c_str(),
                 100.0 * double(worst.radiusChangeBesideThenar), besideAt.c_str());
     for (std::size_t j = 0; j < byBone.size(); ++j)
         if (byBone[j] > 0)
