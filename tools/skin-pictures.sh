@@ -23,7 +23,9 @@ shot fist e9f9g9i9j9k9m9n9o9q9r9s9 side 400x500+100+10
 # D's web from the side, where the blend folded it and the untangling leaves a crease.
 shot d-side 0D0 side 260x300+215+130
 shot rings "" back 320x260+140+15
-# Where D's folds are (flipped triangles in red; software rasteriser, needs -DHANDCODE_TOOLS=ON).
+# Where the folds were in D before session 10 (its thumb's metacarpal pressed flat across the
+# palm, the hardest fold the untangling meets; flipped triangles in red; software rasteriser,
+# needs -DHANDCODE_TOOLS=ON).
 if [ -x "$build/tools/meshpreview" ]; then
     "$build/tools/meshpreview" --code a5BcD4i4j7k5m8n8o2p2q4r7s5 --flips --view side \
         --size 600x600 -o "$tmp/flips.png" >/dev/null

@@ -14,7 +14,8 @@
 namespace hc {
 namespace {
 
-// D of db/seed/fingerspelling.tsv: the blend turns the thumb's web inside out.
+// D as db/seed/fingerspelling.tsv had it before session 10 (the thumb's metacarpal pressed flat
+// across the palm): the blend turns the thumb's web inside out.
 constexpr const char* kLetterD = "a5BcD4i4j7k5m8n8o2p2q4r7s5";
 
 TEST(HandViewMotion, FramesInMotionSkipTheUntanglingAndHeldOrStillHandsGetIt) {

@@ -70,7 +70,7 @@ TEST(Crease, LeavesAPoseWithoutCreasesBitForBit) {
 // Poses whose web creases past the bound in the shipped skin and comes under it with the stage.
 TEST(Crease, TakesTheWebsCreaseOutOfMilderPoses) {
     const Fixture& f = fixture();
-    for (const std::string name : {"Victory", "Bent", "Eight", "X", "G", "Nine", "Curved 3"}) {
+    for (const std::string name : {"Victory", "Bent", "Eight", "X", "Nine", "D", "U"}) {
         const JointTransforms pose = poseOf(name);
         std::vector<glm::vec3> p, normals;
         f.skinner.skin(pose, p, normals);

@@ -24,9 +24,10 @@ namespace {
 
 // The bounds (not to be loosened to pass; see docs/rendering.md for the figures). The flips
 // (since the untangling), the edge stretch and the segment radius (since the correctives fitted
-// to the offline skin target keep the thenar's volume) are met; the web dihedral (the web
-// creases where the thumb crosses the palm) is not: its test is disabled, not relaxed, and the
-// report prints the figures.
+// to the offline skin target keep the thenar's volume) are met; the web dihedral since session
+// 10, when the taught shapes' thumbs came round in front of the palm (the metacarpal pressed
+// flat across it had folded the web past 150 degrees) and the measure stopped counting the
+// ring around the thumb's base at the wrist as web (skin_quality.h; the report prints it).
 constexpr int kMaxFlippedTriangles = 0;
 constexpr float kMaxEdgeStretch = 3.0f;          // skinned / bind edge length
 constexpr float kMaxWebDihedralChange = 60.0f;   // degrees
@@ -38,7 +39,7 @@ using test::shippedShapes;
 struct Worst {
     SkinQuality q;
     // The entries that give each worst figure.
-    std::string flipped, stretch, web, webStretch, radius, radiusBeside;
+    std::string flipped, stretch, web, wrist, webStretch, radius, radiusBeside;
 };
 
 Worst measureAll(SkinningMethod method, SkinCorrection correction) {
@@ -62,6 +63,8 @@ Worst measureAll(SkinningMethod method, SkinCorrection correction) {
             w.q.edgeStretch = q.edgeStretch, w.stretch = s.name;
         if (q.webDihedralChange > w.q.webDihedralChange)
             w.q.webDihedralChange = q.webDihedralChange, w.web = s.name;
+        if (q.thumbWristDihedralChange > w.q.thumbWristDihedralChange)
+            w.q.thumbWristDihedralChange = q.thumbWristDihedralChange, w.wrist = s.name;
         if (q.webEdgeStretch > w.q.webEdgeStretch)
             w.q.webEdgeStretch = q.webEdgeStretch, w.webStretch = s.name;
         if (q.segmentRadiusChange > w.q.segmentRadiusChange) {
@@ -120,9 +123,10 @@ TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
                       << "; against the blended rotations " << w.q.flippedAgainstBlend
                       << ")\n  edge stretch        " << w.q.edgeStretch << "  (" << w.stretch
                       << ")\n  web dihedral change " << w.q.webDihedralChange << " deg  (" << w.web
-                      << ")\n  web edge stretch    " << w.q.webEdgeStretch << "  (" << w.webStretch
-                      << ")\n  segment radius      " << 100 * w.q.segmentRadiusChange << " %  ("
-                      << w.radius << ", "
+                      << ")\n  at the wrist        " << w.q.thumbWristDihedralChange << " deg  ("
+                      << w.wrist << ")\n  web edge stretch    " << w.q.webEdgeStretch << "  ("
+                      << w.webStretch << ")\n  segment radius      "
+                      << 100 * w.q.segmentRadiusChange << " %  (" << w.radius << ", "
                       << (w.q.worstSegmentJoint >= 0 ? jointDef(w.q.worstSegmentJoint).name : "-")
                       << ")\n  beside the thenar   " << 100 * w.q.radiusChangeBesideThenar
                       << " %  (" << w.radiusBeside << ")\n";
@@ -169,9 +173,35 @@ TEST(SkinQuality, NoEdgeStretchesPastTheBound) {
     EXPECT_LE(w.q.edgeStretch, kMaxEdgeStretch) << w.stretch;
 }
 
-TEST(SkinQuality, DISABLED_ThumbIndexWebKeepsItsDihedralAngles) {
+TEST(SkinQuality, ThumbIndexWebKeepsItsDihedralAngles) {
     const Worst& w = worst(SkinningMethod::DualQuaternion);
     EXPECT_LE(w.q.webDihedralChange, kMaxWebDihedralChange) << w.web;
+}
+
+// The web is the skin between the thumb and the index: the ring around the thumb's base at the
+// wrist joint, which shares the forearm's blend, is measured beside it (Ten (paper) deviates
+// the wrist toward the thumb and creases that ring, not the web).
+TEST(SkinQuality, TheWebLeavesOutTheRingAtTheWrist) {
+    const HandModel model = HandModel::standard();
+    const HandMesh mesh = buildHandMesh(model);
+    const Skinner skinner(model, mesh);
+    const SkinMeasure measure(model, mesh);
+    std::vector<glm::vec3> positions, normals;
+    int checked = 0;
+    for (const Shape& s : shippedShapes()) {
+        if (s.name != "Ten (paper) @0")
+            continue;
+        ++checked;
+        const JointTransforms pose = forwardKinematics(model, toAngles(s.pose, paperProfile()));
+        skinner.skin(pose, positions, normals);
+        const SkinQuality q = measure.measure(pose, positions);
+        EXPECT_LE(q.webDihedralChange, kMaxWebDihedralChange);
+        EXPECT_GT(q.thumbWristDihedralChange, kMaxWebDihedralChange);
+        for (const SkinMeasure::WebEdge& e : measure.webCreases(positions, 0.0f))
+            for (const std::uint32_t v : {e.a, e.b})
+                EXPECT_EQ(weightOf(mesh, v, JointId::Forearm), 0.0f) << v;
+    }
+    EXPECT_EQ(checked, 1);
 }
 
 TEST(SkinQuality, FingerSegmentsKeepTheirVolume) {

@@ -137,14 +137,17 @@ TEST(SkinTarget, FingerSegmentsKeepTheirVolume) {
         << shippedWorst().radius;
 }
 
-// Not met yet: the target's web still creases (148.6 degrees worst, Infant CPR Compression,
-// against 171.7 for the shipped skin); disabled, not relaxed.
+// Not met by the target itself: without the crease stage that follows the correctives in the
+// shipped skin, the target's web still creases (91.6 degrees worst, Nineteen @10, since session
+// 10; the shipped skin's is within the bound, tests/core/skin_quality_test.cpp); disabled,
+// not relaxed.
 TEST(SkinTarget, DISABLED_ThumbIndexWebKeepsItsDihedralAngles) {
     EXPECT_LE(shippedWorst().q.webDihedralChange, kMaxWebDihedralChange) << shippedWorst().web;
 }
 
 // The other preset, SkinTargetOptions::smoothWeb(), brings O's web within the bound (the
-// defaults leave 112 degrees) and Ten (paper)'s (138): 49 and 55 degrees measured, no flip.
+// defaults leave 112 degrees) and Ten (paper)'s (138): 49 and 55 degrees measured, no flip
+// (figures under the web measure before session 10, which counted the ring at the wrist too).
 TEST(SkinTarget, TheWebPresetSmoothsTheWebOfOAndTen) {
     const Fixture& f = fixture();
     const mesh::SkinTargetSolver web(f.model, f.mesh, mesh::SkinTargetOptions::smoothWeb());
