@@ -142,12 +142,26 @@ TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
     SUCCEED();
 }
 
+// The shipped skinning and its measure on the default mesh, set up once.
+struct ShippedSkin {
+    HandModel model = HandModel::standard();
+    HandMesh mesh = buildHandMesh(model);
+    Skinner skinner{model, mesh};
+    SkinMeasure measure{model, mesh};
+};
+
+const ShippedSkin& shippedSkin() {
+    static const ShippedSkin s;
+    return s;
+}
+
 // The list behind the count (meshpreview --flips paints it): the same triangles, each once.
 TEST(SkinQuality, FlippedListsTheTrianglesTheCountCounts) {
-    const HandModel model = HandModel::standard();
-    const HandMesh mesh = buildHandMesh(model);
-    const Skinner skinner(model, mesh);
-    const SkinMeasure measure(model, mesh);
+    const ShippedSkin& f = shippedSkin();
+    const HandModel& model = f.model;
+    const HandMesh& mesh = f.mesh;
+    const Skinner& skinner = f.skinner;
+    const SkinMeasure& measure = f.measure;
     std::vector<glm::vec3> positions, normals;
     for (const Shape& s : shippedShapes()) {
         if (s.name != "D" && s.name != "A" && s.name != "B")
@@ -182,24 +196,21 @@ TEST(SkinQuality, ThumbIndexWebKeepsItsDihedralAngles) {
 // wrist joint, which shares the forearm's blend, is measured beside it (Ten (paper) deviates
 // the wrist toward the thumb and creases that ring, not the web).
 TEST(SkinQuality, TheWebLeavesOutTheRingAtTheWrist) {
-    const HandModel model = HandModel::standard();
-    const HandMesh mesh = buildHandMesh(model);
-    const Skinner skinner(model, mesh);
-    const SkinMeasure measure(model, mesh);
+    const ShippedSkin& f = shippedSkin();
     std::vector<glm::vec3> positions, normals;
     int checked = 0;
     for (const Shape& s : shippedShapes()) {
         if (s.name != "Ten (paper) @0")
             continue;
         ++checked;
-        const JointTransforms pose = forwardKinematics(model, toAngles(s.pose, paperProfile()));
-        skinner.skin(pose, positions, normals);
-        const SkinQuality q = measure.measure(pose, positions);
+        const JointTransforms pose = forwardKinematics(f.model, toAngles(s.pose, paperProfile()));
+        f.skinner.skin(pose, positions, normals);
+        const SkinQuality q = f.measure.measure(pose, positions);
         EXPECT_LE(q.webDihedralChange, kMaxWebDihedralChange);
         EXPECT_GT(q.thumbWristDihedralChange, kMaxWebDihedralChange);
-        for (const SkinMeasure::WebEdge& e : measure.webCreases(positions, 0.0f))
+        for (const SkinMeasure::WebEdge& e : f.measure.webCreases(positions, 0.0f))
             for (const std::uint32_t v : {e.a, e.b})
-                EXPECT_EQ(weightOf(mesh, v, JointId::Forearm), 0.0f) << v;
+                EXPECT_EQ(weightOf(f.mesh, v, JointId::Forearm), 0.0f) << v;
     }
     EXPECT_EQ(checked, 1);
 }
