@@ -71,24 +71,21 @@ SkinMeasure::SkinMeasure(const HandModel& model, const HandMesh& mesh) : m_mesh(
     };
     // Where the thumb's blend with the palm also takes in the forearm's, the skin is the ring
     // around the thumb's base at the wrist joint, not the web between the thumb and the index.
+    std::vector<char> forearm(nv, 0);
+    for (std::size_t v = 0; v < nv; ++v)
+        forearm[v] = weightOf(mesh, v, JointId::Forearm) > 0.0f;
     auto atWrist = [&](int t) {
-        for (int c = 0; c < 3; ++c)
-            if (weightOf(mesh, mesh.indices[3 * std::size_t(t) + std::size_t(c)],
-                         JointId::Forearm) > 0.0f)
-                return true;
-        return false;
+        const std::uint32_t* tri = &mesh.indices[3 * std::size_t(t)];
+        return forearm[tri[0]] || forearm[tri[1]] || forearm[tri[2]];
     };
     for (std::size_t e = 0; e < m_edges.size(); ++e)
         if (webTriangle(m_edges[e].left) && webTriangle(m_edges[e].right)) {
-            const float rest =
-                angleDegrees(faceNormal(mesh.positions, &mesh.indices[3 * m_edges[e].left]),
-                             faceNormal(mesh.positions, &mesh.indices[3 * m_edges[e].right]));
             const bool wrist = atWrist(m_edges[e].left) || atWrist(m_edges[e].right);
             (wrist ? m_wristEdges : m_webEdges).push_back(e);
-            (wrist ? m_wristRestAngle : m_webRestAngle).push_back(rest);
+            (wrist ? m_wristRestAngle : m_webRestAngle).push_back(edgeAngle(e, mesh.positions));
         }
     for (std::size_t v = 0; v < nv; ++v)
-        web[v] = web[v] && weightOf(mesh, v, JointId::Forearm) <= 0.0f;
+        web[v] = web[v] && !forearm[v];
     m_webVertex = web;
 
     // Segments: each phalanx, and each finger's palm segment (its CMC joint to its knuckle).
@@ -177,15 +174,12 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
             q.webEdgeStretch = std::max(q.webEdgeStretch, stretch);
     }
     for (std::size_t k = 0; k < m_webEdges.size(); ++k)
-        q.webDihedralChange =
-            std::max(q.webDihedralChange, std::abs(webAngle(k, p) - m_webRestAngle[k]));
-    for (std::size_t k = 0; k < m_wristEdges.size(); ++k) {
-        const Edge& e = m_edges[m_wristEdges[k]];
-        const float now = angleDegrees(faceNormal(p, &mesh.indices[3 * e.left]),
-                                       faceNormal(p, &mesh.indices[3 * e.right]));
+        q.webDihedralChange = std::max(q.webDihedralChange,
+                                       std::abs(edgeAngle(m_webEdges[k], p) - m_webRestAngle[k]));
+    for (std::size_t k = 0; k < m_wristEdges.size(); ++k)
         q.thumbWristDihedralChange =
-            std::max(q.thumbWristDihedralChange, std::abs(now - m_wristRestAngle[k]));
-    }
+            std::max(q.thumbWristDihedralChange,
+                     std::abs(edgeAngle(m_wristEdges[k], p) - m_wristRestAngle[k]));
     std::vector<double> sum(m_segments.size(), 0.0);
     for (std::size_t v = 0; v < p.size(); ++v) {
         const int s = m_vertexSegment[v];
@@ -210,8 +204,8 @@ SkinQuality SkinMeasure::measure(const JointTransforms& pose,
     return q;
 }
 
-float SkinMeasure::webAngle(std::size_t k, const std::vector<glm::vec3>& p) const {
-    const Edge& e = m_edges[m_webEdges[k]];
+float SkinMeasure::edgeAngle(std::size_t edge, const std::vector<glm::vec3>& p) const {
+    const Edge& e = m_edges[edge];
     return angleDegrees(faceNormal(p, &m_mesh->indices[3 * e.left]),
                         faceNormal(p, &m_mesh->indices[3 * e.right]));
 }
@@ -221,7 +215,7 @@ std::vector<SkinMeasure::WebEdge> SkinMeasure::webCreases(const std::vector<glm:
     std::vector<WebEdge> out;
     for (std::size_t k = 0; k < m_webEdges.size(); ++k) {
         const Edge& e = m_edges[m_webEdges[k]];
-        const float now = webAngle(k, p);
+        const float now = edgeAngle(m_webEdges[k], p);
         if (std::abs(now - m_webRestAngle[k]) > minChange)
             out.push_back(
                 {e.a, e.b, std::uint32_t(e.left), std::uint32_t(e.right), m_webRestAngle[k], now});

@@ -69,8 +69,8 @@ public:
 private:
     /// Bind -> pose rotation of each joint.
     std::array<glm::mat3, kJointCount> turns(const JointTransforms& pose) const;
-    /// The angle (degrees) between the two triangles of web edge k (m_webEdges) in `positions`.
-    float webAngle(std::size_t k, const std::vector<glm::vec3>& positions) const;
+    /// The angle (degrees) between the two triangles of edge e (m_edges) in `positions`.
+    float edgeAngle(std::size_t e, const std::vector<glm::vec3>& positions) const;
     /// Whether triangle t faces away from its bind normal turned by its dominant bone.
     bool isFlipped(std::size_t t, const std::array<glm::mat3, kJointCount>& turn,
                    const std::vector<glm::vec3>& positions) const;

@@ -158,22 +158,18 @@ const ShippedSkin& shippedSkin() {
 // The list behind the count (meshpreview --flips paints it): the same triangles, each once.
 TEST(SkinQuality, FlippedListsTheTrianglesTheCountCounts) {
     const ShippedSkin& f = shippedSkin();
-    const HandModel& model = f.model;
-    const HandMesh& mesh = f.mesh;
-    const Skinner& skinner = f.skinner;
-    const SkinMeasure& measure = f.measure;
     std::vector<glm::vec3> positions, normals;
     for (const Shape& s : shippedShapes()) {
         if (s.name != "D" && s.name != "A" && s.name != "B")
             continue;
-        const JointTransforms pose = forwardKinematics(model, toAngles(s.pose, paperProfile()));
-        skinner.skin(pose, positions, normals);
-        std::vector<std::uint32_t> list = measure.flipped(pose, positions);
-        EXPECT_EQ(int(list.size()), measure.measure(pose, positions).flippedTriangles) << s.name;
+        const JointTransforms pose = forwardKinematics(f.model, toAngles(s.pose, paperProfile()));
+        f.skinner.skin(pose, positions, normals);
+        std::vector<std::uint32_t> list = f.measure.flipped(pose, positions);
+        EXPECT_EQ(int(list.size()), f.measure.measure(pose, positions).flippedTriangles) << s.name;
         EXPECT_TRUE(std::is_sorted(list.begin(), list.end()));
         EXPECT_TRUE(std::adjacent_find(list.begin(), list.end()) == list.end());
         for (std::uint32_t t : list)
-            EXPECT_LT(t, mesh.indices.size() / 3);
+            EXPECT_LT(t, f.mesh.indices.size() / 3);
     }
 }
 
