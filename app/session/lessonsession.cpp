@@ -104,7 +104,7 @@ Status LessonSession::startSource(const std::string& source, const std::string& 
     stop();
     auto host = std::make_unique<LibraryHost>(m_session->library());
     scripting::RunOptions options;
-    options.seed = std::uint64_t(QDateTime::currentMSecsSinceEpoch());
+    options.seed = m_seed ? *m_seed : std::uint64_t(QDateTime::currentMSecsSinceEpoch());
     auto run = scripting::LessonRun::load(source, fileName, *host, options);
     if (!run) {
         emit failed(qstr(run.error().message));

@@ -42,6 +42,9 @@ public:
     /// Where answers are saved: `store` (not owned, may be null) for `student`.
     void setProgress(db::ProgressStore* store, std::int64_t student);
     std::int64_t student() const { return m_student; }
+    /// Seeds the lessons started from now on (pick(), shuffle(), math.random), so that a run
+    /// repeats (the documentation's screenshots); nullopt, the default, seeds from the clock.
+    void setSeed(std::optional<std::uint64_t> seed) { m_seed = seed; }
 
     /// Reads and starts a lesson file; a file that cannot be read or loaded is an error
     /// "FILE:LINE: message" (also emitted as failed()).
@@ -106,6 +109,7 @@ private:
     Session* m_session;
     db::ProgressStore* m_store = nullptr;
     std::int64_t m_student = 0;
+    std::optional<std::uint64_t> m_seed;
     std::unique_ptr<LibraryHost> m_host; ///< the lesson's view of the session's library
     std::unique_ptr<scripting::LessonRun> m_run;
     scripting::Step m_step;

@@ -6,6 +6,7 @@
 
 #include <QGuiApplication>
 #include <QImage>
+#include <QStandardPaths>
 #ifdef HANDCODE_WIDGETS
 #include <QApplication>
 #endif
@@ -61,6 +62,9 @@ inline QGuiApplication* guiApp() {
 #else
         auto* a = new QGuiApplication(argc, argv);
 #endif
+        // The settings (window layout, recent files) go to Qt's test folders, never to the
+        // user's: a test run must not change how the app opens, nor read what it saved.
+        QStandardPaths::setTestModeEnabled(true);
         // Never deleted: the process ends without Qt's teardown (tests/app/test_main.cpp).
         return a;
     }();

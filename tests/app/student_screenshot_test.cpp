@@ -20,6 +20,7 @@
 #include <QLineEdit>
 #include <QPainter>
 #include <QPushButton>
+#include <QSettings>
 #include <QTemporaryDir>
 #include <QThread>
 
@@ -88,6 +89,8 @@ TEST(StudentScreenshots, LessonQuizAndProgress) {
     HC_REQUIRE_RENDERING();
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
+    // the default layout (student dock open), not one an earlier test saved
+    QSettings().remove(QStringLiteral("window"));
     MainWindow w;
     ASSERT_TRUE(w.openLibrary(dir.filePath("library.sqlite").toStdString()).ok());
     auto* dock = w.findChild<QDockWidget*>(QStringLiteral("studentDock"));
@@ -100,7 +103,9 @@ TEST(StudentScreenshots, LessonQuizAndProgress) {
     seedHistory(*mode->store(), mode->currentStudent());
     LessonSession* lesson = mode->lessonSession();
 
-    // a lesson playing: a word spelled, its third letter highlighted
+    // a lesson playing: a word spelled, its third letter highlighted (seed 3 spells BLUE
+    // first, so the picture shows the U; `handcode-cli lesson run ... --seed 3` lists it)
+    lesson->setSeed(3);
     mode->startLesson(QDir(QString::fromStdString(scripting::shippedLessonsDir()))
                           .filePath("08_receptive_words.lua"));
     ASSERT_TRUE(waitUntil([&] {
