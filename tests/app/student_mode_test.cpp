@@ -1,6 +1,6 @@
 // Student mode under Xvfb: a lesson runs to the end with typed answers and the results are in
 // the library file; a broken lesson shows FILE:LINE and keeps the saved progress; the review
-// drill; the CSV export; reproduce graded from the session's pose.
+// drill; the CSV export; reproduce graded from the session's pose; a seeded lesson repeats.
 #include "gui_fixture.h"
 
 #include "lessonpicker.h"
@@ -23,6 +23,7 @@
 #include <QThread>
 
 #include <functional>
+#include <optional>
 
 namespace hc {
 namespace {
@@ -190,6 +191,25 @@ TEST_F(StudentModeTest, ReproduceIsGradedFromTheSessionPose) {
     m_mode->player()->checkButton()->click();
     ASSERT_TRUE(finish());
     EXPECT_EQ(m_mode->player()->scoreText(), "Score 1/1");
+}
+
+TEST_F(StudentModeTest, ASeededLessonRepeatsItsRandomChoices) {
+    writeLesson("random.lua", "lesson { title = \"Random\" }\n"
+                              "local w = shuffle({\"CAT\", \"DOG\", \"SUN\", \"HAT\", \"BOOK\"})[1]"
+                              " .. math.random(1000000)\n"
+                              "ask(\"Type \" .. w, w)\n");
+    const auto firstQuestion = [this](std::optional<std::uint64_t> seed) {
+        lessonSession()->setSeed(seed);
+        m_mode->startLesson(lesson("random.lua"));
+        EXPECT_TRUE(nextQuestion());
+        const std::string text = lessonSession()->step().text;
+        lessonSession()->stop();
+        return text;
+    };
+    const std::string three = firstQuestion(3);
+    EXPECT_EQ(three.rfind("Type ", 0), 0u) << three;
+    EXPECT_EQ(firstQuestion(3), three);
+    EXPECT_NE(firstQuestion(4), three);
 }
 
 TEST_F(StudentModeTest, StudentsKeepTheirOwnProgressAndExportIt) {
