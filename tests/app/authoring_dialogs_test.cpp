@@ -12,14 +12,12 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
-#include <QStandardPaths>
 
 namespace hc {
 namespace {
 
 TEST(AuthoringMenus, EveryDockActionIsInThePoseMenuWithAShortcut) {
     HC_REQUIRE_RENDERING();
-    QStandardPaths::setTestModeEnabled(true);
     MainWindow w;
     QMenu* pose = nullptr;
     for (QAction* a : w.menuBar()->actions())
@@ -52,7 +50,6 @@ TEST(ProportionsDialogTest, RoundTripsItsValues) {
 
 TEST(HandProportionsTest, SettingsOutsideTheRangeAreClamped) {
     test::guiApp();
-    QStandardPaths::setTestModeEnabled(true);
     {
         QSettings settings;
         settings.setValue(QStringLiteral("hand/overall"), 40.0);

@@ -15,7 +15,6 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QScreen>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -24,7 +23,6 @@ namespace {
 
 TEST(AuthoringScreenshot, PoseBeingAuthoredWithTheDofPanel) {
     HC_REQUIRE_RENDERING();
-    QStandardPaths::setTestModeEnabled(true);
     QTemporaryDir dir;
     MainWindow w;
     ASSERT_TRUE(w.openLibrary(dir.filePath(QStringLiteral("lib.sqlite")).toStdString()));

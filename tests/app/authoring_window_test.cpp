@@ -15,7 +15,6 @@
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QMenuBar>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTreeWidget>
@@ -33,7 +32,6 @@ class AuthoringWindow : public ::testing::Test {
 protected:
     void SetUp() override {
         HC_REQUIRE_RENDERING();
-        QStandardPaths::setTestModeEnabled(true); // QSettings of the proportions
         ASSERT_TRUE(m_dir.isValid());
         m_window = std::make_unique<MainWindow>();
         const Status s =

@@ -19,7 +19,6 @@
 #include <QComboBox>
 #include <QFile>
 #include <QListWidget>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 
 namespace hc {
@@ -31,7 +30,6 @@ class BookmarksDockTest : public ::testing::Test {
 protected:
     void SetUp() override {
         HC_REQUIRE_RENDERING();
-        QStandardPaths::setTestModeEnabled(true); // settings and autosave stay out of $HOME
         ASSERT_TRUE(m_dir.isValid());
         m_path = m_dir.filePath(QStringLiteral("lib.sqlite")).toStdString();
         m_window = std::make_unique<MainWindow>();

@@ -14,7 +14,6 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QScreen>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 
 namespace hc {
@@ -22,7 +21,6 @@ namespace {
 
 TEST(BookmarksScreenshot, MainWindowShowsBookmarksAndTimelineOfKeys) {
     HC_REQUIRE_RENDERING();
-    QStandardPaths::setTestModeEnabled(true);
     QTemporaryDir dir;
     MainWindow w;
     ASSERT_TRUE(w.openLibrary(dir.filePath(QStringLiteral("lib.sqlite")).toStdString()));

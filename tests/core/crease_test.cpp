@@ -44,11 +44,7 @@ const Fixture& fixture() {
 }
 
 JointTransforms poseOf(const std::string& name) {
-    for (const test::Shape& s : test::shippedShapes())
-        if (s.name == name)
-            return forwardKinematics(fixture().model, toAngles(s.pose, paperProfile()));
-    ADD_FAILURE() << "no shipped pose " << name;
-    return forwardKinematics(fixture().model, JointAngles{});
+    return forwardKinematics(fixture().model, toAngles(test::shippedPose(name), paperProfile()));
 }
 
 TEST(Crease, WatchesTheThumbsBlendZone) {

@@ -37,4 +37,14 @@ inline std::vector<Shape> shippedShapes() {
     return out;
 }
 
+/// The shipped pose named `name` (an entry, or "Ten @10" for a key); a test failure, and
+/// neutral, if there is none.
+inline PoseVector shippedPose(const std::string& name) {
+    for (const Shape& s : shippedShapes())
+        if (s.name == name)
+            return s.pose;
+    ADD_FAILURE() << "no shipped pose " << name;
+    return PoseVector{};
+}
+
 } // namespace hc::test

@@ -193,22 +193,16 @@ TEST(SkinQuality, ThumbIndexWebKeepsItsDihedralAngles) {
 // the wrist toward the thumb and creases that ring, not the web).
 TEST(SkinQuality, TheWebLeavesOutTheRingAtTheWrist) {
     const ShippedSkin& f = shippedSkin();
+    const JointTransforms pose = forwardKinematics(
+        f.model, toAngles(test::shippedPose("Ten (paper) @0"), paperProfile()));
     std::vector<glm::vec3> positions, normals;
-    int checked = 0;
-    for (const Shape& s : shippedShapes()) {
-        if (s.name != "Ten (paper) @0")
-            continue;
-        ++checked;
-        const JointTransforms pose = forwardKinematics(f.model, toAngles(s.pose, paperProfile()));
-        f.skinner.skin(pose, positions, normals);
-        const SkinQuality q = f.measure.measure(pose, positions);
-        EXPECT_LE(q.webDihedralChange, kMaxWebDihedralChange);
-        EXPECT_GT(q.thumbWristDihedralChange, kMaxWebDihedralChange);
-        for (const SkinMeasure::WebEdge& e : f.measure.webCreases(positions, 0.0f))
-            for (const std::uint32_t v : {e.a, e.b})
-                EXPECT_EQ(weightOf(f.mesh, v, JointId::Forearm), 0.0f) << v;
-    }
-    EXPECT_EQ(checked, 1);
+    f.skinner.skin(pose, positions, normals);
+    const SkinQuality q = f.measure.measure(pose, positions);
+    EXPECT_LE(q.webDihedralChange, kMaxWebDihedralChange);
+    EXPECT_GT(q.thumbWristDihedralChange, kMaxWebDihedralChange);
+    for (const SkinMeasure::WebEdge& e : f.measure.webCreases(positions, 0.0f))
+        for (const std::uint32_t v : {e.a, e.b})
+            EXPECT_EQ(weightOf(f.mesh, v, JointId::Forearm), 0.0f) << v;
 }
 
 TEST(SkinQuality, FingerSegmentsKeepTheirVolume) {

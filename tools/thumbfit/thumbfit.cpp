@@ -97,8 +97,6 @@ int main(int argc, char** argv) {
                     k.pose[1] += b;
                     k.pose[2] += c;
                     k.pose[3] += d;
-                    if (!hc::parseCode(hc::compact(k.pose)).ok())
-                        continue; // past a DOF's step range
                     const hc::PosedHand h(k.pose);
                     k.move = std::max(glm::length(h.tip(hc::Digit::Thumb) - tip),
                                       glm::length(h.at(hc::JointId::ThumbIp) - ip));
