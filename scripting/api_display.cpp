@@ -11,8 +11,6 @@
 namespace hc::scripting {
 namespace {
 
-constexpr double kMinSpellRate = 0.5;
-constexpr double kMaxSpellRate = 6.0;
 constexpr double kMinPlaySpeed = 0.25;
 constexpr double kMaxPlaySpeed = 4.0;
 constexpr double kMaxWaitSeconds = 600.0;
@@ -53,9 +51,7 @@ int show(lua_State* L) {
 
 // Builds the spelling into the step; false with the message in run.scratch.
 bool buildSpelling(LessonRun& run, Step& step) {
-    SpellOptions options;
-    options.lettersPerSecond = step.lettersPerSecond;
-    auto spelling = fingerspell(step.name, run.host().letters(), options);
+    auto spelling = spellForLesson(step.name, step.lettersPerSecond, run.host());
     if (!spelling) {
         run.scratch = spelling.error().describe();
         return false;
@@ -65,6 +61,7 @@ bool buildSpelling(LessonRun& run, Step& step) {
         return false;
     }
     step.seconds = spelling->animation.duration();
+    step.letters = std::move(spelling->letters);
     step.motion = Motion(std::move(spelling->animation));
     return true;
 }
@@ -72,8 +69,11 @@ bool buildSpelling(LessonRun& run, Step& step) {
 int spell(lua_State* L) {
     const char* word = luaL_checkstring(L, 1);
     const lua_Number rate = luaL_optnumber(L, 2, kDefaultLettersPerSecond);
-    luaL_argcheck(L, rate >= kMinSpellRate && rate <= kMaxSpellRate, 2,
-                  "letters per second must be from 0.5 to 6");
+    if (!(rate >= kLessonMinLettersPerSecond && rate <= kLessonMaxLettersPerSecond))
+        return luaL_argerror(L, 2,
+                             lua_pushfstring(L, "letters per second must be from %f to %f",
+                                             kLessonMinLettersPerSecond,
+                                             kLessonMaxLettersPerSecond));
     const char* caption = luaL_optstring(L, 3, "");
     LessonRun& run = LessonRun::of(L);
     Step& step = run.beginStep(StepKind::Spell);
@@ -117,6 +117,21 @@ const luaL_Reg kDisplayFunctions[] = {
 };
 
 } // namespace
+
+// Seconds a spelled word's last letter stays before the hand relaxes: long enough to be read
+// as the end of the word at any lesson speed.
+constexpr double kLessonEndHoldSeconds = 0.6;
+
+Result<Spelling> spellForLesson(std::string_view word, double lettersPerSecond,
+                                LessonHost& host) {
+    SpellOptions options;
+    options.lettersPerSecond = lettersPerSecond;
+    options.rest = relaxedRestPose();
+    options.endHoldSeconds = kLessonEndHoldSeconds;
+    if (const TransitionPlanner* planner = host.transitionPlanner())
+        options.planner = *planner;
+    return fingerspell(word, host.letters(), options);
+}
 
 int luaopenDisplay(lua_State* L) {
     lua_pushglobaltable(L);

@@ -97,7 +97,11 @@ int record(lua_State* L) {
     luaL_checktype(L, 2, LUA_TBOOLEAN);
     const bool right = lua_toboolean(L, 2);
     const lua_Number rate = luaL_optnumber(L, 3, 0);
-    luaL_argcheck(L, rate >= 0 && rate <= 100, 3, "letters per second must be from 0 to 100");
+    if (!(rate == 0 || (rate >= kLessonMinLettersPerSecond && rate <= kLessonMaxLettersPerSecond)))
+        return luaL_argerror(L, 3,
+                             lua_pushfstring(L, "letters per second must be 0 (none) or from %f to %f",
+                                             kLessonMinLettersPerSecond,
+                                             kLessonMaxLettersPerSecond));
     LessonRun& run = LessonRun::of(L);
     Step& step = run.beginStep(StepKind::Record);
     step.name = item;

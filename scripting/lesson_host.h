@@ -24,7 +24,18 @@ public:
     virtual const AslResolver* resolver() { return nullptr; }
     /// The letter shapes words are spelled with.
     virtual const LetterProvider& letters() { return builtinLetterProvider(); }
+    /// Plans the transitions of spelled words (nullptr: straight interpolation). The front ends
+    /// that show the hand pass core/hand's collision-aware planner, so that a spell step's
+    /// motion and seconds are what the student sees.
+    virtual const TransitionPlanner* transitionPlanner() { return nullptr; }
 };
+
+/// How a lesson spells `word` at `lettersPerSecond` (the lessons' range, fingerspelling.h):
+/// the host's letters and planner, the hand relaxed at both ends with the last letter held a
+/// moment. The spell() step and a front end's replay at another speed both use it, so a replay
+/// is the same animation, only slower or faster.
+Result<Spelling> spellForLesson(std::string_view word, double lettersPerSecond,
+                                LessonHost& host);
 
 /// A host with no library: no entries, no categories (metadata reading, tests).
 class EmptyHost : public LessonHost {

@@ -1,6 +1,7 @@
 #pragma once
 // What a running lesson asks its front end to do next, and how an answer was graded.
 
+#include "fingerspelling.h"
 #include "motion.h"
 
 #include <string>
@@ -33,6 +34,7 @@ struct Step {
     std::string name;                 ///< entry name, word, item or code the step is about
     std::string code;                 ///< the code or animation text that was shown / expected
     Motion motion;                    ///< what to show (Show, Spell, Play)
+    std::vector<SpelledLetter> letters; ///< Spell: where each letter sits in `motion`
     std::vector<std::string> choices; ///< Choose
     double lettersPerSecond = 0;      ///< Spell; Record (0 = none)
     double speed = 1;                 ///< Play: multiple of the animation's own rate

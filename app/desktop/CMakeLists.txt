@@ -4,7 +4,8 @@
 add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.cpp
             duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
             keyboardreference.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
-            librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp progressview.cpp
+            librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
+            progressview.cpp
             proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_desktop PUBLIC handcode_session handcode_view handcode_db handcode_core Qt6::Widgets)

@@ -1,4 +1,5 @@
 #include "authoringui.h"
+#include "mainwindow.h"
 
 #include "bookmarksdock.h"
 #include "handview.h"
@@ -231,7 +232,10 @@ void AuthoringUi::restoreSettings() {
 void AuthoringUi::saveSettings() {
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), m_window->saveGeometry());
-    settings.setValue(QStringLiteral("window/state"), m_window->saveState());
+    // The instructor's layout, also when the window closes in student mode.
+    const auto* main = qobject_cast<const MainWindow*>(m_window);
+    settings.setValue(QStringLiteral("window/state"),
+                      main ? main->workbenchState() : m_window->saveState());
     settings.setValue(QStringLiteral("files/recentBookmarks"), m_recent);
     if (auto* view = m_window->findChild<HandView*>()) {
         settings.setValue(QStringLiteral("view/skinTone"), int(view->appearance().tone));

@@ -13,7 +13,7 @@ namespace hc {
 
 namespace {
 
-enum Column { Key, Motion, Value, Range, ColumnCount };
+enum Column { Key, MotionColumn, Value, Range, ColumnCount };
 
 QString unit(int dof) {
     return isTranslation(dof) ? QStringLiteral(" mm") : QStringLiteral("\u00b0");
@@ -73,9 +73,9 @@ DofPanel::DofPanel(Session* session, BendOrder order, QWidget* parent)
         const QChar letter = QLatin1Char(info.letter);
         auto* item = new QTreeWidgetItem(group);
         item->setText(Key, QStringLiteral("%1 / %2").arg(letter, letter.toUpper()));
-        item->setText(Motion, dofMotion(i, order));
+        item->setText(MotionColumn, dofMotion(i, order));
         item->setToolTip(
-            Motion, tr("'%1' moves it one step, '%2' one step back (%3)")
+            MotionColumn, tr("'%1' moves it one step, '%2' one step back (%3)")
                         .arg(letter, letter.toUpper(),
                              QString::fromUtf8(info.name.data(), qsizetype(info.name.size()))));
         item->setText(Range, dofRangeText(i, order));

@@ -26,6 +26,21 @@ char HotkeyFilter::hotkeyLetter(const QKeyEvent& event) {
 }
 
 bool HotkeyFilter::eventFilter(QObject* watched, QEvent* event) {
+    if (!m_enabled) {
+        // Off, the letters do nothing here: not a pose, and not an action's shortcut.
+        if (event->type() == QEvent::KeyPress || event->type() == QEvent::ShortcutOverride)
+            if (hotkeyLetter(*static_cast<QKeyEvent*>(event)))
+                return event->type() == QEvent::KeyPress;
+        return QObject::eventFilter(watched, event);
+    }
+    if (event->type() == QEvent::KeyPress) {
+        const int k = static_cast<QKeyEvent*>(event)->key();
+        if ((k == Qt::Key_Return || k == Qt::Key_Enter) &&
+            !(static_cast<QKeyEvent*>(event)->modifiers() & Qt::ControlModifier)) {
+            emit enterPressed();
+            return QObject::eventFilter(watched, event);
+        }
+    }
     if (event->type() == QEvent::ShortcutOverride) {
         // A letter is ours here, even if some action were bound to it.
         auto* key = static_cast<QKeyEvent*>(event);

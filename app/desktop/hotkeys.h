@@ -19,18 +19,26 @@ public:
     /// Makes the letters act while `target` (or a child that ignores them) has the focus.
     void watch(QObject* target);
 
+    /// Off: letters pass through untouched (student mode, except while a reproduce question
+    /// waits). On by default.
+    void setEnabled(bool on) { m_enabled = on; }
+    bool isEnabled() const { return m_enabled; }
+
     /// The letter of a plain key press (no Ctrl/Alt/Meta), or 0.
     static char hotkeyLetter(const QKeyEvent& event);
 
 signals:
     /// A letter was handled (after the pose changed).
     void hotkey(char letter);
+    /// Return or Enter was pressed where the letters pose the hand (while enabled).
+    void enterPressed();
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     Authoring* m_authoring;
+    bool m_enabled = true;
 };
 
 } // namespace hc

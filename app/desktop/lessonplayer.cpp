@@ -3,6 +3,7 @@
 #include "lessonsession.h"
 #include "session.h"
 
+#include <QAction>
 #include <QFrame>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -11,6 +12,9 @@
 #include <QSlider>
 #include <QVBoxLayout>
 
+#include "fingerspelling.h"
+
+#include <algorithm>
 #include <cmath>
 
 namespace hc {
@@ -18,7 +22,7 @@ namespace {
 
 using scripting::StepKind;
 
-// The slider counts quarter letters per second: 2..24 is 0.5..6.
+// The slider counts quarter letters per second over the lessons' range.
 constexpr int kSliderSteps = 4;
 
 QString qstr(const std::string& s) {
@@ -41,81 +45,90 @@ LessonPlayer::LessonPlayer(Session* session, LessonSession* lesson, QWidget* par
     : QWidget(parent), m_session(session), m_lesson(lesson) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->setSpacing(8);
+    layout->setSpacing(6);
 
     auto* head = new QHBoxLayout;
-    m_title = makeLabel(this, 1.25, true);
+    m_title = makeLabel(this, 1.2, true);
     head->addWidget(m_title, 1);
     m_score = makeLabel(this, 1.1, true);
     m_score->setWordWrap(false);
     m_score->setStyleSheet(QStringLiteral("color: #2c3e50; background: #ecf0f1; "
                                           "border-radius: 8px; padding: 3px 10px;"));
-    head->addWidget(m_score);
+    head->addWidget(m_score, 0, Qt::AlignTop);
     layout->addLayout(head);
 
+    // The lesson card: what the lesson says, the word once it may be shown, the question,
+    // the answer and the feedback, in reading order.
     auto* card = new QFrame(this);
-    card->setObjectName(QStringLiteral("captionCard"));
-    card->setStyleSheet(QStringLiteral("#captionCard { background: #fbfcfd; border: 1px solid "
+    card->setObjectName(QStringLiteral("lessonCard"));
+    card->setStyleSheet(QStringLiteral("#lessonCard { background: #fbfcfd; border: 1px solid "
                                        "#d5dbe1; border-radius: 10px; }"));
     auto* cardLayout = new QVBoxLayout(card);
-    cardLayout->setContentsMargins(14, 10, 14, 10);
+    cardLayout->setContentsMargins(12, 8, 12, 10);
+    cardLayout->setSpacing(6);
     m_say = makeLabel(card, 1.15);
-    m_say->setMinimumHeight(48);
+    m_say->setMinimumHeight(44);
     m_say->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     cardLayout->addWidget(m_say);
-    m_word = makeLabel(card, 2.2, true);
+    m_word = makeLabel(card, 2.0, true);
     m_word->setTextFormat(Qt::RichText);
     m_word->setAlignment(Qt::AlignCenter);
-    m_word->setMinimumHeight(44);
+    m_word->hide();
     cardLayout->addWidget(m_word);
+    m_question = makeLabel(card, 1.15, true);
+    cardLayout->addWidget(m_question);
+    m_choiceBox = new QWidget(card);
+    m_choiceRow = new QHBoxLayout(m_choiceBox);
+    m_choiceRow->setContentsMargins(0, 0, 0, 0);
+    cardLayout->addWidget(m_choiceBox);
+    m_answerRow = new QWidget(card);
+    auto* answerLayout = new QHBoxLayout(m_answerRow);
+    answerLayout->setContentsMargins(0, 0, 0, 0);
+    m_answer = new QLineEdit(m_answerRow);
+    m_answer->setMaxLength(200);
+    m_answer->setClearButtonEnabled(true);
+    m_answer->setAccessibleName(tr("Your answer"));
+    answerLayout->addWidget(m_answer, 1);
+    m_check = new QPushButton(tr("Check"), m_answerRow);
+    m_check->setToolTip(tr("Check the answer (Enter)"));
+    answerLayout->addWidget(m_check);
+    cardLayout->addWidget(m_answerRow);
+    m_feedback = makeLabel(card, 1.1, true);
+    cardLayout->addWidget(m_feedback);
     layout->addWidget(card);
 
+    auto* replayRow = new QHBoxLayout;
+    m_replay = new QPushButton(tr("Replay"), this);
+    m_slowReplay = new QPushButton(tr("Slow replay"), this);
+    m_next = new QPushButton(tr("Next \u25b8"), this);
+    m_next->setAutoDefault(true); // Enter on the focused button moves on
+    m_replay->setToolTip(tr("Show it again at the speed below (F5)"));
+    m_slowReplay->setToolTip(tr("Show it again at half that speed (Shift+F5)"));
+    m_next->setToolTip(tr("Go on without waiting (F8)"));
+    replayRow->addWidget(m_replay);
+    replayRow->addWidget(m_slowReplay);
+    replayRow->addStretch(1);
+    replayRow->addWidget(m_next);
+    layout->addLayout(replayRow);
+
     auto* speedRow = new QHBoxLayout;
-    speedRow->addWidget(new QLabel(tr("Speed:"), this));
+    auto* speedName = new QLabel(tr("Speed:"), this);
+    speedRow->addWidget(speedName);
     m_speed = new QSlider(Qt::Horizontal, this);
-    m_speed->setRange(2, 6 * kSliderSteps);
-    m_speed->setValue(2 * kSliderSteps);
-    m_speed->setToolTip(tr("Fingerspelling speed of replays, 0.5 to 6 letters per second"));
+    m_speed->setRange(int(std::lround(kLessonMinLettersPerSecond * kSliderSteps)),
+                      int(std::lround(kLessonMaxLettersPerSecond * kSliderSteps)));
+    m_speed->setValue(int(std::lround(kDefaultLettersPerSecond * kSliderSteps)));
+    m_speed->setToolTip(tr("Fingerspelling speed of replays, %1 to %2 letters per second")
+                            .arg(kLessonMinLettersPerSecond)
+                            .arg(kLessonMaxLettersPerSecond));
+    m_speed->setAccessibleName(tr("Replay speed"));
+    speedName->setBuddy(m_speed);
     speedRow->addWidget(m_speed, 1);
     m_speedLabel = new QLabel(this);
     m_speedLabel->setMinimumWidth(m_speedLabel->fontMetrics().horizontalAdvance("6.00 letters/s"));
     speedRow->addWidget(m_speedLabel);
     layout->addLayout(speedRow);
 
-    auto* replayRow = new QHBoxLayout;
-    m_replay = new QPushButton(tr("Replay"), this);
-    m_slowReplay = new QPushButton(tr("Slow replay"), this);
-    m_skip = new QPushButton(tr("Skip \u25b8"), this);
-    m_replay->setToolTip(tr("Show the word or the movement again at the slider's speed"));
-    m_slowReplay->setToolTip(tr("Show it again at half that speed"));
-    m_skip->setToolTip(tr("Go on without waiting for the hand"));
-    replayRow->addWidget(m_replay);
-    replayRow->addWidget(m_slowReplay);
-    replayRow->addStretch(1);
-    replayRow->addWidget(m_skip);
-    layout->addLayout(replayRow);
-
-    m_question = makeLabel(this, 1.2, true);
-    layout->addWidget(m_question);
-    m_choiceBox = new QWidget(this);
-    m_choiceRow = new QHBoxLayout(m_choiceBox);
-    m_choiceRow->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(m_choiceBox);
-
-    m_answerRow = new QWidget(this);
-    auto* answerLayout = new QHBoxLayout(m_answerRow);
-    answerLayout->setContentsMargins(0, 0, 0, 0);
-    m_answer = new QLineEdit(m_answerRow);
-    m_answer->setMaxLength(200);
-    m_answer->setClearButtonEnabled(true);
-    answerLayout->addWidget(m_answer, 1);
-    m_check = new QPushButton(tr("Check"), m_answerRow);
-    m_check->setDefault(true);
-    answerLayout->addWidget(m_check);
-    layout->addWidget(m_answerRow);
-
-    m_feedback = makeLabel(this, 1.1, true);
-    layout->addWidget(m_feedback);
     m_error = makeLabel(this, 1.0);
     m_error->setTextFormat(Qt::RichText);
     m_error->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -126,12 +139,33 @@ LessonPlayer::LessonPlayer(Session* session, LessonSession* lesson, QWidget* par
     m_close = new QPushButton(tr("Stop lesson"), this);
     layout->addWidget(m_close, 0, Qt::AlignRight);
 
+    // Keyboard alone: the answer, Check, the choices, then replay, Next, speed and Stop.
+    setTabOrder(m_answer, m_check);
+    setTabOrder(m_check, m_replay);
+    setTabOrder(m_replay, m_slowReplay);
+    setTabOrder(m_slowReplay, m_next);
+    setTabOrder(m_next, m_speed);
+    setTabOrder(m_speed, m_close);
+
+    auto makeKey = [this](const QString& text, const QKeySequence& key, auto slot) {
+        auto* a = new QAction(text, this);
+        a->setShortcut(key);
+        a->setShortcutContext(Qt::WindowShortcut);
+        connect(a, &QAction::triggered, this, slot);
+        addAction(a); // active while the player is on screen
+        return a;
+    };
+    const auto replay = [this] { m_lesson->replay(lettersPerSecond(), 1); };
+    const auto slow = [this] { m_lesson->replay(lettersPerSecond() / 2, 0.5); };
+    const auto next = [this] { m_lesson->next(); };
+    m_replayAction = makeKey(tr("&Replay"), QKeySequence(Qt::Key_F5), replay);
+    m_slowReplayAction = makeKey(tr("&Slow replay"), QKeySequence(Qt::SHIFT | Qt::Key_F5), slow);
+    m_nextAction = makeKey(tr("&Next"), QKeySequence(Qt::Key_F8), next);
+
     connect(m_speed, &QSlider::valueChanged, this, &LessonPlayer::updateSpeedLabel);
-    connect(m_replay, &QPushButton::clicked, this,
-            [this] { m_lesson->replay(lettersPerSecond(), 1); });
-    connect(m_slowReplay, &QPushButton::clicked, this,
-            [this] { m_lesson->replay(std::max(0.5, lettersPerSecond() / 2), 0.5); });
-    connect(m_skip, &QPushButton::clicked, m_lesson, &LessonSession::skipPresentation);
+    connect(m_replay, &QPushButton::clicked, this, replay);
+    connect(m_slowReplay, &QPushButton::clicked, this, slow);
+    connect(m_next, &QPushButton::clicked, this, next);
     connect(m_answer, &QLineEdit::returnPressed, this, &LessonPlayer::submit);
     connect(m_check, &QPushButton::clicked, this, &LessonPlayer::submit);
     connect(m_close, &QPushButton::clicked, this, [this] {
@@ -145,8 +179,20 @@ LessonPlayer::LessonPlayer(Session* session, LessonSession* lesson, QWidget* par
     connect(m_lesson, &LessonSession::scoreChanged, this, [this](int right, int asked) {
         m_score->setText(tr("Score %1/%2").arg(right).arg(asked));
     });
+    connect(m_lesson, &LessonSession::cardChanged, m_say, &QLabel::setText);
+    connect(m_lesson, &LessonSession::feedbackChanged, this, [this](const QString& text) {
+        m_feedback->setText(text);
+        m_feedback->setStyleSheet(text.startsWith(QChar(0x2714))
+                                      ? QStringLiteral("color: #1e8449;")
+                                      : QStringLiteral("color: #c0392b;"));
+    });
+    // The session's caption has a word only once it may be shown (LessonSession).
     connect(m_session, &Session::captionChanged, this, &LessonPlayer::updateCaption);
     begin({});
+}
+
+QList<QAction*> LessonPlayer::keyActions() const {
+    return {m_replayAction, m_slowReplayAction, m_nextAction};
 }
 
 void LessonPlayer::begin(const QString& title) {
@@ -154,6 +200,7 @@ void LessonPlayer::begin(const QString& title) {
     m_score->setText(tr("Score 0/0"));
     m_say->clear();
     m_word->clear();
+    m_word->hide();
     m_question->clear();
     m_question->hide();
     clearChoices();
@@ -162,14 +209,16 @@ void LessonPlayer::begin(const QString& title) {
     m_error->hide();
     m_close->setText(tr("Stop lesson"));
     updateSpeedLabel();
+    updateButtons();
 }
 
 double LessonPlayer::lettersPerSecond() const {
     return double(m_speed->value()) / kSliderSteps;
 }
 
-void LessonPlayer::setLettersPerSecond(double lps) {
-    m_speed->setValue(int(std::lround(lps * kSliderSteps)));
+void LessonPlayer::setLettersPerSecond(double lettersPerSecond) {
+    m_speed->setValue(
+        int(std::lround(clampLessonLettersPerSecond(lettersPerSecond) * kSliderSteps)));
 }
 
 QString LessonPlayer::feedbackText() const {
@@ -181,12 +230,22 @@ QString LessonPlayer::scoreText() const {
 QString LessonPlayer::captionText() const {
     return m_say->text();
 }
+QString LessonPlayer::questionText() const {
+    return m_question->isHidden() ? QString() : m_question->text();
+}
 QString LessonPlayer::errorText() const {
     return m_error->isHidden() ? QString() : m_error->text();
 }
 
 void LessonPlayer::updateSpeedLabel() {
     m_speedLabel->setText(tr("%1 letters/s").arg(lettersPerSecond(), 0, 'f', 2));
+}
+
+void LessonPlayer::updateButtons() {
+    const bool running = m_lesson->isRunning();
+    for (QWidget* w : {static_cast<QWidget*>(m_replay), static_cast<QWidget*>(m_slowReplay),
+                       static_cast<QWidget*>(m_next)})
+        w->setEnabled(running);
 }
 
 void LessonPlayer::clearChoices() {
@@ -198,19 +257,14 @@ void LessonPlayer::clearChoices() {
 void LessonPlayer::onStep(const scripting::Step& s) {
     if (m_title->text().isEmpty() || m_title->text() != m_lesson->title())
         m_title->setText(m_lesson->title());
-    const QString text = qstr(s.text);
+    updateButtons();
     switch (s.kind) {
-    case StepKind::Say:
-        m_say->setText(text);
-        return;
-    case StepKind::Show:
-    case StepKind::Play:
-        m_say->setText(text.isEmpty() ? qstr(s.name) : text);
-        return;
     case StepKind::Spell:
         setLettersPerSecond(s.lettersPerSecond);
-        if (!text.isEmpty())
-            m_say->setText(text);
+        [[fallthrough]];
+    case StepKind::Show:
+    case StepKind::Play:
+        m_question->hide();
         return;
     case StepKind::Ask:
     case StepKind::Choose:
@@ -220,23 +274,27 @@ void LessonPlayer::onStep(const scripting::Step& s) {
         return;
     }
     // A question: the answer box (typed, or a code for reproduce), or choice buttons.
+    const QString text = qstr(s.text);
     clearChoices();
-    m_question->setText(s.kind == StepKind::Reproduce
-                            ? tr("Make %1 with the letter keys, then press Check (or type its "
-                                 "code).%2")
-                                  .arg(qstr(s.name), text.isEmpty() ? "" : "\n" + text)
-                            : text);
+    m_question->setText(
+        s.kind == StepKind::Reproduce
+            ? tr("Make %1 on the hand with the letter keys, then press Enter (or type its "
+                 "code in the box).%2")
+                  .arg(qstr(s.name), text.isEmpty() ? QString() : "\n" + text)
+            : text);
     m_question->show();
     m_answer->clear();
     m_answer->setPlaceholderText(s.kind == StepKind::Reproduce
-                                     ? tr("leave empty to check the hand, or type a code")
+                                     ? tr("empty: check the hand; or type a code")
                                      : tr("type your answer, then Enter"));
     m_answerRow->show();
     if (s.kind == StepKind::Choose) {
+        QWidget* previous = m_check;
         for (std::size_t i = 0; i < s.choices.size(); ++i) {
             auto* b = new QPushButton(QStringLiteral("%1  %2").arg(i + 1).arg(qstr(s.choices[i])),
                                       m_choiceBox);
-            b->setMinimumHeight(34);
+            b->setMinimumHeight(30);
+            b->setAutoDefault(true);
             const QString choice = qstr(s.choices[i]);
             connect(b, &QPushButton::clicked, this, [this, choice] {
                 m_answer->setText(choice);
@@ -244,10 +302,14 @@ void LessonPlayer::onStep(const scripting::Step& s) {
             });
             m_choiceRow->addWidget(b);
             m_choices.push_back(b);
+            setTabOrder(previous, b);
+            previous = b;
         }
+        setTabOrder(previous, m_replay);
         m_choiceBox->show();
     }
-    m_answer->setFocus();
+    if (s.kind != StepKind::Reproduce) // a reproduce question's keys go to the hand
+        m_answer->setFocus();
 }
 
 void LessonPlayer::submit() {
@@ -260,31 +322,20 @@ void LessonPlayer::submit() {
         m_lesson->answer(typed);
 }
 
-void LessonPlayer::onAnswered(const scripting::Grade& g) {
+void LessonPlayer::onAnswered(const scripting::Grade&) {
     m_question->hide();
     m_answerRow->hide();
     clearChoices();
-    if (g.right) {
-        m_feedback->setStyleSheet(QStringLiteral("color: #1e8449;"));
-        m_feedback->setText(tr("\u2714 Right: %1").arg(qstr(g.given)));
-    } else {
-        m_feedback->setStyleSheet(QStringLiteral("color: #c0392b;"));
-        QString line = g.skipped ? tr("\u2718 Skipped") : tr("\u2718 Not quite");
-        line += tr(" \u2014 the answer was %1").arg(qstr(g.expected));
-        if (!g.hint.empty())
-            line += QStringLiteral(" (%1)").arg(qstr(g.hint));
-        m_feedback->setText(line);
-    }
+    m_next->setFocus(); // Enter moves on
 }
 
-void LessonPlayer::onFinished(int right, int asked) {
+void LessonPlayer::onFinished(int, int) {
     m_question->hide();
     m_answerRow->hide();
     clearChoices();
-    m_say->setText(asked > 0
-                       ? tr("Lesson complete. You answered %1 of %2 right.").arg(right).arg(asked)
-                       : tr("Lesson complete."));
     m_close->setText(tr("Back to lessons"));
+    updateButtons();
+    m_close->setFocus();
 }
 
 void LessonPlayer::onFailed(const QString& message) {
@@ -296,9 +347,11 @@ void LessonPlayer::onFailed(const QString& message) {
                          .arg(message.toHtmlEscaped()));
     m_error->show();
     m_close->setText(tr("Back to lessons"));
+    updateButtons();
 }
 
-// The word being spelled, its current letter large and underlined.
+// The word being spelled, its current letter large and underlined: only while the session
+// has a caption, which a lesson gives it only after the word was asked about.
 void LessonPlayer::updateCaption() {
     const Caption caption = m_session->caption();
     QString html;
@@ -309,6 +362,7 @@ void LessonPlayer::updateCaption() {
                     : QStringLiteral("<span style='color:#aab4be'>%1</span>").arg(c);
     }
     m_word->setText(html);
+    m_word->setVisible(!html.isEmpty());
 }
 
 } // namespace hc

@@ -1,13 +1,18 @@
 #pragma once
-// Student mode's lesson player: captions, the word being spelled with its current letter
-// highlighted, a speed slider with replay and slow replay, the question with an answer box or
-// choice buttons, immediate feedback and the score. Widgets only: the lesson is driven by
-// LessonSession (app/session/lessonsession.h) and the hand by the Session.
+// Student mode's lesson player: the lesson card (what the lesson says), the word being spelled
+// once it may be shown (its current letter highlighted), the question with an answer box or
+// choice buttons, the feedback and the score, a speed slider with replay and slow replay, and
+// Next. Widgets only: what is shown and when comes from LessonSession
+// (app/session/lessonsession.h), the hand from the Session.
+//
+// Keys: Enter checks an answer (and, once answered, moves on from the focused Next button);
+// F5 replays, Shift+F5 replays at half speed, F8 moves on (Next).
 
 #include "lesson_step.h"
 
 #include <QWidget>
 
+class QAction;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -29,16 +34,27 @@ public:
     /// The typed answer (or code) box and its button.
     QLineEdit* answerBox() const { return m_answer; }
     QPushButton* checkButton() const { return m_check; }
+    QPushButton* replayButton() const { return m_replay; }
+    QPushButton* slowReplayButton() const { return m_slowReplay; }
+    QPushButton* nextButton() const { return m_next; }
+    QPushButton* stopButton() const { return m_close; }
+    QSlider* speedSlider() const { return m_speed; }
+    /// Replay (F5), slow replay (Shift+F5) and Next (F8), for the window's menus.
+    QList<QAction*> keyActions() const;
     /// The choice buttons of the current multiple-choice question.
     QList<QPushButton*> choiceButtons() const { return m_choices; }
     QString feedbackText() const;
     QString scoreText() const;
     QString captionText() const;
+    QString questionText() const;
     /// The error of a lesson that failed ("" when none).
     QString errorText() const;
-    /// The speed the slider sets, in letters per second (0.5 to 6).
+    /// The speed the slider sets, in letters per second (the lessons' range, fingerspelling.h).
     double lettersPerSecond() const;
-    void setLettersPerSecond(double lps);
+    void setLettersPerSecond(double lettersPerSecond);
+    /// Answers the current question from the answer box (a reproduce question with an empty
+    /// box is checked on the hand).
+    void submit();
 
 signals:
     /// The student wants the lesson list back (after the end, an error, or to stop).
@@ -49,10 +65,10 @@ private:
     void onAnswered(const scripting::Grade& grade);
     void onFinished(int right, int asked);
     void onFailed(const QString& message);
-    void submit();
     void clearChoices();
     void updateCaption();
     void updateSpeedLabel();
+    void updateButtons();
 
     Session* m_session;
     LessonSession* m_lesson;
@@ -64,7 +80,10 @@ private:
     QLabel* m_speedLabel;
     QPushButton* m_replay;
     QPushButton* m_slowReplay;
-    QPushButton* m_skip;
+    QPushButton* m_next;
+    QAction* m_replayAction;
+    QAction* m_slowReplayAction;
+    QAction* m_nextAction;
     QLabel* m_question;
     QWidget* m_choiceBox;
     QHBoxLayout* m_choiceRow;

@@ -1,5 +1,5 @@
 // handcode: the desktop application.
-//   handcode [--db FILE] [--entry NAME] [--spell WORD] [CODE]
+//   handcode [--db FILE] [--entry NAME] [--spell WORD] [--student NAME [--lesson FILE]] [CODE]
 // HANDCODE_STARTUP_TIMING=1 prints the time from start to the first frame showing the hand.
 
 #include "authoringui.h"
@@ -57,10 +57,23 @@ int main(int argc, char** argv) {
                                    QStringLiteral("Fingerspell a word at start."),
                                    QStringLiteral("WORD"));
     parser.addOption(spell);
+    const QCommandLineOption student(
+        QStringLiteral("student"),
+        QStringLiteral("Open student mode for this student (added when new)."),
+        QStringLiteral("NAME"));
+    parser.addOption(student);
+    const QCommandLineOption lesson(QStringLiteral("lesson"),
+                                    QStringLiteral("With --student: start this lesson file."),
+                                    QStringLiteral("FILE"));
+    parser.addOption(lesson);
     parser.addPositionalArgument(QStringLiteral("code"),
                                  QStringLiteral("An initial code, as typed in the code field."),
                                  QStringLiteral("[CODE]"));
     parser.process(app);
+    if (parser.isSet(lesson) && !parser.isSet(student)) {
+        std::fputs("handcode: --lesson needs --student NAME\n", stderr);
+        return 2;
+    }
 
     // The window is closed and deleted (the library closed, settings and autosave written)
     // before the process ends, without Qt 3D's teardown (app/view/handview.h).
@@ -85,6 +98,11 @@ int main(int argc, char** argv) {
                          qPrintable(parser.value(entry)));
         if (parser.isSet(spell))
             window.spell(parser.value(spell));
+        if (parser.isSet(student)) {
+            const hc::Status s = window.startStudent(parser.value(student), parser.value(lesson));
+            if (!s)
+                std::fprintf(stderr, "handcode: --student: %s\n", s.error().message.c_str());
+        }
         // After a crash the autosaved bookmarks, keys and pose are offered back.
         QTimer::singleShot(0, &window, [&window] { window.authoringUi()->offerRestore(); });
 

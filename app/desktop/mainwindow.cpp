@@ -55,6 +55,7 @@ MainWindow::MainWindow(QWidget* parent)
     setWindowTitle(tr("Handcode"));
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->setChildrenCollapsible(false);
+    m_split = split;
 
     m_panel = new LibraryPanel(split);
     m_panel->setMinimumWidth(250);
@@ -63,6 +64,7 @@ MainWindow::MainWindow(QWidget* parent)
     panelLayout->setContentsMargins(10, 10, 4, 6);
     panelLayout->addWidget(m_panel);
     split->addWidget(panelBox);
+    m_panelBox = panelBox;
 
     auto* central = new QWidget(split);
     auto* layout = new QVBoxLayout(central);
@@ -70,7 +72,9 @@ MainWindow::MainWindow(QWidget* parent)
     layout->setSpacing(6);
 
     // Code and spell fields share one grid so their labels and fields line up.
-    auto* fields = new QGridLayout;
+    m_fieldsBox = new QWidget(central);
+    auto* fields = new QGridLayout(m_fieldsBox);
+    fields->setContentsMargins(0, 0, 0, 0);
     fields->setHorizontalSpacing(8);
     fields->setVerticalSpacing(4);
     fields->addWidget(new QLabel(tr("Code:"), central), 0, 0);
@@ -100,15 +104,17 @@ MainWindow::MainWindow(QWidget* parent)
     m_spellError = makeErrorLabel(central);
     fields->addWidget(m_spellError, 3, 1, 1, 2);
     fields->setColumnStretch(1, 1);
-    layout->addLayout(fields);
+    layout->addWidget(m_fieldsBox);
 
     m_viewContainer = QWidget::createWindowContainer(m_view->window(), central);
     m_viewContainer->setMinimumSize(360, 320);
     m_viewContainer->setFocusPolicy(Qt::StrongFocus);
     layout->addWidget(m_viewContainer, 1);
-    layout->addWidget(buildTransport(central));
+    m_transportBar = buildTransport(central);
+    layout->addWidget(m_transportBar);
 
-    auto* info = new QFormLayout;
+    m_infoBox = new QWidget(central);
+    auto* info = new QFormLayout(m_infoBox);
     info->setContentsMargins(0, 2, 0, 0);
     m_compactLabel = new QLabel(central);
     m_vectorLabel = new QLabel(central);
@@ -118,7 +124,7 @@ MainWindow::MainWindow(QWidget* parent)
     }
     info->addRow(tr("Compact:"), m_compactLabel);
     info->addRow(tr("Vector:"), m_vectorLabel);
-    layout->addLayout(info);
+    layout->addWidget(m_infoBox);
 
     split->addWidget(central);
     split->setStretchFactor(0, 0);
@@ -150,6 +156,7 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->showMessage(
         tr("Left drag: orbit   Wheel: zoom   Right/middle drag: pan   Double-click: reset view"));
     resize(1270, 940);
+    fitToScreen();
 }
 
 MainWindow::~MainWindow() {
@@ -303,42 +310,6 @@ void MainWindow::buildMenus() {
         bar->addAction(a);
         connect(a, &QAction::triggered, this, [this, tone] { m_view->setSkinTone(tone); });
     }
-}
-
-// Student mode: a dock beside the hand (the lesson shows on it), a Student menu, and the
-// teacher's CSV export in the File menu.
-void MainWindow::buildStudentMode() {
-    m_student = new StudentMode(m_session, this);
-    auto* dock = new QDockWidget(tr("Student"), this);
-    dock->setObjectName(QStringLiteral("studentDock"));
-    dock->setWidget(m_student);
-    dock->setMinimumWidth(400);
-    addDockWidget(Qt::RightDockWidgetArea, dock);
-    dock->hide();
-    QAction* show = dock->toggleViewAction();
-    show->setText(tr("&Student mode"));
-    show->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S")));
-    menuBar()->addMenu(tr("&Student"))->addAction(show);
-
-    QMenu* file = nullptr;
-    for (QAction* a : menuBar()->actions())
-        if (a->menu() && a->text() == tr("&File"))
-            file = a->menu();
-    if (!file) {
-        file = new QMenu(tr("&File"), this);
-        menuBar()->insertMenu(menuBar()->actions().value(0), file);
-    }
-    connect(file->addAction(tr("Export student results as &CSV\u2026")), &QAction::triggered,
-            m_student, &StudentMode::exportCsvInteractively);
-
-    LessonSession* lesson = m_student->lessonSession();
-    connect(lesson, &LessonSession::viewRequested, this, [this](const QString& name) {
-        if (auto v = viewPresetFromName(name.toStdString()))
-            m_view->setViewPreset(*v);
-    });
-    connect(lesson, &LessonSession::handRequested, this, [this](const QString& hand) {
-        m_view->setHandedness(hand == QLatin1String("left") ? Handedness::Left : Handedness::Right);
-    });
 }
 
 Status MainWindow::openLibrary(const std::optional<std::string>& path) {

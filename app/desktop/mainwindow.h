@@ -20,6 +20,8 @@ class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QSlider;
+class QSplitter;
+class QMenu;
 class QToolButton;
 
 namespace hc {
@@ -41,8 +43,26 @@ public:
     Session* session() const { return m_session; }
     HandView* view() const { return m_view; }
     LibraryPanel* libraryPanel() const { return m_panel; }
-    /// Student mode (lessons, review, progress), in a dock shown by Student > Student mode.
+    /// Student mode's panel (lessons, review, progress), beside the hand in student mode.
     StudentMode* studentMode() const { return m_student; }
+
+    // --- student mode (app/desktop/mainwindow_student.cpp) --------------------------------
+    /// The student's own layout: the hand, the lesson card, speed and replay, the lesson
+    /// picker, review and progress. Nothing of the workbench is on screen or reachable by a
+    /// shortcut; the letter keys pose the hand only while a reproduce question waits.
+    void enterStudentMode();
+    /// The instructor's layout back exactly as it was (docks, panels, the pose, undo history).
+    void leaveStudentMode();
+    bool inStudentMode() const { return m_studentOn; }
+    /// --student NAME [--lesson FILE]: student mode for that student (added when new), the
+    /// lesson started at once when given. Errors are returned (and shown in the player).
+    Status startStudent(const QString& name, const QString& lessonFile = {});
+    /// The window state (docks, toolbars) of the instructor's layout, also while the student
+    /// mode is on: what the settings keep.
+    QByteArray workbenchState() const;
+    /// Keeps the window inside `available` (default: the screen's available area): at most
+    /// that size, moved inside it.
+    void fitToScreen(const QRect& available = {});
     AnimationPlayer* player() const { return m_session->player(); }
     /// The bookmarks and timeline docks, the File menu, settings and autosave.
     AuthoringUi* authoringUi() const { return m_authoringUi; }
@@ -92,6 +112,9 @@ private:
     void writePoseFile();
     void buildMenus();
     void buildStudentMode();
+    void buildStudentMenu();
+    void setWorkbenchReachable(bool on);
+    void updateStudentHandInput();
     QWidget* buildTransport(QWidget* parent);
     void connectSession();
     void showPose();
@@ -128,6 +151,28 @@ private:
     HandProportions m_proportions;
     QString m_poseFile; ///< HANDCODE_POSE_FILE: the compact code is written there (tests)
     StudentMode* m_student = nullptr;
+    QSplitter* m_split = nullptr;
+    QWidget* m_panelBox = nullptr;
+    QWidget* m_fieldsBox = nullptr;
+    QWidget* m_transportBar = nullptr;
+    QWidget* m_infoBox = nullptr;
+    QWidget* m_studentPane = nullptr;
+    QAction* m_studentModeAction = nullptr;
+    QList<QAction*> m_studentActions; ///< the Student menu's (reachable in student mode)
+    // What student mode hides and gives back.
+    bool m_studentOn = false;
+    QByteArray m_workbenchState;
+    QList<int> m_workbenchSplit;
+    PoseVector m_workbenchPose{};
+    Profile m_workbenchProfile;
+    QString m_workbenchRaw;
+    struct GatedAction {
+        QAction* action;
+        QList<QKeySequence> shortcuts;
+        bool enabled;
+    };
+    QList<GatedAction> m_gated;
+    QList<QMenu*> m_hiddenMenus;
 };
 
 } // namespace hc

@@ -28,10 +28,6 @@ QString qstr(const std::string& s) {
     return QString::fromUtf8(s.data(), qsizetype(s.size()));
 }
 
-std::int64_t now() {
-    return QDateTime::currentSecsSinceEpoch();
-}
-
 } // namespace
 
 StudentMode::StudentMode(Session* session, QWidget* parent)
@@ -83,7 +79,7 @@ StudentMode::StudentMode(Session* session, QWidget* parent)
     // Progress lives in the library file: follow the session to another library.
     connect(m_session, &Session::libraryAboutToChange, this, [this] {
         m_lesson->setProgress(nullptr, 0);
-        m_store.reset();
+        m_progressData.close();
     });
     connect(m_session, &Session::libraryChanged, this, &StudentMode::openStore);
 
@@ -109,38 +105,19 @@ void StudentMode::setLessonFolder(const QString& dir) {
 }
 
 void StudentMode::openStore() {
-    m_store.reset();
-    auto store = db::ProgressStore::open(m_session->libraryPath().toStdString());
-    if (!store) {
-        m_notice->setText(tr("Progress cannot be saved: %1").arg(qstr(store.error().describe())));
-        m_notice->show();
-        store = db::ProgressStore::open("");
-    } else if ((*store)->inMemory()) {
-        m_notice->setText(tr("The built-in shapes are shown: progress is kept until you quit."));
-        m_notice->show();
-    } else {
-        m_notice->hide();
-    }
-    if (store)
-        m_store = std::move(store).value();
+    m_progressData.open(m_session->libraryPath().toStdString());
+    m_notice->setText(m_progressData.notice());
+    m_notice->setVisible(!m_progressData.notice().isEmpty());
     reloadStudents();
 }
 
 void StudentMode::reloadStudents(std::optional<std::int64_t> select) {
     const QSignalBlocker block(m_students);
     m_students->clear();
-    if (m_store) {
-        auto students = m_store->students();
-        // A first start: one profile, so that a lesson can be taken at once.
-        if (students && students->empty() &&
-            m_store->addStudent(tr("Student").toStdString(), now()))
-            students = m_store->students();
-        if (students)
-            for (const db::Student& s : *students) {
-                m_students->addItem(qstr(s.name), qlonglong(s.id));
-                if (select && s.id == *select)
-                    m_students->setCurrentIndex(m_students->count() - 1);
-            }
+    for (const db::Student& s : m_progressData.students()) {
+        m_students->addItem(qstr(s.name), qlonglong(s.id));
+        if (select && s.id == *select)
+            m_students->setCurrentIndex(m_students->count() - 1);
     }
     studentChanged();
 }
@@ -159,20 +136,40 @@ bool StudentMode::selectStudent(const QString& name) {
 
 void StudentMode::studentChanged() {
     m_lesson->stop();
-    m_lesson->setProgress(m_store.get(), currentStudent());
+    m_lesson->setProgress(m_progressData.store(), currentStudent());
     if (m_pages->currentWidget() == m_player)
         m_pages->setCurrentWidget(m_picker);
     refresh();
 }
 
 Status StudentMode::addStudent(const QString& name) {
-    if (!m_store)
-        return Error{"no progress store is open"};
-    auto student = m_store->addStudent(name.toStdString(), now());
+    auto student = m_progressData.addStudent(name.toStdString());
     if (!student)
         return student.error();
     reloadStudents(student->id);
     return Ok{};
+}
+
+Status StudentMode::selectOrAddStudent(const QString& name) {
+    auto student = m_progressData.studentNamed(name.toStdString());
+    if (!student)
+        return student.error();
+    reloadStudents(student->id);
+    return Ok{};
+}
+
+void StudentMode::switchStudentInteractively() {
+    QStringList names;
+    for (int i = 0; i < m_students->count(); ++i)
+        names << m_students->itemText(i);
+    bool ok = false;
+    const QString name = QInputDialog::getItem(
+        this, tr("Switch student"), tr("Student (type a new name to add one):"), names,
+        std::max(0, m_students->currentIndex()), true, &ok);
+    if (!ok || name.trimmed().isEmpty())
+        return;
+    if (Status s = selectOrAddStudent(name); !s)
+        QMessageBox::warning(this, tr("Switch student"), qstr(s.error().message));
 }
 
 void StudentMode::newStudentInteractively() {
@@ -188,15 +185,15 @@ void StudentMode::newStudentInteractively() {
 // The lesson list's completion marks, the Review button and the charts follow the db.
 void StudentMode::refresh() {
     const std::int64_t student = currentStudent();
-    if (!m_store || !student) {
+    db::ProgressStore* store = m_progressData.store();
+    if (!store || !student) {
         m_picker->setSummaries({});
         m_picker->setDueCount(0);
         return;
     }
-    if (auto s = m_store->lessonSummaries(student))
+    if (auto s = store->lessonSummaries(student))
         m_picker->setSummaries(*s);
-    auto due = m_store->dueItems(student, now());
-    m_picker->setDueCount(due ? int(due->size()) : 0);
+    m_picker->setDueCount(int(m_progressData.dueItems(student).size()));
     if (m_pages->currentWidget() == m_progressPage)
         showProgress();
 }
@@ -209,14 +206,9 @@ void StudentMode::startLesson(const QString& path) {
 }
 
 Status StudentMode::startReview() {
-    if (!m_store || !currentStudent())
+    if (!m_progressData.store() || !currentStudent())
         return Error{"no student is selected"};
-    auto due = m_store->dueItems(currentStudent(), now());
-    if (!due)
-        return due.error();
-    std::vector<std::string> items;
-    for (const db::ReviewItem& r : *due)
-        items.push_back(r.item);
+    const std::vector<std::string> items = m_progressData.dueItems(currentStudent());
     m_player->begin(tr("Review"));
     m_pages->setCurrentWidget(m_player);
     Status s = m_lesson->startReview(items);
@@ -227,14 +219,8 @@ Status StudentMode::startReview() {
 
 void StudentMode::showProgress() {
     m_pages->setCurrentWidget(m_progressPage);
-    const std::int64_t student = currentStudent();
-    if (!m_store || !student)
-        return;
-    auto attempts = m_store->attempts(student);
-    auto queue = m_store->reviewQueue(student);
-    if (!attempts || !queue)
-        return;
-    m_progress->setFigures(progressFigures(*attempts, *queue, now()), m_students->currentText());
+    if (auto figures = m_progressData.figures(currentStudent()))
+        m_progress->setFigures(std::move(figures).value(), m_students->currentText());
 }
 
 void StudentMode::showLessons() {
@@ -244,9 +230,9 @@ void StudentMode::showLessons() {
 }
 
 Status StudentMode::exportCsv(const QString& path) {
-    if (!m_store || !currentStudent())
+    if (!m_progressData.store() || !currentStudent())
         return Error{"no student is selected"};
-    auto csv = m_store->exportCsv(currentStudent());
+    auto csv = m_progressData.store()->exportCsv(currentStudent());
     if (!csv)
         return csv.error();
     QFile file(path);

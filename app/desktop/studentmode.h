@@ -1,9 +1,9 @@
 #pragma once
-// Student mode: a student profile picker ("New student"), the lesson list, the lesson player,
-// the review drill and the progress charts, over the Session's open library. Progress lives
-// in the library file (db/progress.h); the lesson is driven by LessonSession.
+// Student mode's panel: a student profile picker ("New student"), the lesson list, the lesson
+// player, the review drill and the progress charts, over the Session's open library. Widgets
+// only: progress comes from StudentProgress and the lesson from LessonSession (app/session).
 
-#include "progress.h"
+#include "studentprogress.h"
 
 #include <QWidget>
 
@@ -35,6 +35,10 @@ public:
     Status addStudent(const QString& name);
     /// Makes the student of that name current (false when there is none).
     bool selectStudent(const QString& name);
+    /// Makes the student of that name current, adding the profile when it is new.
+    Status selectOrAddStudent(const QString& name);
+    /// Asks for a student among the profiles, or a new one (Student > Switch student).
+    void switchStudentInteractively();
     /// The current student's id (0 when none).
     std::int64_t currentStudent() const;
     /// Starts a lesson file in the player; a broken lesson shows its error there.
@@ -50,7 +54,7 @@ public:
     /// Asks for a file and exports (the File menu entry).
     void exportCsvInteractively();
 
-    db::ProgressStore* store() const { return m_store.get(); }
+    db::ProgressStore* store() const { return m_progressData.store(); }
     LessonSession* lessonSession() const { return m_lesson; }
     LessonPicker* picker() const { return m_picker; }
     LessonPlayer* player() const { return m_player; }
@@ -64,7 +68,7 @@ private:
     void newStudentInteractively();
 
     Session* m_session;
-    std::unique_ptr<db::ProgressStore> m_store;
+    StudentProgress m_progressData;
     LessonSession* m_lesson;
     QComboBox* m_students;
     QPushButton* m_newStudent;

@@ -2,6 +2,7 @@
 
 #include "entry.h"
 #include "library.h"
+#include "spelling_path.h"
 
 namespace hc {
 
@@ -76,6 +77,10 @@ const AslResolver* LibraryHost::resolver() {
 
 const LetterProvider& LibraryHost::letters() {
     return library() ? m_letters : builtinLetterProvider();
+}
+
+const TransitionPlanner* LibraryHost::transitionPlanner() {
+    return &builtinTransitionPlanner();
 }
 
 } // namespace hc

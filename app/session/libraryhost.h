@@ -41,6 +41,8 @@ public:
     std::optional<std::vector<std::string>> namesIn(std::string_view category) override;
     const AslResolver* resolver() override;
     const LetterProvider& letters() override;
+    /// core/hand's collision-aware planner (builtinTransitionPlanner()).
+    const TransitionPlanner* transitionPlanner() override;
 
 private:
     void adopt(db::Library* library);

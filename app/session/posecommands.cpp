@@ -79,8 +79,18 @@ void PoseHistory::clear() {
     m_last = {m_session->pose(), m_session->profile()};
 }
 
+void PoseHistory::setPaused(bool paused) {
+    m_paused = paused;
+    m_last = {m_session->pose(), m_session->profile()};
+}
+
 void PoseHistory::onPoseChanged(const PoseVector& pose, const QString& description) {
     PoseState now{pose, m_session->profile()};
+    if (m_paused) {
+        m_last = now;
+        m_nextKey = 0;
+        return;
+    }
     const char key = std::exchange(m_nextKey, char(0));
     PoseState before = std::exchange(m_last, now);
     if (m_applying || sameState(before, now))

@@ -65,6 +65,9 @@ public:
     void setNextKey(char key) { m_nextKey = key; }
     /// Forgets every step (e.g. after opening another library).
     void clear();
+    /// While paused, pose changes are not steps (a lesson posing the hand in student mode);
+    /// resuming takes the pose as it is then as the new starting point.
+    void setPaused(bool paused);
 
 private:
     void onPoseChanged(const PoseVector& pose, const QString& description);
@@ -74,6 +77,7 @@ private:
     PoseState m_last;
     char m_nextKey = 0;
     bool m_applying = false;
+    bool m_paused = false;
 };
 
 /// A description shortened for a menu entry: at most `max` characters, "…" when cut.

@@ -163,6 +163,23 @@ bool Session::showEntry(const db::Entry& entry) {
     return true;
 }
 
+void Session::showMotion(const Motion& motion, const QString& description) {
+    clearAnyError();
+    if (motion.isAnimation()) {
+        setSpelling(std::nullopt, {});
+        playAnimation(motion.animation(), paperProfile());
+    } else {
+        changePose(motion.still(), paperProfile(), description);
+    }
+}
+
+void Session::playSpelling(Spelling spelling, const QString& word, bool captioned) {
+    clearAnyError();
+    Animation animation = spelling.animation;
+    playAnimation(std::move(animation), paperProfile());
+    setSpelling(std::move(spelling), word, captioned);
+}
+
 QString Session::inputText(SessionInput input) const {
     return input == SessionInput::Code ? m_codeText : m_spellText;
 }
@@ -219,11 +236,12 @@ void Session::onFrame(const JointAngles& angles, double seconds) {
 
 // --- the spelling --------------------------------------------------------------------------
 
-void Session::setSpelling(std::optional<Spelling> spelling, const QString& word) {
+void Session::setSpelling(std::optional<Spelling> spelling, const QString& word, bool captioned) {
     if (!spelling && !m_spelling)
         return;
+    m_captioned = captioned;
     m_spelling = std::move(spelling);
-    m_spelledWord = m_spelling ? word : QString();
+    m_spelledWord = m_spelling && captioned ? word : QString();
     m_currentLetter = m_spelling ? m_spelling->letterAt(m_time) : -1;
     emit spellingChanged();
     emit captionChanged();

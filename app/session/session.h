@@ -17,6 +17,7 @@
 #include "dof.h"
 #include "entry.h"
 #include "fingerspelling.h"
+#include "motion.h"
 #include "profile.h"
 #include "result.h"
 #include "sessionlibrary.h"
@@ -93,6 +94,12 @@ public:
     /// Poses the hand or plays the animation of a library entry, in its profile; its code
     /// becomes the code input's text. A stored code that does not parse sets error().
     bool showEntry(const db::Entry& entry);
+    /// Shows a motion a lesson built (a still through changePose, an animation played in the
+    /// paper profile). No input's text changes: what a lesson shows is not typed by the user.
+    void showMotion(const Motion& motion, const QString& description);
+    /// Plays a spelling a lesson built (planned, timed) as it is; the input texts are left as
+    /// they were. `captioned` false: caption() has no word, so no view can show the word.
+    void playSpelling(Spelling spelling, const QString& word, bool captioned);
     /// The text last applied to an input (what its field should show).
     QString inputText(SessionInput input) const;
 
@@ -122,7 +129,8 @@ public:
     const QString& spelledWord() const { return m_spelledWord; }
     /// Index in spelling()->letters of the letter signed at time(), or -1.
     int currentLetter() const { return m_currentLetter; }
-    /// The word and its current character, for a caption.
+    /// The word and its current character, for a caption (no word while a spelling plays
+    /// uncaptioned, see playSpelling()).
     Caption caption() const;
 
     // --- errors ------------------------------------------------------------------------
@@ -163,7 +171,7 @@ signals:
 private:
     void playAnimation(Animation animation, const Profile& profile);
     void stopAnimation();
-    void setSpelling(std::optional<Spelling> spelling, const QString& word);
+    void setSpelling(std::optional<Spelling> spelling, const QString& word, bool captioned = true);
     void setError(const Error& error, SessionInput input);
     void clearAnyError();
     void setInputText(SessionInput input, const QString& text);
@@ -179,6 +187,7 @@ private:
     std::optional<Spelling> m_spelling;
     QString m_spelledWord;
     int m_currentLetter = -1;
+    bool m_captioned = true;
     std::optional<Error> m_error;
     SessionInput m_errorInput = SessionInput::Code;
     QString m_codeText;

@@ -176,6 +176,17 @@ PoseVector anticipated(const PoseVector& held, const PoseVector& next, double sh
     return out;
 }
 
+PoseVector relaxedRestPose() {
+    static const PoseVector rest = *parseCode("aef2gij2km2n2oq2r2s");
+    return rest;
+}
+
+double clampLessonLettersPerSecond(double lettersPerSecond) {
+    if (!(lettersPerSecond == lettersPerSecond))
+        return kDefaultLettersPerSecond;
+    return std::clamp(lettersPerSecond, kLessonMinLettersPerSecond, kLessonMaxLettersPerSecond);
+}
+
 double anticipation(double lettersPerSecond) {
     const double t = (lettersPerSecond - kCitationLettersPerSecond) /
                      (kFluentMaxLettersPerSecond - kCitationLettersPerSecond);
@@ -190,6 +201,9 @@ Status checkSpellOptions(const SpellOptions& o) {
     if (!(o.fps > 0 && o.fps <= kMaxFps))
         return Error{"fps must be above 0 and at most " + number(kMaxFps) + " (got " +
                      number(o.fps) + ")"};
+    if (!(o.endHoldSeconds >= 0 && o.endHoldSeconds <= 5))
+        return Error{"the end hold must be between 0 and 5 seconds (got " +
+                     number(o.endHoldSeconds) + ")"};
     if (!(o.holdFraction >= 0 && o.holdFraction <= 0.5))
         return Error{"the hold fraction must be between 0 and 0.5 (got " + number(o.holdFraction) +
                      ")"};
@@ -221,7 +235,8 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
     const double lead = options.restAtEnds ? transition : 0.0;
     // Slots (letters plus pauses) that fit below kMaxFrame: checked while reading, so a huge
     // input fails early instead of allocating a timeline for it.
-    const double maxSlots = std::floor((kMaxFrame - 2 * transition) / slot);
+    const double maxSlots =
+        std::floor((kMaxFrame - 2 * transition - options.endHoldSeconds * options.fps) / slot);
 
     // Read the word: resolve each symbol once per name (a library lookup may be slow).
     std::array<std::optional<std::optional<LetterShape>>, 36> cache;
@@ -271,7 +286,7 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
     out.letters.reserve(items.size());
     KeyWriter writer;
     if (options.restAtEnds)
-        writer.add(0, neutralPose());
+        writer.add(0, options.rest);
     double slotIndex = 0;
     double previousEnd = 0;
     // True while the last key written is the second key of a static letter's hold, which the
@@ -328,8 +343,13 @@ Result<Spelling> fingerspell(std::string_view word, const LetterProvider& provid
         previousEnd = start + span;
         slotIndex += 1;
     }
-    if (options.restAtEnds)
-        transitionTo(writer, previousEnd + transition, neutralPose(), options.planner, 0.0);
+    if (options.restAtEnds) {
+        if (options.endHoldSeconds > 0) {
+            previousEnd += options.endHoldSeconds * options.fps;
+            writer.add(previousEnd, writer.last().pose);
+        }
+        transitionTo(writer, previousEnd + transition, options.rest, options.planner, 0.0);
+    }
 
     auto animation = Animation::fromKeys(writer.take(), options.fps, Interpolation::Flat);
     if (!animation)

@@ -57,9 +57,18 @@ struct LetterShape {
 /// Looks up the shape of a symbol name ("A".."Z", "Zero".."Nine"; any case); nullopt if unknown.
 using LetterProvider = std::function<std::optional<LetterShape>(std::string_view name)>;
 
+// Letters per second: the one place their limits are set.
 constexpr double kDefaultLettersPerSecond = 2.0;
+/// What the sequencer accepts (the command line, the workbench's Spell field).
 constexpr double kMinLettersPerSecond = 0.25;
 constexpr double kMaxLettersPerSecond = 10.0;
+/// What a lesson may spell at, and what a student's speed control and replays offer: from a
+/// slow, letter-by-letter 0.5 to fluent adult fingerspelling (kFluentMaxLettersPerSecond).
+/// The Lua API, the lesson session, the student's slider and recorded results share it.
+constexpr double kLessonMinLettersPerSecond = 0.5;
+constexpr double kLessonMaxLettersPerSecond = 6.0;
+/// `lettersPerSecond` brought into the lessons' range (NaN gives the default).
+double clampLessonLettersPerSecond(double lettersPerSecond);
 /// Fewest frames a letter's slot may have (a hold and a transition of at least one frame).
 constexpr double kMinFramesPerLetter = 2.0;
 
@@ -87,7 +96,13 @@ struct SpellOptions {
     double holdFraction = 0.4;   ///< share of a slot a static letter is held (0..0.5)
     double motionFraction = 0.7; ///< share of a slot a motion letter moves (0..1)
     int doubleLetterSlide = -2;  ///< wrist-x steps of a repeated letter (-x: away from the thumb)
-    bool restAtEnds = true; ///< start and end at neutral (false: first key is the first letter)
+    bool restAtEnds = true; ///< start and end at `rest` (false: first key is the first letter)
+    /// The pose at both ends (with restAtEnds): the neutral, flat hand of the codes by default;
+    /// lessons use relaxedRestPose().
+    PoseVector rest = neutralPose();
+    /// Seconds the last letter is held beyond its slot before the hand goes to rest (0..5), so
+    /// that a viewer sees where the word ended.
+    double endHoldSeconds = 0;
     /// Scale of the speed-dependent anticipation, 0..1 (0: every hold exact at every speed).
     double coarticulation = 1.0;
     /// Optional: via poses for transitions (none: straight interpolation).
@@ -134,6 +149,11 @@ std::optional<Animation> synthesizedMotion(std::string_view name, const PoseVect
 LetterProvider letterProviderFrom(AslResolver resolver);
 /// letterProviderFrom(builtinAslResolver()).
 const LetterProvider& builtinLetterProvider();
+
+/// A hand at rest between spelled words: the fingers a little curled and the thumb a little
+/// in, as a signer's hand relaxes (`aef2gij2km2n2oq2r2s`); not the flat, spread-free neutral of
+/// the codes, which reads as a held "open B" sign.
+PoseVector relaxedRestPose();
 
 /// Checks the rates and fractions of options (errors have no position).
 Status checkSpellOptions(const SpellOptions& options);

@@ -1,6 +1,7 @@
-// Screenshots of student mode for docs/screenshots/ (a lesson playing, a quiz answered, the
-// progress charts). Runs only when HANDCODE_SCREENSHOT_DIR names the folder to write to:
-//   HANDCODE_SCREENSHOT_DIR=docs/screenshots xvfb-run -a -s "-screen 0 1400x1024x24"
+// Screenshots of student mode for docs/screenshots/, on a 1366x768 laptop screen: a word being
+// spelled, its question, the feedback after a wrong and a right answer, the progress charts
+// and the lesson list. Runs only when HANDCODE_SCREENSHOT_DIR names the folder to write to:
+//   HANDCODE_SCREENSHOT_DIR=docs/screenshots xvfb-run -a -s "-screen 0 1366x768x24"
 //       build/tests/app_tests --gtest_filter='StudentScreenshots.*'
 #include "gui_fixture.h"
 
@@ -16,7 +17,6 @@
 #include <QDateTime>
 #include <QDeadlineTimer>
 #include <QDir>
-#include <QDockWidget>
 #include <QLineEdit>
 #include <QPainter>
 #include <QPushButton>
@@ -82,6 +82,27 @@ void seedHistory(db::ProgressStore& store, std::int64_t student) {
                                                        words[i], words[i], true, speeds[i]});
 }
 
+// Lets the lesson run until `kind` is the step shown (what the hand shows is skipped).
+bool runUntil(LessonSession* lesson, scripting::StepKind kind) {
+    return waitUntil([&] {
+        if (lesson->step().kind == kind && lesson->isRunning() &&
+            (kind != scripting::StepKind::Ask || lesson->awaitingAnswer()))
+            return true;
+        lesson->next();
+        return false;
+    });
+}
+
+// Pauses a spelled word with its `letter`-th letter (0-based) on the hand.
+void pauseAtLetter(MainWindow& w, int letter) {
+    w.session()->pause();
+    const Spelling& spelling = *w.session()->spelling();
+    double at = 0;
+    while (at < w.session()->duration() && spelling.letterAt(at) < letter)
+        at += 0.02;
+    w.session()->seek(at + 0.12);
+}
+
 TEST(StudentScreenshots, LessonQuizAndProgress) {
     const QString out = qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR");
     if (out.isEmpty())
@@ -89,52 +110,49 @@ TEST(StudentScreenshots, LessonQuizAndProgress) {
     HC_REQUIRE_RENDERING();
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
-    // the default layout (student dock open), not one an earlier test saved
-    QSettings().remove(QStringLiteral("window"));
+    QSettings().remove(QStringLiteral("window")); // the default layout, not a saved one
     MainWindow w;
     ASSERT_TRUE(w.openLibrary(dir.filePath("library.sqlite").toStdString()).ok());
-    auto* dock = w.findChild<QDockWidget*>(QStringLiteral("studentDock"));
-    ASSERT_TRUE(dock);
-    dock->show();
-    w.resize(1380, 860);
+    w.resize(1366, 768);
     w.show();
+    w.fitToScreen(QRect(0, 0, 1366, 768));
+    ASSERT_TRUE(w.startStudent("Maya").ok());
     StudentMode* mode = w.studentMode();
-    ASSERT_TRUE(mode->addStudent("Maya").ok());
     seedHistory(*mode->store(), mode->currentStudent());
     LessonSession* lesson = mode->lessonSession();
+    using scripting::StepKind;
 
-    // a lesson playing: a word spelled, its third letter highlighted (seed 3 spells BLUE
-    // first, so the picture shows the U; `handcode-cli lesson run ... --seed 3` lists it)
+    // seed 3 spells BLUE first, then ZERO (`handcode-cli lesson run ... --seed 3` lists them)
     lesson->setSeed(3);
     mode->startLesson(QDir(QString::fromStdString(scripting::shippedLessonsDir()))
                           .filePath("08_receptive_words.lua"));
-    ASSERT_TRUE(waitUntil([&] {
-        if (lesson->step().kind != scripting::StepKind::Spell)
-            lesson->skipPresentation();
-        return lesson->step().kind == scripting::StepKind::Spell;
-    }));
-    w.session()->pause();
-    const Spelling& spelling = *w.session()->spelling();
-    double at = 0;
-    while (at < w.session()->duration() && spelling.letterAt(at) < 2)
-        at += 0.02;
-    w.session()->seek(at + 0.1);
-    settle(300);
+    ASSERT_TRUE(runUntil(lesson, StepKind::Spell));
+    pauseAtLetter(w, 2);
+    settle(400);
     EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-lesson.png")));
 
-    // a quiz answered (wrong, so the expected answer shows)
-    ASSERT_TRUE(waitUntil([&] {
-        lesson->skipPresentation();
-        return lesson->awaitingAnswer();
-    }));
-    mode->player()->answerBox()->setText("RUN");
-    mode->player()->checkButton()->click();
-    settle(100);
-    w.session()->pause();
+    ASSERT_TRUE(runUntil(lesson, StepKind::Ask));
     settle(300);
-    EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-quiz.png")));
+    EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-question.png")));
 
-    // the progress charts
+    // a wrong answer: the word named as it was asked, replayed with its letters highlighted
+    mode->player()->answerBox()->setText("BLUR");
+    mode->player()->checkButton()->click();
+    settle(200);
+    pauseAtLetter(w, 3);
+    settle(400);
+    EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-wrong.png")));
+
+    ASSERT_TRUE(runUntil(lesson, StepKind::Spell));
+    const QString word = QString::fromStdString(lesson->step().name);
+    ASSERT_TRUE(runUntil(lesson, StepKind::Ask));
+    mode->player()->answerBox()->setText(word.toLower());
+    mode->player()->checkButton()->click();
+    settle(200);
+    pauseAtLetter(w, 1);
+    settle(400);
+    EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-right.png")));
+
     mode->showLessons();
     mode->showProgress();
     settle(300);
@@ -142,6 +160,7 @@ TEST(StudentScreenshots, LessonQuizAndProgress) {
     mode->showLessons();
     settle(200);
     EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-lessons.png")));
+    w.leaveStudentMode();
 }
 
 } // namespace
