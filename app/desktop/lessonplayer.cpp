@@ -49,9 +49,11 @@ LessonPlayer::LessonPlayer(Session* session, LessonSession* lesson, QWidget* par
 
     auto* head = new QHBoxLayout;
     m_title = makeLabel(this, 1.2, true);
+    m_title->setObjectName(QStringLiteral("lessonTitle")); // the lesson's own, set before any item
     head->addWidget(m_title, 1);
     m_score = makeLabel(this, 1.1, true);
     m_score->setWordWrap(false);
+    m_score->setObjectName(QStringLiteral("lessonScore"));
     m_score->setStyleSheet(QStringLiteral("color: #2c3e50; background: #ecf0f1; "
                                           "border-radius: 8px; padding: 3px 10px;"));
     head->addWidget(m_score, 0, Qt::AlignTop);
@@ -125,6 +127,7 @@ LessonPlayer::LessonPlayer(Session* session, LessonSession* lesson, QWidget* par
     speedName->setBuddy(m_speed);
     speedRow->addWidget(m_speed, 1);
     m_speedLabel = new QLabel(this);
+    m_speedLabel->setObjectName(QStringLiteral("lessonSpeedValue"));
     m_speedLabel->setMinimumWidth(m_speedLabel->fontMetrics().horizontalAdvance("6.00 letters/s"));
     speedRow->addWidget(m_speedLabel);
     layout->addLayout(speedRow);

@@ -255,6 +255,7 @@ QWidget* MainWindow::buildTransport(QWidget* parent) {
 void MainWindow::buildMenus() {
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     QToolBar* bar = addToolBar(tr("View"));
+    bar->setObjectName(QStringLiteral("viewToolBar")); // saved and restored with the layout
     bar->setMovable(false);
 
     auto* presets = new QActionGroup(this);

@@ -66,7 +66,7 @@ void MainWindow::buildStudentMenu() {
     QMenu* menu = menuBar()->addMenu(tr("&Student"));
     m_studentModeAction = menu->addAction(tr("&Student mode"));
     m_studentModeAction->setCheckable(true);
-    m_studentModeAction->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+L")));
+    m_studentModeAction->setShortcut(QKeySequence(Qt::Key_F9));
     m_studentModeAction->setToolTip(tr("The student's own screen: lessons, review, progress"));
     connect(m_studentModeAction, &QAction::toggled, this,
             [this](bool on) { on ? enterStudentMode() : leaveStudentMode(); });
