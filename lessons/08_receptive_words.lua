@@ -1,10 +1,11 @@
--- Receptive fingerspelling: watch a word, type it. The speed rises each round; a wrong
--- answer replays the word at half speed for a second try.
+-- Receptive fingerspelling: watch a word, type it. The speed rises each round. After each
+-- answer the player names the word and replays it with its letters highlighted (at half the
+-- speed after a miss), so the student sees what they missed.
 lesson {
   title = "Reading fingerspelled words",
   level = 3,
   description = "Watch whole words fingerspelled at 1.5, then 2.5, then 4 letters per "
-             .. "second and type them; a miss is replayed slowly.",
+             .. "second and type them; each is replayed with its letters, slowly after a miss.",
   prerequisites = {"The alphabet 3: S to Z", "Letters that look alike"},
 }
 
@@ -23,14 +24,8 @@ for _, round in ipairs(rounds) do
   for _ = 1, round.count do
     local word = order[next]
     next = next + 1
-    spell(word, round.speed)
+    spell(word, round.speed)               -- no caption: the word is what is asked
     local ok = ask("Which word was spelled?", word)
-    if not ok then
-      say("Once more, at half the speed.")
-      spell(word, round.speed / 2)
-      ok = ask("Which word was spelled?", word)
-      if not ok then say("The word was " .. word .. ".") end
-    end
     record(word, ok, round.speed)
   end
 end

@@ -54,6 +54,11 @@ void MainWindow::buildStudentMode() {
         m_view->setHandedness(hand == QLatin1String("left") ? Handedness::Left : Handedness::Right);
     });
     connect(lesson, &LessonSession::handInputChanged, this, &MainWindow::updateStudentHandInput);
+    // After a reproduce answer the shape asked for is drawn see-through over the student's.
+    connect(lesson, &LessonSession::targetShown, this,
+            [this](const PoseVector& target) { m_view->setTargetPose(target); });
+    connect(lesson, &LessonSession::targetHidden, this, [this] { m_view->setTargetPose({}); });
+    connect(lesson, &LessonSession::finished, this, [this] { m_view->setTargetPose({}); });
     // Enter on the hand checks a reproduce question, as Enter in the answer box does.
     connect(m_hotkeys, &HotkeyFilter::enterPressed, this, [this] {
         if (m_studentOn && m_student->lessonSession()->lettersPoseTheHand())
@@ -214,6 +219,7 @@ void MainWindow::leaveStudentMode() {
     if (!m_studentOn)
         return;
     m_student->showLessons(); // stops a lesson (its answers are saved)
+    m_view->setTargetPose({});
     m_studentOn = false;
     {
         const QSignalBlocker block(m_studentModeAction);

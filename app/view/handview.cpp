@@ -175,6 +175,9 @@ struct HandView::Scene {
     scene::DynamicMesh* skeleton = nullptr;
     scene::DynamicMesh* labels = nullptr;
     scene::DynamicMesh* thumb = nullptr; ///< the thumb drawn through the fingers
+    scene::DynamicMesh* target = nullptr; ///< setTargetPose's see-through hand
+    std::vector<glm::vec3> targetPositions, targetNormals;
+    std::vector<ShadedVertex> targetVertices;
     std::vector<std::uint32_t> thumbIndices;
     Qt3DRender::QMaterial* backgroundMaterial = nullptr;
     Qt3DRender::QMaterial* skinMaterial = nullptr;
@@ -282,6 +285,10 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     s.thumb->addComponent(s.xrayMaterial);
     s.thumb->addComponent(s.ghostLayer); // after the opaque hand
     s.thumb->setEnabled(false);
+    s.target = new scene::DynamicMesh(s.root, shaded);
+    s.target->addComponent(s.ghostMaterial);
+    s.target->addComponent(s.ghostLayer); // over the opaque hand
+    s.target->setEnabled(false);
 
     // The labels' texture and material come with the first use of the overlay
     // (ensureLabelTexture).
@@ -512,7 +519,32 @@ void HandView::applyPose() {
         }
         s.labels->setGeometry(v.data(), v.size() * sizeof(float), idx);
     }
+    applyTarget();
     emit poseApplied();
+}
+
+void HandView::setTargetPose(const std::optional<PoseVector>& target) {
+    m_target = target;
+    applyTarget();
+}
+
+// The target in a cool tint, half see-through, so that both hands read where they differ.
+void HandView::applyTarget() {
+    Scene& s = *m_scene;
+    if (!m_target || !s.skinner) {
+        s.target->setEnabled(false);
+        return;
+    }
+    const JointTransforms t = forwardKinematics(s.model, toAngles(*m_target, paperProfile()));
+    s.skinner->skin(t, s.targetPositions, s.targetNormals, SkinCorrection::Untangle);
+    const glm::vec3 tint(0.35f, 0.55f, 0.95f);
+    const SkinColors colors{tint, tint * 0.9f, tint};
+    fillHandVertices(*s.mesh, s.targetPositions, s.targetNormals, colors, s.targetVertices);
+    for (ShadedVertex& v : s.targetVertices)
+        v.color.a = 0.38f;
+    s.target->setGeometry(s.targetVertices.data(), s.targetVertices.size() * sizeof(ShadedVertex),
+                          s.mesh->indices);
+    s.target->setEnabled(true);
 }
 
 void HandView::setAppearance(const Appearance& appearance) {

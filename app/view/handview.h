@@ -13,6 +13,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 class QWindow;
 
@@ -85,6 +86,10 @@ public:
     void setHandModel(const HandModel& model);
     /// The hand drawn (HandModel::standard() unless setHandModel was called).
     const HandModel& handModel() const;
+    /// A second, see-through hand in `target`'s pose drawn over the hand (a shape the student
+    /// made, compared with the one asked for); nullopt takes it away.
+    void setTargetPose(const std::optional<PoseVector>& target);
+    const std::optional<PoseVector>& targetPose() const { return m_target; }
     /// Teaching overlay: skeleton and DOF letters over a see-through hand.
     void setJointsOverlay(bool on);
     void setBackground(const Background& background);
@@ -127,6 +132,7 @@ private:
     void applyBackground();
     void applyTone();
     void applyOverlay();
+    void applyTarget();
     void ensureLabelTexture();
     struct Probe;
     void probeFrame(std::shared_ptr<Probe> probe);
@@ -140,6 +146,7 @@ private:
     std::size_t m_untangled = 0;
     Appearance m_appearance;
     OrbitCamera m_camera;
+    std::optional<PoseVector> m_target;
 };
 
 } // namespace hc

@@ -319,9 +319,10 @@ TEST_F(StudentScreen, StudentModeHidesTheWorkbenchAndGivesItBackAsItWas) {
     for (QDockWidget* d : m_window->findChildren<QDockWidget*>())
         EXPECT_FALSE(d->isVisible()) << d->objectName().toStdString();
     for (QLineEdit* e : m_window->findChildren<QLineEdit*>()) {
-        if (e->isVisible())
+        if (e->isVisible()) {
             EXPECT_TRUE(m_window->studentMode()->isAncestorOf(e))
                 << e->placeholderText().toStdString();
+        }
     }
     EXPECT_FALSE(m_window->poseStatusText().isEmpty()); // kept, but not on screen:
     for (const auto& [where, text] : visibleTexts(*m_window))
@@ -354,9 +355,11 @@ TEST_F(StudentScreen, StudentModeHidesTheWorkbenchAndGivesItBackAsItWas) {
     settle(50);
     EXPECT_EQ(m_window->size(), size);
     EXPECT_EQ(m_window->findChild<QSplitter*>()->sizes(), split);
-    for (QDockWidget* d : m_window->findChildren<QDockWidget*>())
-        if (d->isVisible())
+    for (QDockWidget* d : m_window->findChildren<QDockWidget*>()) {
+        if (d->isVisible()) {
             EXPECT_EQ(d->geometry(), dockRects[d->objectName()]) << d->objectName().toStdString();
+        }
+    }
     EXPECT_EQ(m_window->session()->pose(), pose);
     EXPECT_EQ(m_window->authoring()->undoStack()->count(), undoCount);
     for (QDockWidget* d : m_window->findChildren<QDockWidget*>())
@@ -404,9 +407,14 @@ reproduce("a3", "make it")
     QTest::keyClicks(m_window->viewContainer(), QStringLiteral("aaa"));
     settle(30);
     EXPECT_EQ(compact(m_window->session()->pose()), "a3");
+    EXPECT_FALSE(m_window->view()->targetPose()) << "the target only after the answer";
     QTest::keyClick(m_window->viewContainer(), Qt::Key_Return); // Enter checks on the hand too
     EXPECT_TRUE(lesson()->feedbackText().contains("Right")) << lesson()->feedbackText().toStdString();
     EXPECT_FALSE(lesson()->lettersPoseTheHand());
+    // the target drawn over the student's hand, which keeps the student's shape
+    ASSERT_TRUE(m_window->view()->targetPose());
+    EXPECT_EQ(compact(*m_window->view()->targetPose()), "a3");
+    EXPECT_EQ(compact(m_window->session()->pose()), "a3");
 }
 
 // --- the lesson's words stay readable -------------------------------------------------------
@@ -495,20 +503,23 @@ ask("Ready?", "yes")
 )lua");
     ASSERT_TRUE(m_window->startStudent("Noor", file).ok());
     EXPECT_TRUE(m_window->inStudentMode());
-    auto students = m_window->studentMode()->store()->students();
-    ASSERT_TRUE(students.ok());
-    EXPECT_EQ(std::count_if(students->begin(), students->end(),
-                            [](const db::Student& s) { return s.name == "Noor"; }),
-              1);
+    auto names = [this] {
+        QStringList out;
+        auto students = m_window->studentMode()->store()->students();
+        if (students)
+            for (const db::Student& s : *students)
+                out << QString::fromStdString(s.name);
+        return out;
+    };
+    EXPECT_EQ(names().count("Noor"), 1);
     ASSERT_TRUE(untilQuestion());
     EXPECT_EQ(lesson()->title(), "From the command line");
     // the same name again is the same student
     m_window->leaveStudentMode();
     ASSERT_TRUE(m_window->startStudent("noor").ok());
-    int noors = 0;
-    for (const db::Student& s : *m_window->studentMode()->store()->students())
-        noors += QString::fromStdString(s.name).compare("Noor", Qt::CaseInsensitive) == 0;
-    EXPECT_EQ(noors, 1);
+    EXPECT_EQ(names().filter(QRegularExpression("^noor$", QRegularExpression::CaseInsensitiveOption))
+                  .size(),
+              1);
 }
 
 } // namespace
