@@ -8,6 +8,10 @@
 
 #include <lua.hpp>
 
+#include <array>
+#include <cstdio>
+#include <string>
+
 namespace hc::scripting {
 namespace {
 
@@ -70,10 +74,7 @@ int spell(lua_State* L) {
     const char* word = luaL_checkstring(L, 1);
     const lua_Number rate = luaL_optnumber(L, 2, kDefaultLettersPerSecond);
     if (!(rate >= kLessonMinLettersPerSecond && rate <= kLessonMaxLettersPerSecond))
-        return luaL_argerror(L, 2,
-                             lua_pushfstring(L, "letters per second must be from %f to %f",
-                                             kLessonMinLettersPerSecond,
-                                             kLessonMaxLettersPerSecond));
+        return luaL_argerror(L, 2, lettersPerSecondRangeMessage(false));
     const char* caption = luaL_optstring(L, 3, "");
     LessonRun& run = LessonRun::of(L);
     Step& step = run.beginStep(StepKind::Spell);
@@ -117,6 +118,19 @@ const luaL_Reg kDisplayFunctions[] = {
 };
 
 } // namespace
+
+const char* lettersPerSecondRangeMessage(bool orNone) {
+    // Built once, so that an API function keeps no C++ object on its stack.
+    static const std::array<std::string, 2> messages = [] {
+        char range[64];
+        std::snprintf(range, sizeof range, "from %g to %g", kLessonMinLettersPerSecond,
+                      kLessonMaxLettersPerSecond);
+        return std::array<std::string, 2>{std::string("letters per second must be ") + range,
+                                          std::string("letters per second must be 0 (none) or ") +
+                                              range};
+    }();
+    return messages[orNone ? 1 : 0].c_str();
+}
 
 // Seconds a spelled word's last letter stays before the hand relaxes: long enough to be read
 // as the end of the word at any lesson speed.

@@ -98,10 +98,7 @@ int record(lua_State* L) {
     const bool right = lua_toboolean(L, 2);
     const lua_Number rate = luaL_optnumber(L, 3, 0);
     if (!(rate == 0 || (rate >= kLessonMinLettersPerSecond && rate <= kLessonMaxLettersPerSecond)))
-        return luaL_argerror(L, 3,
-                             lua_pushfstring(L, "letters per second must be 0 (none) or from %f to %f",
-                                             kLessonMinLettersPerSecond,
-                                             kLessonMaxLettersPerSecond));
+        return luaL_argerror(L, 3, lettersPerSecondRangeMessage(true));
     LessonRun& run = LessonRun::of(L);
     Step& step = run.beginStep(StepKind::Record);
     step.name = item;

@@ -8,6 +8,10 @@ struct lua_State;
 namespace hc::scripting {
 
 int luaopenLesson(lua_State* L);  ///< lesson{...}: the header (api_lesson.cpp)
+/// The message of a letters-per-second argument outside the lessons' range
+/// (core/notation/fingerspelling.h); `orNone`: 0 is allowed too.
+const char* lettersPerSecondRangeMessage(bool orNone);
+
 int luaopenDisplay(lua_State* L); ///< say, view, hand, show, spell, play, wait (api_display.cpp)
 int luaopenQuiz(lua_State* L);    ///< ask, choose, reproduce, record (api_quiz.cpp)
 int luaopenPick(lua_State* L);    ///< entries, pick, shuffle (api_pick.cpp)

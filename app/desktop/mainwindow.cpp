@@ -139,7 +139,9 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_spellEdit, &QLineEdit::textEdited, this,
             [this] { m_session->clearError(SessionInput::Spell); });
     connect(m_lettersPerSecond, &QDoubleSpinBox::editingFinished, this, [this] {
-        if (m_session->spelling()) // re-time the word being shown
+        // Re-time the word being shown (a lesson's word, which has no caption, is not the
+        // Spell field's to re-time).
+        if (m_session->spelling() && !m_session->spelledWord().isEmpty())
             spell(m_session->spelledWord());
     });
     connect(m_panel, &LibraryPanel::entrySelected, this,

@@ -177,7 +177,7 @@ PoseVector anticipated(const PoseVector& held, const PoseVector& next, double sh
 }
 
 PoseVector relaxedRestPose() {
-    static const PoseVector rest = *parseCode("aef2gij2km2n2oq2r2s");
+    static const PoseVector rest = *parseCode("a2ce3f4g2H2i3j4k2m4n4o2p2q4r5s2t3");
     return rest;
 }
 

@@ -150,9 +150,9 @@ LetterProvider letterProviderFrom(AslResolver resolver);
 /// letterProviderFrom(builtinAslResolver()).
 const LetterProvider& builtinLetterProvider();
 
-/// A hand at rest between spelled words: the fingers a little curled and the thumb a little
-/// in, as a signer's hand relaxes (`aef2gij2km2n2oq2r2s`); not the flat, spread-free neutral of
-/// the codes, which reads as a held "open B" sign.
+/// A hand at rest between spelled words: the fingers curled a little and drawn together, the
+/// thumb a little in, as a signer's hand relaxes (`a2ce3f4g2H2i3j4k2m4n4o2p2q4r5s2t3`); not the
+/// neutral of the codes, whose straight, spread fingers read as the sign for 5.
 PoseVector relaxedRestPose();
 
 /// Checks the rates and fractions of options (errors have no position).

@@ -23,6 +23,7 @@
 #include <QAbstractButton>
 #include <QAbstractItemView>
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDeadlineTimer>
@@ -494,6 +495,70 @@ wait(0.2)
         return false;
     }));
     EXPECT_EQ(player()->captionText(), "this is D");
+}
+
+TEST_F(StudentScreen, ALessonShowsTheMotionItsStepBuilt) {
+    HC_REQUIRE_RENDERING();
+    const QString file = writeLesson("motion.lua", R"lua(lesson { title = "Motion", level = 1 }
+spell("HELLO", 4)
+)lua");
+    ASSERT_TRUE(m_window->startStudent("Motion").ok());
+    m_window->studentMode()->startLesson(file);
+    ASSERT_TRUE(waitUntil([&] { return lesson()->step().kind == StepKind::Spell; }, 5000));
+    const scripting::Step& step = lesson()->step();
+    EXPECT_DOUBLE_EQ(m_window->session()->duration(), step.seconds);
+    EXPECT_EQ(m_window->session()->player()->animation().keys(),
+              step.motion.animation().keys());
+    EXPECT_EQ(m_window->session()->spelling()->letters.size(), 5u);
+    // and the workbench's fields were not written to
+    EXPECT_TRUE(m_window->session()->inputText(SessionInput::Spell).isEmpty());
+    EXPECT_TRUE(m_window->session()->caption().word.isEmpty());
+}
+
+TEST_F(StudentScreen, TheLessonTakesTheKeyboardAlone) {
+    HC_REQUIRE_RENDERING();
+    const QString file = writeLesson("keyboard.lua", R"lua(lesson { title = "Keyboard", level = 1 }
+spell("CAB", 3)
+choose("Which word?", {"CAB", "CAT"}, "CAB")
+ask("Which letter comes first in CAB?", "C")
+)lua");
+    ASSERT_TRUE(m_window->startStudent("Keys").ok());
+    m_window->studentMode()->startLesson(file);
+    ASSERT_TRUE(untilQuestion());
+    m_window->activateWindow();
+    QWidget* box = player()->answerBox();
+    box->setFocus();
+    ASSERT_TRUE(waitUntil([&] { return box->hasFocus(); }, 3000));
+    // Tab order: the answer, Check, the choices, then replay and Next
+    QList<QWidget*> order;
+    for (int i = 0; i < 6; ++i) {
+        order << QApplication::focusWidget();
+        QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
+    }
+    ASSERT_EQ(order.size(), 6);
+    EXPECT_EQ(order[0], box);
+    EXPECT_EQ(order[1], player()->checkButton());
+    EXPECT_EQ(order[2], player()->choiceButtons()[0]);
+    EXPECT_EQ(order[3], player()->choiceButtons()[1]);
+    EXPECT_EQ(order[4], player()->replayButton());
+    EXPECT_EQ(order[5], player()->slowReplayButton());
+    // F5 replays at the slider's speed, Shift+F5 at half of it
+    player()->setLettersPerSecond(3);
+    QTest::keyClick(box, Qt::Key_F5);
+    const double normal = m_window->session()->duration();
+    EXPECT_TRUE(m_window->session()->isPlaying());
+    QTest::keyClick(box, Qt::Key_F5, Qt::ShiftModifier);
+    EXPECT_GT(m_window->session()->duration(), 1.5 * normal);
+    // Enter checks (a choice may be typed), Enter on Next moves on
+    box->setFocus();
+    QTest::keyClicks(box, QStringLiteral("1"));
+    QTest::keyClick(box, Qt::Key_Return);
+    EXPECT_TRUE(lesson()->feedbackText().contains("Right: CAB"))
+        << lesson()->feedbackText().toStdString();
+    EXPECT_TRUE(player()->nextButton()->hasFocus());
+    QTest::keyClick(player()->nextButton(), Qt::Key_Return);
+    ASSERT_TRUE(waitUntil([&] { return lesson()->awaitingAnswer(); }, 5000));
+    EXPECT_EQ(lesson()->step().kind, StepKind::Ask);
 }
 
 TEST_F(StudentScreen, StartsFromTheCommandLineForAStudentAndALesson) {

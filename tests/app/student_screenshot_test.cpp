@@ -132,6 +132,7 @@ TEST(StudentScreenshots, LessonQuizAndProgress) {
     EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-lesson.png")));
 
     ASSERT_TRUE(runUntil(lesson, StepKind::Ask));
+    w.session()->seek(w.session()->duration()); // where the word ends: the relaxed hand
     settle(300);
     EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-question.png")));
 

@@ -130,6 +130,47 @@ TEST(Fingerspell, DefaultIsTwoLettersPerSecondAtThirtyFps) {
     EXPECT_EQ(s.animation.fps(), 30);
 }
 
+TEST(Fingerspell, ARestPoseAndAnEndHoldFrameTheWord) {
+    SpellOptions options;
+    options.rest = relaxedRestPose();
+    options.endHoldSeconds = 0.6;
+    const Spelling s = spell("AB", options);
+    const auto& keys = s.animation.keys();
+    ASSERT_GE(keys.size(), 5u);
+    EXPECT_EQ(keys.front().pose, relaxedRestPose());
+    EXPECT_EQ(keys.back().pose, relaxedRestPose());
+    // B is held for its slot's hold and the end hold, then the hand relaxes.
+    const Keyframe& held = keys[keys.size() - 2];
+    EXPECT_EQ(held.pose, builtin("B"));
+    EXPECT_NEAR(held.frame - s.letters.back().firstFrame,
+                options.holdFraction * options.fps / options.lettersPerSecond + 0.6 * options.fps,
+                1.0);
+    const Spelling plain = spell("AB");
+    EXPECT_EQ(plain.animation.keys().back().pose, neutralPose());
+    EXPECT_NEAR(s.animation.duration() - plain.animation.duration(), 0.6, 1.0 / 30);
+    // The relaxed rest is neither the neutral hand nor a letter.
+    EXPECT_NE(relaxedRestPose(), neutralPose());
+    for (char c = 'A'; c <= 'Z'; ++c)
+        EXPECT_NE(relaxedRestPose(), builtin(std::string(1, c))) << c;
+}
+
+TEST(Fingerspell, EndHoldOutsideItsRangeIsRefused) {
+    SpellOptions options;
+    options.endHoldSeconds = 6;
+    EXPECT_NE(errorOf("AB", options).find("end hold must be between 0 and 5"), std::string::npos);
+    options.endHoldSeconds = -1;
+    EXPECT_NE(errorOf("AB", options).find("end hold"), std::string::npos);
+}
+
+TEST(Fingerspell, TheLessonsRangeLivesInCore) {
+    EXPECT_DOUBLE_EQ(clampLessonLettersPerSecond(0.1), kLessonMinLettersPerSecond);
+    EXPECT_DOUBLE_EQ(clampLessonLettersPerSecond(9), kLessonMaxLettersPerSecond);
+    EXPECT_DOUBLE_EQ(clampLessonLettersPerSecond(3), 3);
+    EXPECT_DOUBLE_EQ(clampLessonLettersPerSecond(std::nan("")), kDefaultLettersPerSecond);
+    EXPECT_GE(kLessonMinLettersPerSecond, kMinLettersPerSecond);
+    EXPECT_LE(kLessonMaxLettersPerSecond, kMaxLettersPerSecond);
+}
+
 TEST(Fingerspell, TimingScalesWithLettersPerSecond) {
     SpellOptions slow, fast;
     slow.lettersPerSecond = 1;

@@ -34,6 +34,13 @@ TEST(LessonApi, EveryDisplayCallIsOneStepInOrder) {
     EXPECT_EQ(o.steps[4].kind, StepKind::Spell);
     EXPECT_TRUE(o.steps[4].motion.isAnimation());
     EXPECT_DOUBLE_EQ(o.steps[4].lettersPerSecond, 3.0);
+    // The spelling as a front end plays it: its letters' places, the hand relaxed at both
+    // ends, the seconds of that very animation.
+    ASSERT_EQ(o.steps[4].letters.size(), 3u);
+    EXPECT_EQ(o.steps[4].letters[1].name, "A");
+    EXPECT_EQ(o.steps[4].motion.animation().keys().front().pose, relaxedRestPose());
+    EXPECT_EQ(o.steps[4].motion.animation().keys().back().pose, relaxedRestPose());
+    EXPECT_DOUBLE_EQ(o.steps[4].seconds, o.steps[4].motion.animation().duration());
     EXPECT_EQ(o.steps[5].kind, StepKind::Play);
     EXPECT_DOUBLE_EQ(o.steps[5].seconds, 20.0 / 30.0 / 0.5);
     EXPECT_DOUBLE_EQ(o.steps[6].seconds, 1.5);
@@ -170,7 +177,9 @@ TEST(LessonApi, BadArgumentsNameTheFunction) {
         const char* script;
         const char* message;
     } cases[] = {
-        {"spell('cat', 100)", "bad argument #2 to 'spell'"},
+        {"spell('cat', 100)", "bad argument #2 to 'spell' (letters per second must be from 0.5 to 6)"},
+        {"spell('cat', 0.25)", "bad argument #2 to 'spell'"},
+        {"record('cat', true, 7)", "bad argument #3 to 'record' (letters per second must be 0"},
         {"spell('c@t')", "bad argument #1 to 'spell'"},
         {"show('no such thing!')", "bad argument #1 to 'show'"},
         {"view('under')", "bad argument #1 to 'view'"},
