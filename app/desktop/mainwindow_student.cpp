@@ -47,8 +47,9 @@ void MainWindow::buildStudentMode() {
 
     LessonSession* lesson = m_student->lessonSession();
     connect(lesson, &LessonSession::viewRequested, this, [this](const QString& name) {
+        // Framed on the open hand, so that every letter that follows stays in view.
         if (auto v = viewPresetFromName(name.toStdString()))
-            m_view->setViewPreset(*v);
+            m_view->setViewPreset(*v, m_view->neutralBounds());
     });
     connect(lesson, &LessonSession::handRequested, this, [this](const QString& hand) {
         m_view->setHandedness(hand == QLatin1String("left") ? Handedness::Left : Handedness::Right);
@@ -212,6 +213,7 @@ void MainWindow::enterStudentMode() {
     m_split->setSizes({0, total - kStudentPaneWidth, kStudentPaneWidth});
     m_session->changePose(relaxedRestPose(), paperProfile(), tr("Student mode"));
     fitToScreen();
+    m_view->setViewPreset(m_view->appearance().view, m_view->neutralBounds());
     m_student->setFocus();
 }
 

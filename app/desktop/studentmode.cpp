@@ -224,7 +224,10 @@ void StudentMode::showProgress() {
 }
 
 void StudentMode::showLessons() {
-    m_lesson->stop();
+    if (m_lesson->isRunning()) {
+        m_lesson->stop();
+        m_session->changePose(relaxedRestPose(), paperProfile(), tr("Lesson stopped"));
+    }
     m_pages->setCurrentWidget(m_picker);
     refresh();
 }

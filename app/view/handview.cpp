@@ -204,6 +204,7 @@ struct HandView::Scene {
     glm::vec3 centre{0, 80, 0};
     float radius = 140;        ///< bounding sphere of the posed hand
     float neutralRadius = 140; ///< of the neutral hand: keeps the scale of renders comparable
+    glm::vec3 neutralCentre{0, 80, 0}; ///< of the neutral hand
 
     QPoint lastMouse;
     Qt::MouseButtons dragButtons;
@@ -385,6 +386,7 @@ void HandView::rebuildModel() {
     m_angles = JointAngles{};
     applyPose();
     s.neutralRadius = s.radius;
+    s.neutralCentre = s.centre;
     m_pose = pose;
     m_angles = angles;
     applyPose();
@@ -574,6 +576,10 @@ void HandView::setViewPreset(ViewPreset view, const Sphere& bounds) {
 
 HandView::Sphere HandView::poseBounds() const {
     return {m_scene->centre, m_scene->radius};
+}
+
+HandView::Sphere HandView::neutralBounds() const {
+    return {m_scene->neutralCentre, m_scene->neutralRadius};
 }
 
 void HandView::setSkinTone(SkinTone tone) {
