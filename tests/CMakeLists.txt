@@ -60,6 +60,11 @@ if(TARGET handcode)
   set_tests_properties(app.xdotool_hotkeys PROPERTIES
     LABELS app RESOURCE_LOCK display ENVIRONMENT MALLOC_PERTURB_=165 SKIP_RETURN_CODE 77
     TIMEOUT 120)
+  # Nothing on stderr for --version, nor for a start and a quit.
+  add_test(NAME app.quiet_start
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/quiet_start.sh $<TARGET_FILE:handcode>)
+  set_tests_properties(app.quiet_start PROPERTIES
+    LABELS app RESOURCE_LOCK display SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 if(TARGET handcode-cli)
   handcode_add_test_suite(cli)

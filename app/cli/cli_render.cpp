@@ -124,7 +124,7 @@ std::optional<std::string> parseAppearance(const Args& args, Appearance& out) {
 // A QGuiApplication for rendering; a missing display is reported, not fatal. Qt's own log
 // lines stay off stderr unless --verbose asks for them.
 std::unique_ptr<QGuiApplication> makeApplication(char* program) {
-    quietQtLog(!verbose());
+    quietQtLog(!verbose(), "handcode-cli");
     useOffscreenFallback();
     static int argc = 1;
     static char* argv[] = {program, nullptr};

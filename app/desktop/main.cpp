@@ -1,11 +1,13 @@
 // handcode: the desktop application.
-//   handcode [--db FILE] [--entry NAME] [--spell WORD] [--student NAME [--lesson FILE]] [CODE]
+//   handcode [--db FILE] [--entry NAME] [--spell WORD] [--student NAME [--lesson FILE]]
+//            [--verbose] [CODE]
 // HANDCODE_STARTUP_TIMING=1 prints the time from start to the first frame showing the hand.
 
 #include "authoringui.h"
 #include "handview.h"
 #include "librarypanel.h"
 #include "mainwindow.h"
+#include "qtlog.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -33,6 +35,11 @@ int main(int argc, char** argv) {
         }
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
+    // Qt's chatter stays off stderr unless --verbose asks for it (before Qt can say anything).
+    bool verbose = false;
+    for (int i = 1; i < argc; ++i)
+        verbose = verbose || !std::strcmp(argv[i], "--verbose");
+    hc::quietQtLog(!verbose, "handcode");
     hc::prefetchHandMesh(); // overlaps the mesh build with the start of Qt
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("handcode"));
@@ -66,6 +73,9 @@ int main(int argc, char** argv) {
                                     QStringLiteral("With --student: start this lesson file."),
                                     QStringLiteral("FILE"));
     parser.addOption(lesson);
+    const QCommandLineOption verboseOption(
+        QStringLiteral("verbose"), QStringLiteral("Let Qt and the renderer report on stderr."));
+    parser.addOption(verboseOption);
     parser.addPositionalArgument(QStringLiteral("code"),
                                  QStringLiteral("An initial code, as typed in the code field."),
                                  QStringLiteral("[CODE]"));

@@ -4,7 +4,7 @@
 # The lesson host over the library (libraryhost.h) is Qt-free; handcode-cli uses it too.
 add_library(handcode_session STATIC animationplayer.cpp animationauthoring.cpp authoring.cpp
             autosave.cpp bookmarks.cpp lessonsession.cpp libraryhost.cpp libraryimport.cpp
-            posecommands.cpp session.cpp sessionlibrary.cpp studentprogress.cpp)
+            posecommands.cpp qtlog.cpp session.cpp sessionlibrary.cpp studentprogress.cpp)
 target_include_directories(handcode_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_session PUBLIC handcode_db handcode_scripting handcode_notation
                       Qt6::Core Qt6::Gui # Gui: QUndoStack (no widgets)
