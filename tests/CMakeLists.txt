@@ -41,13 +41,13 @@ if(TARGET handcode_view)
   handcode_add_test_suite(app $<TARGET_NAME_IF_EXISTS:handcode_desktop> handcode_view handcode_core
     $<TARGET_NAME_IF_EXISTS:Qt6::Test>)
 endif()
-# Student mode on the common laptop screens: app_tests' StudentLayout on Xvfb screens of those
-# sizes (nested in the suite's display; tests/app/student_layout_test.cpp).
+# The workbench and student mode on the common laptop screens: app_tests' layout tests on Xvfb
+# screens of those sizes, nested in the suite's display (tests/app/*_layout_test.cpp).
 if(TARGET app_tests)
   foreach(screen 1366x768 1280x800)
     add_test(NAME app.student_layout_${screen}
       COMMAND xvfb-run -a -s "-screen 0 ${screen}x24" $<TARGET_FILE:app_tests>
-              --gtest_filter=StudentLayout.*)
+              --gtest_filter=StudentLayout.*:WorkbenchLayout.*)
     set_tests_properties(app.student_layout_${screen} PROPERTIES
       LABELS app RESOURCE_LOCK display TIMEOUT 180
       ENVIRONMENT "HANDCODE_LAYOUT_SCREEN=${screen};MALLOC_PERTURB_=165")

@@ -190,7 +190,7 @@ void AuthoringUi::buildFileMenu() {
     m_recentMenu = menu->addMenu(tr("Open &recent"));
     QAction* save = menu->addAction(tr("&Save bookmarks..."), this,
                                     [this] { chooseSaveBookmarks(); });
-    save->setShortcut(QKeySequence::Save);
+    save->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S"))); // Ctrl+S saves the pose
     menu->addSeparator();
     buildLibraryMenu(menu);
     menu->addSeparator();
@@ -305,6 +305,9 @@ bool AuthoringUi::eventFilter(QObject* watched, QEvent* event) {
             QSettings settings;
             m_window->restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
             m_window->restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+            // A layout saved on a bigger screen is fitted to this one.
+            if (auto* main = qobject_cast<MainWindow*>(m_window))
+                main->fitToScreen();
         }
         break;
     case QEvent::Close:

@@ -26,6 +26,7 @@ EntryDialog::EntryDialog(QWidget* parent) : QDialog(parent) {
     m_category->setCurrentIndex(m_category->findData(int(db::Category::Custom)));
     form->addRow(tr("&Category:"), m_category);
     m_notes = new QPlainTextEdit(this);
+    m_notes->setTabChangesFocus(true); // Tab moves on to the next field, as in any form
     m_notes->setPlaceholderText(tr("What a student reads about this entry"));
     m_notes->setMaximumHeight(90);
     form->addRow(tr("&Description:"), m_notes);

@@ -76,6 +76,8 @@ HandConfigDock::HandConfigDock(Authoring* authoring, QWidget* parent)
     connect(m_compact, &QLineEdit::returnPressed, m_execute, &QAction::trigger);
     connect(m_asl, &QLineEdit::returnPressed, m_executeAsl, &QAction::trigger);
     connect(authoring->session(), &Session::poseChanged, this, &HandConfigDock::showPose);
+    // The code of what the hand shows, also between the keys of an animation or a spelling.
+    connect(authoring->session(), &Session::anglesChanged, this, &HandConfigDock::showShownCode);
     connect(authoring, &Authoring::messageChanged, this, &HandConfigDock::showMessage);
     showPose();
     showMessage();
@@ -94,11 +96,8 @@ QAction* HandConfigDock::makeAction(const QString& text, const QKeySequence& key
 void HandConfigDock::buildActions() {
     Authoring* au = m_authoring;
     m_compactAction = makeAction(tr("&Compact"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C),
-                                 tr("Compact the keystrokes into the standard code"));
-    connect(m_compactAction, &QAction::triggered, this, [this, au] {
-        if (auto code = au->compactText(m_raw->text()))
-            m_compact->setText(*code);
-    });
+                                 tr("Fold the keystrokes into the code: the keys field empties"));
+    connect(m_compactAction, &QAction::triggered, au, &Authoring::foldKeystrokes);
     m_execute = makeAction(tr("&Execute code"), QKeySequence(Qt::CTRL | Qt::Key_Return),
                            tr("Pose the hand with the code, starting from neutral"));
     connect(m_execute, &QAction::triggered, this, [this, au] {
@@ -144,8 +143,18 @@ QString HandConfigDock::errorText() const {
     return m_authoring->error();
 }
 
+void HandConfigDock::showShownCode() {
+    // A code being typed is left alone until it is executed.
+    if (m_compact->hasFocus() && m_compact->isModified())
+        return;
+    const QString code = QString::fromStdString(compact(m_authoring->session()->shownPose()));
+    if (m_compact->text() != code)
+        m_compact->setText(code);
+    m_compact->setModified(false);
+}
+
 void HandConfigDock::showPose() {
-    m_compact->setText(m_authoring->compactCode());
+    showShownCode();
     const bool fine = m_authoring->isFine();
     m_refine->setChecked(fine);
     m_profile->setText(tr("Profile: <b>%1</b> (F6 switches)")

@@ -40,6 +40,7 @@ public:
 private:
     QAction* makeAction(const QString& text, const QKeySequence& key, const QString& tip);
     void buildActions();
+    void showShownCode();
     void showPose();
     void showMessage();
 

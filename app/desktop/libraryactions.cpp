@@ -34,7 +34,7 @@ QString qstr(const std::string& s) {
 void AuthoringUi::buildLibraryMenu(QMenu* menu) {
     QAction* save = menu->addAction(tr("Save to &library..."), this,
                                     [this] { saveToLibraryDialog(); });
-    save->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S")));
+    save->setShortcut(QKeySequence::Save); // what the user works on: the pose or animation
     menu->addAction(tr("&Edit selected entry"), this, &AuthoringUi::editSelected);
     menu->addAction(tr("Re&name selected entry..."), this, &AuthoringUi::renameSelected);
     menu->addAction(tr("&Delete selected entry..."), this, &AuthoringUi::removeSelected);

@@ -27,6 +27,7 @@
 #include <QVBoxLayout>
 #include <QWindow>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hc {
@@ -91,7 +92,6 @@ MainWindow::MainWindow(QWidget* parent)
     m_spellEdit = new QLineEdit(central);
     m_spellEdit->setPlaceholderText(tr("type a word, then Enter: the hand fingerspells it"));
     m_spellEdit->setClearButtonEnabled(true);
-    m_spellEdit->setMaxLength(200);
     fields->addWidget(m_spellEdit, 2, 1);
     m_lettersPerSecond = new QDoubleSpinBox(central);
     m_lettersPerSecond->setRange(kMinLettersPerSecond, kMaxLettersPerSecond);
@@ -161,6 +161,25 @@ MainWindow::MainWindow(QWidget* parent)
     fitToScreen();
 }
 
+void MainWindow::resetLayout() {
+    if (m_studentOn)
+        return;
+    for (const auto& [dock, area] : m_defaultDocks) {
+        dock->setFloating(false);
+        removeDockWidget(dock);
+    }
+    for (const auto& [dock, area] : m_defaultDocks) {
+        addDockWidget(area, dock);
+        dock->show();
+    }
+    for (QToolBar* bar : findChildren<QToolBar*>())
+        bar->show();
+    m_split->setSizes({310, std::max(400, m_split->width() - 310)});
+    resize(1270, 940);
+    fitToScreen();
+    statusBar()->showMessage(tr("The panels are back where they start"), 4000);
+}
+
 MainWindow::~MainWindow() {
     // The child widgets outlive this object's members and may still signal while Qt tears
     // them down: nothing may reach the half-destroyed window or the closed library.
@@ -214,6 +233,7 @@ QWidget* MainWindow::buildTransport(QWidget* parent) {
     m_timeline = new QSlider(Qt::Horizontal, bar);
     m_timeline->setRange(0, kTimelineSteps);
     m_timeline->setToolTip(tr("Drag to scrub through the animation"));
+    m_timeline->setMinimumWidth(160); // never squeezed by a long caption
     row->addWidget(m_timeline, 1);
 
     m_timeLabel = new QLabel(bar);
@@ -301,6 +321,7 @@ void MainWindow::buildMenus() {
     bar->addAction(joints);
     bar->addSeparator();
 
+    m_viewMenu = viewMenu;
     QMenu* toneMenu = viewMenu->addMenu(tr("Skin &tone"));
     auto* tones = new QActionGroup(this);
     for (SkinTone tone : kSkinTones) {
@@ -313,6 +334,18 @@ void MainWindow::buildMenus() {
         bar->addAction(a);
         connect(a, &QAction::triggered, this, [this, tone] { m_view->setSkinTone(tone); });
     }
+
+    // Every panel, checked while shown (a closed one comes back from here), and the default
+    // arrangement back.
+    viewMenu->addSeparator();
+    for (QDockWidget* dock : findChildren<QDockWidget*>()) {
+        QAction* a = dock->toggleViewAction();
+        a->setToolTip(tr("Show or hide the %1 panel").arg(dock->windowTitle()));
+        viewMenu->addAction(a);
+        m_panelActions << a;
+        m_defaultDocks.push_back({dock, dockWidgetArea(dock)});
+    }
+    m_panelActions << viewMenu->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
 }
 
 Status MainWindow::openLibrary(const std::optional<std::string>& path) {
@@ -353,7 +386,25 @@ QString MainWindow::codeError() const {
 }
 
 bool MainWindow::spell(const QString& word) {
-    return m_session->spell(word, m_lettersPerSecond->value());
+    // A long paste is cut where the field's limit is, and the user told where.
+    QString text = word;
+    QString notice;
+    if (text.size() > kMaxTypedSpellCharacters) {
+        text = word.left(kMaxTypedSpellCharacters);
+        notice = tr("Cut to its first %1 characters (of %2): the hand spells up to "
+                    "\u201c\u2026%3\u201d.")
+                     .arg(kMaxTypedSpellCharacters)
+                     .arg(word.size())
+                     .arg(text.right(12));
+    }
+    const bool ok = m_session->spell(text, m_lettersPerSecond->value());
+    if (ok && !notice.isEmpty()) {
+        m_spellError->setStyleSheet(QStringLiteral("color: #7d6608;"));
+        m_spellError->setText(notice);
+        m_spellError->show();
+        statusBar()->showMessage(notice, 8000);
+    }
+    return ok;
 }
 
 QString MainWindow::spellError() const {
@@ -379,6 +430,7 @@ void MainWindow::showErrors() {
                   {SessionInput::Spell, m_spellEdit, m_spellError}};
     for (const auto& in : inputs) {
         const QString message = m_session->errorMessage(in.input);
+        in.label->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold;"));
         in.label->setText(message);
         in.label->setVisible(!message.isEmpty());
         if (message.isEmpty())
@@ -419,21 +471,40 @@ void MainWindow::updateTransport() {
     }
 }
 
-// The word being spelled, with the letter the hand is showing in bold.
+// The word being spelled, with the letter the hand is showing in bold; a long word shows the
+// letters around that one, elided at both ends, so the label never squeezes the transport.
 void MainWindow::updateCaption() {
+    constexpr qsizetype kShown = 16;
     const Caption caption = m_session->caption();
-    QString html;
-    for (qsizetype i = 0; i < caption.word.size(); ++i) {
+    const qsizetype n = caption.word.size();
+    qsizetype from = 0, to = n;
+    if (n > kShown) {
+        from = std::clamp<qsizetype>(caption.current - kShown / 2, 0, n - kShown);
+        to = from + kShown;
+    }
+    QString html = from > 0 ? QStringLiteral("<span style='color:#888'>\u2026</span>") : QString();
+    for (qsizetype i = from; i < to; ++i) {
         const QString c = QString(caption.word.at(i).toUpper()).toHtmlEscaped();
         html += i == caption.current ? QStringLiteral("<b><u>%1</u></b>").arg(c)
                                      : QStringLiteral("<span style='color:#888'>%1</span>").arg(c);
     }
+    if (to < n)
+        html += QStringLiteral("<span style='color:#888'>\u2026</span>");
     m_caption->setText(html);
+    m_caption->setToolTip(caption.word);
 }
 
 void MainWindow::showPose() {
     const PoseVector v = m_session->shownPose();
     const std::string code = compact(v);
+    // One current code: the field shows what the hand shows, except while the user types in
+    // it (or has left an error in it to fix).
+    const bool editing = (m_codeEdit->hasFocus() && m_codeEdit->isModified()) ||
+                         !m_session->errorMessage(SessionInput::Code).isEmpty();
+    if (!editing && m_codeEdit->text() != QString::fromStdString(code)) {
+        m_codeEdit->setText(QString::fromStdString(code));
+        m_codeEdit->setCursorPosition(0);
+    }
     m_compactLabel->setText(code.empty() ? tr("(neutral)") : QString::fromStdString(code));
     m_vectorLabel->setText(QString::fromStdString(formatVector(v)));
 }

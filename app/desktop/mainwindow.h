@@ -12,6 +12,8 @@
 #include <QMainWindow>
 
 #include <optional>
+#include <utility>
+#include <vector>
 #include <string>
 
 class QCheckBox;
@@ -21,6 +23,7 @@ class QLabel;
 class QLineEdit;
 class QSlider;
 class QSplitter;
+class QDockWidget;
 class QMenu;
 class QToolButton;
 
@@ -63,6 +66,8 @@ public:
     /// Keeps the window inside `available` (default: the screen's available area): at most
     /// that size, moved inside it.
     void fitToScreen(const QRect& available = {});
+    /// View > Reset layout: every panel shown, docked where it starts, the window's first size.
+    void resetLayout();
     AnimationPlayer* player() const { return m_session->player(); }
     /// The bookmarks and timeline docks, the File menu, settings and autosave.
     AuthoringUi* authoringUi() const { return m_authoringUi; }
@@ -173,6 +178,9 @@ private:
     };
     QList<GatedAction> m_gated;
     QList<QMenu*> m_hiddenMenus;
+    QMenu* m_viewMenu = nullptr;
+    QList<QAction*> m_panelActions; ///< View menu: a dock each, and Reset layout
+    std::vector<std::pair<QDockWidget*, Qt::DockWidgetArea>> m_defaultDocks;
 };
 
 } // namespace hc

@@ -145,8 +145,12 @@ void MainWindow::setWorkbenchReachable(bool on) {
         for (QMenu* m : m_hiddenMenus)
             m->menuAction()->setVisible(true);
         m_hiddenMenus.clear();
+        for (QAction* a : m_panelActions)
+            a->setVisible(true);
         return;
     }
+    for (QAction* a : m_panelActions) // the workbench's panels and their layout
+        a->setVisible(false);
     QList<QAction*> keep = m_studentActions;
     keep += m_student->player()->keyActions();
     QList<QMenu*> kept;

@@ -22,6 +22,35 @@ constexpr double kSpeeds[] = {0.25, 0.5, 0.75, 1.0, 1.5, 2.0};
 constexpr Interpolation kModes[] = {Interpolation::Flat, Interpolation::Linear,
                                     Interpolation::Stepped, Interpolation::Smooth};
 
+QString interpolationLabel(Interpolation mode) {
+    switch (mode) {
+    case Interpolation::Flat:
+        return TimelineDock::tr("Ease in and out");
+    case Interpolation::Linear:
+        return TimelineDock::tr("Linear");
+    case Interpolation::Stepped:
+        return TimelineDock::tr("Stepped (no motion)");
+    case Interpolation::Smooth:
+        return TimelineDock::tr("Smooth curve");
+    }
+    return {};
+}
+
+QString interpolationTip(Interpolation mode) {
+    switch (mode) {
+    case Interpolation::Flat:
+        return TimelineDock::tr("The hand moves smoothly from key to key, slowing into each key "
+                                "and starting gently from it (\u201cflat\u201d in files)");
+    case Interpolation::Linear:
+        return TimelineDock::tr("Constant speed between keys, turning sharply at each key");
+    case Interpolation::Stepped:
+        return TimelineDock::tr("Holds each key until the next: the hand jumps, no motion between");
+    case Interpolation::Smooth:
+        return TimelineDock::tr("One smooth curve through the keys, without stopping at them");
+    }
+    return {};
+}
+
 QToolButton* toolButton(const QString& text, const QString& tip, QWidget* parent) {
     auto* b = new QToolButton(parent);
     b->setText(text);
@@ -58,12 +87,13 @@ TimelineDock::TimelineDock(AnimationAuthoring* authoring, QWidget* parent)
     row->addStretch(1);
     row->addWidget(new QLabel(tr("Interpolation:"), box));
     m_interpolation = new QComboBox(box);
+    // The file format's names (flat, linear, ...) stay in files; the labels say what moves.
     for (Interpolation mode : kModes) {
-        QString name = QString::fromLatin1(interpolationName(mode).data(),
-                                           qsizetype(interpolationName(mode).size()));
-        name[0] = name[0].toUpper();
-        m_interpolation->addItem(name, int(mode));
+        m_interpolation->addItem(interpolationLabel(mode), int(mode));
+        m_interpolation->setItemData(m_interpolation->count() - 1, interpolationTip(mode),
+                                     Qt::ToolTipRole);
     }
+    m_interpolation->setToolTip(tr("How the hand moves between keys"));
     row->addWidget(m_interpolation);
     m_fps = new QDoubleSpinBox(box);
     m_fps->setRange(1, kMaxFps);
@@ -139,10 +169,12 @@ void TimelineDock::updateControls() {
     m_frame->setValue(int(m_authoring->currentFrame()));
     m_fps->setValue(a.fps());
     m_interpolation->setCurrentIndex(m_interpolation->findData(int(a.interpolation())));
+    // What is being edited: a new animation, or the library entry opened for editing.
+    const QString keys = a.size() == 1 ? tr("1 key") : tr("%1 keys").arg(a.size());
     setWindowTitle(m_authoring->entryName().isEmpty()
-                       ? tr("Timeline (%n key(s))", nullptr, int(a.size()))
-                       : tr("Timeline: %1 (%n key(s))", nullptr, int(a.size()))
-                             .arg(m_authoring->entryName()));
+                       ? tr("Timeline \u2014 new animation, %1").arg(keys)
+                       : tr("Timeline \u2014 editing \u201c%1\u201d, %2")
+                             .arg(m_authoring->entryName(), keys));
 }
 
 QString TimelineDock::message() const {

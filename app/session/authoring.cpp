@@ -51,6 +51,22 @@ void Authoring::clearRaw() {
     setRawText({});
 }
 
+void Authoring::foldKeystrokes() {
+    if (m_raw.isEmpty()) {
+        setMessage({}, tr("No keystrokes to compact: the code is the pose's"));
+        return;
+    }
+    const qsizetype keys = m_raw.size();
+    const QString code = compactCode();
+    clearRaw();
+    setMessage({}, code.isEmpty()
+                       ? tr("Compacted %1 keystrokes: they cancel out (the neutral pose)").arg(keys)
+                       : tr("Compacted %1 keystrokes into %2 (%3 characters)")
+                             .arg(keys)
+                             .arg(code)
+                             .arg(code.size()));
+}
+
 QString Authoring::compactCode() const {
     return qstr(compact(m_session->pose()));
 }
@@ -103,6 +119,14 @@ bool Authoring::executeAsl(const QString& name) {
     }
     if (trimmed.contains(QLatin1Char('0'))) {
         setMessage(tr("a shape name has no '0' in it"));
+        return false;
+    }
+    // Said in the user's terms: the name they typed, not the 0NAME0 reference it becomes.
+    const QByteArray utf8 = trimmed.toUtf8();
+    if (!m_session->resolver()(std::string_view(utf8.constData(), std::size_t(utf8.size())))) {
+        setMessage(tr("no ASL shape is named \u201c%1\u201d (the library's letters, numbers and "
+                      "handshapes are)")
+                       .arg(trimmed));
         return false;
     }
     return executeCode(QLatin1Char('0') + trimmed + QLatin1Char('0'));

@@ -38,6 +38,9 @@ public:
 
     /// The standard compact code of the pose, in the active profile ("" for neutral).
     QString compactCode() const;
+    /// Folds the keystrokes into the code: they are cleared, and notice() says what they came
+    /// to ("Compacted 37 keystrokes into a4b3…"). The pose is already theirs.
+    void foldKeystrokes();
     /// The compact form of any code text (e.g. the raw keystrokes), or nullopt and error().
     std::optional<QString> compactText(const QString& text);
     /// Poses the hand with `text` executed from neutral (a code or 0NAME0 references).

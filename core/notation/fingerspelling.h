@@ -67,6 +67,9 @@ constexpr double kMaxLettersPerSecond = 10.0;
 /// The Lua API, the lesson session, the student's slider and recorded results share it.
 constexpr double kLessonMinLettersPerSecond = 0.5;
 constexpr double kLessonMaxLettersPerSecond = 6.0;
+/// The most characters a Spell field spells at once; longer text is cut there, and the user is
+/// told (a 10,000-letter paste is not a word to watch).
+constexpr int kMaxTypedSpellCharacters = 200;
 /// `lettersPerSecond` brought into the lessons' range (NaN gives the default).
 double clampLessonLettersPerSecond(double lettersPerSecond);
 /// Fewest frames a letter's slot may have (a hold and a transition of at least one frame).

@@ -16,6 +16,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QTemporaryDir>
+#include <QStatusBar>
 #include <QTest>
 #include <QTreeWidget>
 
@@ -132,10 +133,20 @@ TEST_F(AuthoringWindow, DockActionsExecuteAddAndReset) {
     EXPECT_TRUE(dock().compactField()->text().isEmpty());
 }
 
-TEST_F(AuthoringWindow, CompactActionTurnsTheKeystrokesIntoTheCode) {
-    dock().rawField()->setText(QString::fromLatin1(kVictoryRaw));
+TEST_F(AuthoringWindow, CompactActionFoldsTheKeystrokesIntoTheCode) {
+    for (const char* c = kVictoryRaw; *c; ++c)
+        ASSERT_TRUE(w().authoring()->keystroke(*c)) << *c;
+    EXPECT_EQ(dock().rawField()->text(), QString::fromLatin1(kVictoryRaw));
+    EXPECT_EQ(dock().compactField()->text(), QString::fromLatin1(kVictory)); // as they are typed
+    // Compact has a visible effect: the keys fold into the code, and it says so
     dock().compactAction()->trigger();
+    EXPECT_TRUE(dock().rawField()->text().isEmpty());
     EXPECT_EQ(dock().compactField()->text(), QString::fromLatin1(kVictory));
+    EXPECT_TRUE(w().authoring()->notice().startsWith(
+        QStringLiteral("Compacted %1 keystrokes into %2").arg(qstrlen(kVictoryRaw)).arg(kVictory)))
+        << w().authoring()->notice().toStdString();
+    EXPECT_EQ(w().statusBar()->currentMessage(), w().authoring()->notice());
+    dock().rawField()->setText(QString::fromLatin1(kVictoryRaw));
     dock().clearRawAction()->trigger();
     EXPECT_TRUE(dock().rawField()->text().isEmpty());
     dock().clearCompactAction()->trigger();

@@ -121,9 +121,8 @@ TEST_F(LibraryTiming, ChoosingTheEntryPlaysItAtItsFps) {
     // then the player has it with its timing: 24 frames at 24 fps last one second
     EXPECT_EQ(m_window->player()->animation(), authored);
     EXPECT_DOUBLE_EQ(m_window->player()->animation().duration(), 1.0);
-    // and the code field, applied again, plays the same
-    ASSERT_TRUE(m_window->applyCode(m_window->codeText())) << m_window->codeError().toStdString();
-    EXPECT_EQ(m_window->player()->animation(), authored);
+    // and the code field shows the code of what the hand shows, frame by frame
+    EXPECT_EQ(m_window->codeText(), QString::fromStdString(compact(m_window->session()->shownPose())));
 }
 
 TEST_F(LibraryTiming, ExportedAndImportedElsewhereItKeepsItsTiming) {
