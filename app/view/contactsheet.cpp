@@ -93,7 +93,13 @@ bool thumbHidden(const PoseVector& pose, ViewPreset view) {
     const HandModel model = HandModel::standard();
     const JointTransforms t = forwardKinematics(model, pose);
     const glm::vec3 tip = jointPosition(t, JointId::ThumbTip);
-    const glm::vec3 samples[2] = {tip, 0.5f * (tip + jointPosition(t, JointId::ThumbIp))};
+    const glm::vec3 ip = jointPosition(t, JointId::ThumbIp);
+    // The pulp's centre (the tip point is the skin's very end, one pulp radius beyond it) and
+    // the middle of the last phalanx: a thumb whose end only just shows between two fingers,
+    // as M's does between the ring and little finger, still reads as hidden.
+    const glm::vec3 pulp =
+        tip + glm::normalize(ip - tip) * model.boneRadius(idx(JointId::ThumbTip));
+    const glm::vec3 samples[2] = {pulp, 0.5f * (tip + ip)};
     // A sample is hidden when a finger segment passes in front of it (the front camera is on
     // +z) within the segment's radius across the line of sight.
     const auto covered = [&](const glm::vec3& q) {

@@ -27,8 +27,8 @@ struct SheetEntry {
     std::optional<bool> thumbThrough;
 };
 
-/// True when, seen from the front, the end of the thumb (its tip and the middle of its last
-/// phalanx) lies behind a finger: M, N and T, whose thumb is under the fingers.
+/// True when, seen from the front, the end of the thumb (the centre of its pulp and the middle
+/// of its last phalanx) lies behind a finger: M, N and T, whose thumb is under the fingers.
 bool thumbHidden(const PoseVector& pose, ViewPreset view);
 
 /// The view a sheet cell shows `pose` in: `preferred`, unless that is the front view and the
