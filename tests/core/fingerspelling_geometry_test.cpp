@@ -84,6 +84,34 @@ void expectExtended(const Hand& h, std::initializer_list<Digit> digits) {
 void expectCurled(const Hand& h, std::initializer_list<Digit> digits) {
     expectMoreCurledThan(h, digits, kCurled);
 }
+// The point of finger d's three bones nearest p.
+glm::vec3 nearestOnFinger(const Hand& h, Digit d, glm::vec3 p) {
+    const DigitJoints j = digitJoints(d);
+    glm::vec3 best = h.base(d);
+    for (int level = 0; level < kBendLevels; ++level) {
+        const glm::vec3 a = h.at(j.at(level)), b = h.at(j.at(level + 1));
+        const float u = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0f, 1.0f);
+        const glm::vec3 q = a + u * (b - a);
+        if (glm::length(p - q) < glm::length(p - best))
+            best = q;
+    }
+    return best;
+}
+// Skin gap (mm) between the tip of finger a and the bones of finger b: their distance less the
+// tip's radius and the radius of b's bone there (negative where the skins overlap).
+float tipGapTo(const Hand& h, Digit a, Digit b) {
+    const DigitJoints j = digitJoints(b);
+    const glm::vec3 p = h.tip(a);
+    float best = 1e9f;
+    for (int level = 0; level < kBendLevels; ++level) {
+        const glm::vec3 q0 = h.at(j.at(level)), q1 = h.at(j.at(level + 1));
+        const float u =
+            std::clamp(glm::dot(p - q0, q1 - q0) / glm::dot(q1 - q0, q1 - q0), 0.0f, 1.0f);
+        best = std::min(best, glm::length(p - (q0 + u * (q1 - q0))) -
+                                  h.model().boneRadius(idx(j.at(level + 1))));
+    }
+    return best - h.model().boneRadius(idx(digitJoints(a).tip));
+}
 // The most forward (palm-side) point of the curled fingers' middle joints.
 float frontOfFist(const Hand& h, std::initializer_list<Digit> digits) {
     float z = -1e9f;
@@ -112,20 +140,29 @@ TEST(LetterShape, BHasStraightClosedFingersAndTheThumbAcrossThePalm) {
     const Hand h("B");
     expectExtended(h, {Index, Middle, Ring, Pinky});
     for (Digit d : {Index, Middle, Ring}) {
-        EXPECT_LT(h.angleBetween(d, nextFinger(d)), 8.0f) << d; // parallel or converging:
+        const Digit n = nextFinger(d);
+        EXPECT_LT(h.angleBetween(d, n), 8.0f) << d; // parallel or converging:
         // the fingertips no farther apart sideways than the knuckles (~20 mm, finger width)
-        EXPECT_LE(std::abs(h.tip(d).x - h.tip(nextFinger(d)).x),
-                  std::abs(h.base(d).x - h.base(nextFinger(d)).x))
-            << d;
+        EXPECT_LE(std::abs(h.tip(d).x - h.tip(n).x), std::abs(h.base(d).x - h.base(n).x)) << d;
         // Closed: neighbouring fingers touch along their outer phalanges (skin gap at most
         // 1 mm) without pressing through each other.
-        EXPECT_LT(h.skinGap(d, nextFinger(d)), 1.0f) << d;
-        EXPECT_GT(h.skinGap(d, nextFinger(d)), -kSqueeze) << d;
+        EXPECT_LT(h.skinGap(d, n), 1.0f) << d;
+        EXPECT_GT(h.skinGap(d, n), -kSqueeze) << d;
+        // ... up to the tips: the shorter finger's tip lies against its neighbour, within the
+        // two radii plus 3 mm. Tip to tip the points stay 19-32 mm apart, because the fingers
+        // differ in length (straight, the ring tip ends 28 mm beyond the pinky's and the
+        // middle's 14 mm beyond the index's), not because the tips part.
+        const Digit shorter = h.tip(d).y < h.tip(n).y ? d : n;
+        EXPECT_LT(tipGapTo(h, shorter, shorter == d ? n : d), 3.0f) << d;
     }
+    // The thumb lies across the palm: in front of it but not standing off it, its tip past the
+    // ring finger's line, below the knuckles.
     const glm::vec3 t = h.tip(Thumb);
-    EXPECT_GT(t.z, 10.0f);            // in front of the palm ...
-    EXPECT_LT(t.x, h.base(Middle).x); // ... across it, past the middle finger's line ...
-    EXPECT_LT(t.y, h.base(Middle).y); // ... below the knuckles
+    EXPECT_GT(t.z, 10.0f);
+    EXPECT_LT(t.z, 30.0f);
+    EXPECT_LT(h.at(JointId::ThumbIp).z, 35.0f);
+    EXPECT_LT(t.x, h.base(Ring).x);
+    EXPECT_LT(t.y, h.base(Pinky).y);
 }
 
 TEST(LetterShape, CCurvesFingersAndThumbWithAGapAndFacesSideways) {
@@ -259,28 +296,47 @@ void expectFoldedOverTheThumb(const Hand& h, std::initializer_list<Digit> folded
     EXPECT_GT(t.z, 10.0f); // on the palm side, in front of the palm
 }
 
-TEST(LetterShape, MFoldsThreeFingersOverTheThumb) {
-    const Hand h("M");
-    expectCurled(h, {Pinky});
-    expectFoldedOverTheThumb(h, {Index, Middle, Ring});
+// M and N close the folded fingers round the thumb like a fist round a rod: each folded finger
+// bent at least 75 degrees at the knuckle and 70 at the middle joint, so that it comes down
+// over the thumb with its tip below the knuckle, pointing toward the heel of the palm, near the
+// palm (the thumb's thickness in front of it) and resting on the thumb; from the side the
+// fingers and the thumb close into one shape. (Bent mostly at the knuckles with the tips
+// hooked, middle joints 60 degrees, the fingers would stand 57-70 mm out of the palm, their
+// tip-to-base chord 0.79 of their length, and read as a claw.) The thumb tip comes out between
+// the last folded finger and the next, touching both, below their knuckles.
+void expectFoldedDownOverTheThumb(const Hand& h, std::initializer_list<Digit> folded, Digit next) {
+    expectFoldedOverTheThumb(h, folded);
+    for (Digit d : folded) {
+        EXPECT_GT(h.knuckleBend(d), 75.0f) << d;
+        EXPECT_GT(h.bendAt(d, 1), 70.0f) << d;
+        EXPECT_LT(h.straightness(d), 0.7f) << d;
+        EXPECT_LT(h.tip(d).y, h.base(d).y - 25.0f) << d; // down toward the heel of the palm
+        EXPECT_LT(h.tip(d).z, 40.0f) << d;               // back at the palm, not standing out
+        EXPECT_LT(h.tipToThumb(d), kRestsOn) << d;       // on the thumb
+    }
+    const Digit last = *(folded.end() - 1);
     const glm::vec3 t = h.tip(Thumb);
-    // The tip between the ring and little finger (approximate: just past the ring's line).
-    EXPECT_LT(t.x, h.base(Ring).x);
-    EXPECT_GT(t.x, h.base(Pinky).x);
-    EXPECT_LT(h.thumbTipToFinger(Ring), kRestsOn);
-    EXPECT_LT(h.thumbTipToFinger(Pinky), kRestsOn);
+    EXPECT_LT(h.thumbTipToFinger(last), kRestsOn);
+    EXPECT_LT(h.thumbTipToFinger(next), kRestsOn);
+    // Between the two fingers themselves, not only between their knuckles' lines: ulnar of
+    // the last folded finger's nearest point, radial of the next finger's.
+    EXPECT_LT(t.x, nearestOnFinger(h, last, t).x);
+    EXPECT_GT(t.x, nearestOnFinger(h, next, t).x);
+    EXPECT_LT(t.x, h.base(last).x);
+    EXPECT_GT(t.x, h.base(next).x);
+    EXPECT_LT(t.y, h.base(last).y); // under the folded fingers, below their knuckles
 }
 
-TEST(LetterShape, NFoldsTwoFingersOverTheThumb) {
+TEST(LetterShape, MFoldsThreeFingersDownOverTheThumb) {
+    const Hand h("M");
+    expectCurled(h, {Pinky});
+    expectFoldedDownOverTheThumb(h, {Index, Middle, Ring}, Pinky);
+}
+
+TEST(LetterShape, NFoldsTwoFingersDownOverTheThumb) {
     const Hand h("N");
     expectCurled(h, {Ring, Pinky});
-    expectFoldedOverTheThumb(h, {Index, Middle});
-    const glm::vec3 t = h.tip(Thumb);
-    // The tip between the middle and ring finger.
-    EXPECT_LT(t.x, h.base(Middle).x);
-    EXPECT_GT(t.x, h.base(Ring).x);
-    EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
-    EXPECT_LT(h.thumbTipToFinger(Ring), kRestsOn);
+    expectFoldedDownOverTheThumb(h, {Index, Middle}, Ring);
 }
 
 TEST(LetterShape, OClosesEveryFingertipOnTheThumbTip) {
