@@ -8,12 +8,35 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QInputDialog>
 #include <QPushButton>
+#include <QStyledItemDelegate>
 #include <QVBoxLayout>
 
 #include <algorithm>
 
 namespace hc {
+
+namespace {
+
+constexpr int kNameRole = Qt::UserRole + 1;
+
+// Shows a named bookmark as "name  code" while the item's data, edited in place, stays the code.
+class NamedCodeDelegate : public QStyledItemDelegate {
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+
+protected:
+    void initStyleOption(QStyleOptionViewItem* option, const QModelIndex& index) const override {
+        QStyledItemDelegate::initStyleOption(option, index);
+        const QString name = index.data(kNameRole).toString();
+        if (!name.isEmpty())
+            option->text = name + QStringLiteral("   ") + option->text;
+    }
+};
+
+} // namespace
+
 
 BookmarksDock::BookmarksDock(AnimationAuthoring* authoring, QWidget* parent)
     : QDockWidget(tr("Bookmarks"), parent), m_authoring(authoring) {
@@ -29,14 +52,18 @@ BookmarksDock::BookmarksDock(AnimationAuthoring* authoring, QWidget* parent)
     m_list->setSelectionMode(QAbstractItemView::ExtendedSelection);
     m_list->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     m_list->setToolTip(tr("Check the codes to execute or key; drag to reorder; double-click "
-                          "to edit"));
+                          "to edit the code, Name\u2026 to name it"));
+    m_list->setItemDelegate(new NamedCodeDelegate(m_list));
     layout->addWidget(m_list, 1);
 
     auto* edits = new QHBoxLayout;
     auto* add = new QPushButton(tr("Add"), box);
     add->setToolTip(tr("Bookmark the pose shown"));
     auto* remove = new QPushButton(tr("Delete"), box);
+    auto* name = new QPushButton(tr("Name\u2026"), box);
+    name->setToolTip(tr("Name the selected bookmark (kept in the file as a comment line)"));
     edits->addWidget(add);
+    edits->addWidget(name);
     edits->addWidget(remove);
     layout->addLayout(edits);
     auto* actions = new QHBoxLayout;
@@ -55,6 +82,7 @@ BookmarksDock::BookmarksDock(AnimationAuthoring* authoring, QWidget* parent)
 
     connect(add, &QPushButton::clicked, this, &BookmarksDock::addCurrentPose);
     connect(remove, &QPushButton::clicked, this, &BookmarksDock::deleteSelected);
+    connect(name, &QPushButton::clicked, this, &BookmarksDock::nameSelectedInteractively);
     connect(m_execute, &QPushButton::clicked, this, &BookmarksDock::executeChecked);
     connect(m_key, &QPushButton::clicked, this, &BookmarksDock::setKeyframe);
     connect(m_list, &QListWidget::itemChanged, this, &BookmarksDock::syncFromList);
@@ -74,6 +102,7 @@ void BookmarksDock::rebuild() {
     for (int row = 0; row < bookmarks->count(); ++row) {
         const Bookmark& b = bookmarks->at(row);
         auto* item = new QListWidgetItem(b.code, m_list);
+        item->setData(kNameRole, b.name);
         item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable |
                        Qt::ItemIsUserCheckable | Qt::ItemIsDragEnabled);
         item->setCheckState(b.checked ? Qt::Checked : Qt::Unchecked);
@@ -91,12 +120,37 @@ void BookmarksDock::syncFromList() {
     std::vector<Bookmark> items;
     for (int row = 0; row < m_list->count(); ++row) {
         const QListWidgetItem* item = m_list->item(row);
-        items.push_back({item->text().trimmed(), item->checkState() == Qt::Checked});
+        items.push_back({item->text().trimmed(), item->checkState() == Qt::Checked,
+                         item->data(kNameRole).toString()});
     }
     m_syncing = true;
     m_authoring->bookmarks()->setItems(std::move(items));
     m_syncing = false;
     rebuild(); // problems and enabled buttons follow the edit
+}
+
+bool BookmarksDock::nameSelected(const QString& name) {
+    const int row = m_list->currentRow();
+    if (row < 0 || row >= m_authoring->bookmarks()->count())
+        return false;
+    m_authoring->bookmarks()->setName(row, name);
+    m_list->setCurrentRow(row);
+    return true;
+}
+
+void BookmarksDock::nameSelectedInteractively() {
+    const int row = m_list->currentRow();
+    if (row < 0) {
+        showStatus(tr("Select a bookmark to name"), true);
+        return;
+    }
+    bool ok = false;
+    const QString name = QInputDialog::getText(
+        this, tr("Name the bookmark"),
+        tr("Name for %1:").arg(m_authoring->bookmarks()->at(row).code), QLineEdit::Normal,
+        m_authoring->bookmarks()->at(row).name, &ok);
+    if (ok)
+        nameSelected(name);
 }
 
 void BookmarksDock::addCurrentPose() {

@@ -32,7 +32,11 @@ public:
     /// The error shown under the list ("" when none).
     QString message() const;
 
+    /// Names the selected bookmark; false when none is selected.
+    bool nameSelected(const QString& name);
+
 private:
+    void nameSelectedInteractively();
     void rebuild();
     void syncFromList();
     void showStatus(const QString& text, bool error);

@@ -31,10 +31,14 @@ QString formatAuthoringState(const AuthoringState& state) {
     out += QStringLiteral("frame %1\n").arg(state.frame);
     if (!state.entryName.isEmpty())
         out += QStringLiteral("entry %1\n").arg(state.entryName);
-    for (const Bookmark& b : state.bookmarks)
-        out += QStringLiteral("bookmark %1 %2\n")
+    for (const Bookmark& b : state.bookmarks) {
+        out += QStringLiteral("bookmark %1 %2")
                    .arg(b.checked ? 1 : 0)
                    .arg(b.code.simplified().remove(QLatin1Char(' ')));
+        if (!b.name.isEmpty()) // after the code: a code has no space in it
+            out += QLatin1Char(' ') + b.name.simplified();
+        out += QLatin1Char('\n');
+    }
     out += QStringLiteral("animation\n");
     out += QString::fromStdString(formatAnimation(state.animation));
     return out;
@@ -77,7 +81,9 @@ Result<AuthoringState> parseAuthoringState(const QString& text) {
             const QString flag = rest.section(QLatin1Char(' '), 0, 0);
             if (flag != QLatin1String("0") && flag != QLatin1String("1"))
                 return Error{"a bookmark line starts with 0 or 1", line};
-            state.bookmarks.push_back({rest.section(QLatin1Char(' '), 1), flag == QLatin1String("1")});
+            state.bookmarks.push_back({rest.section(QLatin1Char(' '), 1, 1),
+                                       flag == QLatin1String("1"),
+                                       rest.section(QLatin1Char(' '), 2)});
         } else if (word == QLatin1String("animation")) {
             const QString animationText = lines.mid(i + 1).join(QLatin1Char('\n'));
             auto animation = parseAnimation(utf8(animationText));

@@ -60,6 +60,14 @@ void Bookmarks::setCode(int row, const QString& code) {
     touch();
 }
 
+void Bookmarks::setName(int row, const QString& name) {
+    const QString one = name.simplified(); // one line
+    if (row < 0 || row >= count() || m_items[std::size_t(row)].name == one)
+        return;
+    m_items[std::size_t(row)].name = one;
+    touch();
+}
+
 void Bookmarks::setChecked(int row, bool checked) {
     if (row < 0 || row >= count() || m_items[std::size_t(row)].checked == checked)
         return;
@@ -100,10 +108,10 @@ bool Bookmarks::anyChecked() const {
 }
 
 QString Bookmarks::toText() const {
-    std::vector<std::string> codes;
+    std::vector<NamedCode> codes;
     codes.reserve(m_items.size());
     for (const Bookmark& b : m_items)
-        codes.push_back(utf8(b.code.simplified().remove(QLatin1Char(' '))));
+        codes.push_back({utf8(b.code.simplified().remove(QLatin1Char(' '))), utf8(b.name)});
     return QString::fromStdString(formatBookmarks(codes));
 }
 
@@ -113,7 +121,7 @@ Status Bookmarks::loadText(const QString& text, const AslResolver* resolver) {
         return tokens.error();
     std::vector<Bookmark> items;
     for (const BookmarkToken& t : *tokens)
-        items.push_back({QString::fromStdString(t.code), false});
+        items.push_back({QString::fromStdString(t.code), false, QString::fromStdString(t.name)});
     m_items = std::move(items);
     emit changed();
     return Ok{};

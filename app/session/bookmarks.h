@@ -10,13 +10,19 @@
 #include <QObject>
 #include <QString>
 
+#include <utility>
 #include <vector>
 
 namespace hc {
 
 struct Bookmark {
+    Bookmark() = default;
+    Bookmark(QString code, bool checked = false, QString name = {})
+        : code(std::move(code)), checked(checked), name(std::move(name)) {}
+
     QString code;
     bool checked = false;
+    QString name; ///< what the instructor calls it ("" when unnamed)
 
     bool operator==(const Bookmark&) const = default;
 };
@@ -39,6 +45,8 @@ public:
     /// Moves a row to another position (both clamped); false when `from` is out of range.
     bool move(int from, int to);
     void setCode(int row, const QString& code);
+    /// Names a bookmark (kept in the file as a `#: NAME` comment line, bookmarks_text.h).
+    void setName(int row, const QString& name);
     void setChecked(int row, bool checked);
     void clear() { setItems({}); }
 

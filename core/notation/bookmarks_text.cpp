@@ -6,6 +6,8 @@ namespace hc {
 
 namespace {
 
+constexpr std::string_view kNamePrefix = "#: ";
+
 constexpr bool isBlank(char c) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
@@ -25,6 +27,7 @@ Result<std::vector<BookmarkToken>> parseBookmarks(std::string_view text,
                      text::columnOf(text.substr(from), bad - from)};
     }
     std::vector<BookmarkToken> out;
+    std::string pendingName; // from a "#: NAME" line, for the next line's first code
     int lineNo = 0;
     std::size_t pos = 0;
     while (pos <= text.size()) {
@@ -36,6 +39,12 @@ Result<std::vector<BookmarkToken>> parseBookmarks(std::string_view text,
         std::size_t i = 0;
         while (i < line.size() && isBlank(line[i]))
             ++i;
+        if (i < line.size() && line[i] == '#' && line.substr(i).starts_with(kNamePrefix)) {
+            std::string_view name = line.substr(i + kNamePrefix.size());
+            while (!name.empty() && isBlank(name.back()))
+                name.remove_suffix(1);
+            pendingName = std::string(name);
+        }
         if (i < line.size() && line[i] != '#') {
             while (i < line.size()) {
                 const std::size_t start = i;
@@ -50,7 +59,8 @@ Result<std::vector<BookmarkToken>> parseBookmarks(std::string_view text,
                 auto pose = parseCode(token, options);
                 if (!pose)
                     return text::relocate(pose.error(), lineNo, column - 1);
-                out.push_back({std::string(token), *pose, lineNo, column});
+                out.push_back({std::string(token), std::move(pendingName), *pose, lineNo, column});
+                pendingName.clear();
                 while (i < line.size() && isBlank(line[i]))
                     ++i;
             }
@@ -68,6 +78,25 @@ std::string formatBookmarks(const std::vector<std::string>& codes) {
         if (code.empty())
             continue;
         out += code;
+        out += '\n';
+    }
+    return out;
+}
+
+std::string formatBookmarks(const std::vector<NamedCode>& codes) {
+    std::string out;
+    for (const NamedCode& c : codes) {
+        if (c.code.empty())
+            continue;
+        std::string name = c.name;
+        for (char& ch : name)
+            if (ch == '\n' || ch == '\r')
+                ch = ' ';
+        while (!name.empty() && isBlank(name.back()))
+            name.pop_back();
+        if (!name.empty())
+            out += std::string(kNamePrefix) + name + '\n';
+        out += c.code;
         out += '\n';
     }
     return out;

@@ -19,6 +19,8 @@
 #include <QComboBox>
 #include <QFile>
 #include <QListWidget>
+#include <QStyleOptionViewItem>
+#include <QAbstractItemDelegate>
 #include <QTemporaryDir>
 
 namespace hc {
@@ -79,6 +81,47 @@ TEST_F(BookmarksDockTest, SavedBookmarksLoadBackIntoTheDockInOrder) {
     EXPECT_EQ(list->item(2)->text(), QStringLiteral("Ah2PT3"));
     EXPECT_FALSE(b->isModified());
     EXPECT_EQ(ui()->recentFiles().value(0), QFileInfo(path).absoluteFilePath());
+}
+
+TEST_F(BookmarksDockTest, NamedBookmarksRoundTripByteForByte) {
+    Bookmarks* b = authoring()->bookmarks();
+    b->insert(-1, {QStringLiteral("a4b3c3DhLm4n9o6pq5r9s6T"), false});
+    b->insert(-1, {QStringLiteral("Ah2PT3"), false});
+    // named from the dock: the list shows the name beside the code, which stays editable
+    QListWidget* list = ui()->bookmarksDock()->list();
+    list->setCurrentRow(0);
+    ASSERT_TRUE(ui()->bookmarksDock()->nameSelected(QStringLiteral("Victory")));
+    EXPECT_EQ(b->at(0).name, "Victory");
+    EXPECT_EQ(list->item(0)->text(), QStringLiteral("a4b3c3DhLm4n9o6pq5r9s6T"));
+    QStyleOptionViewItem option;
+    option.initFrom(list);
+    const QSize named = list->itemDelegate()->sizeHint(option, list->model()->index(0, 0));
+    const QSize plain = list->itemDelegate()->sizeHint(option, list->model()->index(1, 0));
+    EXPECT_GT(named.width(), plain.width()) << "the name is drawn";
+    // saved as a comment line a paper reader ignores, and read back
+    const QString path = file("named.txt");
+    ASSERT_TRUE(ui()->saveBookmarks(path));
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray saved = f.readAll();
+    f.close();
+    EXPECT_EQ(saved, QByteArray("#: Victory\na4b3c3DhLm4n9o6pq5r9s6T\nAh2PT3\n"));
+    b->clear();
+    ASSERT_TRUE(ui()->openBookmarks(path));
+    ASSERT_EQ(b->count(), 2);
+    EXPECT_EQ(b->at(0).name, "Victory");
+    EXPECT_EQ(b->at(1).name, "");
+    const QString again = file("again.txt");
+    ASSERT_TRUE(ui()->saveBookmarks(again));
+    QFile g(again);
+    ASSERT_TRUE(g.open(QIODevice::ReadOnly));
+    EXPECT_EQ(g.readAll(), saved);
+    // and the name survives an autosave
+    const AuthoringState state = ui()->autosave()->capture();
+    auto text = formatAuthoringState(state);
+    auto back = parseAuthoringState(text);
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back->bookmarks.front().name, "Victory");
 }
 
 TEST_F(BookmarksDockTest, PaperFormatFilesWithCommentsAndSeveralCodesALineOpen) {
