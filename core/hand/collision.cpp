@@ -1,6 +1,7 @@
 #include "collision.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -70,6 +71,30 @@ std::string boneName(JointId j) {
     return std::string(digitName(d.digit)) + " " + upper(from) + "-" + upper(to);
 }
 
+// The tip joint is the end of the skin, so a tip's capsule must end there with its cap.
+bool endsAtSkin(JointId j) {
+    return !jointDef(idx(j)).movable && jointDef(idx(j)).digit != Digit::Wrist && !isPalm(j);
+}
+
+BoneCapsule capsule(JointId j, int parent, float radius, bool atSkin, const JointTransforms& pose) {
+    BoneCapsule c;
+    c.joint = j;
+    c.a = glm::vec3(pose[static_cast<std::size_t>(parent)][3]);
+    c.b = position(pose, j);
+    c.radius = radius;
+    if (atSkin) {
+        const glm::vec3 along = c.b - c.a;
+        const float length = glm::length(along);
+        if (length > c.radius)
+            c.b -= along * (c.radius / length);
+    }
+    return c;
+}
+
+// mm by which the bound that lets a pair go unmeasured (worst() with a floor) is made looser
+// than exact: far more than the rounding of distances between points a few cm apart.
+constexpr float kBoundSlack = 0.01f;
+
 } // namespace
 
 float segmentDistance(glm::vec3 p0, glm::vec3 p1, glm::vec3 q0, glm::vec3 q1) {
@@ -105,23 +130,9 @@ float segmentDistance(glm::vec3 p0, glm::vec3 p1, glm::vec3 q0, glm::vec3 q1) {
 
 std::vector<BoneCapsule> boneCapsules(const HandModel& model, const JointTransforms& pose) {
     std::vector<BoneCapsule> out;
-    for (JointId j : measuredBones()) {
-        const int parent = jointDef(idx(j)).parent;
-        BoneCapsule c;
-        c.joint = j;
-        c.a = glm::vec3(pose[static_cast<std::size_t>(parent)][3]);
-        c.b = position(pose, j);
-        c.radius = model.boneRadius(idx(j));
-        // The tip joint is the end of the skin, so the capsule's cap must end there.
-        if (!jointDef(idx(j)).movable && jointDef(idx(j)).digit != Digit::Wrist &&
-            !isPalm(j)) {
-            const glm::vec3 along = c.b - c.a;
-            const float length = glm::length(along);
-            if (length > c.radius)
-                c.b -= along * (c.radius / length);
-        }
-        out.push_back(c);
-    }
+    for (JointId j : measuredBones())
+        out.push_back(capsule(j, jointDef(idx(j)).parent, model.boneRadius(idx(j)), endsAtSkin(j),
+                              pose));
     return out;
 }
 
@@ -134,7 +145,14 @@ std::string Interpenetration::describe() const {
 }
 
 CollisionMeasure::CollisionMeasure(const HandModel& model) : m_model(model) {
+    for (JointId j : measuredBones()) {
+        const int digit = static_cast<int>(jointDef(idx(j)).digit);
+        m_digitBones[std::size_t(digit)].push_back(int(m_bones.size()));
+        m_bones.push_back({j, jointDef(idx(j)).parent, model.boneRadius(idx(j)), endsAtSkin(j),
+                           digit});
+    }
     const auto rest = boneCapsules(model, forwardKinematics(model, JointAngles{}));
+    std::vector<Pair> pairs;
     for (int i = 0; i < int(rest.size()); ++i)
         for (int j = i + 1; j < int(rest.size()); ++j) {
             const BoneCapsule& a = rest[std::size_t(i)];
@@ -143,28 +161,183 @@ CollisionMeasure::CollisionMeasure(const HandModel& model) : m_model(model) {
                 continue;
             const float overlap =
                 a.radius + b.radius - segmentDistance(a.a, a.b, b.a, b.b);
-            m_pairs.push_back({i, j, std::max(0.0f, overlap)});
+            const float restDepth = std::max(0.0f, overlap);
+            pairs.push_back({i, j, restDepth, a.radius + b.radius - restDepth + kBoundSlack,
+                             int(pairs.size())});
+        }
+    // Grouped by the two digits, so that digits far apart are passed over at once.
+    for (int first = 0; first < kDigitCount; ++first)
+        for (int second = first; second < kDigitCount; ++second) {
+            Block block{first, second, m_pairs.size(), m_pairs.size(), 0};
+            for (const Pair& p : pairs) {
+                const int u = m_bones[std::size_t(p.i)].digit, v = m_bones[std::size_t(p.j)].digit;
+                if (std::min(u, v) == first && std::max(u, v) == second) {
+                    m_pairs.push_back(p);
+                    block.reach = std::max(block.reach, p.reach);
+                }
+            }
+            block.end = m_pairs.size();
+            if (block.end > block.begin) {
+                m_allBlocks.push_back(int(m_blocks.size()));
+                m_blocks.push_back(block);
+            }
         }
 }
 
-Interpenetration CollisionMeasure::worst(const JointTransforms& pose) const {
-    const auto caps = boneCapsules(m_model, pose);
-    Interpenetration out;
-    for (const Pair& p : m_pairs) {
-        const BoneCapsule& a = caps[std::size_t(p.i)];
-        const BoneCapsule& b = caps[std::size_t(p.j)];
-        const float depth = a.radius + b.radius - segmentDistance(a.a, a.b, b.a, b.b) - p.restDepth;
-        if (depth > out.depth) {
-            out.depth = depth;
-            out.first = a.joint;
-            out.second = b.joint;
+CollisionMeasure::Bounded CollisionMeasure::bounded(std::size_t i, const JointTransforms& pose) const {
+    const Bone& bone = m_bones[i];
+    Bounded out;
+    out.capsule = capsule(bone.joint, bone.parent, bone.radius, bone.endsAtSkin, pose);
+    const BoneCapsule& c = out.capsule;
+    out.lo = glm::min(c.a, c.b);
+    out.hi = glm::max(c.a, c.b);
+    out.centre = (c.a + c.b) * 0.5f;
+    out.half = 0.5f * glm::length(c.b - c.a);
+    return out;
+}
+
+void CollisionMeasure::box(int digit, const Bounded* bones, Boxes& boxes) const {
+    const std::vector<int>& of = m_digitBones[std::size_t(digit)];
+    glm::vec3 lo = bones[of.front()].lo, hi = bones[of.front()].hi;
+    for (int i : of) {
+        lo = glm::min(lo, bones[i].lo);
+        hi = glm::max(hi, bones[i].hi);
+    }
+    boxes.lo[std::size_t(digit)] = lo;
+    boxes.hi[std::size_t(digit)] = hi;
+}
+
+namespace {
+
+// The squared gap between two boxes (0 where they overlap): no two points of them are closer.
+inline float boxGap2(const glm::vec3& loA, const glm::vec3& hiA, const glm::vec3& loB,
+                     const glm::vec3& hiB) {
+    const float x = std::max(std::max(loA.x - hiB.x, loB.x - hiA.x), 0.0f);
+    const float y = std::max(std::max(loA.y - hiB.y, loB.y - hiA.y), 0.0f);
+    const float z = std::max(std::max(loA.z - hiB.z, loB.z - hiA.z), 0.0f);
+    return x * x + y * y + z * z;
+}
+
+} // namespace
+
+CollisionMeasure::Deepest CollisionMeasure::deepest(const std::vector<int>& blocks,
+                                                    const Bounded* bones, const Boxes& boxes,
+                                                    float floor) const {
+    // A pair whose segments are further apart than it would need to be to go deeper than
+    // max(deepest so far, floor) cannot matter, and most pairs of a hand are that far apart.
+    // Cheap lower bounds of the segments' distance tell: the gap between the bounding boxes of
+    // the two digits (for all their pairs at once), of the two segments, and between spheres
+    // round the segments (centre, half length). The slack in `reach` makes every pair passed
+    // over strictly less deep than the bound, so none of them could even tie with the deepest.
+    Deepest out;
+    for (int index : blocks) {
+        const Block& block = m_blocks[std::size_t(index)];
+        if (block.first != block.second) {
+            const float room = block.reach - std::max(out.depth, floor);
+            const std::size_t f = std::size_t(block.first), s = std::size_t(block.second);
+            if (room <= 0 || boxGap2(boxes.lo[f], boxes.hi[f], boxes.lo[s], boxes.hi[s]) >=
+                                 room * room)
+                continue;
+        }
+        for (std::size_t k = block.begin; k < block.end; ++k) {
+            const Pair& p = m_pairs[k];
+            const float room = p.reach - std::max(out.depth, floor);
+            if (room <= 0)
+                continue;
+            const Bounded& u = bones[p.i];
+            const Bounded& v = bones[p.j];
+            if (boxGap2(u.lo, u.hi, v.lo, v.hi) >= room * room)
+                continue;
+            const glm::vec3 gap = u.centre - v.centre;
+            const float spheres = room + u.half + v.half;
+            if (glm::dot(gap, gap) >= spheres * spheres)
+                continue;
+            const BoneCapsule& a = u.capsule;
+            const BoneCapsule& b = v.capsule;
+            const float depth =
+                a.radius + b.radius - segmentDistance(a.a, a.b, b.a, b.b) - p.restDepth;
+            const Deepest here{depth, depth > 0 ? p.order : -1, k};
+            if (here.deeperThan(out))
+                out = here;
         }
     }
     return out;
 }
 
+Interpenetration CollisionMeasure::result(const Deepest& d) const {
+    Interpenetration out;
+    if (d.order >= 0) {
+        const Pair& p = m_pairs[d.pair];
+        out = {d.depth, m_bones[std::size_t(p.i)].joint, m_bones[std::size_t(p.j)].joint};
+    }
+    return out;
+}
+
+Interpenetration CollisionMeasure::worst(const JointTransforms& pose) const {
+    return worst(pose, 0.0f);
+}
+
+Interpenetration CollisionMeasure::worst(const JointTransforms& pose, float floor) const {
+    std::array<Bounded, kJointCount> bones;
+    for (std::size_t i = 0; i < m_bones.size(); ++i)
+        bones[i] = bounded(i, pose);
+    Boxes boxes;
+    for (int d = 0; d < kDigitCount; ++d)
+        box(d, bones.data(), boxes);
+    return result(deepest(m_allBlocks, bones.data(), boxes, floor));
+}
+
+CollisionMeasure::Run::Run(const CollisionMeasure& measure, unsigned moving)
+    : m_measure(&measure) {
+    const auto moves = [&](int digit) { return (moving >> unsigned(digit)) & 1u; };
+    for (int d = 0; d < kDigitCount; ++d)
+        if (moves(d)) {
+            m_movingDigits.push_back(d);
+            const std::vector<int>& bones = measure.m_digitBones[std::size_t(d)];
+            m_movingBones.insert(m_movingBones.end(), bones.begin(), bones.end());
+        }
+    for (int index : measure.m_allBlocks) {
+        const Block& block = measure.m_blocks[std::size_t(index)];
+        (moves(block.first) || moves(block.second) ? m_movingBlocks : m_stillBlocks)
+            .push_back(index);
+    }
+}
+
+Interpenetration CollisionMeasure::Run::worst(const JointTransforms& pose, float floor) {
+    const CollisionMeasure& m = *m_measure;
+    if (!m_started) {
+        for (std::size_t i = 0; i < m.m_bones.size(); ++i)
+            m_bones[i] = m.bounded(i, pose);
+        for (int d = 0; d < kDigitCount; ++d)
+            m.box(d, m_bones.data(), m_boxes);
+    } else {
+        for (int i : m_movingBones)
+            m_bones[std::size_t(i)] = m.bounded(std::size_t(i), pose);
+        for (int d : m_movingDigits)
+            m.box(d, m_bones.data(), m_boxes);
+    }
+    if (!m_started || (floor < m_stillFloor && !(m_still.depth > m_stillFloor))) {
+        m_still = m.deepest(m_stillBlocks, m_bones.data(), m_boxes, floor);
+        m_stillFloor = floor;
+        m_started = true;
+    }
+    // The still pairs' deepest, when known, is a floor for the moving ones: a pair passed over
+    // is strictly less deep than the floor, so one as deep (which wins if earlier) is measured.
+    float movingFloor = floor;
+    if (m_still.order >= 0 && m_still.depth > m_stillFloor)
+        movingFloor = std::max(floor, m_still.depth);
+    Deepest out = m.deepest(m_movingBlocks, m_bones.data(), m_boxes, movingFloor);
+    if (m_still.deeperThan(out))
+        out = m_still;
+    return m.result(out);
+}
+
 Interpenetration CollisionMeasure::worst(const JointAngles& angles) const {
     return worst(forwardKinematics(m_model, angles));
+}
+
+Interpenetration CollisionMeasure::worst(const JointAngles& angles, float floor) const {
+    return worst(forwardKinematics(m_model, angles), floor);
 }
 
 } // namespace hc

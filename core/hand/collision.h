@@ -10,6 +10,7 @@
 
 #include "kinematics.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -40,15 +41,90 @@ public:
     /// The deepest pair of a pose (depth 0 when nothing goes deeper than at rest).
     Interpenetration worst(const JointTransforms& pose) const;
     Interpenetration worst(const JointAngles& angles) const;
+    /// worst(pose) where it goes deeper than `floor`: then the same result to the bit; else some
+    /// depth no deeper than `floor` (pairs that cannot reach beyond it are never measured). For
+    /// searches that only care about what goes deeper than a bound.
+    Interpenetration worst(const JointTransforms& pose, float floor) const;
+    Interpenetration worst(const JointAngles& angles, float floor) const;
     const HandModel& model() const { return m_model; }
 
+    class Run;
+
 private:
+    struct Bone {
+        JointId joint;
+        int parent;       ///< joint index of the bone's start
+        float radius;
+        bool endsAtSkin;  ///< a tip: the capsule's cap ends at the joint
+        int digit;        ///< the Digit that carries it
+    };
     struct Pair {
         int i, j;         ///< indices into boneCapsules()
         float restDepth;  ///< overlap in the neutral pose (>= 0)
+        float reach;      ///< radii - restDepth, and some slack: what matters is closer
+        int order;        ///< place in the order of measuring: of equally deep, the first wins
     };
+    // The pairs of bones of two digits (or within one), and the furthest any of them reaches.
+    struct Block {
+        int first, second; ///< the digits
+        std::size_t begin, end;
+        float reach;
+    };
+    // A bone's capsule in a pose, with what bounds its distance to others cheaply.
+    struct Bounded {
+        BoneCapsule capsule;
+        glm::vec3 lo, hi, centre; ///< the segment's bounding box; its midpoint
+        float half = 0;           ///< half its length
+    };
+    // The bounding box of each digit's bones.
+    struct Boxes {
+        std::array<glm::vec3, kDigitCount> lo, hi;
+    };
+    // The deepest of some pairs (order -1: none deeper than 0).
+    struct Deepest {
+        float depth = 0;
+        int order = -1;       ///< the pair's Pair::order
+        std::size_t pair = 0; ///< index into m_pairs
+        bool deeperThan(const Deepest& o) const {
+            return order >= 0 && (o.order < 0 || depth > o.depth ||
+                                  (depth == o.depth && order < o.order));
+        }
+    };
+    Bounded bounded(std::size_t bone, const JointTransforms& pose) const;
+    void box(int digit, const Bounded* bones, Boxes& boxes) const;
+    // The deepest pair of the blocks (indices into m_blocks), exact when deeper than `floor`,
+    // else no deeper.
+    Deepest deepest(const std::vector<int>& blocks, const Bounded* bones, const Boxes& boxes,
+                    float floor) const;
+    Interpenetration result(const Deepest& d) const;
+
     HandModel m_model;
-    std::vector<Pair> m_pairs;
+    std::vector<Bone> m_bones;
+    std::array<std::vector<int>, kDigitCount> m_digitBones;
+    std::vector<Pair> m_pairs; ///< block by block
+    std::vector<Block> m_blocks;
+    std::vector<int> m_allBlocks;
+};
+
+/// CollisionMeasure::worst(pose, floor) for a run of poses that agree, bit for bit, on the wrist
+/// and on every digit outside `moving` (bit per Digit, thumb = bit 0), as the samples along a
+/// straight move in which those digits stay put: the still bones' capsules, and the deepest
+/// pair among them, are worked out at the first pose only (the pair again only for a lower
+/// floor than that pose's).
+class CollisionMeasure::Run {
+public:
+    Run(const CollisionMeasure& measure, unsigned moving);
+    /// measure.worst(pose, floor), to the bit.
+    Interpenetration worst(const JointTransforms& pose, float floor);
+
+private:
+    const CollisionMeasure* m_measure;
+    std::vector<int> m_movingDigits, m_movingBones, m_movingBlocks, m_stillBlocks;
+    std::array<Bounded, kJointCount> m_bones;
+    Boxes m_boxes;
+    bool m_started = false;
+    Deepest m_still;          // the deepest still pair, exact when deeper than m_stillFloor
+    float m_stillFloor = 0;
 };
 
 /// Shortest distance between segments [p0,p1] and [q0,q1].

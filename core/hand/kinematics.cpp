@@ -42,8 +42,15 @@ JointId dofJoint(int dof, BendOrder order) {
     return joints.at(bentJointLevel(info.digit, info.level, order));
 }
 
-JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
-    JointTransforms w;
+namespace {
+
+constexpr unsigned bit(Digit d) {
+    return 1u << static_cast<unsigned>(d);
+}
+
+// The transforms of the wrist and of the digits in `digits` (bit per Digit) into `w`; the
+// other digits' are left alone.
+void solve(const HandModel& m, const JointAngles& a, unsigned digits, JointTransforms& w) {
     const BendOrder order = m.bendOrder();
     // Wrist: world translation, then roll about the forearm, then pitch, then yaw - one fixed
     // order so that the pose depends on the values only.
@@ -66,7 +73,7 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
     };
 
     // Thumb: the sideways turn is about the palm normal, before the thumb's own twisted frame.
-    {
+    if (digits & bit(Digit::Thumb)) {
         const int cmc = idx(digitJoints(Digit::Thumb).base);
         const double spread = a[spreadDof(Digit::Thumb)];
         glm::mat4 t = glm::translate(glm::mat4(1), m.restOffset(cmc)) *
@@ -78,6 +85,8 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
     }
 
     for (Digit f : kFingers) {
+        if (!(digits & bit(f)))
+            continue;
         const int cmc = idx(fingerCmc(f));
         const int mcp = idx(digitJoints(f).base);
         w[cmc] = wrist * rest(m, cmc);
@@ -89,10 +98,25 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
     if (m.handedness() == Handedness::Left) {
         // Mirror image in x; S * M * S keeps every joint frame right-handed.
         const glm::mat4 s = glm::scale(glm::mat4(1), glm::vec3(-1, 1, 1));
-        for (auto& t : w)
-            t = s * t * s;
+        for (int j = 0; j < kJointCount; ++j) {
+            const Digit d = jointDef(j).digit;
+            if (d == Digit::Wrist || (digits & bit(d)))
+                w[static_cast<std::size_t>(j)] = s * w[static_cast<std::size_t>(j)] * s;
+        }
     }
+}
+
+} // namespace
+
+JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
+    JointTransforms w;
+    solve(m, a, ~0u, w);
     return w;
+}
+
+void updateForwardKinematics(const HandModel& model, const JointAngles& angles, unsigned digits,
+                             JointTransforms& world) {
+    solve(model, angles, digits, world);
 }
 
 JointTransforms forwardKinematics(const HandModel& model, const PoseVector& pose,

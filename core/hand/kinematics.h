@@ -14,6 +14,12 @@ using JointTransforms = std::array<glm::mat4, kJointCount>;
 /// FK for joint values in degrees / mm. Fixed composition order, so the result depends only
 /// on the values, never on the order of keystrokes. Left hands are the mirror image (x -> -x).
 JointTransforms forwardKinematics(const HandModel& model, const JointAngles& angles);
+/// forwardKinematics(model, angles) for the wrist and the digits in `digits` (bit per Digit,
+/// thumb = bit 0) only, written into `world`; the other joints keep what `world` holds. For
+/// poses that differ from the one `world` was solved for only in those digits (the same
+/// floats as solving them whole, far cheaper when few digits move).
+void updateForwardKinematics(const HandModel& model, const JointAngles& angles, unsigned digits,
+                             JointTransforms& world);
 /// FK for a step vector under a quantization profile.
 JointTransforms forwardKinematics(const HandModel& model, const PoseVector& pose,
                                   const Profile& profile = paperProfile());
