@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 namespace hc {
@@ -21,6 +22,7 @@ constexpr DigitSet kAllFingers =
 
 // Thumb abduction ('d' steps) added to pull a fully opened thumb out of the palm's way.
 constexpr int kThumbOutSteps = 4;
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
 // Paths measured by one refinement (SpellingPathPlanner::refined): bounds a hopeless search.
 constexpr int kRefineEvaluations = 300;
 
@@ -72,6 +74,67 @@ PoseVector viaPose(const PoseVector& from, const PoseVector& to, DigitSet open, 
     return clampToLimits(v, profile, order);
 }
 
+// One straight segment of a path in pose space, sampled every `maxStep` degrees of the DOF
+// that changes most (translations move the whole hand rigidly and do not count). When the wrist
+// stays put, the digits that do too keep their transforms and capsules from sample to sample:
+// the same floats as solving every sample whole, for a fraction of the work.
+class Segment {
+public:
+    Segment(const CollisionMeasure& measure, const Profile& profile, const PoseVector& from,
+            const PoseVector& to, double maxStep, bool first)
+        : m_model(&measure.model()), m_a(toAngles(from, profile)), m_b(toAngles(to, profile)),
+          m_first(first ? 0 : 1), m_moving(movingDigits(m_a, m_b)), m_run(measure, m_moving) {
+        double largest = 0;
+        for (int d = 0; d < kDofCount; ++d)
+            if (!isTranslation(d))
+                largest = std::max(largest, std::abs(m_b[d] - m_a[d]));
+        m_n = std::max(1, static_cast<int>(std::ceil(largest / maxStep)));
+    }
+
+    /// Samples k = firstStep()..steps() lie at k / steps() of the way (the first segment of a
+    /// path starts at its start; the others at their first step, the end of the one before).
+    int steps() const { return m_n; }
+    int firstStep() const { return m_first; }
+    int count() const { return m_n + 1 - m_first; }
+    /// CollisionMeasure::worst(sample k, floor).
+    Interpenetration at(int k, float floor) {
+        const double t = static_cast<double>(k) / m_n;
+        JointAngles at{};
+        for (int d = 0; d < kDofCount; ++d)
+            at[d] = m_a[d] + t * (m_b[d] - m_a[d]);
+        if (!m_solved || m_moving == kEveryDigit) {
+            m_world = forwardKinematics(*m_model, at);
+            m_solved = true;
+        } else {
+            updateForwardKinematics(*m_model, at, m_moving, m_world);
+        }
+        return m_run.worst(m_world, floor);
+    }
+
+private:
+    static constexpr DigitSet kEveryDigit = kAllFingers | kThumb;
+    // The digits whose DOFs differ between a and b; every digit when the wrist moves.
+    static DigitSet movingDigits(const JointAngles& a, const JointAngles& b) {
+        DigitSet out = 0;
+        for (int d = 0; d < kDofCount; ++d)
+            if (a[d] != b[d]) {
+                const Digit digit = dofInfo(d).digit;
+                if (digit == Digit::Wrist)
+                    return kEveryDigit;
+                out |= bit(digit);
+            }
+        return out;
+    }
+
+    const HandModel* m_model;
+    JointAngles m_a, m_b;
+    int m_n = 1, m_first;
+    DigitSet m_moving;
+    CollisionMeasure::Run m_run;
+    bool m_solved = false;
+    JointTransforms m_world;
+};
+
 } // namespace
 
 SpellingPathPlanner::SpellingPathPlanner(const HandModel& model, const Profile& profile,
@@ -85,38 +148,96 @@ Interpenetration SpellingPathPlanner::depth(const PoseVector& pose) const {
     return m_measure.worst(forwardKinematics(m_measure.model(), pose, m_profile));
 }
 
-template <class F>
-void SpellingPathPlanner::forEachSample(const std::vector<PoseVector>& path, F&& f) const {
+template <class Floor, class F>
+void SpellingPathPlanner::forEachSample(const std::vector<PoseVector>& path, Floor&& floor,
+                                        F&& f) const {
     for (std::size_t s = 0; s + 1 < path.size(); ++s) {
-        const JointAngles a = toAngles(path[s], m_profile);
-        const JointAngles b = toAngles(path[s + 1], m_profile);
-        double largest = 0;
-        for (int d = 0; d < kDofCount; ++d)
-            if (!isTranslation(d)) // translations move the whole hand rigidly
-                largest = std::max(largest, std::abs(b[d] - a[d]));
-        const int n = std::max(1, static_cast<int>(std::ceil(largest / m_options.maxStepDegrees)));
-        for (int k = s == 0 ? 0 : 1; k <= n; ++k) {
-            const double t = static_cast<double>(k) / n;
-            JointAngles at{};
-            for (int d = 0; d < kDofCount; ++d)
-                at[d] = a[d] + t * (b[d] - a[d]);
-            f(m_measure.worst(at), static_cast<int>(s), t);
-        }
+        Segment segment(m_measure, m_profile, path[s], path[s + 1], m_options.maxStepDegrees,
+                        s == 0);
+        for (int k = segment.firstStep(); k <= segment.steps(); ++k)
+            if (!f(segment.at(k, floor()), static_cast<int>(s),
+                   static_cast<double>(k) / segment.steps()))
+                return;
     }
 }
 
 PathDepth SpellingPathPlanner::pathDepth(const std::vector<PoseVector>& path) const {
+    return pathDepthAbove(path, 0);
+}
+
+PathDepth SpellingPathPlanner::pathDepthAbove(const std::vector<PoseVector>& path,
+                                              float floor) const {
     PathDepth out;
     if (path.size() == 1)
         out.worst = depth(path.front());
-    forEachSample(path, [&](const Interpenetration& here, int segment, double t) {
-        if (here.depth > out.worst.depth) {
-            out.worst = here;
-            out.segment = segment;
-            out.along = t;
-        }
-    });
+    // Only a sample deeper than the deepest so far (and than `floor`) changes the answer.
+    forEachSample(
+        path, [&] { return std::max(out.worst.depth, floor); },
+        [&](const Interpenetration& here, int segment, double t) {
+            if (here.depth > out.worst.depth) {
+                out.worst = here;
+                out.segment = segment;
+                out.along = t;
+            }
+            return true;
+        });
     return out;
+}
+
+float SpellingPathPlanner::depthUnless(const std::vector<PoseVector>& path, float floor,
+                                       float enough, SampleAt& hint) const {
+    // The samples of forEachSample(), numbered along the path.
+    std::vector<Segment> segments;
+    segments.reserve(path.size());
+    int total = 0;
+    for (std::size_t s = 0; s + 1 < path.size(); ++s) {
+        segments.emplace_back(m_measure, m_profile, path[s], path[s + 1], m_options.maxStepDegrees,
+                              s == 0);
+        total += segments.back().count();
+    }
+    if (total == 0)
+        return 0;
+    const auto locate = [&](int i) {
+        std::size_t s = 0;
+        while (i >= segments[s].count())
+            i -= segments[s++].count();
+        return std::pair{s, i + segments[s].firstStep()};
+    };
+    float deepest = 0;
+    int deepestAt = -1;
+    // True when the search may stop.
+    const auto measure = [&](int i) {
+        const auto [s, k] = locate(i);
+        const float here = segments[s].at(k, std::max(deepest, floor)).depth;
+        if (here > deepest) {
+            deepest = here;
+            deepestAt = i;
+        }
+        return deepest >= enough;
+    };
+    // First where the last path was deepest (candidates often share the stretch that decides
+    // them), then coarse to fine (every 16th sample, then the ones halfway between, ...): a
+    // deep stretch is met early, and the deepest so far lets the measure skip more pairs.
+    int first = -1;
+    if (hint.segment >= 0 && hint.segment < static_cast<int>(segments.size())) {
+        const Segment& g = segments[static_cast<std::size_t>(hint.segment)];
+        const int k = std::clamp(static_cast<int>(std::lround(hint.along * g.steps())),
+                                 g.firstStep(), g.steps());
+        first = k - g.firstStep();
+        for (int s = 0; s < hint.segment; ++s)
+            first += segments[static_cast<std::size_t>(s)].count();
+    }
+    bool done = first >= 0 && measure(first);
+    constexpr int kCoarsest = 16;
+    for (int stride = kCoarsest; stride >= 1 && !done; stride /= 2)
+        for (int i = 0; i < total && !done; i += stride)
+            if ((stride == kCoarsest || i % (2 * stride) != 0) && i != first)
+                done = measure(i);
+    if (deepestAt >= 0) {
+        const auto [s, k] = locate(deepestAt);
+        hint = {static_cast<int>(s), static_cast<double>(k) / segments[s].steps()};
+    }
+    return deepest;
 }
 
 FrameDepth SpellingPathPlanner::deepestFrame(const Animation& animation) const {
@@ -149,7 +270,9 @@ std::vector<PoseVector> SpellingPathPlanner::viaPoses(const PoseVector& from, co
         return path;
     };
     const float allowed = allowedDepth(from, to);
-    const PathDepth straight = pathDepth(pathThrough({}));
+    // Only what goes deeper than allowed needs to be known exactly, here and below: a path no
+    // deeper is taken whatever its depth.
+    const PathDepth straight = pathDepthAbove(pathThrough({}), allowed);
     if (straight.worst.depth <= allowed)
         return {};
 
@@ -164,8 +287,18 @@ std::vector<PoseVector> SpellingPathPlanner::viaPoses(const PoseVector& from, co
     const BendOrder order = m_measure.model().bendOrder();
     std::vector<PoseVector> best, bestPair;
     float bestDepth = straight.worst.depth, bestPairDepth = straight.worst.depth;
+    SampleAt lastDeepest{-1, 0};
+    std::vector<std::vector<PoseVector>> considered;
     const auto consider = [&](std::vector<PoseVector> vias) {
-        const float d = pathDepth(pathThrough(vias)).worst.depth;
+        // A path measured before changes nothing (it was too deep, and the bests have only got
+        // better since), nor does one at least as deep as the best of its kind and too deep:
+        // its measure may stop there.
+        if (std::find(considered.begin(), considered.end(), vias) != considered.end())
+            return false;
+        considered.push_back(vias);
+        const float enough = std::max(vias.size() == 2 ? bestPairDepth : bestDepth,
+                                      std::nextafter(allowed, kInfinity));
+        const float d = depthUnless(pathThrough(vias), allowed, enough, lastDeepest);
         if (vias.size() == 2 && d < bestPairDepth) {
             bestPairDepth = d;
             bestPair = vias;
@@ -242,16 +375,46 @@ std::vector<PoseVector> SpellingPathPlanner::refined(std::vector<PoseVector> via
     // Greedy descent over whole steps of the vias' digit DOFs. The measure is the summed square
     // of every sample's depth beyond `allowed`: zero exactly when the path is acceptable, and
     // unlike the worst depth alone it also rewards moves that shrink a deep stretch elsewhere.
-    const auto excess = [&](const std::vector<PoseVector>& v, DigitSet* hitAtWorst) {
+    // Only samples deeper than `allowed` add to it, and once the sum has reached `bound` (the
+    // measure to beat) the rest cannot make it smaller: the sum so far is returned (the
+    // digits at the worst are then left unset, as nobody uses them). A step moves one via, so
+    // the segments that do not touch it are the current path's: their samples are kept.
+    struct Measured {
+        PoseVector a, b;
+        std::vector<Interpenetration> samples;
+    };
+    std::vector<Measured> kept, trial;
+    const auto excess = [&](const std::vector<PoseVector>& v, DigitSet* hitAtWorst,
+                            double bound, std::vector<Measured>& measured) {
+        const std::vector<PoseVector> path = pathThrough(v);
+        measured.clear();
         double sum = 0;
         Interpenetration worst;
-        forEachSample(pathThrough(v), [&](const Interpenetration& here, int, double) {
+        const auto add = [&](const Interpenetration& here) {
             const double over = here.depth - allowed;
             if (over > 0)
                 sum += over * over;
             if (here.depth > worst.depth)
                 worst = here;
-        });
+            return sum < bound;
+        };
+        for (std::size_t s = 0; s + 1 < path.size(); ++s) {
+            Measured m{path[s], path[s + 1], {}};
+            if (s < kept.size() && kept[s].a == m.a && kept[s].b == m.b) {
+                m.samples = kept[s].samples;
+                for (const Interpenetration& here : m.samples)
+                    if (!add(here))
+                        return sum;
+            } else {
+                Segment segment(m_measure, m_profile, m.a, m.b, m_options.maxStepDegrees, s == 0);
+                for (int k = segment.firstStep(); k <= segment.steps(); ++k) {
+                    m.samples.push_back(segment.at(k, allowed));
+                    if (!add(m.samples.back()))
+                        return sum;
+                }
+            }
+            measured.push_back(std::move(m));
+        }
         if (hitAtWorst)
             *hitAtWorst = collidingDigits(worst);
         return sum;
@@ -259,7 +422,8 @@ std::vector<PoseVector> SpellingPathPlanner::refined(std::vector<PoseVector> via
     const BendOrder order = m_measure.model().bendOrder();
     DigitSet active = digits;
     DigitSet hitNow = 0;
-    double current = excess(vias, &hitNow);
+    double current = excess(vias, &hitNow, std::numeric_limits<double>::infinity(), trial);
+    std::swap(kept, trial);
     int evaluations = 0;
     for (bool improved = true; improved && current > 0 && evaluations < kRefineEvaluations;) {
         improved = false;
@@ -277,10 +441,11 @@ std::vector<PoseVector> SpellingPathPlanner::refined(std::vector<PoseVector> via
                         continue;
                     ++evaluations;
                     DigitSet hitNext = 0;
-                    const double e = excess(next, &hitNext);
+                    const double e = excess(next, &hitNext, current, trial);
                     if (e < current) {
                         current = e;
                         vias = std::move(next);
+                        std::swap(kept, trial);
                         hitNow = hitNext;
                         improved = true;
                     }

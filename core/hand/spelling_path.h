@@ -15,7 +15,12 @@
 // candidates are refined one whole step of one DOF at a time (greedy, bounded) toward a path
 // with nothing beyond the allowed depth; failing that, the path that goes least deep (if better
 // than the straight segment).
-// Deterministic: no randomness, no state between calls.
+// Deterministic: no randomness, no state between calls. The searches take only shortcuts that
+// cannot change what they find: a candidate's measure stops at the first sample that rules it
+// out (its samples visited where the last candidate was deepest first, then coarse to fine), a
+// candidate met before is not measured again, refinement steps keep the samples of the segments
+// they do not move, and along each segment the digits that stay put are solved once
+// (CollisionMeasure::Run).
 
 #include "collision.h"
 #include "fingerspelling.h"
@@ -73,8 +78,23 @@ public:
     const SpellingPathOptions& options() const { return m_options; }
 
 private:
-    // Calls f(depth, segment, along) for every sample pathDepth() measures.
-    template <class F> void forEachSample(const std::vector<PoseVector>& path, F&& f) const;
+    // Calls f(depth, segment, along) for every sample pathDepth() measures until f returns
+    // false. A sample's depth is exact when deeper than floor() (asked before each sample),
+    // else only known to be no deeper (CollisionMeasure::worst with a floor).
+    template <class Floor, class F>
+    void forEachSample(const std::vector<PoseVector>& path, Floor&& floor, F&& f) const;
+    // A sample of a path: segment index and fraction along it.
+    struct SampleAt {
+        int segment;
+        double along;
+    };
+    // pathDepth(path) where it goes deeper than `floor`; else some depth no deeper.
+    PathDepth pathDepthAbove(const std::vector<PoseVector>& path, float floor) const;
+    // pathDepthAbove(path, floor).worst.depth, except that it may stop at the first sample
+    // found at least `enough` deep (then its depth). Visits `hint` first; leaves there the
+    // deepest it found.
+    float depthUnless(const std::vector<PoseVector>& path, float floor, float enough,
+                      SampleAt& hint) const;
     // `vias` improved step by step toward an acceptable path (see viaPoses()); `digits` (bit per
     // Digit) are the digits whose DOFs it starts moving, more join as they collide.
     template <class Path>
