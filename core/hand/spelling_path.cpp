@@ -462,8 +462,14 @@ TransitionPlanner SpellingPathPlanner::callback() const {
     };
 }
 
+TransitionCache& builtinTransitionCache() {
+    static TransitionCache cache(SpellingPathPlanner().callback(),
+                                 TransitionCache::kDefaultCapacity, SpellingPathPlanner::kMostVias);
+    return cache;
+}
+
 const TransitionPlanner& builtinTransitionPlanner() {
-    static const TransitionPlanner planner = SpellingPathPlanner().callback();
+    static const TransitionPlanner planner = builtinTransitionCache().callback();
     return planner;
 }
 

@@ -25,6 +25,7 @@
 #include "collision.h"
 #include "fingerspelling.h"
 #include "profile.h"
+#include "transition_cache.h"
 
 #include <vector>
 
@@ -66,6 +67,9 @@ public:
     FrameDepth deepestFrame(const Animation& animation) const;
     /// The deepest `from` -> `to` may go: max(depth(from), depth(to)) + tolerance.
     float allowedDepth(const PoseVector& from, const PoseVector& to) const;
+    /// The most via poses viaPoses() plans: it answers the same for any maxVias from this on.
+    static constexpr int kMostVias = 2;
+
     /// Via poses (at most maxVias) for the transition from -> to; empty when the straight
     /// segment is acceptable, when nothing fits (maxVias < 1) or when nothing tried is better.
     /// `share` is the sequencer's anticipation (core/notation/fingerspelling.h): the path
@@ -106,7 +110,11 @@ private:
     SpellingPathOptions m_options;
 };
 
-/// SpellingPathPlanner for the default hand, as a callback shared by every caller.
+/// SpellingPathPlanner for the default hand behind builtinTransitionCache(), as a callback
+/// shared by every caller (and every thread).
 const TransitionPlanner& builtinTransitionPlanner();
+/// The cache of builtinTransitionPlanner()'s answers (core/hand/transition_cache.h; the
+/// default capacity): clear() it to time or test cold planning.
+TransitionCache& builtinTransitionCache();
 
 } // namespace hc

@@ -118,5 +118,12 @@ TEST(SpellingPathGolden, SpelledPairsAreUnchanged) {
     EXPECT_EQ(spelledHashes(planner, 4), kSpelledAt4);
 }
 
+TEST(SpellingPathGolden, TheBuiltinPlannersCacheGivesThePlannersAnswers) {
+    builtinTransitionCache().clear();
+    EXPECT_EQ(spelledHashes(builtinTransitionPlanner(), 4), kSpelledAt4); // planned
+    EXPECT_EQ(spelledHashes(builtinTransitionPlanner(), 4), kSpelledAt4); // remembered
+    EXPECT_GT(builtinTransitionCache().stats().hits, 600u);
+}
+
 } // namespace
 } // namespace hc
