@@ -40,17 +40,40 @@ BENCHMARK(spellAndFormatLongText)->Arg(1000)->Arg(50000);
 namespace {
 
 // A 10-letter word with the collision-aware planner (core/hand/spelling_path.h) at the fluent
-// speed: every transition checked, via poses searched where the straight one collides.
+// speed, planned cold: the built-in planner's cache is emptied before every word, so every
+// transition is checked and via poses are searched where the straight one collides (what a
+// word typed for the first time costs).
 void spellTenLettersWithPlanner(benchmark::State& state) {
     const std::string word = "HYPERLINKS";
     const hc::LetterProvider& provider = hc::builtinLetterProvider();
     hc::SpellOptions options;
     options.lettersPerSecond = 4;
     options.planner = hc::builtinTransitionPlanner();
-    for (auto _ : state)
+    for (auto _ : state) {
+        hc::builtinTransitionCache().clear();
         benchmark::DoNotOptimize(hc::fingerspell(word, provider, options));
+    }
     state.SetItemsProcessed(state.iterations() * static_cast<long long>(word.size()));
 }
 BENCHMARK(spellTenLettersWithPlanner)->Unit(benchmark::kMillisecond);
+
+// The same word again and again (a word replayed, or typed before): every transition's via
+// poses come from the cache; the sequencing is the rest.
+void spellTenLettersWithPlannerWarm(benchmark::State& state) {
+    const std::string word = "HYPERLINKS";
+    const hc::LetterProvider& provider = hc::builtinLetterProvider();
+    hc::SpellOptions options;
+    options.lettersPerSecond = 4;
+    options.planner = hc::builtinTransitionPlanner();
+    hc::builtinTransitionCache().clear();
+    benchmark::DoNotOptimize(hc::fingerspell(word, provider, options));
+    const std::size_t planned = hc::builtinTransitionCache().stats().misses;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(hc::fingerspell(word, provider, options));
+    if (hc::builtinTransitionCache().stats().misses != planned)
+        state.SkipWithError("a transition was planned again");
+    state.SetItemsProcessed(state.iterations() * static_cast<long long>(word.size()));
+}
+BENCHMARK(spellTenLettersWithPlannerWarm)->Unit(benchmark::kMicrosecond);
 
 } // namespace
