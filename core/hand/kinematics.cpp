@@ -49,16 +49,20 @@ constexpr unsigned bit(Digit d) {
 }
 
 // The transforms of the wrist and of the digits in `digits` (bit per Digit) into `w`; the
-// other digits' are left alone.
-void solve(const HandModel& m, const JointAngles& a, unsigned digits, JointTransforms& w) {
+// other digits' are left alone. `wristSolved`: w already holds this wrist (and each finger's
+// fixed CMC under it), unmirrored.
+void solve(const HandModel& m, const JointAngles& a, unsigned digits, JointTransforms& w,
+           bool wristSolved) {
     const BendOrder order = m.bendOrder();
     // Wrist: world translation, then roll about the forearm, then pitch, then yaw - one fixed
     // order so that the pose depends on the values only.
-    const glm::vec3 shift(a[translationDof(0)], a[translationDof(1)], a[translationDof(2)]);
-    glm::mat4 root = glm::translate(glm::mat4(1), shift) * rotY(a[kWristRollDof]);
-    w[idx(JointId::Forearm)] =
-        glm::translate(root, glm::vec3(0, -m.boneLength(idx(JointId::Wrist)), 0));
-    w[idx(JointId::Wrist)] = root * rotX(a[kWristPitchDof]) * rotZ(-a[kWristYawDof]);
+    if (!wristSolved) {
+        const glm::vec3 shift(a[translationDof(0)], a[translationDof(1)], a[translationDof(2)]);
+        glm::mat4 root = glm::translate(glm::mat4(1), shift) * rotY(a[kWristRollDof]);
+        w[idx(JointId::Forearm)] =
+            glm::translate(root, glm::vec3(0, -m.boneLength(idx(JointId::Wrist)), 0));
+        w[idx(JointId::Wrist)] = root * rotX(a[kWristPitchDof]) * rotZ(-a[kWristYawDof]);
+    }
     const glm::mat4& wrist = w[idx(JointId::Wrist)];
 
     // Each digit's chain below its base joint: rest offset, then the bend of that joint.
@@ -89,7 +93,8 @@ void solve(const HandModel& m, const JointAngles& a, unsigned digits, JointTrans
             continue;
         const int cmc = idx(fingerCmc(f));
         const int mcp = idx(digitJoints(f).base);
-        w[cmc] = wrist * rest(m, cmc);
+        if (!wristSolved)
+            w[cmc] = wrist * rest(m, cmc);
         w[mcp] = w[cmc] * rest(m, mcp) * rotZ(-a[spreadDof(f)]) *
                  flex(m, mcp, a[bendDofAtJoint(f, 0, order)]);
         chain(f);
@@ -110,13 +115,15 @@ void solve(const HandModel& m, const JointAngles& a, unsigned digits, JointTrans
 
 JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
     JointTransforms w;
-    solve(m, a, ~0u, w);
+    solve(m, a, ~0u, w, false);
     return w;
 }
 
 void updateForwardKinematics(const HandModel& model, const JointAngles& angles, unsigned digits,
                              JointTransforms& world) {
-    solve(model, angles, digits, world);
+    // A right hand's world holds the wrist as solved (a left hand's holds its mirror image,
+    // and the chains hang from the unmirrored one).
+    solve(model, angles, digits, world, model.handedness() == Handedness::Right);
 }
 
 JointTransforms forwardKinematics(const HandModel& model, const PoseVector& pose,
