@@ -182,6 +182,21 @@ CollisionMeasure::CollisionMeasure(const HandModel& model) : m_model(model) {
                 m_blocks.push_back(block);
             }
         }
+    for (unsigned set = 0; set < m_moving.size(); ++set) {
+        Moving& moving = m_moving[set];
+        const auto moves = [set](int digit) { return ((set >> unsigned(digit)) & 1u) != 0; };
+        for (int d = 0; d < kDigitCount; ++d)
+            if (moves(d)) {
+                moving.digits.push_back(d);
+                const std::vector<int>& bones = m_digitBones[std::size_t(d)];
+                moving.bones.insert(moving.bones.end(), bones.begin(), bones.end());
+            }
+        for (int index : m_allBlocks) {
+            const Block& block = m_blocks[std::size_t(index)];
+            (moves(block.first) || moves(block.second) ? moving.blocks : moving.stillBlocks)
+                .push_back(index);
+        }
+    }
 }
 
 CollisionMeasure::Bounded CollisionMeasure::bounded(std::size_t i, const JointTransforms& pose) const {
@@ -288,20 +303,7 @@ Interpenetration CollisionMeasure::worst(const JointTransforms& pose, float floo
 }
 
 CollisionMeasure::Run::Run(const CollisionMeasure& measure, unsigned moving)
-    : m_measure(&measure) {
-    const auto moves = [&](int digit) { return (moving >> unsigned(digit)) & 1u; };
-    for (int d = 0; d < kDigitCount; ++d)
-        if (moves(d)) {
-            m_movingDigits.push_back(d);
-            const std::vector<int>& bones = measure.m_digitBones[std::size_t(d)];
-            m_movingBones.insert(m_movingBones.end(), bones.begin(), bones.end());
-        }
-    for (int index : measure.m_allBlocks) {
-        const Block& block = measure.m_blocks[std::size_t(index)];
-        (moves(block.first) || moves(block.second) ? m_movingBlocks : m_stillBlocks)
-            .push_back(index);
-    }
-}
+    : m_measure(&measure), m_moving(&measure.m_moving[moving & ((1u << kDigitCount) - 1)]) {}
 
 Interpenetration CollisionMeasure::Run::worst(const JointTransforms& pose, float floor) {
     const CollisionMeasure& m = *m_measure;
@@ -311,13 +313,13 @@ Interpenetration CollisionMeasure::Run::worst(const JointTransforms& pose, float
         for (int d = 0; d < kDigitCount; ++d)
             m.box(d, m_bones.data(), m_boxes);
     } else {
-        for (int i : m_movingBones)
+        for (int i : m_moving->bones)
             m_bones[std::size_t(i)] = m.bounded(std::size_t(i), pose);
-        for (int d : m_movingDigits)
+        for (int d : m_moving->digits)
             m.box(d, m_bones.data(), m_boxes);
     }
     if (!m_started || (floor < m_stillFloor && !(m_still.depth > m_stillFloor))) {
-        m_still = m.deepest(m_stillBlocks, m_bones.data(), m_boxes, floor);
+        m_still = m.deepest(m_moving->stillBlocks, m_bones.data(), m_boxes, floor);
         m_stillFloor = floor;
         m_started = true;
     }
@@ -326,7 +328,7 @@ Interpenetration CollisionMeasure::Run::worst(const JointTransforms& pose, float
     float movingFloor = floor;
     if (m_still.order >= 0 && m_still.depth > m_stillFloor)
         movingFloor = std::max(floor, m_still.depth);
-    Deepest out = m.deepest(m_movingBlocks, m_bones.data(), m_boxes, movingFloor);
+    Deepest out = m.deepest(m_moving->blocks, m_bones.data(), m_boxes, movingFloor);
     if (m_still.deeperThan(out))
         out = m_still;
     return m.result(out);

@@ -98,12 +98,18 @@ private:
                     float floor) const;
     Interpenetration result(const Deepest& d) const;
 
+    // What a Run of poses with some digits moving measures again at every pose.
+    struct Moving {
+        std::vector<int> digits, bones, blocks, stillBlocks;
+    };
+
     HandModel m_model;
     std::vector<Bone> m_bones;
     std::array<std::vector<int>, kDigitCount> m_digitBones;
     std::vector<Pair> m_pairs; ///< block by block
     std::vector<Block> m_blocks;
     std::vector<int> m_allBlocks;
+    std::array<Moving, 1u << kDigitCount> m_moving; ///< by the set of moving digits
 };
 
 /// CollisionMeasure::worst(pose, floor) for a run of poses that agree, bit for bit, on the wrist
@@ -119,7 +125,7 @@ public:
 
 private:
     const CollisionMeasure* m_measure;
-    std::vector<int> m_movingDigits, m_movingBones, m_movingBlocks, m_stillBlocks;
+    const Moving* m_moving;
     std::array<Bounded, kJointCount> m_bones;
     Boxes m_boxes;
     bool m_started = false;
