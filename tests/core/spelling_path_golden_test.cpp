@@ -1,9 +1,9 @@
 // The transition planner's output (core/hand/spelling_path.h) pinned for every ordered pair of
 // letters A..Z: a speed-up of the planner, or a cache in front of it, must plan the very same
 // via poses. Each line holds one hash per first letter (FNV-1a over the plans of its 26
-// pairs, folded to 32 bits), so a change points at the letters it touches. The hashes were
-// taken from the planner as it was before any of its searches took a shortcut; when a change
-// of the planner is meant to move the paths, regenerate them from the failure messages.
+// pairs, folded to 32 bits), so a change points at the letters it touches. The hashes are
+// those of the plain search (every sample of every candidate measured); a change meant to move
+// the paths takes the new ones from the failure messages.
 #include "spelling_path.h"
 
 #include "asl_builtin.h"
