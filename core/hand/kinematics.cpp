@@ -42,16 +42,27 @@ JointId dofJoint(int dof, BendOrder order) {
     return joints.at(bentJointLevel(info.digit, info.level, order));
 }
 
-JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
-    JointTransforms w;
+namespace {
+
+constexpr unsigned bit(Digit d) {
+    return 1u << static_cast<unsigned>(d);
+}
+
+// The transforms of the wrist and of the digits in `digits` (bit per Digit) into `w`; the
+// other digits' are left alone. `wristSolved`: w already holds this wrist (and each finger's
+// fixed CMC under it), unmirrored.
+void solve(const HandModel& m, const JointAngles& a, unsigned digits, JointTransforms& w,
+           bool wristSolved) {
     const BendOrder order = m.bendOrder();
     // Wrist: world translation, then roll about the forearm, then pitch, then yaw - one fixed
     // order so that the pose depends on the values only.
-    const glm::vec3 shift(a[translationDof(0)], a[translationDof(1)], a[translationDof(2)]);
-    glm::mat4 root = glm::translate(glm::mat4(1), shift) * rotY(a[kWristRollDof]);
-    w[idx(JointId::Forearm)] =
-        glm::translate(root, glm::vec3(0, -m.boneLength(idx(JointId::Wrist)), 0));
-    w[idx(JointId::Wrist)] = root * rotX(a[kWristPitchDof]) * rotZ(-a[kWristYawDof]);
+    if (!wristSolved) {
+        const glm::vec3 shift(a[translationDof(0)], a[translationDof(1)], a[translationDof(2)]);
+        glm::mat4 root = glm::translate(glm::mat4(1), shift) * rotY(a[kWristRollDof]);
+        w[idx(JointId::Forearm)] =
+            glm::translate(root, glm::vec3(0, -m.boneLength(idx(JointId::Wrist)), 0));
+        w[idx(JointId::Wrist)] = root * rotX(a[kWristPitchDof]) * rotZ(-a[kWristYawDof]);
+    }
     const glm::mat4& wrist = w[idx(JointId::Wrist)];
 
     // Each digit's chain below its base joint: rest offset, then the bend of that joint.
@@ -66,7 +77,7 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
     };
 
     // Thumb: the sideways turn is about the palm normal, before the thumb's own twisted frame.
-    {
+    if (digits & bit(Digit::Thumb)) {
         const int cmc = idx(digitJoints(Digit::Thumb).base);
         const double spread = a[spreadDof(Digit::Thumb)];
         glm::mat4 t = glm::translate(glm::mat4(1), m.restOffset(cmc)) *
@@ -78,9 +89,12 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
     }
 
     for (Digit f : kFingers) {
+        if (!(digits & bit(f)))
+            continue;
         const int cmc = idx(fingerCmc(f));
         const int mcp = idx(digitJoints(f).base);
-        w[cmc] = wrist * rest(m, cmc);
+        if (!wristSolved)
+            w[cmc] = wrist * rest(m, cmc);
         w[mcp] = w[cmc] * rest(m, mcp) * rotZ(-a[spreadDof(f)]) *
                  flex(m, mcp, a[bendDofAtJoint(f, 0, order)]);
         chain(f);
@@ -89,10 +103,27 @@ JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
     if (m.handedness() == Handedness::Left) {
         // Mirror image in x; S * M * S keeps every joint frame right-handed.
         const glm::mat4 s = glm::scale(glm::mat4(1), glm::vec3(-1, 1, 1));
-        for (auto& t : w)
-            t = s * t * s;
+        for (int j = 0; j < kJointCount; ++j) {
+            const Digit d = jointDef(j).digit;
+            if (d == Digit::Wrist || (digits & bit(d)))
+                w[static_cast<std::size_t>(j)] = s * w[static_cast<std::size_t>(j)] * s;
+        }
     }
+}
+
+} // namespace
+
+JointTransforms forwardKinematics(const HandModel& m, const JointAngles& a) {
+    JointTransforms w;
+    solve(m, a, ~0u, w, false);
     return w;
+}
+
+void updateForwardKinematics(const HandModel& model, const JointAngles& angles, unsigned digits,
+                             JointTransforms& world) {
+    // A right hand's world holds the wrist as solved (a left hand's holds its mirror image,
+    // and the chains hang from the unmirrored one).
+    solve(model, angles, digits, world, model.handedness() == Handedness::Right);
 }
 
 JointTransforms forwardKinematics(const HandModel& model, const PoseVector& pose,
