@@ -1,4 +1,4 @@
-# core: plain C++20, no Qt, SQLite or Lua (STYLE.md). Three layers, each its own target:
+# core: plain C++20, no Qt, SQLite or Lua (docs/style.md). Three layers, each its own target:
 #   notation  DOF table, codes, profiles, animation and its text formats, fingerspelling (no GLM)
 #   hand      skeleton, forward kinematics, joint limits (GLM)
 #   mesh      mesh generation and skinning; the mesh_* internals are private to the target

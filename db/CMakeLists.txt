@@ -1,4 +1,4 @@
-# db: the SQLite library (schema, migrations, seeds, import/export). No Qt here (STYLE.md).
+# db: the SQLite library (schema, migrations, seeds, import/export). No Qt here (docs/style.md).
 find_package(SQLite3 REQUIRED)
 
 file(GLOB HANDCODE_DB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -1,5 +1,5 @@
 #pragma once
-// The text formats the library reads and writes (SPEC §4.3): "library export" and bookmarks.
+// The text formats the library reads and writes (docs/spec.md §4.3): library export, bookmarks.
 //
 // Library export, format version 2 (UTF-8, one entry per line):
 //

@@ -1,5 +1,5 @@
 -- For instructors: how the hand is posed from the keyboard, and what a compact code is
--- (the method of Adamo-Villani and Beni; ../../shared/SPEC.md sections 1 and 2 in the repository).
+-- (the method of Adamo-Villani and Beni; docs/spec.md §1 and §2 in the repository).
 lesson {
   title = "Tutorial: the hotkeys and compact codes",
   level = 0,

@@ -1,5 +1,5 @@
 #pragma once
-// The Lua sandbox one lesson runs in (STYLE.md "Lua embedding").
+// The Lua sandbox one lesson runs in (docs/style.md, "Lua embedding").
 //
 // * Only base, string, table, math, utf8 and coroutine are opened; dofile, loadfile, load,
 //   string.dump and print are removed, collectgarbage keeps only its harmless options.

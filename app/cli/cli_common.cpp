@@ -38,7 +38,7 @@ struct LazyLibrary {
 } // namespace
 
 Result<AslResolver> openResolver(const Args& args) {
-    // SPEC §4.2: the library is opened (created and seeded on first use) only when a code
+    // docs/spec.md §4.2: the library is opened (created and seeded on first use) only when a code
     // actually refers to it, so plain codes work without touching any file.
     auto lazy = std::make_shared<LazyLibrary>();
     lazy->path = args.get("db");

@@ -1,4 +1,4 @@
-// `compact` and `vector` (SPEC §4.2): the code algebra on the command line.
+// `compact` and `vector` (docs/spec.md §4.2): the code algebra on the command line.
 #include "commands.h"
 
 #include "code.h"

@@ -1,4 +1,4 @@
-// handcode-cli lesson run|list (SPEC §4.2): a lesson script run headless, with a transcript.
+// `lesson run|list` (docs/spec.md §4.2): a lesson script run headless, with a transcript.
 
 #include "args.h"
 #include "commands.h"

@@ -1,4 +1,4 @@
-// `library ACTION` (SPEC §4.2): list, show, search, import, export and check the user's
+// `library ACTION` (docs/spec.md §4.2): list, show, search, import, export and check the user's
 // library. The actions' rows (options, operand counts) are kLibraryActions[] in
 // app/cli/main.cpp.
 #include "commands.h"

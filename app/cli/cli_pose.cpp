@@ -1,4 +1,4 @@
-// handcode-cli pose CODE: the pose as JSON (SPEC §4.2).
+// handcode-cli pose CODE: the pose as JSON (docs/spec.md §4.2).
 
 #include "cli_common.h"
 #include "commands.h"

@@ -1,4 +1,4 @@
-// `render` and `sheet` (SPEC §4.2): pictures of poses. Both need an OpenGL display
+// `render` and `sheet` (docs/spec.md §4.2): pictures of poses. Both need an OpenGL display
 // (a desktop session, or Xvfb: `xvfb-run -a -s "-screen 0 1280x1024x24" handcode-cli ...`).
 #include "cli_common.h"
 #include "commands.h"

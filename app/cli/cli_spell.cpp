@@ -1,4 +1,4 @@
-// handcode-cli spell WORD: the keyframe animation that fingerspells a word (SPEC §4.2).
+// handcode-cli spell WORD: the keyframe animation that fingerspells a word (docs/spec.md §4.2).
 
 #include "cli_common.h"
 #include "commands.h"

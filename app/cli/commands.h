@@ -1,5 +1,5 @@
 #pragma once
-// The commands of handcode-cli (SPEC §4.2): their --help texts and run functions. The table
+// The commands of handcode-cli (docs/spec.md §4.2): their --help texts and run functions. The table
 // that ties them together, with each command's options and operand counts, is kCommands[] in
 // app/cli/main.cpp; a run function only sees arguments that passed its row.
 

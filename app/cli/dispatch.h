@@ -1,7 +1,7 @@
 #pragma once
 // The command table of handcode-cli and the one prologue every command shares: parse the
 // arguments against the command's row, answer --help, report a usage error with exit status 2.
-// A command only ever sees arguments that passed its row (SPEC §4.2).
+// A command only ever sees arguments that passed its row (docs/spec.md §4.2).
 
 #include "args.h"
 

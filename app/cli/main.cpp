@@ -15,7 +15,7 @@
 namespace hc::cli {
 namespace {
 
-// `lesson ACTION`: lesson scripts run headless (SPEC §4.2).
+// `lesson ACTION`: lesson scripts run headless (docs/spec.md §4.2).
 const Command kLessonActions[] = {
     {.name = "run",
      .summary = "run a lesson script headless and print its transcript",

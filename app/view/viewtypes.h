@@ -14,7 +14,7 @@ namespace hc {
 
 /// Realistic skin tones for the default hand, lightest to deepest.
 enum class SkinTone { Light, Medium, Tan, Dark, Deep };
-/// Preset camera positions (SPEC frame: +z out of the neutral palm, +y toward the fingers).
+/// Preset camera positions (docs/spec.md §2.1: +z out of the neutral palm, +y toward the fingers).
 enum class ViewPreset {
     Front, ///< the signer seen by the viewer: camera on +z, facing the neutral palm
     Back,  ///< the signer's own view: camera on -z, behind the hand

@@ -35,7 +35,7 @@ struct JointDef {
 const JointDef& jointDef(int joint);
 
 /// The joints of one digit, base to tip: CMC, MCP, IP, tip for the thumb; MCP, PIP, DIP, tip for
-/// a finger (the SPEC's <digit>_base, _mid, _end, _tip).
+/// a finger (`handcode-cli pose`'s <digit>_base, _mid, _end, _tip).
 struct DigitJoints {
     JointId base, mid, end, tip;
 
@@ -63,7 +63,7 @@ enum class RigSetup { Joints16, Joints24, Joints26 };
 std::vector<int> rigJoints(RigSetup setup);
 
 enum class Handedness { Right, Left };
-/// Which finger joint the first of a digit's three bend letters drives (SPEC §2 open point).
+/// Which finger joint the first of a digit's three bend letters drives (docs/spec.md §2.4).
 enum class BendOrder { BaseToTip, TipToBase };
 
 /// The joint level (0 base, 1 mid, 2 end) that bend letter `level` of digit `d` drives. The
@@ -87,7 +87,7 @@ std::string jointNameOfDof(int dof, BendOrder order);
 /// finger fan and flexion-axis obliquity, the thumb's neutral direction and axes. Angles in
 /// degrees; defaults are the tuned values of HandModel::standard().
 struct HandParameters {
-    /// Neutral direction of each finger (index..pinky), + = radial (the slight fan of SPEC §2).
+    /// Neutral direction of each finger (index..pinky), + = radial (the fan of docs/spec.md §2.1).
     std::array<float, 4> fan{5, 0, -5, -10};
     /// Obliquity of each finger's flexion axes: + lets the flexed finger drift radially, so
     /// that curled fingertips converge toward the thumb's base.

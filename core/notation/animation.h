@@ -1,5 +1,5 @@
 #pragma once
-// Keyframe animation (SPEC §1): poses at frames, interpolated per DOF in between.
+// Keyframe animation (docs/spec.md §1, §4.3): poses at frames, interpolated per DOF in between.
 
 #include "dof.h"
 #include "profile.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The animation text format (SPEC §4.3).
+// The animation text format (docs/spec.md §4.3).
 //
 //   # fps=30 interpolation=flat
 //   0:A2D4e3f9g6Hi5j9k6m4n9o6pq5r9s6Tu4w3

@@ -1,5 +1,5 @@
 #pragma once
-// The bookmarks text format (SPEC §4.3), the paper's list of codes:
+// The bookmarks text format (docs/spec.md §4.3), the paper's list of codes:
 //
 //   # thumb positions
 //   a4b3c3DhLm4n9o6pq5r9s6T   0B0

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <limits>
 
-// Grammar (SPEC §4.1), read left to right:
+// Grammar (docs/spec.md §4.1), read left to right:
 //   item  := letter [count] | '0' name '0'
 //   count := [1-9][0-9]*          (a '0' right after a letter starts a reference: a0B0)
 //   name  := letter+

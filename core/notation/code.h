@@ -1,5 +1,5 @@
 #pragma once
-// Hand codes (SPEC §1, §4.1): parsing any typed form, compaction, vector algebra.
+// Hand codes (docs/spec.md §1, §4.1): parsing any typed form, compaction, vector algebra.
 
 #include "dof.h"
 #include "result.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The 26 degrees of freedom and their binding to the letters a..z (SPEC §2).
+// The 26 degrees of freedom and their binding to the letters a..z (docs/spec.md §2.2).
 
 #include <array>
 #include <cstdint>
@@ -12,7 +12,7 @@ constexpr int kDofCount = 26;
 using PoseVector = std::array<int, kDofCount>;
 /// Joint values: degrees for rotations, millimetres for translations, indexed like PoseVector.
 using JointAngles = std::array<double, kDofCount>;
-/// Largest absolute step count a DOF may hold (SPEC §4.1).
+/// Largest absolute step count a DOF may hold (docs/spec.md §4.1).
 constexpr int kMaxSteps = 999;
 
 enum class Digit : std::uint8_t { Thumb, Index, Middle, Ring, Pinky, Wrist };

@@ -1,5 +1,5 @@
 #pragma once
-// The codes published in the paper (SPEC §3): Table 1 handshapes, Table 2 numbers and the
+// The codes published in the paper (docs/spec.md §3): Table 1 handshapes, Table 2 numbers and the
 // victory example, exactly as printed. Shared by the built-in ASL table, tests and benchmarks.
 
 #include <array>

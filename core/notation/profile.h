@@ -1,5 +1,5 @@
 #pragma once
-// Quantization profiles: the size of one step of each DOF (SPEC §2).
+// Quantization profiles: the size of one step of each DOF (docs/spec.md §2.5).
 
 #include "dof.h"
 #include "result.h"

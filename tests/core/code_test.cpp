@@ -19,7 +19,7 @@ namespace {
 
 constexpr std::string_view kVictoryRaw = kPaperVictoryRaw;
 
-// SPEC §3, every row of Tables 1 and 2 (Ten as its three keys).
+// docs/spec.md §3, every row of Tables 1 and 2 (Ten as its three keys).
 const std::vector<std::string> kPaperCodeTexts = [] {
     std::vector<std::string> codes;
     for (const PaperCode& p : kPaperCodes)

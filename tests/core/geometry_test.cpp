@@ -1,4 +1,4 @@
-// The paper's codes (SPEC §3) must produce their named handshapes on the default hand.
+// The paper's codes (docs/spec.md §3) must produce their named handshapes on the default hand.
 // Every check is on forward-kinematics joint geometry in the wrist frame (so the wrist turns
 // in some codes do not matter), never on the code text. Thresholds are explained where they
 // are set; docs/handmodel.md lists the measured values and which shapes are approximate.

@@ -1,5 +1,5 @@
 // The layout questions of the DOF table and the skeleton (core/notation/dof.h,
-// core/hand/skeleton.h) agree with the letter binding of SPEC §2.
+// core/hand/skeleton.h) agree with the letter binding of docs/spec.md §2.2.
 
 #include "dof.h"
 #include "joint_limits.h"

@@ -37,7 +37,7 @@ TEST(Skeleton, EveryDofDrivesAMovableJoint) {
     for (BendOrder order : {BendOrder::BaseToTip, BendOrder::TipToBase})
         for (int d = 0; d < kDofCount; ++d)
             EXPECT_TRUE(jointDef(idx(dofJoint(d, order))).movable) << dofInfo(d).letter;
-    // The open point of SPEC §2: which joint 'e' bends.
+    // The bend order of docs/spec.md §2.4: which joint 'e' bends.
     EXPECT_EQ(dofJoint(dofIndex('e'), BendOrder::BaseToTip), JointId::IndexMcp);
     EXPECT_EQ(dofJoint(dofIndex('e'), BendOrder::TipToBase), JointId::IndexDip);
     EXPECT_EQ(dofJoint(dofIndex('a'), BendOrder::TipToBase), JointId::ThumbCmc);
