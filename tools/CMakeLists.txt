@@ -20,7 +20,7 @@ target_link_libraries(handcollisions PRIVATE handcode_core)
 add_executable(handtune tune/main.cpp tune/criteria.cpp tune/search.cpp)
 target_link_libraries(handtune PRIVATE handcode_hand)
 #   thumbfit     the nearest poses to a code (the thumb's four DOF varied) whose thumb-index
-#                web stays within a bound, with the shipped skinning (docs/rendering.md)
+#                web stays within a bound, with the shipped skinning (docs/skinning.md)
 add_executable(thumbfit thumbfit/thumbfit.cpp)
 target_link_libraries(thumbfit PRIVATE handcode_mesh)
 #   handtransitions  worst collision between fingerspelled letter pairs, straight vs planned
@@ -28,7 +28,7 @@ target_link_libraries(thumbfit PRIVATE handcode_mesh)
 add_executable(handtransitions transitions/transitions.cpp)
 target_link_libraries(handtransitions PRIVATE handcode_hand)
 #   skinfolds    the skin-quality measures of every entry of seed/export files for the shipped
-#                skinning and for the fold corrections that were tried (docs/rendering.md)
+#                skinning and for the fold corrections that were tried (docs/skinning.md)
 add_executable(skinfolds skinfolds/skinfolds.cpp)
 target_link_libraries(skinfolds PRIVATE handcode_mesh)
 target_include_directories(skinfolds PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)

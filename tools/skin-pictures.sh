@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Renders the skin close-ups of docs/rendering.md: S, U and D from the front, the fist from
-# the side and the fingers of the neutral hand from the back, cropped. Usage: tools/skin-pictures.sh BUILD_DIR SUFFIX
+# Renders the skin close-ups of docs/skinning.md ("Pictures"): S, U and D from the front, the
+# fist from the side and the fingers of the neutral hand from the back, cropped.
+# Usage: tools/skin-pictures.sh BUILD_DIR SUFFIX
 # (e.g. `tools/skin-pictures.sh build after` writes docs/skin/s-after.png ...). Needs an
 # OpenGL display: run under xvfb-run -a -s "-screen 0 1280x1024x24", and ImageMagick's convert.
 set -euo pipefail
@@ -23,8 +24,8 @@ shot fist e9f9g9i9j9k9m9n9o9q9r9s9 side 400x500+100+10
 # D's web from the side, where the blend folded it and the untangling leaves a crease.
 shot d-side 0D0 side 260x300+215+130
 shot rings "" back 320x260+140+15
-# Where the folds were in D before session 10 (its thumb's metacarpal pressed flat across the
-# palm, the hardest fold the untangling meets; flipped triangles in red; software rasteriser,
+# The folds of a D whose thumb's metacarpal is pressed flat across the palm (not the shipped
+# D; the hardest fold the untangling meets; flipped triangles in red; software rasteriser,
 # needs -DHANDCODE_TOOLS=ON).
 if [ -x "$build/tools/meshpreview" ]; then
     "$build/tools/meshpreview" --code a5BcD4i4j7k5m8n8o2p2q4r7s5 --flips --view side \

@@ -132,7 +132,7 @@ std::unique_ptr<QGuiApplication> makeApplication(char* program) {
 }
 
 // HANDCODE_STARTUP_TIMING=1: one line per stage on stderr, times from the start of the
-// command (bench/startup/compare.sh, docs/rendering.md).
+// command (bench/startup/compare.sh, docs/rendering.md, "Start-up").
 class StageClock {
 public:
     StageClock() : m_on(qEnvironmentVariableIntValue("HANDCODE_STARTUP_TIMING") == 1) {

@@ -56,7 +56,7 @@ public:
     /// The joint values shown (those of pose() after setPose).
     const JointAngles& jointAngles() const { return m_angles; }
     /// While moving (an animation playing), poses get the skin's correctives but skip what is
-    /// left of its untangling, the costly part (docs/rendering.md, "Correctives"): the frames
+    /// left of its untangling, the costly part (docs/skinning.md, "The stages"): the frames
     /// keep their rate. A shape the animation holds (the same angles twice in a row) and
     /// the still hand, drawn again when the motion stops, are untangled.
     void setMoving(bool moving);

@@ -1,7 +1,8 @@
 #pragma once
 // Rendering poses to images (PNG files, contact sheets, golden-image tests).
 // Needs a QGuiApplication on a platform with OpenGL: a desktop session or Xvfb
-// (`xvfb-run -a -s "-screen 0 1280x1024x24" handcode-cli render ...`), see docs/rendering.md.
+// (`xvfb-run -a -s "-screen 0 1280x1024x24" handcode-cli render ...`); docs/rendering.md,
+// "Offscreen pictures".
 
 #include "dof.h"
 #include "handview.h"

@@ -1,7 +1,7 @@
 #pragma once
 // Internal to HandView: the shader materials of the scene. Each material carries one technique
 // for Qt 3D's RHI renderer (GLSL 450) and one for its OpenGL renderer (GLSL 150), generated from
-// the same shader body, so the view works on either backend (docs/rendering.md).
+// the same shader body, so the view works on either backend (docs/rendering.md, "Scene").
 
 #include <Qt3DRender/QMaterial>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Internal to HandView: an entity whose triangles come from CPU memory and are replaced
-// whenever the pose changes (CPU skinning, docs/rendering.md).
+// whenever the pose changes (docs/rendering.md, "CPU skinning").
 
 #include <Qt3DCore/QEntity>
 

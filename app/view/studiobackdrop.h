@@ -2,7 +2,7 @@
 // The photo-studio backdrop behind the hand: a soft grey vertical gradient with a vignette,
 // dithered. The live view draws it on the GPU (scenematerials.cpp); offscreen pictures paint
 // it on the CPU behind a frame drawn over a key colour, which spares Qt 3D a second shader
-// program (docs/rendering.md, "Start-up against a minimal Qt 3D program").
+// program (docs/rendering.md, "Start-up").
 
 #include <QColor>
 #include <QImage>

@@ -70,9 +70,9 @@ void BM_SkinnerSetup(benchmark::State& state) {
 }
 BENCHMARK(BM_SkinnerSetup)->Arg(2)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
-// The shape the blend folds most (D as db/seed/fingerspelling.tsv had it before session 10: the
-// thumb's metacarpal pressed flat across the palm turns its web inside out), for the
-// untangling's worst case; kept so that the figures compare across sessions.
+// The shape the blend folds most (a D whose thumb's metacarpal is pressed flat across the palm,
+// which turns its web inside out; not the shipped D), for the untangling's worst case; fixed so
+// that figures from different builds compare.
 hc::JointAngles letterD() {
     const auto pose = hc::parseCode("a5BcD4i4j7k5m8n8o2p2q4r7s5");
     return pose.ok() ? hc::toAngles(pose.value(), hc::paperProfile()) : hc::JointAngles{};

@@ -69,5 +69,5 @@ target_include_directories(handcode_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(handcode_mesh PUBLIC handcode_mesh_builder)
 # The skinning runs once per pose on the UI thread (budget 0.5 ms, bench/core/skin_bench.cpp):
 # -O3 vectorises its loops, FK + DQS + relaxation 0.56 ms -> 0.40-0.44 ms here. Without
-# -ffast-math the results are the same floats (docs/rendering.md, "Skinning cost").
+# -ffast-math the results are the same floats (docs/skinning.md, "The same floats on every path").
 set_source_files_properties(skinning.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")

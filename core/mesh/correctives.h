@@ -1,5 +1,5 @@
 #pragma once
-// Pose-space correctives (docs/rendering.md, "Correctives"): per-vertex displacements added to
+// Pose-space correctives (docs/skinning.md, "Correctives"): per-vertex displacements added to
 // the blended skin, each a sum over the joints near the vertex of a piecewise multilinear
 // table of that joint's rotation, in the frame of the vertex's dominant bone. Fitted offline by
 // least squares to what an expensive solver (the untangling) does to the blend over many
@@ -68,7 +68,7 @@ public:
         double smooth = 1e-4;          ///< pull of neighbouring table values together, per sample
         float minDisplacement = 0.15f; ///< mm: vertices the solver never moved further get none
         /// Tables of two joints together where the thumb crosses the palm (off: they cost more
-        /// to apply than they save the untangling; docs/rendering.md, "Correctives").
+        /// to apply than they save the untangling; docs/skinning.md, "Correctives").
         bool pairs = false;
     };
     /// Fits the correctives of `mesh` (a right hand) to samples: `motions[i]` is a pose and

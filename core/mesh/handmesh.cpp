@@ -18,7 +18,7 @@ constexpr float kClearance = 3.0f; // gap kept between neighbouring digits while
 constexpr int kRemeshRounds = 4;
 // The thumb's base transition spread over 10 more rings of the web, 400 averaging rounds, its
 // CMC and MCP weights smoothed each on its own: the worst web edge over the shipped poses
-// stretches 3.05x instead of 5.5x (docs/rendering.md).
+// stretches 3.05x instead of 5.5x (docs/skinning.md, "Skin weights").
 constexpr int kWebRings = 10;
 constexpr int kWebIterations = 400;
 

@@ -1,5 +1,5 @@
 #pragma once
-// Measures of how well a skinned mesh keeps its shape in a pose (docs/rendering.md, "Skin
+// Measures of how well a skinned mesh keeps its shape in a pose (docs/skinning.md, "Skin
 // quality"). Plain geometry over the bind mesh, the bind and pose joint frames and the skinned
 // positions; the tests bound them and the skinning benchmark prints them (--report).
 
@@ -32,7 +32,7 @@ struct SkinQuality {
     /// The same at the edges of that blend whose triangles have a corner weighted to the
     /// forearm too: the ring around the thumb's base at the wrist joint (bind y -12..23 mm, the
     /// web itself 12..73), where a bent or deviated wrist creases real skin. Reported, not
-    /// bounded (docs/rendering.md, "Session 10").
+    /// bounded (docs/skinning.md, "Skin quality").
     float thumbWristDihedralChange = 0;
     /// Largest edge stretch (as edgeStretch) over the edges with a corner in that web.
     float webEdgeStretch = 0;

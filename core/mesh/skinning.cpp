@@ -21,7 +21,7 @@ namespace {
 using namespace mesh::sse;
 #endif
 
-// The relaxation (docs/rendering.md, "Relaxing the blend zones"): the vertices whose weights
+// The relaxation (docs/skinning.md, "Relaxing the blend zones"): the vertices whose weights
 // differ from a neighbour's by more than kRelaxWeightStep (L1, a fixed finger CMC counted as
 // the wrist it moves with; over a third of the mesh) are moved kRelaxStep of the way to their
 // neighbours' mean, kRelaxRounds times in place, and get back their rest detail turned by their
@@ -33,7 +33,7 @@ constexpr float kRelaxWeightStep = 0.1f;
 constexpr int kRelaxRounds = 3;
 constexpr float kRelaxStep = 0.5f;
 
-// The untangling (docs/rendering.md, "Untangling the folds"): where the blend turns a triangle
+// The untangling (docs/skinning.md, "Untangling the folds"): where the blend turns a triangle
 // inside out (its signed area along its bind normal turned by its dominant bone falls under
 // kFloor of its bind area), its blended corners and kRings rings of blended vertices around
 // them are moved by kSweeps Gauss-Seidel sweeps of a local Newton step on: the squared distance

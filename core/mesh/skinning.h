@@ -1,8 +1,9 @@
 #pragma once
 // CPU skinning of the hand mesh: dual-quaternion by default, linear blend for comparison, each
 // followed by a local relaxation of the joints' blend zones (backend-independent; see
-// docs/rendering.md, "Relaxing the blend zones"). Its loops share the work with one helper
-// thread (docs/rendering.md, "Session 8"); skin() keeps no state between calls.
+// docs/skinning.md, "Relaxing the blend zones"). Its loops share the work with one helper
+// thread (docs/skinning.md, "The same floats on every path"); skin() keeps no state between
+// calls.
 
 #include "correctives.h"
 #include "handmesh.h"
@@ -58,8 +59,8 @@ public:
         skin(pose, positions, normals, m_correction);
     }
     /// The same with at most the correction `upTo` (Untangle > Corrected > Relax > None; never more
-    /// than the one it was built with): a view in motion skips the untangling (docs/rendering.md,
-    /// "Untangling the folds"). `untangled`, if given, receives how many vertices the
+    /// than the one it was built with): a view in motion skips the untangling (docs/skinning.md,
+    /// "The stages"). `untangled`, if given, receives how many vertices the
     /// untangling moved (0 when nothing was folded).
     void skin(const JointTransforms& pose, std::vector<glm::vec3>& positions,
               std::vector<glm::vec3>& normals, SkinCorrection upTo,
@@ -95,7 +96,7 @@ private:
     void findFolds(const UntangleFrame& frame, const std::vector<glm::vec3>& positions,
                    float trigger, bool coarse, const std::vector<char>* corrected,
                    std::size_t first, std::size_t last, std::vector<std::uint32_t>& starts) const;
-    // Unfolds the triangles turned inside out (docs/rendering.md, "Untangling the folds"): those
+    // Unfolds the triangles turned inside out (docs/skinning.md, "Untangling the folds"): those
     // whose area is under a trigger start it (findFolds lists them), and it lifts them to the
     // floor. `corrected`, if given, marks the vertices the correctives moved.
     std::size_t untangle(const UntangleFrame& frame, std::vector<glm::vec3>& positions,
@@ -116,7 +117,7 @@ private:
 
     const HandMesh* m_mesh;
     // After the correctives and the untangling of a still pose: the creases of the thumb's
-    // blend zone evened out (docs/rendering.md, "Creases"); shared by copies.
+    // blend zone evened out (docs/skinning.md, "Creases"); shared by copies.
     std::shared_ptr<const mesh::CreaseSmoother> m_crease;
     bool m_smoothsCreases = true;
     SkinningMethod m_method;

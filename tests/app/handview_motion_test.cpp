@@ -1,6 +1,5 @@
 // The live view's skin in motion and at rest: an animation's frames skip the untangling (the
-// costly part of the skinning), the still hand gets it (docs/rendering.md, "Untangling the
-// folds").
+// costly part of the skinning), the still hand gets it (docs/skinning.md, "The stages").
 
 #include "gui_fixture.h"
 
@@ -14,8 +13,8 @@
 namespace hc {
 namespace {
 
-// D as db/seed/fingerspelling.tsv had it before session 10 (the thumb's metacarpal pressed flat
-// across the palm): the blend turns the thumb's web inside out.
+// A D whose thumb's metacarpal is pressed flat across the palm (not the shipped D): the blend
+// turns the thumb's web inside out.
 constexpr const char* kLetterD = "a5BcD4i4j7k5m8n8o2p2q4r7s5";
 
 TEST(HandViewMotion, FramesInMotionSkipTheUntanglingAndHeldOrStillHandsGetIt) {

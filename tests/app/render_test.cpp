@@ -1,6 +1,6 @@
 // Golden-image and consistency tests of the offscreen renderer. They need OpenGL (run under
 // xvfb-run) and skip otherwise. HANDCODE_UPDATE_GOLDEN=1 rewrites the golden files instead
-// of comparing (look at them before committing: docs/rendering.md).
+// of comparing (look at them before committing: docs/rendering.md, "Tests and golden images").
 #include "gui_fixture.h"
 
 #include "code.h"

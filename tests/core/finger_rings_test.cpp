@@ -1,4 +1,4 @@
-// The rings of issue 10: the neutral hand's fingers must not swell into a band at each PIP
+// No rings: the neutral hand's fingers must not swell into a band at each PIP
 // and DIP joint. Measured on the bind mesh, so it is the shape itself, not the skinning.
 #include "handmesh.h"
 #include "kinematics.h"
@@ -58,8 +58,8 @@ Ring ringAt(const HandMesh& mesh, const JointTransforms& bind, Digit digit, Join
 
 // The skin at a finger's PIP and DIP joints stands out from the shafts beside it (4.5-7.5 mm
 // either side) by at most kMaxBulge on average: a joint a little wider than its shafts, as
-// real fingers are, but no ring. The mesh with the rings measured 0.61-0.84 mm, now 0.29-0.42
-// (docs/rendering.md, "Rings at the finger joints").
+// real fingers are, but no ring: 0.29-0.42 mm, against 0.61-0.84 with wider blends at the
+// joints (docs/skinning.md, "Rings at the finger joints").
 constexpr double kMaxBulge = 0.45; // mm
 
 TEST(FingerRings, NoJointSwellsIntoARing) {

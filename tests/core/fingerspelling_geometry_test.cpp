@@ -260,7 +260,7 @@ TEST(LetterShape, KRaisesTheIndexAnglesTheMiddleAndPutsTheThumbBetween) {
     EXPECT_LT(h.knuckleBend(Index), 10.0f);  // the index straight up
     // The thumb points up between the two, its tip against the middle finger as near its
     // middle phalanx as this thumb reaches (approximate: just below the middle joint; 22.7 mm
-    // from it before issue 10's re-aim).
+    // from it with the code that read poorly on the contact sheet, docs/handmodel.md).
     EXPECT_GT(h.direction(Thumb).y, 0.8f);
     EXPECT_LT(h.thumbTipToFinger(Middle), kRestsOn);
     EXPECT_LT(glm::length(h.tip(Thumb) - h.at(JointId::MiddlePip)), 15.0f);

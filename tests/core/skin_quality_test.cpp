@@ -1,6 +1,6 @@
 // Skin quality over every shipped entry (db/seed/*.tsv) at every key of every animation: the
 // measures of core/mesh/skin_quality.h, bounded. The worst entry per measure is printed for
-// both skinning methods, with and without the relaxation (docs/rendering.md quotes them):
+// both skinning methods, with and without the relaxation (docs/skinning.md, "Skin quality"):
 //     build/tests/core_tests --gtest_filter='SkinQuality.*'
 
 #include "correctives.h"
@@ -22,12 +22,12 @@
 namespace hc {
 namespace {
 
-// The bounds (not to be loosened to pass; see docs/rendering.md for the figures). The flips
-// (since the untangling), the edge stretch and the segment radius (since the correctives fitted
-// to the offline skin target keep the thenar's volume) are met; the web dihedral since session
-// 10, when the taught shapes' thumbs came round in front of the palm (the metacarpal pressed
-// flat across it had folded the web past 150 degrees) and the measure stopped counting the
-// ring around the thumb's base at the wrist as web (skin_quality.h; the report prints it).
+// The bounds (not to be loosened to pass; docs/skinning.md, "Skin quality", has the figures).
+// All are met: the flips by the untangling, the edge stretch, the segment radius by the
+// correctives fitted to the offline skin target (it keeps the thenar's volume), the web
+// dihedral because the taught shapes' thumbs come round in front of the palm (a metacarpal
+// pressed flat across it folds the web past 150 degrees) and the web leaves out the ring around
+// the thumb's base at the wrist (skin_quality.h; the report prints it).
 constexpr int kMaxFlippedTriangles = 0;
 constexpr float kMaxEdgeStretch = 3.0f;          // skinned / bind edge length
 constexpr float kMaxWebDihedralChange = 60.0f;   // degrees

@@ -147,7 +147,7 @@ TEST(SkinTarget, DISABLED_ThumbIndexWebKeepsItsDihedralAngles) {
 
 // The other preset, SkinTargetOptions::smoothWeb(), brings O's web within the bound (the
 // defaults leave 112 degrees) and Ten (paper)'s (138): 49 and 55 degrees measured, no flip
-// (figures under the web measure before session 10, which counted the ring at the wrist too).
+// (figures measured with the ring around the thumb's base at the wrist counted as web).
 TEST(SkinTarget, TheWebPresetSmoothsTheWebOfOAndTen) {
     const Fixture& f = fixture();
     const mesh::SkinTargetSolver web(f.model, f.mesh, mesh::SkinTargetOptions::smoothWeb());

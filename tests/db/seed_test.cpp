@@ -118,7 +118,7 @@ TEST(Seeds, HaveGripAndGestureEntries) {
 }
 
 TEST(Seeds, FreshLibraryHasTheShippedContentEachWithADescription) {
-    // The acceptance of the library issue: 26 letters, 11+ numbers, the Table 1 shapes, 10+
+    // What the shipped library must hold: 26 letters, 11+ numbers, the Table 1 shapes, 10+
     // manipulative tasks and gestures, every entry described for a student.
     ScratchDir dir;
     auto library = openOrFail(dir.file("lib.sqlite"));

@@ -1,7 +1,7 @@
 // skinfolds: the skin-quality measures (core/mesh/skin_quality.h) of every entry of library seed
 // or export files, at every key of an animation, for the shipped skinning and for corrections
-// that were tried against its folds and did not remove them (docs/rendering.md, "Why the folds
-// are left"). Built with -DHANDCODE_TOOLS=ON.
+// that were tried against its folds and did not remove them (docs/skinning.md, "Why blending
+// alone leaves folds"). Built with -DHANDCODE_TOOLS=ON.
 //   build/tools/skinfolds [--method NAME] [--each] [--where NAME] db/seed/*.tsv
 //   build/tools/skinfolds [--method NAME] --sweep
 // --where NAME prints the flipped triangles of the pose NAME (as --each names it): each corner's

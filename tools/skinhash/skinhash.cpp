@@ -1,11 +1,11 @@
 // Hashes of the skin's raw float bits, to check that a change to the skinning (core/mesh/
 // skinning.cpp and its internals) or to how it is compiled gives the same floats. Usage:
-//   skinhash                 the default skin of five poses (the hash docs/rendering.md quotes
-//                            for sessions 4 and 6, "Skinning cost")
+//   skinhash                 the default skin of five poses (docs/skinning.md, "The same
+//                            floats on every path")
 //   skinhash FILE.tsv...     every entry of seed/export files, each key of each animation:
 //                            the still skin (the default: the correctives, the untangling and
 //                            the crease stage) and the skin of a view in motion (the
-//                            correctives alone), positions and normals (session 9)
+//                            correctives alone), positions and normals
 // Two builds agree when they print the same lines.
 #include "code.h"
 #include "handmesh.h"

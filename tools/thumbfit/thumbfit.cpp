@@ -1,8 +1,8 @@
 // thumbfit: the nearest poses to a code whose thumb-index web keeps its shape. Where the
 // thumb crosses the palm with its metacarpal pressed flat against it (the CMC flexed, no
 // palmar abduction: U's "a6Bc4"), the skin between the metacarpal and the palm has nowhere to
-// go and the web folds past 150 degrees (docs/rendering.md, "Session 10: the thumb comes round
-// in front of the palm"). A real thumb reaches across the palm by opposition: its metacarpal
+// go and the web folds past 150 degrees (docs/handmodel.md, "Thumbs round in front of the
+// palm"). A real thumb reaches across the palm by opposition: its metacarpal
 // turns out of the palm (d, palmar abduction) as it flexes. This tool varies the thumb's four
 // DOF (a, b, c, d) around the code, keeps the candidates whose thumb tip and IP joint stay
 // within --move mm of the code's (so the handshape reads the same) and whose bone capsules go

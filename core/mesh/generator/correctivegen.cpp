@@ -16,7 +16,7 @@
 namespace {
 constexpr std::uint32_t kSeed = 2026;
 // Fitted to the offline skin target (about 60 ms a pose: 800 poses take under a minute), which
-// keeps the thenar's volume; `untangle` fits to the untangling alone (docs/rendering.md,
+// keeps the thenar's volume; `untangle` fits to the untangling alone (docs/skinning.md,
 // "Correctives").
 constexpr long kSamples = 800;
 } // namespace

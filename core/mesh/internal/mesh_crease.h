@@ -56,8 +56,8 @@ struct CreaseOptions {
     /// by the vertex's blended rotation (Laplacian editing).
     float bend = 1.0f;
     /// Scale of the bind Laplacian in that target (0: a membrane that forgets the rest detail).
-    /// 0 since session 8's untangling (one ring after the correctives): with 0.25, G stayed at
-    /// 69 degrees; with 0, 20 shipped poses over the web's bound instead of 21, G 54.
+    /// 0: with 0.25 the web of G stayed at 69 degrees, with 0 it came to 54 (on codes whose
+    /// thumbs pressed the metacarpal flat across the palm).
     float detail = 0.0f;
     /// Tried (no better): whether that bind Laplacian is also scaled by how much the vertex's
     /// edges shrank or grew (their mean length, posed / bind).

@@ -1,8 +1,8 @@
 #pragma once
 // Splitting the skinning's independent loops between the calling thread and one helper thread
-// (docs/rendering.md, "Skinning cost"). The work is cut into chunks that both threads claim as
-// they go, so the result never depends on who ran what, and a helper slow to wake (or busy with
-// another caller) costs nothing: the caller then runs every chunk itself.
+// (docs/skinning.md, "The same floats on every path"). The work is cut into chunks that both
+// threads claim as they go, so the result never depends on who ran what, and a helper slow to
+// wake (or busy with another caller) costs nothing: the caller then runs every chunk itself.
 
 #include <cstddef>
 #include <functional>

@@ -371,7 +371,8 @@ HandShape::HandShape(const HandModel& model, const JointTransforms& f) {
             }
             if (k > 0) {
                 // The joint a few percent wider than the shafts, swelling over most of the
-                // phalanges' length rather than in a band (the rings of issue 10).
+                // phalanges' length rather than in a band (docs/skinning.md, "Rings at the
+                // finger joints").
                 const float rj = 0.5f * (r[k - 1] + r[k]);
                 add(ellipsoid(local, start, {1.0f * rj, 1.15f * rj, 0.94f * depth * rj}, 1.5f));
             }

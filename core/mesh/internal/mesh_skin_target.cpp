@@ -134,8 +134,8 @@ SkinTargetSolver::SkinTargetSolver(const HandModel& model, const HandMesh& mesh,
         if (row[v])
             m_rows.push_back(std::uint32_t(v));
 
-    // The web edges, picked as SkinMeasure picked them until session 10 (by weights, the ring
-    // at the wrist included), and per zone vertex the ones whose angle it changes (it is a
+    // The web edges, picked by weights alone (the ring at the wrist included, unlike
+    // SkinMeasure's web), and per zone vertex the ones whose angle it changes (it is a
     // corner of either triangle).
     {
         std::vector<char> web(n, 0);

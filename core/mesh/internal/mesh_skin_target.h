@@ -1,5 +1,5 @@
 #pragma once
-// The offline skin target (issue 10): an "ideal" skin of a pose for fitting pose-space
+// The offline skin target (docs/skinning.md): an "ideal" skin of a pose for fitting pose-space
 // correctives at build time, with no runtime budget. It takes the shipped skinning's output
 // (hc::Skinner's default) and moves the blended vertices of the thumb's blend zone (the
 // vertices with a thumb CMC or MCP share and two rings around them; never a rigidly skinned
@@ -87,7 +87,7 @@ struct SkinTargetOptions {
     /// If > 0, the push is away from the axis' line rather than from the nearest point of the
     /// segment (which, past the segment's end, is the joint: a ball around it).
     float pressureRadial = 1.0f;
-    /// Tried (session 8): if > 0, the push is scaled by the cosine (to this power, 0 behind)
+    /// Tried, off: if > 0, the push is scaled by the cosine (to this power, 0 behind)
     /// between it and the palm's front, so that the thenar swells toward the palm rather than
     /// into the round bulge at the thumb's base that D, U and S show. The radius bound holds
     /// (5.96 %) and the web is a little smoother (142 degrees against 149), but the bulge only

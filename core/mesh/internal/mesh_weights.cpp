@@ -16,7 +16,7 @@ glm::vec3 axis(const glm::mat4& m, int i) {
 // Palm-side widening of the finger blends: over the shipped poses the flipped triangles inside
 // the curled fingers' PIP and DIP zones go from 40-50 per bone and pose to almost none (20 in
 // all), those at the knuckles (MCP) from 50-120 to about 20. 1.6 left PIP folds; 2.2 thinned
-// the bent segments past the 6 % radius bound (docs/rendering.md).
+// the bent segments past the 6 % radius bound (docs/skinning.md, "Skin weights").
 constexpr float kPalmWiden = 1.9f;
 // The same for the wrist, except within 5-15 mm of the thumb (the thenar keeps the narrow blend:
 // wider there, the thumb's metacarpal lost 14 % of its radius instead of 11 %). With it the
