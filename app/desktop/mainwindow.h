@@ -119,6 +119,7 @@ private:
     void buildStudentMode();
     void buildStudentMenu();
     void setWorkbenchReachable(bool on);
+    void setStudentLayout(bool student);
     void updateStudentHandInput();
     QWidget* buildTransport(QWidget* parent);
     void connectSession();
@@ -163,6 +164,7 @@ private:
     QWidget* m_infoBox = nullptr;
     QWidget* m_studentPane = nullptr;
     QAction* m_studentModeAction = nullptr;
+    QAction* m_leaveStudentAction = nullptr;
     QList<QAction*> m_studentActions; ///< the Student menu's (reachable in student mode)
     // What student mode hides and gives back.
     bool m_studentOn = false;

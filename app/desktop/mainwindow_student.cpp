@@ -105,7 +105,7 @@ void MainWindow::buildStudentMenu() {
         menu->insertAction(csv, a);
     menu->insertSeparator(csv);
     leave->setEnabled(false);
-    connect(m_studentModeAction, &QAction::toggled, leave, &QAction::setEnabled);
+    m_leaveStudentAction = leave;
 }
 
 QByteArray MainWindow::workbenchState() const {
@@ -185,17 +185,25 @@ void MainWindow::setWorkbenchReachable(bool on) {
     }
 }
 
+// The student's pane instead of the workbench's panel, fields, transport and status, and the
+// Student menu's toggle and Leave entry to match.
+void MainWindow::setStudentLayout(bool student) {
+    m_studentOn = student;
+    {
+        const QSignalBlocker block(m_studentModeAction);
+        m_studentModeAction->setChecked(student);
+    }
+    m_leaveStudentAction->setEnabled(student);
+    for (QWidget* w : {m_panelBox, m_fieldsBox, m_transportBar, m_infoBox,
+                       static_cast<QWidget*>(m_poseStatus)})
+        w->setVisible(!student);
+    m_studentPane->setVisible(student);
+}
+
 void MainWindow::enterStudentMode() {
     if (m_studentOn)
         return;
-    m_studentOn = true;
-    {
-        const QSignalBlocker block(m_studentModeAction);
-        m_studentModeAction->setChecked(true);
-    }
-    for (QAction* a : m_studentActions)
-        if (a->text() == tr("L&eave student mode"))
-            a->setEnabled(true);
+    setStudentLayout(true);
     m_workbenchState = saveState();
     m_workbenchSplit = m_split->sizes();
     m_workbenchPose = m_session->pose();
@@ -206,13 +214,9 @@ void MainWindow::enterStudentMode() {
     m_session->pause();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         dock->hide();
-    for (QWidget* w : {m_panelBox, m_fieldsBox, m_transportBar, m_infoBox,
-                       static_cast<QWidget*>(m_poseStatus)})
-        w->hide();
     setWorkbenchReachable(false);
     m_hotkeys->setEnabled(false);
     statusBar()->clearMessage();
-    m_studentPane->show();
     const int total = std::max(1, m_split->width());
     m_split->setSizes({0, total - kStudentPaneWidth, kStudentPaneWidth});
     m_session->changePose(relaxedRestPose(), paperProfile(), tr("Student mode"));
@@ -226,18 +230,7 @@ void MainWindow::leaveStudentMode() {
         return;
     m_student->showLessons(); // stops a lesson (its answers are saved)
     m_view->setTargetPose({});
-    m_studentOn = false;
-    {
-        const QSignalBlocker block(m_studentModeAction);
-        m_studentModeAction->setChecked(false);
-    }
-    for (QAction* a : m_studentActions)
-        if (a->text() == tr("L&eave student mode"))
-            a->setEnabled(false);
-    m_studentPane->hide();
-    for (QWidget* w : {m_panelBox, m_fieldsBox, m_transportBar, m_infoBox,
-                       static_cast<QWidget*>(m_poseStatus)})
-        w->show();
+    setStudentLayout(false);
     restoreState(m_workbenchState);
     m_split->setSizes(m_workbenchSplit);
     setWorkbenchReachable(true);

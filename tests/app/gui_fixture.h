@@ -4,9 +4,12 @@
 #include "code.h"
 #include "offscreenrender.h"
 
+#include <QCoreApplication>
+#include <QDeadlineTimer>
 #include <QGuiApplication>
 #include <QImage>
 #include <QStandardPaths>
+#include <QThread>
 #ifdef HANDCODE_WIDGETS
 #include <QApplication>
 #endif
@@ -18,6 +21,28 @@
 #include <vector>
 
 namespace hc::test {
+
+/// Lets the event loop run for `ms` milliseconds (frames, timers, queued calls).
+inline void settle(int ms) {
+    QDeadlineTimer deadline(ms);
+    while (!deadline.hasExpired()) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        QThread::msleep(2);
+    }
+}
+
+/// Lets the event loop run until `done` (false after `ms`: a guard against a hang, not a
+/// timing assertion).
+inline bool waitUntil(const std::function<bool()>& done, int ms = 30000) {
+    QDeadlineTimer deadline(ms);
+    while (!done()) {
+        if (deadline.hasExpired())
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        QThread::msleep(1);
+    }
+    return true;
+}
 
 /// The pose of a code the test knows to be valid (a failure, and neutral, if it is not).
 inline PoseVector poseOf(const char* code) {

@@ -5,14 +5,7 @@
 #   xvfb-run -a -s "-screen 0 1280x1024x24" tests/app/quiet_start.sh build/app/desktop/handcode
 set -euo pipefail
 app=${1:?usage: quiet_start.sh path/to/handcode}
-command -v xdotool >/dev/null || { echo "xdotool is not installed"; exit 77; }
-[ -n "${DISPLAY:-}" ] || { echo "no DISPLAY (run under xvfb-run -a)"; exit 77; }
-
-work=$(mktemp -d)
-pid=""
-cleanup() { [ -n "$pid" ] && kill "$pid" 2>/dev/null; wait 2>/dev/null; rm -rf "$work"; }
-trap cleanup EXIT
-export XDG_CONFIG_HOME=$work/config XDG_DATA_HOME=$work/data
+. "$(dirname "$0")/x_client.sh"
 unset XDG_RUNTIME_DIR
 
 "$app" --version >"$work/version.out" 2>"$work/version.err"
@@ -21,13 +14,7 @@ grep -q '^handcode ' "$work/version.out" || { echo "--version printed:"; cat "$w
 
 "$app" --db "$work/lib.sqlite" >"$work/app.out" 2>"$work/app.err" &
 pid=$!
-win=""
-for _ in $(seq 1 150); do
-  win=$(xdotool search --onlyvisible --name '^Handcode$' 2>/dev/null | head -1 || true)
-  [ -n "$win" ] && break
-  sleep 0.2
-done
-[ -n "$win" ] || { echo "the window did not appear"; cat "$work/app.err"; exit 1; }
+find_window
 sleep 3 # the first frames, the library, the lessons
 xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win"
 xdotool key --window "$win" ctrl+q

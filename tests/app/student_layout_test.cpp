@@ -3,6 +3,7 @@
 // size of the display's screen: tests/CMakeLists.txt runs it on Xvfb screens of 1366x768 and
 // 1280x800; on any other display it skips.
 #include "gui_fixture.h"
+#include "layout_check.h"
 
 #include "lessonpicker.h"
 #include "lessonplayer.h"
@@ -28,54 +29,13 @@
 namespace hc {
 namespace {
 
-void settle(int ms) {
-    QDeadlineTimer deadline(ms);
-    while (!deadline.hasExpired()) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-        QThread::msleep(2);
-    }
-}
-
-bool waitUntil(const std::function<bool()>& done) {
-    QDeadlineTimer deadline(20000);
-    while (!done()) {
-        if (deadline.hasExpired())
-            return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-        QThread::msleep(1);
-    }
-    return true;
-}
-
-// Where `w` lies on the screen, and whether an ancestor cuts any of it off.
-struct Placement {
-    QRect onScreen;
-    bool clipped = false;
-};
-
-Placement placementOf(QWidget* w) {
-    Placement p;
-    p.onScreen = QRect(w->mapToGlobal(QPoint(0, 0)), w->size());
-    for (QWidget* a = w->parentWidget(); a; a = a->parentWidget()) {
-        const QRect ancestor(a->mapToGlobal(QPoint(0, 0)), a->size());
-        if (!ancestor.contains(p.onScreen))
-            p.clipped = true;
-    }
-    return p;
-}
+using test::settle;
+using test::waitUntil;
 
 class StudentLayout : public ::testing::Test {
 protected:
     void SetUp() override {
-        const QString want = qEnvironmentVariable("HANDCODE_LAYOUT_SCREEN");
-        if (want.isEmpty())
-            GTEST_SKIP() << "run by tests/CMakeLists.txt on a screen of HANDCODE_LAYOUT_SCREEN";
-        HC_REQUIRE_RENDERING();
-        const QScreen* screen = QGuiApplication::primaryScreen();
-        ASSERT_TRUE(screen);
-        m_screen = screen->availableGeometry();
-        ASSERT_EQ(QStringLiteral("%1x%2").arg(m_screen.width()).arg(m_screen.height()), want)
-            << "the display is not the screen this test is for";
+        HC_REQUIRE_LAYOUT_SCREEN(m_screen);
         ASSERT_TRUE(m_dir.isValid());
         QSettings().remove(QStringLiteral("window"));
         m_window = std::make_unique<MainWindow>();
@@ -95,36 +55,12 @@ protected:
         EXPECT_TRUE(m_screen.contains(m_window->frameGeometry()))
             << page << ": the window " << m_window->frameGeometry().width() << "x"
             << m_window->frameGeometry().height() << " is larger than the screen";
-        int controls = 0;
         QList<QWidget*> widgets = m_window->studentMode()->findChildren<QWidget*>();
         widgets << m_window->viewContainer();
-        for (QWidget* w : widgets) {
-            const bool control = qobject_cast<QAbstractButton*>(w) ||
-                                 qobject_cast<QLineEdit*>(w) || qobject_cast<QComboBox*>(w) ||
-                                 qobject_cast<QAbstractSlider*>(w) ||
-                                 qobject_cast<QAbstractItemView*>(w) ||
-                                 qobject_cast<ProgressView*>(w) || w == m_window->viewContainer();
-            if (!control || !w->isVisible() || qobject_cast<QAbstractSlider*>(w->parentWidget()) ||
-                qobject_cast<QLineEdit*>(w->parentWidget()))
-                continue; // parts of a control (a line edit's clear button)
-            if (qobject_cast<QAbstractSlider*>(w) &&
-                qobject_cast<QAbstractItemView*>(w->parentWidget()->parentWidget()))
-                continue; // a list's own scroll bar
-            ++controls;
-            const Placement p = placementOf(w);
-            const QString name = QString::fromLatin1(w->metaObject()->className()) + " '" +
-                                 (qobject_cast<QAbstractButton*>(w)
-                                      ? qobject_cast<QAbstractButton*>(w)->text()
-                                      : w->accessibleName()) +
-                                 "'";
-            EXPECT_TRUE(m_screen.contains(p.onScreen))
-                << page << ": " << name.toStdString() << " at " << p.onScreen.x() << ","
-                << p.onScreen.y() << " " << p.onScreen.width() << "x" << p.onScreen.height()
-                << " is not inside the screen";
-            EXPECT_FALSE(p.clipped) << page << ": " << name.toStdString() << " is cut off";
-            EXPECT_GE(w->width(), std::min(24, w->minimumSizeHint().width()))
-                << page << ": " << name.toStdString() << " is squeezed";
-        }
+        const int controls = test::expectControlsOnScreen(
+            widgets, m_screen, QString::fromLatin1(page), [this](const QWidget* w) {
+                return qobject_cast<const ProgressView*>(w) || w == m_window->viewContainer();
+            });
         EXPECT_GT(controls, 3) << page;
     }
 

@@ -28,6 +28,9 @@
 namespace hc {
 namespace {
 
+using test::settle;
+using test::waitUntil;
+
 const char kQuiz[] = R"lua(lesson { title = "Test quiz", level = 1 }
 say("Welcome")
 show("A", "this is A")
@@ -44,18 +47,6 @@ ask("Which letter is this?", "A")
 local t = nil
 say(t.missing)
 )lua";
-
-// Lets the event loop run until `done` (a guard against a hang, not a timing assertion).
-bool waitUntil(const std::function<bool()>& done) {
-    QDeadlineTimer deadline(20000);
-    while (!done()) {
-        if (deadline.hasExpired())
-            return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        QThread::msleep(2);
-    }
-    return true;
-}
 
 class StudentModeTest : public ::testing::Test {
 protected:

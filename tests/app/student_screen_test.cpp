@@ -50,22 +50,10 @@
 namespace hc {
 namespace {
 
+using test::settle;
+using test::waitUntil;
+
 using scripting::StepKind;
-
-bool waitUntil(const std::function<bool()>& done, int ms = 30000) {
-    QDeadlineTimer deadline(ms);
-    while (!done()) {
-        if (deadline.hasExpired())
-            return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-        QThread::msleep(1);
-    }
-    return true;
-}
-
-void settle(int ms) {
-    waitUntil([] { return false; }, ms);
-}
 
 QString plain(const QString& text) {
     return Qt::mightBeRichText(text) ? QTextDocumentFragment::fromHtml(text).toPlainText() : text;

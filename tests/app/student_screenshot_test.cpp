@@ -4,6 +4,7 @@
 //   HANDCODE_SCREENSHOT_DIR=docs/screenshots xvfb-run -a -s "-screen 0 1366x768x24"
 //       build/tests/app_tests --gtest_filter='StudentScreenshots.*'
 #include "gui_fixture.h"
+#include "window_shot.h"
 
 #include "lessonplayer.h"
 #include "lessonsession.h"
@@ -27,39 +28,10 @@
 namespace hc {
 namespace {
 
-void settle(int ms) {
-    QDeadlineTimer deadline(ms);
-    while (!deadline.hasExpired()) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-        QThread::msleep(5);
-    }
-}
+using test::settle;
+using test::waitUntil;
 
-bool waitUntil(const std::function<bool()>& done) {
-    QDeadlineTimer deadline(30000);
-    while (!done()) {
-        if (deadline.hasExpired())
-            return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        QThread::msleep(2);
-    }
-    return true;
-}
-
-// The window as the user sees it: the widgets, with the 3D view's frame drawn into its
-// container (a widget grab leaves the OpenGL window blank).
-QImage shot(MainWindow& w) {
-    QImage frame = w.view()->grabFrame();
-    QImage image = w.grab().toImage().convertToFormat(QImage::Format_ARGB32);
-    image.setDevicePixelRatio(1);
-    for (QWidget* child : w.findChildren<QWidget*>()) {
-        if (qstrcmp(child->metaObject()->className(), "QWindowContainer") != 0)
-            continue;
-        QPainter p(&image);
-        p.drawImage(QRect(child->mapTo(&w, QPoint(0, 0)), child->size()), frame);
-    }
-    return image;
-}
+using test::windowShot;
 
 // A few weeks of a student's answers, so that the charts have something to show.
 void seedHistory(db::ProgressStore& store, std::int64_t student) {
@@ -129,12 +101,12 @@ TEST(StudentScreenshots, LessonQuizAndProgress) {
     ASSERT_TRUE(runUntil(lesson, StepKind::Spell));
     pauseAtLetter(w, 2);
     settle(400);
-    EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-lesson.png")));
+    EXPECT_TRUE(windowShot(w).save(QDir(out).filePath("student-lesson.png")));
 
     ASSERT_TRUE(runUntil(lesson, StepKind::Ask));
     w.session()->seek(w.session()->duration()); // where the word ends: the relaxed hand
     settle(300);
-    EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-question.png")));
+    EXPECT_TRUE(windowShot(w).save(QDir(out).filePath("student-question.png")));
 
     // a wrong answer: the word named as it was asked, replayed with its letters highlighted
     mode->player()->answerBox()->setText("BLUR");
@@ -142,7 +114,7 @@ TEST(StudentScreenshots, LessonQuizAndProgress) {
     settle(200);
     pauseAtLetter(w, 3);
     settle(400);
-    EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-wrong.png")));
+    EXPECT_TRUE(windowShot(w).save(QDir(out).filePath("student-wrong.png")));
 
     ASSERT_TRUE(runUntil(lesson, StepKind::Spell));
     const QString word = QString::fromStdString(lesson->step().name);
@@ -152,15 +124,15 @@ TEST(StudentScreenshots, LessonQuizAndProgress) {
     settle(200);
     pauseAtLetter(w, 1);
     settle(400);
-    EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-right.png")));
+    EXPECT_TRUE(windowShot(w).save(QDir(out).filePath("student-right.png")));
 
     mode->showLessons();
     mode->showProgress();
     settle(300);
-    EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-progress.png")));
+    EXPECT_TRUE(windowShot(w).save(QDir(out).filePath("student-progress.png")));
     mode->showLessons();
     settle(200);
-    EXPECT_TRUE(shot(w).save(QDir(out).filePath("student-lessons.png")));
+    EXPECT_TRUE(windowShot(w).save(QDir(out).filePath("student-lessons.png")));
     w.leaveStudentMode();
 }
 

@@ -4,8 +4,12 @@
 // of the display's screen: tests/CMakeLists.txt runs it on Xvfb screens of 1366x768 and
 // 1280x800. With HANDCODE_SCREENSHOT_DIR it also saves docs/screenshots/workbench.png.
 #include "gui_fixture.h"
+#include "layout_check.h"
+#include "window_shot.h"
 
+#include "animationauthoring.h"
 #include "authoringui.h"
+#include "bookmarks.h"
 #include "mainwindow.h"
 
 #include <QAbstractButton>
@@ -28,40 +32,16 @@
 namespace hc {
 namespace {
 
-void settle(int ms) {
-    QDeadlineTimer deadline(ms);
-    while (!deadline.hasExpired()) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-        QThread::msleep(2);
-    }
-}
+using test::settle;
+using test::waitUntil;
 
-QRect onScreen(const QWidget* w) {
-    return QRect(w->mapToGlobal(QPoint(0, 0)), w->size());
-}
 
-// The window as the user sees it, the 3D view's frame drawn into its container.
-QImage shot(MainWindow& w) {
-    QImage frame = w.view()->grabFrame();
-    QImage image = w.grab().toImage().convertToFormat(QImage::Format_ARGB32);
-    image.setDevicePixelRatio(1);
-    QPainter p(&image);
-    QWidget* container = w.viewContainer();
-    p.drawImage(QRect(container->mapTo(&w, QPoint(0, 0)), container->size()), frame);
-    return image;
-}
+using test::windowShot;
 
 class WorkbenchLayout : public ::testing::Test {
 protected:
     void SetUp() override {
-        const QString want = qEnvironmentVariable("HANDCODE_LAYOUT_SCREEN");
-        if (want.isEmpty())
-            GTEST_SKIP() << "run by tests/CMakeLists.txt on a screen of HANDCODE_LAYOUT_SCREEN";
-        HC_REQUIRE_RENDERING();
-        const QScreen* screen = QGuiApplication::primaryScreen();
-        ASSERT_TRUE(screen);
-        m_screen = screen->availableGeometry();
-        ASSERT_EQ(QStringLiteral("%1x%2").arg(m_screen.width()).arg(m_screen.height()), want);
+        HC_REQUIRE_LAYOUT_SCREEN(m_screen);
         ASSERT_TRUE(m_dir.isValid());
     }
     std::unique_ptr<MainWindow> open() {
@@ -84,40 +64,13 @@ protected:
             ++docks;
             EXPECT_TRUE(d->isVisible()) << d->windowTitle().toStdString() << " is not shown";
             EXPECT_FALSE(d->isFloating()) << d->windowTitle().toStdString();
-            EXPECT_TRUE(m_screen.contains(onScreen(d))) << d->windowTitle().toStdString();
+            EXPECT_TRUE(m_screen.contains(test::onScreen(d))) << d->windowTitle().toStdString();
             EXPECT_GE(d->height(), 60) << d->windowTitle().toStdString() << " is squeezed";
         }
         EXPECT_GE(docks, 4);
-        int controls = 0;
-        for (QWidget* c : w.findChildren<QWidget*>()) {
-            const bool control = qobject_cast<QAbstractButton*>(c) || qobject_cast<QLineEdit*>(c) ||
-                                 qobject_cast<QComboBox*>(c) || qobject_cast<QAbstractSpinBox*>(c) ||
-                                 qobject_cast<QAbstractSlider*>(c) ||
-                                 qobject_cast<QAbstractItemView*>(c) || c == w.viewContainer();
-            if (!control || !c->isVisible() || qobject_cast<QLineEdit*>(c->parentWidget()) ||
-                qobject_cast<QAbstractSpinBox*>(c->parentWidget()) ||
-                qobject_cast<QDockWidget*>(c->parentWidget()) || // a dock's title buttons
-                (c->parentWidget() && qobject_cast<QAbstractItemView*>(c->parentWidget()->parentWidget())))
-                continue;
-            ++controls;
-            const QRect r = onScreen(c);
-            const QString name = QString::fromLatin1(c->metaObject()->className()) + " '" +
-                                 (qobject_cast<QAbstractButton*>(c)
-                                      ? qobject_cast<QAbstractButton*>(c)->text()
-                                      : c->toolTip().left(40)) +
-                                 "'";
-            EXPECT_TRUE(m_screen.contains(r))
-                << name.toStdString() << " at " << r.x() << "," << r.y() << " " << r.width()
-                << "x" << r.height() << " is not inside the screen";
-            for (QWidget* a = c->parentWidget(); a; a = a->parentWidget())
-                if (!onScreen(a).contains(r)) {
-                    ADD_FAILURE() << name.toStdString() << " is cut off by "
-                                  << a->metaObject()->className();
-                    break;
-                }
-            EXPECT_GE(c->width(), std::min(40, c->minimumSizeHint().width()))
-                << name.toStdString() << " is squeezed to " << c->width() << " px";
-        }
+        const int controls = test::expectControlsOnScreen(
+            w.findChildren<QWidget*>(), m_screen, QStringLiteral("the workbench"),
+            [&w](const QWidget* c) { return c == w.viewContainer(); });
         EXPECT_GT(controls, 30);
     }
 
@@ -133,7 +86,16 @@ TEST_F(WorkbenchLayout, TheDefaultLayoutShowsEveryPanelInsideTheScreen) {
     if (!out.isEmpty() && m_screen.width() == 1366) {
         QTest::keyClicks(w->viewContainer(), QStringLiteral("eeeffffffffggiijjjjjjjjkk"));
         settle(400);
-        EXPECT_TRUE(shot(*w).save(QDir(out).filePath("workbench.png")));
+        EXPECT_TRUE(windowShot(*w).save(QDir(out).filePath("workbench.png")));
+        // named bookmarks, and two of them keyed on the timeline
+        Bookmarks* marks = w->authoringUi()->authoring()->bookmarks();
+        marks->insert(-1, {QStringLiteral("a4b3c3DhLm4n9o6pq5r9s6T"), true, "Victory"});
+        marks->insert(-1, {QStringLiteral("0B0"), false, "Flat B"});
+        marks->insert(-1, {QStringLiteral("Ah2PT3"), false});
+        (void)w->authoringUi()->authoring()->setKey(0, *parseCode("a4b3c3DhLm4n9o6pq5r9s6T"));
+        (void)w->authoringUi()->authoring()->setKey(20, *parseCode("0B0"));
+        settle(400);
+        EXPECT_TRUE(windowShot(*w).save(QDir(out).filePath("workbench-bookmarks.png")));
     }
     w->close();
 }

@@ -30,13 +30,8 @@
 namespace hc {
 namespace {
 
-void settle(int ms) {
-    QDeadlineTimer deadline(ms);
-    while (!deadline.hasExpired()) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-        QThread::msleep(2);
-    }
-}
+using test::settle;
+using test::waitUntil;
 
 class Workbench : public ::testing::Test {
 protected:

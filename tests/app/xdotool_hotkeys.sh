@@ -6,14 +6,8 @@
 # SCREENSHOT_DIR=dir also saves the window, neutral and mid-authoring (docs/screenshots/).
 set -euo pipefail
 app=${1:?usage: xdotool_hotkeys.sh path/to/handcode}
-command -v xdotool >/dev/null || { echo "xdotool is not installed"; exit 77; }
-[ -n "${DISPLAY:-}" ] || { echo "no DISPLAY (run under xvfb-run -a)"; exit 77; }
-
-work=$(mktemp -d)
-pid=""
-cleanup() { [ -n "$pid" ] && kill "$pid" 2>/dev/null; wait 2>/dev/null; rm -rf "$work"; }
-trap cleanup EXIT
-export HANDCODE_POSE_FILE=$work/pose.txt XDG_CONFIG_HOME=$work/config XDG_DATA_HOME=$work/data
+. "$(dirname "$0")/x_client.sh"
+export HANDCODE_POSE_FILE=$work/pose.txt
 "$app" --db "$work/lib.sqlite" >"$work/app.log" 2>&1 &
 pid=$!
 
@@ -31,13 +25,7 @@ shot() {
   import -window "$win" "$SCREENSHOT_DIR/$1.png"
 }
 
-win=""
-for _ in $(seq 1 150); do
-  win=$(xdotool search --onlyvisible --name '^Handcode$' 2>/dev/null | head -1 || true)
-  [ -n "$win" ] && break
-  sleep 0.2
-done
-[ -n "$win" ] || { echo "the window did not appear"; cat "$work/app.log"; exit 1; }
+find_window
 sleep 3 # the hand mesh is built on start
 
 # Focus the 3D view: click in the middle of the window's view area.

@@ -2,7 +2,8 @@
 // letters A..Z: a speed-up of the planner, or a cache in front of it, must plan the very same
 // via poses. Each line holds one hash per first letter (FNV-1a over the plans of its 26
 // pairs, folded to 32 bits), so a change points at the letters it touches. The hashes are
-// those of the plain search (every sample of every candidate measured); a change meant to move
+// those of the plain search (every sample of every candidate measured) on the shipped letter
+// shapes; a new letter shape moves them, and a change meant to move
 // the paths takes the new ones from the failure messages.
 #include "spelling_path.h"
 
@@ -88,23 +89,23 @@ std::string spelledHashes(const TransitionPlanner& planner, double lps) {
 
 // maxVias 1: only single vias may be tried; the shares of 2 and 4 letters per second.
 constexpr const char* kOneViaCitation =
-    "51505b87 23257efb e6a5f8f1 5476b9b8 9c5bb525 1d56dd69 29e07245 5bb438e1 605ce674 "
-    "605ce674 a90b17df 408b2205 5c3b4993 db61d11a fea473bc 6b3d2590 cdff23e0 b8786c63 "
-    "fed0e72f 1e584d42 5d3344cf e482939b 8751c813 90965f11 a4c5c534 fb35b439";
+    "870c4fa3 26f9d839 3e965a62 f102bd03 5b77b782 bf886c90 ebfc62e8 a3e8f3e1 f004d0da "
+    "f004d0da ef301b33 1b58db20 b4be2267 f3c1e4b4 2aaf0b46 5068c435 d2b2a308 46b23f7c "
+    "6baefbaf 7b915c3f f91da999 ad46e215 42ce17b3 efb1d349 adcccd75 4dc13161";
 constexpr const char* kOneViaFluent =
-    "42f6d83a 1a0070fa c81fbd44 8d278db9 9e8544db 1237bedb 8f33afe7 daa33e20 0a08ecda "
-    "0a08ecda 70a7b209 58d41428 202016c9 556ed9e0 dcac9616 216e2d3a 079b1c86 92a4310d "
-    "d5c890b0 cba43d4a 7fe0c7c2 e482939b 8751c813 2c0cab6f a4c5c534 bf3d98da";
+    "6df049e6 f0a34f30 5ffe24cc 8b3c90d0 3c3d7dca 8571680d 2a0c7e40 b178a2ff 6430441d "
+    "6430441d 513c50a1 b3aae13e c505c97a ba5fa875 4ecbf402 ac6bf211 d52df833 938b08e7 "
+    "e3df497a 1c6383bb 61f0e812 83821c1b 29cb5c4b 27d9f54c adcccd75 f3bce4a1";
 // Spelled at 2 letters per second (8 free frames, no anticipation) and at 4 (3 or 4 free
 // frames, a quarter of the way anticipated).
 constexpr const char* kSpelledAt2 =
-    "207f7ae2 5e51d3cb 02975657 76c96cb0 8884c640 19eb9531 e906cec4 cc2f61a8 ac9ae51d "
-    "324866e7 18895eb3 14e09af3 1354ff24 e6063a30 eab808ca a8180302 fc74b203 40075316 "
-    "f3644f96 a39103ea 7bc391ff c6207810 eb9e9c19 13ae4155 cec707b5 f8c2dbb8";
+    "52c81605 3705f9ce d758c401 a8d7af9b c17b2983 13ba6e98 f62a4a04 a9a8aac5 08757bb5 "
+    "084e372a 910ab8eb 4fc194af 5264ce55 678d0b76 784c7246 710fc6d0 4c4f686a d75a721c "
+    "32eca378 c5d30004 42d0aafc f0bef95a d7e4b324 612f56e1 9eea65be 1047de80";
 constexpr const char* kSpelledAt4 =
-    "6ec5d463 e40c7325 a282119d 9b9ffc14 901ee548 a87af9cd b3cf7d1e 6f287c20 83554e9d "
-    "a4bb756c f37f1f05 c39656ce 9e6e4a9e 73e6a2c2 17e06e52 57c94a5e 38858727 4e305ae0 "
-    "b301f9e2 dbc9d87d 23f00848 c78131b5 28ded021 1cd6c8a9 e2767c53 44fa2cef";
+    "2da4b78d 0122a241 85389c2b 76685248 409eb505 77aa0e88 284c66a0 58ca3516 d1a439a2 "
+    "daf2fd7c a6b28de6 9bf96ed4 5e674c84 bf1a92d7 293ffe87 51bff36d 7d03740c 58454d74 "
+    "ebd728f4 f6160969 f2eccdda 2c2c99bb 0cc41233 3c6d26eb 09462ffb b4eabad7";
 
 TEST(SpellingPathGolden, DirectPlansOfEveryLetterPairAreUnchanged) {
     const SpellingPathPlanner planner;
