@@ -1,4 +1,4 @@
-// Writes docs/screenshots/authoring.png when HANDCODE_SCREENSHOT_DIR names a folder: the main
+// Writes authoring.png into HANDCODE_SCREENSHOT_DIR when it names a folder: the main
 // window with a pose being authored from the keyboard, the hand-configuration dock and the DOF
 // panel (the screen is grabbed, so the 3D view is in the picture):
 //   HANDCODE_SCREENSHOT_DIR=docs/screenshots xvfb-run -a -s "-screen 0 1400x1024x24"

@@ -1,4 +1,4 @@
-// Writes docs/screenshots/bookmarks-timeline.png when HANDCODE_SCREENSHOT_DIR names a folder
+// Writes bookmarks-timeline.png into HANDCODE_SCREENSHOT_DIR when it names a folder
 // (command: tests/app/authoring_screenshot_test.cpp):
 // the main window with bookmarks and a timeline of keys (the screen is grabbed, so the 3D view
 // is in the picture). Without the variable it only checks that the docks are shown.

@@ -65,7 +65,7 @@ inline int expectControlsOnScreen(const QList<QWidget*>& widgets, const QRect& s
             parent && (qobject_cast<const QLineEdit*>(parent) ||
                        qobject_cast<const QAbstractSpinBox*>(parent) ||
                        qobject_cast<const QAbstractSlider*>(parent) ||
-                       QString::fromLatin1(parent->metaObject()->className()) == "QDockWidget" ||
+                       parent->inherits("QDockWidget") ||
                        (parent->parentWidget() &&
                         qobject_cast<const QAbstractItemView*>(parent->parentWidget())));
         if (!control || part || !c->isVisible())

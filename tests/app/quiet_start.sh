@@ -16,8 +16,11 @@ grep -q '^handcode ' "$work/version.out" || { echo "--version printed:"; cat "$w
 pid=$!
 find_window
 sleep 3 # the first frames, the library, the lessons
-xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win"
-xdotool key --window "$win" ctrl+q
+# Typed as a user would (XTEST, to the focused window): focus the window first.
+xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win" 2>/dev/null || true
+eval "$(xdotool getwindowgeometry --shell "$win")"
+xdotool mousemove --window "$win" $((WIDTH / 2)) $((HEIGHT / 2)) click 1
+xdotool key ctrl+q
 for _ in $(seq 1 100); do
   kill -0 "$pid" 2>/dev/null || break
   sleep 0.1
