@@ -101,6 +101,13 @@ void MainWindow::buildStudentMenu() {
                                      [this] { leaveStudentMode(); });
     leave->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+W")));
     m_studentActions = {m_studentModeAction, start, review, progress, switchStudent, csv, leave};
+    // Quit stays within reach of a student: the File menu's own action, here too.
+    for (QAction* a : findChildren<QAction*>())
+        if (a->shortcut() == QKeySequence(QKeySequence::Quit)) {
+            menu->addSeparator();
+            menu->addAction(a);
+            m_studentActions << a;
+        }
     for (QAction* a : m_student->player()->keyActions())
         menu->insertAction(csv, a);
     menu->insertSeparator(csv);

@@ -29,4 +29,27 @@ if kill -0 "$pid" 2>/dev/null; then echo "the app did not quit on Ctrl+Q"; exit 
 wait "$pid" || { echo "the app quit with status $?"; cat "$work/app.err"; exit 1; }
 pid=""
 [ ! -s "$work/app.err" ] || { echo "a start and quit wrote to stderr:"; cat "$work/app.err"; exit 1; }
-echo "quiet start: nothing on stderr for --version, nor for a start and a quit"
+
+# --student NAME --lesson FILE: student mode at once, the lesson started (nothing to report).
+"$app" --db "$work/lib.sqlite" --student Tess \
+  --lesson "$(dirname "$0")/../../lessons/02_alphabet_a_to_i.lua" >"$work/app.out" 2>"$work/app.err" &
+pid=$!
+find_window
+sleep 3
+xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win" 2>/dev/null || true
+xdotool key ctrl+q
+for _ in $(seq 1 100); do
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.1
+done
+if kill -0 "$pid" 2>/dev/null; then echo "the app in student mode did not quit on Ctrl+Q"; exit 1; fi
+wait "$pid" || { echo "the app quit with status $?"; cat "$work/app.err"; exit 1; }
+pid=""
+[ ! -s "$work/app.err" ] || { echo "--student --lesson wrote to stderr:"; cat "$work/app.err"; exit 1; }
+# the student was added to the library file
+command -v sqlite3 >/dev/null && { sqlite3 "$work/lib.sqlite" "SELECT name FROM student" | grep -qx Tess ||
+  { echo "no student Tess in the library"; exit 1; }; }
+# --lesson alone is refused, with a message
+if "$app" --lesson x.lua >/dev/null 2>"$work/lesson.err"; then echo "--lesson without --student ran"; exit 1; fi
+grep -q -- "--lesson needs --student" "$work/lesson.err" || { cat "$work/lesson.err"; exit 1; }
+echo "quiet start: nothing on stderr for --version, a start and a quit, nor --student --lesson"

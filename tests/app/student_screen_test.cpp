@@ -333,7 +333,7 @@ TEST_F(StudentScreen, StudentModeHidesTheWorkbenchAndGivesItBackAsItWas) {
         if (!a->isSeparator())
             items << a->text().remove('&');
     for (const char* want : {"Start lesson\u2026", "Review due items", "Progress",
-                             "Switch student\u2026", "Leave student mode"})
+                             "Switch student\u2026", "Leave student mode", "Quit"})
         EXPECT_TRUE(items.contains(QString::fromUtf8(want))) << want;
     // Ctrl+Z, Ctrl+V and the rest do nothing here.
     QTest::keyClick(m_window.get(), Qt::Key_Z, Qt::ControlModifier);
