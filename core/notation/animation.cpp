@@ -83,6 +83,15 @@ std::optional<Interpolation> interpolationFromName(std::string_view name) {
     return std::nullopt;
 }
 
+double stepDistance(const PoseVector& a, const PoseVector& b) {
+    double sum = 0;
+    for (int d = 0; d < kDofCount; ++d) {
+        const double step = double(a[d]) - double(b[d]);
+        sum += step * step;
+    }
+    return std::sqrt(sum);
+}
+
 Result<Animation> Animation::fromKeys(std::vector<Keyframe> keys, double fps, Interpolation mode) {
     Animation a;
     if (Status s = a.setFps(fps); !s)
@@ -141,6 +150,7 @@ bool Animation::removeKeyAt(std::size_t index) {
 void Animation::clear() {
     m_keys.clear();
     m_tangents.clear();
+    m_passage.clear();
 }
 
 Status Animation::setFps(double fps) {
@@ -156,6 +166,7 @@ void Animation::setInterpolation(Interpolation mode) {
 }
 
 void Animation::updateTangents() {
+    updatePassage();
     if (m_mode != Interpolation::Smooth) {
         m_tangents.clear();
         return;
@@ -172,6 +183,45 @@ void Animation::updateTangents() {
             const double dNext = (m_keys[k + 1].pose[d] - m_keys[k].pose[d]) / hNext;
             m_tangents[k][d] = monotoneTangent(hPrev, dPrev, hNext, dNext);
         }
+    }
+}
+
+void Animation::updatePassage() {
+    m_passage.clear();
+    const std::size_t n = m_keys.size();
+    const auto passed = [&](std::size_t k) { return k > 0 && k + 1 < n && m_keys[k].through; };
+    bool any = false;
+    for (std::size_t k = 0; k < n && !any; ++k)
+        any = passed(k);
+    if (m_mode != Interpolation::Flat || !any)
+        return;
+    m_passage.assign(n, Passage{});
+    for (std::size_t k = 1; k < n; ++k)
+        m_passage[k].along =
+            m_passage[k - 1].along + stepDistance(m_keys[k - 1].pose, m_keys[k].pose);
+    // Each run from a resting key a over through keys to the next resting key b is one path.
+    // Its progress along the polyline is a C1 cubic through (frame, along) at the keys, zero
+    // speed at a and b. At a through key the speed is that of one ease over the whole run,
+    // L * 6 tau (1 - tau) / T (tau the key's share of the run's frames), so keys that lie where
+    // that ease would put them give exactly the one ease; it is capped at 3x the secant speed of
+    // either neighbouring segment, which keeps the progress monotone (Fritsch-Carlson), so the
+    // hand never runs back along its path. A key next to a segment of no length rests.
+    for (std::size_t a = 0; a + 1 < n;) {
+        std::size_t b = a + 1;
+        while (passed(b))
+            ++b;
+        const double length = m_passage[b].along - m_passage[a].along;
+        const double span = m_keys[b].frame - m_keys[a].frame;
+        for (std::size_t k = a + 1; k < b; ++k) {
+            const double tau = (m_keys[k].frame - m_keys[a].frame) / span;
+            const double ease = length / span * 6 * tau * (1 - tau);
+            const double before = (m_passage[k].along - m_passage[k - 1].along) /
+                                  (m_keys[k].frame - m_keys[k - 1].frame);
+            const double after = (m_passage[k + 1].along - m_passage[k].along) /
+                                 (m_keys[k + 1].frame - m_keys[k].frame);
+            m_passage[k].speed = std::max(0.0, std::min({ease, 3 * before, 3 * after}));
+        }
+        a = b;
     }
 }
 
@@ -208,8 +258,16 @@ StepValues Animation::sampleSteps(double frame) const {
             out[d] = k0.pose[d] + t * (k1.pose[d] - k0.pose[d]);
         return out;
     case Interpolation::Flat: {
-        // Cubic Hermite with both tangents zero (the smoothstep 3t² - 2t³).
-        const double s = t * t * (3 - 2 * t);
+        // Cubic Hermite with both tangents zero (the smoothstep 3t² - 2t³), or, next to a
+        // through key, the progress along the segment from the passage's speeds (in units of
+        // the segment's length per segment, so 0..1 between the keys).
+        double s = t * t * (3 - 2 * t);
+        if (!m_passage.empty() && (m_passage[i0].speed > 0 || m_passage[i1].speed > 0)) {
+            const double length = m_passage[i1].along - m_passage[i0].along;
+            const double m0 = m_passage[i0].speed * h / length;
+            const double m1 = m_passage[i1].speed * h / length;
+            s = std::clamp(s + m0 * t * (1 - t) * (1 - t) - m1 * t * t * (1 - t), 0.0, 1.0);
+        }
         for (int d = 0; d < kDofCount; ++d)
             out[d] =
                 clampBetween(k0.pose[d] + s * (k1.pose[d] - k0.pose[d]), k0.pose[d], k1.pose[d]);

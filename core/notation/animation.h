@@ -17,13 +17,23 @@ namespace hc {
 struct Keyframe {
     double frame = 0;
     PoseVector pose{};
+    /// Passed through, not stopped at: under flat interpolation the hand reaches this pose at
+    /// this frame still moving (a planned transition's via pose). See Interpolation::Flat; the
+    /// first and the last key rest whatever their flag, and the other modes ignore it.
+    bool through = false;
 
     bool operator==(const Keyframe&) const = default;
 };
 
 /// How in-between frames are computed, per DOF.
 enum class Interpolation {
-    Flat,    ///< the paper's choice: cubic ease in/out, zero tangent at every key
+    /// The paper's choice: cubic ease in/out, zero tangent at every key. Except at a through
+    /// key between two others: a run of through keys between two resting keys is one path,
+    /// the straight segments between the keys' poses, along which the hand eases out of the
+    /// first resting key and into the last, reaching each through key at its frame while
+    /// moving (Animation::sampleSteps). Every frame stays on those segments, and between its
+    /// two keys' values.
+    Flat,
     Linear,  ///< straight lines between keys
     Stepped, ///< hold each key until the next one
     Smooth,  ///< C1 monotone cubic through the keys (never overshoots)
@@ -33,6 +43,10 @@ enum class Interpolation {
 std::string_view interpolationName(Interpolation mode);
 /// The mode of a lower-case name, or nullopt.
 std::optional<Interpolation> interpolationFromName(std::string_view name);
+
+/// Euclidean distance between two poses in steps over all DOFs: how flat interpolation
+/// measures the path through a run of through keys.
+double stepDistance(const PoseVector& a, const PoseVector& b);
 
 /// Fractional step counts per DOF: an interpolated pose before a profile is applied.
 using StepValues = std::array<double, kDofCount>;
@@ -61,7 +75,8 @@ public:
     bool empty() const { return m_keys.empty(); }
     std::size_t size() const { return m_keys.size(); }
 
-    /// Inserts a key, or replaces the pose of the key already at that frame.
+    /// Inserts a resting key, or replaces the pose of the key already at that frame (which
+    /// keeps its `through`).
     Status setKey(double frame, const PoseVector& pose);
     /// Removes the key at exactly that frame; false when there is none.
     bool removeKey(double frame);
@@ -98,11 +113,20 @@ public:
 
 private:
     void updateTangents();
+    void updatePassage();
 
     std::vector<Keyframe> m_keys;
     // Smooth-mode tangents (steps per frame) at each key, kept in step with m_keys while the
     // mode is Smooth and empty otherwise, so parsing a flat animation does not pay for them.
     std::vector<StepValues> m_tangents;
+    // Flat mode with a through key between two others: per key, the distance along the keys'
+    // polyline from the first key (steps, Euclidean over the DOFs) and the speed along it at
+    // the key (steps per frame, 0 at a resting key). Empty otherwise: plain flat keys.
+    struct Passage {
+        double along = 0;
+        double speed = 0;
+    };
+    std::vector<Passage> m_passage;
     double m_fps = kDefaultFps;
     Interpolation m_mode = Interpolation::Flat;
 };

@@ -26,6 +26,9 @@ bool isIdentChar(char c) {
     return isIdentStart(c) || isDigit(c);
 }
 
+// Between a frame and its ':', marks a through key (Keyframe::through).
+constexpr char kThroughMark = '~';
+
 using text::columnOf;
 using text::quoteByte;
 
@@ -199,19 +202,25 @@ private:
                 return at(lineNo, w.column, "frames must be non-negative");
             return at(lineNo, w.column, "expected a frame number, found " + quoteByte(t[0]));
         }
-        const int afterDigits = w.column + static_cast<int>(i);
+        const std::size_t digits = i;
         if (i < t.size() && t[i] == '.')
-            return at(lineNo, afterDigits, "frames must be whole numbers");
+            return at(lineNo, w.column + static_cast<int>(i), "frames must be whole numbers");
+        const bool through = i < t.size() && t[i] == kThroughMark;
+        if (through)
+            ++i;
+        const int afterFrame = w.column + static_cast<int>(i);
         if (i == t.size())
-            return at(lineNo, afterDigits,
+            return at(lineNo, afterFrame,
                       "expected ':' after frame " + std::string(t.substr(0, i)));
         if (t[i] != ':')
-            return at(lineNo, afterDigits,
-                      "expected ':' after the frame number, found " + quoteByte(t[i]));
+            return at(lineNo, afterFrame,
+                      std::string(through ? "expected ':' after the '~' of a through key"
+                                          : "expected ':' after the frame number") +
+                          ", found " + quoteByte(t[i]));
         if (tooLarge)
             return at(lineNo, w.column,
-                      "frame " + std::string(t.substr(0, std::min<std::size_t>(i, 20))) +
-                          (i > 20 ? "..." : "") + " is beyond the last allowed frame " +
+                      "frame " + std::string(t.substr(0, std::min<std::size_t>(digits, 20))) +
+                          (digits > 20 ? "..." : "") + " is beyond the last allowed frame " +
                           text::formatExact(kMaxFrame));
         if (!m_keys.empty()) {
             const double previous = m_keys.back().frame;
@@ -223,7 +232,7 @@ private:
                               text::formatExact(previous) + ")");
         }
 
-        const int codeColumn = afterDigits + 1;
+        const int codeColumn = afterFrame + 1;
         ParseOptions options;
         options.line = lineNo;
         options.ignoreWhitespace = false;
@@ -235,7 +244,7 @@ private:
                 e.column = codeColumn;
             return e;
         }
-        m_keys.push_back({frame, pose.value()});
+        m_keys.push_back({frame, pose.value(), through});
         return Ok{};
     }
 
@@ -256,16 +265,20 @@ std::string formatAnimation(const Animation& animation) {
     std::string out = "# fps=" + text::formatExact(animation.fps()) + " interpolation=" +
                       std::string(interpolationName(animation.interpolation())) + "\n";
     // Round fractional frames; a later key that lands on the same whole frame replaces it.
-    std::vector<std::pair<long long, const PoseVector*>> lines;
+    std::vector<std::pair<long long, const Keyframe*>> lines;
     for (const Keyframe& k : animation.keys()) {
         const long long frame = std::llround(k.frame);
         if (!lines.empty() && lines.back().first == frame)
-            lines.back().second = &k.pose;
+            lines.back().second = &k;
         else
-            lines.emplace_back(frame, &k.pose);
+            lines.emplace_back(frame, &k);
     }
-    for (const auto& [frame, pose] : lines)
-        out += std::to_string(frame) + ":" + compact(*pose) + "\n";
+    for (const auto& [frame, key] : lines) {
+        out += std::to_string(frame);
+        if (key->through)
+            out += kThroughMark;
+        out += ":" + compact(key->pose) + "\n";
+    }
     return out;
 }
 

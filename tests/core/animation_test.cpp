@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <tuple>
 
 namespace hc {
 namespace {
@@ -201,6 +202,114 @@ TEST(AnimationFlat, IsMonotoneBetweenKeysAndHitsTheMidpointHalfway) {
     EXPECT_LT(a.sampleSteps(1.2)[kE], 0.6);
 }
 
+// Keys of one DOF at frames, the ones marked `through` passed through.
+Animation throughAnimation(std::initializer_list<std::tuple<double, int, bool>> keys,
+                           Interpolation mode = Interpolation::Flat) {
+    std::vector<Keyframe> list;
+    for (const auto& [frame, value, through] : keys)
+        list.push_back({frame, single(kE, value), through});
+    Result<Animation> a = Animation::fromKeys(std::move(list), kDefaultFps, mode);
+    EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error().describe());
+    return a.ok() ? a.value() : Animation{};
+}
+
+double smoothstep(double t) {
+    return t * t * (3 - 2 * t);
+}
+
+// Speed (steps per frame) of one DOF just before and just after a frame.
+std::pair<double, double> slopesAt(const Animation& a, double frame, int dof = kE) {
+    const double eps = 1e-5;
+    const double y = a.sampleSteps(frame)[dof];
+    return {(y - a.sampleSteps(frame - eps)[dof]) / eps,
+            (a.sampleSteps(frame + eps)[dof] - y) / eps};
+}
+
+TEST(AnimationFlat, ThroughKeysWhereOneEaseWouldPutThemGiveThatOneEase) {
+    // 3t^2 - 2t^3 is 7/27 at t = 1/3 and 20/27 at t = 2/3: over 27 steps and 30 frames the
+    // through keys 10:7 and 20:20 lie on the one ease from 0:0 to 30:27, which is what plays.
+    const Animation a =
+        throughAnimation({{0, 0, false}, {10, 7, true}, {20, 20, true}, {30, 27, false}});
+    for (double f = 0; f <= 30; f += 0.25)
+        EXPECT_NEAR(a.sampleSteps(f)[kE], 27 * smoothstep(f / 30), 1e-9) << f;
+}
+
+TEST(AnimationFlat, AThroughKeyIsPassedMovingWithoutAJumpInSpeed) {
+    // given: a through key close to the start, so that the two segments differ
+    const Animation a = throughAnimation({{0, 0, false}, {4, 1, true}, {20, 20, false}});
+    // then: the key's pose at its frame, reached moving, the same speed on both sides
+    EXPECT_DOUBLE_EQ(a.sampleSteps(4)[kE], 1.0);
+    const auto [before, after] = slopesAt(a, 4);
+    EXPECT_GT(before, 0.5);
+    EXPECT_NEAR(before, after, 1e-3);
+    // and still a rest at both ends, as at every resting key
+    EXPECT_NEAR(slopesAt(a, 0).second, 0.0, 1e-3);
+    EXPECT_NEAR(slopesAt(a, 20).first, 0.0, 1e-3);
+}
+
+TEST(AnimationFlat, ThroughKeysKeepEveryFrameOnTheSegmentsBetweenThem) {
+    // given: a corner path in two DOFs: e up, then u up, then e back down
+    std::vector<Keyframe> keys = {{0, poseOf(""), false},
+                                  {10, poseOf("e6"), true},
+                                  {20, poseOf("e6u6"), true},
+                                  {30, poseOf("u6"), false}};
+    const Animation a = Animation::fromKeys(keys).value();
+    // then: each frame on the straight segment between its two keys, never beyond them
+    for (double f = 0; f <= 30; f += 0.1) {
+        const StepValues v = a.sampleSteps(f);
+        EXPECT_GE(v[kE], 0.0) << f;
+        EXPECT_LE(v[kE], 6.0) << f;
+        EXPECT_GE(v[kU], 0.0) << f;
+        EXPECT_LE(v[kU], 6.0) << f;
+        if (f < 10)
+            EXPECT_EQ(v[kU], 0.0) << f;
+        else if (f < 20)
+            EXPECT_EQ(v[kE], 6.0) << f;
+        else
+            EXPECT_EQ(v[kU], 6.0) << f;
+    }
+    // and the corners are passed moving: e arrives at 10 moving, u leaves it moving
+    EXPECT_GT(slopesAt(a, 10, kE).first, 0.1);
+    EXPECT_GT(slopesAt(a, 10, kU).second, 0.1);
+    EXPECT_GT(slopesAt(a, 20, kU).first, 0.1);
+}
+
+TEST(AnimationFlat, AThroughKeyWithNothingToPassRests) {
+    // At either end of the animation, or beside a key with the same pose (a hold), a through
+    // key is sampled exactly as a resting one.
+    const Animation plain =
+        throughAnimation({{0, 0, false}, {10, 5, false}, {20, 5, false}, {30, 9, false}});
+    for (const Animation& a :
+         {throughAnimation({{0, 0, true}, {10, 5, false}, {20, 5, false}, {30, 9, true}}),
+          throughAnimation({{0, 0, false}, {10, 5, true}, {20, 5, true}, {30, 9, false}})}) {
+        for (double f = 0; f <= 30; f += 0.25)
+            EXPECT_EQ(a.sampleSteps(f)[kE], plain.sampleSteps(f)[kE]) << f;
+    }
+}
+
+TEST(AnimationFlat, OnlyFlatInterpolationPassesThroughKeys) {
+    for (Interpolation mode :
+         {Interpolation::Linear, Interpolation::Stepped, Interpolation::Smooth}) {
+        const Animation a =
+            throughAnimation({{0, 0, false}, {10, 6, true}, {20, 6, true}, {30, 0, false}}, mode);
+        const Animation b =
+            throughAnimation({{0, 0, false}, {10, 6, false}, {20, 6, false}, {30, 0, false}}, mode);
+        for (double f = 0; f <= 30; f += 0.25)
+            EXPECT_EQ(a.sampleSteps(f)[kE], b.sampleSteps(f)[kE]) << f;
+    }
+}
+
+TEST(AnimationFlat, ReplacingThePoseOfAThroughKeyKeepsItThrough) {
+    Animation a = throughAnimation({{0, 0, false}, {10, 5, true}, {20, 10, false}});
+    ASSERT_TRUE(a.setKey(10, single(kE, 4)).ok());
+    ASSERT_TRUE(a.setKey(25, single(kE, 12)).ok());
+    EXPECT_TRUE(a.keys()[1].through);
+    EXPECT_FALSE(a.keys()[3].through);
+    EXPECT_DOUBLE_EQ(a.sampleSteps(10)[kE], 4.0);
+    EXPECT_GT(slopesAt(a, 10).first, 0.1);
+    EXPECT_NEAR(slopesAt(a, 20).first, 0.0, 1e-3);
+}
+
 TEST(AnimationLinear, IsAStraightLineBetweenKeys) {
     Animation a = makeAnimation({{0, 0}, {10, 8}, {30, 0}}, Interpolation::Linear);
     EXPECT_DOUBLE_EQ(a.sampleSteps(5)[kE], 4.0);
@@ -262,7 +371,7 @@ Animation randomAnimation(std::mt19937& rng, Interpolation mode, int keyCount) {
     std::vector<Keyframe> keys;
     double frame = gap(rng) - 1;
     for (int k = 0; k < keyCount; ++k) {
-        Keyframe key{frame, {}};
+        Keyframe key{frame, {}, rng() % 3 == 0};
         for (int d = 0; d < kDofCount; ++d)
             key.pose[d] = value(rng);
         keys.push_back(key);
@@ -474,6 +583,37 @@ TEST(AnimationText, NeutralKeysWriteAnEmptyCodeAndParseBack) {
     EXPECT_EQ(*back, a);
 }
 
+TEST(AnimationText, ThroughKeysAreMarkedAndReadBack) {
+    Result<Animation> a = parseAnimation("0:e 10~:e5\n20:e9\n");
+    ASSERT_TRUE(a.ok()) << a.error().describe();
+    ASSERT_EQ(a->size(), 3u);
+    EXPECT_FALSE(a->keys()[0].through);
+    EXPECT_TRUE(a->keys()[1].through);
+    EXPECT_FALSE(a->keys()[2].through);
+    const std::string text = formatAnimation(*a);
+    EXPECT_EQ(text, "# fps=30 interpolation=flat\n0:e\n10~:e5\n20:e9\n");
+    Result<Animation> back = parseAnimation(text);
+    ASSERT_TRUE(back.ok()) << back.error().describe();
+    EXPECT_EQ(*back, *a);
+    // The later of two keys that round to one frame is written, with its own mark.
+    Result<Animation> close = Animation::fromKeys(
+        {{0, single(kE, 1), false}, {9.8, single(kE, 2), true}, {10.2, single(kE, 3), false}});
+    ASSERT_TRUE(close.ok());
+    EXPECT_EQ(formatAnimation(*close), "# fps=30 interpolation=flat\n0:e\n10:e3\n");
+}
+
+TEST(AnimationText, ErrorsNameTheColumnOfABadThroughMark) {
+    EXPECT_EQ(errorOf("12~"), "line 1, column 4: expected ':' after frame 12~");
+    EXPECT_EQ(errorOf("12~~:a"),
+              "line 1, column 4: expected ':' after the '~' of a through key, found '~'");
+    EXPECT_EQ(errorOf("~12:a"), "line 1, column 1: expected a frame number, found '~'");
+    EXPECT_EQ(errorOf("1.5~:a"), "line 1, column 2: frames must be whole numbers");
+    EXPECT_EQ(errorOf("12:~a").substr(0, 18), "line 1, column 4: ");
+    Result<Animation> bad = parseAnimation("0:a 10~:a!");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().column, 10);
+}
+
 TEST(AnimationText, EmptyTextIsAnEmptyAnimationWithDefaults) {
     for (std::string_view text : {"", "\n\n", "   \t ", "# just a comment\n"}) {
         Result<Animation> a = parseAnimation(text);
@@ -574,7 +714,7 @@ TEST(AnimationText, HeaderErrorsNameLineAndColumn) {
 TEST(AnimationText, ArbitraryInputNeverCrashes) {
     // Every input yields an animation or a positioned error.
     std::mt19937 rng(5);
-    const std::string alphabet = "0123456789:#= \n\t\r.-abcAByzfpsinterpolation\xC3\xA9";
+    const std::string alphabet = "0123456789:#= \n\t\r.-~abcAByzfpsinterpolation\xC3\xA9";
     std::uniform_int_distribution<std::size_t> pick(0, alphabet.size() - 1);
     std::uniform_int_distribution<int> length(0, 60);
     for (int trial = 0; trial < 3000; ++trial) {

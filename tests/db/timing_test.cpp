@@ -115,6 +115,31 @@ TEST(LibraryTiming, ExportWritesVersion2WithTimingWordsAndImportRestoresThem) {
     EXPECT_EQ(*again, *text);
 }
 
+TEST(LibraryTiming, ThroughKeysSurviveSaveExportAndImport) {
+    // given an animation with a key passed through (FRAME~:CODE), as a planned spelling has
+    auto a = hc::parseAnimation("0:A2u4 12~:A2u6 24:A2u2");
+    ASSERT_TRUE(a.ok());
+    EXPECT_EQ(animationCode(*a), "0:A2u4 12~:A2u6 24:A2u2");
+    ScratchDir dir;
+    auto library = openOrFail(dir.file("a.sqlite"), /*seed=*/false);
+    ASSERT_TRUE(library);
+    ASSERT_TRUE(library->save(entryWith("Passing", animationCode(*a))).ok());
+    // when it is exported and imported into another library
+    auto text = library->exportText();
+    ASSERT_TRUE(text.ok());
+    auto other = openOrFail(dir.file("b.sqlite"), /*seed=*/false);
+    ASSERT_TRUE(other);
+    auto report = other->importText(*text, "export.tsv");
+    ASSERT_TRUE(report.ok()) << report.problems.front().describe();
+    // then the key is still passed through
+    auto found = other->find("Passing");
+    ASSERT_TRUE(found.ok() && found->has_value());
+    const hc::Animation back = parsed((*found)->code);
+    EXPECT_EQ(back, *a);
+    ASSERT_EQ(back.size(), 3u);
+    EXPECT_TRUE(back.keys()[1].through);
+}
+
 TEST(LibraryTiming, ExportWithoutTimingStaysVersion1) {
     const std::string text = formatLibraryText({entryWith("Plain", "0:a 10:b")});
     EXPECT_EQ(text.rfind("# handcode-library 1 profile=paper\n", 0), 0u);
