@@ -54,12 +54,12 @@ struct Item {
 // frame); within a letter a collapsed hold or a crowded motion lets the later key win.
 class KeyWriter {
 public:
-    void add(double frame, const PoseVector& pose) {
+    void add(double frame, const PoseVector& pose, bool through = false) {
         const double f = std::round(frame);
         if (!m_keys.empty() && f <= m_keys.back().frame)
-            m_keys.back().pose = pose;
+            m_keys.back() = {m_keys.back().frame, pose, through};
         else
-            m_keys.push_back({f, pose});
+            m_keys.push_back({f, pose, through});
     }
     const Keyframe& last() const { return m_keys.back(); }
     void replaceLast(const PoseVector& pose) { m_keys.back().pose = pose; }
@@ -69,13 +69,17 @@ private:
     std::vector<Keyframe> m_keys;
 };
 
-// Writes the transition from the last key to `pose` at `frame`: the planner's via poses at
-// evenly spaced whole frames between them (as many as fit), the anticipation of the hold
-// toward the first of them, then the key itself.
+// Writes the transition from the last key to `pose` at `frame`: the planner's via poses (as
+// many as fit between them, one whole frame each), the anticipation of the hold toward the
+// first of them, then the key itself. The vias are through keys, so the hand passes them on
+// one eased path from the hold to the next letter (Interpolation::Flat); each is keyed at the
+// whole frame nearest to where one ease over the transition would reach it along the path,
+// which keeps the speed even however unequal the pieces of the path are.
 void transitionTo(KeyWriter& writer, double frame, const PoseVector& pose,
                   const TransitionPlanner& planner, double share) {
     const Keyframe from = writer.last();
-    const double gap = std::round(frame) - from.frame;
+    const double end = std::round(frame);
+    const double gap = end - from.frame;
     std::vector<PoseVector> vias;
     if (planner && gap >= 2)
         vias = planner(from.pose, pose, static_cast<int>(gap) - 1, share);
@@ -83,9 +87,33 @@ void transitionTo(KeyWriter& writer, double frame, const PoseVector& pose,
         vias.resize(static_cast<std::size_t>(std::max(0.0, gap - 1)));
     if (share > 0)
         writer.replaceLast(anticipated(from.pose, vias.empty() ? pose : vias.front(), share));
-    const double spacing = gap / static_cast<double>(vias.size() + 1);
-    for (std::size_t k = 0; k < vias.size(); ++k)
-        writer.add(from.frame + static_cast<double>(k + 1) * spacing, vias[k]);
+    if (vias.empty()) {
+        writer.add(frame, pose);
+        return;
+    }
+    // Distance along the path (from the hold's end, anticipated) at each via, and in all.
+    std::vector<double> along;
+    along.reserve(vias.size());
+    double length = stepDistance(writer.last().pose, vias.front());
+    along.push_back(length);
+    for (std::size_t k = 1; k < vias.size(); ++k) {
+        length += stepDistance(vias[k - 1], vias[k]);
+        along.push_back(length);
+    }
+    length += stepDistance(vias.back(), pose);
+    const std::size_t n = vias.size();
+    double previous = from.frame;
+    for (std::size_t k = 0; k < n; ++k) {
+        // The ease 3t^2 - 2t^3 reaches the share y of the path at t = 1/2 - sin(asin(1-2y)/3);
+        // a path of no length has nothing to share out and spaces the vias evenly.
+        const double y = length > 0 ? along[k] / length : double(k + 1) / double(n + 1);
+        const double t = 0.5 - std::sin(std::asin(std::clamp(1 - 2 * y, -1.0, 1.0)) / 3);
+        // A whole frame of its own, leaving one for each via still to come.
+        const double at =
+            std::clamp(std::round(from.frame + t * gap), previous + 1, end - double(n - k));
+        writer.add(at, vias[k], true);
+        previous = at;
+    }
     writer.add(frame, pose);
 }
 

@@ -21,9 +21,12 @@
 //   and the rest are on their way when the transition starts. Not across a pause, not into or
 //   out of the neutral rest. The frames in `letters` are unchanged by it.
 // * A transition planner (SpellOptions::planner), when given, is asked for via poses between
-//   every two letters (and from/to the rest); they are keyed at evenly spaced whole frames
-//   inside the transition: via k of n at round(end + (k + 1) * T / (n + 1)) after the hold
-//   end. The anticipation of the hold then moves toward the first via pose. core/hand's
+//   every two letters (and from/to the rest); they are keyed as through keys
+//   (Keyframe::through), which flat interpolation passes without stopping: the transition is
+//   one eased path from the hold's end over the vias to the next letter. Via k is keyed at
+//   the whole frame nearest to where the ease 3t^2 - 2t^3 over the transition reaches its
+//   distance along the path (steps, stepDistance()), each via on a frame of its own. The
+//   anticipation of the hold then moves toward the first via pose. core/hand's
 //   SpellingPathPlanner (core/hand/spelling_path.h) plans around finger collisions.
 // * A space or hyphen (a run of them counts once; leading and trailing ones are ignored)
 //   holds the last letter of the word for one more slot before the next word begins.

@@ -310,29 +310,102 @@ TEST(Fingerspell, CoarticulationOutOfRangeIsAnError) {
 
 // ---- transition planner ------------------------------------------------------------------
 
-TEST(Fingerspell, PlannerViaPosesAreKeyedEvenlyInsideTheTransition) {
-    // given: a planner that always asks for two via poses, and records what it was offered
-    PoseVector v1{}, v2{};
-    v1[0] = 1;
-    v2[0] = 2;
+// Poses that differ in the first DOF only: `steps` of it.
+PoseVector along(int steps) {
+    PoseVector p{};
+    p[0] = steps;
+    return p;
+}
+
+// A and B 27 steps apart in one DOF, so that shares of the path are easy to count.
+const LetterProvider& lineLetters() {
+    static const LetterProvider provider = [](std::string_view name) {
+        return std::optional<LetterShape>(LetterShape::fromPose(along(name == "A" ? 0 : 27)));
+    };
+    return provider;
+}
+
+TEST(Fingerspell, PlannerViasAreKeyedWhereOneEaseOverTheTransitionReachesThem) {
+    // given: a planner that always asks for two via poses, 7/27 and 20/27 of the way, which the
+    // ease 3t^2 - 2t^3 reaches at a third and two thirds of its time; it records its offers
     std::vector<int> offered;
     SpellOptions options;
     options.lettersPerSecond = 1; // 30-frame slots: hold 12 frames, transition 18
     options.restAtEnds = false;
     options.planner = [&](const PoseVector&, const PoseVector&, int maxVias, double) {
         offered.push_back(maxVias);
-        return std::vector<PoseVector>{v1, v2};
+        return std::vector<PoseVector>{along(7), along(20)};
     };
     // when
-    const Spelling s = spell("AB", options);
-    // then: the transition 12 -> 30 has 17 free frames; the vias go at 12 + 6 and 12 + 12
+    const Spelling s = spell("AB", options, lineLetters());
+    // then: the transition 12 -> 30 has 17 free frames; the vias go at 12 + 6 and 12 + 12, as
+    // keys passed through, and the hand moves exactly as without them
     ASSERT_EQ(offered, std::vector<int>{17});
     EXPECT_EQ(s.letters[0].lastFrame, 12);
     EXPECT_EQ(s.letters[1].firstFrame, 30);
     ASSERT_EQ(s.animation.size(), 6u); // A, A, two vias, B, B
-    EXPECT_EQ(s.animation.keys()[2], (Keyframe{18, v1}));
-    EXPECT_EQ(s.animation.keys()[3], (Keyframe{24, v2}));
-    EXPECT_EQ(poseAt(s.animation, 30), builtin("B"));
+    EXPECT_EQ(s.animation.keys()[2], (Keyframe{18, along(7), true}));
+    EXPECT_EQ(s.animation.keys()[3], (Keyframe{24, along(20), true}));
+    for (std::size_t k : {0u, 1u, 4u, 5u})
+        EXPECT_FALSE(s.animation.keys()[k].through) << k;
+    SpellOptions straight = options;
+    straight.planner = nullptr;
+    const Spelling plain = spell("AB", straight, lineLetters());
+    for (double f = 12; f <= 30; f += 0.25)
+        EXPECT_NEAR(s.animation.sampleSteps(f)[0], plain.animation.sampleSteps(f)[0], 1e-9) << f;
+}
+
+TEST(Fingerspell, ViasCrowdedAtOneEndOfThePathStillGetAFrameEach) {
+    // given: three vias within the first 2 steps of 27, all of which one ease reaches in the
+    // transition's first three frames
+    SpellOptions options;
+    options.lettersPerSecond = 1;
+    options.restAtEnds = false;
+    options.planner = [](const PoseVector&, const PoseVector&, int, double) {
+        return std::vector<PoseVector>{along(0), along(1), along(2)};
+    };
+    // when
+    const Spelling s = spell("AB", options, lineLetters());
+    // then: whole frames, one each, in order, after the hold and before B
+    ASSERT_EQ(s.animation.size(), 7u);
+    for (std::size_t k = 2; k < 5; ++k) {
+        EXPECT_TRUE(s.animation.keys()[k].through) << k;
+        EXPECT_EQ(s.animation.keys()[k].frame, std::round(s.animation.keys()[k].frame)) << k;
+        EXPECT_GT(s.animation.keys()[k].frame, s.animation.keys()[k - 1].frame) << k;
+    }
+    EXPECT_LT(s.animation.keys()[4].frame, 30);
+}
+
+TEST(Fingerspell, PlannedTransitionsNeverStopAtAViaAndHoldsStayStill) {
+    // given: N -> C at 2 letters per second (no anticipation: exact holds) and a planner that
+    // offers one via, halfway but with the thumb's base bent 3 steps further
+    SpellOptions options;
+    options.restAtEnds = false;
+    options.planner = [](const PoseVector& from, const PoseVector& to, int, double) {
+        PoseVector via = from;
+        for (int d = 0; d < kDofCount; ++d)
+            via[d] = (from[d] + to[d]) / 2;
+        via[0] += 3;
+        return std::vector<PoseVector>{via};
+    };
+    // when
+    const Spelling s = spell("NC", options);
+    // then: the hand is moving at the via and still through both holds
+    ASSERT_EQ(s.animation.size(), 5u);
+    const Keyframe& via = s.animation.keys()[2];
+    ASSERT_TRUE(via.through);
+    const auto speed = [&](double f0, double f1) {
+        const StepValues a = s.animation.sampleSteps(f0), b = s.animation.sampleSteps(f1);
+        double sum = 0;
+        for (int d = 0; d < kDofCount; ++d)
+            sum += (b[d] - a[d]) * (b[d] - a[d]);
+        return std::sqrt(sum) / (f1 - f0);
+    };
+    EXPECT_GT(speed(via.frame - 1e-3, via.frame), 0.5);
+    EXPECT_GT(speed(via.frame, via.frame + 1e-3), 0.5);
+    for (const SpelledLetter& l : s.letters)
+        for (double f = l.firstFrame; f <= l.lastFrame; f += 0.25)
+            EXPECT_EQ(poseAt(s.animation, f), builtin(l.name)) << l.name << " " << f;
 }
 
 TEST(Fingerspell, PlannerGetsOnlyTheFramesThatAreFree) {
@@ -626,6 +699,13 @@ TEST(Fingerspell, TooLongAWordIsAnErrorNotAHugeTimeline) {
 // ---- text format -------------------------------------------------------------------------
 
 TEST(Fingerspell, TextParsesBackToTheSameKeys) {
+    SpellOptions planned;
+    planned.planner = [](const PoseVector& from, const PoseVector& to, int, double) {
+        PoseVector via = from;
+        for (int d = 0; d < kDofCount; ++d)
+            via[d] = (from[d] + to[d]) / 2;
+        return std::vector<PoseVector>{via};
+    };
     for (const char* word : {"HELLO", "JAZZ", "R2D2 C3PO", "quiz-whiz"}) {
         const Animation a = spell(word).animation;
         const std::string text = formatAnimation(a);
@@ -634,6 +714,13 @@ TEST(Fingerspell, TextParsesBackToTheSameKeys) {
         ASSERT_TRUE(back.ok()) << back.error().describe() << "\n" << text;
         EXPECT_EQ(back->keys(), a.keys()) << word;
         EXPECT_EQ(*back, a) << word;
+        // Vias are written as through keys (FRAME~:CODE) and read back as such.
+        const Animation b = spell(word, planned).animation;
+        const std::string withVias = formatAnimation(b);
+        EXPECT_NE(withVias.find("~:"), std::string::npos) << withVias;
+        Result<Animation> backWithVias = parseAnimation(withVias);
+        ASSERT_TRUE(backWithVias.ok()) << backWithVias.error().describe() << "\n" << withVias;
+        EXPECT_EQ(*backWithVias, b) << word;
     }
 }
 
