@@ -203,9 +203,14 @@ void Animation::updatePassage() {
     // Its progress along the polyline is a C1 cubic through (frame, along) at the keys, zero
     // speed at a and b. At a through key the speed is that of one ease over the whole run,
     // L * 6 tau (1 - tau) / T (tau the key's share of the run's frames), so keys that lie where
-    // that ease would put them give exactly the one ease; it is capped at 3x the secant speed of
-    // either neighbouring segment, which keeps the progress monotone (Fritsch-Carlson), so the
-    // hand never runs back along its path. A key next to a segment of no length rests.
+    // that ease would put them give exactly the one ease. Two limits, in units of a segment's
+    // secant speed (its length over its frames): each end at most 3, which keeps the progress
+    // monotone (Fritsch-Carlson), so the hand never runs back along its path; and between two
+    // through keys both ends together at most 2, so the speed inside never dips below the
+    // slower end (a short piece between long ones is crossed at its own pace instead of
+    // stopping halfway). The one ease is within both: its speed is concave, so over any piece
+    // the mean of the end speeds is at most the piece's mean. A key next to a segment of no
+    // length rests.
     for (std::size_t a = 0; a + 1 < n;) {
         std::size_t b = a + 1;
         while (passed(b))
@@ -220,6 +225,17 @@ void Animation::updatePassage() {
             const double after = (m_passage[k + 1].along - m_passage[k].along) /
                                  (m_keys[k + 1].frame - m_keys[k].frame);
             m_passage[k].speed = std::max(0.0, std::min({ease, 3 * before, 3 * after}));
+        }
+        for (std::size_t k = a + 1; k + 2 <= b; ++k) {
+            Passage& p0 = m_passage[k];
+            Passage& p1 = m_passage[k + 1];
+            const double secant = (p1.along - p0.along) / (m_keys[k + 1].frame - m_keys[k].frame);
+            // Lowering a speed only loosens the limits of the segments on its other side.
+            if (p0.speed + p1.speed > 2 * secant) {
+                const double scale = 2 * secant / (p0.speed + p1.speed);
+                p0.speed *= scale;
+                p1.speed *= scale;
+            }
         }
         a = b;
     }

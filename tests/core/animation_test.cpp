@@ -247,6 +247,18 @@ TEST(AnimationFlat, AThroughKeyIsPassedMovingWithoutAJumpInSpeed) {
     EXPECT_NEAR(slopesAt(a, 20).first, 0.0, 1e-3);
 }
 
+TEST(AnimationFlat, AShortPieceBetweenThroughKeysIsCrossedWithoutStopping) {
+    // given: 20 steps in 5 frames, 1 step in the next frame, 20 steps in 5 more (two vias a
+    // frame apart and close together, between two long moves)
+    const Animation a =
+        throughAnimation({{0, 0, false}, {5, 20, true}, {6, 21, true}, {11, 41, false}});
+    // then: the short piece goes at its own pace, 1 step a frame, never slower
+    for (double f = 5; f <= 6; f += 0.05) {
+        const auto [before, after] = slopesAt(a, f);
+        EXPECT_GT(std::min(before, after), 0.99) << f;
+    }
+}
+
 TEST(AnimationFlat, ThroughKeysKeepEveryFrameOnTheSegmentsBetweenThem) {
     // given: a corner path in two DOFs: e up, then u up, then e back down
     std::vector<Keyframe> keys = {{0, poseOf(""), false},

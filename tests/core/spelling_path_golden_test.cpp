@@ -97,15 +97,15 @@ constexpr const char* kOneViaFluent =
     "6430441d 513c50a1 b3aae13e c505c97a ba5fa875 4ecbf402 ac6bf211 d52df833 938b08e7 "
     "e3df497a 1c6383bb 61f0e812 83821c1b 29cb5c4b 27d9f54c adcccd75 f3bce4a1";
 // Spelled at 2 letters per second (8 free frames, no anticipation) and at 4 (3 or 4 free
-// frames, a quarter of the way anticipated).
+// frames, a quarter of the way anticipated): the keys' frames as well as their poses.
 constexpr const char* kSpelledAt2 =
-    "52c81605 3705f9ce d758c401 a8d7af9b c17b2983 13ba6e98 f62a4a04 a9a8aac5 08757bb5 "
-    "084e372a 910ab8eb 4fc194af 5264ce55 678d0b76 784c7246 710fc6d0 4c4f686a d75a721c "
-    "32eca378 c5d30004 42d0aafc f0bef95a d7e4b324 612f56e1 9eea65be 1047de80";
+    "95351705 5d034c43 d758c401 73fcbd00 53b93d3e c3bfd97b 716fec26 445c5492 a9717053 "
+    "a63f399b c6867668 f4c41f5c d9d3d4ef 27880e0c 94942e30 51e170ba 3245eebf 3acde588 "
+    "18894426 abfac68b b024ba4c b5bf29eb 5aaef877 67cfa45f f14c24c4 1e3fc242";
 constexpr const char* kSpelledAt4 =
-    "2da4b78d 0122a241 85389c2b 76685248 409eb505 77aa0e88 284c66a0 58ca3516 d1a439a2 "
-    "daf2fd7c a6b28de6 9bf96ed4 5e674c84 bf1a92d7 293ffe87 51bff36d 7d03740c 58454d74 "
-    "ebd728f4 f6160969 f2eccdda 2c2c99bb 0cc41233 3c6d26eb 09462ffb b4eabad7";
+    "b5bc0ecb 02e678f6 c1e4f5df 3b5666a3 55702607 28b93353 1b53c8c8 c1cb4cb1 c9d78876 "
+    "8a950622 f44c73ea 1e9fc5ce 88193311 301c795f 7ec6accf a65abadf bc4a4188 9421d100 "
+    "3b7b83c2 752ac65a 6f9a7f0a 30338ba2 9f4918ce c9d06cbc 5e037ee4 1752c71c";
 
 TEST(SpellingPathGolden, DirectPlansOfEveryLetterPairAreUnchanged) {
     const SpellingPathPlanner planner;
