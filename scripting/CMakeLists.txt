@@ -10,7 +10,10 @@ target_include_directories(handcode_scripting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(handcode_scripting PUBLIC handcode_core PRIVATE PkgConfig::LUA)
 
 set(HANDCODE_LESSONS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/handcode/lessons)
+# Where shippedLessonsDir() looks (scripting/lesson_files.cpp): beside the running program's
+# bin/, in the source tree, at the configured prefix.
 target_compile_definitions(handcode_scripting PRIVATE
+  HANDCODE_LESSONS_INSTALL_SUBDIR="${HANDCODE_LESSONS_INSTALL_DIR}"
   HANDCODE_LESSONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/lessons"
   HANDCODE_LESSONS_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handcode/lessons")
 

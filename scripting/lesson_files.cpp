@@ -16,10 +16,22 @@ bool isDir(const std::string& path) {
     return !path.empty() && std::filesystem::is_directory(path, ec);
 }
 
+// An installed program finds its lessons beside itself (PREFIX/bin -> PREFIX/share/...), so a
+// package never reads the source tree it was built from, and an installed tree can be moved.
+std::string installedBesideExecutable() {
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec || exe.parent_path().filename() != "bin")
+        return "";
+    return (exe.parent_path().parent_path() / HANDCODE_LESSONS_INSTALL_SUBDIR).string();
+}
+
 } // namespace
 
 std::string shippedLessonsDir() {
-    for (const char* dir : {HANDCODE_LESSONS_SOURCE_DIR, HANDCODE_LESSONS_INSTALL_DIR})
+    for (const std::string& dir :
+         {installedBesideExecutable(), std::string(HANDCODE_LESSONS_SOURCE_DIR),
+          std::string(HANDCODE_LESSONS_INSTALL_DIR)})
         if (isDir(dir))
             return dir;
     return "";

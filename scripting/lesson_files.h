@@ -8,8 +8,9 @@
 
 namespace hc::scripting {
 
-/// The folder of the shipped lessons: the source tree's lessons/ when it is there (a build
-/// run in place), else the installed share/handcode/lessons; "" when neither exists.
+/// The folder of the shipped lessons: share/handcode/lessons beside an installed program's
+/// bin/, else the source tree's lessons/ (a build run in place), else the configured install
+/// folder; "" when none exists.
 std::string shippedLessonsDir();
 
 /// One lesson file of a folder and its header, or the error that kept it from being read.
