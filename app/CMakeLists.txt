@@ -9,16 +9,18 @@ foreach(dir session view desktop)
 endforeach()
 add_subdirectory(cli)
 
-# Installed beside the binaries (bin/handcode, bin/handcode-cli, installed by their folders):
-# the lessons and the seed content under share/handcode, the desktop entry and the icon where
-# desktops look for them.
+# Installed beside the binaries (bin/handcode, bin/handcode-cli, installed by their folders;
+# the lessons by scripting/): the seed content under share/handcode, the desktop entry, its
+# AppStream metadata and the icon where desktops and software centres look for them.
 include(GNUInstallDirs)
-file(GLOB HANDCODE_LESSONS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lessons/*.lua)
-install(FILES ${HANDCODE_LESSONS} DESTINATION ${CMAKE_INSTALL_DATADIR}/handcode/lessons)
 file(GLOB HANDCODE_SEEDS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/db/seed/*.tsv)
 install(FILES ${HANDCODE_SEEDS} DESTINATION ${CMAKE_INSTALL_DATADIR}/handcode/seed)
 if(TARGET handcode)
-  install(FILES desktop/data/handcode.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-  install(FILES desktop/data/handcode.svg
+  set(HANDCODE_APP_ID io.github.handcode.Handcode)
+  install(FILES desktop/data/${HANDCODE_APP_ID}.desktop
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES desktop/data/${HANDCODE_APP_ID}.metainfo.xml
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+  install(FILES desktop/data/${HANDCODE_APP_ID}.svg
           DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 endif()

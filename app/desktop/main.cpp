@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("handcode"));
     QApplication::setOrganizationName(QStringLiteral("Handcode"));
     QApplication::setApplicationVersion(QStringLiteral(HANDCODE_VERSION));
+    // Lets a desktop match the window to its entry and icon (app/desktop/data/).
+    QGuiApplication::setDesktopFileName(QStringLiteral("io.github.handcode.Handcode"));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
