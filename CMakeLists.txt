@@ -39,3 +39,7 @@ endif()
 if(HANDCODE_TOOLS)
   add_subdirectory(tools)
 endif()
+# The Debian package of the app and the CLI (packaging/Packaging.cmake).
+if(HANDCODE_APP)
+  include(packaging/Packaging.cmake)
+endif()
