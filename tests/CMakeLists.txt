@@ -73,6 +73,13 @@ if(TARGET handcode-cli)
     target_compile_definitions(cli_tests PRIVATE HANDCODE_CLI="$<TARGET_FILE:handcode-cli>")
   endif()
 endif()
+# The Debian package built, validated, installed, run and removed (as root; skipped otherwise,
+# and where handcode is already installed).
+if(TARGET handcode AND TARGET handcode-cli)
+  add_test(NAME package.deb
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(package.deb PROPERTIES LABELS package SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
 add_subdirectory(fuzz)
 # tests/core/skin_target_test.cpp tests the offline skin target, a private header of core/mesh.
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)

@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core xdotool
   clang libclang-rt-14-dev
+  dpkg-dev desktop-file-utils appstream
 )
 
 missing=()

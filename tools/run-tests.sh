@@ -11,7 +11,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${HANDCODE_BUILD_DIR:-$root/build}
 # The developer tools too, so that they keep building warning-free.
 HANDCODE_BUILD_DIR=$build "$root/tools/build.sh" -DHANDCODE_TOOLS=ON
-# Suites without a display first: core, db, scripting (the Lua sandbox), the fuzz replays.
+# Suites without a display first: core, db, scripting (the Lua sandbox), the fuzz replays, and
+# the Debian package built, installed, run and removed (tests/packaging/deb_test.sh).
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 -LE "app|cli"
 # Then the suites that drive Qt 3D on the one Xvfb display, with glibc filling freed memory
 # (tests/CMakeLists.txt), so a use of freed memory crashes instead of passing by luck. No
