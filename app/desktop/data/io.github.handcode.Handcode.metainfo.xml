@@ -27,16 +27,20 @@
   <url type="bugtracker">https://github.com/handcode/handcode/issues</url>
   <screenshots>
     <screenshot type="default">
-      <caption>The hand at rest beside the library</caption>
-      <image type="source" width="1270" height="940">https://raw.githubusercontent.com/handcode/handcode/main/docs/screenshots/neutral.png</image>
-    </screenshot>
-    <screenshot>
       <caption>A pose being authored from the keyboard, with the joint panel</caption>
-      <image type="source" width="1270" height="940">https://raw.githubusercontent.com/handcode/handcode/main/docs/screenshots/authoring.png</image>
+      <image type="source" width="1275" height="768">https://raw.githubusercontent.com/handcode/handcode/main/docs/screenshots/workbench.png</image>
     </screenshot>
     <screenshot>
-      <caption>Bookmarks and the keyframe timeline</caption>
-      <image type="source" width="1240" height="900">https://raw.githubusercontent.com/handcode/handcode/main/docs/screenshots/bookmarks-timeline.png</image>
+      <caption>Named bookmarks and the keyframe timeline</caption>
+      <image type="source" width="1275" height="768">https://raw.githubusercontent.com/handcode/handcode/main/docs/screenshots/workbench-bookmarks.png</image>
+    </screenshot>
+    <screenshot>
+      <caption>A word being fingerspelled in student mode, named nowhere</caption>
+      <image type="source" width="1366" height="768">https://raw.githubusercontent.com/handcode/handcode/main/docs/screenshots/student-lesson.png</image>
+    </screenshot>
+    <screenshot>
+      <caption>The feedback after a wrong answer: the word named and replayed</caption>
+      <image type="source" width="1366" height="768">https://raw.githubusercontent.com/handcode/handcode/main/docs/screenshots/student-wrong.png</image>
     </screenshot>
     <screenshot>
       <caption>A lesson in student mode</caption>
