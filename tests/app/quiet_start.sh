@@ -12,40 +12,33 @@ unset XDG_RUNTIME_DIR
 grep -q '^handcode ' "$work/version.out" || { echo "--version printed:"; cat "$work/version.out"; exit 1; }
 [ ! -s "$work/version.err" ] || { echo "--version wrote to stderr:"; cat "$work/version.err"; exit 1; }
 
-"$app" --db "$work/lib.sqlite" >"$work/app.out" 2>"$work/app.err" &
-pid=$!
-find_window
-sleep 3 # the first frames, the library, the lessons
-# Typed as a user would (XTEST, to the focused window): focus the window first.
-xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win" 2>/dev/null || true
-eval "$(xdotool getwindowgeometry --shell "$win")"
-xdotool mousemove --window "$win" $((WIDTH / 2)) $((HEIGHT / 2)) click 1
-xdotool key ctrl+q
-for _ in $(seq 1 100); do
-  kill -0 "$pid" 2>/dev/null || break
-  sleep 0.1
-done
-if kill -0 "$pid" 2>/dev/null; then echo "the app did not quit on Ctrl+Q"; exit 1; fi
-wait "$pid" || { echo "the app quit with status $?"; cat "$work/app.err"; exit 1; }
-pid=""
-[ ! -s "$work/app.err" ] || { echo "a start and quit wrote to stderr:"; cat "$work/app.err"; exit 1; }
+# Starts the app with "$@", waits for its window, quits it with Ctrl+Q typed as a user would
+# (XTEST, to the focused window) and checks it said nothing on stderr ($1 of the message).
+start_and_quit() {
+  local what=$1
+  shift
+  "$app" --db "$work/lib.sqlite" "$@" >"$work/app.out" 2>"$work/app.err" &
+  pid=$!
+  find_window
+  sleep 3 # the first frames, the library, the lessons
+  xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win" 2>/dev/null || true
+  eval "$(xdotool getwindowgeometry --shell "$win")"
+  xdotool mousemove --window "$win" $((WIDTH / 2)) $((HEIGHT / 2)) click 1
+  xdotool key ctrl+q
+  for _ in $(seq 1 100); do
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  if kill -0 "$pid" 2>/dev/null; then echo "$what: the app did not quit on Ctrl+Q"; exit 1; fi
+  wait "$pid" || { echo "$what: the app quit with status $?"; cat "$work/app.err"; exit 1; }
+  pid=""
+  [ ! -s "$work/app.err" ] || { echo "$what wrote to stderr:"; cat "$work/app.err"; exit 1; }
+}
 
+start_and_quit "a start and a quit"
 # --student NAME --lesson FILE: student mode at once, the lesson started (nothing to report).
-"$app" --db "$work/lib.sqlite" --student Tess \
-  --lesson "$(dirname "$0")/../../lessons/02_alphabet_a_to_i.lua" >"$work/app.out" 2>"$work/app.err" &
-pid=$!
-find_window
-sleep 3
-xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win" 2>/dev/null || true
-xdotool key ctrl+q
-for _ in $(seq 1 100); do
-  kill -0 "$pid" 2>/dev/null || break
-  sleep 0.1
-done
-if kill -0 "$pid" 2>/dev/null; then echo "the app in student mode did not quit on Ctrl+Q"; exit 1; fi
-wait "$pid" || { echo "the app quit with status $?"; cat "$work/app.err"; exit 1; }
-pid=""
-[ ! -s "$work/app.err" ] || { echo "--student --lesson wrote to stderr:"; cat "$work/app.err"; exit 1; }
+start_and_quit "--student --lesson" --student Tess \
+  --lesson "$(dirname "$0")/../../lessons/02_alphabet_a_to_i.lua"
 # the student was added to the library file
 command -v sqlite3 >/dev/null && { sqlite3 "$work/lib.sqlite" "SELECT name FROM student" | grep -qx Tess ||
   { echo "no student Tess in the library"; exit 1; }; }
