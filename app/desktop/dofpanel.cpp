@@ -1,6 +1,7 @@
 #include "dofpanel.h"
 
 #include "joint_limits.h"
+#include "qtext.h"
 #include "session.h"
 
 #include <QFontDatabase>
@@ -30,7 +31,7 @@ QString dofMotion(int dof, BendOrder order) {
     const DofInfo& info = dofInfo(dof);
     const std::string_view name =
         info.kind == DofKind::Bend ? dofRange(dof, order).joint : info.name;
-    return QString::fromUtf8(name.data(), qsizetype(name.size()));
+    return qstr(name);
 }
 
 QString dofRangeText(int dof, BendOrder order) {
@@ -77,7 +78,7 @@ DofPanel::DofPanel(Session* session, BendOrder order, QWidget* parent)
         item->setToolTip(
             MotionColumn, tr("'%1' moves it one step, '%2' one step back (%3)")
                         .arg(letter, letter.toUpper(),
-                             QString::fromUtf8(info.name.data(), qsizetype(info.name.size()))));
+                             qstr(info.name)));
         item->setText(Range, dofRangeText(i, order));
         item->setTextAlignment(Value, Qt::AlignRight | Qt::AlignVCenter);
         item->setFont(Key, QFontDatabase::systemFont(QFontDatabase::FixedFont));

@@ -1,5 +1,7 @@
 #include "lessonpicker.h"
 
+#include "qtext.h"
+
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -10,10 +12,6 @@
 
 namespace hc {
 namespace {
-
-QString qstr(const std::string& s) {
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
 
 constexpr int kPathRole = Qt::UserRole + 1;
 constexpr int kTitleRole = Qt::UserRole + 2;

@@ -1,6 +1,7 @@
 #include "lessonplayer.h"
 
 #include "lessonsession.h"
+#include "qtext.h"
 #include "session.h"
 
 #include <QAction>
@@ -24,10 +25,6 @@ using scripting::StepKind;
 
 // The slider counts quarter letters per second over the lessons' range.
 constexpr int kSliderSteps = 4;
-
-QString qstr(const std::string& s) {
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
 
 QLabel* makeLabel(QWidget* parent, double scale, bool bold = false) {
     auto* label = new QLabel(parent);

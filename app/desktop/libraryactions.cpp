@@ -6,6 +6,7 @@
 #include "entrydialog.h"
 #include "librarypanel.h"
 #include "motion.h"
+#include "qtext.h"
 #include "session.h"
 
 #include <QAction>
@@ -22,14 +23,6 @@
 #include <QStatusBar>
 
 namespace hc {
-
-namespace {
-
-QString qstr(const std::string& s) {
-    return QString::fromStdString(s);
-}
-
-} // namespace
 
 void AuthoringUi::buildLibraryMenu(QMenu* menu) {
     QAction* save = menu->addAction(tr("Save to &library..."), this,

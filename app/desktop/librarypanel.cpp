@@ -1,5 +1,7 @@
 #include "librarypanel.h"
 
+#include "qtext.h"
+
 #include <QApplication>
 #include <QComboBox>
 #include <QFontDatabase>
@@ -25,10 +27,6 @@ constexpr db::Category kCategories[] = {
     db::Category::Fingerspelling, db::Category::Number,  db::Category::Handshape,
     db::Category::Manipulative,   db::Category::Gesture, db::Category::Custom,
 };
-
-QString qstr(std::string_view s) {
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
 
 // A small play mark for animated entries, and a blank of the same size so names line up.
 QIcon entryIcon(bool animated, const QColor& color, const QColor& selected) {

@@ -3,6 +3,7 @@
 #include "authoringui.h"
 #include "lessonsession.h"
 #include "librarypanel.h"
+#include "qtext.h"
 #include "studentmode.h"
 
 #include <QAction>
@@ -36,10 +37,6 @@ namespace {
 
 constexpr int kTimelineSteps = 1000;
 constexpr double kSpeeds[] = {0.25, 0.5, 0.75, 1.0, 1.5, 2.0};
-
-QString qstr(std::string_view s) {
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
 
 QLabel* makeErrorLabel(QWidget* parent) {
     auto* label = new QLabel(parent);

@@ -8,6 +8,7 @@
 #include "hotkeys.h"
 #include "joint_limits.h"
 #include "keyboardreference.h"
+#include "qtext.h"
 
 #include <QAction>
 #include <QClipboard>
@@ -141,8 +142,7 @@ void MainWindow::showPoseStatus() {
                          .arg(QLatin1Char(dofInfo(v.dof).letter))
                          .arg(excess > 0 ? QStringLiteral("+") : QString())
                          .arg(QString::number(excess, 'g', 4))
-                         .arg(QString::fromUtf8(v.range.joint.data(),
-                                                qsizetype(v.range.joint.size())));
+                         .arg(qstr(v.range.joint));
         }
         text += tr("   Past range: %1").arg(parts.join(QStringLiteral(", ")));
     }

@@ -4,6 +4,7 @@
 #include "lessonplayer.h"
 #include "lessonsession.h"
 #include "progressview.h"
+#include "qtext.h"
 #include "session.h"
 
 #include "lesson_files.h"
@@ -22,13 +23,6 @@
 #include <QVBoxLayout>
 
 namespace hc {
-namespace {
-
-QString qstr(const std::string& s) {
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
-
-} // namespace
 
 StudentMode::StudentMode(Session* session, QWidget* parent)
     : QWidget(parent), m_session(session), m_lesson(new LessonSession(session, this)) {

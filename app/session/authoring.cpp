@@ -1,17 +1,10 @@
 #include "authoring.h"
 
 #include "code.h"
+#include "qtext.h"
 #include <cstdlib>
 
 namespace hc {
-
-namespace {
-
-QString qstr(const std::string& s) {
-    return QString::fromStdString(s);
-}
-
-} // namespace
 
 Authoring::Authoring(Session* session, QObject* parent)
     : QObject(parent), m_session(session), m_history(new PoseHistory(session, this)) {}

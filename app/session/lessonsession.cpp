@@ -1,6 +1,7 @@
 #include "lessonsession.h"
 
 #include "libraryhost.h"
+#include "qtext.h"
 #include "session.h"
 
 #include "progress.h"
@@ -25,10 +26,6 @@ using scripting::StepKind;
 const char* const LessonSession::kReviewTitle = "Review";
 
 namespace {
-
-QString qstr(const std::string& s) {
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
 
 std::int64_t now() {
     return QDateTime::currentSecsSinceEpoch();

@@ -1,6 +1,7 @@
 #include "session.h"
 
 #include "motion.h"
+#include "qtext.h"
 #include "spelling_path.h"
 
 #include <algorithm>
@@ -10,10 +11,6 @@
 namespace hc {
 
 namespace {
-
-QString qstr(std::string_view s) {
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
 
 const Profile& profileOf(const db::Entry& entry) {
     const Profile* p = builtinProfile(entry.profile);

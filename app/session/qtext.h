@@ -1,0 +1,16 @@
+#pragma once
+// Text crossing from core, db and scripting (UTF-8 std::string and std::string_view) into Qt.
+// Qt Core only, so every front end over the session can use it.
+
+#include <QString>
+
+#include <string_view>
+
+namespace hc {
+
+/// The UTF-8 text `s` as a QString (the same as QString::fromStdString for a std::string).
+inline QString qstr(std::string_view s) {
+    return QString::fromUtf8(s.data(), qsizetype(s.size()));
+}
+
+} // namespace hc
