@@ -107,6 +107,7 @@ CodeParts splitCode(std::string_view code) {
     if (code.find('\n') == std::string_view::npos)
         return {{}, std::string(code)};
     CodeParts parts;
+    // Not text::splitLines: a '\r' before a '\n' stays in the keys kept as written below.
     for (std::size_t pos = 0; pos <= code.size();) {
         const std::size_t end = std::min(code.find('\n', pos), code.size());
         const std::string_view line = code.substr(pos, end - pos);
@@ -152,17 +153,7 @@ public:
     ParsedText run(std::string_view text) {
         if (text.substr(0, 3) == "\xef\xbb\xbf") // a byte-order mark some editors write
             text.remove_prefix(3);
-        std::vector<std::string_view> lines;
-        for (std::size_t pos = 0; pos <= text.size();) {
-            std::size_t end = text.find('\n', pos);
-            if (end == std::string_view::npos)
-                end = text.size();
-            std::string_view line = text.substr(pos, end - pos);
-            if (!line.empty() && line.back() == '\r')
-                line.remove_suffix(1);
-            lines.push_back(line);
-            pos = end + 1;
-        }
+        const std::vector<std::string_view> lines = text::splitLines(text);
         m_out.entries.reserve(lines.size());
         m_out.format = TextFormat::Bookmarks;
         for (std::string_view line : lines) {

@@ -46,6 +46,8 @@ int compactStdin(const ParseOptions& base) {
     long long lineNumber = 0;
     bool anyBad = false, writeFailed = false;
     ParseOptions options = base;
+    // Line by line from the stream, not text::splitLines over the whole input: a pipe of any
+    // length is compacted in constant memory (and a final '\n' ends the last line, not one more).
     for (;;) {
         const auto length = getline(&line, &capacity, stdin);
         if (length < 0)

@@ -45,6 +45,8 @@ QString formatAuthoringState(const AuthoringState& state) {
 }
 
 Result<AuthoringState> parseAuthoringState(const QString& text) {
+    // QString lines, not text::splitLines: the lines after "animation" are joined back as
+    // they were (a '\r' kept) for the animation reader.
     const QStringList lines = text.split(QLatin1Char('\n'));
     if (lines.isEmpty() || lines.front().trimmed() != QLatin1String(kMagic))
         return Error{"not a handcode autosave file", 1};

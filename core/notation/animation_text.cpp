@@ -99,14 +99,12 @@ public:
     explicit Parser(const AslResolver* resolver) : m_resolver(resolver) {}
 
     Result<Animation> run(std::string_view text) {
+        // A line's final '\r', which splitLines drops, is a blank to this reader anyway.
         int lineNo = 0;
-        std::size_t pos = 0;
-        while (pos <= text.size()) {
-            const std::size_t end = std::min(text.find('\n', pos), text.size());
+        for (const std::string_view line : text::splitLines(text)) {
             ++lineNo;
-            if (Status s = parseLine(text.substr(pos, end - pos), lineNo); !s)
+            if (Status s = parseLine(line, lineNo); !s)
                 return s.error();
-            pos = end + 1;
         }
         return Animation::fromKeys(std::move(m_keys), m_fps, m_mode);
     }

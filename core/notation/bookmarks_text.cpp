@@ -29,12 +29,8 @@ Result<std::vector<BookmarkToken>> parseBookmarks(std::string_view text,
     std::vector<BookmarkToken> out;
     std::string pendingName; // from a "#: NAME" line, for the next line's first code
     int lineNo = 0;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string_view::npos)
-            end = text.size();
-        const std::string_view line = text.substr(pos, end - pos);
+    // A line's final '\r', which splitLines drops, is a blank to this reader anyway.
+    for (const std::string_view line : text::splitLines(text)) {
         ++lineNo;
         std::size_t i = 0;
         while (i < line.size() && isBlank(line[i]))
@@ -65,9 +61,6 @@ Result<std::vector<BookmarkToken>> parseBookmarks(std::string_view text,
                     ++i;
             }
         }
-        if (end == text.size())
-            break;
-        pos = end + 1;
     }
     return out;
 }

@@ -10,6 +10,21 @@
 
 namespace hc::text {
 
+std::vector<std::string_view> splitLines(std::string_view text) {
+    std::vector<std::string_view> lines;
+    for (std::size_t pos = 0; pos <= text.size();) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos)
+            end = text.size();
+        std::string_view line = text.substr(pos, end - pos);
+        if (!line.empty() && line.back() == '\r')
+            line.remove_suffix(1);
+        lines.push_back(line);
+        pos = end + 1;
+    }
+    return lines;
+}
+
 int columnOf(std::string_view line, std::size_t offset) {
     // A character starts at every byte that is not a continuation byte (10xxxxxx). The readers
     // ask this for every word they report, so count eight bytes at a time: a byte is a

@@ -1,14 +1,21 @@
 #pragma once
-// Small text helpers every reader shares: UTF-8 columns and validation, ASCII case folding,
-// number formatting, and moving an Error to where its text sits in a larger document.
+// Small text helpers every reader shares: lines, UTF-8 columns and validation, ASCII case
+// folding, number formatting, and moving an Error to where its text sits in a larger document.
 
 #include "result.h"
 
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hc::text {
+
+/// The lines of `text` as the readers number them (line N is element N - 1), each without its
+/// line end: split at every '\n', then one '\r' ending a line is dropped, so "\r\n" and "\n"
+/// texts read alike. A final line without a newline is a line; a text ending in '\n' ends with
+/// an empty line ("a\n" gives {"a", ""}), and "" gives {""}. The views point into `text`.
+std::vector<std::string_view> splitLines(std::string_view text);
 
 /// ASCII character classes of the text formats (no locale).
 constexpr bool isAsciiLetter(unsigned char c) {

@@ -1,4 +1,4 @@
-// The shared text helpers (core/notation/text.h): columns, UTF-8 validation, quoting, case
+// The shared text helpers (core/notation/text.h): lines, columns, UTF-8 validation, quoting, case
 // folding, numbers and moving an error into a larger document.
 
 #include "text.h"
@@ -7,9 +7,28 @@
 
 #include <random>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace hc {
 namespace {
+
+using Lines = std::vector<std::string_view>;
+
+TEST(TextLines, SplitAtNewlinesDroppingACarriageReturnBeforeEach) {
+    EXPECT_EQ(text::splitLines("a\nb"), (Lines{"a", "b"}));
+    EXPECT_EQ(text::splitLines("a\r\nb\r"), (Lines{"a", "b"}));   // CR LF, and a final '\r'
+    EXPECT_EQ(text::splitLines("a\r\r\nb"), (Lines{"a\r", "b"})); // only one '\r' dropped
+    EXPECT_EQ(text::splitLines("a\rb"), (Lines{"a\rb"}));         // a lone '\r' splits nothing
+}
+
+TEST(TextLines, CountALastLineAfterTheFinalNewlineAndOneLineInEmptyText) {
+    EXPECT_EQ(text::splitLines(""), (Lines{""}));
+    EXPECT_EQ(text::splitLines("a\n"), (Lines{"a", ""}));
+    EXPECT_EQ(text::splitLines("\n\n"), (Lines{"", "", ""}));
+    const std::string_view text = "xy\nz";
+    EXPECT_EQ(text::splitLines(text)[1].data(), text.data() + 3); // views into the text
+}
 
 TEST(TextColumns, CountUtf8CharactersNotBytes) {
     EXPECT_EQ(text::columnOf("abc", 0), 1);

@@ -17,21 +17,8 @@ namespace hc::fuzz {
     std::abort();
 }
 
-/// The lines of a text as the readers number them: split at '\n', a final '\r' dropped.
-inline std::vector<std::string_view> splitLines(std::string_view text) {
-    std::vector<std::string_view> lines;
-    for (std::size_t pos = 0; pos <= text.size();) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string_view::npos)
-            end = text.size();
-        std::string_view line = text.substr(pos, end - pos);
-        if (!line.empty() && line.back() == '\r')
-            line.remove_suffix(1);
-        lines.push_back(line);
-        pos = end + 1;
-    }
-    return lines;
-}
+/// The lines of a text as the readers number them (core/notation/text.h).
+using text::splitLines;
 
 /// True when `column` (1-based, in characters) is on `line` or just after its end; 0 passes
 /// only when `unknownAllowed`.
