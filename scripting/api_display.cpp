@@ -72,14 +72,15 @@ bool buildSpelling(LessonRun& run, Step& step) {
 
 int spell(lua_State* L) {
     const char* word = luaL_checkstring(L, 1);
-    const lua_Number rate = luaL_optnumber(L, 2, kDefaultLettersPerSecond);
-    if (!(rate >= kLessonMinLettersPerSecond && rate <= kLessonMaxLettersPerSecond))
+    const lua_Number lettersPerSecond = luaL_optnumber(L, 2, kDefaultLettersPerSecond);
+    if (!(lettersPerSecond >= kLessonMinLettersPerSecond &&
+          lettersPerSecond <= kLessonMaxLettersPerSecond))
         return luaL_argerror(L, 2, lettersPerSecondRangeMessage(false));
     const char* caption = luaL_optstring(L, 3, "");
     LessonRun& run = LessonRun::of(L);
     Step& step = run.beginStep(StepKind::Spell);
     step.name = word;
-    step.lettersPerSecond = rate;
+    step.lettersPerSecond = lettersPerSecond;
     step.text = caption;
     if (!buildSpelling(run, step))
         return luaL_argerror(L, 1, run.scratch.c_str());

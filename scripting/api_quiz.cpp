@@ -96,14 +96,15 @@ int record(lua_State* L) {
     const char* item = luaL_checkstring(L, 1);
     luaL_checktype(L, 2, LUA_TBOOLEAN);
     const bool right = lua_toboolean(L, 2);
-    const lua_Number rate = luaL_optnumber(L, 3, 0);
-    if (!(rate == 0 || (rate >= kLessonMinLettersPerSecond && rate <= kLessonMaxLettersPerSecond)))
+    const lua_Number lettersPerSecond = luaL_optnumber(L, 3, 0);
+    if (!(lettersPerSecond == 0 || (lettersPerSecond >= kLessonMinLettersPerSecond &&
+                                    lettersPerSecond <= kLessonMaxLettersPerSecond)))
         return luaL_argerror(L, 3, lettersPerSecondRangeMessage(true));
     LessonRun& run = LessonRun::of(L);
     Step& step = run.beginStep(StepKind::Record);
     step.name = item;
     step.right = right;
-    step.lettersPerSecond = rate;
+    step.lettersPerSecond = lettersPerSecond;
     return run.yieldStep(L);
 }
 

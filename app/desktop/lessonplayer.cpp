@@ -110,24 +110,26 @@ LessonPlayer::LessonPlayer(Session* session, LessonSession* lesson, QWidget* par
     replayRow->addWidget(m_next);
     layout->addLayout(replayRow);
 
-    auto* speedRow = new QHBoxLayout;
-    auto* speedName = new QLabel(tr("Speed:"), this);
-    speedRow->addWidget(speedName);
-    m_speed = new QSlider(Qt::Horizontal, this);
-    m_speed->setRange(int(std::lround(kLessonMinLettersPerSecond * kSliderSteps)),
-                      int(std::lround(kLessonMaxLettersPerSecond * kSliderSteps)));
-    m_speed->setValue(int(std::lround(kDefaultLettersPerSecond * kSliderSteps)));
-    m_speed->setToolTip(tr("Fingerspelling speed of replays, %1 to %2 letters per second")
-                            .arg(kLessonMinLettersPerSecond)
-                            .arg(kLessonMaxLettersPerSecond));
-    m_speed->setAccessibleName(tr("Replay speed"));
-    speedName->setBuddy(m_speed);
-    speedRow->addWidget(m_speed, 1);
-    m_speedLabel = new QLabel(this);
-    m_speedLabel->setObjectName(QStringLiteral("lessonSpeedValue"));
-    m_speedLabel->setMinimumWidth(m_speedLabel->fontMetrics().horizontalAdvance("6.00 letters/s"));
-    speedRow->addWidget(m_speedLabel);
-    layout->addLayout(speedRow);
+    auto* lettersPerSecondRow = new QHBoxLayout;
+    auto* lettersPerSecondName = new QLabel(tr("Speed:"), this);
+    lettersPerSecondRow->addWidget(lettersPerSecondName);
+    m_lettersPerSecondSlider = new QSlider(Qt::Horizontal, this);
+    m_lettersPerSecondSlider->setRange(int(std::lround(kLessonMinLettersPerSecond * kSliderSteps)),
+                                       int(std::lround(kLessonMaxLettersPerSecond * kSliderSteps)));
+    m_lettersPerSecondSlider->setValue(int(std::lround(kDefaultLettersPerSecond * kSliderSteps)));
+    m_lettersPerSecondSlider->setToolTip(
+        tr("Fingerspelling speed of replays, %1 to %2 letters per second")
+            .arg(kLessonMinLettersPerSecond)
+            .arg(kLessonMaxLettersPerSecond));
+    m_lettersPerSecondSlider->setAccessibleName(tr("Replay speed"));
+    lettersPerSecondName->setBuddy(m_lettersPerSecondSlider);
+    lettersPerSecondRow->addWidget(m_lettersPerSecondSlider, 1);
+    m_lettersPerSecondLabel = new QLabel(this);
+    m_lettersPerSecondLabel->setObjectName(QStringLiteral("lessonSpeedValue"));
+    m_lettersPerSecondLabel->setMinimumWidth(
+        m_lettersPerSecondLabel->fontMetrics().horizontalAdvance("6.00 letters/s"));
+    lettersPerSecondRow->addWidget(m_lettersPerSecondLabel);
+    layout->addLayout(lettersPerSecondRow);
 
     m_error = makeLabel(this, 1.0);
     m_error->setTextFormat(Qt::RichText);
@@ -144,8 +146,8 @@ LessonPlayer::LessonPlayer(Session* session, LessonSession* lesson, QWidget* par
     setTabOrder(m_check, m_replay);
     setTabOrder(m_replay, m_slowReplay);
     setTabOrder(m_slowReplay, m_next);
-    setTabOrder(m_next, m_speed);
-    setTabOrder(m_speed, m_close);
+    setTabOrder(m_next, m_lettersPerSecondSlider);
+    setTabOrder(m_lettersPerSecondSlider, m_close);
 
     auto makeKey = [this](const QString& text, const QKeySequence& key, auto slot) {
         auto* a = new QAction(text, this);
@@ -162,7 +164,8 @@ LessonPlayer::LessonPlayer(Session* session, LessonSession* lesson, QWidget* par
     m_slowReplayAction = makeKey(tr("&Slow replay"), QKeySequence(Qt::SHIFT | Qt::Key_F5), slow);
     m_nextAction = makeKey(tr("&Next"), QKeySequence(Qt::Key_F8), next);
 
-    connect(m_speed, &QSlider::valueChanged, this, &LessonPlayer::updateSpeedLabel);
+    connect(m_lettersPerSecondSlider, &QSlider::valueChanged, this,
+            &LessonPlayer::updateLettersPerSecondLabel);
     connect(m_replay, &QPushButton::clicked, this, replay);
     connect(m_slowReplay, &QPushButton::clicked, this, slow);
     connect(m_next, &QPushButton::clicked, this, next);
@@ -208,16 +211,16 @@ void LessonPlayer::begin(const QString& title) {
     m_feedback->clear();
     m_error->hide();
     m_close->setText(tr("Stop lesson"));
-    updateSpeedLabel();
+    updateLettersPerSecondLabel();
     updateButtons();
 }
 
 double LessonPlayer::lettersPerSecond() const {
-    return double(m_speed->value()) / kSliderSteps;
+    return double(m_lettersPerSecondSlider->value()) / kSliderSteps;
 }
 
 void LessonPlayer::setLettersPerSecond(double lettersPerSecond) {
-    m_speed->setValue(
+    m_lettersPerSecondSlider->setValue(
         int(std::lround(clampLessonLettersPerSecond(lettersPerSecond) * kSliderSteps)));
 }
 
@@ -237,8 +240,8 @@ QString LessonPlayer::errorText() const {
     return m_error->isHidden() ? QString() : m_error->text();
 }
 
-void LessonPlayer::updateSpeedLabel() {
-    m_speedLabel->setText(tr("%1 letters/s").arg(lettersPerSecond(), 0, 'f', 2));
+void LessonPlayer::updateLettersPerSecondLabel() {
+    m_lettersPerSecondLabel->setText(tr("%1 letters/s").arg(lettersPerSecond(), 0, 'f', 2));
 }
 
 void LessonPlayer::updateButtons() {

@@ -38,7 +38,7 @@ public:
     QPushButton* slowReplayButton() const { return m_slowReplay; }
     QPushButton* nextButton() const { return m_next; }
     QPushButton* stopButton() const { return m_close; }
-    QSlider* speedSlider() const { return m_speed; }
+    QSlider* lettersPerSecondSlider() const { return m_lettersPerSecondSlider; }
     /// Replay (F5), slow replay (Shift+F5) and Next (F8), for the window's menus.
     QList<QAction*> keyActions() const;
     /// The choice buttons of the current multiple-choice question.
@@ -49,7 +49,7 @@ public:
     QString questionText() const;
     /// The error of a lesson that failed ("" when none).
     QString errorText() const;
-    /// The speed the slider sets, in letters per second (the lessons' range, fingerspelling.h).
+    /// The letters per second the slider sets (the lessons' range, fingerspelling.h).
     double lettersPerSecond() const;
     void setLettersPerSecond(double lettersPerSecond);
     /// Answers the current question from the answer box (a reproduce question with an empty
@@ -67,7 +67,7 @@ private:
     void onFailed(const QString& message);
     void clearChoices();
     void updateCaption();
-    void updateSpeedLabel();
+    void updateLettersPerSecondLabel();
     void updateButtons();
 
     Session* m_session;
@@ -76,8 +76,8 @@ private:
     QLabel* m_score;
     QLabel* m_say;
     QLabel* m_word;
-    QSlider* m_speed;
-    QLabel* m_speedLabel;
+    QSlider* m_lettersPerSecondSlider;
+    QLabel* m_lettersPerSecondLabel;
     QPushButton* m_replay;
     QPushButton* m_slowReplay;
     QPushButton* m_next;

@@ -384,15 +384,16 @@ bool LessonSession::playLastShown(double lettersPerSecond, double speed, bool ca
     const Step& s = m_lastShown;
     switch (s.kind) {
     case StepKind::Spell: {
-        const double lps = clampLessonLettersPerSecond(lettersPerSecond);
+        const double clampedLettersPerSecond = clampLessonLettersPerSecond(lettersPerSecond);
         Spelling spelling;
-        if (std::abs(lps - s.lettersPerSecond) < 1e-9 && s.motion.isAnimation()) {
+        if (std::abs(clampedLettersPerSecond - s.lettersPerSecond) < 1e-9 &&
+            s.motion.isAnimation()) {
             spelling.animation = s.motion.animation();
             spelling.letters = s.letters;
         } else {
             LibraryHost fallback(m_session->library());
             scripting::LessonHost& host = m_host ? *m_host : fallback;
-            auto spelled = scripting::spellForLesson(s.name, lps, host);
+            auto spelled = scripting::spellForLesson(s.name, clampedLettersPerSecond, host);
             if (!spelled)
                 return false;
             spelling = std::move(spelled).value();
@@ -472,8 +473,9 @@ void LessonSession::onAnswered(const Grade& g) {
         emit targetShown(m_step.motion.still());
     } else if (m_lastShown.kind == StepKind::Spell) {
         // The word again, its letters highlighted; slower after a miss.
-        const double lps = g.right ? m_lastLettersPerSecond : m_lastLettersPerSecond / 2;
-        if (playLastShown(lps, 1, true))
+        const double lettersPerSecond =
+            g.right ? m_lastLettersPerSecond : m_lastLettersPerSecond / 2;
+        if (playLastShown(lettersPerSecond, 1, true))
             held = std::max(held, m_session->duration() + 0.3);
     }
     hold(held);

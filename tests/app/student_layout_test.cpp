@@ -109,7 +109,7 @@ ask("And which letter comes after it in the alphabet?", "B")
                        static_cast<QWidget*>(mode->player()->replayButton()),
                        static_cast<QWidget*>(mode->player()->slowReplayButton()),
                        static_cast<QWidget*>(mode->player()->nextButton()),
-                       static_cast<QWidget*>(mode->player()->speedSlider()),
+                       static_cast<QWidget*>(mode->player()->lettersPerSecondSlider()),
                        static_cast<QWidget*>(mode->player()->stopButton())})
         EXPECT_TRUE(w->isVisible()) << w->metaObject()->className();
 
