@@ -17,6 +17,7 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <set>
 #include <string>
 
 namespace hc {
@@ -106,14 +107,46 @@ TEST(SkinQuality, CoversEveryShippedEntryAndKey) {
                             [](const Shape& s) { return s.name == "Ten @10"; }));
 }
 
+// What the report prints: a finite, non-negative figure for each measure, named by the
+// shipped pose that gives it (no name only for a measure that is 0 everywhere).
+void expectWorstOfShippedPoses(const Worst& w, const std::set<std::string>& names) {
+    const auto expectNamed = [&](const char* measure, double value, const std::string& at) {
+        EXPECT_TRUE(std::isfinite(value) && value >= 0) << measure << " " << value;
+        if (at.empty())
+            EXPECT_EQ(value, 0) << measure << " has a worst figure but no pose";
+        else
+            EXPECT_EQ(names.count(at), 1u) << measure << " at " << at << ", not a shipped pose";
+    };
+    EXPECT_FALSE(w.flipped.empty()); // set by the first pose measured
+    expectNamed("flipped triangles", w.q.flippedTriangles, w.flipped);
+    expectNamed("flipped against the blend", w.q.flippedAgainstBlend, w.flipped);
+    expectNamed("edge stretch", w.q.edgeStretch, w.stretch);
+    expectNamed("web dihedral change", w.q.webDihedralChange, w.web);
+    expectNamed("at the wrist", w.q.thumbWristDihedralChange, w.wrist);
+    expectNamed("web edge stretch", w.q.webEdgeStretch, w.webStretch);
+    expectNamed("segment radius", w.q.segmentRadiusChange, w.radius);
+    expectNamed("beside the thenar", w.q.radiusChangeBesideThenar, w.radiusBeside);
+    // The flips by dominant bone are the same flips, counted once each.
+    int byBone = 0;
+    for (int n : w.q.flippedByBone)
+        byBone += n;
+    EXPECT_EQ(byBone, w.q.flippedTriangles) << w.flipped;
+    EXPECT_EQ(w.q.worstSegmentJoint >= 0, !w.radius.empty()) << w.radius;
+}
+
 TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
-    std::cout << shippedShapes().size() << " shipped poses (entries and animation keys)\n";
+    const std::vector<Shape> shapes = shippedShapes();
+    std::set<std::string> names;
+    for (const Shape& s : shapes)
+        names.insert(s.name);
+    std::cout << shapes.size() << " shipped poses (entries and animation keys)\n";
     for (SkinCorrection c : {SkinCorrection::None, SkinCorrection::Relax, SkinCorrection::Corrected,
                              SkinCorrection::Untangle})
         for (SkinningMethod m : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
             if (c == SkinCorrection::Corrected && m == SkinningMethod::LinearBlend)
                 continue;
             const Worst& w = worst(m, c);
+            expectWorstOfShippedPoses(w, names);
             std::cout << (m == SkinningMethod::LinearBlend ? "linear blend" : "dual quaternion")
                       << (c == SkinCorrection::None        ? ", plain"
                           : c == SkinCorrection::Relax     ? ", relaxed"
@@ -139,7 +172,6 @@ TEST(SkinQuality, ReportsTheWorstEntryPerMeasure) {
             std::cout << " " << jointDef(j).name << " "
                       << w.q.flippedByBone[static_cast<std::size_t>(j)];
     std::cout << "\n  against the corners' blended rotations: " << w.q.flippedAgainstBlend << "\n";
-    SUCCEED();
 }
 
 // The shipped skinning and its measure on the default mesh, set up once.

@@ -2,8 +2,10 @@
 // (db/seed/*.tsv) at every key of every animation, against the bounds of
 // tests/core/skin_quality_test.cpp, and its contract: it moves only blended vertices, stays
 // finite and no worse on flips on random poses, is deterministic and continuous in the pose
-// where its input is.
+// where its input is. The worst figure of each measure, and its pose, is what tools/skintarget
+// prints (built with -DHANDCODE_TOOLS=ON):
 //     build/tests/core_tests --gtest_filter='SkinTarget.*'
+//     build/tools/skintarget db/seed/*.tsv
 
 #include "joint_limits.h"
 #include "mesh_skin_target.h"
@@ -111,16 +113,6 @@ bool finite(const std::vector<glm::vec3>& p) {
     return std::all_of(p.begin(), p.end(), [](const glm::vec3& x) {
         return std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z);
     });
-}
-
-TEST(SkinTarget, ReportsTheWorstShippedPosePerMeasure) {
-    const Worst& w = shippedWorst();
-    std::cout << "skin target over the shipped poses:\n  flipped triangles   "
-              << w.q.flippedTriangles << "  (" << w.flipped << ")\n  edge stretch        "
-              << w.q.edgeStretch << "  (" << w.stretch << ")\n  web dihedral change "
-              << w.q.webDihedralChange << " deg  (" << w.web << ")\n  segment radius      "
-              << 100 * w.q.segmentRadiusChange << " %  (" << w.radius << ")\n";
-    SUCCEED();
 }
 
 TEST(SkinTarget, NoTriangleFlipsInAnyShippedShape) {
