@@ -31,7 +31,11 @@ const char* stepName(StepKind kind);
 struct Step {
     StepKind kind = StepKind::Finished;
     std::string text;                 ///< caption, question, message, view or hand name
-    std::string name;                 ///< entry name, word, item or code the step is about
+    /// What the step is about, as the lesson wrote it (empty for the other kinds):
+    /// Show, Play, Reproduce: the first argument, a library entry's name or else a code (what
+    /// it resolved to is in `code`); Spell: the word to fingerspell; Record: the item the
+    /// result is for (a letter, a word), stored as the attempt's item (db/progress.h).
+    std::string name;
     std::string code;                 ///< the code or animation text that was shown / expected
     Motion motion;                    ///< what to show (Show, Spell, Play)
     std::vector<SpelledLetter> letters; ///< Spell: where each letter sits in `motion`
