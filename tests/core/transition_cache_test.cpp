@@ -97,7 +97,8 @@ TEST(TransitionCache, KeepsAtMostItsCapacityForgettingTheOldestFirst) {
 TEST(TransitionCache, ThreadsAskingAtOnceGetThePlannersAnswers) {
     CountingPlanner planner;
     TransitionCache cache(planner.callback(), 50);
-    const TransitionPlanner direct = CountingPlanner().callback();
+    CountingPlanner reference; // outlives the callback, which counts into it
+    const TransitionPlanner direct = reference.callback();
     std::atomic<int> wrong{0};
     std::vector<std::thread> threads;
     for (int t = 0; t < 4; ++t)
