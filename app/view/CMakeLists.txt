@@ -6,6 +6,7 @@ set(HANDCODE_VIEW_SOURCES
   labelatlas.cpp
   offscreenrender.cpp
   orbitcamera.cpp
+  qt3dlifetime.cpp
   scenegeometry.cpp
   scenematerials.cpp
   scenemesh.cpp

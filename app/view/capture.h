@@ -4,7 +4,11 @@
 
 #include <QImage>
 
+#include <functional>
+
+class QObject;
 class QTimer;
+class QWindow;
 namespace Qt3DRender {
 class QRenderCapture;
 }
@@ -18,5 +22,19 @@ constexpr int kCaptureStallMs = 1500;
 /// if none came before `deadline` fired. An unanswered request is left to the capture node
 /// (its reply is freed with it) and asked again every kCaptureStallMs.
 QImage captureFrame(Qt3DRender::QRenderCapture& capture, const QTimer& deadline);
+
+/// Whether captures come bottom row first (Qt 6.4's RHI renderer on OpenGL).
+bool captureIsBottomUp();
+/// Waits (processing events, at most `timeoutMs`) until `window` is on screen at its size.
+bool waitUntilOnScreen(QWindow& window, int timeoutMs);
+/// Captures until two consecutive frames agree and returns the frame (upright when
+/// `bottomUp`); on timeout the last frame that shows the scene, or a null image.
+QImage captureSettledFrame(Qt3DRender::QRenderCapture& capture, bool bottomUp, int timeoutMs);
+/// How many frame-graph leaves lie below `capture`.
+int leavesBelow(const Qt3DRender::QRenderCapture& capture);
+/// Calls `done` once, when a frame that is not of one colour has been captured; the replies'
+/// connections have `context` as their receiver.
+void notifyFirstShown(Qt3DRender::QRenderCapture& capture, QObject* context,
+                      std::function<void()> done);
 
 } // namespace hc

@@ -5,6 +5,7 @@
 #include "handmesh.h"
 #include "kinematics.h"
 #include "labelatlas.h"
+#include "qt3dlifetime.h"
 #include "scenegeometry.h"
 #include "scenematerials.h"
 #include "scenemesh.h"
@@ -22,28 +23,19 @@
 #include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QNoDraw>
 #include <Qt3DRender/QRenderCapture>
-#include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QRenderSurfaceSelector>
 #include <Qt3DRender/QShaderProgram>
 #include <Qt3DRender/QTexture>
 #include <Qt3DRender/QViewport>
 
-#include <QCoreApplication>
-#include <QElapsedTimer>
-#include <QEventLoop>
 #include <QMouseEvent>
 #include <QPointer>
-#include <QThread>
 #include <QTimer>
 #include <QVector3D>
 #include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <future>
-#include <mutex>
 
 namespace hc {
 namespace {
@@ -58,107 +50,7 @@ QVector3D qrgb(const QColor& c) {
     return qvec(rgb(c));
 }
 
-// Key, fill and rim light in view space (directions toward the light) and their colours
-// (linear, warm key, cool fill, bright neutral rim from behind).
-void setLights(Qt3DRender::QMaterial* m) {
-    scene::setParameter(m, "keyDirection", QVector3D(-0.50f, 0.62f, 0.60f));
-    scene::setParameter(m, "keyColor", QVector3D(2.05f, 1.92f, 1.76f));
-    scene::setParameter(m, "fillDirection", QVector3D(0.80f, -0.05f, 0.45f));
-    scene::setParameter(m, "fillColor", QVector3D(0.30f, 0.34f, 0.42f));
-    scene::setParameter(m, "rimDirection", QVector3D(0.35f, 0.50f, -0.80f));
-    scene::setParameter(m, "rimColor", QVector3D(1.7f, 1.7f, 1.8f));
-    scene::setParameter(m, "skyColor", QVector3D(0.17f, 0.18f, 0.20f));
-    scene::setParameter(m, "groundColor", QVector3D(0.08f, 0.07f, 0.06f));
-}
-
-// Building the hand surface takes about a second, so it is built once per process, on a
-// worker thread started as early as possible; the left hand is its mirror image, exactly as
-// buildHandMesh() makes it, without building it again.
-std::shared_future<std::shared_ptr<const HandMesh>> rightHandMesh() {
-    static std::once_flag once;
-    static std::shared_future<std::shared_ptr<const HandMesh>> future;
-    std::call_once(once, [] {
-        future = std::async(std::launch::async, [] {
-                     return std::shared_ptr<const HandMesh>(
-                         std::make_shared<HandMesh>(buildHandMesh(HandModel::standard())));
-                 }).share();
-    });
-    return future;
-}
-
-std::shared_ptr<const HandMesh> handMesh(Handedness hand) {
-    std::shared_ptr<const HandMesh> right = rightHandMesh().get();
-    if (hand == Handedness::Right)
-        return right;
-    static std::mutex mutex;
-    static std::shared_ptr<const HandMesh> left;
-    std::lock_guard lock(mutex);
-    if (!left) {
-        auto m = std::make_shared<HandMesh>(*right);
-        for (glm::vec3& p : m->positions)
-            p.x = -p.x;
-        for (glm::vec3& n : m->normals)
-            n.x = -n.x;
-        for (std::size_t i = 0; i + 2 < m->indices.size(); i += 3)
-            std::swap(m->indices[i + 1], m->indices[i + 2]);
-        left = std::move(m);
-    }
-    return left;
-}
-
-// The Qt 3D windows of views that went, never deleted (HandView::~HandView): the next view
-// takes one back. Only touched from the GUI thread.
-std::vector<QPointer<Qt3DExtras::Qt3DWindow>>& parkedWindows() {
-    static std::vector<QPointer<Qt3DExtras::Qt3DWindow>> windows;
-    return windows;
-}
-Qt3DExtras::Qt3DWindow* takeParkedWindow() {
-    auto& parked = parkedWindows();
-    while (!parked.empty()) {
-        QPointer<Qt3DExtras::Qt3DWindow> w = parked.back();
-        parked.pop_back();
-        if (w)
-            return w;
-    }
-    return nullptr;
-}
-void parkWindow(Qt3DExtras::Qt3DWindow* window) {
-    parkedWindows().emplace_back(window);
-}
-
-// Qt 6.4's RHI renderer returns OpenGL captures bottom row first.
-bool captureIsBottomUp() {
-    return qgetenv("QT3D_RENDERER") == "rhi" && qgetenv("QSG_RHI_BACKEND") == "opengl";
-}
-
 } // namespace
-
-bool isUniformImage(const QImage& image) {
-    const QImage img = image.convertToFormat(QImage::Format_ARGB32);
-    const QRgb first = img.pixel(0, 0);
-    for (int y = 0; y < img.height(); ++y) {
-        const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x)
-            if (line[x] != first)
-                return false;
-    }
-    return true;
-}
-
-void prefetchHandMesh() {
-    rightHandMesh();
-}
-
-int parkedWindowCount() {
-    const auto& parked = parkedWindows();
-    return int(
-        std::count_if(parked.begin(), parked.end(), [](const auto& w) { return !w.isNull(); }));
-}
-
-void endProcess(int status) {
-    std::fflush(nullptr);
-    std::_Exit(status);
-}
 
 struct HandView::Scene {
     QPointer<Qt3DExtras::Qt3DWindow> window;
@@ -174,7 +66,7 @@ struct HandView::Scene {
     scene::DynamicMesh* hand = nullptr;
     scene::DynamicMesh* skeleton = nullptr;
     scene::DynamicMesh* labels = nullptr;
-    scene::DynamicMesh* thumb = nullptr; ///< the thumb drawn through the fingers
+    scene::DynamicMesh* thumb = nullptr;  ///< the thumb drawn through the fingers
     scene::DynamicMesh* target = nullptr; ///< setTargetPose's see-through hand
     std::vector<glm::vec3> targetPositions, targetNormals;
     std::vector<ShadedVertex> targetVertices;
@@ -213,16 +105,7 @@ struct HandView::Scene {
 HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<Scene>()) {
     using namespace Qt3DRender;
     Scene& s = *m_scene;
-    // A window a view that went has parked, else a new one (see the destructor).
-    QFrameGraphNode* previousGraph = nullptr;
-    s.window = takeParkedWindow();
-    if (s.window) {
-        previousGraph = s.window->activeFrameGraph();
-        s.window->setFlags(Qt::Window); // a picture renderer may have made it a tool window
-    } else {
-        s.window = new Qt3DExtras::Qt3DWindow;
-        s.window->renderSettings()->setRenderPolicy(QRenderSettings::OnDemand);
-    }
+    s.window = qt3d::takeWindow(); // docs/rendering.md, "Teardown"
     s.window->installEventFilter(this);
 
     s.root = new Qt3DCore::QEntity;
@@ -257,8 +140,7 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
         auto* filter = new QLayerFilter(parent);
         filter->addLayer(layer);
     }
-    s.window->setActiveFrameGraph(surface);
-    delete previousGraph; // the frame graph of the view that parked the window
+    qt3d::replaceFrameGraph(s.window, surface);
 
     s.backgroundMaterial = scene::makeBackgroundMaterial(s.root);
     s.skinMaterial = scene::makeShadedMaterial(s.root, false);
@@ -266,7 +148,7 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     s.skeletonMaterial = scene::makeShadedMaterial(s.root, false);
     s.xrayMaterial = scene::makeXrayMaterial(s.root);
     for (auto* m : {s.skinMaterial, s.ghostMaterial, s.skeletonMaterial, s.xrayMaterial})
-        setLights(m);
+        scene::setStudioLights(m);
 
     s.background = new scene::DynamicMesh(s.root, {{"vertexPosition", 3}});
     const float triangle[] = {-1, -1, 0, 3, -1, 0, -1, 3, 0};
@@ -309,27 +191,15 @@ HandView::HandView(QObject* parent) : QObject(parent), m_scene(std::make_unique<
     QTimer::singleShot(0, this, [this] { ensureModel(); });
 }
 
+// The window outlives the view (qt3dlifetime.h): nothing of the view may be left in it.
 HandView::~HandView() {
-    // Qt 3D 6.4's RHI renderer cannot be shut down safely: Renderer::shutdown() deletes its
-    // QRhi first and its resource managers after, whose destructors then call
-    // QRhiResource::deleteLater() on the freed QRhi, reading and writing freed memory
-    // (valgrind shows it on every teardown; it crashes, or corrupts the heap, when the block
-    // has been handed out again). So no Qt 3D window is ever deleted: the view takes its
-    // window out of any embedding container (which would delete it), hides it, removes its
-    // own scene from it (Qt 3D releases the scene's buffers while its QRhi lives) and parks
-    // it; the next view takes it back. The process ends with endProcess(), which skips the
-    // teardown (docs/rendering.md, "Teardown").
     Scene& s = *m_scene;
     if (!s.window)
         return; // deleted by someone else (it should not be): nothing left to park
     s.window->removeEventFilter(this);
     for (auto* reply : s.capture->findChildren<Qt3DRender::QRenderCaptureReply*>())
         disconnect(reply, nullptr, this, nullptr);
-    s.window->hide();
-    s.window->setParent(nullptr);
-    s.window->setRootEntity(nullptr);
-    delete s.root; // the scene: meshes, materials, textures, layers, camera
-    parkWindow(s.window);
+    qt3d::parkWindow(s.window, s.root);
 }
 
 QWindow* HandView::window() const {
@@ -355,22 +225,11 @@ void HandView::rebuildModel() {
         }
         s.mesh = s.customMesh;
     } else {
-        s.mesh = handMesh(m_appearance.handedness);
+        s.mesh = defaultHandMesh(m_appearance.handedness);
     }
     s.skinner = std::make_unique<Skinner>(s.model, *s.mesh);
     s.indicesUploaded = false;
-    // The thumb from its MCP on (not the thenar, which is palm): every triangle whose corners
-    // all follow the thumb's MCP, IP or tip most.
-    s.thumbIndices.clear();
-    const auto onThumb = [&](std::uint32_t v) {
-        const auto j = JointId(s.mesh->joints[v][0]);
-        return j == JointId::ThumbMcp || j == JointId::ThumbIp || j == JointId::ThumbTip;
-    };
-    for (std::size_t i = 0; i + 2 < s.mesh->indices.size(); i += 3)
-        if (onThumb(s.mesh->indices[i]) && onThumb(s.mesh->indices[i + 1]) &&
-            onThumb(s.mesh->indices[i + 2]))
-            s.thumbIndices.insert(s.thumbIndices.end(), {s.mesh->indices[i], s.mesh->indices[i + 1],
-                                                         s.mesh->indices[i + 2]});
+    s.thumbIndices = thumbTriangles(*s.mesh);
     s.jointLabels = jointLabels(s.model);
     std::vector<scene::LabelAtlas::Entry> entries;
     for (const JointLabel& l : s.jointLabels) {
@@ -471,17 +330,8 @@ void HandView::applyPose() {
         s.indicesUploaded = true;
     }
 
-    glm::vec3 lo(1e9f), hi(-1e9f);
-    for (const glm::vec3& p : s.positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    if (!s.positions.empty()) {
-        s.centre = (lo + hi) * 0.5f;
-        s.radius = 0;
-        for (const glm::vec3& p : s.positions)
-            s.radius = std::max(s.radius, glm::length(p - s.centre));
-    }
+    if (!s.positions.empty())
+        boundingBall(s.positions, s.centre, s.radius);
 
     if (m_appearance.thumbThrough && !m_appearance.joints) {
         // Tinted toward the thumb's colour of the overlay, so that it reads as the thumb
@@ -497,28 +347,13 @@ void HandView::applyPose() {
         const ShadedMesh overlay = buildSkeletonOverlay(s.model, t);
         s.skeleton->setGeometry(overlay.vertices.data(),
                                 overlay.vertices.size() * sizeof(ShadedVertex), overlay.indices);
-        // Billboards: anchor (3), texture coordinate (2), view-space corner offset in mm (2).
+        std::vector<glm::vec3> anchors;
+        for (const JointLabel& l : s.jointLabels)
+            anchors.push_back(jointPosition(t, l.joint));
         std::vector<float> v;
         std::vector<std::uint32_t> idx;
-        const float h = 10.5f * s.model.overallScale();
-        const float gap = 5.0f * s.model.overallScale();
-        for (std::size_t i = 0; i < s.jointLabels.size(); ++i) {
-            const glm::vec3 a = jointPosition(t, s.jointLabels[i].joint);
-            const QRectF uv = s.atlas->cell(int(i));
-            const float fraction = s.atlas->pillWidth(int(i));
-            const float w = h * float(scene::LabelAtlas::kCellWidth) /
-                            float(scene::LabelAtlas::kCellHeight) * fraction;
-            const float u0 = float(uv.left()), u1 = float(uv.left() + uv.width() * fraction);
-            const float v0 = float(uv.top()), v1 = float(uv.bottom());
-            const float corners[4][4] = {{gap, -h / 2, u0, v1},
-                                         {gap + w, -h / 2, u1, v1},
-                                         {gap + w, h / 2, u1, v0},
-                                         {gap, h / 2, u0, v0}};
-            const auto base = std::uint32_t(i * 4);
-            for (const auto& c : corners)
-                v.insert(v.end(), {a.x, a.y, a.z, c[2], c[3], c[0], c[1]});
-            idx.insert(idx.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-        }
+        s.atlas->billboards(anchors, 10.5f * s.model.overallScale(), 5.0f * s.model.overallScale(),
+                            v, idx);
         s.labels->setGeometry(v.data(), v.size() * sizeof(float), idx);
     }
     applyTarget();
@@ -742,98 +577,23 @@ bool HandView::eventFilter(QObject* watched, QEvent* event) {
 }
 
 bool HandView::waitUntilExposed(int timeoutMs) {
-    QWindow* w = m_scene->window;
-    QElapsedTimer clock;
-    clock.start();
-    // Exposed, and two more rounds of events so that the size Qt 3D reads is the window's.
-    int settled = 0;
-    while (settled < 2 && clock.elapsed() < timeoutMs) {
-        QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents, 10);
-        settled = w->isExposed() && w->size().isValid() ? settled + 1 : 0;
-        if (settled < 2)
-            QThread::msleep(2);
-    }
-    return settled >= 2;
+    return waitUntilOnScreen(*m_scene->window, timeoutMs);
 }
 
 QImage HandView::grabFrame(int timeoutMs) {
-    Scene& s = *m_scene;
     ensureModel();
     if (!waitUntilExposed(timeoutMs))
         return {};
-    QImage previous;
-    QTimer deadline;
-    deadline.setSingleShot(true);
-    deadline.start(timeoutMs);
-    // The first frames after a change may still show older buffers (or only the clear
-    // colour): keep capturing until two consecutive frames agree.
-    for (int attempt = 0; attempt < 20 && deadline.isActive(); ++attempt) {
-        QImage image = captureFrame(*s.capture, deadline);
-        if (image.isNull())
-            break;
-        if (s.bottomUp)
-            image = image.mirrored(false, true);
-
-        if (!image.isNull() && image == previous && (attempt >= 6 || !isUniformImage(image)))
-            return image;
-        previous = std::move(image);
-    }
-    // Out of time or attempts (a slow software rasteriser on a busy machine): a frame that
-    // shows the scene is still better than none.
-    if (!previous.isNull() && !isUniformImage(previous))
-        return previous;
-    return {};
+    return captureSettledFrame(*m_scene->capture, m_scene->bottomUp, timeoutMs);
 }
 
 int HandView::leavesBelowCapture() const {
-    const auto nodes = m_scene->capture->findChildren<Qt3DRender::QFrameGraphNode*>();
-    int leaves = 0;
-    for (const Qt3DRender::QFrameGraphNode* n : nodes)
-        leaves += n->findChildren<Qt3DRender::QFrameGraphNode*>().isEmpty();
-    return leaves;
+    return leavesBelow(*m_scene->capture);
 }
 
-struct HandView::Probe {
-    std::function<void()> done;
-    bool fired = false;
-    int asked = 0;
-};
-
-// Qt 3D takes one capture request into each frame it prepares and answers it while it prepares
-// the next, so a probe that asked again only on an answer left every other frame without one:
-// the first frame showing the hand was seen one frame late. Two requests in flight put one
-// into every frame, as the baseline's polling does (bench/startup/qt3d_capture_baseline.cpp).
 void HandView::notifyFirstFrame(std::function<void()> done) {
     ensureModel();
-    auto probe = std::make_shared<Probe>();
-    probe->done = std::move(done);
-    probeFrame(probe);
-    probeFrame(probe);
-}
-
-void HandView::probeFrame(std::shared_ptr<Probe> probe) {
-    ++probe->asked;
-    Qt3DRender::QRenderCaptureReply* reply = m_scene->capture->requestCapture();
-    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply, probe] {
-        const bool shown = !isUniformImage(reply->image());
-        reply->deleteLater();
-        if (probe->fired)
-            return;
-        if (shown || probe->asked > 200) {
-            probe->fired = true;
-            probe->done();
-        } else {
-            probeFrame(probe);
-        }
-    });
-    // A request Qt 3D leaves unanswered is asked again (capture.h).
-    QTimer::singleShot(kCaptureStallMs, reply, [this, reply, probe] {
-        if (reply->isComplete() || probe->fired)
-            return;
-        // An answer now comes too late; the reply is left to the capture node (capture.h).
-        QObject::disconnect(reply, nullptr, this, nullptr);
-        probeFrame(probe);
-    });
+    notifyFirstShown(*m_scene->capture, this, std::move(done));
 }
 
 } // namespace hc

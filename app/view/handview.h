@@ -137,8 +137,6 @@ private:
     void applyOverlay();
     void applyTarget();
     void ensureLabelTexture();
-    struct Probe;
-    void probeFrame(std::shared_ptr<Probe> probe);
 
     std::unique_ptr<Scene> m_scene;
     PoseVector m_pose{};

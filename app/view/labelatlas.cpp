@@ -79,4 +79,25 @@ void LabelAtlas::paint(QPainter* painter) {
     }
 }
 
+void LabelAtlas::billboards(const std::vector<glm::vec3>& anchors, float height, float gap,
+                            std::vector<float>& vertices, std::vector<std::uint32_t>& indices) {
+    const float h = height;
+    for (std::size_t i = 0; i < anchors.size(); ++i) {
+        const glm::vec3 a = anchors[i];
+        const QRectF uv = cell(int(i));
+        const float fraction = pillWidth(int(i));
+        const float w = h * float(kCellWidth) / float(kCellHeight) * fraction;
+        const float u0 = float(uv.left()), u1 = float(uv.left() + uv.width() * fraction);
+        const float v0 = float(uv.top()), v1 = float(uv.bottom());
+        const float corners[4][4] = {{gap, -h / 2, u0, v1},
+                                     {gap + w, -h / 2, u1, v1},
+                                     {gap + w, h / 2, u1, v0},
+                                     {gap, h / 2, u0, v0}};
+        const auto base = std::uint32_t(i * 4);
+        for (const auto& c : corners)
+            vertices.insert(vertices.end(), {a.x, a.y, a.z, c[2], c[3], c[0], c[1]});
+        indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+}
+
 } // namespace hc::scene

@@ -7,6 +7,9 @@
 #include <QRectF>
 #include <QString>
 
+#include <glm/glm.hpp>
+
+#include <cstdint>
 #include <vector>
 
 namespace hc::scene {
@@ -30,6 +33,11 @@ public:
     /// Width of the painted pill of label i relative to the cell width (0..1); paints the
     /// atlas first if the labels changed since it was last painted.
     float pillWidth(int i);
+    /// Camera-facing quads, label i at anchors[i] (world, mm), `height` mm high and `gap` mm
+    /// beside it: per corner the anchor (3), texture coordinate (2) and view-space offset in
+    /// mm (2) into `vertices`, two triangles per label into `indices`.
+    void billboards(const std::vector<glm::vec3>& anchors, float height, float gap,
+                    std::vector<float>& vertices, std::vector<std::uint32_t>& indices);
 
 protected:
     void paint(QPainter* painter) override;

@@ -87,7 +87,7 @@ PoseRenderer::PoseRenderer(QSize size, double supersample)
           std::clamp(supersample, 1.0,
                      std::max(1.0, double(kMaxSide) / std::max(size.width(), size.height())))),
       // Qt 6.4's RHI renderer returns OpenGL captures bottom row first.
-      m_bottomUp(qgetenv("QT3D_RENDERER") == "rhi" && qgetenv("QSG_RHI_BACKEND") == "opengl") {
+      m_bottomUp(captureIsBottomUp()) {
     auto* w = static_cast<Qt3DExtras::Qt3DWindow*>(m_view->window());
     // HandView's frame graph has one QRenderCapture (above its last leaf).
     m_capture = w->activeFrameGraph()->findChild<Qt3DRender::QRenderCapture*>();

@@ -1,7 +1,11 @@
 #include "scenegeometry.h"
 
+#include "handview.h"
+
 #include <algorithm>
 #include <cmath>
+#include <future>
+#include <mutex>
 
 namespace hc {
 namespace {
@@ -14,7 +18,46 @@ glm::vec3 perpendicular(glm::vec3 v) {
     return glm::normalize(glm::cross(v, helper));
 }
 
+// Building the hand surface takes about a second, so it is built once per process, on a
+// worker thread started as early as possible; the left hand is its mirror image, exactly as
+// buildHandMesh() makes it, without building it again.
+std::shared_future<std::shared_ptr<const HandMesh>> rightHandMesh() {
+    static std::once_flag once;
+    static std::shared_future<std::shared_ptr<const HandMesh>> future;
+    std::call_once(once, [] {
+        future = std::async(std::launch::async, [] {
+                     return std::shared_ptr<const HandMesh>(
+                         std::make_shared<HandMesh>(buildHandMesh(HandModel::standard())));
+                 }).share();
+    });
+    return future;
+}
+
 } // namespace
+
+void prefetchHandMesh() {
+    rightHandMesh();
+}
+
+std::shared_ptr<const HandMesh> defaultHandMesh(Handedness hand) {
+    std::shared_ptr<const HandMesh> right = rightHandMesh().get();
+    if (hand == Handedness::Right)
+        return right;
+    static std::mutex mutex;
+    static std::shared_ptr<const HandMesh> left;
+    std::lock_guard lock(mutex);
+    if (!left) {
+        auto m = std::make_shared<HandMesh>(*right);
+        for (glm::vec3& p : m->positions)
+            p.x = -p.x;
+        for (glm::vec3& n : m->normals)
+            n.x = -n.x;
+        for (std::size_t i = 0; i + 2 < m->indices.size(); i += 3)
+            std::swap(m->indices[i + 1], m->indices[i + 2]);
+        left = std::move(m);
+    }
+    return left;
+}
 
 void appendSphere(ShadedMesh& out, glm::vec3 centre, float radius, glm::vec4 color, int rings,
                   int sides) {
@@ -73,6 +116,31 @@ void fillHandVertices(const HandMesh& mesh, const std::vector<glm::vec3>& positi
         const glm::vec3 skin = glm::mix(colors.skin, colors.palm, t * t * (3 - 2 * t));
         out[i] = {positions[i], normals[i], glm::vec4(glm::mix(skin, colors.nail, k), 0.7f * k)};
     }
+}
+
+void boundingBall(const std::vector<glm::vec3>& points, glm::vec3& centre, float& radius) {
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const glm::vec3& p : points) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    centre = (lo + hi) * 0.5f;
+    radius = 0;
+    for (const glm::vec3& p : points)
+        radius = std::max(radius, glm::length(p - centre));
+}
+
+std::vector<std::uint32_t> thumbTriangles(const HandMesh& mesh) {
+    std::vector<std::uint32_t> out;
+    const auto onThumb = [&](std::uint32_t v) {
+        const auto j = JointId(mesh.joints[v][0]);
+        return j == JointId::ThumbMcp || j == JointId::ThumbIp || j == JointId::ThumbTip;
+    };
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+        if (onThumb(mesh.indices[i]) && onThumb(mesh.indices[i + 1]) &&
+            onThumb(mesh.indices[i + 2]))
+            out.insert(out.end(), {mesh.indices[i], mesh.indices[i + 1], mesh.indices[i + 2]});
+    return out;
 }
 
 glm::vec3 digitColor(Digit digit) {

@@ -1,5 +1,6 @@
 #pragma once
-// CPU-side geometry of the view: skinned hand vertices, the skeleton overlay and joint labels.
+// CPU-side geometry of the view: the default hand mesh, skinned hand vertices, the skeleton
+// overlay and joint labels.
 // Plain data (no Qt 3D), uploaded as-is into vertex buffers by the view.
 
 #include "handmesh.h"
@@ -8,10 +9,15 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace hc {
+
+/// The mesh of the standard hand of one handedness, built once per process on a worker thread
+/// (prefetchHandMesh, handview.h, starts it); waits for it.
+std::shared_ptr<const HandMesh> defaultHandMesh(Handedness hand);
 
 /// Interleaved vertex of the shaded pass: 40 bytes, the layout the shaders expect.
 struct ShadedVertex {
@@ -43,6 +49,13 @@ struct SkinColors {
 void fillHandVertices(const HandMesh& mesh, const std::vector<glm::vec3>& positions,
                       const std::vector<glm::vec3>& normals, const SkinColors& colors,
                       std::vector<ShadedVertex>& out);
+
+/// The ball around the middle of the bounding box of `points` (not empty) that holds them all.
+void boundingBall(const std::vector<glm::vec3>& points, glm::vec3& centre, float& radius);
+
+/// The thumb from its MCP on (not the thenar, which is palm): the triangles of `mesh` whose
+/// corners all follow the thumb's MCP, IP or tip most.
+std::vector<std::uint32_t> thumbTriangles(const HandMesh& mesh);
 
 /// Teaching colour of a digit (sRGB), the same in the overlay and its labels.
 glm::vec3 digitColor(Digit digit);

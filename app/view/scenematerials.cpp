@@ -305,6 +305,19 @@ void setParameter(QMaterial* material, const char* name, const QVariant& value) 
     material->addParameter(new QParameter(QString::fromLatin1(name), value));
 }
 
+// Key, fill and rim light in view space (directions toward the light) and their colours
+// (linear, warm key, cool fill, bright neutral rim from behind).
+void setStudioLights(QMaterial* m) {
+    setParameter(m, "keyDirection", QVector3D(-0.50f, 0.62f, 0.60f));
+    setParameter(m, "keyColor", QVector3D(2.05f, 1.92f, 1.76f));
+    setParameter(m, "fillDirection", QVector3D(0.80f, -0.05f, 0.45f));
+    setParameter(m, "fillColor", QVector3D(0.30f, 0.34f, 0.42f));
+    setParameter(m, "rimDirection", QVector3D(0.35f, 0.50f, -0.80f));
+    setParameter(m, "rimColor", QVector3D(1.7f, 1.7f, 1.8f));
+    setParameter(m, "skyColor", QVector3D(0.17f, 0.18f, 0.20f));
+    setParameter(m, "groundColor", QVector3D(0.08f, 0.07f, 0.06f));
+}
+
 QMaterial* makeShadedMaterial(QNode* parent, bool ghost) {
     QMaterial* m = makeMaterial(parent, kShaded, kShadedVertex, kShadedFragment,
                                 ghost ? ghostStates : opaqueStates);

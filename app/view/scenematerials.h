@@ -22,5 +22,7 @@ Qt3DRender::QMaterial* makeLabelMaterial(Qt3DCore::QNode* parent,
                                          Qt3DRender::QAbstractTexture* atlas);
 /// Sets (or adds) a named shader parameter of a material.
 void setParameter(Qt3DRender::QMaterial* material, const char* name, const QVariant& value);
+/// Sets the studio's key, fill and rim lights and its sky and ground ambient on a lit material.
+void setStudioLights(Qt3DRender::QMaterial* material);
 
 } // namespace hc::scene
