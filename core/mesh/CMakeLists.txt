@@ -30,7 +30,7 @@ add_custom_command(OUTPUT ${HANDCODE_DEFAULT_MESH}
 # at build time to the offline skin target (under a minute; core/mesh/generator/correctivegen.cpp)
 # and writes default_correctives.inc for handcode_mesh to embed. The generator links its own
 # defaultSkinCorrectives() (none), the library the embedded one.
-add_library(handcode_mesh_skin OBJECT skinning.cpp skin_quality.cpp mesh_cache.cpp
+add_library(handcode_mesh_skin OBJECT skinning.cpp untangle.cpp skin_quality.cpp mesh_cache.cpp
   correctives.cpp ${HANDCODE_DEFAULT_MESH})
 target_include_directories(handcode_mesh_skin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -70,4 +70,5 @@ target_link_libraries(handcode_mesh PUBLIC handcode_mesh_builder)
 # The skinning runs once per pose on the UI thread (budget 0.5 ms, bench/core/skin_bench.cpp):
 # -O3 vectorises its loops, FK + DQS + relaxation 0.56 ms -> 0.40-0.44 ms here. Without
 # -ffast-math the results are the same floats (docs/skinning.md, "The same floats on every path").
-set_source_files_properties(skinning.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+set_source_files_properties(skinning.cpp untangle.cpp
+  PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")

@@ -1,5 +1,6 @@
 // Hashes of the skin's raw float bits, to check that a change to the skinning (core/mesh/
-// skinning.cpp and its internals) or to how it is compiled gives the same floats. Usage:
+// skinning.cpp, untangle.cpp and their internals) or to how it is compiled gives the same
+// floats. Usage:
 //   skinhash                 the default skin of five poses (docs/skinning.md, "The same
 //                            floats on every path")
 //   skinhash FILE.tsv...     every entry of seed/export files, each key of each animation:

@@ -1,5 +1,5 @@
 #pragma once
-// Small SSE2 helpers for the skinning's loops (core/mesh/skinning.cpp, mesh_dq_blend.cpp,
+// Small SSE2 helpers for the skinning's loops (core/mesh/untangle.cpp, mesh_dq_blend.cpp,
 // mesh_crease.cpp): a glm::vec3 in one register or four across the lanes, and glm's dot and
 // cross products in glm's order of operations, so that code written with them gives the scalar
 // code's floats lane by lane.
