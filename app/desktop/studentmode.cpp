@@ -136,20 +136,19 @@ void StudentMode::studentChanged() {
     refresh();
 }
 
-Status StudentMode::addStudent(const QString& name) {
-    auto student = m_progressData.addStudent(name.toStdString());
+Status StudentMode::makeCurrent(const Result<db::Student>& student) {
     if (!student)
         return student.error();
     reloadStudents(student->id);
     return Ok{};
 }
 
+Status StudentMode::addStudent(const QString& name) {
+    return makeCurrent(m_progressData.addStudent(name.toStdString()));
+}
+
 Status StudentMode::selectOrAddStudent(const QString& name) {
-    auto student = m_progressData.studentNamed(name.toStdString());
-    if (!student)
-        return student.error();
-    reloadStudents(student->id);
-    return Ok{};
+    return makeCurrent(m_progressData.studentNamed(name.toStdString()));
 }
 
 void StudentMode::switchStudentInteractively() {

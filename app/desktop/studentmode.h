@@ -63,6 +63,8 @@ public:
 private:
     void openStore();
     void reloadStudents(std::optional<std::int64_t> select = {});
+    /// The student just added or found becomes current; its error is returned.
+    Status makeCurrent(const Result<db::Student>& student);
     void studentChanged();
     void refresh();
     void newStudentInteractively();

@@ -139,10 +139,10 @@ TEST(NewFile, FolderIsRefused) {
 TEST(NewFile, DefaultPathFollowsXdgDataHome) {
     const char* saved = std::getenv("XDG_DATA_HOME");
     std::string restore = saved ? saved : "";
-    ::setenv("XDG_DATA_HOME", "/tmp/xdg-test", 1);
+    ::setenv("XDG_DATA_HOME", "/nonexistent/xdg-data", 1); // only composed, never created
     auto path = defaultLibraryPath();
     ASSERT_TRUE(path.ok());
-    EXPECT_EQ(*path, "/tmp/xdg-test/handcode/library.sqlite");
+    EXPECT_EQ(*path, "/nonexistent/xdg-data/handcode/library.sqlite");
     ::setenv("XDG_DATA_HOME", "relative/ignored", 1);
     auto home = defaultLibraryPath();
     ASSERT_TRUE(home.ok());
