@@ -4,6 +4,7 @@
 #include "library_resolver.h"
 #include "library_sql.h"
 #include "motion.h"
+#include "paths.h"
 #include "profile.h"
 #include "schema.h"
 #include "sqlite_db.h"
@@ -266,17 +267,10 @@ Result<CheckReport> Library::check() {
 }
 
 Result<std::string> defaultLibraryPath() {
-    const char* xdg = std::getenv("XDG_DATA_HOME");
-    fs::path base;
-    if (xdg && *xdg && fs::path(xdg).is_absolute()) {
-        base = xdg;
-    } else {
-        const char* home = std::getenv("HOME");
-        if (!home || !*home)
-            return Error{"cannot find the library folder: neither XDG_DATA_HOME nor HOME is set"};
-        base = fs::path(home) / ".local" / "share";
-    }
-    return (base / "handcode" / "library.sqlite").string();
+    auto folder = userDataFolder();
+    if (!folder)
+        return folder.error();
+    return (fs::path(*folder) / "library.sqlite").string();
 }
 
 Status createParentFolders(const std::string& path) {

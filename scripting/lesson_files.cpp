@@ -1,5 +1,7 @@
 #include "lesson_files.h"
 
+#include "paths.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -35,6 +37,13 @@ std::string shippedLessonsDir() {
         if (isDir(dir))
             return dir;
     return "";
+}
+
+Result<std::string> userLessonsDir() {
+    auto folder = userDataFolder();
+    if (!folder)
+        return folder.error();
+    return (std::filesystem::path(*folder) / "lessons").string();
 }
 
 Result<std::string> readLessonSource(const std::string& path) {

@@ -13,6 +13,10 @@ namespace hc::scripting {
 /// folder; "" when none exists.
 std::string shippedLessonsDir();
 
+/// The user's own lessons: `lessons` in the user's data folder (userDataFolder(), beside the
+/// library), where saved and installed lessons go; only composed, nothing is created.
+Result<std::string> userLessonsDir();
+
 /// One lesson file of a folder and its header, or the error that kept it from being read.
 struct LessonFile {
     std::string path;

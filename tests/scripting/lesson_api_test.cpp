@@ -3,11 +3,14 @@
 #include "lesson_harness.h"
 
 #include "grading.h"
+#include "lesson_files.h"
 #include "lesson_run.h"
 
 #include "code.h"
 
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 
 namespace hc::scripting {
 namespace {
@@ -232,3 +235,16 @@ TEST(Grading, TypedAnswersIgnoreCaseAndSpaces) {
 
 } // namespace
 } // namespace hc::scripting
+
+TEST(NewFile, UserLessonsSitBesideTheLibrary) {
+    const char* saved = std::getenv("XDG_DATA_HOME");
+    std::string restore = saved ? saved : "";
+    ::setenv("XDG_DATA_HOME", "/nonexistent/xdg-data", 1); // only composed, never created
+    auto lessons = hc::scripting::userLessonsDir();
+    ASSERT_TRUE(lessons.ok());
+    EXPECT_EQ(*lessons, "/nonexistent/xdg-data/handcode/lessons");
+    if (saved)
+        ::setenv("XDG_DATA_HOME", restore.c_str(), 1);
+    else
+        ::unsetenv("XDG_DATA_HOME");
+}
