@@ -5,11 +5,9 @@
 #include "dispatch.h"
 
 #include "lesson_files.h"
-#include "lesson_run.h"
+#include "lesson_transcript.h"
 
 #include "libraryhost.h"
-
-#include "text.h"
 
 #include <charconv>
 #include <cstdio>
@@ -69,74 +67,6 @@ std::vector<std::string> splitAnswers(const std::string& text) {
     }
 }
 
-std::string quoted(const std::string& s) {
-    return "\"" + s + "\"";
-}
-
-std::string withCaption(std::string line, const std::string& caption) {
-    return caption.empty() ? line : line + " - " + caption;
-}
-
-std::string seconds(double s) {
-    return text::formatNumber(s, 3) + " s";
-}
-
-// The transcript line of a step (without the answer).
-std::string describe(const scripting::Step& s) {
-    using scripting::StepKind;
-    switch (s.kind) {
-    case StepKind::Say:
-        return "say: " + s.text;
-    case StepKind::View:
-        return "view: " + s.text;
-    case StepKind::Hand:
-        return "hand: " + s.text;
-    case StepKind::Show:
-        return withCaption("show: " + (s.name == s.code ? "" : s.name + " ") +
-                               (s.motion.isAnimation() ? "(animation)" : "[" + s.code + "]"),
-                           s.text);
-    case StepKind::Spell:
-        return withCaption("spell: " + s.name + " at " + text::formatNumber(s.lettersPerSecond) +
-                               " letters/s (" + seconds(s.seconds) + ")",
-                           s.text);
-    case StepKind::Play:
-        return withCaption("play: " + s.name + " at " + text::formatNumber(s.speed) + "x (" +
-                               seconds(s.seconds) + ")",
-                           s.text);
-    case StepKind::Wait:
-        return "wait: " + seconds(s.seconds);
-    case StepKind::Ask:
-        return "ask: " + s.text;
-    case StepKind::Choose: {
-        std::string line = "choose: " + s.text;
-        for (std::size_t i = 0; i < s.choices.size(); ++i)
-            line += " [" + std::to_string(i + 1) + "] " + s.choices[i];
-        return line;
-    }
-    case StepKind::Reproduce:
-        return withCaption("reproduce: " + s.name + " (within " +
-                               text::formatNumber(s.toleranceMm) + " mm)",
-                           s.text);
-    case StepKind::Record:
-        return "record: " + s.name + (s.right ? " right" : " wrong") +
-               (s.lettersPerSecond > 0
-                    ? " (" + text::formatNumber(s.lettersPerSecond) + " letters/s)"
-                    : "");
-    case StepKind::Finished:
-    case StepKind::Failed:
-        break;
-    }
-    return "";
-}
-
-std::string describe(const scripting::Grade& g) {
-    std::string line = "answer: " + (g.skipped ? std::string("(skipped)") : quoted(g.given));
-    line += g.right ? " right" : " wrong, expected " + quoted(g.expected);
-    if (!g.hint.empty())
-        line += ", " + g.hint;
-    return line;
-}
-
 int runLessonFile(const Args& args) {
     const std::string& file = args.positional[0];
     scripting::RunOptions options;
@@ -163,34 +93,13 @@ int runLessonFile(const Args& args) {
     if (args.has("db"))
         if (Status s = host.open(); !s)
             return fail("handcode-cli lesson run: " + s.error().describe());
-    auto run = scripting::LessonRun::load(*source, file, host, options);
-    if (!run)
-        return fail(run.error().message);
-
-    std::size_t nextAnswer = 0;
-    bool headerShown = false;
-    for (;;) {
-        const scripting::Step step = (*run)->next();
-        if (!headerShown && (*run)->info()) {
-            headerShown = true;
-            std::printf("lesson: %s (level %d)\nseed: %llu\n", (*run)->info()->title.c_str(),
-                        (*run)->info()->level, static_cast<unsigned long long>(options.seed));
-        }
-        if (step.kind == scripting::StepKind::Failed) {
-            std::fflush(stdout);
-            return fail(step.error.message);
-        }
-        if (step.kind == scripting::StepKind::Finished)
-            break;
-        std::printf("%s\n", describe(step).c_str());
-        if ((*run)->awaitingAnswer()) {
-            const std::optional<scripting::Grade> g = nextAnswer < answers.size()
-                                                          ? (*run)->answer(answers[nextAnswer++])
-                                                          : (*run)->skip();
-            std::printf("%s\n", describe(*g).c_str());
-        }
+    const Status ran = scripting::runTranscript(
+        *source, file, host, options, answers,
+        [](const std::string& line) { std::printf("%s\n", line.c_str()); });
+    if (!ran) {
+        std::fflush(stdout);
+        return fail(ran.error().message);
     }
-    std::printf("score: %d/%d\n", (*run)->questionsRight(), (*run)->questionsAsked());
     return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
 }
 
