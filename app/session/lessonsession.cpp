@@ -1,5 +1,6 @@
 #include "lessonsession.h"
 
+#include "drillbuilder.h"
 #include "libraryhost.h"
 #include "qtext.h"
 #include "session.h"
@@ -8,6 +9,7 @@
 
 #include "grading.h"
 #include "lesson_files.h"
+#include "lesson_transcript.h"
 
 #include "fingerspelling.h"
 
@@ -29,24 +31,6 @@ namespace {
 
 std::int64_t now() {
     return QDateTime::currentSecsSinceEpoch();
-}
-
-// A Lua string literal of any bytes: everything but letters, digits and spaces as \ddd.
-std::string luaString(const std::string& s) {
-    std::string out = "\"";
-    for (unsigned char c : s) {
-        if (std::isalnum(c) || c == ' ')
-            out += char(c);
-        else
-            out += "\\" + std::to_string(int(c));
-    }
-    return out + "\"";
-}
-
-bool isSpellable(const std::string& word) {
-    return !word.empty() && std::all_of(word.begin(), word.end(), [](unsigned char c) {
-        return std::isalnum(c) || c == ' ';
-    });
 }
 
 // Steps after which the script goes on at once (nothing to watch or answer).
@@ -153,18 +137,18 @@ Status LessonSession::startReview(const std::vector<std::string>& items) {
     if (items.empty())
         return Error{"nothing to review: every item has been answered right recently"};
     LibraryHost probe(m_session->library());
-    std::string lua = std::string("lesson { title = ") + luaString(kReviewTitle) +
+    std::string lua = std::string("lesson { title = ") + scripting::luaQuote(kReviewTitle) +
                       ", level = 0 }\nlocal n = " + std::to_string(items.size()) + "\n";
     int i = 0;
     for (const std::string& item : items) {
-        const std::string progress = luaString("Review " + std::to_string(++i) + " of ") + " .. n";
+        const std::string progress = scripting::luaQuote("Review " + std::to_string(++i) + " of ") + " .. n";
         // The progress line is said before the item, so that it names nothing shown.
         if (probe.codeOf(item))
-            lua += "say(" + progress + ")\nshow(" + luaString(item) +
-                   ")\nask(\"What is this?\", " + luaString(item) + ")\n";
+            lua += "say(" + progress + ")\nshow(" + scripting::luaQuote(item) +
+                   ")\nask(\"What is this?\", " + scripting::luaQuote(item) + ")\n";
         else if (isSpellable(item))
-            lua += "say(" + progress + ")\nspell(" + luaString(item) +
-                   ", 2)\nask(\"Which word?\", " + luaString(item) + ")\n";
+            lua += "say(" + progress + ")\nspell(" + scripting::luaQuote(item) +
+                   ", 2)\nask(\"Which word?\", " + scripting::luaQuote(item) + ")\n";
         // Anything else (an entry since deleted) cannot be shown: it stays in the queue.
     }
     return startSource(lua, "review.lua");
