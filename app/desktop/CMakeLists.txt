@@ -2,9 +2,9 @@
 # handcode_view: layout, and wiring of the widgets to the session).
 # The windows live in a small library so that tests/app can build and drive them.
 add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.cpp
-            duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
-            keyboardreference.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
-            librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
+            drillbuilderdialog.cpp duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
+            keyboardreference.cpp lessoneditor.cpp lessonpicker.cpp lessonplayer.cpp lessontools.cpp libraryactions.cpp
+            librarypanel.cpp luaeditor.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
             progressview.cpp
             proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -22,14 +22,15 @@ LessonPicker::LessonPicker(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     m_tree = new QTreeWidget(this);
-    m_tree->setColumnCount(3);
-    m_tree->setHeaderLabels({tr("Lesson"), tr("Level"), tr("Completed")});
+    m_tree->setColumnCount(4);
+    m_tree->setHeaderLabels({tr("Lesson"), tr("Level"), tr("Completed"), tr("From")});
     m_tree->setRootIsDecorated(false);
     m_tree->setAlternatingRowColors(true);
     m_tree->setUniformRowHeights(true);
     m_tree->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     m_tree->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     m_tree->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+    m_tree->header()->setSectionResizeMode(3, QHeaderView::ResizeToContents);
     m_tree->header()->setStretchLastSection(false);
     layout->addWidget(m_tree, 1);
     m_notice = new QLabel(this);
@@ -56,20 +57,36 @@ LessonPicker::LessonPicker(QWidget* parent) : QWidget(parent) {
     connect(m_progress, &QPushButton::clicked, this, &LessonPicker::progressRequested);
 }
 
-void LessonPicker::setFolder(const QString& dir) {
+void LessonPicker::setFolders(const QString& shipped, const QString& user) {
     m_tree->clear();
     m_files.clear();
-    auto files = scripting::listLessons(dir.toStdString());
+    m_userPaths.clear();
+    auto files = scripting::listLessons(shipped.toStdString());
     if (!files) {
         m_notice->setText(tr("No lessons: %1").arg(qstr(files.error().message)));
         m_notice->show();
-        return;
+    } else {
+        m_notice->hide();
+        m_files = std::move(files).value();
     }
-    m_notice->hide();
-    m_files = std::move(files).value();
+    if (!user.isEmpty() && QFileInfo(user).isDir()) {
+        if (auto own = scripting::listLessons(user.toStdString())) {
+            for (const scripting::LessonFile& f : *own) {
+                m_userPaths << qstr(f.path);
+                m_files.push_back(f);
+            }
+        }
+    }
     for (const scripting::LessonFile& f : m_files) {
         auto* item = new QTreeWidgetItem(m_tree);
         item->setData(0, kPathRole, qstr(f.path));
+        if (m_userPaths.contains(qstr(f.path))) {
+            item->setText(3, tr("yours"));
+            item->setForeground(3, QColor(0x1f, 0x61, 0x8d));
+            item->setToolTip(3, tr("Your own lesson: %1").arg(qstr(f.path)));
+        } else {
+            item->setText(3, tr("Handcode"));
+        }
         if (f.info) {
             item->setText(0, qstr(f.info->title));
             item->setToolTip(0, qstr(f.info->description));
@@ -87,6 +104,10 @@ void LessonPicker::setFolder(const QString& dir) {
     }
     if (m_tree->topLevelItemCount() > 0)
         m_tree->setCurrentItem(m_tree->topLevelItem(0));
+}
+
+bool LessonPicker::isUserLesson(const QString& path) const {
+    return m_userPaths.contains(path);
 }
 
 void LessonPicker::setSummaries(const std::vector<db::LessonSummary>& summaries) {

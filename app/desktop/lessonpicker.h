@@ -1,6 +1,7 @@
 #pragma once
-// Student mode's lesson list: the lessons of a folder with their level and what the student
-// has completed, and the buttons that start a lesson, the review drill or the progress view.
+// Student mode's lesson list: the shipped lessons and the user's own (saved from the lesson
+// editor, marked "yours"), with their level and what the student has completed, and the
+// buttons that start a lesson, the review drill or the progress view.
 
 #include "lesson_files.h"
 #include "progress.h"
@@ -21,7 +22,12 @@ public:
     explicit LessonPicker(QWidget* parent = nullptr);
 
     /// Lists the lessons of `dir` (a header that cannot be read is listed with its error).
-    void setFolder(const QString& dir);
+    void setFolder(const QString& dir) { setFolders(dir, {}); }
+    /// Lists the lessons of `shipped`, then those of `user` marked as the user's own (a user
+    /// folder that does not exist yet lists nothing).
+    void setFolders(const QString& shipped, const QString& user);
+    /// True when the lesson at `path` was listed from the user's folder.
+    bool isUserLesson(const QString& path) const;
     /// Marks the lessons the student finished, with their best score.
     void setSummaries(const std::vector<db::LessonSummary>& summaries);
     /// Items of the review queue due now (the Review button says how many).
@@ -45,6 +51,7 @@ private:
     QPushButton* m_review;
     QPushButton* m_progress;
     std::vector<scripting::LessonFile> m_files;
+    QStringList m_userPaths;
 };
 
 } // namespace hc

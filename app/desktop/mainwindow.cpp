@@ -2,6 +2,7 @@
 
 #include "authoringui.h"
 #include "lessonsession.h"
+#include "lessontools.h"
 #include "librarypanel.h"
 #include "qtext.h"
 #include "studentmode.h"
@@ -150,6 +151,7 @@ MainWindow::MainWindow(QWidget* parent)
     buildMenus();
     buildStudentMode();
     buildAuthoringMenus(); // Pose, then Help last
+    new LessonTools(this); // File > New lesson, drill; Pose > Insert into lesson
     showPose();
     updateTransport();
     statusBar()->showMessage(

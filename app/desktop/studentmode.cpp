@@ -82,7 +82,7 @@ StudentMode::StudentMode(Session* session, QWidget* parent)
     // delaying the window. A folder set before then wins.
     QTimer::singleShot(0, this, [this] {
         if (!m_folderSet)
-            setLessonFolder(qstr(scripting::shippedLessonsDir()));
+            useDefaultFolders();
     });
     openStore();
 }
@@ -92,10 +92,50 @@ StudentMode::~StudentMode() {
     m_lesson->setProgress(nullptr, 0);
 }
 
-void StudentMode::setLessonFolder(const QString& dir) {
+void StudentMode::setLessonFolders(const QString& shipped, const QString& user) {
     m_folderSet = true;
-    m_picker->setFolder(dir);
+    m_shippedDir = shipped;
+    m_userDir = user;
+    reloadLessons();
+}
+
+void StudentMode::useDefaultFolders() {
+    auto user = scripting::userLessonsDir();
+    setLessonFolders(qstr(scripting::shippedLessonsDir()), user ? qstr(*user) : QString());
+}
+
+void StudentMode::reloadLessons() {
+    if (!m_folderSet)
+        return useDefaultFolders();
+    m_picker->setFolders(m_shippedDir, m_userDir);
     refresh();
+}
+
+void StudentMode::startPreview(const QString& source, const QString& fileName) {
+    m_lesson->stop();
+    m_previewing = true;
+    m_lesson->setProgress(nullptr, 0); // the preview student's answers go nowhere
+    m_students->setEnabled(false);
+    m_newStudent->setEnabled(false);
+    m_notice->setText(tr("Trying out %1 as a preview student: no answer is recorded.")
+                          .arg(fileName));
+    m_notice->show();
+    m_player->begin({});
+    m_pages->setCurrentWidget(m_player);
+    (void)m_lesson->startSource(source.toStdString(), fileName.toStdString());
+}
+
+void StudentMode::endPreview() {
+    if (!m_previewing)
+        return;
+    m_previewing = false;
+    m_lesson->stop();
+    m_lesson->setProgress(m_progressData.store(), currentStudent());
+    m_students->setEnabled(true);
+    m_newStudent->setEnabled(true);
+    m_notice->setText(m_progressData.notice());
+    m_notice->setVisible(!m_progressData.notice().isEmpty());
+    emit previewEnded();
 }
 
 void StudentMode::openStore() {
@@ -129,6 +169,7 @@ bool StudentMode::selectStudent(const QString& name) {
 }
 
 void StudentMode::studentChanged() {
+    endPreview();
     m_lesson->stop();
     m_lesson->setProgress(m_progressData.store(), currentStudent());
     if (m_pages->currentWidget() == m_player)
@@ -192,6 +233,7 @@ void StudentMode::refresh() {
 }
 
 void StudentMode::startLesson(const QString& path) {
+    endPreview();
     m_notice->hide();
     m_player->begin({});
     m_pages->setCurrentWidget(m_player);
@@ -199,6 +241,7 @@ void StudentMode::startLesson(const QString& path) {
 }
 
 Status StudentMode::startReview() {
+    endPreview();
     if (!m_progressData.store() || !currentStudent())
         return Error{"no student is selected"};
     const std::vector<std::string> items = m_progressData.dueItems(currentStudent());
@@ -222,6 +265,7 @@ void StudentMode::showLessons() {
         m_session->changePose(relaxedRestPose(), paperProfile(), tr("Lesson stopped"));
     }
     m_pages->setCurrentWidget(m_picker);
+    endPreview();
     refresh();
 }
 

@@ -29,8 +29,16 @@ public:
     explicit StudentMode(Session* session, QWidget* parent = nullptr);
     ~StudentMode() override;
 
-    /// Lists the lessons of `dir` (by default the shipped lessons folder).
-    void setLessonFolder(const QString& dir);
+    /// Lists the lessons of `dir` only (by default the shipped lessons and the user's own).
+    void setLessonFolder(const QString& dir) { setLessonFolders(dir, {}); }
+    /// Lists the lessons of `shipped`, then the user's own from `user` (marked as theirs).
+    void setLessonFolders(const QString& shipped, const QString& user);
+    /// Reads the lesson folders again (a lesson was saved).
+    void reloadLessons();
+    /// Plays a lesson from its text for a preview student (the lesson editor's Try it):
+    /// nothing is recorded and the student list is locked until the preview ends.
+    void startPreview(const QString& source, const QString& fileName);
+    bool isPreviewing() const { return m_previewing; }
     /// Adds a student profile and makes it the current one; errors are returned.
     Status addStudent(const QString& name);
     /// Makes the student of that name current (false when there is none).
@@ -47,6 +55,11 @@ public:
     Status startReview();
     /// Shows the progress charts of the current student.
     void showProgress();
+signals:
+    /// A preview ended: its player was closed, student mode was left or the student changed.
+    void previewEnded();
+
+public:
     /// Back to the lesson list (the lesson, if any, is stopped).
     void showLessons();
     /// Writes the current student's answers as CSV to `path`.
@@ -68,6 +81,8 @@ private:
     void studentChanged();
     void refresh();
     void newStudentInteractively();
+    void endPreview();
+    void useDefaultFolders(); ///< the shipped lessons and the user's own
 
     Session* m_session;
     StudentProgress m_progressData;
@@ -80,7 +95,10 @@ private:
     LessonPlayer* m_player;
     QWidget* m_progressPage;
     ProgressView* m_progress;
-    bool m_folderSet = false; ///< setLessonFolder() ran (the shipped lessons are read late)
+    bool m_folderSet = false; ///< setLessonFolders() ran (the shipped lessons are read late)
+    QString m_shippedDir;
+    QString m_userDir;
+    bool m_previewing = false;
 };
 
 } // namespace hc

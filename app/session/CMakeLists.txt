@@ -2,7 +2,7 @@
 # library, the authored bookmarks and keys, keyboard authoring and its undo history, a lesson
 # being taken), for every front end. Qt Core (and Gui for QUndoStack): no widgets, no Qt 3D.
 # The lesson host over the library (libraryhost.h) is Qt-free; handcode-cli uses it too.
-add_library(handcode_session STATIC animationplayer.cpp animationauthoring.cpp authoring.cpp drillbuilder.cpp
+add_library(handcode_session STATIC animationplayer.cpp animationauthoring.cpp authoring.cpp drillbuilder.cpp lessonauthoring.cpp
             autosave.cpp bookmarks.cpp lessonsession.cpp libraryhost.cpp libraryimport.cpp
             posecommands.cpp qtlog.cpp session.cpp sessionlibrary.cpp studentprogress.cpp)
 target_include_directories(handcode_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,125 @@
+#include "lessontools.h"
+
+#include "drillbuilderdialog.h"
+#include "lessoneditor.h"
+#include "mainwindow.h"
+#include "qtext.h"
+#include "studentmode.h"
+
+#include <QAction>
+#include <QKeySequence>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStatusBar>
+
+namespace hc {
+namespace {
+
+// A top-level menu of the window by its title, without the mnemonic ("File").
+QMenu* menuTitled(QMainWindow* window, const QString& title) {
+    for (QAction* a : window->menuBar()->actions())
+        if (a->menu() && a->menu()->title().remove(QLatin1Char('&')) == title)
+            return a->menu();
+    return nullptr;
+}
+
+} // namespace
+
+LessonTools::LessonTools(MainWindow* window) : QObject(window), m_window(window) {
+    setObjectName(QStringLiteral("lessonTools"));
+    auto* newLessonAction = new QAction(tr("New &lesson\u2026"), window);
+    newLessonAction->setToolTip(tr("Write a lesson in the lesson editor"));
+    connect(newLessonAction, &QAction::triggered, this, &LessonTools::newLesson);
+    auto* openLessonAction = new QAction(tr("Open l&esson\u2026"), window);
+    connect(openLessonAction, &QAction::triggered, this, &LessonTools::openLesson);
+    auto* drillAction = new QAction(tr("New &drill\u2026"), window);
+    drillAction->setToolTip(tr("A drill of letters, numbers or words, without writing Lua"));
+    connect(drillAction, &QAction::triggered, this, &LessonTools::newDrill);
+    if (QMenu* file = menuTitled(window, tr("File"))) {
+        // Before the separator that precedes Quit (the last entry).
+        QAction* before = nullptr;
+        const QList<QAction*> actions = file->actions();
+        for (int i = int(actions.size()) - 1; i >= 0; --i)
+            if (actions[i]->isSeparator()) {
+                before = actions[i];
+                break;
+            }
+        file->insertSeparator(before);
+        file->insertActions(before, {newLessonAction, openLessonAction, drillAction});
+    }
+
+    m_insertPose = new QAction(tr("&Insert pose into lesson"), window);
+    m_insertPose->setShortcut(QKeySequence(QStringLiteral("Ctrl+I")));
+    m_insertPose->setToolTip(
+        tr("The pose as show(...) at the lesson editor's cursor: an entry by name, a new shape "
+           "by its compact code"));
+    connect(m_insertPose, &QAction::triggered, this, [this] { report(insertPose()); });
+    m_insertAnimation = new QAction(tr("Insert &animation into lesson"), window);
+    m_insertAnimation->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+I")));
+    m_insertAnimation->setToolTip(tr("The timeline's animation as play(...) at the cursor"));
+    connect(m_insertAnimation, &QAction::triggered, this, [this] { report(insertAnimation()); });
+    if (QMenu* pose = menuTitled(window, tr("Pose"))) {
+        pose->addSeparator();
+        pose->addAction(m_insertPose);
+        pose->addAction(m_insertAnimation);
+    } else {
+        window->addAction(m_insertPose);
+        window->addAction(m_insertAnimation);
+    }
+}
+
+LessonEditor* LessonTools::editor() {
+    if (!m_editor) {
+        m_editor = new LessonEditor(m_window);
+        connect(m_editor, &LessonEditor::saved, m_window->studentMode(),
+                &StudentMode::reloadLessons);
+    }
+    if (!m_editor->isVisible())
+        m_editor->show();
+    return m_editor;
+}
+
+void LessonTools::newLesson() {
+    editor()->newLesson();
+    m_editor->raise();
+    m_editor->activateWindow();
+}
+
+void LessonTools::openLesson() {
+    editor();
+    m_editor->raise();
+    QMetaObject::invokeMethod(m_editor, [this] {
+        // The editor's own Open, with its question about unsaved changes.
+        for (QAction* a : m_editor->findChildren<QAction*>())
+            if (a->shortcut() == QKeySequence(QKeySequence::Open))
+                return a->trigger();
+    }, Qt::QueuedConnection);
+}
+
+void LessonTools::newDrill() {
+    DrillBuilderDialog dialog(m_window->session()->library(), m_window);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    auto lua = dialog.lesson();
+    if (!lua) // the dialog accepts only a drill it could write
+        return;
+    editor()->setSource(qstr(*lua));
+    m_editor->raise();
+    m_editor->activateWindow();
+}
+
+Status LessonTools::insertPose() {
+    return editor()->insertPose();
+}
+
+Status LessonTools::insertAnimation() {
+    return editor()->insertAnimation();
+}
+
+void LessonTools::report(const Status& s) {
+    m_window->statusBar()->showMessage(s ? m_editor->statusText() : qstr(s.error().message),
+                                       5000);
+}
+
+} // namespace hc
