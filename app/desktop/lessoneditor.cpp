@@ -104,7 +104,7 @@ LessonEditor::LessonEditor(MainWindow* workbench)
     vertical->addWidget(textPane);
     vertical->addWidget(bottom);
     vertical->setStretchFactor(0, 3);
-    vertical->setStretchFactor(1, 1);
+    vertical->setStretchFactor(1, 2);
     vertical->setChildrenCollapsible(false);
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(vertical);
@@ -381,6 +381,7 @@ bool LessonEditor::check() {
     m_editor->clearErrors();
     if (ran) {
         m_transcript->setPlainText(lines.join(QLatin1Char('\n')));
+        m_transcript->moveCursor(QTextCursor::End);
         setStatus(tr("Check: the lesson runs to its end (%1).").arg(lines.back()));
         return true;
     }
@@ -388,6 +389,7 @@ bool LessonEditor::check() {
     const QString first = message.section(QLatin1Char('\n'), 0, 0);
     lines << QString() << message;
     m_transcript->setPlainText(lines.join(QLatin1Char('\n')));
+    m_transcript->moveCursor(QTextCursor::End);
     if (ran.error().line > 0 && first.startsWith(qstr(name) + QLatin1Char(':'))) {
         m_editor->setErrors({{ran.error().line, first}});
         m_editor->goToLine(ran.error().line);

@@ -238,7 +238,8 @@ Result<std::string> drillLesson(const DrillSpec& spec) {
     Writer w;
     w.line("-- " + title + ": a drill written by the drill builder (File > New drill...).");
     w.line("-- Every round takes each item once, in a new order" +
-           std::string(speeds ? ", at each speed" : "") + "; the student " + verb + ".");
+           std::string(speeds ? ", at each speed" : "") + ";");
+    w.line("-- the student " + std::string(verb) + ".");
     w.line("-- Edit it like any lesson (lessons/README.md).");
     w.line("lesson {");
     w.line("  title = " + luaQuote(title) + ",");
@@ -247,15 +248,13 @@ Result<std::string> drillLesson(const DrillSpec& spec) {
     w.line("}");
     w.line();
     w.line("local items = " + list(names));
-    if (speeds)
-        w.line("local speeds = {" +
-               [&] {
-                   std::vector<std::string> s;
-                   for (double lps : spec.lettersPerSecond)
-                       s.push_back(number(lps));
-                   return joined(s, ", ");
-               }() +
-               "} -- letters per second: each round runs once at every speed");
+    if (speeds) {
+        std::vector<std::string> values;
+        for (double lps : spec.lettersPerSecond)
+            values.push_back(number(lps));
+        w.line("-- Letters per second: each round runs once at every speed.");
+        w.line("local speeds = {" + joined(values, ", ") + "}");
+    }
     w.line("local rounds = " + std::to_string(spec.rounds));
     if (!shown.empty())
         w.line("local shown = " + flags(shown) + " -- library shapes, shown still");
@@ -300,8 +299,7 @@ Result<std::string> drillLesson(const DrillSpec& spec) {
     if (speeds) {
         w.line("  for _, lps in ipairs(speeds) do");
         indent = "    ";
-        w.line(indent + "say(\"Round \" .. round .. \" of \" .. rounds .. \": \" .. lps .. "
-                        "\" letters per second.\")");
+        w.line(indent + "say(\"Round \" .. round .. \", \" .. lps .. \" letters per second.\")");
     } else {
         w.line(indent + "local lps = " + number(spec.lettersPerSecond.front()) +
                " -- letters per second of a spelled replay");
