@@ -23,7 +23,7 @@ LessonPicker::LessonPicker(QWidget* parent) : QWidget(parent) {
     layout->setContentsMargins(0, 0, 0, 0);
     m_tree = new QTreeWidget(this);
     m_tree->setColumnCount(4);
-    m_tree->setHeaderLabels({tr("Lesson"), tr("Level"), tr("Completed"), tr("From")});
+    m_tree->setHeaderLabels({tr("Lesson"), tr("Level"), tr("Completed"), QString()});
     m_tree->setRootIsDecorated(false);
     m_tree->setAlternatingRowColors(true);
     m_tree->setUniformRowHeights(true);
@@ -84,8 +84,6 @@ void LessonPicker::setFolders(const QString& shipped, const QString& user) {
             item->setText(3, tr("yours"));
             item->setForeground(3, QColor(0x1f, 0x61, 0x8d));
             item->setToolTip(3, tr("Your own lesson: %1").arg(qstr(f.path)));
-        } else {
-            item->setText(3, tr("Handcode"));
         }
         if (f.info) {
             item->setText(0, qstr(f.info->title));
@@ -102,6 +100,8 @@ void LessonPicker::setFolders(const QString& shipped, const QString& user) {
             item->setForeground(2, QColor(0x92, 0x2b, 0x21));
         }
     }
+    // The column that marks the user's own lessons, only when there are some.
+    m_tree->setColumnHidden(3, m_userPaths.isEmpty());
     if (m_tree->topLevelItemCount() > 0)
         m_tree->setCurrentItem(m_tree->topLevelItem(0));
 }

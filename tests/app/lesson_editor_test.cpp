@@ -27,6 +27,7 @@
 #include <QDir>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenuBar>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QRadioButton>
@@ -80,6 +81,32 @@ protected:
     std::unique_ptr<MainWindow> m_window;
     LessonTools* m_tools = nullptr;
 };
+
+// The actions of a top-level menu, by the menu's title without its mnemonic.
+QStringList menuTexts(MainWindow& w, const QString& title) {
+    QStringList out;
+    for (QAction* m : w.menuBar()->actions())
+        if (m->menu() && m->text().remove('&') == title)
+            for (QAction* a : m->menu()->actions())
+                out << a->text().remove('&');
+    return out;
+}
+
+TEST_F(LessonEditorTest, TheMenusOfferTheEditorTheDrillAndInsert) {
+    const QStringList file = menuTexts(w(), "File");
+    EXPECT_TRUE(file.contains("New lesson\u2026")) << file.join('|').toStdString();
+    EXPECT_TRUE(file.contains("Open lesson\u2026"));
+    EXPECT_TRUE(file.contains("New drill\u2026"));
+    EXPECT_EQ(file.back(), "Quit"); // still last
+    const QStringList pose = menuTexts(w(), "Pose");
+    EXPECT_TRUE(pose.contains("Insert pose into lesson")) << pose.join('|').toStdString();
+    EXPECT_TRUE(pose.contains("Insert animation into lesson"));
+    // In student mode they are out of reach, like the rest of the workbench.
+    w().enterStudentMode();
+    EXPECT_FALSE(m_tools->insertPoseAction()->isEnabled());
+    w().leaveStudentMode();
+    EXPECT_TRUE(m_tools->insertPoseAction()->isEnabled());
+}
 
 TEST_F(LessonEditorTest, CheckMarksAnErrorAtItsLineAndClearsItWhenFixed) {
     editor().setSource("lesson { title = \"Broken\" }\nsay(\"hi\")\n\nspell(\"CAT\", 99)\n");
