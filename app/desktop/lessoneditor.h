@@ -40,6 +40,8 @@ public:
     /// Shows `source` as an unsaved lesson (the drill builder's output).
     void setSource(const QString& source, const QString& path = {});
     Status openFile(const QString& path);
+    /// Asks for a lesson file and opens it.
+    void openInteractively();
     /// Saves into the user's lessons folder: where it was opened from when that is the
     /// folder, else a new file named after the lesson's title.
     Status save();
@@ -66,6 +68,8 @@ public:
     QLineEdit* findBox() const { return m_find; }
     /// The line under the text: the error of the last Check, or what was done.
     QString statusText() const;
+    /// Asks whether to save a changed lesson; false when the user cancels.
+    bool confirmDiscard();
     /// Whether closing or replacing a changed lesson asks first (tests turn it off).
     void setPromptOnDiscard(bool on) { m_prompt = on; }
 
@@ -83,8 +87,6 @@ private:
     void insertCall(QListWidgetItem* item);
     void showFind();
     void findNext(bool backwards);
-    bool confirmDiscard();
-    void openInteractively();
     void saveInteractively();
     void setStatus(const QString& text, bool error = false);
     void updateTitle();

@@ -7,6 +7,7 @@
 #include "studentmode.h"
 
 #include <QAction>
+#include <QEvent>
 #include <QKeySequence>
 #include <QMenu>
 #include <QMenuBar>
@@ -28,6 +29,7 @@ QMenu* menuTitled(QMainWindow* window, const QString& title) {
 
 LessonTools::LessonTools(MainWindow* window) : QObject(window), m_window(window) {
     setObjectName(QStringLiteral("lessonTools"));
+    window->installEventFilter(this);
     auto* newLessonAction = new QAction(tr("New &lesson\u2026"), window);
     newLessonAction->setToolTip(tr("Write a lesson in the lesson editor"));
     connect(newLessonAction, &QAction::triggered, this, &LessonTools::newLesson);
@@ -87,14 +89,18 @@ void LessonTools::newLesson() {
 }
 
 void LessonTools::openLesson() {
-    editor();
-    m_editor->raise();
-    QMetaObject::invokeMethod(m_editor, [this] {
-        // The editor's own Open, with its question about unsaved changes.
-        for (QAction* a : m_editor->findChildren<QAction*>())
-            if (a->shortcut() == QKeySequence(QKeySequence::Open))
-                return a->trigger();
-    }, Qt::QueuedConnection);
+    editor()->raise();
+    m_editor->openInteractively();
+}
+
+bool LessonTools::eventFilter(QObject* watched, QEvent* event) {
+    // Closing the workbench closes the editor too: its unsaved lesson is asked about first.
+    if (watched == m_window && event->type() == QEvent::Close && m_editor &&
+        !m_editor->confirmDiscard()) {
+        event->ignore();
+        return true;
+    }
+    return QObject::eventFilter(watched, event);
 }
 
 void LessonTools::newDrill() {

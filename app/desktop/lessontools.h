@@ -37,6 +37,9 @@ public:
     QAction* insertPoseAction() const { return m_insertPose; }
     QAction* insertAnimationAction() const { return m_insertAnimation; }
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
     void report(const Status& s);
 

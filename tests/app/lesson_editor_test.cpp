@@ -124,6 +124,11 @@ TEST_F(LessonEditorTest, CheckMarksAnErrorAtItsLineAndClearsItWhenFixed) {
     EXPECT_FALSE(editor().check());
     ASSERT_EQ(editor().editor()->errors().size(), 1u);
     EXPECT_EQ(editor().editor()->errors().begin()->first, 3);
+    // a lesson that never ends is stopped by the sandbox, at its line
+    editor().setSource("lesson { title = \"Loop\" }\nlocal n = 0\nwhile true do n = n + 1 end\n");
+    EXPECT_FALSE(editor().check());
+    ASSERT_EQ(editor().editor()->errors().size(), 1u);
+    EXPECT_EQ(editor().editor()->errors().begin()->first, 3) << editor().statusText().toStdString();
     // fixed: no mark, a score
     editor().setSource(kQuiz);
     EXPECT_TRUE(editor().check());
@@ -274,6 +279,18 @@ TEST_F(LessonEditorTest, FindUndoAndTheApiList) {
     EXPECT_EQ(editor().source(), kQuiz);
     editor().editor()->redo();
     EXPECT_TRUE(editor().source().contains("spell(word)"));
+}
+
+TEST_F(LessonEditorTest, ClosingTheWorkbenchAsksAboutAnUnsavedLesson) {
+    editor().setPromptOnDiscard(true);
+    editor().setSource("lesson { title = \"Unsaved\" }\n");
+    ASSERT_TRUE(editor().isModified());
+    test::ModalDriver driver({test::ModalDriver::press(QMessageBox::Cancel)});
+    EXPECT_FALSE(w().close());
+    ASSERT_EQ(driver.seen().size(), 1u);
+    EXPECT_TRUE(driver.seen()[0].text.contains("untitled.lua has unsaved changes"));
+    EXPECT_TRUE(w().isVisible());
+    editor().setPromptOnDiscard(false);
 }
 
 TEST_F(LessonEditorTest, DrillBuilderOpensItsLessonInTheEditor) {
