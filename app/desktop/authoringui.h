@@ -1,8 +1,12 @@
 #pragma once
 // The authoring side of the main window, kept apart from its layout: the bookmarks and
-// timeline docks, the File menu (bookmark files and recent files, library import/export,
-// saving, editing, renaming and deleting entries), files dropped onto the window, settings
-// (QSettings), autosave of the authoring state, and the prompt for unsaved changes on close.
+// timeline docks over one AnimationAuthoring, bookmark files and files dropped onto the
+// window, and the window's open and close. It composes the parts that each do one job:
+//   appmenus.h        the File menu and the recent files
+//   libraryactions.h  the library commands (save, edit, rename, delete, import, export)
+//   appsettings.h     what is kept in QSettings between runs
+//   closeprompts.h    the questions about unsaved work on close and leftover work at start
+//   autosave.h        (app/session) when the work is saved on its own and what is restored
 
 #include "animationauthoring.h"
 #include "autosave.h"
@@ -12,14 +16,14 @@
 #include <QObject>
 #include <QStringList>
 
-#include <optional>
-
+class QDropEvent;
 class QMainWindow;
-class QMenu;
 
 namespace hc {
 
+class AppMenus;
 class BookmarksDock;
+class LibraryActions;
 class LibraryPanel;
 class TimelineDock;
 
@@ -35,6 +39,8 @@ public:
     BookmarksDock* bookmarksDock() const { return m_bookmarksDock; }
     TimelineDock* timelineDock() const { return m_timelineDock; }
     Autosave* autosave() const { return m_autosave; }
+    LibraryActions* libraryActions() const { return m_library; }
+    AppMenus* menus() const { return m_menus; }
 
     // --- bookmark files --------------------------------------------------------------------
     /// Reads a bookmarks file into the dock; errors name the line and column.
@@ -42,20 +48,21 @@ public:
     /// Writes the bookmarks to a file, one code per line.
     Status saveBookmarks(const QString& path);
     /// The bookmark files opened or saved lately, newest first.
-    QStringList recentFiles() const { return m_recent; }
+    QStringList recentFiles() const;
     /// Opens a file dropped onto the window: a library export is imported, anything else is
     /// read as bookmarks.
     void openDroppedFile(const QString& path);
+    /// File > Open bookmarks: the file dialog, then openBookmarks().
+    void chooseOpenBookmarks();
+    /// File > Save bookmarks: the file dialog, then saveBookmarks(); false when cancelled or
+    /// failed.
+    bool chooseSaveBookmarks();
 
-    // --- the library -----------------------------------------------------------------------
-    /// Stores an entry (an edited built-in one becomes the user's own) and lists it.
+    // --- the library (app/desktop/libraryactions.h) ---------------------------------------
     Status saveEntry(const db::Entry& entry);
-    /// Loads an entry for editing: a pose into the session, an animation onto the timeline.
     Status openEntryForEditing(const db::Entry& entry);
     Status renameEntry(const QString& from, const QString& to);
     Status removeEntry(const QString& name);
-    /// Imports a library or bookmarks file with a progress bar, asking about duplicate names;
-    /// refused imports show their line-numbered problems and change nothing.
     void importLibraryFile(const QString& path);
 
     /// Asks whether the file an earlier run left after a crash should be restored.
@@ -69,36 +76,19 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
-    void buildFileMenu();
-    void buildLibraryMenu(QMenu* menu);
-    void addRecent(const QString& path);
-    void saveRecent();
     /// Opens a recent file; a file that is gone is said so and dropped from the list.
     void openRecent(const QString& path);
-    void updateRecentMenu();
-    void restoreSettings();
-    void saveSettings();
     bool confirmClose();
-    void refreshLibrary(const QString& select);
-    void chooseOpenBookmarks();
-    bool chooseSaveBookmarks();
-    bool saveToLibraryDialog();
-    void editSelected();
-    void renameSelected();
-    void removeSelected();
-    void chooseImport();
-    void chooseExport();
-    void report(const Status& s, const QString& done);
+    void dropped(QDropEvent* event);
 
     QMainWindow* m_window;
     Session* m_session;
-    LibraryPanel* m_panel;
     AnimationAuthoring* m_authoring;
     Autosave* m_autosave;
+    LibraryActions* m_library;
     BookmarksDock* m_bookmarksDock;
     TimelineDock* m_timelineDock;
-    QMenu* m_recentMenu = nullptr;
-    QStringList m_recent;
+    AppMenus* m_menus;
     QString m_bookmarksPath;
     bool m_shown = false;
     bool m_promptOnClose = true;

@@ -1,22 +1,20 @@
-// The library half of AuthoringUi (app/desktop/authoringui.h): saving, editing, renaming,
-// deleting, importing and exporting entries from the File menu.
-#include "authoringui.h"
+#include "libraryactions.h"
 
+#include "animationauthoring.h"
 #include "duplicatesdialog.h"
 #include "entrydialog.h"
 #include "librarypanel.h"
 #include "motion.h"
 #include "qtext.h"
 #include "session.h"
+#include "statusreport.h"
 
-#include <QAction>
 #include <QApplication>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QMainWindow>
-#include <QMenu>
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QSaveFile>
@@ -24,20 +22,12 @@
 
 namespace hc {
 
-void AuthoringUi::buildLibraryMenu(QMenu* menu) {
-    QAction* save = menu->addAction(tr("Save to &library..."), this,
-                                    [this] { saveToLibraryDialog(); });
-    save->setShortcut(QKeySequence::Save); // what the user works on: the pose or animation
-    menu->addAction(tr("&Edit selected entry"), this, &AuthoringUi::editSelected);
-    menu->addAction(tr("Re&name selected entry..."), this, &AuthoringUi::renameSelected);
-    menu->addAction(tr("&Delete selected entry..."), this, &AuthoringUi::removeSelected);
-    menu->addAction(tr("New &animation"), m_authoring, &AnimationAuthoring::newAnimation);
-    menu->addSeparator();
-    menu->addAction(tr("&Import into library..."), this, &AuthoringUi::chooseImport);
-    menu->addAction(tr("E&xport library..."), this, &AuthoringUi::chooseExport);
-}
+LibraryActions::LibraryActions(QMainWindow* window, Session* session, LibraryPanel* panel,
+                               AnimationAuthoring* authoring, QObject* parent)
+    : QObject(parent), m_window(window), m_session(session), m_panel(panel),
+      m_authoring(authoring) {}
 
-void AuthoringUi::refreshLibrary(const QString& select) {
+void LibraryActions::refreshLibrary(const QString& select) {
     // The session's resolver caches what it looked up: reopening the file renews it (the
     // built-in stand-in lives in memory only, so it is kept as it is).
     if (!m_session->libraryIsFallback())
@@ -48,7 +38,7 @@ void AuthoringUi::refreshLibrary(const QString& select) {
         m_panel->selectEntry(select);
 }
 
-Status AuthoringUi::saveEntry(const db::Entry& entry) {
+Status LibraryActions::saveEntry(const db::Entry& entry) {
     db::Library* library = m_session->library();
     if (!library)
         return Error{"no library is open"};
@@ -63,7 +53,7 @@ Status AuthoringUi::saveEntry(const db::Entry& entry) {
     return Ok{};
 }
 
-Status AuthoringUi::openEntryForEditing(const db::Entry& entry) {
+Status LibraryActions::openEntryForEditing(const db::Entry& entry) {
     MotionOptions options;
     options.resolver = &m_session->resolver();
     options.ignoreWhitespace = false;
@@ -79,7 +69,7 @@ Status AuthoringUi::openEntryForEditing(const db::Entry& entry) {
     return Ok{};
 }
 
-Status AuthoringUi::renameEntry(const QString& from, const QString& to) {
+Status LibraryActions::renameEntry(const QString& from, const QString& to) {
     db::Library* library = m_session->library();
     if (!library)
         return Error{"no library is open"};
@@ -91,7 +81,7 @@ Status AuthoringUi::renameEntry(const QString& from, const QString& to) {
     return Ok{};
 }
 
-Status AuthoringUi::removeEntry(const QString& name) {
+Status LibraryActions::removeEntry(const QString& name) {
     db::Library* library = m_session->library();
     if (!library)
         return Error{"no library is open"};
@@ -103,7 +93,7 @@ Status AuthoringUi::removeEntry(const QString& name) {
     return Ok{};
 }
 
-bool AuthoringUi::saveToLibraryDialog() {
+bool LibraryActions::saveToLibraryDialog() {
     EntryDialog dialog(m_window);
     const QString name = m_authoring->entryName();
     db::Entry base;
@@ -122,18 +112,19 @@ bool AuthoringUi::saveToLibraryDialog() {
     if (!entry)
         return false;
     const Status s = saveEntry(*entry);
-    report(s, tr("Saved %1 to the library").arg(qstr(entry->name)));
+    reportStatus(m_window, s, tr("Saved %1 to the library").arg(qstr(entry->name)));
     return bool(s);
 }
 
-void AuthoringUi::editSelected() {
+void LibraryActions::editSelected() {
     if (auto entry = m_panel->currentEntry())
-        report(openEntryForEditing(*entry), tr("Editing %1").arg(qstr(entry->name)));
+        reportStatus(m_window, openEntryForEditing(*entry),
+                     tr("Editing %1").arg(qstr(entry->name)));
     else
         m_window->statusBar()->showMessage(tr("Select an entry in the library first"), 5000);
 }
 
-void AuthoringUi::renameSelected() {
+void LibraryActions::renameSelected() {
     auto entry = m_panel->currentEntry();
     if (!entry)
         return;
@@ -141,10 +132,11 @@ void AuthoringUi::renameSelected() {
     const QString to = QInputDialog::getText(m_window, tr("Rename entry"), tr("New name:"),
                                              QLineEdit::Normal, qstr(entry->name), &ok);
     if (ok && !to.trimmed().isEmpty())
-        report(renameEntry(qstr(entry->name), to), tr("Renamed to %1").arg(to.trimmed()));
+        reportStatus(m_window, renameEntry(qstr(entry->name), to),
+                     tr("Renamed to %1").arg(to.trimmed()));
 }
 
-void AuthoringUi::removeSelected() {
+void LibraryActions::removeSelected() {
     auto entry = m_panel->currentEntry();
     if (!entry)
         return;
@@ -152,27 +144,28 @@ void AuthoringUi::removeSelected() {
                               tr("Delete \"%1\" from the library?").arg(qstr(entry->name))) !=
         QMessageBox::Yes)
         return;
-    report(removeEntry(qstr(entry->name)), tr("Deleted %1").arg(qstr(entry->name)));
+    reportStatus(m_window, removeEntry(qstr(entry->name)), tr("Deleted %1").arg(qstr(entry->name)));
 }
 
-void AuthoringUi::chooseImport() {
-    const QString path = QFileDialog::getOpenFileName(
-        m_window, tr("Import into library"), {},
-        tr("Library or bookmarks (*.tsv *.txt);;All files (*)"));
+void LibraryActions::chooseImport() {
+    const QString path =
+        QFileDialog::getOpenFileName(m_window, tr("Import into library"), {},
+                                     tr("Library or bookmarks (*.tsv *.txt);;All files (*)"));
     if (!path.isEmpty())
         importLibraryFile(path);
 }
 
-void AuthoringUi::importLibraryFile(const QString& path) {
+void LibraryActions::importLibraryFile(const QString& path) {
     db::Library* library = m_session->library();
     if (!library) {
-        report(Error{"no library is open"}, {});
+        reportStatus(m_window, Error{"no library is open"}, {});
         return;
     }
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
-        report(Error{"cannot open " + path.toStdString() + ": " + f.errorString().toStdString()},
-               {});
+        reportStatus(
+            m_window,
+            Error{"cannot open " + path.toStdString() + ": " + f.errorString().toStdString()}, {});
         return;
     }
     QProgressDialog progress(tr("Reading %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0,
@@ -211,10 +204,10 @@ void AuthoringUi::importLibraryFile(const QString& path) {
         QStringList lines;
         for (const Error& e : result.problems)
             lines << qstr(e.describe());
-        QMessageBox box(QMessageBox::Warning, tr("Import refused"),
-                        tr("%1 was not imported; the library was not changed.")
-                            .arg(QFileInfo(path).fileName()),
-                        QMessageBox::Ok, m_window);
+        QMessageBox box(
+            QMessageBox::Warning, tr("Import refused"),
+            tr("%1 was not imported; the library was not changed.").arg(QFileInfo(path).fileName()),
+            QMessageBox::Ok, m_window);
         box.setDetailedText(lines.join(QLatin1Char('\n')));
         box.setInformativeText(lines.mid(0, 5).join(QLatin1Char('\n')));
         box.exec();
@@ -229,25 +222,26 @@ void AuthoringUi::importLibraryFile(const QString& path) {
                                        10000);
 }
 
-void AuthoringUi::chooseExport() {
+void LibraryActions::chooseExport() {
     db::Library* library = m_session->library();
     if (!library)
         return;
-    const QString path = QFileDialog::getSaveFileName(m_window, tr("Export library"),
-                                                      QStringLiteral("library.tsv"),
-                                                      tr("Library export (*.tsv)"));
+    const QString path =
+        QFileDialog::getSaveFileName(m_window, tr("Export library"), QStringLiteral("library.tsv"),
+                                     tr("Library export (*.tsv)"));
     if (path.isEmpty())
         return;
     auto text = library->exportText();
     if (!text) {
-        report(text.error(), {});
+        reportStatus(m_window, text.error(), {});
         return;
     }
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly) || f.write(text->data(), qint64(text->size())) < 0 ||
         !f.commit()) {
-        report(Error{"cannot write " + path.toStdString() + ": " + f.errorString().toStdString()},
-               {});
+        reportStatus(
+            m_window,
+            Error{"cannot write " + path.toStdString() + ": " + f.errorString().toStdString()}, {});
         return;
     }
     m_window->statusBar()->showMessage(tr("Exported the library to %1").arg(path), 8000);

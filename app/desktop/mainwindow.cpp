@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "appmenus.h"
 #include "authoringui.h"
 #include "lessonsession.h"
 #include "librarypanel.h"
@@ -147,7 +148,7 @@ MainWindow::MainWindow(QWidget* parent)
     buildAuthoring();   // the hand-configuration dock, before saved dock layouts are restored
     setupAuthoringUi(); // before the View menu: File comes first, and settings set the view
     buildEditMenu();
-    buildMenus();
+    buildViewMenu();
     buildStudentMode();
     buildAuthoringMenus(); // Pose, then Help last
     showPose();
@@ -271,7 +272,7 @@ QWidget* MainWindow::buildTransport(QWidget* parent) {
     return bar;
 }
 
-void MainWindow::buildMenus() {
+void MainWindow::buildViewMenu() {
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     QToolBar* bar = addToolBar(tr("View"));
     bar->setObjectName(QStringLiteral("viewToolBar")); // saved and restored with the layout
@@ -303,19 +304,20 @@ void MainWindow::buildMenus() {
     viewMenu->addSeparator();
     bar->addSeparator();
 
-    QAction* mirror = viewMenu->addAction(tr("&Mirror (left hand)"));
-    mirror->setCheckable(true);
-    mirror->setShortcut(QKeySequence(QStringLiteral("Ctrl+M"))); // letters are pose hotkeys
-    connect(mirror, &QAction::toggled, this,
-            [this](bool on) { m_view->setHandedness(on ? Handedness::Left : Handedness::Right); });
-    bar->addAction(mirror);
-
-    QAction* joints = viewMenu->addAction(tr("&Joints and letters"));
-    joints->setCheckable(true);
-    joints->setShortcut(QKeySequence(QStringLiteral("Ctrl+J")));
-    joints->setToolTip(tr("Show the skeleton and the letter of each degree of freedom"));
-    connect(joints, &QAction::toggled, m_view, &HandView::setJointsOverlay);
-    bar->addAction(joints);
+    // The View menu's toggles, also on the toolbar: a new one is one row.
+    addMenuItems(viewMenu, this,
+                 {
+                     {.text = tr("&Mirror (left hand)"),
+                      .shortcut = "Ctrl+M", // letters are pose hotkeys
+                      .toggle = [this](bool on) {
+                          m_view->setHandedness(on ? Handedness::Left : Handedness::Right);
+                      }},
+                     {.text = tr("&Joints and letters"),
+                      .shortcut = "Ctrl+J",
+                      .toggle = [this](bool on) { m_view->setJointsOverlay(on); },
+                      .tip = tr("Show the skeleton and the letter of each degree of freedom")},
+                 },
+                 bar);
     bar->addSeparator();
 
     m_viewMenu = viewMenu;

@@ -69,7 +69,7 @@ public:
     /// View > Reset layout: every panel shown, docked where it starts, the window's first size.
     void resetLayout();
     AnimationPlayer* player() const { return m_session->player(); }
-    /// The bookmarks and timeline docks, the File menu, settings and autosave.
+    /// The bookmarks and timeline docks, the File menu, settings, autosave and prompts.
     AuthoringUi* authoringUi() const { return m_authoringUi; }
 
     /// Opens the library at `path` (nullopt: the user's default library, created and seeded
@@ -115,7 +115,7 @@ private:
     void showPoseStatus();
     void showAuthoringMessage();
     void writePoseFile();
-    void buildMenus();
+    void buildViewMenu(); ///< its toggles are a table of rows (app/desktop/appmenus.h)
     void buildStudentMode();
     void buildStudentMenu();
     void setWorkbenchReachable(bool on);

@@ -10,6 +10,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QSaveFile>
+#include <QStandardPaths>
 
 namespace hc {
 
@@ -22,6 +23,18 @@ std::string utf8(const QString& s) {
 }
 
 } // namespace
+
+QString defaultAutosavePath() {
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+           QStringLiteral("/autosave.txt");
+}
+
+UnsavedWork unsavedWork(const AnimationAuthoring& authoring) {
+    UnsavedWork work;
+    work.bookmarks = authoring.bookmarks()->isModified();
+    work.animation = authoring.isModified() && !authoring.animation().empty();
+    return work;
+}
 
 QString formatAuthoringState(const AuthoringState& state) {
     QString out = QString::fromLatin1(kMagic) + QLatin1Char('\n');
@@ -153,6 +166,26 @@ Result<AuthoringState> Autosave::readLeftover() const {
     if (!f.open(QIODevice::ReadOnly))
         return Error{"cannot read " + utf8(m_path) + ": " + utf8(f.errorString())};
     return parseAuthoringState(QString::fromUtf8(f.readAll()));
+}
+
+Autosave::Leftover Autosave::examineLeftover() {
+    Leftover leftover;
+    if (!hasLeftover())
+        return leftover;
+    auto state = readLeftover();
+    if (state) {
+        leftover.kind = Leftover::Kind::Readable;
+        leftover.state = std::move(state).value();
+        return leftover;
+    }
+    leftover.kind = Leftover::Kind::Unreadable;
+    leftover.error = state.error();
+    const QString kept = m_path + QStringLiteral(".unreadable");
+    QFile::remove(kept);
+    if (QFile::rename(m_path, kept))
+        leftover.keptAs = kept;
+    discard();
+    return leftover;
 }
 
 bool Autosave::writeNow() {

@@ -1,7 +1,9 @@
 #pragma once
 // Autosave of the authoring state (the pose, the bookmarks, the animation on the timeline) to
 // one file, a few seconds after a change. A clean exit removes the file, so one found at the
-// next start is what a crash left behind and can be offered back.
+// next start is what a crash left behind and can be offered back. The policy is here: when to
+// save, what counts as unsaved work, and what to do with a leftover file; the desktop's
+// prompts (app/desktop/closeprompts.h) only ask the user.
 //
 // The file is text, version 1:
 //   # handcode-autosave 1
@@ -9,9 +11,8 @@
 //   frame 12                            (the timeline's current frame)
 //   entry Ten                           (the library entry being edited, optional)
 //   bookmark 1 a4b3                     (checked flag, code; one line per bookmark, in order)
-//   animation                           (the rest is animation text, core/notation/animation_text.h)
-//   # fps=30 interpolation=flat
-//   0:a4b3
+//   animation                           (the rest is animation text,
+//   core/notation/animation_text.h) # fps=30 interpolation=flat 0:a4b3
 
 #include "animation.h"
 #include "bookmarks.h"
@@ -27,6 +28,21 @@
 namespace hc {
 
 class AnimationAuthoring;
+
+/// How long after the first change of a burst the state is written.
+constexpr int kAutosaveDelayMs = 3000;
+
+/// The autosave file of the user (in the application-data folder).
+QString defaultAutosavePath();
+
+/// The unsaved parts of the authoring: the bookmarks, and keys on the timeline (an empty
+/// timeline holds nothing to lose).
+struct UnsavedWork {
+    bool bookmarks = false;
+    bool animation = false;
+    bool any() const { return bookmarks || animation; }
+};
+UnsavedWork unsavedWork(const AnimationAuthoring& authoring);
 
 struct AuthoringState {
     PoseVector pose{};
@@ -45,8 +61,20 @@ Result<AuthoringState> parseAuthoringState(const QString& text);
 class Autosave : public QObject {
     Q_OBJECT
 public:
+    /// What an earlier run left: nothing, a state to offer back, or a file that could not be
+    /// read, already moved aside to `keptAs` ("" when it could only be removed), so that
+    /// saying so loses nothing.
+    struct Leftover {
+        enum class Kind { None, Readable, Unreadable };
+        Kind kind = Kind::None;
+        AuthoringState state;
+        Error error;
+        QString keptAs;
+    };
+
     /// Saves `authoring`'s state to `path` `delayMs` after the first of a burst of changes.
-    Autosave(AnimationAuthoring* authoring, QString path, int delayMs = 3000, QObject* parent = nullptr);
+    Autosave(AnimationAuthoring* authoring, QString path, int delayMs = kAutosaveDelayMs,
+             QObject* parent = nullptr);
 
     const QString& path() const { return m_path; }
     /// The state of the authoring (and its session) right now.
@@ -58,6 +86,9 @@ public:
     bool hasLeftover() const;
     /// Reads the file an earlier run left.
     Result<AuthoringState> readLeftover() const;
+    /// Reads the file an earlier run left; an unreadable one is moved aside (to
+    /// path() + ".unreadable") and is no longer a leftover.
+    Leftover examineLeftover();
     /// Writes the file now; false when it cannot be written.
     bool writeNow();
     /// Removes the file (a clean exit, or the user declined to restore it).
