@@ -32,6 +32,8 @@ function(handcode_add_test_suite module)
 endfunction()
 
 handcode_add_test_suite(core handcode_core)
+# The build-time fitting (core/mesh/fit): its own binary, the only test one that links it.
+handcode_add_test_suite(mesh_fit handcode_mesh_fit handcode_core)
 handcode_add_test_suite(scripting handcode_scripting handcode_core)
 if(TARGET handcode_db)
   handcode_add_test_suite(db handcode_db handcode_core)
@@ -81,5 +83,7 @@ if(TARGET handcode AND TARGET handcode-cli)
   set_tests_properties(package.deb PROPERTIES LABELS package SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 add_subdirectory(fuzz)
-# tests/core/skin_target_test.cpp tests the offline skin target, a private header of core/mesh.
+# tests/core/crease_test.cpp tests the crease stage, a private header of core/mesh; the fit's
+# tests read the shipped poses as the skin tests do (tests/core/shipped_poses.h).
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)
+target_include_directories(mesh_fit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)

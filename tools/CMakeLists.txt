@@ -5,7 +5,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR}/common)
 #                rasteriser (no GPU, no Qt 3D): a quick look at the mesh while tuning
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 add_executable(meshpreview meshpreview/meshpreview.cpp)
-target_link_libraries(meshpreview PRIVATE handcode_core Qt6::Gui)
+target_link_libraries(meshpreview PRIVATE handcode_mesh_fit handcode_core Qt6::Gui)
 #   handcollisions  worst bone-capsule interpenetration of every entry of seed/export files;
 #                   --fit CODE --dofs abcd searches a few DOF for a pose near a target point
 #                   that stays within a collision tolerance and the joint limits
@@ -39,11 +39,10 @@ target_link_libraries(skinhash PRIVATE handcode_mesh)
 #   correctives  how well the skin correctives (core/mesh/correctives.h) stand in for the
 #                untangling over seed/export files and random poses; refits them with options
 add_executable(correctives correctives/correctives.cpp)
-target_link_libraries(correctives PRIVATE handcode_mesh)
-#   skintarget   the offline skin target (core/mesh/internal/mesh_skin_target.h) of every entry
+target_link_libraries(correctives PRIVATE handcode_mesh_fit handcode_mesh)
+#   skintarget   the offline skin target (core/mesh/fit/skin_target.h) of every entry
 #                of seed/export files or of random poses: the skin measures before and after
 add_executable(skintarget skintarget/skintarget.cpp)
-target_link_libraries(skintarget PRIVATE handcode_mesh)
-target_include_directories(skintarget PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)
-# meshpreview --target draws the skin target too.
+target_link_libraries(skintarget PRIVATE handcode_mesh_fit handcode_mesh)
+# meshpreview --target draws the skin target too (and the crease stage, an internal of mesh).
 target_include_directories(meshpreview PRIVATE ${PROJECT_SOURCE_DIR}/core/mesh/internal)

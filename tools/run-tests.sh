@@ -29,4 +29,4 @@ CC=clang CXX=clang++ cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=Rel
   -DHANDCODE_PREBUILT_CORRECTIVES="$build/core/mesh/generated/default_correctives.inc" >/dev/null
 cmake --build "$asan" -j "$(nproc)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 300 -L "core|db|scripting|fuzz"
+  ctest --test-dir "$asan" --output-on-failure -j "$(nproc)" --timeout 300 -L "core|mesh_fit|db|scripting|fuzz"

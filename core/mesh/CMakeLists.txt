@@ -1,6 +1,8 @@
-# mesh: the generated hand mesh and skinning. Only handmesh.h, skinning.h, skin_quality.h and
-# correctives.h are public; the mesh_* internals (shape field, polygoniser, remesher, weights, blob) stay
-# private to the targets.
+# mesh: the generated hand mesh and skinning. Only handmesh.h, skinning.h, skin_quality.h,
+# correctives.h and sample_poses.h are public; the mesh_* internals (shape field, polygoniser,
+# remesher, weights, blob) stay private to the targets. The build-time fitting of the
+# correctives is its own target in fit/ (handcode_mesh_fit), linked only by the generator and
+# the tools.
 #
 # handcode_mesh_builder: the procedural generator (generateHandMesh). handcode_mesh_generator
 # runs it at build time for the default model and writes default_mesh.inc, which
@@ -27,18 +29,19 @@ add_custom_command(OUTPUT ${HANDCODE_DEFAULT_MESH}
 
 # handcode_mesh_skin: the skinning, its measures, the correctives and the embedded mesh, as
 # objects shared by handcode_mesh and handcode_corrective_generator, which fits the correctives
-# at build time to the offline skin target (under a minute; core/mesh/generator/correctivegen.cpp)
-# and writes default_correctives.inc for handcode_mesh to embed. The generator links its own
+# at build time to the offline skin target (under a minute; core/mesh/generator/correctivegen.cpp,
+# with handcode_mesh_fit) and writes default_correctives.inc for handcode_mesh to embed. The generator links its own
 # defaultSkinCorrectives() (none), the library the embedded one.
 add_library(handcode_mesh_skin OBJECT skinning.cpp untangle.cpp skin_quality.cpp mesh_cache.cpp
-  correctives.cpp ${HANDCODE_DEFAULT_MESH})
+  correctives.cpp sample_poses.cpp ${HANDCODE_DEFAULT_MESH})
 target_include_directories(handcode_mesh_skin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(handcode_mesh_skin PUBLIC handcode_mesh_builder)
 
+add_subdirectory(fit)
 add_executable(handcode_corrective_generator generator/correctivegen.cpp
   generator/no_correctives.cpp $<TARGET_OBJECTS:handcode_mesh_skin>)
-target_link_libraries(handcode_corrective_generator PRIVATE handcode_mesh_builder)
+target_link_libraries(handcode_corrective_generator PRIVATE handcode_mesh_fit handcode_mesh_builder)
 target_include_directories(handcode_corrective_generator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 set(HANDCODE_DEFAULT_CORRECTIVES ${CMAKE_CURRENT_BINARY_DIR}/generated/default_correctives.inc)

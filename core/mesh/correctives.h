@@ -3,14 +3,14 @@
 // the blended skin, each a sum over the joints near the vertex of a piecewise multilinear
 // table of that joint's rotation, in the frame of the vertex's dominant bone. Fitted offline by
 // least squares to what an expensive solver (the untangling) does to the blend over many
-// sampled poses; applied at run time in a few tens of microseconds.
+// sampled poses (core/mesh/fit/correctives_fit.h, at build time only); applied at run time in
+// a few tens of microseconds.
 
 #include "handmesh.h"
 #include "kinematics.h"
 
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,7 +24,7 @@ public:
     /// Vertices with a corrective.
     std::size_t vertexCount() const { return m_vertices.size(); }
     /// Their indices, ascending: the vertices the fitted solver moved in some sample (by
-    /// FitOptions::minDisplacement or more).
+    /// CorrectiveFitOptions::minDisplacement or more).
     std::vector<std::uint32_t> vertices() const;
     bool empty() const { return m_vertices.empty(); }
     /// The mesh vertex count the correctives were fitted for.
@@ -62,24 +62,9 @@ public:
     /// The correctives of `words`, or empty ones when the words are not a valid packing.
     static SkinCorrectives unpack(const std::uint32_t* words, std::size_t count);
 
-    struct FitOptions {
-        float knotSpacing = 0.35f;     ///< radians between a joint table's knots (about 20 degrees)
-        double ridge = 1e-5;           ///< pull of each table value toward 0, per sample
-        double smooth = 1e-4;          ///< pull of neighbouring table values together, per sample
-        float minDisplacement = 0.15f; ///< mm: vertices the solver never moved further get none
-        /// Tables of two joints together where the thumb crosses the palm (off: they cost more
-        /// to apply than they save the untangling; docs/skinning.md, "Correctives").
-        bool pairs = false;
-    };
-    /// Fits the correctives of `mesh` (a right hand) to samples: `motions[i]` is a pose and
-    /// `displacementOf(i, d)` fills d with each vertex's displacement from its blended position
-    /// (world, mm) that the correctives should reproduce for it.
-    static SkinCorrectives
-    fit(const HandMesh& mesh, const std::vector<BoneMotions>& motions,
-        const std::function<void(std::size_t, std::vector<glm::vec3>&)>& displacementOf,
-        const FitOptions& options);
-
 private:
+    friend struct CorrectiveFit; // the build-time fitting (core/mesh/fit/correctives_fit.cpp)
+
     // A table's axes: each a joint's rotation vector (relative to its parent's) projected on
     // one of its principal axes, cut by `knots` knots from `lo` in steps of `step`. Most tables
     // are one joint's (one axis for a hinge, two for a knuckle); a few pair two joints.
@@ -114,14 +99,6 @@ private:
     std::vector<Vertex> m_vertices;
     std::vector<glm::vec3> m_table;
 };
-
-/// `count` poses to fit correctives on, seeded. A share `natural` of them are hand shapes:
-/// each finger's joints curled about one amount, spread a little, the thumb and wrist anywhere
-/// in their ranges. The others move every rotational DOF independently: each is 0 with
-/// probability 0.35, else uniform over its range (core/hand/joint_limits.h; +-90 degrees if
-/// unbounded).
-std::vector<JointAngles> correctiveSamplePoses(const HandModel& model, std::size_t count,
-                                               std::uint32_t seed, double natural = 0.5);
 
 /// A fingerprint of what the correctives depend on in a mesh: its size and its skin weights
 /// (not its positions, so a right hand and its mirrored left hand have the same).

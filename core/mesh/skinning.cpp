@@ -3,7 +3,6 @@
 #include "mesh_crease.h"
 #include "mesh_dq_blend.h"
 #include "mesh_parallel.h"
-#include "mesh_skin_target.h"
 #include "mesh_untangle.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -350,38 +349,6 @@ void Skinner::skinDualQuaternion(const JointTransforms& pose, std::vector<glm::v
         else
             mesh::blendDualQuaternions(int(count), from, to, targets);
     });
-}
-
-SkinCorrectives fitCorrectives(const HandModel& model, const HandMesh& mesh,
-                               const std::vector<JointAngles>& angles, CorrectiveTarget to,
-                               const SkinCorrectives::FitOptions& options) {
-    Skinner skinner(model, mesh, SkinningMethod::DualQuaternion, SkinCorrection::Untangle);
-    skinner.setCorrectives(nullptr);
-    std::vector<BoneMotions> motions;
-    std::vector<JointTransforms> poses;
-    for (const JointAngles& a : angles) {
-        const JointTransforms pose = forwardKinematics(model, a);
-        BoneMotions m;
-        for (std::size_t j = 0; j < kJointCount; ++j)
-            m[j] = pose[j] * skinner.inverseBind()[j];
-        poses.push_back(pose);
-        motions.push_back(m);
-    }
-    std::vector<glm::vec3> blended, untangled, normals;
-    std::optional<mesh::SkinTargetSolver> target; // set up only when fitted to
-    if (to == CorrectiveTarget::SkinTarget)
-        target.emplace(model, mesh);
-    return SkinCorrectives::fit(
-        mesh, motions,
-        [&](std::size_t i, std::vector<glm::vec3>& d) {
-            skinner.skin(poses[i], blended, normals, SkinCorrection::Relax);
-            skinner.skin(poses[i], untangled, normals, SkinCorrection::Untangle);
-            if (target)
-                target->solve(poses[i], untangled);
-            for (std::size_t v = 0; v < d.size(); ++v)
-                d[v] = untangled[v] - blended[v];
-        },
-        options);
 }
 
 } // namespace hc

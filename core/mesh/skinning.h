@@ -37,16 +37,6 @@ enum class SkinCorrection {
     None,  ///< the plain blend
 };
 
-/// What correctives are fitted to reproduce, from the relaxed blend.
-enum class CorrectiveTarget {
-    /// The untangled skin.
-    Untangle,
-    /// The untangled skin moved to the offline skin target
-    /// (core/mesh/internal/mesh_skin_target.h: the web bent smoothly, the thenar's volume kept;
-    /// about 60 ms a pose).
-    SkinTarget,
-};
-
 /// Precomputed inverse bind matrices of a model's neutral pose and the relaxation's rest data.
 class Skinner {
 public:
@@ -163,11 +153,5 @@ private:
     std::vector<Corner> m_corners; // per vertex (CSR m_cornerFirst), its watched triangles
     std::vector<std::uint32_t> m_cornerFirst;
 };
-
-/// Correctives for `mesh` (a right hand's), fitted to `to` over `poses` (the build's are in
-/// core/mesh/generator/correctivegen.cpp).
-SkinCorrectives fitCorrectives(const HandModel& model, const HandMesh& mesh,
-                               const std::vector<JointAngles>& poses, CorrectiveTarget to,
-                               const SkinCorrectives::FitOptions& options = {});
 
 } // namespace hc

@@ -6,6 +6,7 @@
 #include "correctives.h"
 #include "mesh_crease.h"
 #include "profile.h"
+#include "sample_poses.h"
 #include "shipped_poses.h"
 #include "skin_quality.h"
 #include "skinning.h"

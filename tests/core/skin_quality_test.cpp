@@ -7,6 +7,7 @@
 #include "joint_limits.h"
 #include "motion.h"
 #include "profile.h"
+#include "sample_poses.h"
 #include "shipped_poses.h"
 #include "skin_quality.h"
 #include "skinning.h"

@@ -2,7 +2,7 @@
 // without the untangling after them, over every entry of seed/export files and over random
 // poses they were not fitted on. Built with -DHANDCODE_TOOLS=ON.
 //   build/tools/correctives [--samples N] [--knot RAD] [--ridge R] [--smooth S] [--min MM]
-//                           [--to target|untangle] [--pairs] [--with-shipped K] [--random N
+//                           [--to target|untangle] [--with-shipped K] [--random N
 //                           [--corners]] [--each] [--where NAME] db/seed/*.tsv
 // Without --samples it evaluates the build's embedded correctives; with it, it fits its own
 // (seed 2026, as the build) with the given options, to the offline skin target (the build's)
@@ -13,10 +13,12 @@
 // for comparison only; the build never fits on them). --where NAME lists the pose's flipped
 // triangles after the correctives and after the untangling.
 #include "correctives.h"
+#include "correctives_fit.h"
 #include "joint_limits.h"
 #include "kinematics.h"
 #include "motion.h"
 #include "profile.h"
+#include "sample_poses.h"
 #include "seed_entries.h"
 #include "skin_quality.h"
 #include "skinning.h"
@@ -52,7 +54,7 @@ int main(int argc, char** argv) {
     bool each = false, corners = false;
     std::string where;
     hc::CorrectiveTarget to = hc::CorrectiveTarget::SkinTarget;
-    hc::SkinCorrectives::FitOptions options;
+    hc::CorrectiveFitOptions options;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto number = [&](double& out) {
@@ -81,9 +83,7 @@ int main(int argc, char** argv) {
             const std::string t = argv[++i];
             to =
                 t == "untangle" ? hc::CorrectiveTarget::Untangle : hc::CorrectiveTarget::SkinTarget;
-        } else if (a == "--no-pairs")
-            options.pairs = false;
-        else if (a == "--corners")
+        } else if (a == "--corners")
             corners = true;
         else if (a == "--where" && i + 1 < argc)
             where = argv[++i];

@@ -11,7 +11,7 @@
 // (which then goes without its own, and it prints how many vertices it moved);
 // --own-normals shades with the area-weighted vertex normals of the skinned positions instead
 // of the skinning's blended normals (which hide a crease).
-// --target draws the offline skin target (core/mesh/internal/mesh_skin_target.h) of the
+// --target draws the offline skin target (core/mesh/fit/skin_target.h) of the
 // shipped skin, shaded with its own area-weighted vertex normals; the flags of
 // tools/skintarget (--sweeps N, --fit W, ...) set its options; --target-web starts from
 // SkinTargetOptions::smoothWeb().
@@ -20,7 +20,7 @@
 #include "handmesh.h"
 #include "kinematics.h"
 #include "mesh_crease.h"
-#include "mesh_skin_target.h"
+#include "skin_target.h"
 #include "skin_quality.h"
 #include "skinning.h"
 

@@ -53,6 +53,7 @@
 #include "mesh_crease.h"
 #include "motion.h"
 #include "profile.h"
+#include "sample_poses.h"
 #include "seed_entries.h"
 #include "skin_quality.h"
 #include "skinning.h"

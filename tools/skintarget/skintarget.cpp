@@ -1,11 +1,11 @@
-// skintarget: the offline skin target (core/mesh/internal/mesh_skin_target.h) over every entry
+// skintarget: the offline skin target (core/mesh/fit/skin_target.h) over every entry
 // of library seed or export files, at every key of an animation, or over random poses within
 // the joint limits: the skin-quality measures (core/mesh/skin_quality.h) of the shipped
 // skinning and of the target, and the solver's time. Built with -DHANDCODE_TOOLS=ON.
 //   build/tools/skintarget [--each] [OPTIONS] db/seed/*.tsv
 //   build/tools/skintarget --random N [--seed S] [OPTIONS]
-// OPTIONS set SkinTargetOptions by name (mesh_skin_target.cpp, setSkinTargetOption; the usage
-// message lists them), each with a number. --preset web starts from
+// OPTIONS set SkinTargetOptions by name (core/mesh/fit/skin_target.cpp, setSkinTargetOption;
+// the usage message lists them), each with a number. --preset web starts from
 // SkinTargetOptions::smoothWeb() (give it first: later OPTIONS override it).
 // --each prints every pose; the summary prints the worst of each measure before -> after.
 // --only NAME solves that pose alone; --where NAME prints that pose's worst web edges.
@@ -16,11 +16,11 @@
 #include "handmesh.h"
 #include "joint_limits.h"
 #include "kinematics.h"
-#include "mesh_skin_target.h"
 #include "motion.h"
 #include "profile.h"
 #include "seed_entries.h"
 #include "skin_quality.h"
+#include "skin_target.h"
 #include "skinning.h"
 
 #include <algorithm>
@@ -151,12 +151,10 @@ int usage() {
                  "usage: skintarget [--each] [--only NAME] [--where NAME] [--continuity DEG] "
                  "[--input shipped|relaxed] [--preset web] [OPTIONS] seed files...\n"
                  "       skintarget --random N [--seed S] [...]\n"
-                 "OPTIONS (SkinTargetOptions): --sweeps --smooth --smooth-bending "
-                 "--smooth-gradient --global --global-iterations --global-pressure --free "
-                 "--rings --move-rigid --fit --laplacian --bending --detail --bulge --radius "
-                 "--floor --pressure --pressure-local --pressure-across --web --web-angle "
-                 "--flip --stretch --stretch-stiffness --softness --max-step, each with a "
-                 "number\n");
+                 "OPTIONS (SkinTargetOptions): --sweeps --smooth --smooth-bending --global "
+                 "--global-iterations --rings --fit --bending --detail --floor --pressure "
+                 "--pressure-across --pressure-radial --flip --stretch --stretch-stiffness "
+                 "--softness --max-step, each with a number\n");
     return 2;
 }
 

@@ -5,7 +5,8 @@
 // Usage: handcode_corrective_generator OUTPUT.inc [SAMPLES [target|untangle]]
 
 #include "correctives.h"
-#include "skinning.h"
+#include "correctives_fit.h"
+#include "sample_poses.h"
 
 #include <chrono>
 #include <cinttypes>

@@ -31,7 +31,7 @@ constexpr int kRegrow = 5;
 // A vertex whose update moved it less than this (mm), with neighbours that did not move either,
 // has settled and is skipped: kSettled where the untangling is all there is (the skin the
 // correctives are fitted from, kept converged so the fit's target is continuous in the pose:
-// tests/core/skin_target_test.cpp), kSettledAfterCorrectives after them (what they leave is
+// tests/mesh_fit/skin_target_test.cpp), kSettledAfterCorrectives after them (what they leave is
 // small; a tenth of a pixel at 600 px, and a third of the updates).
 constexpr float kSettled = 1e-2f;
 constexpr float kSettledAfterCorrectives = 3e-2f;

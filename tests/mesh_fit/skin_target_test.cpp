@@ -1,18 +1,18 @@
-// The offline skin target (core/mesh/internal/mesh_skin_target.h) over every shipped entry
+// The offline skin target (core/mesh/fit/skin_target.h) over every shipped entry
 // (db/seed/*.tsv) at every key of every animation, against the bounds of
 // tests/core/skin_quality_test.cpp, and its contract: it moves only blended vertices, stays
 // finite and no worse on flips on random poses, is deterministic and continuous in the pose
 // where its input is. The worst figure of each measure, and its pose, is what tools/skintarget
 // prints (built with -DHANDCODE_TOOLS=ON):
-//     build/tests/core_tests --gtest_filter='SkinTarget.*'
+//     build/tests/mesh_fit_tests --gtest_filter='SkinTarget.*'
 //     build/tools/skintarget db/seed/*.tsv
 
 #include "joint_limits.h"
-#include "mesh_skin_target.h"
 #include "motion.h"
 #include "profile.h"
 #include "shipped_poses.h"
 #include "skin_quality.h"
+#include "skin_target.h"
 #include "skinning.h"
 
 #include <gtest/gtest.h>

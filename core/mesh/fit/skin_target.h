@@ -12,8 +12,8 @@
 // the web's dihedral still over its bound. Deterministic (fixed vertex order and iteration
 // counts) and continuous in the pose where its input is (no activation sets: softplus
 // penalties, steps scaled down continuously); the shipped untangling that makes its input
-// is not continuous itself, where the blend folds. The options marked "tried" are off: they
-// did not help, and tools/skintarget keeps them for the figures.
+// is not continuous itself, where the blend folds. The terms tried and dropped are listed,
+// with their figures, in docs/skinning.md ("The offline skin target").
 
 #include "handmesh.h"
 #include "kinematics.h"
@@ -26,60 +26,35 @@ namespace hc::mesh {
 struct SkinTargetOptions {
     /// Gauss-Seidel sweeps over the zone (fixed: no convergence test that could switch).
     int sweeps = 60;
-    /// Tried: before the sweeps, conjugate-gradient iterations (fixed count) on the quadratic part
-    /// alone, `fit` plus `smoothBending` times the bending energy: a global solve that smooths
-    /// the input's creases, which local sweeps only shuffle. The sweeps then anchor their fit
-    /// term to its result. 0 skips it.
+    /// The smoothWeb() preset's first stage, off by default: before the sweeps,
+    /// conjugate-gradient iterations (fixed count) on the quadratic part alone, `fit` plus
+    /// `smoothBending` times the bending energy: a global solve that smooths the input's
+    /// creases, which local sweeps only shuffle. The sweeps then anchor their fit term to its
+    /// result. 0 skips it.
     int smoothIterations = 0;
     float smoothBending = 1.0f;
-    /// Tried: and this weight of a gradient-domain term in that solve: each edge's squared distance
-    /// from its bind vector turned by its corners' mean blended rotation.
-    float smoothGradient = 0.0f;
-    /// Tried: before the sweeps (after the smoothing), Gauss-Newton rounds on fit + bending + the
-    /// flip penalty over the whole zone at once, each a fixed number of conjugate-gradient
-    /// iterations. 0 skips them.
+    /// The smoothWeb() preset's second stage, off by default: before the sweeps (after the
+    /// smoothing), Gauss-Newton rounds on fit + bending + the flip penalty over the whole zone
+    /// at once, each a fixed number of conjugate-gradient iterations. 0 skips them.
     int globalRounds = 0;
     int globalIterations = 100;
-    /// The volume pressure's gain per round in them (see `pressure`), 0 for none.
-    float globalPressure = 0.0f;
-    /// Tried: of the sweeps, the first ones without the flip penalty: Laplacian editing alone first
-    /// smooths out the creases the input's untangling left, which the penalty would lock in.
-    int freeSweeps = 0;
     /// Rings of blended vertices added around the thumb-weighted ones.
     int rings = 2;
-    /// An experiment, off for the target: lets the thumb's rigidly skinned vertices (one
-    /// influence) move too, to see what the fixed rigid skin costs the web.
-    bool moveRigid = false;
     /// Weight of the squared distance from the input position.
     float fit = 0.02f;
-    /// Tried: weight of the squared distance from the Laplacian target: the neighbours' mean plus
-    /// the bind Laplacian turned by the vertex's blended rotation (Laplacian editing).
-    float laplacian = 0.0f;
     /// Weight of the bending energy: the squared distance of each vertex's Laplacian (position
     /// minus the neighbours' mean) from the bind one turned by its blended rotation, summed
     /// over the zone and its first ring (least-squares Laplacian editing, a thin plate).
     float bending = 1.0f;
-    /// Scale of the bind Laplacian in the Laplacian and bending targets (0: a membrane/plate
-    /// that forgets the rest detail).
+    /// Scale of the bind Laplacian in the bending target (0: a plate that forgets the rest
+    /// detail).
     float detail = 1.0f;
-    /// Tried: outward bulge where the input is compressed: added to each zone vertex's Laplacian
-    /// target along its blended normal (the bind normal turned by its blended rotation), in mm
-    /// times the fraction by which the area of its triangles shrank (0..1).
-    float bulge = 0.0f;
-    /// Tried: weight of the squared change of a vertex's distance from the bone axis of each of its
-    /// influences that has a segment (a phalanx, a finger's palm segment, the thumb's
-    /// metacarpal), each term scaled by that influence's weight: continuous across the zone,
-    /// where the measure's one segment per vertex is not.
-    float radius = 0.0f;
     /// Volume as a pressure: every sweep, each segment's relative mean-radius deficit (the
     /// measure's: mean distance of the vertices it dominates from its axis, posed vs bind)
     /// times this gain (mm) is added to the segment's pressure, which pushes each zone vertex
     /// away from the axis by its weight on that bone. A smooth inflation rather than
     /// per-vertex radii.
     float pressure = 0.5f;
-    /// Tried: if > 0, the push on each vertex is also scaled by how much nearer its axis it came
-    /// than at rest (softplus of the relative shortfall, this wide): only the thinned flesh swells.
-    float pressureLocal = 0.0f;
     /// If > 0, the push is scaled by `across` instead of the bone's weight: the flesh the bone
     /// shares with the palm or another digit (the thenar and the web for the thumb's
     /// metacarpal) swells, not its blend with its own digit's next bone.
@@ -87,21 +62,6 @@ struct SkinTargetOptions {
     /// If > 0, the push is away from the axis' line rather than from the nearest point of the
     /// segment (which, past the segment's end, is the joint: a ball around it).
     float pressureRadial = 1.0f;
-    /// Tried, off: if > 0, the push is scaled by the cosine (to this power, 0 behind)
-    /// between it and the palm's front, so that the thenar swells toward the palm rather than
-    /// into the round bulge at the thumb's base that D, U and S show. The radius bound holds
-    /// (5.96 %) and the web is a little smoother (142 degrees against 149), but the bulge only
-    /// moves palmward: as round, and as visible from the front.
-    float pressurePalmar = 0.0f;
-    /// Tried, in the Gauss-Newton rounds only: if > 0, the push is along the surface's
-    /// current normal at the vertex instead.
-    float pressureNormal = 0.0f;
-    /// Tried: weight of a direct penalty on the thumb-index web's dihedral angles (the edges
-    /// SkinMeasure::webDihedralChange watches): softplus-squared of each edge's change from
-    /// its bind angle past `webAngle` degrees, in radians. Gauss-Newton with a finite-difference
-    /// Jacobian (fixed step: smooth).
-    float web = 0.0f;
-    float webAngle = 40.0f;
     /// Triangles' signed area along their reference normal is kept above this fraction of the
     /// bind area by a softplus-squared penalty of this stiffness.
     float floor = 0.15f;
@@ -159,12 +119,11 @@ private:
     void bendingOperator(const std::vector<glm::vec3>& x, const std::vector<glm::vec3>* detail,
                          float fit, float bend, std::vector<glm::vec3>& y,
                          std::vector<glm::vec3>& out) const;
-    // The conjugate-gradient smoothing (SkinTargetOptions::smoothIterations).
-    void smooth(const std::vector<glm::vec3>& detail, const std::vector<glm::mat3>& rotation,
-                std::vector<glm::vec3>& positions) const;
-
-    // The Gauss-Newton rounds (SkinTargetOptions::globalRounds).
-    void globalSolve(const JointTransforms& pose, const std::vector<glm::vec3>& detail,
+    // The conjugate-gradient smoothing (SkinTargetOptions::smoothIterations;
+    // skin_target_global.cpp).
+    void smooth(const std::vector<glm::vec3>& detail, std::vector<glm::vec3>& positions) const;
+    // The Gauss-Newton rounds (SkinTargetOptions::globalRounds; skin_target_global.cpp).
+    void globalSolve(const std::vector<glm::vec3>& detail,
                      const std::array<glm::mat3, kJointCount>& turn,
                      std::vector<glm::vec3>& positions) const;
 
@@ -212,18 +171,8 @@ private:
         float inverseArea;    // 0 for degenerate
     };
     std::vector<Triangle> m_triangles;
-    struct WebEdge {
-        std::uint32_t left[3], right[3]; // the two triangles' corners
-        float restAngle;                 // radians
-    };
-    std::vector<WebEdge> m_webEdges;
-    std::vector<std::uint32_t> m_webFirst, m_webOf; // per zone vertex (CSR): the web edges it moves
     std::vector<AxisTerm> m_axes;
     std::vector<std::uint32_t> m_axisFirst;
 };
-
-/// One-off convenience: builds a solver and solves one pose.
-void solveSkinTarget(const HandModel& model, const HandMesh& mesh, const JointTransforms& pose,
-                     std::vector<glm::vec3>& positions, const SkinTargetOptions& options = {});
 
 } // namespace hc::mesh

@@ -1,9 +1,12 @@
-// Pose-space correctives (core/mesh/correctives.h): the fit reproduces what it is fitted to, the
-// packed form survives a round trip and rejects damage, the build's correctives belong to the
-// default mesh only, and they do most of the untangling's work on poses they were not fitted on.
+// Pose-space correctives (core/mesh/correctives.h, fitted by core/mesh/fit/correctives_fit.h):
+// the fit reproduces what it is fitted to, the packed form survives a round trip and rejects
+// damage, the build's correctives belong to the default mesh only, and they do most of the
+// untangling's work on poses they were not fitted on.
 
 #include "correctives.h"
+#include "correctives_fit.h"
 #include "joint_limits.h"
+#include "sample_poses.h"
 #include "skin_quality.h"
 #include "skinning.h"
 
@@ -69,9 +72,9 @@ SkinCorrectives fitMadeUp() {
     for (const JointAngles& a : poses)
         motions.push_back(motionsOf(a));
     const HandMesh& mesh = rightMesh();
-    SkinCorrectives::FitOptions options;
+    CorrectiveFitOptions options;
     options.minDisplacement = 0.01f;
-    return SkinCorrectives::fit(
+    return fitSkinCorrectives(
         mesh, motions,
         [&](std::size_t i, std::vector<glm::vec3>& d) {
             for (std::size_t v = 0; v < d.size(); ++v)
