@@ -100,6 +100,18 @@ public:
     std::size_t watchedEdges() const { return m_edgeCorners.size(); }
 
 private:
+    // A pass's search (mesh_crease_detect.cpp): the watched triangles' normals (not unit) and
+    // squared lengths into `normal` and `length2` (every one, or those of `only`'s edges), the
+    // edges out of range appended to `next`, their triangles' movable corners into `region`
+    // (flagged in `inRegion`). Returns the worst change found (radians).
+    float findCreases(const std::vector<glm::vec3>& positions,
+                      const std::vector<std::uint32_t>* only, std::vector<glm::vec3>& normal,
+                      std::vector<float>& length2, std::vector<char>& inRegion,
+                      std::vector<std::uint32_t>& region, std::vector<std::uint32_t>& next) const;
+    void watchedNormal(const std::vector<glm::vec3>& positions, std::size_t k,
+                       std::vector<glm::vec3>& normal, std::vector<float>& length2) const;
+    void addToRegion(std::uint32_t v, std::vector<char>& inRegion,
+                     std::vector<std::uint32_t>& region) const;
     // One pass: detection (over `only`'s watched edges, or all), the sweeps and the safety
     // net; `freed` receives the freed count, `next` the edges the next pass must check (those
     // that creased and those beside the freed vertices).
