@@ -2,11 +2,14 @@
 # handcode_view: layout, and wiring of the widgets to the session).
 # The windows live in a small library so that tests/app can build and drive them.
 add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.cpp
-            drillbuilderdialog.cpp duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
-            keyboardreference.cpp lessoneditor.cpp lessonpicker.cpp lessonplayer.cpp lessontools.cpp libraryactions.cpp
-            librarypanel.cpp luaeditor.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
-            progressview.cpp
+            duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
+            keyboardreference.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
+            librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
+            progressview.cpp appmenus.cpp appsettings.cpp closeprompts.cpp statusreport.cpp
             proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)
+# The lesson editor, Insert into lesson and the drill builder (lessontools.h).
+target_sources(handcode_desktop PRIVATE drillbuilderdialog.cpp lessoneditor.cpp lessontools.cpp
+               luaeditor.cpp)
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_desktop PUBLIC handcode_session handcode_view handcode_db handcode_core Qt6::Widgets)
 # Tells shared test code (tests/app/gui_fixture.h) that widgets need a QApplication.

@@ -30,27 +30,6 @@ QMenu* menuTitled(QMainWindow* window, const QString& title) {
 LessonTools::LessonTools(MainWindow* window) : QObject(window), m_window(window) {
     setObjectName(QStringLiteral("lessonTools"));
     window->installEventFilter(this);
-    auto* newLessonAction = new QAction(tr("New &lesson\u2026"), window);
-    newLessonAction->setToolTip(tr("Write a lesson in the lesson editor"));
-    connect(newLessonAction, &QAction::triggered, this, &LessonTools::newLesson);
-    auto* openLessonAction = new QAction(tr("Open l&esson\u2026"), window);
-    connect(openLessonAction, &QAction::triggered, this, &LessonTools::openLesson);
-    auto* drillAction = new QAction(tr("New &drill\u2026"), window);
-    drillAction->setToolTip(tr("A drill of letters, numbers or words, without writing Lua"));
-    connect(drillAction, &QAction::triggered, this, &LessonTools::newDrill);
-    if (QMenu* file = menuTitled(window, tr("File"))) {
-        // Before the separator that precedes Quit (the last entry).
-        QAction* before = nullptr;
-        const QList<QAction*> actions = file->actions();
-        for (int i = int(actions.size()) - 1; i >= 0; --i)
-            if (actions[i]->isSeparator()) {
-                before = actions[i];
-                break;
-            }
-        file->insertSeparator(before);
-        file->insertActions(before, {newLessonAction, openLessonAction, drillAction});
-    }
-
     m_insertPose = new QAction(tr("&Insert pose into lesson"), window);
     m_insertPose->setShortcut(QKeySequence(QStringLiteral("Ctrl+I")));
     m_insertPose->setToolTip(

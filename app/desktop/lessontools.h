@@ -1,7 +1,8 @@
 #pragma once
-// The lesson authoring tools of the workbench, hooked into its menus by one line of
-// MainWindow: File > New lesson..., Open lesson..., New drill..., and Pose > Insert pose /
-// animation into lesson. The lesson editor window (lessoneditor.h) is made on first use.
+// The lesson authoring tools of the workbench, made by one line of MainWindow: the commands of
+// File > New lesson..., Open lesson..., New drill... (rows of AppMenus::buildFileMenu) and
+// Pose > Insert pose / animation into lesson, added here. The lesson editor window
+// (lessoneditor.h) is made on first use.
 
 #include "result.h"
 
@@ -18,7 +19,7 @@ class MainWindow;
 class LessonTools : public QObject {
     Q_OBJECT
 public:
-    /// Adds the actions to `window`'s File and Pose menus (its child).
+    /// Adds the Insert actions to `window`'s Pose menu (its child).
     explicit LessonTools(MainWindow* window);
 
     /// The editor window, made and shown on first use.

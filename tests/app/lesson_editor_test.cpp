@@ -94,9 +94,9 @@ QStringList menuTexts(MainWindow& w, const QString& title) {
 
 TEST_F(LessonEditorTest, TheMenusOfferTheEditorTheDrillAndInsert) {
     const QStringList file = menuTexts(w(), "File");
-    EXPECT_TRUE(file.contains("New lesson\u2026")) << file.join('|').toStdString();
-    EXPECT_TRUE(file.contains("Open lesson\u2026"));
-    EXPECT_TRUE(file.contains("New drill\u2026"));
+    EXPECT_TRUE(file.contains("New lesson...")) << file.join('|').toStdString();
+    EXPECT_TRUE(file.contains("Open lesson..."));
+    EXPECT_TRUE(file.contains("New drill..."));
     EXPECT_EQ(file.back(), "Quit"); // still last
     const QStringList pose = menuTexts(w(), "Pose");
     EXPECT_TRUE(pose.contains("Insert pose into lesson")) << pose.join('|').toStdString();
