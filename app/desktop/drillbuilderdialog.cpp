@@ -123,8 +123,8 @@ DrillBuilderDialog::DrillBuilderDialog(db::Library* library, QWidget* parent)
         connect(e, &QLineEdit::textChanged, this, &DrillBuilderDialog::update);
     for (QSpinBox* s : {m_rounds, m_level})
         connect(s, &QSpinBox::valueChanged, this, &DrillBuilderDialog::update);
-    for (QAbstractButton* b : std::initializer_list<QAbstractButton*>{m_type, m_choose,
-                                                                      m_reproduce, m_slowReplay})
+    for (QAbstractButton* b :
+         std::initializer_list<QAbstractButton*>{m_type, m_choose, m_reproduce, m_slowReplay})
         connect(b, &QAbstractButton::toggled, this, &DrillBuilderDialog::update);
     listCategory();
     update();

@@ -169,9 +169,8 @@ QWidget* LessonEditor::buildFindBar() {
     row->addWidget(previous);
     row->addWidget(next);
     row->addWidget(close);
-    connect(m_find, &QLineEdit::returnPressed, this, [this] {
-        findNext(QGuiApplication::keyboardModifiers() & Qt::ShiftModifier);
-    });
+    connect(m_find, &QLineEdit::returnPressed, this,
+            [this] { findNext(QGuiApplication::keyboardModifiers() & Qt::ShiftModifier); });
     connect(m_find, &QLineEdit::textEdited, this, [this] {
         // Incremental: from the start of the current match.
         QTextCursor c = m_editor->textCursor();
@@ -197,11 +196,13 @@ void LessonEditor::buildToolBar() {
     auto add = [&](const QString& text, const QKeySequence& key, const QString& tip, auto slot) {
         QAction* a = bar->addAction(text, this, slot);
         a->setShortcut(key);
-        a->setToolTip(tip + (key.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(
-                                                              key.toString(QKeySequence::NativeText))));
+        a->setToolTip(tip + (key.isEmpty() ? QString()
+                                           : QStringLiteral(" (%1)").arg(
+                                                 key.toString(QKeySequence::NativeText))));
         return a;
     };
-    add(tr("New"), QKeySequence::New, tr("A new lesson from the template"), [this] { newLesson(); });
+    add(tr("New"), QKeySequence::New, tr("A new lesson from the template"),
+        [this] { newLesson(); });
     add(tr("Open\u2026"), QKeySequence::Open, tr("Open a lesson file"),
         [this] { openInteractively(); });
     add(tr("Save"), QKeySequence::Save, tr("Save into your lessons folder"),
@@ -264,9 +265,8 @@ void LessonEditor::openInteractively() {
     if (!confirmDiscard())
         return;
     auto user = scripting::userLessonsDir();
-    const QString start = user && QFileInfo(qstr(*user)).isDir()
-                              ? qstr(*user)
-                              : qstr(scripting::shippedLessonsDir());
+    const QString start =
+        user && QFileInfo(qstr(*user)).isDir() ? qstr(*user) : qstr(scripting::shippedLessonsDir());
     const QString path = QFileDialog::getOpenFileName(this, tr("Open lesson"), start,
                                                       tr("Lessons (*.lua);;All files (*)"));
     if (path.isEmpty())

@@ -103,8 +103,7 @@ Status LessonTools::insertAnimation() {
 }
 
 void LessonTools::report(const Status& s) {
-    m_window->statusBar()->showMessage(s ? m_editor->statusText() : qstr(s.error().message),
-                                       5000);
+    m_window->statusBar()->showMessage(s ? m_editor->statusText() : qstr(s.error().message), 5000);
 }
 
 } // namespace hc

@@ -42,9 +42,9 @@ private:
 
 LuaHighlighter::LuaHighlighter(QTextDocument* document) : QSyntaxHighlighter(document) {
     static const char* const kKeywords[] = {
-        "and",   "break", "do",     "else", "elseif", "end",  "false", "for",  "function",
-        "goto",  "if",    "in",     "local", "nil",   "not",  "or",    "repeat", "return",
-        "then",  "true",  "until",  "while"};
+        "and",      "break",  "do",   "else", "elseif", "end",  "false", "for",
+        "function", "goto",   "if",   "in",   "local",  "nil",  "not",   "or",
+        "repeat",   "return", "then", "true", "until",  "while"};
     QStringList keywords;
     for (const char* k : kKeywords)
         keywords << QString::fromLatin1(k);
@@ -53,12 +53,12 @@ LuaHighlighter::LuaHighlighter(QTextDocument* document) : QSyntaxHighlighter(doc
     QStringList api;
     for (const scripting::LessonApiFunction& f : scripting::lessonApiFunctions())
         api << QString::fromLatin1(f.name);
-    m_rules.push_back({QRegularExpression(QStringLiteral("\\b(%1)\\b(?=\\s*[({\"])")
-                                              .arg(api.join('|'))),
-                       textFormat(QColor(0x1f, 0x61, 0x8d), true)});
     m_rules.push_back(
-        {QRegularExpression(QStringLiteral("\\b(0[xX][0-9a-fA-F]+|\\d+(\\.\\d*)?([eE][-+]?\\d+)?)\\b")),
-         textFormat(QColor(0xa0, 0x40, 0x00))});
+        {QRegularExpression(QStringLiteral("\\b(%1)\\b(?=\\s*[({\"])").arg(api.join('|'))),
+         textFormat(QColor(0x1f, 0x61, 0x8d), true)});
+    m_rules.push_back({QRegularExpression(QStringLiteral(
+                           "\\b(0[xX][0-9a-fA-F]+|\\d+(\\.\\d*)?([eE][-+]?\\d+)?)\\b")),
+                       textFormat(QColor(0xa0, 0x40, 0x00))});
     m_string = textFormat(QColor(0x1e, 0x84, 0x49));
     m_comment = textFormat(QColor(0x80, 0x80, 0x80), false, true);
 }

@@ -117,8 +117,8 @@ void StudentMode::startPreview(const QString& source, const QString& fileName) {
     m_lesson->setProgress(nullptr, 0); // the preview student's answers go nowhere
     m_students->setEnabled(false);
     m_newStudent->setEnabled(false);
-    m_notice->setText(tr("Trying out %1 as a preview student: no answer is recorded.")
-                          .arg(fileName));
+    m_notice->setText(
+        tr("Trying out %1 as a preview student: no answer is recorded.").arg(fileName));
     m_notice->show();
     m_player->begin({});
     m_pages->setCurrentWidget(m_player);

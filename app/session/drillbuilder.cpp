@@ -1,5 +1,6 @@
 #include "drillbuilder.h"
 
+#include "entry.h"
 #include "fingerspelling.h"
 #include "lesson_transcript.h"
 #include "text.h"
@@ -33,9 +34,8 @@ const std::vector<std::vector<std::string>> kLookAlikeSets = {
 };
 
 bool isDigits(std::string_view s) {
-    return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
-        return std::isdigit(c);
-    });
+    return !s.empty() &&
+           std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 std::string upper(std::string_view s) {
@@ -72,7 +72,8 @@ std::string flags(const std::vector<std::string>& names) {
 }
 
 bool contains(const std::vector<std::string>& list, std::string_view s) {
-    return std::any_of(list.begin(), list.end(), [&](const std::string& x) { return sameName(x, s); });
+    return std::any_of(list.begin(), list.end(),
+                       [&](const std::string& x) { return sameName(x, s); });
 }
 
 std::string list(const std::vector<std::string>& items) {
@@ -89,14 +90,18 @@ std::string number(double v) {
 // The question, in the items' own terms.
 std::string questionText(const std::vector<DrillItem>& items) {
     const auto all = [&](auto pred) { return std::all_of(items.begin(), items.end(), pred); };
-    if (all([](const DrillItem& i) { return isDigits(i.name) || contains(kLookAlikeSets[11], i.name); }))
+    if (all([](const DrillItem& i) {
+            return isDigits(i.name) || db::numberValue(i.name) >= 0;
+        }))
         return "Which number is this?";
     if (all([](const DrillItem& i) {
-            return i.display == DrillDisplay::Spell && i.name.size() == 1 && std::isalpha(
-                static_cast<unsigned char>(i.name[0]));
+            return i.display == DrillDisplay::Spell && i.name.size() == 1 &&
+                   std::isalpha(static_cast<unsigned char>(i.name[0]));
         }))
         return "Which letter is this?";
-    if (all([](const DrillItem& i) { return i.display == DrillDisplay::Spell && i.name.size() > 1; }))
+    if (all([](const DrillItem& i) {
+            return i.display == DrillDisplay::Spell && i.name.size() > 1;
+        }))
         return "Which word is this?";
     return "What is this?";
 }
@@ -178,9 +183,8 @@ struct Writer {
 } // namespace
 
 bool isSpellable(std::string_view s) {
-    return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
-        return std::isalnum(c) || c == ' ';
-    });
+    return !s.empty() && std::all_of(s.begin(), s.end(),
+                                     [](unsigned char c) { return std::isalnum(c) || c == ' '; });
 }
 
 std::vector<DrillItem> parseDrillItems(std::string_view text) {
@@ -188,9 +192,8 @@ std::vector<DrillItem> parseDrillItems(std::string_view text) {
     std::vector<DrillItem> out;
     std::size_t start = 0;
     while (start <= text.size()) {
-        std::size_t end = text.find_first_of(separator == ',' ? std::string_view(",")
-                                                              : std::string_view(" \t\n"),
-                                             start);
+        std::size_t end = text.find_first_of(
+            separator == ',' ? std::string_view(",") : std::string_view(" \t\n"), start);
         if (end == std::string_view::npos)
             end = text.size();
         std::string item(trimmed(text.substr(start, end - start)));
@@ -198,7 +201,8 @@ std::vector<DrillItem> parseDrillItems(std::string_view text) {
         if (item.empty())
             continue;
         item = upper(item);
-        if (std::none_of(out.begin(), out.end(), [&](const DrillItem& i) { return i.name == item; }))
+        if (std::none_of(out.begin(), out.end(),
+                         [&](const DrillItem& i) { return i.name == item; }))
             out.push_back({item, DrillDisplay::Spell});
     }
     return out;
@@ -317,7 +321,8 @@ Result<std::string> drillLesson(const DrillSpec& spec) {
         w.line(in + "local ok = choose(" + question + ", shuffle(lookalikes[item]), item)");
         break;
     case DrillQuestion::Reproduce:
-        w.line(in + "local ok, mm, hint = reproduce(item, \"Make \" .. item .. \" with the letter keys.\")");
+        w.line(in + "local ok, mm, hint = reproduce(item, \"Make \" .. item .. \" with the letter "
+                    "keys.\")");
         break;
     }
     w.line(in + "record(item, ok" + recordSpeed + ")");

@@ -22,8 +22,7 @@ std::string showLine(const PoseVector& pose, db::Library* library);
 /// `play("Name")` for an unchanged animation opened from the entry `entryName`, else
 /// `play("0:... 10:...")` with its text as the API reads it (fps and interpolation kept);
 /// an error for a timeline of fewer than two keys.
-Result<std::string> playLine(const Animation& animation, std::string_view entryName,
-                             bool modified);
+Result<std::string> playLine(const Animation& animation, std::string_view entryName, bool modified);
 
 /// The file name of a lesson titled `title`: lower case, words joined by '_', ".lua"
 /// ("Drill: A S T" gives "drill_a_s_t.lua"; "lesson.lua" when nothing is left).

@@ -141,7 +141,8 @@ Status LessonSession::startReview(const std::vector<std::string>& items) {
                       ", level = 0 }\nlocal n = " + std::to_string(items.size()) + "\n";
     int i = 0;
     for (const std::string& item : items) {
-        const std::string progress = scripting::luaQuote("Review " + std::to_string(++i) + " of ") + " .. n";
+        const std::string progress =
+            scripting::luaQuote("Review " + std::to_string(++i) + " of ") + " .. n";
         // The progress line is said before the item, so that it names nothing shown.
         if (probe.codeOf(item))
             lua += "say(" + progress + ")\nshow(" + scripting::luaQuote(item) +

@@ -22,8 +22,8 @@ struct DrillRun {
     std::vector<std::string> expected; ///< the expected answer of every question
 };
 
-DrillRun runDrill(const std::string& lua, LibraryHost& host, const std::vector<std::string>& answers,
-             std::uint64_t seed = 5) {
+DrillRun runDrill(const std::string& lua, LibraryHost& host,
+                  const std::vector<std::string>& answers, std::uint64_t seed = 5) {
     DrillRun r;
     scripting::RunOptions options;
     options.seed = seed;
@@ -84,7 +84,8 @@ TEST(DrillBuilder, MultipleChoiceOffersTheLookAlikes) {
     spec.question = DrillQuestion::Choose;
     auto lua = drillLesson(spec);
     ASSERT_TRUE(lua.ok()) << lua.error().message;
-    EXPECT_NE(lua->find("[\"S\"] = {\"S\", \"A\", \"T\", \"M\", \"N\"}"), std::string::npos) << *lua;
+    EXPECT_NE(lua->find("[\"S\"] = {\"S\", \"A\", \"T\", \"M\", \"N\"}"), std::string::npos)
+        << *lua;
     LibraryHost host;
     auto runs = rightAndWrong(*lua, host, 2);
     for (const std::string& l : runs[1].lines) {
@@ -128,6 +129,18 @@ TEST(DrillBuilder, WordsWithLibraryAnimationsTypedAndSlowReplay) {
     auto runs = rightAndWrong(*lua, host, 3);
     EXPECT_EQ(count(runs[2], "play: Ten at 0.5x"), 1) << *lua; // the miss, slowly
     EXPECT_EQ(count(runs[1], "play: Ten at 0.5x"), 0);
+}
+
+TEST(DrillBuilder, AsksInTheItemsOwnTerms) {
+    DrillSpec spec;
+    spec.items = parseDrillItems("7 8");
+    EXPECT_NE(drillLesson(spec)->find("\"Which number is this?\""), std::string::npos);
+    spec.items = {{"Seven", DrillDisplay::Show}, {"Ten", DrillDisplay::Play}};
+    EXPECT_NE(drillLesson(spec)->find("\"Which number is this?\""), std::string::npos);
+    spec.items = parseDrillItems("CAT, DOG");
+    EXPECT_NE(drillLesson(spec)->find("\"Which word is this?\""), std::string::npos);
+    spec.items = {{"Claw 5", DrillDisplay::Show}, {"A", DrillDisplay::Spell}};
+    EXPECT_NE(drillLesson(spec)->find("\"What is this?\""), std::string::npos);
 }
 
 TEST(DrillBuilder, RefusesWhatCannotBeDrilledWithAMessage) {

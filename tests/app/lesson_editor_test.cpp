@@ -15,8 +15,8 @@
 #include "lessontools.h"
 #include "libraryhost.h"
 #include "luaeditor.h"
-#include "qtext.h"
 #include "mainwindow.h"
+#include "qtext.h"
 #include "studentmode.h"
 
 #include "lesson_transcript.h"

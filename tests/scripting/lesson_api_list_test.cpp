@@ -19,9 +19,9 @@ using testing::said;
 
 // Lua's own global functions in the sandbox (base library; the removed ones are not here).
 const std::set<std::string> kLuaGlobals = {
-    "assert", "collectgarbage", "error",  "getmetatable", "ipairs",   "next",   "pairs",
-    "pcall",  "rawequal",       "rawget", "rawlen",       "rawset",   "select", "setmetatable",
-    "tonumber", "tostring",     "type",   "xpcall",       "warn"};
+    "assert",   "collectgarbage", "error",  "getmetatable", "ipairs", "next",   "pairs",
+    "pcall",    "rawequal",       "rawget", "rawlen",       "rawset", "select", "setmetatable",
+    "tonumber", "tostring",       "type",   "xpcall",       "warn"};
 
 std::set<std::string> sandboxFunctions() {
     FakeHost host;
@@ -68,20 +68,23 @@ choose("Which?", {"A", "B"}, "B"))",
     EXPECT_EQ(lines[2].rfind("show: A [", 0), 0u) << lines[2];
     EXPECT_TRUE(lines[2].ends_with("] - this is A")) << lines[2];
     lines[2] = "show";
-    const std::vector<std::string> expected = {
-        "lesson: T (level 2)",       "seed: 7",
-        "show", "ask: Which letter?",
-        "answer: \"s\" wrong, expected \"A\"", "choose: Which? [1] A [2] B",
-        "answer: (skipped) wrong, expected \"B\"", "score: 0/2"};
+    const std::vector<std::string> expected = {"lesson: T (level 2)",
+                                               "seed: 7",
+                                               "show",
+                                               "ask: Which letter?",
+                                               "answer: \"s\" wrong, expected \"A\"",
+                                               "choose: Which? [1] A [2] B",
+                                               "answer: (skipped) wrong, expected \"B\"",
+                                               "score: 0/2"};
     EXPECT_EQ(lines, expected);
 }
 
 TEST(LessonTranscript, AFailingLessonReturnsItsLine) {
     FakeHost host;
     std::vector<std::string> lines;
-    const Status s = runTranscript("lesson { title = \"T\" }\nsay(\"hi\")\nspell(\"AB\", 99)\n",
-                                   "bad.lua", host, {}, {},
-                                   [&](const std::string& l) { lines.push_back(l); });
+    const Status s =
+        runTranscript("lesson { title = \"T\" }\nsay(\"hi\")\nspell(\"AB\", 99)\n", "bad.lua", host,
+                      {}, {}, [&](const std::string& l) { lines.push_back(l); });
     ASSERT_FALSE(s.ok());
     EXPECT_EQ(s.error().line, 3);
     EXPECT_EQ(s.error().message.rfind("bad.lua:3: bad argument #2 to 'spell'", 0), 0u)
@@ -98,7 +101,8 @@ TEST(LessonTranscript, LuaQuoteReadsAsWrittenAndRoundTrips) {
     EXPECT_EQ(luaQuote("Which letter is this?"), "\"Which letter is this?\"");
     EXPECT_EQ(luaQuote("a\"b\\c\nd"), "\"a\\\"b\\\\c\\nd\"");
     FakeHost host;
-    const std::string tricky = "caf\xc3\xa9 \"x\" \\ \n\t\x01" "9";
+    const std::string tricky = "caf\xc3\xa9 \"x\" \\ \n\t\x01"
+                               "9";
     const auto out = runLesson("lesson { title = \"q\" }\nsay(" + luaQuote(tricky) + ")", host);
     ASSERT_EQ(said(out).size(), 1u) << out.end.error.message;
     EXPECT_EQ(said(out)[0], tricky);
