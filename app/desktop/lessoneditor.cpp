@@ -371,7 +371,7 @@ bool LessonEditor::check() {
         for (const QString& a : typed.split(QLatin1Char(',')))
             answers.push_back(a.toStdString());
     scripting::RunOptions options;
-    options.seed = std::random_device{}();
+    options.seed = m_seed.value_or(std::random_device{}());
     LibraryHost host(m_workbench->session()->library());
     QStringList lines;
     const std::string name = fileName().toStdString();

@@ -17,6 +17,9 @@
 
 #include <QMainWindow>
 
+#include <cstdint>
+#include <optional>
+
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -50,6 +53,8 @@ public:
     /// Runs the lesson headless with the answers of the answers box; true when it ran to its
     /// end. Fills the transcript and marks the error's line.
     bool check();
+    /// Seeds Check's random picks (nullopt, the default: a new seed each time, printed).
+    void setSeed(std::optional<std::uint64_t> seed) { m_seed = seed; }
     /// Plays the lesson in student mode for a preview student; the editor hides until then.
     void tryIt();
     /// The workbench's pose, or timeline, as a line at the cursor; errors are returned.
@@ -104,6 +109,7 @@ private:
     QString m_path;
     bool m_prompt = true;
     bool m_trying = false;
+    std::optional<std::uint64_t> m_seed;
 };
 
 } // namespace hc

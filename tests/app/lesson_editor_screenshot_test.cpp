@@ -72,9 +72,10 @@ TEST_F(LessonEditorScreenshots, EditorWithAnErrorMarked) {
     editor->resize(1366, 768);
     editor->move(0, 0);
     editor->answersBox()->setText("D,L");
+    editor->setSeed(3);
     ASSERT_TRUE(QTest::qWaitForWindowExposed(editor));
     EXPECT_FALSE(editor->check());
-    editor->apiList()->setCurrentRow(4); // spell: its help under the list
+    editor->apiList()->setCurrentRow(4); // show(...): its help under the list
     settle(300);
     EXPECT_TRUE(editor->grab().save(QDir(m_out).filePath("lesson-editor.png")));
 }
