@@ -30,6 +30,7 @@ QMenu* menuTitled(QMainWindow* window, const QString& title) {
 LessonTools::LessonTools(MainWindow* window) : QObject(window), m_window(window) {
     setObjectName(QStringLiteral("lessonTools"));
     window->installEventFilter(this);
+    window->studentMode()->installEventFilter(this);
     m_insertPose = new QAction(tr("&Insert pose into lesson"), window);
     m_insertPose->setShortcut(QKeySequence(QStringLiteral("Ctrl+I")));
     m_insertPose->setToolTip(
@@ -73,6 +74,16 @@ void LessonTools::openLesson() {
 }
 
 bool LessonTools::eventFilter(QObject* watched, QEvent* event) {
+    // Student mode is the student's screen: the editor steps aside while it is shown.
+    if (watched == m_window->studentMode() && m_editor && !event->spontaneous()) {
+        if (event->type() == QEvent::Show && m_editor->isVisible()) {
+            m_hiddenForStudent = true;
+            m_editor->hide();
+        } else if (event->type() == QEvent::Hide && m_hiddenForStudent) {
+            m_hiddenForStudent = false;
+            m_editor->show();
+        }
+    }
     // Closing the workbench closes the editor too: its unsaved lesson is asked about first.
     if (watched == m_window && event->type() == QEvent::Close && m_editor &&
         !m_editor->confirmDiscard()) {

@@ -48,6 +48,7 @@ private:
     LessonEditor* m_editor = nullptr;
     QAction* m_insertPose = nullptr;
     QAction* m_insertAnimation = nullptr;
+    bool m_hiddenForStudent = false; ///< the editor hid when student mode came on
 };
 
 } // namespace hc

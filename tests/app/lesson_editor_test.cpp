@@ -101,11 +101,15 @@ TEST_F(LessonEditorTest, TheMenusOfferTheEditorTheDrillAndInsert) {
     const QStringList pose = menuTexts(w(), "Pose");
     EXPECT_TRUE(pose.contains("Insert pose into lesson")) << pose.join('|').toStdString();
     EXPECT_TRUE(pose.contains("Insert animation into lesson"));
-    // In student mode they are out of reach, like the rest of the workbench.
+    // In student mode they are out of reach, like the rest of the workbench, and the editor
+    // is off the student's screen until the workbench is back.
+    ASSERT_TRUE(editor().isVisible());
     w().enterStudentMode();
     EXPECT_FALSE(m_tools->insertPoseAction()->isEnabled());
+    EXPECT_FALSE(editor().isVisible());
     w().leaveStudentMode();
     EXPECT_TRUE(m_tools->insertPoseAction()->isEnabled());
+    EXPECT_TRUE(editor().isVisible());
 }
 
 TEST_F(LessonEditorTest, CheckMarksAnErrorAtItsLineAndClearsItWhenFixed) {
