@@ -124,6 +124,9 @@ Status check(const DrillSpec& spec) {
                          number(kLessonMinLettersPerSecond) + " to " +
                          number(kLessonMaxLettersPerSecond)};
     for (const DrillItem& item : spec.items) {
+        if (int(item.name.size()) > kMaxDrillItemLength)
+            return Error{"'" + item.name.substr(0, 20) + "...' is longer than " +
+                         std::to_string(kMaxDrillItemLength) + " characters"};
         if (item.display == DrillDisplay::Spell && !isSpellable(item.name))
             return Error{"'" + item.name +
                          "' cannot be spelled: use letters A-Z, digits and spaces"};

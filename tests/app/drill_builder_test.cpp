@@ -155,6 +155,8 @@ TEST(DrillBuilder, RefusesWhatCannotBeDrilledWithAMessage) {
     spec.lettersPerSecond = {9};
     EXPECT_NE(drillLesson(spec).error().message.find("speed 9"), std::string::npos);
     spec.lettersPerSecond = {2};
+    spec.items = {{std::string(500, 'A'), DrillDisplay::Spell}};
+    EXPECT_NE(drillLesson(spec).error().message.find("longer than 40"), std::string::npos);
     spec.items = {{"caf\xc3\xa9", DrillDisplay::Spell}};
     EXPECT_NE(drillLesson(spec).error().message.find("cannot be spelled"), std::string::npos);
 }
