@@ -139,18 +139,20 @@ QWidget* LessonEditor::buildSidePane() {
         item->setToolTip(QString::fromUtf8(f.help));
     }
     m_api->setFont(m_editor->font());
+    m_api->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff); // long signatures elide
     m_api->setCurrentRow(0);
     layout->addWidget(m_api, 1);
     m_apiHelp = new QLabel(pane);
     m_apiHelp->setWordWrap(true);
-    m_apiHelp->setMinimumHeight(m_apiHelp->fontMetrics().height() * 3);
+    m_apiHelp->setMinimumHeight(m_apiHelp->fontMetrics().height() * 4);
     m_apiHelp->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     layout->addWidget(m_apiHelp);
     connect(m_api, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
-        m_apiHelp->setText(item ? item->toolTip() : QString());
+        m_apiHelp->setText(item ? item->text() + QStringLiteral(": ") + item->toolTip()
+                                : QString());
     });
     connect(m_api, &QListWidget::itemActivated, this, &LessonEditor::insertCall);
-    m_apiHelp->setText(m_api->currentItem() ? m_api->currentItem()->toolTip() : QString());
+    emit m_api->currentItemChanged(m_api->currentItem(), nullptr);
     pane->setMinimumWidth(260);
     return pane;
 }
