@@ -132,13 +132,13 @@ Status ProgressStore::recordAttempt(std::int64_t student, const Attempt& a) {
     if (!tx)
         return tx.error();
     auto& insert = m_db->cached("INSERT INTO attempt(student_id, at, lesson, item, answer, "
-                                "correct, lps_milli) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+                                "ok, lps_milli) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
     insert.bind(1, student)
         .bind(2, a.at)
         .bind(3, a.lesson)
         .bind(4, a.item)
         .bind(5, a.answer)
-        .bind(6, std::int64_t(a.right))
+        .bind(6, std::int64_t(a.ok))
         .bind(7, toMilli(a.lettersPerSecond));
     if (auto s = insert.run(); !s)
         return s;
@@ -149,7 +149,7 @@ Status ProgressStore::recordAttempt(std::int64_t student, const Attempt& a) {
         return has.error();
     const int current = *has ? int(box.integer(0)) : 0;
     box.reset();
-    const ReviewItem next = nextReview(a.item, current, a.right, a.at);
+    const ReviewItem next = nextReview(a.item, current, a.ok, a.at);
     auto& upsert = m_db->cached(
         "INSERT INTO review(student_id, item, box, due) VALUES (?1, ?2, ?3, ?4) "
         "ON CONFLICT(student_id, item) DO UPDATE SET box = excluded.box, due = excluded.due");
@@ -160,7 +160,7 @@ Status ProgressStore::recordAttempt(std::int64_t student, const Attempt& a) {
 }
 
 Result<std::vector<Attempt>> ProgressStore::attempts(std::int64_t student) {
-    auto& st = m_db->cached("SELECT at, lesson, item, answer, correct, lps_milli FROM attempt "
+    auto& st = m_db->cached("SELECT at, lesson, item, answer, ok, lps_milli FROM attempt "
                             "WHERE student_id = ?1 ORDER BY at, id");
     st.bind(1, student);
     std::vector<Attempt> out;
@@ -173,36 +173,36 @@ Result<std::vector<Attempt>> ProgressStore::attempts(std::int64_t student) {
     return out;
 }
 
-Status ProgressStore::finishLesson(std::int64_t student, std::string_view lesson, int right,
-                                   int asked, std::int64_t now) {
-    auto& st = m_db->cached("INSERT INTO lesson_run(student_id, lesson, correct, asked, "
+Status ProgressStore::finishLesson(std::int64_t student, std::string_view lesson, int ok, int asked,
+                                   std::int64_t now) {
+    auto& st = m_db->cached("INSERT INTO lesson_run(student_id, lesson, ok, asked, "
                             "finished) VALUES (?1, ?2, ?3, ?4, ?5)");
     st.bind(1, student)
         .bind(2, lesson)
-        .bind(3, std::int64_t(right))
+        .bind(3, std::int64_t(ok))
         .bind(4, std::int64_t(asked))
         .bind(5, now);
     return st.run();
 }
 
 Result<std::vector<LessonSummary>> ProgressStore::lessonSummaries(std::int64_t student) {
-    auto& st = m_db->cached("SELECT lesson, correct, asked, finished FROM lesson_run "
+    auto& st = m_db->cached("SELECT lesson, ok, asked, finished FROM lesson_run "
                             "WHERE student_id = ?1 ORDER BY lesson, id");
     st.bind(1, student);
     std::vector<LessonSummary> out;
     auto s = eachRow(st, [&](Statement& r) {
-        const int right = int(r.integer(1));
+        const int ok = int(r.integer(1));
         const int asked = int(r.integer(2));
         if (out.empty() || out.back().lesson != r.text(0))
-            out.push_back(LessonSummary{r.text(0), 0, right, asked, 0});
+            out.push_back(LessonSummary{r.text(0), 0, ok, asked, 0});
         LessonSummary& sum = out.back();
         ++sum.runs;
         sum.last = std::max(sum.last, r.integer(3));
         // The best run: the highest share right (compared without division), then more asked.
-        const long long mine = (long long)right * std::max(sum.bestAsked, 1);
-        const long long best = (long long)sum.bestRight * std::max(asked, 1);
+        const long long mine = (long long)ok * std::max(sum.bestAsked, 1);
+        const long long best = (long long)sum.bestOk * std::max(asked, 1);
         if (mine > best || (mine == best && asked > sum.bestAsked)) {
-            sum.bestRight = right;
+            sum.bestOk = ok;
             sum.bestAsked = asked;
         }
     });
@@ -250,10 +250,10 @@ Result<std::string> ProgressStore::exportCsv(std::int64_t student) {
     auto name = studentName(student);
     if (!name)
         return name.error();
-    auto& st = m_db->cached("SELECT at, lesson, item, answer, correct, lps_milli FROM attempt "
+    auto& st = m_db->cached("SELECT at, lesson, item, answer, ok, lps_milli FROM attempt "
                             "WHERE student_id = ?1 ORDER BY at, id");
     st.bind(1, student);
-    std::string csv = "date,student,lesson,item,answer,right,speed\r\n";
+    std::string csv = "date,student,lesson,item,answer,ok,speed\r\n";
     auto s = eachRow(st, [&](Statement& r) {
         csv += isoDate(r.integer(0)) + ',' + csvField(*name) + ',' + csvField(r.text(1)) + ',' +
                csvField(r.text(2)) + ',' + csvField(r.text(3)) + ',' +

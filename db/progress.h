@@ -1,5 +1,5 @@
 #pragma once
-// Student progress in the library file (schema 4, db/schema.cpp): student profiles, every
+// Student progress in the library file (schema 5, db/schema.cpp): student profiles, every
 // answer given, finished lessons, and the review queue (Leitner boxes, db/review.h). Several
 // students can share one machine: everything is per student.
 //
@@ -31,7 +31,7 @@ struct Attempt {
     std::string lesson;  ///< the lesson's title
     std::string item;    ///< what was asked: a letter, a word, an entry name
     std::string answer;  ///< as given ("" when skipped or recorded without one)
-    bool right = false;
+    bool ok = false;
     double lettersPerSecond = 0; ///< a word drill's speed, 0 for none
 };
 
@@ -39,14 +39,14 @@ struct Attempt {
 struct LessonSummary {
     std::string lesson;
     int runs = 0;
-    int bestRight = 0; ///< of the best run (most right, then fewest asked)
+    int bestOk = 0; ///< of the best run (most right, then fewest asked)
     int bestAsked = 0;
     std::int64_t last = 0; ///< when last finished
 };
 
 class ProgressStore {
 public:
-    /// Opens the progress tables of the library file at `path` (migrating it to schema 4 when
+    /// Opens the progress tables of the library file at `path` (migrating it to schema 5 when
     /// older); "" or ":memory:" keeps progress in memory only (the built-in library).
     static Result<std::unique_ptr<ProgressStore>> open(const std::string& path);
     ~ProgressStore();
@@ -64,7 +64,7 @@ public:
     /// Every answer of a student, oldest first.
     Result<std::vector<Attempt>> attempts(std::int64_t student);
     /// Stores a finished lesson and its score.
-    Status finishLesson(std::int64_t student, std::string_view lesson, int right, int asked,
+    Status finishLesson(std::int64_t student, std::string_view lesson, int ok, int asked,
                         std::int64_t now);
     /// One summary per lesson the student finished, by title.
     Result<std::vector<LessonSummary>> lessonSummaries(std::int64_t student);
@@ -75,7 +75,7 @@ public:
     Result<std::vector<ReviewItem>> dueItems(std::int64_t student, std::int64_t now);
 
     /// The student's answers as CSV for the teacher: a header line, then one line per answer:
-    /// date (UTC, ISO 8601), student, lesson, item, answer, right (yes/no), speed (letters per
+    /// date (UTC, ISO 8601), student, lesson, item, answer, ok (yes/no), speed (letters per
     /// second, empty for none). Fields are quoted as RFC 4180 says.
     Result<std::string> exportCsv(std::int64_t student);
 

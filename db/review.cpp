@@ -10,11 +10,11 @@ std::int64_t leitnerInterval(int box) {
     return kIntervals[std::clamp(box, 1, kLeitnerBoxes) - 1];
 }
 
-ReviewItem nextReview(std::string item, int box, bool right, std::int64_t now) {
+ReviewItem nextReview(std::string item, int box, bool ok, std::int64_t now) {
     ReviewItem next;
     next.item = std::move(item);
     // A new item answered right skips box 1: it was known at first sight.
-    next.box = right ? std::clamp(box + 1, 2, kLeitnerBoxes) : 1;
+    next.box = ok ? std::clamp(box + 1, 2, kLeitnerBoxes) : 1;
     next.due = now + leitnerInterval(next.box);
     return next;
 }

@@ -30,6 +30,6 @@ struct ReviewItem {
 };
 
 /// The item after an answer at `now`: `box` 0 for an item never answered before.
-ReviewItem nextReview(std::string item, int box, bool right, std::int64_t now);
+ReviewItem nextReview(std::string item, int box, bool ok, std::int64_t now);
 
 } // namespace hc::db

@@ -111,15 +111,28 @@ Status migrateTo4(Connection& db) {
     )sql");
 }
 
+// Version 5: a right answer is called `ok` in the schema as in the Lua API (record(item, ok))
+// and the C++ structs (db::Attempt::ok). RENAME COLUMN rewrites the CHECK constraint too.
+Status migrateTo5(Connection& db) {
+    return db.exec(R"sql(
+        ALTER TABLE attempt RENAME COLUMN correct TO ok;
+        ALTER TABLE lesson_run RENAME COLUMN correct TO ok;
+    )sql");
+}
+
 using Migration = Status (*)(Connection&);
-constexpr Migration kMigrations[kSchemaVersion] = {migrateTo1, migrateTo2, migrateTo3, migrateTo4};
+constexpr Migration kMigrations[kSchemaVersion] = {migrateTo1, migrateTo2, migrateTo3, migrateTo4,
+                                                   migrateTo5};
 
 // The tables and views a library of each version must contain (checked before any write).
 constexpr const char* kRequiredObjects[kSchemaVersion + 1] = {
-    "", "'meta','entry'", "'meta','entry','entry_fts'",
+    "",
+    "'meta','entry'",
+    "'meta','entry','entry_fts'",
     "'meta','entry','entry_fts','removed_builtin'",
+    "'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run'",
     "'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run'"};
-constexpr int kRequiredCount[kSchemaVersion + 1] = {0, 2, 3, 4, 8};
+constexpr int kRequiredCount[kSchemaVersion + 1] = {0, 2, 3, 4, 8, 8};
 
 std::string hex(std::int64_t v) {
     char buf[24];

@@ -91,11 +91,11 @@ int reproduce(lua_State* L) {
     return run.yieldStep(L);
 }
 
-// record(item, right, letters_per_second): a result for the front end to store.
+// record(item, ok, letters_per_second): a result for the front end to store.
 int record(lua_State* L) {
     const char* item = luaL_checkstring(L, 1);
     luaL_checktype(L, 2, LUA_TBOOLEAN);
-    const bool right = lua_toboolean(L, 2);
+    const bool ok = lua_toboolean(L, 2);
     const lua_Number lettersPerSecond = luaL_optnumber(L, 3, 0);
     if (!(lettersPerSecond == 0 || (lettersPerSecond >= kLessonMinLettersPerSecond &&
                                     lettersPerSecond <= kLessonMaxLettersPerSecond)))
@@ -103,7 +103,7 @@ int record(lua_State* L) {
     LessonRun& run = LessonRun::of(L);
     Step& step = run.beginStep(StepKind::Record);
     step.name = item;
-    step.right = right;
+    step.ok = ok;
     step.lettersPerSecond = lettersPerSecond;
     return run.yieldStep(L);
 }
@@ -120,11 +120,11 @@ int resumeStep(lua_State* L, int, long ctx) {
     switch (static_cast<StepKind>(ctx)) {
     case StepKind::Ask:
     case StepKind::Choose:
-        lua_pushboolean(L, g.right);
+        lua_pushboolean(L, g.ok);
         lua_pushlstring(L, g.given.data(), g.given.size());
         return 2;
     case StepKind::Reproduce:
-        lua_pushboolean(L, g.right);
+        lua_pushboolean(L, g.ok);
         lua_pushnumber(L, g.distanceMm);
         lua_pushlstring(L, g.hint.data(), g.hint.size());
         return 3;

@@ -229,7 +229,7 @@ Grade LessonRun::grade(std::string_view text, bool skipped, const PoseVector* po
         if (made) {
             const ShapeDistance d = compareShapes(q.target, *made);
             g.distanceMm = d.worstMm;
-            g.right = d.worstMm <= q.toleranceMm;
+            g.ok = d.worstMm <= q.toleranceMm;
             if (d.worstMm >= 0.5)
                 g.hint = d.hint();
         }
@@ -246,10 +246,10 @@ Grade LessonRun::grade(std::string_view text, bool skipped, const PoseVector* po
         }
         if (!skipped)
             for (const std::string& a : q.accepted)
-                g.right = g.right || sameAnswer(g.given, a);
+                g.ok = g.ok || sameAnswer(g.given, a);
     }
     ++m_asked;
-    m_right += g.right ? 1 : 0;
+    m_ok += g.ok ? 1 : 0;
     m_grade = g;
     return g;
 }

@@ -65,7 +65,7 @@ public:
     std::optional<Grade> skip();
 
     int questionsAsked() const { return m_asked; }
-    int questionsRight() const { return m_right; }
+    int questionsOk() const { return m_ok; }
 
     // For the lesson API (scripting/api_*.cpp). Its C functions keep no C++ object with a
     // destructor on their own stack, because a Lua error or a yield longjmps over it: what
@@ -122,7 +122,7 @@ private:
     bool m_done = false;
     Step m_end;
     int m_asked = 0;
-    int m_right = 0;
+    int m_ok = 0;
     std::mt19937_64 m_random;
 };
 

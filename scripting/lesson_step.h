@@ -44,13 +44,13 @@ struct Step {
     double speed = 1;                 ///< Play: multiple of the animation's own rate
     double seconds = 0;               ///< Wait; the duration of Spell and Play
     double toleranceMm = 0;           ///< Reproduce
-    bool right = false;               ///< Record
+    bool ok = false;                  ///< Record
     Error error;                      ///< Failed: "FILE:LINE: message" and a traceback
 };
 
 /// How the student's answer to the current question was graded.
 struct Grade {
-    bool right = false;
+    bool ok = false;
     bool skipped = false;
     std::string given;     ///< the answer as given ("" when skipped)
     std::string expected;  ///< the right answer as the student would type it

@@ -118,7 +118,7 @@ std::string describe(const scripting::Step& s) {
                                text::formatNumber(s.toleranceMm) + " mm)",
                            s.text);
     case StepKind::Record:
-        return "record: " + s.name + (s.right ? " right" : " wrong") +
+        return "record: " + s.name + (s.ok ? " right" : " wrong") +
                (s.lettersPerSecond > 0
                     ? " (" + text::formatNumber(s.lettersPerSecond) + " letters/s)"
                     : "");
@@ -131,7 +131,7 @@ std::string describe(const scripting::Step& s) {
 
 std::string describe(const scripting::Grade& g) {
     std::string line = "answer: " + (g.skipped ? std::string("(skipped)") : quoted(g.given));
-    line += g.right ? " right" : " wrong, expected " + quoted(g.expected);
+    line += g.ok ? " right" : " wrong, expected " + quoted(g.expected);
     if (!g.hint.empty())
         line += ", " + g.hint;
     return line;
@@ -190,7 +190,7 @@ int runLessonFile(const Args& args) {
             std::printf("%s\n", describe(*g).c_str());
         }
     }
-    std::printf("score: %d/%d\n", (*run)->questionsRight(), (*run)->questionsAsked());
+    std::printf("score: %d/%d\n", (*run)->questionsOk(), (*run)->questionsAsked());
     return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
 }
 

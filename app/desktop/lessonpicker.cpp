@@ -100,7 +100,7 @@ void LessonPicker::setSummaries(const std::vector<db::LessonSummary>& summaries)
         for (const db::LessonSummary& s : summaries) {
             if (qstr(s.lesson) != title)
                 continue;
-            item->setText(2, s.bestAsked > 0 ? tr("\u2714 %1/%2").arg(s.bestRight).arg(s.bestAsked)
+            item->setText(2, s.bestAsked > 0 ? tr("\u2714 %1/%2").arg(s.bestOk).arg(s.bestAsked)
                                              : tr("\u2714 done"));
             item->setForeground(2, QColor(0x1e, 0x84, 0x49));
             item->setToolTip(2, tr("Finished %n time(s); best score shown", "", s.runs));

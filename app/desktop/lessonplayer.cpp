@@ -179,9 +179,8 @@ LessonPlayer::LessonPlayer(Session* session, LessonSession* lesson, QWidget* par
     connect(m_lesson, &LessonSession::answered, this, &LessonPlayer::onAnswered);
     connect(m_lesson, &LessonSession::finished, this, &LessonPlayer::onFinished);
     connect(m_lesson, &LessonSession::failed, this, &LessonPlayer::onFailed);
-    connect(m_lesson, &LessonSession::scoreChanged, this, [this](int right, int asked) {
-        m_score->setText(tr("Score %1/%2").arg(right).arg(asked));
-    });
+    connect(m_lesson, &LessonSession::scoreChanged, this,
+            [this](int ok, int asked) { m_score->setText(tr("Score %1/%2").arg(ok).arg(asked)); });
     connect(m_lesson, &LessonSession::cardChanged, m_say, &QLabel::setText);
     connect(m_lesson, &LessonSession::feedbackChanged, this, [this](const QString& text) {
         m_feedback->setText(text);

@@ -63,7 +63,7 @@ signals:
 private:
     void onStep(const scripting::Step& step);
     void onAnswered(const scripting::Grade& grade);
-    void onFinished(int right, int asked);
+    void onFinished(int ok, int asked);
     void onFailed(const QString& message);
     void clearChoices();
     void updateCaption();

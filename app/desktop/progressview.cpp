@@ -119,7 +119,7 @@ void ProgressView::paintEvent(QPaintEvent*) {
     QRectF r(all.left(), all.top(), all.width(), h);
     QString note =
         f.answers > 0
-            ? tr("%1 answers, %2% right").arg(f.answers).arg(int(100.0 * f.right / f.answers + 0.5))
+            ? tr("%1 answers, %2% right").arg(f.answers).arg(int(100.0 * f.ok / f.answers + 0.5))
             : QString();
     QRectF plot = drawFrame(p, r, tr("Accuracy per letter"), note);
     if (f.letterAccuracy.empty()) {

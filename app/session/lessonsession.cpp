@@ -174,7 +174,7 @@ Status LessonSession::begin(std::unique_ptr<scripting::LessonRun> run,
                             std::unique_ptr<LibraryHost> host) {
     m_host = std::move(host);
     m_run = std::move(run);
-    m_right = m_asked = 0;
+    m_ok = m_asked = 0;
     m_lastLettersPerSecond = 0;
     m_lastShown = Step{};
     m_deferred.reset();
@@ -291,14 +291,14 @@ void LessonSession::take(const Step& s) {
 void LessonSession::finish() {
     flushPending();
     const QString lessonTitle = title();
-    const int right = m_right, asked = m_asked;
+    const int ok = m_ok, asked = m_asked;
     end();
     if (m_store && m_student)
-        if (m_store->finishLesson(m_student, lessonTitle.toStdString(), right, asked, now()))
+        if (m_store->finishLesson(m_student, lessonTitle.toStdString(), ok, asked, now()))
             emit progressSaved();
-    setCard(asked > 0 ? tr("Lesson complete. You answered %1 of %2 right.").arg(right).arg(asked)
+    setCard(asked > 0 ? tr("Lesson complete. You answered %1 of %2 right.").arg(ok).arg(asked)
                       : tr("Lesson complete."));
-    emit finished(right, asked);
+    emit finished(ok, asked);
 }
 
 void LessonSession::setCard(const QString& text) {
@@ -435,7 +435,7 @@ std::optional<Grade> LessonSession::checkPose() {
 QString LessonSession::feedbackFor(const Grade& g, const Step& question) {
     if (question.kind == StepKind::Reproduce) {
         const QString shape = qstr(question.name);
-        QString line = g.right ? tr("\u2714 Right: that is %1").arg(shape)
+        QString line = g.ok        ? tr("\u2714 Right: that is %1").arg(shape)
                        : g.skipped ? tr("\u2718 Skipped: the shape was %1").arg(shape)
                                    : tr("\u2718 Not quite %1").arg(shape);
         if (!g.hint.empty())
@@ -443,7 +443,7 @@ QString LessonSession::feedbackFor(const Grade& g, const Step& question) {
         return line;
     }
     const QString expected = qstr(g.expected);
-    if (g.right)
+    if (g.ok)
         return tr("\u2714 Right: %1").arg(expected);
     if (g.skipped)
         return tr("\u2718 Skipped: it was %1").arg(expected);
@@ -454,13 +454,13 @@ QString LessonSession::feedbackFor(const Grade& g, const Step& question) {
 void LessonSession::onAnswered(const Grade& g) {
     const bool wasReproduce = m_step.kind == StepKind::Reproduce;
     m_asked = m_run->questionsAsked();
-    m_right = m_run->questionsRight();
+    m_ok = m_run->questionsOk();
     db::Attempt a;
     a.at = now();
     a.lesson = title().toStdString();
     a.item = wasReproduce && !m_step.name.empty() ? m_step.name : g.expected;
     a.answer = g.given;
-    a.right = g.right;
+    a.ok = g.ok;
     a.lettersPerSecond = m_lastShown.kind == StepKind::Spell ? m_lastLettersPerSecond : 0;
     m_pending = std::make_unique<db::Attempt>(std::move(a));
     m_revealed = true;
@@ -473,14 +473,13 @@ void LessonSession::onAnswered(const Grade& g) {
         emit targetShown(m_step.motion.still());
     } else if (m_lastShown.kind == StepKind::Spell) {
         // The word again, its letters highlighted; slower after a miss.
-        const double lettersPerSecond =
-            g.right ? m_lastLettersPerSecond : m_lastLettersPerSecond / 2;
+        const double lettersPerSecond = g.ok ? m_lastLettersPerSecond : m_lastLettersPerSecond / 2;
         if (playLastShown(lettersPerSecond, 1, true))
             held = std::max(held, m_session->duration() + 0.3);
     }
     hold(held);
     emit answered(g);
-    emit scoreChanged(m_right, m_asked);
+    emit scoreChanged(m_ok, m_asked);
     schedule();
 }
 
@@ -488,7 +487,7 @@ void LessonSession::onAnswered(const Grade& g) {
 // answer of its own.
 void LessonSession::record(const Step& s) {
     if (m_pending && scripting::sameAnswer(m_pending->item, s.name)) {
-        m_pending->right = s.right;
+        m_pending->ok = s.ok;
         if (s.lettersPerSecond > 0)
             m_pending->lettersPerSecond = s.lettersPerSecond;
         flushPending();
@@ -499,7 +498,7 @@ void LessonSession::record(const Step& s) {
     a.at = now();
     a.lesson = title().toStdString();
     a.item = s.name;
-    a.right = s.right;
+    a.ok = s.ok;
     a.lettersPerSecond = s.lettersPerSecond;
     save(a);
 }

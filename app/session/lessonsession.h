@@ -77,7 +77,7 @@ public:
     const scripting::Step& step() const { return m_step; }
     /// True while a question waits for the student.
     bool awaitingAnswer() const;
-    int right() const { return m_right; }
+    int ok() const { return m_ok; }
     int asked() const { return m_asked; }
 
     /// Answers the current question with typed text (a code for a reproduce step).
@@ -128,13 +128,13 @@ signals:
     void targetShown(const PoseVector& target);
     /// The target is no longer shown (the next step began).
     void targetHidden();
-    void scoreChanged(int right, int asked);
+    void scoreChanged(int ok, int asked);
     /// The camera or the hand the lesson asks for ("front"...; "right"/"left").
     void viewRequested(const QString& view);
     void handRequested(const QString& hand);
     /// An answer or a finished lesson was saved.
     void progressSaved();
-    void finished(int right, int asked);
+    void finished(int ok, int asked);
     /// The lesson failed: "FILE:LINE: message" and a traceback.
     void failed(const QString& message);
 
@@ -179,7 +179,7 @@ private:
     QString m_feedback;
     bool m_revealed = false;
     bool m_targetShown = false;
-    int m_right = 0;
+    int m_ok = 0;
     int m_asked = 0;
     std::unique_ptr<db::Attempt> m_pending; ///< the last answer, until a record() may amend it
 };

@@ -12,23 +12,23 @@ ProgressFigures progressFigures(const std::vector<db::Attempt>& attempts,
                                 const std::vector<db::ReviewItem>& queue, std::int64_t now) {
     ProgressFigures f;
     int asked[26] = {};
-    int right[26] = {};
+    int ok[26] = {};
     for (const db::Attempt& a : attempts) {
         ++f.answers;
-        f.right += a.right;
+        f.ok += a.ok;
         if (a.item.size() == 1 && std::isalpha(static_cast<unsigned char>(a.item[0]))) {
             const int i = std::toupper(static_cast<unsigned char>(a.item[0])) - 'A';
             ++asked[i];
-            right[i] += a.right;
+            ok[i] += a.ok;
         }
         // Word drills: a word (more than one character) answered right at a known speed.
-        if (a.right && a.lettersPerSecond > 0 && a.item.size() > 1)
+        if (a.ok && a.lettersPerSecond > 0 && a.item.size() > 1)
             f.speeds.push_back(a.lettersPerSecond);
     }
     for (int i = 0; i < 26; ++i)
         if (asked[i] > 0)
             f.letterAccuracy.push_back(
-                {QString(QChar('A' + i)), double(right[i]) / asked[i], asked[i]});
+                {QString(QChar('A' + i)), double(ok[i]) / asked[i], asked[i]});
     f.boxes.resize(db::kLeitnerBoxes);
     for (int b = 0; b < db::kLeitnerBoxes; ++b)
         f.boxes[b].label = QString::number(b + 1);

@@ -28,7 +28,7 @@ struct ProgressFigures {
     std::vector<Bar> boxes;          ///< items per Leitner box
     int due = 0;                     ///< items due now
     int answers = 0;
-    int right = 0;
+    int ok = 0;
 };
 
 ProgressFigures progressFigures(const std::vector<db::Attempt>& attempts,

@@ -121,16 +121,16 @@ TEST_F(StudentModeTest, LessonRunsToTheEndWithTypedAnswersAndSavesTheResults) {
     ASSERT_TRUE(attempts.ok());
     ASSERT_EQ(attempts->size(), 3u); // record() completed its answer: no double count
     EXPECT_EQ((*attempts)[0].item, "A");
-    EXPECT_TRUE((*attempts)[0].right);
+    EXPECT_TRUE((*attempts)[0].ok);
     EXPECT_EQ((*attempts)[1].item, "CAT");
-    EXPECT_FALSE((*attempts)[1].right);
+    EXPECT_FALSE((*attempts)[1].ok);
     EXPECT_DOUBLE_EQ((*attempts)[1].lettersPerSecond, 6);
     EXPECT_EQ((*attempts)[2].item, "S");
     auto lessons = (*store)->lessonSummaries(ann);
     ASSERT_TRUE(lessons.ok());
     ASSERT_EQ(lessons->size(), 1u);
     EXPECT_EQ(lessons->front().lesson, "Test quiz");
-    EXPECT_EQ(lessons->front().bestRight, 2);
+    EXPECT_EQ(lessons->front().bestOk, 2);
     EXPECT_EQ(lessons->front().bestAsked, 3);
     // and the lesson list shows it completed, the Review button what is due
     m_mode->showLessons();
@@ -149,7 +149,7 @@ TEST_F(StudentModeTest, LessonErrorShowsFileAndLineAndKeepsTheSavedProgress) {
     auto attempts = (*store)->attempts(m_mode->currentStudent());
     ASSERT_TRUE(attempts.ok());
     ASSERT_EQ(attempts->size(), 1u);
-    EXPECT_TRUE(attempts->front().right);
+    EXPECT_TRUE(attempts->front().ok);
     m_mode->startLesson(lesson("quiz.lua"));
     EXPECT_TRUE(nextQuestion());
 }
@@ -214,7 +214,7 @@ TEST_F(StudentModeTest, StudentsKeepTheirOwnProgressAndExportIt) {
     QFile csv(csvPath);
     ASSERT_TRUE(csv.open(QIODevice::ReadOnly));
     const QString text = QString::fromUtf8(csv.readAll());
-    EXPECT_TRUE(text.startsWith("date,student,lesson,item,answer,right,speed"));
+    EXPECT_TRUE(text.startsWith("date,student,lesson,item,answer,ok,speed"));
     EXPECT_TRUE(text.contains(",Ann,Test quiz,A,b,no,")) << text.toStdString();
     ASSERT_TRUE(m_mode->selectStudent("Student"));
     auto other = m_mode->store()->attempts(m_mode->currentStudent());

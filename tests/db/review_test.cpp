@@ -17,8 +17,8 @@ std::unique_ptr<ProgressStore> openStore(const std::string& path) {
     return store.ok() ? std::move(store.value()) : nullptr;
 }
 
-Attempt answer(std::string item, bool right, std::int64_t at = kNow, double lps = 0) {
-    return Attempt{at, "The alphabet 1: A to I", std::move(item), right ? "ok" : "no", right, lps};
+Attempt answer(std::string item, bool ok, std::int64_t at = kNow, double lps = 0) {
+    return Attempt{at, "The alphabet 1: A to I", std::move(item), ok ? "ok" : "no", ok, lps};
 }
 
 TEST(Leitner, WrongGoesBackToBoxOneAndIsDueAtOnce) {
@@ -129,7 +129,7 @@ TEST(Progress, SurvivesClosingAndReopeningTheLibrary) {
     auto lessons = store->lessonSummaries(id);
     ASSERT_TRUE(lessons.ok());
     ASSERT_EQ(lessons->size(), 1u);
-    EXPECT_EQ(lessons->front().bestRight, 1);
+    EXPECT_EQ(lessons->front().bestOk, 1);
     EXPECT_EQ(lessons->front().bestAsked, 2);
 }
 
@@ -146,7 +146,7 @@ TEST(Progress, LessonSummaryKeepsTheBestRun) {
     ASSERT_TRUE(lessons.ok());
     ASSERT_EQ(lessons->size(), 1u);
     EXPECT_EQ(lessons->front().runs, 3);
-    EXPECT_EQ(lessons->front().bestRight, 4);
+    EXPECT_EQ(lessons->front().bestOk, 4);
     EXPECT_EQ(lessons->front().last, kNow + 20);
 }
 
@@ -166,7 +166,7 @@ TEST(Progress, MigratesASchema3LibraryKeepingItsEntries) {
     // when it is opened
     auto library = openOrFail(path, false);
     ASSERT_TRUE(library);
-    // then it is at schema 4, the entry is kept and progress can be stored
+    // then it is at the current schema, the entry is kept and progress can be stored
     auto claw = library->find("claw");
     ASSERT_TRUE(claw.ok() && claw->has_value());
     EXPECT_EQ((*claw)->code, "f3g3");
@@ -181,7 +181,7 @@ TEST(Progress, MigratesASchema3LibraryKeepingItsEntries) {
     ASSERT_TRUE(db.ok());
     auto version = (*db)->queryInteger("PRAGMA user_version");
     ASSERT_TRUE(version.ok());
-    EXPECT_EQ(*version, 4);
+    EXPECT_EQ(*version, kSchemaVersion);
 }
 
 TEST(Progress, StoreMigratesASchema3FileItself) {
@@ -220,7 +220,7 @@ TEST(ExportCsv, HasOneQuotedLinePerAnswer) {
     ASSERT_TRUE(store->recordAttempt(ann->id, word).ok());
     auto csv = store->exportCsv(ann->id);
     ASSERT_TRUE(csv.ok()) << csv.error().describe();
-    EXPECT_EQ(*csv, "date,student,lesson,item,answer,right,speed\r\n"
+    EXPECT_EQ(*csv, "date,student,lesson,item,answer,ok,speed\r\n"
                     "2023-11-14T22:13:20Z,\"Ann, Jr.\",The alphabet 1: A to I,S,no,no,\r\n"
                     "2023-11-14T22:14:21Z,\"Ann, Jr.\",Words,CAT,\"say \"\"cat\"\"\",yes,2.5\r\n");
     EXPECT_FALSE(store->exportCsv(ann->id + 100).ok());

@@ -59,7 +59,7 @@ TEST(LessonApi, AskReturnsWhetherTheAnswerWasRightSoTheScriptBranches) {
     const testing::Outcome skipped = runLesson(script, host);
     ASSERT_EQ(skipped.grades.size(), 1u);
     EXPECT_TRUE(skipped.grades[0].skipped);
-    EXPECT_FALSE(skipped.grades[0].right);
+    EXPECT_FALSE(skipped.grades[0].ok);
     EXPECT_EQ(skipped.grades[0].expected, "Thumbs Up");
 }
 
@@ -67,7 +67,7 @@ TEST(LessonApi, AskAcceptsAnyOfAListOfAnswers) {
     FakeHost host;
     const testing::Outcome o = runLesson("ask('How many?', {'7', 'seven'})", host, {"Seven"});
     ASSERT_EQ(o.grades.size(), 1u);
-    EXPECT_TRUE(o.grades[0].right);
+    EXPECT_TRUE(o.grades[0].ok);
     EXPECT_EQ(o.grades[0].expected, "7");
 }
 
@@ -92,7 +92,7 @@ TEST(LessonApi, ReproduceGradesByJointDistanceAndNamesTheFurthestJoint) {
     EXPECT_DOUBLE_EQ(exact.grades.at(0).distanceMm, 0.0);
     const testing::Outcome flat = runLesson(script, host, {""});
     ASSERT_EQ(flat.grades.size(), 1u);
-    EXPECT_FALSE(flat.grades[0].right);
+    EXPECT_FALSE(flat.grades[0].ok);
     EXPECT_EQ(flat.grades[0].expected, "e9f9");
     EXPECT_NE(flat.grades[0].hint.find("index tip is "), std::string::npos) << flat.grades[0].hint;
     EXPECT_GT(flat.grades[0].distanceMm, 30.0);
@@ -104,10 +104,10 @@ TEST(LessonApi, ReproduceWithinToleranceIsRight) {
     FakeHost host;
     // one step of the index's last bend moves its tip less than the default 15 mm
     const testing::Outcome o = runLesson("reproduce('e9f9')", host, {"e9f9g"});
-    EXPECT_TRUE(o.grades.at(0).right);
+    EXPECT_TRUE(o.grades.at(0).ok);
     EXPECT_GT(o.grades[0].distanceMm, 0.0);
     const testing::Outcome strict = runLesson("reproduce('e9f9', '', 1)", host, {"e9f9g"});
-    EXPECT_FALSE(strict.grades.at(0).right);
+    EXPECT_FALSE(strict.grades.at(0).ok);
 }
 
 TEST(LessonApi, FrontEndCanAnswerReproduceWithAPose) {
@@ -117,9 +117,9 @@ TEST(LessonApi, FrontEndCanAnswerReproduceWithAPose) {
     ASSERT_EQ((*run)->next().kind, StepKind::Reproduce);
     const std::optional<Grade> g = (*run)->reproduced(*parseCode("0B0"));
     ASSERT_TRUE(g);
-    EXPECT_TRUE(g->right);
+    EXPECT_TRUE(g->ok);
     EXPECT_EQ((*run)->next().text, "true");
-    EXPECT_EQ((*run)->questionsRight(), 1);
+    EXPECT_EQ((*run)->questionsOk(), 1);
 }
 
 TEST(LessonApi, PickWithTheSameSeedRepeats) {
@@ -150,7 +150,7 @@ TEST(LessonApi, RecordIsAStepForTheFrontEndToStore) {
     ASSERT_EQ(o.steps.size(), 1u);
     EXPECT_EQ(o.steps[0].kind, StepKind::Record);
     EXPECT_EQ(o.steps[0].name, "CAT");
-    EXPECT_TRUE(o.steps[0].right);
+    EXPECT_TRUE(o.steps[0].ok);
     EXPECT_DOUBLE_EQ(o.steps[0].lettersPerSecond, 2.5);
 }
 
@@ -222,10 +222,10 @@ TEST(LessonApi, AnUnansweredQuestionIsSkippedByNext) {
     ASSERT_TRUE(run);
     EXPECT_EQ((*run)->next().kind, StepKind::Ask);
     EXPECT_EQ((*run)->next().text, "r");
-    EXPECT_TRUE((*run)->answer("b")->right);
+    EXPECT_TRUE((*run)->answer("b")->ok);
     EXPECT_EQ((*run)->next().kind, StepKind::Finished);
     EXPECT_EQ((*run)->questionsAsked(), 2);
-    EXPECT_EQ((*run)->questionsRight(), 1);
+    EXPECT_EQ((*run)->questionsOk(), 1);
 }
 
 TEST(Grading, TypedAnswersIgnoreCaseAndSpaces) {
