@@ -1,5 +1,6 @@
 #include "progress.h"
 
+#include "results_csv.h"
 #include "schema.h"
 #include "sqlite_db.h"
 
@@ -10,10 +11,6 @@
 
 namespace hc::db {
 namespace {
-
-std::int64_t toMilli(double lettersPerSecond) {
-    return lettersPerSecond > 0 ? std::llround(lettersPerSecond * 1000) : 0;
-}
 
 // Reads every row of a prepared statement through `row`.
 template <class F> Status eachRow(Statement& st, F row) {
@@ -33,35 +30,6 @@ std::vector<ReviewItem> reviewRows(Statement& st, Status& status) {
         out.push_back(ReviewItem{s.text(0), int(s.integer(1)), s.integer(2)});
     });
     return out;
-}
-
-std::string csvField(const std::string& s) {
-    if (s.find_first_of(",\"\r\n") == std::string::npos)
-        return s;
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"')
-            out += '"';
-        out += c;
-    }
-    return out + "\"";
-}
-
-std::string isoDate(std::int64_t at) {
-    const std::time_t t = static_cast<std::time_t>(at);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
-
-std::string speedText(std::int64_t milli) {
-    if (milli <= 0)
-        return "";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", double(milli) / 1000.0);
-    return buf;
 }
 
 } // namespace
@@ -139,7 +107,7 @@ Status ProgressStore::recordAttempt(std::int64_t student, const Attempt& a) {
         .bind(4, a.item)
         .bind(5, a.answer)
         .bind(6, std::int64_t(a.ok))
-        .bind(7, toMilli(a.lettersPerSecond));
+        .bind(7, speedMilli(a.lettersPerSecond));
     if (auto s = insert.run(); !s)
         return s;
     auto& box = m_db->cached("SELECT box FROM review WHERE student_id = ?1 AND item = ?2");
@@ -253,11 +221,10 @@ Result<std::string> ProgressStore::exportCsv(std::int64_t student) {
     auto& st = m_db->cached("SELECT at, lesson, item, answer, ok, lps_milli FROM attempt "
                             "WHERE student_id = ?1 ORDER BY at, id");
     st.bind(1, student);
-    std::string csv = "date,student,lesson,item,answer,ok,speed\r\n";
+    std::string csv = std::string(kResultsCsvHeader) + "\r\n";
     auto s = eachRow(st, [&](Statement& r) {
-        csv += isoDate(r.integer(0)) + ',' + csvField(*name) + ',' + csvField(r.text(1)) + ',' +
-               csvField(r.text(2)) + ',' + csvField(r.text(3)) + ',' +
-               (r.integer(4) ? "yes" : "no") + ',' + speedText(r.integer(5)) + "\r\n";
+        csv += csvLine({isoDate(r.integer(0)), *name, r.text(1), r.text(2), r.text(3),
+                        r.integer(4) ? "yes" : "no", speedText(double(r.integer(5)) / 1000.0)});
     });
     if (!s)
         return s.error();

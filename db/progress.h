@@ -1,5 +1,5 @@
 #pragma once
-// Student progress in the library file (schema 5, db/schema.cpp): student profiles, every
+// Student progress in the library file (schema 6, db/schema.cpp): student profiles, every
 // answer given, finished lessons, and the review queue (Leitner boxes, db/review.h). Several
 // students can share one machine: everything is per student.
 //
@@ -35,6 +35,20 @@ struct Attempt {
     double lettersPerSecond = 0; ///< a word drill's speed, 0 for none
 };
 
+/// A student whose answers were imported from results CSVs of other machines.
+struct ImportedStudent {
+    std::string name;
+    std::string sources; ///< the names of the files they came from, comma-separated
+    int answers = 0;
+};
+
+/// What an import did.
+struct ImportSummary {
+    int answers = 0;                   ///< answers in the file
+    int added = 0;                     ///< of them new (the rest were imported before)
+    std::vector<std::string> students; ///< the students of the file, in order of appearance
+};
+
 /// The finished runs of one lesson.
 struct LessonSummary {
     std::string lesson;
@@ -46,7 +60,7 @@ struct LessonSummary {
 
 class ProgressStore {
 public:
-    /// Opens the progress tables of the library file at `path` (migrating it to schema 5 when
+    /// Opens the progress tables of the library file at `path` (migrating it to schema 6 when
     /// older); "" or ":memory:" keeps progress in memory only (the built-in library).
     static Result<std::unique_ptr<ProgressStore>> open(const std::string& path);
     ~ProgressStore();
@@ -78,6 +92,17 @@ public:
     /// date (UTC, ISO 8601), student, lesson, item, answer, ok (yes/no), speed (letters per
     /// second, empty for none). Fields are quoted as RFC 4180 says.
     Result<std::string> exportCsv(std::int64_t student);
+
+    /// Imports a results CSV exported on another machine (db/results_csv.h), all or nothing:
+    /// a bad line refuses the file, naming its line and column. Answers imported before (the
+    /// same student, lesson, item, second and place among such answers in the file) are not
+    /// added again. `source` names the file.
+    Result<ImportSummary> importCsv(std::string_view text, std::string_view source,
+                                    std::int64_t now);
+    /// The imported students, by name (case-insensitive: one student per name).
+    Result<std::vector<ImportedStudent>> importedStudents();
+    /// Every imported answer of `student`, oldest first.
+    Result<std::vector<Attempt>> importedAttempts(std::string_view student);
 
 private:
     ProgressStore(std::unique_ptr<Connection> db, bool inMemory);

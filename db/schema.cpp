@@ -120,9 +120,34 @@ Status migrateTo5(Connection& db) {
     )sql");
 }
 
+// Version 6: answers imported from results CSVs exported on other machines (the Class view,
+// db/progress.h). Kept apart from attempt: those students have no profile here and their
+// answers are never replayed into this machine's review queue. An answer is keyed by its
+// student, lesson, item and second, and `seq`, its place among answers of the same key in its
+// file, so importing a file again, or a later export of the same student, adds only what is
+// new, while two answers of one item in the same second both stay.
+Status migrateTo6(Connection& db) {
+    return db.exec(R"sql(
+        CREATE TABLE imported_attempt(
+            id        INTEGER PRIMARY KEY,
+            student   TEXT NOT NULL COLLATE NOCASE,
+            at        INTEGER NOT NULL,           -- Unix seconds, UTC
+            lesson    TEXT NOT NULL,
+            item      TEXT NOT NULL,
+            seq       INTEGER NOT NULL DEFAULT 0,
+            answer    TEXT NOT NULL DEFAULT '',
+            ok        INTEGER NOT NULL CHECK (ok IN (0, 1)),
+            lps_milli INTEGER NOT NULL DEFAULT 0, -- letters per second x 1000, 0 = none
+            source    TEXT NOT NULL DEFAULT '',   -- the name of the file it came from
+            imported  INTEGER NOT NULL,           -- Unix seconds, UTC
+            UNIQUE (student, lesson, item, at, seq)
+        );
+    )sql");
+}
+
 using Migration = Status (*)(Connection&);
-constexpr Migration kMigrations[kSchemaVersion] = {migrateTo1, migrateTo2, migrateTo3, migrateTo4,
-                                                   migrateTo5};
+constexpr Migration kMigrations[kSchemaVersion] = {migrateTo1, migrateTo2, migrateTo3,
+                                                   migrateTo4, migrateTo5, migrateTo6};
 
 // The tables and views a library of each version must contain (checked before any write).
 constexpr const char* kRequiredObjects[kSchemaVersion + 1] = {
@@ -131,8 +156,10 @@ constexpr const char* kRequiredObjects[kSchemaVersion + 1] = {
     "'meta','entry','entry_fts'",
     "'meta','entry','entry_fts','removed_builtin'",
     "'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run'",
-    "'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run'"};
-constexpr int kRequiredCount[kSchemaVersion + 1] = {0, 2, 3, 4, 8, 8};
+    "'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run'",
+    "'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run',"
+    "'imported_attempt'"};
+constexpr int kRequiredCount[kSchemaVersion + 1] = {0, 2, 3, 4, 8, 8, 9};
 
 std::string hex(std::int64_t v) {
     char buf[24];

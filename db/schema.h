@@ -11,7 +11,7 @@ namespace hc::db {
 /// PRAGMA application_id of a handcode library ("HCLB"), set when the file is created.
 constexpr std::int64_t kApplicationId = 0x48434c42;
 /// The schema version this program writes.
-constexpr int kSchemaVersion = 5;
+constexpr int kSchemaVersion = 6;
 
 /// The trigger that indexes new entries for search (dropped and re-created around bulk
 /// imports, which index all their rows with one statement instead).
