@@ -5,9 +5,6 @@
 #include "sqlite_db.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <ctime>
 
 namespace hc::db {
 namespace {
@@ -33,6 +30,18 @@ std::vector<ReviewItem> reviewRows(Statement& st, Status& status) {
 }
 
 } // namespace
+
+void addLessonRun(LessonSummary& sum, int ok, int asked, std::int64_t finished) {
+    ++sum.runs;
+    sum.last = std::max(sum.last, finished);
+    // The best run: the highest share right (compared without division), then more asked.
+    const long long mine = (long long)ok * std::max(sum.bestAsked, 1);
+    const long long best = (long long)sum.bestOk * std::max(asked, 1);
+    if (sum.runs == 1 || mine > best || (mine == best && asked > sum.bestAsked)) {
+        sum.bestOk = ok;
+        sum.bestAsked = asked;
+    }
+}
 
 ProgressStore::ProgressStore(std::unique_ptr<Connection> db, bool inMemory)
     : m_db(std::move(db)), m_inMemory(inMemory) {}
@@ -159,20 +168,9 @@ Result<std::vector<LessonSummary>> ProgressStore::lessonSummaries(std::int64_t s
     st.bind(1, student);
     std::vector<LessonSummary> out;
     auto s = eachRow(st, [&](Statement& r) {
-        const int ok = int(r.integer(1));
-        const int asked = int(r.integer(2));
         if (out.empty() || out.back().lesson != r.text(0))
-            out.push_back(LessonSummary{r.text(0), 0, ok, asked, 0});
-        LessonSummary& sum = out.back();
-        ++sum.runs;
-        sum.last = std::max(sum.last, r.integer(3));
-        // The best run: the highest share right (compared without division), then more asked.
-        const long long mine = (long long)ok * std::max(sum.bestAsked, 1);
-        const long long best = (long long)sum.bestOk * std::max(asked, 1);
-        if (mine > best || (mine == best && asked > sum.bestAsked)) {
-            sum.bestOk = ok;
-            sum.bestAsked = asked;
-        }
+            out.push_back(LessonSummary{r.text(0), 0, 0, 0, 0});
+        addLessonRun(out.back(), int(r.integer(1)), int(r.integer(2)), r.integer(3));
     });
     if (!s)
         return s.error();

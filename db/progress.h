@@ -58,6 +58,10 @@ struct LessonSummary {
     std::int64_t last = 0; ///< when last finished
 };
 
+/// Counts one finished run of `sum`'s lesson: the best run is the one with the highest share
+/// right, then the most asked.
+void addLessonRun(LessonSummary& sum, int ok, int asked, std::int64_t finished);
+
 class ProgressStore {
 public:
     /// Opens the progress tables of the library file at `path` (migrating it to schema 6 when

@@ -54,12 +54,19 @@ Result<ImportSummary> ProgressStore::importCsv(std::string_view text, std::strin
 }
 
 Result<std::vector<ImportedStudent>> ProgressStore::importedStudents() {
-    auto& st = m_db->cached("SELECT student, group_concat(DISTINCT source), count(*) "
-                            "FROM imported_attempt GROUP BY student ORDER BY student");
+    // One row per student and file; GROUP BY and ORDER BY compare names ignoring case, as the
+    // column does, so a student's files come one after the other.
+    auto& st = m_db->cached("SELECT student, source, count(*) FROM imported_attempt "
+                            "GROUP BY student, source ORDER BY student, source");
     std::vector<ImportedStudent> out;
     auto s = st.forEachRow([&] {
-        Statement& r = st;
-        out.push_back(ImportedStudent{r.text(0), r.text(1), int(r.integer(2))});
+        const std::string name = st.text(0);
+        if (!out.empty() && text::toLowerAscii(out.back().name) == text::toLowerAscii(name)) {
+            out.back().sources += "," + st.text(1);
+            out.back().answers += int(st.integer(2));
+        } else {
+            out.push_back(ImportedStudent{name, st.text(1), int(st.integer(2))});
+        }
     });
     if (!s)
         return s.error();

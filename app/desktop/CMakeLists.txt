@@ -7,6 +7,7 @@ add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.c
             librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
             progressview.cpp
             proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)
+target_sources(handcode_desktop PRIVATE classview.cpp) # Student > Class results
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_desktop PUBLIC handcode_session handcode_view handcode_db handcode_core Qt6::Widgets)
 # Tells shared test code (tests/app/gui_fixture.h) that widgets need a QApplication.

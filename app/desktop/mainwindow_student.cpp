@@ -7,6 +7,7 @@
 #include "mainwindow.h"
 
 #include "authoringui.h"
+#include "classview.h"
 #include "hotkeys.h"
 #include "lessonplayer.h"
 #include "lessonsession.h"
@@ -96,6 +97,8 @@ void MainWindow::buildStudentMenu() {
     menu->addSeparator();
     QAction* csv = menu->addAction(tr("Export student results as &CSV\u2026"), m_student,
                                    &StudentMode::exportCsvInteractively);
+    addClassResultsAction(menu, this, m_student,
+                          m_session); // the instructor's, not in student mode
     menu->addSeparator();
     QAction* leave = menu->addAction(tr("L&eave student mode"), this,
                                      [this] { leaveStudentMode(); });
@@ -205,6 +208,7 @@ void MainWindow::setStudentLayout(bool student) {
                        static_cast<QWidget*>(m_poseStatus)})
         w->setVisible(!student);
     m_studentPane->setVisible(student);
+    setClassResultsReachable(this, !student);
 }
 
 void MainWindow::enterStudentMode() {

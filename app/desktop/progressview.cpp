@@ -15,13 +15,6 @@ const QColor kGrid(0xe3, 0xe8, 0xed);
 const QColor kMuted(0x7f, 0x8c, 0x8d);
 const QColor kBlue(0x1f, 0x6f, 0xb2);
 
-QColor accuracyColor(double a) {
-    // red (0) through amber to green (1)
-    return a >= 0.8   ? QColor(0x27, 0xae, 0x60)
-           : a >= 0.5 ? QColor(0xf3, 0x9c, 0x12)
-                      : QColor(0xc0, 0x39, 0x2b);
-}
-
 // A chart's frame: its title, and the plot rectangle inside.
 QRectF drawFrame(QPainter& p, const QRectF& r, const QString& title, const QString& note) {
     p.setPen(Qt::NoPen);
@@ -96,6 +89,13 @@ void drawLine(QPainter& p, const QRectF& plot, const std::vector<double>& ys, do
 }
 
 } // namespace
+
+QColor accuracyColor(double a) {
+    // red (0) through amber to green (1)
+    return a >= 0.8   ? QColor(0x27, 0xae, 0x60)
+           : a >= 0.5 ? QColor(0xf3, 0x9c, 0x12)
+                      : QColor(0xc0, 0x39, 0x2b);
+}
 
 ProgressView::ProgressView(QWidget* parent) : QWidget(parent) {
     setMinimumSize(320, 480);

@@ -11,6 +11,9 @@
 
 namespace hc {
 
+/// The colour of an accuracy 0..1: red below one half, amber, green from 0.8.
+QColor accuracyColor(double accuracy);
+
 class ProgressView : public QWidget {
     Q_OBJECT
 public:

@@ -5,6 +5,7 @@
 add_library(handcode_session STATIC animationplayer.cpp animationauthoring.cpp authoring.cpp
             autosave.cpp bookmarks.cpp lessonsession.cpp libraryhost.cpp libraryimport.cpp
             posecommands.cpp qtlog.cpp session.cpp sessionlibrary.cpp studentprogress.cpp)
+target_sources(handcode_session PRIVATE classresults.cpp) # the Class view's figures
 target_include_directories(handcode_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_session PUBLIC handcode_db handcode_scripting handcode_notation
                       Qt6::Core Qt6::Gui # Gui: QUndoStack (no widgets)
