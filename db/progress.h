@@ -98,8 +98,8 @@ public:
     Result<std::string> exportCsv(std::int64_t student);
 
     /// Imports a results CSV exported on another machine (db/results_csv.h), all or nothing:
-    /// a bad line refuses the file, naming its line and column. Answers imported before (the
-    /// same student, lesson, item, second and place among such answers in the file) are not
+    /// a bad line refuses the file, the error giving its line and column. Answers imported before
+    /// (the same student, lesson, item, second and place among such answers in the file) are not
     /// added again. `source` names the file.
     Result<ImportSummary> importCsv(std::string_view text, std::string_view source,
                                     std::int64_t now);

@@ -45,7 +45,7 @@ Result<ImportSummary> ProgressStore::importCsv(std::string_view text, std::strin
             .bind(9, source)
             .bind(10, now);
         if (auto s = insert.run(); !s)
-            return Error{"line " + std::to_string(a.line) + ": " + s.error().message};
+            return Error{s.error().message, a.line, 0};
         summary.added += m_db->changes();
     }
     if (auto s = (*tx)->commit(); !s)

@@ -25,14 +25,11 @@ struct Record {
     int line = 0;
 };
 
+// An error at a field: "line 4, column 6: ok field: expected yes or no, found 'maybe'".
 Error at(int line, int column, const std::string& message) {
-    std::string where = "line " + std::to_string(line);
-    if (column > 0) {
-        where += ", column " + std::to_string(column);
-        if (column <= kFields)
-            where += std::string(" (") + kNames[column - 1] + ")";
-    }
-    return Error{where + ": " + message};
+    const std::string field =
+        column >= 1 && column <= kFields ? std::string(kNames[column - 1]) + " field: " : "";
+    return Error{field + message, line, column};
 }
 
 // Splits the text into records of fields (RFC 4180: quoted fields may hold commas, doubled
@@ -163,7 +160,7 @@ bool hasControl(const std::string& s) {
 // A name field: 1 to 200 bytes, no control characters.
 std::string nameProblem(const std::string& s, const char* what) {
     if (s.empty())
-        return std::string("empty: every answer needs its ") + what;
+        return std::string("empty (every answer names its ") + what + ")";
     if (s.size() > 200)
         return std::string("longer than 200 bytes");
     if (hasControl(s))
@@ -273,8 +270,8 @@ Result<std::vector<CsvAnswer>> parseResultsCsv(std::string_view text) {
     if (!records)
         return records.error();
     if (records->empty())
-        return Error{"line 1: the file is empty (expected the header " +
-                     std::string(kResultsCsvHeader) + ")"};
+        return Error{
+            "the file is empty (expected the header " + std::string(kResultsCsvHeader) + ")", 1, 0};
     if (Status s = checkHeader(records->front()); !s)
         return s.error();
     std::vector<CsvAnswer> out;

@@ -40,9 +40,10 @@ std::int64_t speedMilli(double lettersPerSecond);
 /// A speed in letters per second as the export writes it ("" for 0).
 std::string speedText(double lettersPerSecond);
 
-/// Reads a whole results CSV. Any problem refuses the file: the error names the line and the
-/// column (the field's number, 1 = date, and its name), e.g.
-/// "line 3, column 6 (ok): expected yes or no, found 'maybe'".
+/// Reads a whole results CSV. Any problem refuses the file: the error's line is the record's
+/// (a quoted field may span lines) and its column the field's number (1 = date), the message
+/// names the field: describe() gives "line 3, column 6: ok field: expected yes or no, found
+/// 'maybe'".
 Result<std::vector<CsvAnswer>> parseResultsCsv(std::string_view text);
 
 } // namespace hc::db

@@ -325,7 +325,7 @@ Status ClassView::importFile(const QString& path) {
     auto summary = store->importCsv(std::string_view(bytes.constData(), std::size_t(bytes.size())),
                                     name.toStdString(), StudentProgress::now());
     if (!summary)
-        return Error{name.toStdString() + ": " + summary.error().message};
+        return Error{name.toStdString() + ": " + summary.error().describe()};
     QStringList students;
     for (const std::string& s : summary->students)
         students << qstr(s);

@@ -139,9 +139,10 @@ TEST_F(ClassResultsTest, AMalformedCsvChangesNoFigure) {
     auto bad = m_store->importCsv(machineTwo() + "2023-11-14T22:13:20Z,Dan,L,A,A,yes,-1\r\n",
                                   "bad.csv", kStart);
     ASSERT_FALSE(bad.ok());
-    EXPECT_EQ(bad.error().message,
-              "line 5, column 7 (speed): expected letters per second (a number above 0, at most "
-              "100) or nothing, found '-1'");
+    EXPECT_EQ(
+        bad.error().describe(),
+        "line 5, column 7: speed field: expected letters per second (a number above 0, at most "
+        "100) or nothing, found '-1'");
     EXPECT_EQ(classCsv(load(kStart + kDay)), before);
 }
 

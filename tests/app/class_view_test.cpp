@@ -184,7 +184,7 @@ TEST_F(ClassViewTest, AMalformedCsvIsRefusedWithItsLineAndNothingIsImported) {
         ASSERT_EQ(driver.seen().size(), 2u);
         EXPECT_EQ(driver.seen()[1].type, "QMessageBox");
         EXPECT_TRUE(driver.seen()[1].text.contains(
-            "broken.csv: line 3, column 6 (ok): expected yes or no, found 'perhaps'"))
+            "broken.csv: line 3, column 6: ok field: expected yes or no, found 'perhaps'"))
             << driver.seen()[1].text.toStdString();
         EXPECT_TRUE(driver.seen()[1].text.contains("Nothing was imported."));
     }

@@ -123,46 +123,49 @@ TEST(ClassImport, AMalformedFileIsRefusedWholeWithItsLine) {
     auto result = store->importCsv(csv, "bad.csv", kNow);
     // then it is refused naming line 4, column 6, and nothing is imported
     ASSERT_FALSE(result.ok());
-    EXPECT_EQ(result.error().message, "line 4, column 6 (ok): expected yes or no, found 'maybe'");
+    EXPECT_EQ(result.error().describe(),
+              "line 4, column 6: ok field: expected yes or no, found 'maybe'");
     EXPECT_EQ(importedCount(*store), 0);
 }
 
 std::string problem(const std::string& body, const std::string& header = kResultsCsvHeader) {
     auto parsed = parseResultsCsv(header + "\n" + body);
-    return parsed.ok() ? "accepted" : parsed.error().message;
+    return parsed.ok() ? "accepted" : parsed.error().describe();
 }
 
 TEST(ResultsCsv, NamesTheLineAndColumnOfEveryKindOfProblem) {
-    EXPECT_EQ(problem("2023-13-14T22:13:20Z,Ann,L,A,A,yes,\n"),
-              "line 2, column 1 (date): expected a UTC date such as 2026-12-20T09:15:02Z, found "
-              "'2023-13-14T22:13:20Z'");
+    EXPECT_EQ(
+        problem("2023-13-14T22:13:20Z,Ann,L,A,A,yes,\n"),
+        "line 2, column 1: date field: expected a UTC date such as 2026-12-20T09:15:02Z, found "
+        "'2023-13-14T22:13:20Z'");
     EXPECT_EQ(problem("2023-11-14T22:13:20Z,,L,A,A,yes,\n"),
-              "line 2, column 2 (student): empty: every answer needs its student");
+              "line 2, column 2: student field: empty (every answer names its student)");
     EXPECT_EQ(problem("2023-11-14T22:13:20Z,Ann,L,,A,yes,\n"),
-              "line 2, column 4 (item): empty: every answer needs its item");
+              "line 2, column 4: item field: empty (every answer names its item)");
     EXPECT_EQ(problem("2023-11-14T22:13:20Z,Ann,L,A,A,yes\n"),
               "line 2: 6 fields, expected 7 (date,student,lesson,item,answer,ok,speed)");
     EXPECT_EQ(problem("2023-11-14T22:13:20Z,Ann,L,A,A,yes,fast\n"),
-              "line 2, column 7 (speed): expected letters per second (a number above 0, at "
+              "line 2, column 7: speed field: expected letters per second (a number above 0, at "
               "most 100) or nothing, found 'fast'");
     EXPECT_EQ(problem("2023-11-14T22:13:20Z,Ann,L,A,\"A,yes,\n"),
-              "line 2, column 5 (answer): a quoted field is not closed before the end of the "
+              "line 2, column 5: answer field: a quoted field is not closed before the end of the "
               "file");
     EXPECT_EQ(problem("2023-11-14T22:13:20Z,Ann,L,A,\"A\"x,yes,\n"),
-              "line 2, column 5 (answer): text after a quoted field's closing quote");
+              "line 2, column 5: answer field: text after a quoted field's closing quote");
     EXPECT_EQ(problem("", "date,name,lesson,item,answer,ok,speed"),
-              "line 1, column 2 (student): expected the header "
+              "line 1, column 2: student field: expected the header "
               "date,student,lesson,item,answer,ok,speed, found 'name' (is this a file of Export "
               "student results as CSV?)");
-    EXPECT_EQ(parseResultsCsv("").error().message, "line 1: the file is empty (expected the header "
-                                                   "date,student,lesson,item,answer,ok,speed)");
+    EXPECT_EQ(parseResultsCsv("").error().describe(),
+              "line 1: the file is empty (expected the header "
+              "date,student,lesson,item,answer,ok,speed)");
 }
 
 TEST(ResultsCsv, CountsLinesInsideQuotedFieldsAndSkipsBlankLines) {
     // an answer holding a line break spans lines 2-3; the bad line after it is line 5
     EXPECT_EQ(problem("2023-11-14T22:13:20Z,Ann,L,A,\"two\nlines\",yes,\n\n"
                       "2023-11-14T22:13:20Z,Ann,L,A,A,perhaps,\n"),
-              "line 5, column 6 (ok): expected yes or no, found 'perhaps'");
+              "line 5, column 6: ok field: expected yes or no, found 'perhaps'");
     auto parsed = parseResultsCsv(std::string("\xEF\xBB\xBF") + kResultsCsvHeader +
                                   "\r\n2023-11-14T22:13:20Z,\"Ann, Jr.\",L,A,\"say \"\"a\"\"\",YES,"
                                   "2.5\r\n\r\n");

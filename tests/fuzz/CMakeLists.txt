@@ -56,4 +56,6 @@ if(TARGET handcode_db)
             core/notation/animation_text.cpp core/notation/animation.cpp)
   handcode_fuzz_target(bookmarks LABEL db LIBS handcode_db
     READERS db/library_format.cpp db/entry.cpp core/notation/code.cpp core/notation/text.cpp)
+  handcode_fuzz_target(results_csv LABEL db LIBS handcode_db
+    READERS db/results_csv.cpp core/notation/text.cpp)
 endif()
