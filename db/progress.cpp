@@ -116,7 +116,7 @@ Status ProgressStore::recordAttempt(std::int64_t student, const Attempt& a) {
         .bind(4, a.item)
         .bind(5, a.answer)
         .bind(6, std::int64_t(a.ok))
-        .bind(7, speedMilli(a.lettersPerSecond));
+        .bind(7, lettersPerSecondMilli(a.lettersPerSecond));
     if (auto s = insert.run(); !s)
         return s;
     auto& box = m_db->cached("SELECT box FROM review WHERE student_id = ?1 AND item = ?2");
@@ -222,7 +222,8 @@ Result<std::string> ProgressStore::exportCsv(std::int64_t student) {
     std::string csv = std::string(kResultsCsvHeader) + "\r\n";
     auto s = eachRow(st, [&](Statement& r) {
         csv += csvLine({isoDate(r.integer(0)), *name, r.text(1), r.text(2), r.text(3),
-                        r.integer(4) ? "yes" : "no", speedText(double(r.integer(5)) / 1000.0)});
+                        r.integer(4) ? "yes" : "no",
+                        lettersPerSecondText(double(r.integer(5)) / 1000.0)});
     });
     if (!s)
         return s.error();

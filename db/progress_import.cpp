@@ -41,7 +41,7 @@ Result<ImportSummary> ProgressStore::importCsv(std::string_view text, std::strin
             .bind(5, std::int64_t(seq))
             .bind(6, a.attempt.answer)
             .bind(7, std::int64_t(a.attempt.ok))
-            .bind(8, speedMilli(a.attempt.lettersPerSecond))
+            .bind(8, lettersPerSecondMilli(a.attempt.lettersPerSecond))
             .bind(9, source)
             .bind(10, now);
         if (auto s = insert.run(); !s)

@@ -157,12 +157,12 @@ bool hasControl(const std::string& s) {
     return false;
 }
 
-// A name field: 1 to 200 bytes, no control characters.
+// A name field: 1 to kMaxResultsCsvName bytes, no control characters.
 std::string nameProblem(const std::string& s, const char* what) {
     if (s.empty())
         return std::string("empty (every answer names its ") + what + ")";
-    if (s.size() > 200)
-        return std::string("longer than 200 bytes");
+    if (s.size() > kMaxResultsCsvName)
+        return "longer than " + std::to_string(kMaxResultsCsvName) + " bytes";
     if (hasControl(s))
         return "holds a control character";
     return "";
@@ -253,11 +253,11 @@ std::string isoDate(std::int64_t at) {
     return buf;
 }
 
-std::int64_t speedMilli(double lettersPerSecond) {
+std::int64_t lettersPerSecondMilli(double lettersPerSecond) {
     return lettersPerSecond > 0 ? std::llround(lettersPerSecond * 1000) : 0;
 }
 
-std::string speedText(double lettersPerSecond) {
+std::string lettersPerSecondText(double lettersPerSecond) {
     if (lettersPerSecond <= 0)
         return "";
     char buf[32];
@@ -266,6 +266,10 @@ std::string speedText(double lettersPerSecond) {
 }
 
 Result<std::vector<CsvAnswer>> parseResultsCsv(std::string_view text) {
+    if (text.size() > kMaxResultsCsvBytes)
+        return Error{"larger than " + std::to_string(kMaxResultsCsvBytes >> 20) +
+                         " MiB: not a results CSV",
+                     1, 0};
     auto records = splitRecords(text);
     if (!records)
         return records.error();

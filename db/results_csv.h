@@ -12,12 +12,18 @@
 #include "progress.h"
 #include "result.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace hc::db {
+
+/// The largest results CSV read (a class's year of answers is a few MiB).
+constexpr std::size_t kMaxResultsCsvBytes = 64u << 20;
+/// The longest student, lesson or item field, in bytes.
+constexpr std::size_t kMaxResultsCsvName = 200;
 
 /// The header line the export writes (without its line break).
 extern const char* const kResultsCsvHeader;
@@ -36,9 +42,9 @@ std::string csvLine(const std::vector<std::string>& fields);
 /// Unix seconds as "YYYY-MM-DDTHH:MM:SSZ".
 std::string isoDate(std::int64_t at);
 /// A speed as the schema stores it: thousandths of a letter per second, 0 for none.
-std::int64_t speedMilli(double lettersPerSecond);
+std::int64_t lettersPerSecondMilli(double lettersPerSecond);
 /// A speed in letters per second as the export writes it ("" for 0).
-std::string speedText(double lettersPerSecond);
+std::string lettersPerSecondText(double lettersPerSecond);
 
 /// Reads a whole results CSV. Any problem refuses the file: the error's line is the record's
 /// (a quoted field may span lines) and its column the field's number (1 = date), the message

@@ -1,7 +1,9 @@
 #include "classview.h"
 
+#include "appmenus.h"
 #include "progressview.h"
 #include "qtext.h"
+#include "results_csv.h"
 #include "session.h"
 #include "studentmode.h"
 #include "studentprogress.h"
@@ -26,7 +28,6 @@
 namespace hc {
 namespace {
 
-constexpr qint64 kMostCsvBytes = 64 << 20;
 const char* const kActionName = "classResults";
 const char* const kViewName = "classView";
 
@@ -319,9 +320,8 @@ Status ClassView::importFile(const QString& path) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return Error{name.toStdString() + ": " + file.errorString().toStdString()};
-    if (file.size() > kMostCsvBytes)
-        return Error{name.toStdString() + ": larger than 64 MiB, not a results CSV"};
-    const QByteArray bytes = file.readAll();
+    // One byte more than the reader takes is enough for it to refuse the file.
+    const QByteArray bytes = file.read(qint64(db::kMaxResultsCsvBytes) + 1);
     auto summary = store->importCsv(std::string_view(bytes.constData(), std::size_t(bytes.size())),
                                     name.toStdString(), StudentProgress::now());
     if (!summary)
@@ -371,10 +371,7 @@ void ClassView::exportInteractively() {
 
 QAction* addClassResultsAction(QMenu* menu, QWidget* window, StudentMode* student,
                                Session* session) {
-    QAction* action = menu->addAction(QObject::tr("&Class results\u2026"));
-    action->setObjectName(QLatin1String(kActionName));
-    action->setToolTip(QObject::tr("Every student against every lesson, for the instructor"));
-    QObject::connect(action, &QAction::triggered, window, [window, student, session] {
+    const auto open = [window, student, session] {
         auto* view = window->findChild<ClassView*>(QLatin1String(kViewName));
         if (!view) {
             view = new ClassView([student] { return student->store(); }, window);
@@ -385,8 +382,16 @@ QAction* addClassResultsAction(QMenu* menu, QWidget* window, StudentMode* studen
         view->show();
         view->raise();
         view->activateWindow();
-    });
-    return action;
+    };
+    const QList<QAction*> made =
+        addMenuItems(menu, window,
+                     {{QObject::tr("&Class results\u2026"),
+                       {},
+                       open,
+                       {},
+                       QObject::tr("Every student against every lesson, for the instructor")}});
+    made.front()->setObjectName(QLatin1String(kActionName));
+    return made.front();
 }
 
 void setClassResultsReachable(QWidget* window, bool on) {

@@ -161,6 +161,12 @@ TEST(ResultsCsv, NamesTheLineAndColumnOfEveryKindOfProblem) {
               "date,student,lesson,item,answer,ok,speed)");
 }
 
+TEST(ResultsCsv, RefusesAFileLargerThanAnyResultsCsv) {
+    const std::string huge(kMaxResultsCsvBytes + 1, '\n');
+    EXPECT_EQ(parseResultsCsv(huge).error().describe(),
+              "line 1: larger than 64 MiB: not a results CSV");
+}
+
 TEST(ResultsCsv, CountsLinesInsideQuotedFieldsAndSkipsBlankLines) {
     // an answer holding a line break spans lines 2-3; the bad line after it is line 5
     EXPECT_EQ(problem("2023-11-14T22:13:20Z,Ann,L,A,\"two\nlines\",yes,\n\n"

@@ -31,7 +31,7 @@ std::string written(const std::vector<CsvAnswer>& answers) {
     for (const CsvAnswer& a : answers)
         out += csvLine({isoDate(a.attempt.at), a.student, a.attempt.lesson, a.attempt.item,
                         a.attempt.answer, a.attempt.ok ? "yes" : "no",
-                        speedText(a.attempt.lettersPerSecond)});
+                        lettersPerSecondText(a.attempt.lettersPerSecond)});
     return out;
 }
 
@@ -39,7 +39,8 @@ bool same(const CsvAnswer& a, const CsvAnswer& b) {
     return a.student == b.student && a.attempt.at == b.attempt.at &&
            a.attempt.lesson == b.attempt.lesson && a.attempt.item == b.attempt.item &&
            a.attempt.answer == b.attempt.answer && a.attempt.ok == b.attempt.ok &&
-           speedText(a.attempt.lettersPerSecond) == speedText(b.attempt.lettersPerSecond);
+           lettersPerSecondText(a.attempt.lettersPerSecond) ==
+               lettersPerSecondText(b.attempt.lettersPerSecond);
 }
 
 } // namespace
