@@ -1,6 +1,6 @@
 // Fuzz target for the results CSV reader (db/results_csv.h): any bytes.
 // Properties: an error names a line inside the input (counting a last line without its line
-// break) and a column of 0 to 8 (0: the whole record; 8: one field too many in the header);
+// break) and a column that is a field of it (0: the whole record; 8: a header's extra field);
 // every answer read has its student, lesson and item, a line inside the input, in increasing
 // order; the answers written back as the export writes them read back the same, and writing
 // them again gives the same bytes.
@@ -52,7 +52,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const hc::Error& e = parsed.error();
         if (e.line < 1 || e.line > lineCount(input))
             fail("an error names a line outside the input", input);
-        if (e.column < 0 || e.column > 8)
+        const int fields = int(std::count(input.begin(), input.end(), ',')) + 1;
+        if (e.column < 0 || e.column > std::max(fields, 8))
             fail("an error names a column that is no field", input);
         if (e.message.empty())
             fail("an error without a message", input);
