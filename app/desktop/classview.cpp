@@ -177,6 +177,11 @@ void ClassView::reload() {
             m_results = std::move(results).value();
         else
             m_status->setText(qstr(results.error().describe())), m_status->show();
+        m_summary->setToolTip(store->inMemory() ? tr("The built-in shapes are open: results "
+                                                     "imported here are kept until you quit.")
+                                                : QString());
+        if (store->inMemory() && m_status->isHidden())
+            m_status->setText(m_summary->toolTip()), m_status->show();
     }
     fillGrid();
 }
