@@ -335,12 +335,13 @@ Status ClassView::importFile(const QString& path) {
     for (const std::string& s : summary->students)
         students << qstr(s);
     reload();
-    m_status->setText(tr("%1: %2 of %3; %4 new, %5 imported before.")
-                          .arg(name)
-                          .arg(counted(summary->answers, tr("1 answer"), tr("%1 answers")))
-                          .arg(students.join(QStringLiteral(", ")))
-                          .arg(summary->added)
-                          .arg(summary->answers - summary->added));
+    m_status->setText(
+        summary->answers == 0
+            ? tr("%1: no answers in the file.").arg(name)
+            : tr("%1: %2 of %3; %4 new, %5 imported before.")
+                  .arg(name, counted(summary->answers, tr("1 answer"), tr("%1 answers")),
+                       students.join(QStringLiteral(", ")), QString::number(summary->added),
+                       QString::number(summary->answers - summary->added)));
     m_status->show();
     return Ok{};
 }
