@@ -56,7 +56,7 @@ std::string describeStep(const Step& s) {
                                text::formatNumber(s.toleranceMm) + " mm)",
                            s.text);
     case StepKind::Record:
-        return "record: " + s.name + (s.right ? " right" : " wrong") +
+        return "record: " + s.name + (s.ok ? " right" : " wrong") +
                (s.lettersPerSecond > 0
                     ? " (" + text::formatNumber(s.lettersPerSecond) + " letters/s)"
                     : "");
@@ -69,7 +69,7 @@ std::string describeStep(const Step& s) {
 
 std::string describeGrade(const Grade& g) {
     std::string line = "answer: " + (g.skipped ? std::string("(skipped)") : quoted(g.given));
-    line += g.right ? " right" : " wrong, expected " + quoted(g.expected);
+    line += g.ok ? " right" : " wrong, expected " + quoted(g.expected);
     if (!g.hint.empty())
         line += ", " + g.hint;
     return line;
@@ -98,7 +98,7 @@ Status runTranscript(LessonRun& run, std::uint64_t seed, const std::vector<std::
             line(describeGrade(*g));
         }
     }
-    line("score: " + std::to_string(run.questionsRight()) + "/" +
+    line("score: " + std::to_string(run.questionsOk()) + "/" +
          std::to_string(run.questionsAsked()));
     return Ok{};
 }

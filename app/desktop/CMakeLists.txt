@@ -7,6 +7,7 @@ add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.c
             librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
             progressview.cpp appmenus.cpp appsettings.cpp closeprompts.cpp statusreport.cpp
             proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)
+target_sources(handcode_desktop PRIVATE classview.cpp) # Student > Class results
 # The lesson editor, Insert into lesson and the drill builder (lessontools.h).
 target_sources(handcode_desktop PRIVATE drillbuilderdialog.cpp lessoneditor.cpp lessontools.cpp
                luaeditor.cpp)

@@ -188,7 +188,7 @@ TEST_F(LessonEditorTest, TryItPlaysForAPreviewStudentAndRecordsNothing) {
         lesson->next();
         return !lesson->isRunning();
     }));
-    EXPECT_EQ(lesson->right(), 1);
+    EXPECT_EQ(lesson->ok(), 1);
     mode->player()->stopButton()->click(); // "Back to lessons": the preview ends
     ASSERT_TRUE(waitUntil([&] { return !w().inStudentMode() && editor().isVisible(); }));
     EXPECT_FALSE(mode->isPreviewing());
