@@ -24,8 +24,8 @@ view("front")
 
 say("The order of the keys does not matter: the pose is a list of 26 step counts.")
 say("The compact code writes each letter once, in alphabetical order, with its net count.")
-local right = 0
-local ok = ask("Type the compact code of the keystrokes  b a a  (alphabetical, counts after)", "a2b")
+local ok = ask("Type the compact code of the keystrokes  b a a  (alphabetical, counts after)",
+                "a2b")
 if not ok then say("Both a presses count: a2, then b once (a count of 1 is left out): a2b.") end
 ok = ask("Type the compact code of  e e e E  (E takes one step back)", "e2")
 if not ok then say("Three forward, one back: e2.") end
@@ -41,7 +41,7 @@ choose("Which keys move the ring finger?", {"i j k l", "m n o p", "q r s t"}, 2)
 say("ASL shapes can be called up by name between zeros: 0B0 is the letter B.")
 show("0B0", "0B0")
 say("Now make the paper's Open hand: close the fingers (H, p, t2) and bend the thumb (a b c D4).")
-local made, mm, hint = reproduce("Open", "type the keys of the Open handshape")
+local made, _, hint = reproduce("Open", "type the keys of the Open handshape")
 if not made then
   say("Not quite: " .. hint .. ". Its code is abcD4Hpt2; try once more.")
   reproduce("Open", "type abcD4Hpt2")

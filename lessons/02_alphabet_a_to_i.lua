@@ -19,21 +19,9 @@ local notes = {
   I = "the little finger up, the others in a fist",
 }
 
-view("front")
-say("Watch each letter of the first group. Look at the thumb as much as at the fingers.")
-for _, letter in ipairs(group) do
-  show(letter, letter .. ": " .. notes[letter])
-  wait(1.5)
-end
-
-say("Now name the letter you see. Type it and press Enter.")
-for _, letter in ipairs(pick(group, 5)) do
-  show(letter)
-  local ok = ask("Which letter is this?", letter)
-  record(letter, ok)
-  if not ok then
-    say("It was " .. letter .. ": " .. notes[letter] .. ".")
-    show(letter, letter)
-  end
-end
+local teach_quiz = require("teach_quiz")
+teach_quiz.teach(group, notes, "Watch each letter of the first group. "
+                               .. "Look at the thumb as much as at the fingers.")
+teach_quiz.quiz(group, notes,
+                {intro = "Now name the letter you see. Type it and press Enter.", reteach = true})
 say("Next: the letters J to R.")

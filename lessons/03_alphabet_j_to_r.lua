@@ -19,23 +19,7 @@ local notes = {
   R = "index and middle crossed",
 }
 
-view("front")
-say("Watch each letter. J is not a still shape: it moves.")
-for _, letter in ipairs(group) do
-  if letter == "J" then
-    play("J", 1, "J: " .. notes.J)
-    play("J", 0.5, "J again, slowly")
-  else
-    show(letter, letter .. ": " .. notes[letter])
-    wait(1.5)
-  end
-end
-
-say("Name the letter you see.")
-for _, letter in ipairs(pick(group, 5)) do
-  if letter == "J" then play("J") else show(letter) end
-  local ok = ask("Which letter is this?", letter)
-  record(letter, ok)
-  if not ok then say("It was " .. letter .. ": " .. notes[letter] .. ".") end
-end
+local teach_quiz = require("teach_quiz")
+teach_quiz.teach(group, notes, "Watch each letter. J is not a still shape: it moves.")
+teach_quiz.quiz(group, notes, {intro = "Name the letter you see."})
 say("Next: the letters S to Z.")

@@ -18,27 +18,12 @@ local notes = {
   Z = "the index draws a Z",
 }
 
-view("front")
-for _, letter in ipairs(group) do
-  if letter == "Z" then
-    play("Z", 1, "Z: " .. notes.Z)
-    play("Z", 0.5, "Z again, slowly")
-  else
-    show(letter, letter .. ": " .. notes[letter])
-    wait(1.5)
-  end
-end
-
-say("Name the letter you see.")
-for _, letter in ipairs(pick(group, 5)) do
-  if letter == "Z" then play("Z") else show(letter) end
-  local ok = ask("Which letter is this?", letter)
-  record(letter, ok)
-  if not ok then say("It was " .. letter .. ": " .. notes[letter] .. ".") end
-end
+local teach_quiz = require("teach_quiz")
+teach_quiz.teach(group, notes)
+teach_quiz.quiz(group, notes, {intro = "Name the letter you see."})
 
 say("Last: the whole alphabet, three letters at random.")
 for _, letter in ipairs(pick("fingerspelling", 3)) do
-  if letter == "J" or letter == "Z" then play(letter) else show(letter) end
+  teach_quiz.present(letter)
   record(letter, (ask("Which letter is this?", letter)))
 end

@@ -23,7 +23,7 @@ local sets = {
 }
 
 local function present(letter)
-  if letter == "J" then play("J") else show(letter) end
+  if moves(letter) then play(letter) else show(letter) end
 end
 
 view("front")

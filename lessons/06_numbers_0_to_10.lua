@@ -19,14 +19,14 @@ view("front")
 say("Watch the numbers. From six to nine, look at which finger touches the thumb.")
 for value, name in ipairs(names) do
   local caption = tostring(value - 1) .. (notes[name] and (": " .. notes[name]) or "")
-  if name == "Ten" then play(name, 1, caption) else show(name, caption) end
+  if moves(name) then play(name, 1, caption) else show(name, caption) end
   wait(1)
 end
 
 say("Type the number you see, as digits (7) or as a word (seven).")
 for _, value in ipairs(pick({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 6)) do
   local name = names[value + 1]
-  if name == "Ten" then play(name) else show(name) end
+  if moves(name) then play(name) else show(name) end
   local ok = ask("Which number is this?", {tostring(value), name})
   record(name, ok)
   if not ok then say("It was " .. value .. (notes[name] and (": " .. notes[name]) or ".")) end

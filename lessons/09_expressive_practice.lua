@@ -15,11 +15,11 @@ view("front")
 say("Start from the neutral hand each time. Within 15 mm at every joint counts as right.")
 for _, letter in ipairs(pick(static, 4)) do
   show(letter, "the target: " .. letter)
-  local ok, mm, hint = reproduce(letter, "make the letter " .. letter)
+  local ok, _, hint = reproduce(letter, "make the letter " .. letter)
   if not ok then
     say("Not yet: " .. hint .. ". Adjust that joint and try again.")
     show(letter, letter .. " again")
-    ok, mm, hint = reproduce(letter, "make the letter " .. letter .. " (second try)")
+    ok = reproduce(letter, "make the letter " .. letter .. " (second try)")
   end
   record(letter, ok)
 end

@@ -32,6 +32,6 @@ end
 
 local grip = pick({"Pen Grip", "Precision Grip", "Cylinder Grasp", "Tool Grip"})
 show(grip, grip)
-local ok, mm, hint = reproduce(grip, "make the " .. grip .. " with the keys", 20)
+local ok, _, hint = reproduce(grip, "make the " .. grip .. " with the keys", 20)
 if not ok then say("Closest joint to fix: " .. hint .. ".") end
 record(grip, ok)

@@ -1,4 +1,5 @@
-// say, view, hand, show, spell, play, wait: the steps that show something to the student.
+// say, view, hand, show, spell, play, wait: the steps that show something to the student;
+// moves, which tells a lesson whether to play or show an entry.
 // Like every API function they keep no C++ object on their stack (see lesson_run.h).
 
 #include "lesson_api.h"
@@ -113,9 +114,20 @@ int wait(lua_State* L) {
     return run.yieldStep(L);
 }
 
+// moves(what): true for an animation (play it), false for one pose (show it).
+int moves(lua_State* L) {
+    const char* what = luaL_checkstring(L, 1);
+    LessonRun& run = LessonRun::of(L);
+    const std::optional<bool> animated = run.moves(what);
+    if (!animated)
+        return luaL_argerror(L, 1, run.scratch.c_str());
+    lua_pushboolean(L, *animated);
+    return 1;
+}
+
 const luaL_Reg kDisplayFunctions[] = {
-    {"say", say},     {"view", view}, {"hand", hand}, {"show", show},
-    {"spell", spell}, {"play", play}, {"wait", wait}, {nullptr, nullptr},
+    {"say", say},   {"view", view}, {"hand", hand},   {"show", show},   {"spell", spell},
+    {"play", play}, {"wait", wait}, {"moves", moves}, {nullptr, nullptr},
 };
 
 } // namespace

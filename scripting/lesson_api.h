@@ -12,9 +12,11 @@ int luaopenLesson(lua_State* L);  ///< lesson{...}: the header (api_lesson.cpp)
 /// (core/notation/fingerspelling.h); `orNone`: 0 is allowed too.
 const char* lettersPerSecondRangeMessage(bool orNone);
 
-int luaopenDisplay(lua_State* L); ///< say, view, hand, show, spell, play, wait (api_display.cpp)
+/// say, view, hand, show, spell, play, wait, moves (api_display.cpp)
+int luaopenDisplay(lua_State* L);
 int luaopenQuiz(lua_State* L);    ///< ask, choose, reproduce, record (api_quiz.cpp)
 int luaopenPick(lua_State* L);    ///< entries, pick, shuffle (api_pick.cpp)
+int luaopenRequire(lua_State* L); ///< require (api_require.cpp)
 
 /// The continuation of every step that yields: pushes what the call returns to the script.
 int resumeStep(lua_State* L, int status, long ctx);

@@ -39,6 +39,21 @@ std::string shippedLessonsDir() {
     return "";
 }
 
+std::string shippedModulesDir() {
+    const std::string shipped = shippedLessonsDir();
+    return shipped.empty() ? "" : (std::filesystem::path(shipped) / "shared").string();
+}
+
+std::vector<std::string> moduleFolders(const std::string& lessonPath) {
+    std::string own = std::filesystem::path(lessonPath).parent_path().string();
+    std::vector<std::string> dirs{own.empty() ? std::string(".") : own};
+    const std::string shared = shippedModulesDir();
+    std::error_code ec;
+    if (!shared.empty() && !std::filesystem::equivalent(dirs.front(), shared, ec))
+        dirs.push_back(shared);
+    return dirs;
+}
+
 Result<std::string> userLessonsDir() {
     auto folder = userDataFolder();
     if (!folder)
@@ -73,8 +88,14 @@ Result<std::vector<LessonFile>> listLessons(const std::string& dir, const Sandbo
         LessonFile file;
         file.path = item.path().string();
         auto source = readLessonSource(file.path);
-        file.info = source ? readLessonInfo(*source, file.path, limits)
-                           : Result<LessonInfo>(source.error());
+        if (!source) {
+            file.info = source.error();
+        } else {
+            auto header = readLessonHeader(*source, file.path, limits);
+            if (header && !*header)
+                continue; // a module, not a lesson
+            file.info = header ? Result<LessonInfo>(**header) : Result<LessonInfo>(header.error());
+        }
         files.push_back(std::move(file));
     }
     if (ec)

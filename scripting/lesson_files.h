@@ -13,6 +13,9 @@ namespace hc::scripting {
 /// folder; "" when none exists.
 std::string shippedLessonsDir();
 
+/// The shipped lessons' shared folder of modules (`shared` in shippedLessonsDir()), or "".
+std::string shippedModulesDir();
+
 /// The user's own lessons: `lessons` in the user's data folder (userDataFolder(), beside the
 /// library), where saved and installed lessons go; only composed, nothing is created.
 Result<std::string> userLessonsDir();
@@ -23,8 +26,9 @@ struct LessonFile {
     Result<LessonInfo> info = Error{};
 };
 
-/// The *.lua files of `dir`, sorted by level, then file name (unreadable headers last);
-/// an error when `dir` is not a readable folder.
+/// The lessons among the *.lua files of `dir`, sorted by level, then file name (unreadable
+/// headers last), modules left out (readLessonHeader()); an error when `dir` is not a
+/// readable folder.
 Result<std::vector<LessonFile>> listLessons(const std::string& dir,
                                             const SandboxLimits& limits = {});
 

@@ -43,7 +43,8 @@ namespace {
 
 // Opens the lesson API and seeds math.random; runs under lua_pcall.
 int openApi(lua_State* L) {
-    for (lua_CFunction open : {luaopenLesson, luaopenDisplay, luaopenQuiz, luaopenPick}) {
+    for (lua_CFunction open :
+         {luaopenLesson, luaopenDisplay, luaopenQuiz, luaopenPick, luaopenRequire}) {
         lua_pushcfunction(L, open);
         lua_call(L, 0, 0);
     }
@@ -67,6 +68,8 @@ LessonRun::LessonRun(LessonHost& host, const RunOptions& options, std::string fi
       m_sandbox(std::make_unique<Sandbox>(options.limits, std::move(fileName))),
       m_random(options.seed) {
     m_sandbox->owner = this;
+    m_moduleDirs = options.moduleDirs ? *options.moduleDirs
+                                      : moduleFolders(m_sandbox->chunkName());
 }
 
 LessonRun::~LessonRun() = default;
@@ -188,6 +191,13 @@ bool LessonRun::resolveInto(Step& step, std::string_view what) {
     return true;
 }
 
+std::optional<bool> LessonRun::moves(std::string_view what) {
+    Step step;
+    if (!resolveInto(step, what))
+        return std::nullopt;
+    return step.motion.isAnimation();
+}
+
 std::optional<Grade> LessonRun::answer(std::string_view text) {
     if (!m_question)
         return std::nullopt;
@@ -256,6 +266,17 @@ Grade LessonRun::grade(std::string_view text, bool skipped, const PoseVector* po
 
 Result<LessonInfo> readLessonInfo(std::string_view source, const std::string& fileName,
                                   const SandboxLimits& limits) {
+    auto header = readLessonHeader(source, fileName, limits);
+    if (!header)
+        return header.error();
+    if (!*header)
+        return Error{fileName + ":1: no lesson{...} header (a lesson begins with one)", 1};
+    return **header;
+}
+
+Result<std::optional<LessonInfo>> readLessonHeader(std::string_view source,
+                                                   const std::string& fileName,
+                                                   const SandboxLimits& limits) {
     EmptyHost host;
     RunOptions options;
     options.limits = limits;
@@ -266,9 +287,7 @@ Result<LessonInfo> readLessonInfo(std::string_view source, const std::string& fi
     const Step step = (*run)->next();
     if (step.kind == StepKind::Failed)
         return step.error;
-    if (!(*run)->info())
-        return Error{fileName + ":1: no lesson{...} header (a lesson begins with one)", 1};
-    return *(*run)->info();
+    return (*run)->info();
 }
 
 } // namespace hc::scripting

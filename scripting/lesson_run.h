@@ -38,7 +38,13 @@ struct LessonInfo {
 struct RunOptions {
     SandboxLimits limits;
     std::uint64_t seed = 1; ///< seeds pick(), shuffle() and math.random: a run repeats
+    /// The folders require() looks in, in order; nullopt: moduleFolders() of the lesson's file.
+    std::optional<std::vector<std::string>> moduleDirs;
 };
+
+/// Where require() finds the modules of the lesson at `lessonPath`: the lesson's own folder,
+/// then the shipped lessons' shared folder (lesson_files.h), nowhere else.
+std::vector<std::string> moduleFolders(const std::string& lessonPath);
 
 class LessonRun {
 public:
@@ -92,6 +98,15 @@ public:
     /// Resolves an entry name or a code into step.motion, .name and .code; false with the
     /// message in `scratch` when it is neither.
     bool resolveInto(Step& step, std::string_view what);
+    /// Whether `what` (an entry name or a code) moves: an animation rather than one pose;
+    /// nullopt with the message in `scratch` when it is neither.
+    std::optional<bool> moves(std::string_view what);
+    /// The folders require() reads modules from.
+    const std::vector<std::string>& moduleDirs() const { return m_moduleDirs; }
+    Sandbox& sandbox() { return *m_sandbox; }
+    /// The module require() has just read: its file and its text.
+    std::string modulePath;
+    std::string moduleSource;
     /// The header lesson{...} is filling in, and its commit (false when already given).
     LessonInfo draft;
     bool commitInfo();
@@ -124,11 +139,17 @@ private:
     int m_asked = 0;
     int m_right = 0;
     std::mt19937_64 m_random;
+    std::vector<std::string> m_moduleDirs;
 };
 
 /// Reads the header of a lesson without running its interactive part: the script runs until
 /// it calls lesson{...}. Errors are "FILE:LINE: message" (a script without a header too).
 Result<LessonInfo> readLessonInfo(std::string_view source, const std::string& fileName,
                                   const SandboxLimits& limits = {});
+/// readLessonInfo, with nullopt for a module: a script that runs to its end without calling
+/// lesson{...} (what require() loads; lists leave it out).
+Result<std::optional<LessonInfo>> readLessonHeader(std::string_view source,
+                                                   const std::string& fileName,
+                                                   const SandboxLimits& limits = {});
 
 } // namespace hc::scripting

@@ -8,10 +8,23 @@
 namespace hc::scripting {
 namespace {
 
-// Every chunk is loaded under this short name and the real one is put back into messages:
-// Lua cuts source names longer than LUA_IDSIZE, so a long path would lose its start.
-constexpr const char* kChunkTag = "=\x01lesson\x01";
+// Every chunk is loaded under a short tag ("\x01lesson\x01" for the lesson, "\x01m1\x01",
+// "\x01m2\x01"... for its modules) and the real name is put back into messages: Lua cuts
+// source names longer than LUA_IDSIZE, so a long path would lose its start.
 constexpr std::string_view kChunkShort = "\x01lesson\x01";
+constexpr char kTagMark = '\x01';
+
+// The length of the "TAG:" a message starts with when Lua gave it a position
+// ("TAG:LINE: ..."), else 0.
+std::size_t positionedTag(const std::string& message) {
+    if (message.empty() || message[0] != kTagMark)
+        return 0;
+    const std::size_t end = message.find(kTagMark, 1);
+    if (end == std::string::npos || end + 2 >= message.size() || message[end + 1] != ':' ||
+        message[end + 2] < '0' || message[end + 2] > '9')
+        return 0;
+    return end + 2;
+}
 
 // How many instructions pass between two calls of the count hook.
 constexpr int kHookEvery = 1000;
@@ -154,6 +167,7 @@ void wrapStringFunction(lua_State* L, const char* name, lua_CFunction wrapper) {
 
 Sandbox::Sandbox(const SandboxLimits& limits, std::string chunkName)
     : m_limits(limits), m_chunkName(std::move(chunkName)) {
+    m_chunks.emplace_back(std::string(kChunkShort), m_chunkName);
     m_L = lua_newstate(&Sandbox::allocate, this);
     if (!m_L) {
         m_setup = Error{"not enough memory to start the Lua state"};
@@ -258,8 +272,21 @@ int Sandbox::traceback(lua_State* L) {
     return 1;
 }
 
-Status Sandbox::load(lua_State* L, std::string_view source) {
-    const int status = luaL_loadbufferx(L, source.data(), source.size(), kChunkTag, "t");
+std::string Sandbox::tagFor(const std::string& name) {
+    if (name.empty() || name == m_chunkName)
+        return std::string(kChunkShort);
+    for (const auto& [tag, known] : m_chunks)
+        if (known == name)
+            return tag;
+    std::string tag = kTagMark + ("m" + std::to_string(m_chunks.size())) + kTagMark;
+    m_chunks.emplace_back(tag, name);
+    return tag;
+}
+
+Status Sandbox::load(lua_State* L, std::string_view source, const std::string& chunkName) {
+    const std::string tag = "=" + tagFor(chunkName);
+    const int status =
+        luaL_loadbufferx(L, source.data(), source.size(), tag.c_str(), "t");
     if (status == LUA_OK)
         return Ok{};
     std::string message = lua_tostring(L, -1) ? lua_tostring(L, -1) : "cannot load the chunk";
@@ -303,23 +330,28 @@ Error Sandbox::resumeError(lua_State* thread, int status) {
 
 std::string Sandbox::formatError(lua_State* thread, std::string message, bool withTraceback) {
     // A message from Lua itself starts with "CHUNK:LINE:"; one from error(x, 0), a memory
-    // error or the loader may not: it is given the line of the innermost Lua frame, or 1.
-    const std::string prefix = std::string(kChunkShort) + ":";
-    const bool positioned = message.rfind(prefix, 0) == 0 && message.size() > prefix.size() &&
-                            message[prefix.size()] >= '0' && message[prefix.size()] <= '9';
-    if (!positioned) {
+    // error or the loader may not: it is given the chunk and line of the innermost Lua frame
+    // (the lesson's line 1 when there is none).
+    if (positionedTag(message) == 0) {
         int line = 1;
+        std::string chunk(kChunkShort);
         lua_Debug ar;
         for (int level = 0; lua_getstack(thread, level, &ar); ++level) {
             lua_getinfo(thread, "Sl", &ar);
             if (ar.currentline > 0) {
                 line = ar.currentline;
+                chunk = ar.short_src;
                 break;
             }
         }
-        if (message.rfind(prefix, 0) == 0) // "CHUNK: message" from the loader
-            message.erase(0, prefix.size() + (message.size() > prefix.size() ? 1 : 0));
-        message = prefix + std::to_string(line) + ": " + message;
+        for (const auto& known : m_chunks) {
+            const std::string tagged = known.first + ":";
+            if (message.rfind(tagged, 0) == 0) { // "CHUNK: message" from the loader
+                message.erase(0, tagged.size() + (message.size() > tagged.size() ? 1 : 0));
+                chunk = known.first;
+            }
+        }
+        message = chunk + ":" + std::to_string(line) + ": " + message;
     }
     if (withTraceback && lua_checkstack(thread, 3)) {
         // luaL_traceback allocates; it is only tried when the stack has room and memory is
@@ -341,12 +373,12 @@ std::string Sandbox::formatError(lua_State* thread, std::string message, bool wi
 }
 
 Error Sandbox::makeError(std::string text) {
-    replaceAll(text, std::string(kChunkShort), m_chunkName);
     Error e;
-    // The line is the number after "FILE:".
-    const std::size_t at = m_chunkName.size() + 1;
-    if (text.size() > at)
+    // The line is the number after the "TAG:" the message starts with.
+    if (const std::size_t at = positionedTag(text))
         e.line = std::atoi(text.c_str() + at);
+    for (const auto& [tag, name] : m_chunks)
+        replaceAll(text, tag, name);
     e.message = std::move(text);
     return e;
 }

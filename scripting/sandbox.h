@@ -23,6 +23,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 struct lua_State;
 struct lua_Debug;
@@ -53,8 +55,9 @@ public:
     const SandboxLimits& limits() const { return m_limits; }
     const std::string& chunkName() const { return m_chunkName; }
 
-    /// Loads `source` as a text chunk onto the stack of thread `L`.
-    Status load(lua_State* L, std::string_view source);
+    /// Loads `source` as a text chunk onto the stack of thread `L`. `chunkName` names it in
+    /// errors (a module's file); empty: the sandbox's own chunk name.
+    Status load(lua_State* L, std::string_view source, const std::string& chunkName = {});
     /// Calls the function below `nargs` arguments on the main thread under lua_pcall with a
     /// traceback handler.
     Status call(int nargs, int nresults);
@@ -79,7 +82,11 @@ private:
     /// "FILE:LINE: message\nstack traceback:..." from a raw message and the thread's stack.
     std::string formatError(lua_State* thread, std::string message, bool withTraceback);
     Error makeError(std::string text);
+    /// The short tag a chunk is loaded under, registering `name` for it.
+    std::string tagFor(const std::string& name);
 
+    /// Every chunk's short tag ("\x01lesson\x01", "\x01m1\x01", ...) and the name it stands for.
+    std::vector<std::pair<std::string, std::string>> m_chunks;
     SandboxLimits m_limits;
     std::string m_chunkName;
     lua_State* m_L = nullptr;

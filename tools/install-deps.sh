@@ -6,7 +6,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config
   qt6-base-dev qt6-3d-dev qt6-qpa-plugins
   qt6-3d-defaultgeometryloader-plugin qt6-3d-gltfsceneio-plugin
-  libglm-dev libsqlite3-dev sqlite3 liblua5.4-dev
+  libglm-dev libsqlite3-dev sqlite3 liblua5.4-dev libarchive-dev lua-check
   libgtest-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core xdotool
   clang libclang-rt-14-dev

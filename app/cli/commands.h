@@ -48,5 +48,10 @@ extern const char kLessonListUsage[];
 
 int runLessonRun(const Invocation& inv);  // lesson run FILE [--answers ...]
 int runLessonList(const Invocation& inv); // lesson list [DIR]
+// lesson pack|install: app/cli/cli_lessonpack.cpp
+extern const char kLessonPackUsage[];
+extern const char kLessonInstallUsage[];
+int runLessonPack(const Invocation& inv);    // lesson pack FILE... -o PACK
+int runLessonInstall(const Invocation& inv); // lesson install PACK [--replace]
 
 } // namespace hc::cli

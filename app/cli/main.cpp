@@ -31,6 +31,22 @@ const Command kLessonActions[] = {
      .maxOperands = 1,
      .operands = "at most one DIR",
      .run = runLessonList},
+    {.name = "pack",
+     .summary = "write a lesson pack: lessons, their modules and library entries",
+     .usage = kLessonPackUsage,
+     .valued = "output db",
+     .minOperands = 1,
+     .operands = "the lesson FILEs",
+     .run = runLessonPack},
+    {.name = "install",
+     .summary = "install a lesson pack (all or nothing)",
+     .usage = kLessonInstallUsage,
+     .valued = "db",
+     .flags = "replace",
+     .minOperands = 1,
+     .maxOperands = 1,
+     .operands = "one PACK",
+     .run = runLessonInstall},
 };
 
 // `library ACTION`: every action reads or writes the library of --db.
@@ -148,7 +164,7 @@ const Command kCommands[] = {
      .operands = "a WORD to fingerspell",
      .run = runSpell},
     {.name = "lesson",
-     .summary = "run a lesson script headless, or list the lessons",
+     .summary = "run, list, pack and install lessons",
      .usage = kLessonUsage,
      .actions = kLessonActions},
 };
