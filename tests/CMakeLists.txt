@@ -36,6 +36,19 @@ handcode_add_test_suite(scripting handcode_scripting handcode_core)
 if(TARGET handcode_db)
   handcode_add_test_suite(db handcode_db handcode_core)
 endif()
+# Lesson packs (app/session/lessonpack.h); the tests build hostile zips with libarchive.
+if(TARGET handcode_session)
+  find_package(LibArchive REQUIRED)
+  handcode_add_test_suite(session handcode_session LibArchive::LibArchive)
+endif()
+# The lessons pass luacheck with their configuration (lessons/.luacheckrc: the API's globals).
+find_program(LUACHECK luacheck)
+if(LUACHECK)
+  add_test(NAME lessons.luacheck
+    COMMAND ${LUACHECK} --no-color --config ${PROJECT_SOURCE_DIR}/lessons/.luacheckrc .
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/lessons)
+  set_tests_properties(lessons.luacheck PROPERTIES LABELS scripting)
+endif()
 if(TARGET handcode_view)
   find_package(Qt6 COMPONENTS Test) # QTest drives the desktop widgets with key events
   handcode_add_test_suite(app $<TARGET_NAME_IF_EXISTS:handcode_desktop> handcode_view handcode_core
