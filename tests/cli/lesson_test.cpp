@@ -1,5 +1,6 @@
-// handcode-cli lesson run|list as a process: every shipped lesson runs headless, scores full
-// marks with the right answers and none with wrong ones; broken lessons exit 2 with FILE:LINE.
+// handcode-cli lesson run|list|pack|install as a process: every shipped lesson runs headless,
+// scores full marks with the right answers and none with wrong ones; broken lessons exit 2 with
+// FILE:LINE; a pack installs once, changes nothing the second time, and a hostile one is refused.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -42,8 +43,10 @@ std::string tempFile(const std::string& what) {
            what;
 }
 
-CliRun cli(const std::vector<std::string>& args) {
-    std::string cmd = shellQuote(HANDCODE_CLI);
+// Runs handcode-cli with `args`; `dataHome`, when given, is its XDG_DATA_HOME.
+CliRun cli(const std::vector<std::string>& args, const std::string& dataHome = {}) {
+    std::string cmd = (dataHome.empty() ? "" : "XDG_DATA_HOME=" + shellQuote(dataHome) + " ") +
+                      shellQuote(HANDCODE_CLI);
     for (const std::string& a : args)
         cmd += " " + shellQuote(a);
     const std::string errFile = tempFile("stderr.txt");
@@ -203,6 +206,60 @@ TEST(LessonCli, AMissingFileOrBadOptionExitsTwo) {
     EXPECT_EQ(cli({"lesson", "run", "x.lua", "--seed", "many"}).status, 2);
     EXPECT_EQ(cli({"lesson", "dance"}).status, 2);
     EXPECT_EQ(cli({"lesson", "--help"}).status, 0);
+}
+
+TEST(LessonCli, APackOfShippedLessonsInstallsOnceAndRunsTheSame) {
+    const std::string home = tempFile("home");
+    const std::string db = tempFile("library.sqlite");
+    const std::string pack = tempFile("alphabet.zip");
+    const fs::path shipped = fs::path(HANDCODE_SOURCE_DIR) / "lessons";
+    fs::remove_all(home);
+    const CliRun made = cli({"lesson", "pack", (shipped / "02_alphabet_a_to_i.lua").string(),
+                             (shipped / "04_alphabet_s_to_z.lua").string(), "-o", pack, "--db",
+                             db});
+    ASSERT_EQ(made.status, 0) << made.err;
+    EXPECT_NE(made.out.find("2 lessons, 1 modules"), std::string::npos) << made.out;
+    // installed, the lessons and their module are in the user's lessons folder
+    const CliRun first = cli({"lesson", "install", pack, "--db", db}, home);
+    ASSERT_EQ(first.status, 0) << first.err;
+    EXPECT_NE(first.out.find("2 lessons, 1 modules (0 files unchanged)"), std::string::npos)
+        << first.out;
+    const fs::path installed = fs::path(home) / "handcode" / "lessons";
+    EXPECT_TRUE(fs::exists(installed / "02_alphabet_a_to_i.lua"));
+    EXPECT_TRUE(fs::exists(installed / "teach_quiz.lua"));
+    // the list shows the lessons, not the module
+    const CliRun list = cli({"lesson", "list", installed.string()});
+    ASSERT_EQ(list.status, 0) << list.err;
+    EXPECT_EQ(std::count(list.out.begin(), list.out.end(), '\n'), 2) << list.out;
+    // an installed lesson's transcript is the shipped one's
+    const CliRun a = cli({"lesson", "run", (shipped / "04_alphabet_s_to_z.lua").string(),
+                          "--seed", "11", "--db", db});
+    const CliRun b = cli({"lesson", "run", (installed / "04_alphabet_s_to_z.lua").string(),
+                          "--seed", "11", "--db", db});
+    ASSERT_EQ(b.status, 0) << b.err;
+    EXPECT_EQ(a.out, b.out);
+    // a second install changes nothing
+    const CliRun second = cli({"lesson", "install", pack, "--db", db}, home);
+    ASSERT_EQ(second.status, 0) << second.err;
+    EXPECT_NE(second.out.find("0 lessons, 0 modules (3 files unchanged)"), std::string::npos)
+        << second.out;
+}
+
+TEST(LessonCli, AHostilePackExitsTwoAndInstallsNothing) {
+    const std::string home = tempFile("home");
+    fs::remove_all(home);
+    const fs::path corpus = fs::path(HANDCODE_SOURCE_DIR) / "tests/fuzz/corpus/lesson_pack";
+    for (const char* name : {"error_traversal.zip", "error_symlink.zip", "error_bomb.zip",
+                             "error_truncated.zip", "error_not_zip.txt"}) {
+        SCOPED_TRACE(name);
+        const std::string pack = (corpus / name).string();
+        const CliRun r = cli({"lesson", "install", pack, "--db", tempFile("library.sqlite")},
+                             home);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(r.err.rfind("handcode-cli lesson install: " + pack + ": ", 0), 0u) << r.err;
+        EXPECT_FALSE(fs::exists(fs::path(home) / "handcode" / "lessons" / "a.lua"));
+    }
+    EXPECT_EQ(cli({"lesson", "pack", "x.lua"}).status, 2); // no -o
 }
 
 } // namespace

@@ -9,15 +9,17 @@ if(HANDCODE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(WARNING "HANDCODE_FUZZ needs clang (CXX=clang++); libFuzzer targets skipped")
 endif()
 
-# handcode_fuzz_target(NAME LABEL core|db LIBS targets... READERS sources...)
+# handcode_fuzz_target(NAME LABEL core|db LIBS targets... READERS sources... [SOURCES sources...])
 # READERS are compiled into the libFuzzer binary again so that its coverage instrumentation
-# sees them; the rest comes from the libraries as usual.
+# sees them; the rest comes from the libraries as usual. SOURCES are a reader that lives in
+# no library of the sanitizer build (which has no app/), compiled into both binaries.
 function(handcode_fuzz_target name)
-  cmake_parse_arguments(FUZZ "" "LABEL" "LIBS;READERS" ${ARGN})
+  cmake_parse_arguments(FUZZ "" "LABEL" "LIBS;READERS;SOURCES" ${ARGN})
   set(source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
 
-  add_executable(fuzz_${name}_replay ${source} replay_main.cpp)
+  list(TRANSFORM FUZZ_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+  add_executable(fuzz_${name}_replay ${source} replay_main.cpp ${FUZZ_SOURCES})
   target_link_libraries(fuzz_${name}_replay PRIVATE ${FUZZ_LIBS})
   target_compile_definitions(fuzz_${name}_replay PRIVATE HANDCODE_FUZZ_CORPUS="${corpus}")
   add_test(NAME fuzz_${name}_replay COMMAND fuzz_${name}_replay ${corpus})
@@ -28,7 +30,7 @@ function(handcode_fuzz_target name)
   endif()
   set(flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
   list(TRANSFORM FUZZ_READERS PREPEND ${PROJECT_SOURCE_DIR}/)
-  add_executable(fuzz_${name} ${source} ${FUZZ_READERS})
+  add_executable(fuzz_${name} ${source} ${FUZZ_READERS} ${FUZZ_SOURCES})
   target_link_libraries(fuzz_${name} PRIVATE ${FUZZ_LIBS})
   target_compile_options(fuzz_${name} PRIVATE ${flags})
   target_link_options(fuzz_${name} PRIVATE ${flags})
@@ -56,4 +58,14 @@ if(TARGET handcode_db)
             core/notation/animation_text.cpp core/notation/animation.cpp)
   handcode_fuzz_target(bookmarks LABEL db LIBS handcode_db
     READERS db/library_format.cpp db/entry.cpp core/notation/code.cpp core/notation/text.cpp)
+endif()
+# The lesson pack reader (app/session/lessonpack_zip.cpp) needs only libarchive and core.
+find_package(LibArchive)
+if(TARGET handcode_db AND LibArchive_FOUND)
+  handcode_fuzz_target(lesson_pack LABEL session LIBS handcode_db LibArchive::LibArchive
+    SOURCES app/session/lessonpack_zip.cpp)
+  target_include_directories(fuzz_lesson_pack_replay PRIVATE ${PROJECT_SOURCE_DIR}/app/session)
+  if(TARGET fuzz_lesson_pack)
+    target_include_directories(fuzz_lesson_pack PRIVATE ${PROJECT_SOURCE_DIR}/app/session)
+  endif()
 endif()
