@@ -3,7 +3,7 @@
 # The windows live in a small library so that tests/app can build and drive them.
 add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.cpp
             duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
-            keyboardreference.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
+            keyboardreference.cpp lessonpackui.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
             librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
             progressview.cpp
             proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)

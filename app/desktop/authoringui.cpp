@@ -3,6 +3,7 @@
 
 #include "bookmarksdock.h"
 #include "handview.h"
+#include "lessonpackui.h"
 #include "session.h"
 #include "timelinedock.h"
 
@@ -193,6 +194,7 @@ void AuthoringUi::buildFileMenu() {
     save->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S"))); // Ctrl+S saves the pose
     menu->addSeparator();
     buildLibraryMenu(menu);
+    (new LessonPackUi(m_window, m_session, [this] { refreshLibrary({}); }))->addActions(menu);
     menu->addSeparator();
     QAction* quit = menu->addAction(tr("&Quit"), m_window, &QMainWindow::close);
     quit->setShortcut(QKeySequence::Quit);
