@@ -42,7 +42,8 @@ set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${HANDCODE_PACKAGE_MAINTAINER}")
 set(CPACK_DEBIAN_PACKAGE_SECTION education)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE https://github.com/handcode/handcode)
-# The libraries the programs link, found by dpkg-shlibdeps (dpkg-dev) ...
+# The libraries the programs link (Qt, SQLite, Lua, libarchive for lesson packs), found by
+# dpkg-shlibdeps (dpkg-dev) ...
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # ... and what Qt 3D loads at run time, which no linker records: the glTF scene parser every
 # renderer loads, and Mesa's OpenGL drivers (the files the programs load are checked against

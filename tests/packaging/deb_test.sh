@@ -78,7 +78,9 @@ while read -r path; do
   *) fail "unexpected file in the package: $path" ;;
   esac
 done <"$work/contents"
-lessons=$(grep -c '^\./usr/share/handcode/lessons/.*\.lua$' "$work/contents" || true)
+lessons=$(grep -c '^\./usr/share/handcode/lessons/[^/]*\.lua$' "$work/contents" || true)
+grep -q '^\./usr/share/handcode/lessons/shared/teach_quiz\.lua$' "$work/contents" ||
+  fail "the lessons' shared modules are not in the package"
 echo "$(wc -l <"$work/contents") entries, $lessons lessons," \
   "programs: $(grep '^\./usr/bin/.' "$work/contents" | tr '\n' ' ')"
 [ "$lessons" -gt 0 ] || fail "no lessons in the package"
@@ -119,6 +121,9 @@ QT_QPA_PLATFORM=offscreen /usr/bin/handcode --version | tee "$work/app.version"
   fail "lesson list: not the $lessons shipped lessons"
 ! cut -f3 "$work/lessons" | grep -v '^/usr/share/handcode/lessons/' ||
   fail "lesson list: lessons found outside /usr/share/handcode/lessons"
+# A shipped lesson that requires a shipped module runs from the installed tree.
+/usr/bin/handcode-cli lesson run /usr/share/handcode/lessons/03_alphabet_j_to_r.lua --seed 1 \
+  --db "$work/library.sqlite" >"$work/lesson03" || fail "lesson run of an installed lesson"
 
 echo "== what the programs load comes from the package's dependencies"
 ldd /usr/bin/handcode /usr/bin/handcode-cli | awk '$2 == "=>" && $3 ~ /^\// {print $3}' \
