@@ -107,6 +107,30 @@ std::vector<Literal> stringLiterals(std::string_view s) {
     return out;
 }
 
+// How a reference 0NAME0 matches an entry name: case and blanks ignored.
+std::string referenceKey(std::string_view name) {
+    std::string key = db::foldCase(name);
+    std::erase(key, ' ');
+    return key;
+}
+
+// The names (referenceKey) of the references 0NAME0 in a code or animation text.
+std::vector<std::string> referencesIn(std::string_view code) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i + 2 < code.size(); ++i) {
+        if (code[i] != '0' || !std::isalpha(static_cast<unsigned char>(code[i + 1])))
+            continue;
+        std::size_t j = i + 1;
+        while (j < code.size() && std::isalpha(static_cast<unsigned char>(code[j])))
+            ++j;
+        if (j < code.size() && code[j] == '0') {
+            out.push_back(referenceKey(code.substr(i + 1, j - i - 1)));
+            i = j;
+        }
+    }
+    return out;
+}
+
 std::string joined(const std::vector<std::string>& items) {
     std::string out;
     for (const std::string& s : items)
@@ -217,9 +241,28 @@ Result<LessonPack> collectLessonPack(const std::vector<std::string>& lessonFiles
     if (!entries)
         return entries.error();
     std::vector<db::Entry> used;
-    for (const db::Entry& e : *entries)
-        if (!e.builtin && (named.count(db::foldCase(e.name)) || categories.count(e.category)))
-            used.push_back(e);
+    std::vector<bool> taken(entries->size(), false);
+    for (std::size_t i = 0; i < entries->size(); ++i) {
+        const db::Entry& e = (*entries)[i];
+        taken[i] = !e.builtin &&
+                   (named.count(db::foldCase(e.name)) || categories.count(e.category));
+    }
+    // And the user's entries their codes refer to (0NAME0), which the import needs too.
+    for (bool grew = true; grew;) {
+        grew = false;
+        std::set<std::string> referred;
+        for (std::size_t i = 0; i < entries->size(); ++i)
+            if (taken[i])
+                for (const std::string& r : referencesIn((*entries)[i].code))
+                    referred.insert(r);
+        for (std::size_t i = 0; i < entries->size(); ++i)
+            if (!taken[i] && !(*entries)[i].builtin &&
+                referred.count(referenceKey((*entries)[i].name)))
+                taken[i] = grew = true;
+    }
+    for (std::size_t i = 0; i < entries->size(); ++i)
+        if (taken[i])
+            used.push_back((*entries)[i]);
     if (!used.empty())
         pack.library = db::formatLibraryText(used);
     return pack;

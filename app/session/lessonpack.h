@@ -67,7 +67,8 @@ Result<std::string> writeLessonPack(const LessonPack& pack);
 
 /// Gathers a pack: the lesson files, every module they require (found as require() finds it,
 /// also the modules' own requires), and the user's own entries of `library` (not the shipped
-/// ones) that a lesson or module names in a string literal, or all of a category it names.
+/// ones) that a lesson or module names in a string literal, or all of a category it names, and
+/// the user's entries their codes refer to (0NAME0), which importing them needs.
 /// Errors name the lesson: a missing module, two lessons or modules of the same file name.
 Result<LessonPack> collectLessonPack(const std::vector<std::string>& lessonFiles,
                                      db::Library* library);

@@ -92,7 +92,8 @@ protected:
         e.name = name;
         e.code = code;
         e.category = c;
-        ASSERT_TRUE(m_library->save(e));
+        const Status s = m_library->save(e);
+        ASSERT_TRUE(s) << s.error().describe();
     }
     int entryCount() {
         auto n = m_library->count();
@@ -145,7 +146,8 @@ TEST_F(LessonPackTest, APackHoldsTheLessonsTheirModulesAndTheUsersOwnEntriesThey
     // given the user's own entries, one named by the lesson, one of a category it names
     save("My Wave", "0:e2 12:E2", db::Category::Gesture);
     save("Unused Shape", "a3b3", db::Category::Handshape);
-    save("Custom Grip", "c4d4", db::Category::Custom);
+    save("My Base", "a2b2", db::Category::Handshape); // only referred to by Custom Grip
+    save("Custom Grip", "0MyBase0c4", db::Category::Custom);
     write("helpers.lua", "local h = {}\nfunction h.all() return pick('custom', 1) end\n"
                          "return h\n");
     const std::string lesson = write("waves.lua", kLesson + "local h = require ( 'helpers' )\n"
@@ -162,6 +164,7 @@ TEST_F(LessonPackTest, APackHoldsTheLessonsTheirModulesAndTheUsersOwnEntriesThey
     EXPECT_EQ(pack->modules[1].name, "teach_quiz.lua");
     EXPECT_NE(pack->library.find("My Wave\tgesture"), std::string::npos) << pack->library;
     EXPECT_NE(pack->library.find("Custom Grip\tcustom"), std::string::npos) << pack->library;
+    EXPECT_NE(pack->library.find("My Base\thandshape"), std::string::npos) << pack->library;
     EXPECT_EQ(pack->library.find("Unused Shape"), std::string::npos) << "a comment is no use";
     EXPECT_EQ(pack->library.find("\nJ\t"), std::string::npos) << "shipped entries stay out";
     // and the zip reads back the same
