@@ -3,6 +3,7 @@
 #include "duplicatesdialog.h"
 #include "lesson_files.h"
 #include "lessonpack.h"
+#include "libraryactions.h"
 #include "qtext.h"
 #include "session.h"
 
@@ -13,7 +14,6 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMainWindow>
-#include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSaveFile>
@@ -109,15 +109,8 @@ void ExportPackDialog::chooseFile() {
 
 // --- the menu actions ------------------------------------------------------------------------
 
-LessonPackUi::LessonPackUi(QMainWindow* window, Session* session,
-                           std::function<void()> libraryChanged)
-    : QObject(window), m_window(window), m_session(session),
-      m_libraryChanged(std::move(libraryChanged)) {}
-
-void LessonPackUi::addActions(QMenu* menu) {
-    menu->addAction(tr("Export lesson &pack..."), this, &LessonPackUi::chooseExport);
-    menu->addAction(tr("Import lesson pac&k..."), this, &LessonPackUi::chooseImport);
-}
+LessonPackUi::LessonPackUi(QMainWindow* window, LibraryActions* library)
+    : QObject(window), m_window(window), m_library(library) {}
 
 void LessonPackUi::chooseExport() {
     ExportPackDialog dialog(m_window);
@@ -137,7 +130,7 @@ Status LessonPackUi::exportPack(const QStringList& lessons, const QString& path)
     std::vector<std::string> files;
     for (const QString& l : lessons)
         files.push_back(l.toStdString());
-    auto pack = collectLessonPack(files, m_session->library());
+    auto pack = collectLessonPack(files, m_library->session()->library());
     if (!pack)
         return pack.error();
     auto zip = writeLessonPack(*pack);
@@ -191,7 +184,7 @@ bool LessonPackUi::importPack(const QString& path) {
         return false;
     }
     auto prepared = PackInstall::prepare(std::move(pack).value(), name, *dir,
-                                         m_session->library());
+                                         m_library->session()->library());
     if (!prepared) {
         refuse(refused, prepared.error());
         return false;
@@ -230,8 +223,8 @@ bool LessonPackUi::importPack(const QString& path) {
         refuse(refused, report.error());
         return false;
     }
-    if (report->added + report->replaced > 0 && m_libraryChanged)
-        m_libraryChanged();
+    if (report->added + report->replaced > 0)
+        m_library->refreshLibrary({});
     m_window->statusBar()->showMessage(
         tr("Installed %1: %2 lessons, %3 modules (%4 unchanged); %5 entries added, %6 replaced, "
            "%7 skipped")

@@ -10,15 +10,12 @@
 #include <QObject>
 #include <QStringList>
 
-#include <functional>
-
 class QListWidget;
 class QMainWindow;
-class QMenu;
 
 namespace hc {
 
-class Session;
+class LibraryActions;
 
 /// Which lessons go into a pack: a checkable list.
 class ExportPackDialog : public QDialog {
@@ -44,10 +41,13 @@ private:
 class LessonPackUi : public QObject {
     Q_OBJECT
 public:
-    /// Works on the library of `session`; `libraryChanged` runs after entries were installed.
-    LessonPackUi(QMainWindow* window, Session* session, std::function<void()> libraryChanged);
-    /// Adds "Export lesson pack…" and "Import lesson pack…" to `menu`.
-    void addActions(QMenu* menu);
+    /// Works on the library of `library`'s session, listing it anew after an import.
+    LessonPackUi(QMainWindow* window, LibraryActions* library);
+
+    /// File → Export lesson pack…: which lessons, then where.
+    void chooseExport();
+    /// File → Import lesson pack…: which pack, then importPack().
+    void chooseImport();
 
     /// Writes a pack of `lessons` to `path`.
     Status exportPack(const QStringList& lessons, const QString& path);
@@ -56,13 +56,10 @@ public:
     bool importPack(const QString& path);
 
 private:
-    void chooseExport();
-    void chooseImport();
     void refuse(const QString& what, const Error& why);
 
     QMainWindow* m_window;
-    Session* m_session;
-    std::function<void()> m_libraryChanged;
+    LibraryActions* m_library;
 };
 
 } // namespace hc
