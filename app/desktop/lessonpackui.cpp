@@ -36,8 +36,8 @@ ExportPackDialog::ExportPackDialog(QWidget* parent) : QDialog(parent) {
     layout->addWidget(m_list, 1);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("Export..."));
-    QPushButton* other = buttons->addButton(tr("Add a lesson file..."),
-                                            QDialogButtonBox::ActionRole);
+    QPushButton* other =
+        buttons->addButton(tr("Add a lesson file..."), QDialogButtonBox::ActionRole);
     connect(other, &QPushButton::clicked, this, &ExportPackDialog::chooseFile);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -101,8 +101,8 @@ QStringList ExportPackDialog::listed() const {
 }
 
 void ExportPackDialog::chooseFile() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Add a lesson"), {},
-                                                      tr("Lessons (*.lua)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Add a lesson"), {}, tr("Lessons (*.lua)"));
     if (!path.isEmpty())
         addLesson(path, true);
 }
@@ -117,9 +117,9 @@ void LessonPackUi::chooseExport() {
     dialog.listKnownLessons();
     if (dialog.exec() != QDialog::Accepted || dialog.chosen().isEmpty())
         return;
-    const QString path = QFileDialog::getSaveFileName(
-        m_window, tr("Export lesson pack"), QStringLiteral("lessons.zip"),
-        tr("Lesson packs (*.zip)"));
+    const QString path =
+        QFileDialog::getSaveFileName(m_window, tr("Export lesson pack"),
+                                     QStringLiteral("lessons.zip"), tr("Lesson packs (*.zip)"));
     if (path.isEmpty())
         return;
     if (Status s = exportPack(dialog.chosen(), path); !s)
@@ -140,10 +140,11 @@ Status LessonPackUi::exportPack(const QStringList& lessons, const QString& path)
     if (!out.open(QIODevice::WriteOnly) ||
         out.write(zip->data(), qint64(zip->size())) != qint64(zip->size()) || !out.commit())
         return Error{"cannot write " + path.toStdString() + ": " + out.errorString().toStdString()};
-    m_window->statusBar()->showMessage(
-        tr("Exported %1: %2 lessons, %3 modules").arg(QFileInfo(path).fileName()).arg(
-            pack->lessons.size()).arg(pack->modules.size()),
-        10000);
+    m_window->statusBar()->showMessage(tr("Exported %1: %2 lessons, %3 modules")
+                                           .arg(QFileInfo(path).fileName())
+                                           .arg(pack->lessons.size())
+                                           .arg(pack->modules.size()),
+                                       10000);
     return Ok{};
 }
 
@@ -161,8 +162,8 @@ void LessonPackUi::refuse(const QString& what, const Error& why) {
 }
 
 bool LessonPackUi::importPack(const QString& path) {
-    const QString refused = tr("%1 was not installed; nothing was changed.")
-                                .arg(QFileInfo(path).fileName());
+    const QString refused =
+        tr("%1 was not installed; nothing was changed.").arg(QFileInfo(path).fileName());
     const PackLimits limits;
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
@@ -176,15 +177,15 @@ bool LessonPackUi::importPack(const QString& path) {
     }
     const QByteArray bytes = f.readAll();
     const std::string name = QFileInfo(path).fileName().toStdString();
-    auto pack = readLessonPack(std::string_view(bytes.constData(), std::size_t(bytes.size())),
-                               name, limits);
+    auto pack = readLessonPack(std::string_view(bytes.constData(), std::size_t(bytes.size())), name,
+                               limits);
     auto dir = scripting::userLessonsDir();
     if (!pack || !dir) {
         refuse(refused, pack ? dir.error() : pack.error());
         return false;
     }
-    auto prepared = PackInstall::prepare(std::move(pack).value(), name, *dir,
-                                         m_library->session()->library());
+    auto prepared =
+        PackInstall::prepare(std::move(pack).value(), name, *dir, m_library->session()->library());
     if (!prepared) {
         refuse(refused, prepared.error());
         return false;

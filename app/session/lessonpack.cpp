@@ -46,8 +46,8 @@ std::size_t longBracket(std::string_view s, std::size_t at, int* level) {
 bool afterRequire(std::string_view s, std::size_t at) {
     std::size_t i = at;
     auto skipBlanks = [&] {
-        while (i > 0 && (s[i - 1] == ' ' || s[i - 1] == '\t' || s[i - 1] == '\n' ||
-                         s[i - 1] == '\r'))
+        while (i > 0 &&
+               (s[i - 1] == ' ' || s[i - 1] == '\t' || s[i - 1] == '\n' || s[i - 1] == '\r'))
             --i;
     };
     skipBlanks();
@@ -203,8 +203,7 @@ Result<LessonPack> collectLessonPack(const std::vector<std::string>& lessonFiles
                 continue;
             const std::optional<fs::path> found = findModuleFile(scripts[i].first, l.text);
             if (!found)
-                return Error{scripts[i].first + ": module '" + l.text +
-                             "' not found (looked in " +
+                return Error{scripts[i].first + ": module '" + l.text + "' not found (looked in " +
                              joined(scripting::moduleFolders(scripts[i].first)) + ")"};
             const std::string name = found->filename().string();
             if (!validPackFileName(name, false))
@@ -244,8 +243,8 @@ Result<LessonPack> collectLessonPack(const std::vector<std::string>& lessonFiles
     std::vector<bool> taken(entries->size(), false);
     for (std::size_t i = 0; i < entries->size(); ++i) {
         const db::Entry& e = (*entries)[i];
-        taken[i] = !e.builtin &&
-                   (named.count(db::foldCase(e.name)) || categories.count(e.category));
+        taken[i] =
+            !e.builtin && (named.count(db::foldCase(e.name)) || categories.count(e.category));
     }
     // And the user's entries their codes refer to (0NAME0), which the import needs too.
     for (bool grew = true; grew;) {
@@ -428,8 +427,7 @@ Result<PackReport> PackInstall::run(const std::vector<DuplicateDecision>& decisi
         if (!imported.ok()) {
             rollback();
             return Error{m_name + ": " + std::string(kPackLibraryFile) + ": " +
-                         imported.problems.front().describe() +
-                         " (nothing was installed)"};
+                         imported.problems.front().describe() + " (nothing was installed)"};
         }
         report.added = imported.added;
         report.replaced = imported.replaced;

@@ -1,7 +1,7 @@
 #pragma once
-// Lesson packs (docs/spec.md §4.2, `lesson pack`): one zip file a teacher hands out, holding lessons, the
-// modules they require and the user's own library entries they name. Qt-free: handcode-cli's
-// `lesson pack|install` and the desktop's File menu share it.
+// Lesson packs (docs/spec.md §4.2, `lesson pack`): one zip file a teacher hands out, holding
+// lessons, the modules they require and the user's own library entries they name. Qt-free:
+// handcode-cli's `lesson pack|install` and the desktop's File menu share it.
 //
 //   lessons/NAME.lua    a lesson (NAME: letters, digits, '_', '-', '.')
 //   modules/NAME.lua    a module a lesson requires (NAME: letters, digits, '_')
@@ -30,13 +30,13 @@ class Library;
 
 /// What a pack may hold; a pack over any limit is refused as a whole.
 struct PackLimits {
-    std::size_t maxEntries = 500;               ///< archive entries, folders included
-    std::uint64_t maxPackBytes = 32u << 20;     ///< the zip file itself
-    std::uint64_t maxFileBytes = 1u << 20;      ///< one lesson or module (a lesson's own limit)
-    std::uint64_t maxLibraryBytes = 8u << 20;   ///< library.tsv
-    std::uint64_t maxTotalBytes = 32u << 20;    ///< everything unpacked
-    std::uint64_t maxRatio = 100;               ///< unpacked bytes per byte of the zip file
-    std::uint64_t ratioAllowance = 256u << 10;  ///< unpacked bytes the ratio does not count
+    std::size_t maxEntries = 500;              ///< archive entries, folders included
+    std::uint64_t maxPackBytes = 32u << 20;    ///< the zip file itself
+    std::uint64_t maxFileBytes = 1u << 20;     ///< one lesson or module (a lesson's own limit)
+    std::uint64_t maxLibraryBytes = 8u << 20;  ///< library.tsv
+    std::uint64_t maxTotalBytes = 32u << 20;   ///< everything unpacked
+    std::uint64_t maxRatio = 100;              ///< unpacked bytes per byte of the zip file
+    std::uint64_t ratioAllowance = 256u << 10; ///< unpacked bytes the ratio does not count
 };
 
 struct PackFile {

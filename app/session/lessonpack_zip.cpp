@@ -21,8 +21,8 @@ constexpr std::string_view kModulesFolder = "modules/";
 constexpr std::size_t kMaxFileName = 100;
 
 bool nameChar(char c, bool lesson) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || (lesson && (c == '-' || c == '.'));
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           (lesson && (c == '-' || c == '.'));
 }
 
 std::string archiveError(archive* a) {
@@ -32,7 +32,8 @@ std::string archiveError(archive* a) {
 
 struct Unpacked {
     std::uint64_t total = 0;
-    std::set<std::string> names; ///< file names, for duplicates (lessons and modules share a folder)
+    std::set<std::string>
+        names; ///< file names, for duplicates (lessons and modules share a folder)
 };
 
 } // namespace
@@ -107,8 +108,9 @@ Result<LessonPack> readLessonPack(std::string_view zip, const std::string& packN
         } else {
             const bool lesson = path.rfind(kLessonsFolder, 0) == 0;
             const bool module = path.rfind(kModulesFolder, 0) == 0;
-            const std::string name =
-                path.substr(lesson ? kLessonsFolder.size() : module ? kModulesFolder.size() : 0);
+            const std::string name = path.substr(lesson   ? kLessonsFolder.size()
+                                                 : module ? kModulesFolder.size()
+                                                          : 0);
             if ((!lesson && !module) || !validPackFileName(name, lesson))
                 return fail(where + ": not a lesson (lessons/NAME.lua), a module " +
                             "(modules/NAME.lua, NAME letters, digits and '_') or " +
@@ -169,11 +171,9 @@ Result<std::string> writeLessonPack(const LessonPack& pack) {
         archive_entry_set_size(entry.get(), static_cast<la_int64_t>(text.size()));
         archive_entry_set_mtime(entry.get(), 1577836800, 0); // fixed: the same pack, the same bytes
         if (archive_write_header(a.get(), entry.get()) != ARCHIVE_OK ||
-            (!text.empty() &&
-             archive_write_data(a.get(), text.data(), text.size()) !=
-                 static_cast<la_ssize_t>(text.size())))
-            return Error{"cannot write " + path + " into the pack (" + archiveError(a.get()) +
-                         ")"};
+            (!text.empty() && archive_write_data(a.get(), text.data(), text.size()) !=
+                                  static_cast<la_ssize_t>(text.size())))
+            return Error{"cannot write " + path + " into the pack (" + archiveError(a.get()) + ")"};
         return Ok{};
     };
     for (const PackFile& f : pack.lessons)

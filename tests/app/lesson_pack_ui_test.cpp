@@ -74,18 +74,19 @@ protected:
     // Exports waves.lua and the shipped lesson 03 through the menu into class.zip.
     void exportThroughTheMenu() {
         bool listedShipped = false;
-        ModalDriver driver({[&](QWidget* w) {
-                                auto* d = qobject_cast<ExportPackDialog*>(w);
-                                ASSERT_TRUE(d);
-                                listedShipped = d->listed().contains(shipped03());
-                                d->addLesson(file("waves.lua"), true);
-                                d->setChecked(shipped03(), true);
-                                const QString shots = qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR");
-                                if (!shots.isEmpty())
-                                    d->grab().save(shots + QStringLiteral("/export_pack_dialog.png"));
-                                d->accept();
-                            },
-                            ModalDriver::chooseFile(file("class.zip"))});
+        ModalDriver driver(
+            {[&](QWidget* w) {
+                 auto* d = qobject_cast<ExportPackDialog*>(w);
+                 ASSERT_TRUE(d);
+                 listedShipped = d->listed().contains(shipped03());
+                 d->addLesson(file("waves.lua"), true);
+                 d->setChecked(shipped03(), true);
+                 const QString shots = qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR");
+                 if (!shots.isEmpty())
+                     d->grab().save(shots + QStringLiteral("/export_pack_dialog.png"));
+                 d->accept();
+             },
+             ModalDriver::chooseFile(file("class.zip"))});
         trigger(QStringLiteral("Export lesson &pack..."));
         EXPECT_EQ(driver.pending(), 0u);
         EXPECT_EQ(driver.unexpected(), 0);
@@ -101,8 +102,8 @@ TEST_F(LessonPackMenu, ExportThenImportBringsTheLessonsModuleAndEntry) {
     ASSERT_NO_FATAL_FAILURE(exportThroughTheMenu());
     // the pack holds both lessons, the module 03 requires and the user's entry
     const QByteArray zip = contents(file("class.zip"));
-    auto pack = readLessonPack(std::string_view(zip.constData(), std::size_t(zip.size())),
-                               "class.zip");
+    auto pack =
+        readLessonPack(std::string_view(zip.constData(), std::size_t(zip.size())), "class.zip");
     ASSERT_TRUE(pack) << pack.error().message;
     ASSERT_EQ(pack->lessons.size(), 2u);
     ASSERT_EQ(pack->modules.size(), 1u);
@@ -195,8 +196,8 @@ TEST_F(LessonPackMenu, AHostilePackIsRefusedWithItsReason) {
     ASSERT_TRUE(bad.open(QIODevice::WriteOnly));
     bad.write("PK\x03\x04 this is not really a zip");
     bad.close();
-    ModalDriver driver({ModalDriver::chooseFile(file("bad.zip")),
-                        ModalDriver::press(QMessageBox::Ok)});
+    ModalDriver driver(
+        {ModalDriver::chooseFile(file("bad.zip")), ModalDriver::press(QMessageBox::Ok)});
     trigger(QStringLiteral("Import lesson pac&k..."));
     ASSERT_EQ(driver.seen().size(), 2u);
     EXPECT_TRUE(driver.seen()[1].text.contains(QStringLiteral("nothing was changed")));

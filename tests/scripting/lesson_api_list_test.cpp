@@ -31,8 +31,8 @@ std::set<std::string> words(const std::string& text) {
 std::set<std::string> sandboxGlobals() {
     Sandbox box({}, "globals.lua");
     EXPECT_TRUE(box.setup());
-    EXPECT_TRUE(box.load(box.state(),
-                         std::string("error((function() ") + kGlobals + " end)(), 0)"));
+    EXPECT_TRUE(
+        box.load(box.state(), std::string("error((function() ") + kGlobals + " end)(), 0)"));
     const Status s = box.call(0, 0);
     EXPECT_FALSE(s);
     const std::string prefix = "globals.lua:1: ";
@@ -86,18 +86,17 @@ TEST(LessonApiList, TheGuideAndTheLintConfigurationNameEveryFunction) {
     ASSERT_FALSE(luacheckrc.empty());
     for (const ApiFunction& f : lessonApiFunctions()) {
         EXPECT_NE(guide.find("`" + std::string(f.name)), std::string::npos) << f.name;
-        EXPECT_NE(luacheckrc.find("\"" + std::string(f.name) + "\""), std::string::npos)
-            << f.name;
+        EXPECT_NE(luacheckrc.find("\"" + std::string(f.name) + "\""), std::string::npos) << f.name;
     }
 }
 
 TEST(LessonApi, MovesTellsAnAnimationFromAPose) {
     testing::FakeHost host;
-    const testing::Outcome o = testing::runLesson(
-        "say(tostring(moves('J')) .. ' ' .. tostring(moves('A')) .. ' ' ..\n"
-        "    tostring(moves('a1b2')) .. ' ' .. tostring(moves('0:a 10:b')))\n"
-        "moves('nonsense!')\n",
-        host);
+    const testing::Outcome o =
+        testing::runLesson("say(tostring(moves('J')) .. ' ' .. tostring(moves('A')) .. ' ' ..\n"
+                           "    tostring(moves('a1b2')) .. ' ' .. tostring(moves('0:a 10:b')))\n"
+                           "moves('nonsense!')\n",
+                           host);
     ASSERT_EQ(o.end.kind, StepKind::Failed);
     EXPECT_EQ(testing::said(o), std::vector<std::string>{"true false false true"});
     EXPECT_NE(o.end.error.message.find("lesson.lua:3: bad argument #1 to 'moves'"),

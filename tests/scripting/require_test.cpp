@@ -171,8 +171,7 @@ TEST_F(RequireTest, TheMemoryBudgetIsTheLessons) {
     options.limits.memoryBytes = 4u << 20;
     const auto o = run("say('a')\nlocal ok = pcall(require, 'hog')\nsay('after')\n", options);
     ASSERT_EQ(o.end.kind, StepKind::Failed);
-    EXPECT_NE(o.end.error.message.find("memory limit"), std::string::npos)
-        << o.end.error.message;
+    EXPECT_NE(o.end.error.message.find("memory limit"), std::string::npos) << o.end.error.message;
 }
 
 TEST_F(RequireTest, AModuleCannotShowAnythingWhileItLoads) {

@@ -72,8 +72,8 @@ const std::string kLesson = "lesson{title='Waves', level=2}\nshow('My Wave')\n";
 class LessonPackTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        m_root = fs::temp_directory_path() /
-                 ("handcode_pack_" + std::to_string(std::random_device{}()));
+        m_root =
+            fs::temp_directory_path() / ("handcode_pack_" + std::to_string(std::random_device{}()));
         fs::create_directories(m_root / "src");
         m_lessons = (m_root / "installed").string();
         auto lib = db::Library::open((m_root / "library.sqlite").string());
@@ -105,8 +105,8 @@ protected:
         auto pack = readLessonPack(zip, "class.zip", limits);
         if (!pack)
             return pack.error();
-        auto prepared = PackInstall::prepare(std::move(pack).value(), "class.zip", m_lessons,
-                                             m_library.get());
+        auto prepared =
+            PackInstall::prepare(std::move(pack).value(), "class.zip", m_lessons, m_library.get());
         if (!prepared)
             return prepared.error();
         PackInstall run = std::move(prepared).value();
@@ -265,10 +265,10 @@ TEST_F(LessonPackTest, PathsThatLeaveTheFolderAreRefused) {
 TEST_F(LessonPackTest, LinksAreRefused) {
     expectRefused(makeArchive({{"lessons/link.lua", "", AE_IFLNK, "/etc/passwd"}}), "a link");
     // zip cannot hold a hard link; an archive that can (tar) is not a pack at all
-    expectRefused(makeArchive({{"lessons/a.lua", kLesson}, {"lessons/b.lua", "", AE_IFREG,
-                                                            "lessons/a.lua"}},
-                              true),
-                  "not a zip file");
+    expectRefused(
+        makeArchive({{"lessons/a.lua", kLesson}, {"lessons/b.lua", "", AE_IFREG, "lessons/a.lua"}},
+                    true),
+        "not a zip file");
 }
 
 TEST_F(LessonPackTest, ZipBombsAreRefused) {
@@ -319,9 +319,10 @@ TEST_F(LessonPackTest, ALessonThatDoesNotLoadIsRefused) {
 }
 
 TEST_F(LessonPackTest, ALibraryFileThatDoesNotParseIsRefused) {
-    expectRefused(makeArchive({{"lessons/a.lua", kLesson},
-                               {"library.tsv", "# handcode-library 2\nBad\tnot-a-category\ta\t\n"}}),
-                  "library.tsv: line 2");
+    expectRefused(
+        makeArchive({{"lessons/a.lua", kLesson},
+                     {"library.tsv", "# handcode-library 2\nBad\tnot-a-category\ta\t\n"}}),
+        "library.tsv: line 2");
     expectRefused(makeArchive({{"lessons/a.lua", kLesson}, {"library.tsv", "a1 b2\n"}}),
                   "not a library export");
 }
