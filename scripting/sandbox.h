@@ -3,7 +3,9 @@
 //
 // * Only base, string, table, math, utf8 and coroutine are opened; dofile, loadfile, load,
 //   string.dump and print are removed, collectgarbage keeps only its harmless options.
-// * Chunks load as text only (mode "t"): a precompiled "\27Lua" chunk is an error.
+// * Chunks load as text only (mode "t"): a precompiled "\27Lua" chunk is an error. The lesson
+//   and the modules it requires share the state, and so every limit below; each chunk's errors
+//   name its own file.
 // * A counting allocator refuses to grow past SandboxLimits::memoryBytes; string.rep and
 //   string.gsub are wrapped so that no string they make exceeds stringBytes, and find, match,
 //   gmatch and gsub refuse a pattern whose backtracking on that subject could run for long
