@@ -79,7 +79,9 @@ Result<LessonPack> readLessonPack(std::string_view zip, const std::string& packN
         if (index > limits.maxEntries)
             return fail("more than " + std::to_string(limits.maxEntries) + " entries");
         const char* rawPath = archive_entry_pathname(entry);
-        const std::string path = rawPath ? rawPath : "";
+        if (!rawPath)
+            return fail("entry " + std::to_string(index) + ": its path cannot be read");
+        const std::string path = rawPath;
         const std::string where = "entry " + std::to_string(index) + " (" + path + ")";
         if (path.empty() || path.front() == '/' || path.find('\\') != std::string::npos ||
             path.find("..") != std::string::npos || path.find(':') != std::string::npos)
@@ -88,7 +90,8 @@ Result<LessonPack> readLessonPack(std::string_view zip, const std::string& packN
             return fail(where + ": a link, which a pack may not hold");
         const auto type = archive_entry_filetype(entry);
         if (type == AE_IFDIR) {
-            if (path != kLessonsFolder && path != kModulesFolder)
+            const std::string folder = path.back() == '/' ? path : path + "/";
+            if (folder != kLessonsFolder && folder != kModulesFolder)
                 return fail(where + ": unexpected folder (a pack holds lessons/, modules/ and " +
                             std::string(kPackLibraryFile) + ")");
             continue;
