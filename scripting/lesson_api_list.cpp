@@ -1,40 +1,51 @@
 #include "lesson_api_list.h"
 
+#include <array>
+
 namespace hc::scripting {
 namespace {
 
-constexpr LessonApiFunction kFunctions[] = {
-    {"lesson", "lesson{title = T, level = N, description = D, prerequisites = {T1}}",
-     "the header: call it once, first; title is required, level 0-99"},
-    {"say", "say(text)", "a line of text on the lesson card, held until read"},
-    {"view", "view(name)", "the camera: \"front\", \"back\", \"side\" or \"top\""},
-    {"hand", "hand(name)", "shows a \"right\" or \"left\" hand"},
-    {"show", "show(what [, caption])",
-     "poses the hand: an entry name or a code; only the caption is shown as text"},
-    {"spell", "spell(word [, lps [, caption]])",
-     "fingerspells a word at 0.5-6 letters per second (default 2); the word is not shown"},
-    {"play", "play(what [, speed [, caption]])",
-     "plays an animation: an entry name or FRAME:CODE text, 0.25-4 times its rate"},
-    {"wait", "wait(seconds)", "pauses, 0 to 600 seconds"},
-    {"ask", "ask(question, answer)",
-     "a typed answer (a string or a list of accepted ones); returns ok, typed"},
-    {"choose", "choose(question, choices, right)",
-     "multiple choice among 2-12 strings, right by value or number; returns ok, choice"},
-    {"reproduce", "reproduce(target [, caption [, tolerance_mm]])",
-     "the student makes the shape with the letter keys; returns ok, mm, hint"},
-    {"record", "record(item, ok [, lps])",
-     "keeps a result for the student's progress, optionally at a speed"},
-    {"entries", "entries(category)",
-     "the entry names of a library category: \"fingerspelling\", \"number\", ..."},
-    {"pick", "pick(source [, n])",
-     "one random item of a list or category, or a list of n different ones"},
-    {"shuffle", "shuffle(source)", "a new list of all the items in random order"},
+constexpr std::array kFunctions = {
+    ApiFunction{"lesson", "lesson { title = T, level = N, description = D, prerequisites = {...} }",
+                "the header: call it once, first"},
+    ApiFunction{"require", "require(name)",
+                "a module of the lesson's folder or the shipped shared folder, loaded once"},
+    ApiFunction{"say", "say(text)", "shows a line of text on the lesson card"},
+    ApiFunction{"view", "view(name)", "sets the camera: \"front\", \"back\", \"side\" or \"top\""},
+    ApiFunction{"hand", "hand(name)", "shows a \"right\" or \"left\" hand"},
+    ApiFunction{"show", "show(what [, caption])",
+                "poses the hand: an entry name or a code; only the caption is shown as text"},
+    ApiFunction{"spell", "spell(word [, lps [, caption]])",
+                "fingerspells a word at 0.5 to 6 letters per second (default 2)"},
+    ApiFunction{"play", "play(what [, speed [, caption]])",
+                "plays an animation (an entry name or FRAME:CODE text), speed 0.25 to 4"},
+    ApiFunction{"moves", "moves(what)",
+                "true when an entry or code is an animation (play it), false for a pose (show it)"},
+    ApiFunction{"wait", "wait(seconds)", "pauses, 0 to 600 seconds"},
+    ApiFunction{"ask", "ask(question, answer)",
+                "ok, typed: a typed answer, one string or a list of accepted ones"},
+    ApiFunction{"choose", "choose(question, choices, right)",
+                "ok, choice: multiple choice among 2 to 12 strings"},
+    ApiFunction{"reproduce", "reproduce(target [, caption [, tolerance_mm]])",
+                "ok, mm, hint: the student makes the shape with the letter keys"},
+    ApiFunction{"record", "record(item, ok [, lps])", "keeps a result for the student's progress"},
+    ApiFunction{"entries", "entries(category)", "the entry names of a library category"},
+    ApiFunction{"pick", "pick(source [, n])",
+                "one random item of a list or category, or a list of n different ones"},
+    ApiFunction{"shuffle", "shuffle(source)", "a new list of all the items in random order"},
 };
 
 } // namespace
 
-std::span<const LessonApiFunction> lessonApiFunctions() {
+std::span<const ApiFunction> lessonApiFunctions() {
     return kFunctions;
+}
+
+const ApiFunction* findApiFunction(std::string_view name) {
+    for (const ApiFunction& f : kFunctions)
+        if (f.name == name)
+            return &f;
+    return nullptr;
 }
 
 } // namespace hc::scripting

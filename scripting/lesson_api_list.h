@@ -1,20 +1,24 @@
 #pragma once
-// The lesson API as a table: every global function a lesson may call besides Lua's own, with
-// its signature and one line of help (lessons/README.md, "Reference", says more). The lesson
-// editor's list and its call templates come from here; a scripting test checks that the table
-// names exactly the functions the sandbox defines.
+// Every global function the lesson API defines, with its signature and one line of help: for
+// editors (completion, a help panel) and for checks that the documentation and the lint
+// configuration (lessons/.luacheckrc) name them all. tests/scripting/lesson_api_list_test.cpp
+// keeps it equal to the globals a LessonRun actually defines beyond Lua's own.
 
 #include <span>
+#include <string_view>
 
 namespace hc::scripting {
 
-struct LessonApiFunction {
-    const char* name;      ///< the global's name: "show"
-    const char* signature; ///< "show(what [, caption])": optional arguments in brackets
-    const char* help;      ///< one line for the author
+struct ApiFunction {
+    std::string_view name;      ///< the global: "show"
+    std::string_view signature; ///< how it is called: "show(what [, caption])"
+    std::string_view help;      ///< one line: what it does or returns
 };
 
-/// Every function of the lesson API, in the order of lessons/README.md's reference.
-std::span<const LessonApiFunction> lessonApiFunctions();
+/// The lesson API, in the order lessons/README.md documents it.
+std::span<const ApiFunction> lessonApiFunctions();
+
+/// The API function of a name, or nullptr.
+const ApiFunction* findApiFunction(std::string_view name);
 
 } // namespace hc::scripting

@@ -133,10 +133,12 @@ QWidget* LessonEditor::buildSidePane() {
     layout->setContentsMargins(4, 0, 0, 0);
     layout->addWidget(new QLabel(tr("Lesson API (double-click or Enter inserts)"), pane));
     m_api = new QListWidget(pane);
-    for (const scripting::LessonApiFunction& f : scripting::lessonApiFunctions()) {
-        auto* item = new QListWidgetItem(QString::fromUtf8(f.signature), m_api);
-        item->setData(kSignatureRole, QString::fromUtf8(f.signature));
-        item->setToolTip(QString::fromUtf8(f.help));
+    for (const scripting::ApiFunction& f : scripting::lessonApiFunctions()) {
+        auto* item = new QListWidgetItem(
+            QString::fromUtf8(f.signature.data(), qsizetype(f.signature.size())), m_api);
+        item->setData(kSignatureRole,
+                      QString::fromUtf8(f.signature.data(), qsizetype(f.signature.size())));
+        item->setToolTip(QString::fromUtf8(f.help.data(), qsizetype(f.help.size())));
     }
     m_api->setFont(m_editor->font());
     m_api->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff); // long signatures elide
@@ -322,6 +324,15 @@ QString LessonEditor::fileName() const {
     return m_path.isEmpty() ? QStringLiteral("untitled.lua") : QFileInfo(m_path).fileName();
 }
 
+// An unsaved lesson requires modules from where it will be saved (lesson_run.h,
+// moduleFolders()).
+QString LessonEditor::modulePath() const {
+    if (!m_path.isEmpty())
+        return m_path;
+    auto folder = scripting::userLessonsDir();
+    return folder ? QDir(qstr(*folder)).filePath(fileName()) : fileName();
+}
+
 bool LessonEditor::isModified() const {
     return m_editor->document()->isModified();
 }
@@ -374,6 +385,7 @@ bool LessonEditor::check() {
             answers.push_back(a.toStdString());
     scripting::RunOptions options;
     options.seed = m_seed.value_or(std::random_device{}());
+    options.moduleDirs = scripting::moduleFolders(modulePath().toStdString());
     LibraryHost host(m_workbench->session()->library());
     QStringList lines;
     const std::string name = fileName().toStdString();
@@ -405,7 +417,7 @@ void LessonEditor::tryIt() {
         return;
     m_trying = true;
     m_workbench->enterStudentMode();
-    m_workbench->studentMode()->startPreview(source(), fileName());
+    m_workbench->studentMode()->startPreview(source(), modulePath());
     hide();
 }
 

@@ -96,6 +96,7 @@ private:
     void setStatus(const QString& text, bool error = false);
     void updateTitle();
     void previewEnded();
+    QString modulePath() const;
 
     MainWindow* m_workbench;
     LuaEditor* m_editor;

@@ -51,8 +51,8 @@ LuaHighlighter::LuaHighlighter(QTextDocument* document) : QSyntaxHighlighter(doc
     m_rules.push_back({QRegularExpression(QStringLiteral("\\b(%1)\\b").arg(keywords.join('|'))),
                        textFormat(QColor(0x6c, 0x34, 0x83), true)});
     QStringList api;
-    for (const scripting::LessonApiFunction& f : scripting::lessonApiFunctions())
-        api << QString::fromLatin1(f.name);
+    for (const scripting::ApiFunction& f : scripting::lessonApiFunctions())
+        api << QString::fromUtf8(f.name.data(), qsizetype(f.name.size()));
     m_rules.push_back(
         {QRegularExpression(QStringLiteral("\\b(%1)\\b(?=\\s*[({\"])").arg(api.join('|'))),
          textFormat(QColor(0x1f, 0x61, 0x8d), true)});

@@ -13,6 +13,7 @@
 #include <QDateTime>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
@@ -118,7 +119,8 @@ void StudentMode::startPreview(const QString& source, const QString& fileName) {
     m_students->setEnabled(false);
     m_newStudent->setEnabled(false);
     m_notice->setText(
-        tr("Trying out %1 as a preview student: no answer is recorded.").arg(fileName));
+        tr("Trying out %1 as a preview student: no answer is recorded.")
+            .arg(QFileInfo(fileName).fileName()));
     m_notice->show();
     m_player->begin({});
     m_pages->setCurrentWidget(m_player);

@@ -36,7 +36,8 @@ public:
     /// Reads the lesson folders again (a lesson was saved).
     void reloadLessons();
     /// Plays a lesson from its text for a preview student (the lesson editor's Try it):
-    /// nothing is recorded and the student list is locked until the preview ends.
+    /// nothing is recorded and the student list is locked until the preview ends. `fileName`
+    /// names it in errors, and require() looks beside it.
     void startPreview(const QString& source, const QString& fileName);
     bool isPreviewing() const { return m_previewing; }
     /// Adds a student profile and makes it the current one; errors are returned.

@@ -25,6 +25,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDir>
+#include <QFile>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
@@ -161,6 +162,18 @@ TEST_F(LessonEditorTest, CheckTranscriptIsTheHeadlessRunOfLessonRun) {
                                          [&](const std::string& l) { direct << qstr(l); })
                     .ok());
     EXPECT_EQ(direct, lines);
+}
+
+TEST_F(LessonEditorTest, CheckRequiresModulesFromTheUsersLessonsFolder) {
+    // an unsaved lesson finds the modules of the folder it will be saved in
+    ASSERT_TRUE(QDir().mkpath(m_dir.filePath("data/handcode/lessons")));
+    QFile module(m_dir.filePath("data/handcode/lessons/greetings.lua"));
+    ASSERT_TRUE(module.open(QIODevice::WriteOnly));
+    module.write("return { hello = function() say(\"hello from a module\") end }\n");
+    module.close();
+    editor().setSource("lesson { title = \"Modules\" }\nrequire(\"greetings\").hello()\n");
+    ASSERT_TRUE(editor().check()) << editor().statusText().toStdString();
+    EXPECT_TRUE(transcript().contains("say: hello from a module"));
 }
 
 TEST_F(LessonEditorTest, TryItPlaysForAPreviewStudentAndRecordsNothing) {

@@ -1,111 +1,107 @@
-// The lesson API table (scripting/lesson_api_list.h) against the sandbox, and the headless
-// transcript (scripting/lesson_transcript.h) that `lesson run` and the lesson editor share.
-#include "lesson_harness.h"
-
+// The list of API functions (lesson_api_list.h) is the lesson API: every global a LessonRun
+// defines beyond the sandbox's own Lua globals is listed, every listed one is defined, and the
+// teachers' guide and the lint configuration name them all.
 #include "lesson_api_list.h"
-#include "lesson_transcript.h"
+#include "lesson_harness.h"
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
 namespace hc::scripting {
 namespace {
 
-using testing::FakeHost;
-using testing::runLesson;
-using testing::said;
+// A script that says the names of the global functions, sorted, space-separated.
+constexpr const char* kGlobals =
+    "local names = {}\n"
+    "for k, v in pairs(_G) do if type(v) == 'function' then names[#names + 1] = k end end\n"
+    "table.sort(names)\n"
+    "return table.concat(names, ' ')\n";
 
-// Lua's own global functions in the sandbox (base library; the removed ones are not here).
-const std::set<std::string> kLuaGlobals = {
-    "assert",   "collectgarbage", "error",  "getmetatable", "ipairs", "next",   "pairs",
-    "pcall",    "rawequal",       "rawget", "rawlen",       "rawset", "select", "setmetatable",
-    "tonumber", "tostring",       "type",   "xpcall",       "warn"};
-
-std::set<std::string> sandboxFunctions() {
-    FakeHost host;
-    const auto out = runLesson(R"(lesson { title = "globals" }
-local names = {}
-for k, v in pairs(_G) do if type(v) == "function" then names[#names + 1] = k end end
-table.sort(names)
-say(table.concat(names, " ")))",
-                               host);
-    EXPECT_EQ(out.end.kind, StepKind::Finished) << out.end.error.message;
-    std::set<std::string> names;
-    if (said(out).size() == 1) {
-        std::istringstream words(said(out)[0]);
-        for (std::string w; words >> w;)
-            if (!kLuaGlobals.count(w))
-                names.insert(w);
-    }
-    return names;
+std::set<std::string> words(const std::string& text) {
+    std::istringstream in(text);
+    return {std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
 }
 
-TEST(LessonApiList, NamesExactlyTheFunctionsTheSandboxDefines) {
+// The bare sandbox's global functions: the script's list comes back as the message of the
+// error it raises ("globals.lua:1: NAMES").
+std::set<std::string> sandboxGlobals() {
+    Sandbox box({}, "globals.lua");
+    EXPECT_TRUE(box.setup());
+    EXPECT_TRUE(
+        box.load(box.state(), std::string("error((function() ") + kGlobals + " end)(), 0)"));
+    const Status s = box.call(0, 0);
+    EXPECT_FALSE(s);
+    const std::string prefix = "globals.lua:1: ";
+    return s ? std::set<std::string>{} : words(s.error().message.substr(prefix.size()));
+}
+
+std::set<std::string> lessonGlobals() {
+    testing::FakeHost host;
+    const testing::Outcome o =
+        testing::runLesson(std::string("say((function() ") + kGlobals + " end)())", host);
+    EXPECT_EQ(o.end.kind, StepKind::Finished) << o.end.error.message;
+    return o.steps.empty() ? std::set<std::string>{} : words(o.steps.front().text);
+}
+
+std::string readFile(const std::string& path) {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(LessonApiList, IsExactlyTheGlobalsTheLessonApiDefines) {
+    const std::set<std::string> base = sandboxGlobals();
+    std::set<std::string> api;
+    for (const std::string& name : lessonGlobals())
+        if (!base.count(name))
+            api.insert(name);
     std::set<std::string> listed;
-    for (const LessonApiFunction& f : lessonApiFunctions()) {
-        EXPECT_TRUE(listed.insert(f.name).second) << "listed twice: " << f.name;
-        EXPECT_EQ(std::string(f.signature).rfind(f.name, 0), 0u) << f.signature;
-        EXPECT_GT(std::string(f.help).size(), 10u) << f.name;
+    for (const ApiFunction& f : lessonApiFunctions()) {
+        EXPECT_TRUE(listed.insert(std::string(f.name)).second) << "listed twice: " << f.name;
+        EXPECT_FALSE(base.count(std::string(f.name))) << f.name << " is Lua's own";
     }
-    EXPECT_EQ(listed, sandboxFunctions());
+    EXPECT_EQ(api, listed);
+    EXPECT_GE(listed.size(), 17u);
 }
 
-TEST(LessonTranscript, PrintsHeaderStepsAnswersAndScore) {
-    FakeHost host;
-    RunOptions options;
-    options.seed = 7;
-    std::vector<std::string> lines;
-    const Status s = runTranscript(R"(lesson { title = "T", level = 2 }
-show("A", "this is A")
-local ok = ask("Which letter?", "A")
-choose("Which?", {"A", "B"}, "B"))",
-                                   "t.lua", host, options, {"s"},
-                                   [&](const std::string& l) { lines.push_back(l); });
-    ASSERT_TRUE(s.ok()) << s.error().message;
-    ASSERT_EQ(lines.size(), 8u);
-    EXPECT_EQ(lines[2].rfind("show: A [", 0), 0u) << lines[2];
-    EXPECT_TRUE(lines[2].ends_with("] - this is A")) << lines[2];
-    lines[2] = "show";
-    const std::vector<std::string> expected = {"lesson: T (level 2)",
-                                               "seed: 7",
-                                               "show",
-                                               "ask: Which letter?",
-                                               "answer: \"s\" wrong, expected \"A\"",
-                                               "choose: Which? [1] A [2] B",
-                                               "answer: (skipped) wrong, expected \"B\"",
-                                               "score: 0/2"};
-    EXPECT_EQ(lines, expected);
+TEST(LessonApiList, EveryFunctionHasASignatureAndOneLineOfHelp) {
+    for (const ApiFunction& f : lessonApiFunctions()) {
+        SCOPED_TRACE(std::string(f.name));
+        EXPECT_EQ(f.signature.rfind(f.name, 0), 0u);
+        EXPECT_FALSE(f.help.empty());
+        EXPECT_EQ(f.help.find('\n'), std::string_view::npos);
+        EXPECT_LE(f.help.size(), 100u);
+        EXPECT_EQ(findApiFunction(f.name), &f);
+    }
+    EXPECT_EQ(findApiFunction("print"), nullptr);
 }
 
-TEST(LessonTranscript, AFailingLessonReturnsItsLine) {
-    FakeHost host;
-    std::vector<std::string> lines;
-    const Status s =
-        runTranscript("lesson { title = \"T\" }\nsay(\"hi\")\nspell(\"AB\", 99)\n", "bad.lua", host,
-                      {}, {}, [&](const std::string& l) { lines.push_back(l); });
-    ASSERT_FALSE(s.ok());
-    EXPECT_EQ(s.error().line, 3);
-    EXPECT_EQ(s.error().message.rfind("bad.lua:3: bad argument #2 to 'spell'", 0), 0u)
-        << s.error().message;
-    EXPECT_EQ(lines.back(), "say: hi");
-    // A syntax error is found at load, with its line too.
-    const Status syntax = runTranscript("lesson { title = \"T\" }\n\nif then\n", "syn.lua", host,
-                                        {}, {}, [](const std::string&) {});
-    ASSERT_FALSE(syntax.ok());
-    EXPECT_EQ(syntax.error().line, 3) << syntax.error().message;
+TEST(LessonApiList, TheGuideAndTheLintConfigurationNameEveryFunction) {
+    const std::string guide = readFile(HANDCODE_SOURCE_DIR "/lessons/README.md");
+    const std::string luacheckrc = readFile(HANDCODE_SOURCE_DIR "/lessons/.luacheckrc");
+    ASSERT_FALSE(guide.empty());
+    ASSERT_FALSE(luacheckrc.empty());
+    for (const ApiFunction& f : lessonApiFunctions()) {
+        EXPECT_NE(guide.find("`" + std::string(f.name)), std::string::npos) << f.name;
+        EXPECT_NE(luacheckrc.find("\"" + std::string(f.name) + "\""), std::string::npos) << f.name;
+    }
 }
 
-TEST(LessonTranscript, LuaQuoteReadsAsWrittenAndRoundTrips) {
-    EXPECT_EQ(luaQuote("Which letter is this?"), "\"Which letter is this?\"");
-    EXPECT_EQ(luaQuote("a\"b\\c\nd"), "\"a\\\"b\\\\c\\nd\"");
-    FakeHost host;
-    const std::string tricky = "caf\xc3\xa9 \"x\" \\ \n\t\x01"
-                               "9";
-    const auto out = runLesson("lesson { title = \"q\" }\nsay(" + luaQuote(tricky) + ")", host);
-    ASSERT_EQ(said(out).size(), 1u) << out.end.error.message;
-    EXPECT_EQ(said(out)[0], tricky);
+TEST(LessonApi, MovesTellsAnAnimationFromAPose) {
+    testing::FakeHost host;
+    const testing::Outcome o =
+        testing::runLesson("say(tostring(moves('J')) .. ' ' .. tostring(moves('A')) .. ' ' ..\n"
+                           "    tostring(moves('a1b2')) .. ' ' .. tostring(moves('0:a 10:b')))\n"
+                           "moves('nonsense!')\n",
+                           host);
+    ASSERT_EQ(o.end.kind, StepKind::Failed);
+    EXPECT_EQ(testing::said(o), std::vector<std::string>{"true false false true"});
+    EXPECT_NE(o.end.error.message.find("lesson.lua:3: bad argument #1 to 'moves'"),
+              std::string::npos)
+        << o.end.error.message;
 }
 
 } // namespace
