@@ -75,7 +75,9 @@ TEST_F(LessonEditorScreenshots, EditorWithAnErrorMarked) {
     editor->setSeed(3);
     ASSERT_TRUE(QTest::qWaitForWindowExposed(editor));
     EXPECT_FALSE(editor->check());
-    editor->apiList()->setCurrentRow(4); // show(...): its help under the list
+    // spell(...) selected: its help under the list
+    editor->apiList()->setCurrentItem(
+        editor->apiList()->findItems("spell(", Qt::MatchStartsWith).value(0));
     settle(300);
     EXPECT_TRUE(editor->grab().save(QDir(m_out).filePath("lesson-editor.png")));
 }
