@@ -41,18 +41,6 @@ std::vector<Word> splitWords(std::string_view line) {
     return words;
 }
 
-std::vector<std::string_view> splitFields(std::string_view line) {
-    std::vector<std::string_view> fields;
-    std::size_t start = 0;
-    for (;;) {
-        std::size_t tab = line.find('\t', start);
-        fields.push_back(line.substr(start, tab == std::string_view::npos ? tab : tab - start));
-        if (tab == std::string_view::npos)
-            return fields;
-        start = tab + 1;
-    }
-}
-
 Status checkProfile(std::string_view name) {
     if (!builtinProfile(name))
         return Error{"unknown quantization profile '" + std::string(name) +
@@ -266,7 +254,7 @@ private:
     }
 
     void libraryLine(std::string_view line) {
-        auto fields = splitFields(line);
+        auto fields = text::splitTabs(line);
         if (fields.size() < 4 || fields.size() > 5) {
             fail(0, "expected 4 or 5 tab-separated fields (name, category, code, notes[, tags]), "
                     "found " +

@@ -55,7 +55,7 @@ int show(lua_State* L) {
 
 // Builds the spelling into the step; false with the message in run.scratch.
 bool buildSpelling(LessonRun& run, Step& step) {
-    auto spelling = spellForLesson(step.name, step.lettersPerSecond, run.host());
+    auto spelling = spellForLesson(step.subject, step.lettersPerSecond, run.host());
     if (!spelling) {
         run.scratch = spelling.error().describe();
         return false;
@@ -79,7 +79,7 @@ int spell(lua_State* L) {
     const char* caption = luaL_optstring(L, 3, "");
     LessonRun& run = LessonRun::of(L);
     Step& step = run.beginStep(StepKind::Spell);
-    step.name = word;
+    step.subject = word;
     step.lettersPerSecond = lettersPerSecond;
     step.text = caption;
     if (!buildSpelling(run, step))
@@ -134,7 +134,7 @@ const char* lettersPerSecondRangeMessage(bool orNone) {
 }
 
 // Seconds a spelled word's last letter stays before the hand relaxes: long enough to be read
-// as the end of the word at any lesson speed.
+// as the end of the word at any letters per second a lesson spells at.
 constexpr double kLessonEndHoldSeconds = 0.6;
 
 Result<Spelling> spellForLesson(std::string_view word, double lettersPerSecond,

@@ -102,7 +102,7 @@ int record(lua_State* L) {
         return luaL_argerror(L, 3, lettersPerSecondRangeMessage(true));
     LessonRun& run = LessonRun::of(L);
     Step& step = run.beginStep(StepKind::Record);
-    step.name = item;
+    step.subject = item;
     step.right = right;
     step.lettersPerSecond = lettersPerSecond;
     return run.yieldStep(L);

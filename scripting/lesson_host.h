@@ -32,8 +32,8 @@ public:
 
 /// How a lesson spells `word` at `lettersPerSecond` (the lessons' range, fingerspelling.h):
 /// the host's letters and planner, the hand relaxed at both ends with the last letter held a
-/// moment. The spell() step and a front end's replay at another speed both use it, so a replay
-/// is the same animation, only slower or faster.
+/// moment. The spell() step and a front end's replay at other letters per second both use it,
+/// so a replay is the same animation, only slower or faster.
 Result<Spelling> spellForLesson(std::string_view word, double lettersPerSecond,
                                 LessonHost& host);
 

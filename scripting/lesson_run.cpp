@@ -182,7 +182,7 @@ bool LessonRun::resolveInto(Step& step, std::string_view what) {
         scratch = "not a library entry, and not a code: " + motion.error().describe();
         return false;
     }
-    step.name = std::string(what);
+    step.subject = std::string(what);
     step.code = motion->isAnimation() ? text : compact(motion->pose());
     step.motion = std::move(motion).value();
     return true;

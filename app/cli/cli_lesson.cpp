@@ -92,15 +92,15 @@ std::string describe(const scripting::Step& s) {
     case StepKind::Hand:
         return "hand: " + s.text;
     case StepKind::Show:
-        return withCaption("show: " + (s.name == s.code ? "" : s.name + " ") +
+        return withCaption("show: " + (s.subject == s.code ? "" : s.subject + " ") +
                                (s.motion.isAnimation() ? "(animation)" : "[" + s.code + "]"),
                            s.text);
     case StepKind::Spell:
-        return withCaption("spell: " + s.name + " at " + text::formatNumber(s.lettersPerSecond) +
+        return withCaption("spell: " + s.subject + " at " + text::formatNumber(s.lettersPerSecond) +
                                " letters/s (" + seconds(s.seconds) + ")",
                            s.text);
     case StepKind::Play:
-        return withCaption("play: " + s.name + " at " + text::formatNumber(s.speed) + "x (" +
+        return withCaption("play: " + s.subject + " at " + text::formatNumber(s.speed) + "x (" +
                                seconds(s.seconds) + ")",
                            s.text);
     case StepKind::Wait:
@@ -114,11 +114,11 @@ std::string describe(const scripting::Step& s) {
         return line;
     }
     case StepKind::Reproduce:
-        return withCaption("reproduce: " + s.name + " (within " +
+        return withCaption("reproduce: " + s.subject + " (within " +
                                text::formatNumber(s.toleranceMm) + " mm)",
                            s.text);
     case StepKind::Record:
-        return "record: " + s.name + (s.right ? " right" : " wrong") +
+        return "record: " + s.subject + (s.right ? " right" : " wrong") +
                (s.lettersPerSecond > 0
                     ? " (" + text::formatNumber(s.lettersPerSecond) + " letters/s)"
                     : "");

@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -236,19 +237,6 @@ int runRender(const Invocation& inv) {
 
 namespace {
 
-std::vector<std::string> splitTabs(const std::string& line) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    for (;;) {
-        const auto tab = line.find('\t', start);
-        out.push_back(
-            line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
-        if (tab == std::string::npos)
-            return out;
-        start = tab + 1;
-    }
-}
-
 struct SheetInput {
     std::vector<SheetEntry> entries;
     const AslResolver* resolver = nullptr;
@@ -280,25 +268,25 @@ std::optional<Error> addEntry(SheetInput& in, const std::string& name, const std
 }
 
 std::optional<Error> readSheetFile(SheetInput& in, const std::string& file) {
-    std::ifstream stream(file);
+    std::ifstream stream(file, std::ios::binary);
     if (!stream)
         return Error{"cannot read '" + file + "'"};
-    std::string line;
+    const std::string content{std::istreambuf_iterator<char>(stream),
+                              std::istreambuf_iterator<char>()};
     int number = 0;
-    while (std::getline(stream, line)) {
+    for (const std::string_view line : text::splitLines(content)) {
         ++number;
-        if (!line.empty() && line.back() == '\r')
-            line.pop_back();
-        if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t") == std::string::npos)
+        if (line.empty() || line[0] == '#' ||
+            line.find_first_not_of(" \t") == std::string_view::npos)
             continue;
-        const std::vector<std::string> fields = splitTabs(line);
+        const std::vector<std::string_view> fields = text::splitTabs(line);
         if (fields.size() < 2)
             return Error{"expected name<TAB>code", number, int(line.size()) + 1};
         // name<TAB>code, or a library export line name<TAB>category<TAB>code<TAB>notes.
         const bool library = fields.size() >= 3;
-        const std::string& code = library ? fields[2] : fields[1];
+        const std::string_view code = library ? fields[2] : fields[1];
         const int column0 = int(fields[0].size() + 1 + (library ? fields[1].size() + 1 : 0));
-        if (auto err = addEntry(in, fields[0], code, number, column0))
+        if (auto err = addEntry(in, std::string(fields[0]), std::string(code), number, column0))
             return err;
     }
     return std::nullopt;

@@ -5,7 +5,7 @@ add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.c
             duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
             keyboardreference.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
             librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
-            progressview.cpp appmenus.cpp appsettings.cpp closeprompts.cpp statusreport.cpp
+            progressview.cpp appmenus.cpp appsettings.cpp closeprompts.cpp speedbox.cpp statusreport.cpp
             proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_desktop PUBLIC handcode_session handcode_view handcode_db handcode_core Qt6::Widgets)

@@ -62,7 +62,7 @@ DofPanel::DofPanel(Session* session, BendOrder order, QWidget* parent)
         const DofInfo& info = dofInfo(i);
         if (!group || info.digit != current) {
             current = info.digit;
-            QString name = QString::fromUtf8(digitName(current).data());
+            QString name = qstr(digitName(current));
             name[0] = name[0].toUpper();
             group = new QTreeWidgetItem(m_tree, {name});
             group->setFirstColumnSpanned(true);

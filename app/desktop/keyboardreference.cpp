@@ -2,6 +2,7 @@
 
 #include "dofpanel.h"
 #include "offscreenrender.h"
+#include "qtext.h"
 
 #include <QDialogButtonBox>
 #include <QHBoxLayout>
@@ -38,7 +39,7 @@ KeyboardReference::KeyboardReference(BendOrder order, QWidget* parent) : QDialog
         const DofInfo& info = dofInfo(i);
         if (i == 0 || info.digit != group) {
             group = info.digit;
-            QString name = QString::fromUtf8(digitName(group).data());
+            QString name = qstr(digitName(group));
             name[0] = name[0].toUpper();
             html += QStringLiteral("<tr><td colspan='3'><b>%1</b></td></tr>").arg(name);
         }

@@ -283,7 +283,7 @@ void LessonPlayer::onStep(const scripting::Step& s) {
         s.kind == StepKind::Reproduce
             ? tr("Make %1 on the hand with the letter keys, then press Enter (or type its "
                  "code in the box).%2")
-                  .arg(qstr(s.name), text.isEmpty() ? QString() : "\n" + text)
+                  .arg(qstr(s.subject), text.isEmpty() ? QString() : "\n" + text)
             : text);
     m_question->show();
     m_answer->clear();

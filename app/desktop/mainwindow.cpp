@@ -5,6 +5,7 @@
 #include "lessonsession.h"
 #include "librarypanel.h"
 #include "qtext.h"
+#include "speedbox.h"
 #include "studentmode.h"
 
 #include <QAction>
@@ -37,7 +38,6 @@ namespace hc {
 namespace {
 
 constexpr int kTimelineSteps = 1000;
-constexpr double kSpeeds[] = {0.25, 0.5, 0.75, 1.0, 1.5, 2.0};
 
 QLabel* makeErrorLabel(QWidget* parent) {
     auto* label = new QLabel(parent);
@@ -242,11 +242,7 @@ QWidget* MainWindow::buildTransport(QWidget* parent) {
 
     row->addSpacing(6);
     row->addWidget(new QLabel(tr("Speed:"), bar));
-    m_speed = new QComboBox(bar);
-    for (double s : kSpeeds)
-        m_speed->addItem(QStringLiteral("%1\u00d7").arg(s), s);
-    m_speed->setCurrentIndex(3);
-    m_speed->setToolTip(tr("Playback speed of animations"));
+    m_speed = makeSpeedBox(bar, tr("Playback speed of animations"));
     row->addWidget(m_speed);
 
     m_loop = new QCheckBox(tr("Loop"), bar);

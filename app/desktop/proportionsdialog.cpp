@@ -1,5 +1,7 @@
 #include "proportionsdialog.h"
 
+#include "qtext.h"
+
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -18,7 +20,7 @@ double clampScale(double v) {
 }
 
 QString digitKey(Digit d) {
-    return QStringLiteral("hand/%1").arg(QString::fromUtf8(digitName(d).data()));
+    return QStringLiteral("hand/%1").arg(qstr(digitName(d)));
 }
 
 } // namespace
@@ -71,7 +73,7 @@ ProportionsDialog::ProportionsDialog(const HandProportions& proportions, QWidget
     m_overall = makeSpin();
     form->addRow(tr("Overall size:"), m_overall);
     for (Digit d : kDigits) {
-        QString name = QString::fromUtf8(digitName(d).data());
+        QString name = qstr(digitName(d));
         name[0] = name[0].toUpper();
         m_digits[std::size_t(d)] = makeSpin();
         form->addRow(tr("%1 length:").arg(name), m_digits[std::size_t(d)]);

@@ -2,6 +2,7 @@
 
 #include "animationauthoring.h"
 #include "session.h"
+#include "speedbox.h"
 #include "timelinewidget.h"
 
 #include <QCheckBox>
@@ -18,7 +19,6 @@ namespace hc {
 
 namespace {
 
-constexpr double kSpeeds[] = {0.25, 0.5, 0.75, 1.0, 1.5, 2.0};
 constexpr Interpolation kModes[] = {Interpolation::Flat, Interpolation::Linear,
                                     Interpolation::Stepped, Interpolation::Smooth};
 
@@ -100,11 +100,7 @@ TimelineDock::TimelineDock(AnimationAuthoring* authoring, QWidget* parent)
     m_fps->setDecimals(2);
     m_fps->setSuffix(tr(" fps"));
     row->addWidget(m_fps);
-    m_speed = new QComboBox(box);
-    for (double s : kSpeeds)
-        m_speed->addItem(QStringLiteral("%1\u00d7").arg(s), s);
-    m_speed->setCurrentIndex(3);
-    m_speed->setToolTip(tr("Playback speed"));
+    m_speed = makeSpeedBox(box, tr("Playback speed"));
     row->addWidget(m_speed);
     m_loop = new QCheckBox(tr("Loop"), box);
     m_loop->setChecked(m_authoring->session()->player()->isLooping());

@@ -17,6 +17,8 @@ class AnimationPlayer : public QObject {
 public:
     static constexpr double kMinSpeed = 0.25;
     static constexpr double kMaxSpeed = 2.0;
+    /// The speeds a front end offers, slowest first; 1 (the animation's own rate) among them.
+    static constexpr double kSpeedChoices[] = {0.25, 0.5, 0.75, 1.0, 1.5, 2.0};
     /// Wall-clock seconds the last pose is held before a looping animation starts again.
     static constexpr double kLoopPause = 0.6;
 

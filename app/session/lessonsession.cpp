@@ -393,12 +393,12 @@ bool LessonSession::playLastShown(double lettersPerSecond, double speed, bool ca
         } else {
             LibraryHost fallback(m_session->library());
             scripting::LessonHost& host = m_host ? *m_host : fallback;
-            auto spelled = scripting::spellForLesson(s.name, clampedLettersPerSecond, host);
+            auto spelled = scripting::spellForLesson(s.subject, clampedLettersPerSecond, host);
             if (!spelled)
                 return false;
             spelling = std::move(spelled).value();
         }
-        m_session->playSpelling(std::move(spelling), qstr(s.name).toUpper(), captioned);
+        m_session->playSpelling(std::move(spelling), qstr(s.subject).toUpper(), captioned);
         return true;
     }
     case StepKind::Play:
@@ -434,7 +434,7 @@ std::optional<Grade> LessonSession::checkPose() {
 
 QString LessonSession::feedbackFor(const Grade& g, const Step& question) {
     if (question.kind == StepKind::Reproduce) {
-        const QString shape = qstr(question.name);
+        const QString shape = qstr(question.subject);
         QString line = g.right ? tr("\u2714 Right: that is %1").arg(shape)
                        : g.skipped ? tr("\u2718 Skipped: the shape was %1").arg(shape)
                                    : tr("\u2718 Not quite %1").arg(shape);
@@ -458,7 +458,7 @@ void LessonSession::onAnswered(const Grade& g) {
     db::Attempt a;
     a.at = now();
     a.lesson = title().toStdString();
-    a.item = wasReproduce && !m_step.name.empty() ? m_step.name : g.expected;
+    a.item = wasReproduce && !m_step.subject.empty() ? m_step.subject : g.expected;
     a.answer = g.given;
     a.right = g.right;
     a.lettersPerSecond = m_lastShown.kind == StepKind::Spell ? m_lastLettersPerSecond : 0;
@@ -487,7 +487,7 @@ void LessonSession::onAnswered(const Grade& g) {
 // record(item, ok, lps): completes the answer just given to the same item, else is an
 // answer of its own.
 void LessonSession::record(const Step& s) {
-    if (m_pending && scripting::sameAnswer(m_pending->item, s.name)) {
+    if (m_pending && scripting::sameAnswer(m_pending->item, s.subject)) {
         m_pending->right = s.right;
         if (s.lettersPerSecond > 0)
             m_pending->lettersPerSecond = s.lettersPerSecond;
@@ -498,7 +498,7 @@ void LessonSession::record(const Step& s) {
     db::Attempt a;
     a.at = now();
     a.lesson = title().toStdString();
-    a.item = s.name;
+    a.item = s.subject;
     a.right = s.right;
     a.lettersPerSecond = s.lettersPerSecond;
     save(a);

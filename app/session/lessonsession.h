@@ -94,7 +94,7 @@ public:
     /// (brought into the lessons' range), an animation at `speed` times its rate. After the
     /// answer a word is replayed with its letters highlighted.
     void replay(double lettersPerSecond, double speed = 1);
-    /// The speed of the last word spelled (0 when none was).
+    /// The letters per second of the last word spelled (0 when none was).
     double lettersPerSecond() const { return m_lastLettersPerSecond; }
 
     /// What the lesson card shows: the last say() text, or the current display step's caption.

@@ -65,8 +65,9 @@ constexpr double kDefaultLettersPerSecond = 2.0;
 /// What the sequencer accepts (the command line, the workbench's Spell field).
 constexpr double kMinLettersPerSecond = 0.25;
 constexpr double kMaxLettersPerSecond = 10.0;
-/// What a lesson may spell at, and what a student's speed control and replays offer: from a
-/// slow, letter-by-letter 0.5 to fluent adult fingerspelling (kFluentMaxLettersPerSecond).
+/// What a lesson may spell at, and what a student's letters-per-second slider and replays
+/// offer: from a slow, letter-by-letter 0.5 to fluent adult fingerspelling
+/// (kFluentMaxLettersPerSecond).
 /// The Lua API, the lesson session, the student's slider and recorded results share it.
 constexpr double kLessonMinLettersPerSecond = 0.5;
 constexpr double kLessonMaxLettersPerSecond = 6.0;
@@ -78,9 +79,9 @@ double clampLessonLettersPerSecond(double lettersPerSecond);
 /// Fewest frames a letter's slot may have (a hold and a transition of at least one frame).
 constexpr double kMinFramesPerLetter = 2.0;
 
-/// Speed up to which holds are exact (the citation forms a student copies).
+/// Letters per second up to which holds are exact (the citation forms a student copies).
 constexpr double kCitationLettersPerSecond = 2.0;
-/// Speed from which the anticipation is at its largest.
+/// Letters per second from which the anticipation is at its largest.
 constexpr double kFluentMaxLettersPerSecond = 6.0;
 /// The largest share of the way to the next key that a hold's second key anticipates.
 constexpr double kMaxAnticipation = 0.5;
@@ -109,7 +110,8 @@ struct SpellOptions {
     /// Seconds the last letter is held beyond its slot before the hand goes to rest (0..5), so
     /// that a viewer sees where the word ended.
     double endHoldSeconds = 0;
-    /// Scale of the speed-dependent anticipation, 0..1 (0: every hold exact at every speed).
+    /// Scale of the anticipation that grows with the letters per second, 0..1 (0: every hold
+    /// exact at every rate).
     double coarticulation = 1.0;
     /// Optional: via poses for transitions (none: straight interpolation).
     TransitionPlanner planner;

@@ -25,6 +25,17 @@ std::vector<std::string_view> splitLines(std::string_view text) {
     return lines;
 }
 
+std::vector<std::string_view> splitTabs(std::string_view line) {
+    std::vector<std::string_view> fields;
+    for (std::size_t start = 0;;) {
+        const std::size_t tab = line.find('\t', start);
+        fields.push_back(line.substr(start, tab == std::string_view::npos ? tab : tab - start));
+        if (tab == std::string_view::npos)
+            return fields;
+        start = tab + 1;
+    }
+}
+
 int columnOf(std::string_view line, std::size_t offset) {
     // A character starts at every byte that is not a continuation byte (10xxxxxx). The readers
     // ask this for every word they report, so count eight bytes at a time: a byte is a

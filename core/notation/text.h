@@ -16,6 +16,9 @@ namespace hc::text {
 /// texts read alike. A final line without a newline is a line; a text ending in '\n' ends with
 /// an empty line ("a\n" gives {"a", ""}), and "" gives {""}. The views point into `text`.
 std::vector<std::string_view> splitLines(std::string_view text);
+/// The tab-separated fields of `line`, empty ones kept ("a\t\tb" gives {"a", "", "b"}; ""
+/// gives {""}). The views point into `line`.
+std::vector<std::string_view> splitTabs(std::string_view line);
 
 /// ASCII character classes of the text formats (no locale).
 constexpr bool isAsciiLetter(unsigned char c) {

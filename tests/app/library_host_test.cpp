@@ -91,11 +91,11 @@ TEST_F(LibraryHostTest, ALessonPicksAndShowsEntriesThroughIt) {
     // then: both, in library order, with their codes
     const scripting::Step peace = (*run)->next();
     ASSERT_EQ(peace.kind, scripting::StepKind::Show) << peace.error.message;
-    EXPECT_EQ(peace.name, "Peace");
+    EXPECT_EQ(peace.subject, "Peace");
     EXPECT_EQ(peace.code, "hLm6n9o6pq6r8s6T");
     const scripting::Step wave = (*run)->next();
     ASSERT_EQ(wave.kind, scripting::StepKind::Show);
-    EXPECT_EQ(wave.name, "Wave");
+    EXPECT_EQ(wave.subject, "Wave");
     EXPECT_TRUE(wave.motion.isAnimation());
     EXPECT_EQ((*run)->next().kind, scripting::StepKind::Finished);
 }

@@ -201,8 +201,8 @@ TEST_P(EveryShippedLesson, ShowsNoAnswerBeforeItIsGiven) {
                              s.kind != StepKind::Play)
                              return;
                          seen.clear();
-                         shownName = QString::fromStdString(s.name);
-                         auto entry = m_window->session()->library()->find(s.name);
+                         shownName = QString::fromStdString(s.subject);
+                         auto entry = m_window->session()->library()->find(s.subject);
                          shownIsItem = s.kind == StepKind::Spell || (entry && *entry);
                      });
     QDeadlineTimer deadline(120000);
@@ -433,7 +433,7 @@ show("A")
     ASSERT_TRUE(waitUntil(
         [&] {
             lesson()->next();
-            return lesson()->step().kind == StepKind::Spell && lesson()->step().name == "DOG";
+            return lesson()->step().kind == StepKind::Spell && lesson()->step().subject == "DOG";
         },
         5000));
     EXPECT_EQ(player()->captionText(), "");

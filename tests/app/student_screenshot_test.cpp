@@ -117,7 +117,7 @@ TEST(StudentScreenshots, LessonQuizAndProgress) {
     EXPECT_TRUE(windowShot(w).save(QDir(out).filePath("student-wrong.png")));
 
     ASSERT_TRUE(runUntil(lesson, StepKind::Spell));
-    const QString word = QString::fromStdString(lesson->step().name);
+    const QString word = QString::fromStdString(lesson->step().subject);
     ASSERT_TRUE(runUntil(lesson, StepKind::Ask));
     mode->player()->answerBox()->setText(word.toLower());
     mode->player()->checkButton()->click();

@@ -1,7 +1,7 @@
 // No shipped handshape drives one bone through another (core/hand/collision.h): every entry of
 // every db/seed/*.tsv, each key of an animation, stays within kSoftTissue of the neutral
-// overlap of each capsule pair. paper.tsv is the paper's reference data, kept verbatim: its
-// figures are printed, not judged.
+// overlap of each capsule pair. paper.tsv is the paper's reference data, kept verbatim, and not
+// judged: `build/tools/handcollisions db/seed/paper.tsv` prints its figures.
 
 #include "collision.h"
 #include "motion.h"
@@ -9,7 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -27,11 +26,11 @@ constexpr float kSoftTissue = 4.0f;
 
 using Entry = test::SeedEntry;
 
-// Every entry of the seed files but the paper's (`paper` false), or the paper's alone.
-std::vector<Entry> seedEntries(bool paper) {
+// Every entry of the seed files but the paper's.
+std::vector<Entry> seedEntries() {
     std::vector<Entry> out;
     for (const std::string& file : test::seedFiles())
-        if ((file == "paper.tsv") == paper)
+        if (file != "paper.tsv")
             for (Entry& e : test::readSeedEntries(file))
                 out.push_back(std::move(e));
     return out;
@@ -53,7 +52,7 @@ std::vector<PoseVector> poses(const Entry& e) {
 
 TEST(StaticCollision, NoShippedShapeGoesDeeperThanSoftTissue) {
     const CollisionMeasure measure(HandModel::standard());
-    const std::vector<Entry> entries = seedEntries(false);
+    const std::vector<Entry> entries = seedEntries();
     ASSERT_GT(entries.size(), 60u);
     for (const Entry& e : entries) {
         int key = 0;
@@ -63,26 +62,6 @@ TEST(StaticCollision, NoShippedShapeGoesDeeperThanSoftTissue) {
                 << e.file << ": " << e.name << " key " << key << ": " << r.describe();
             ++key;
         }
-    }
-}
-
-TEST(StaticCollision, ReportsThePapersCodes) {
-    const CollisionMeasure measure(HandModel::standard());
-    const std::vector<Entry> entries = seedEntries(true);
-    ASSERT_GT(entries.size(), 15u);
-    for (const Entry& e : entries) {
-        float worst = 0;
-        std::string what;
-        for (const PoseVector& p : poses(e)) {
-            const Interpenetration r = measure.worst(forwardKinematics(measure.model(), p));
-            if (r.depth > worst) {
-                worst = r.depth;
-                what = r.describe();
-            }
-        }
-        // Reference data: recorded for docs/handmodel.md, never a failure.
-        std::printf("[ paper    ] %-22s %5.1f mm %s\n", e.name.c_str(), double(worst),
-                    what.c_str());
     }
 }
 

@@ -30,6 +30,13 @@ TEST(TextLines, CountALastLineAfterTheFinalNewlineAndOneLineInEmptyText) {
     EXPECT_EQ(text::splitLines(text)[1].data(), text.data() + 3); // views into the text
 }
 
+TEST(TextFields, SplitAtEveryTabKeepingEmptyFields) {
+    EXPECT_EQ(text::splitTabs("name\tcode"), (Lines{"name", "code"}));
+    EXPECT_EQ(text::splitTabs("a\t\tb\t"), (Lines{"a", "", "b", ""}));
+    EXPECT_EQ(text::splitTabs(""), (Lines{""}));
+    EXPECT_EQ(text::splitTabs("no tab"), (Lines{"no tab"}));
+}
+
 TEST(TextColumns, CountUtf8CharactersNotBytes) {
     EXPECT_EQ(text::columnOf("abc", 0), 1);
     EXPECT_EQ(text::columnOf("abc", 2), 3);

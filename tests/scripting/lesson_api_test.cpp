@@ -31,7 +31,7 @@ TEST(LessonApi, EveryDisplayCallIsOneStepInOrder) {
     EXPECT_EQ(o.steps[0].text, "side");
     EXPECT_EQ(o.steps[1].text, "left");
     EXPECT_EQ(o.steps[3].kind, StepKind::Show);
-    EXPECT_EQ(o.steps[3].name, "A");
+    EXPECT_EQ(o.steps[3].subject, "A");
     EXPECT_EQ(o.steps[3].code, compact(*parseCode("0A0")));
     EXPECT_EQ(o.steps[3].text, "the letter A");
     EXPECT_EQ(o.steps[4].kind, StepKind::Spell);
@@ -149,7 +149,7 @@ TEST(LessonApi, RecordIsAStepForTheFrontEndToStore) {
     const testing::Outcome o = runLesson("record('CAT', true, 2.5)", host);
     ASSERT_EQ(o.steps.size(), 1u);
     EXPECT_EQ(o.steps[0].kind, StepKind::Record);
-    EXPECT_EQ(o.steps[0].name, "CAT");
+    EXPECT_EQ(o.steps[0].subject, "CAT");
     EXPECT_TRUE(o.steps[0].right);
     EXPECT_DOUBLE_EQ(o.steps[0].lettersPerSecond, 2.5);
 }
