@@ -14,7 +14,7 @@ target_link_libraries(handcollisions PRIVATE handcode_core)
 
 
 #   handtune     scores the default hand against the paper's codes (the shape criteria of
-#                tests/core/geometry_test.cpp), compares the bend orders and runs a bounded,
+#                tests/core/paper_shapes_test.cpp), compares the bend orders and runs a bounded,
 #                seeded search over HandParameters (docs/handmodel.md, "Tuning method"),
 #                optionally keeping shipped shapes free of collisions (--collide FILE)
 add_executable(handtune tune/main.cpp tune/criteria.cpp tune/search.cpp)

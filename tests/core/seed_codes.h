@@ -2,11 +2,13 @@
 // The shipped content as the shape tests read it: the entries of the db/seed/*.tsv files
 // (name and code field).
 
+#include "text.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,18 +22,14 @@ struct SeedEntry {
 /// Every entry of db/seed/<file>, in file order; `#` lines are comments.
 inline std::vector<SeedEntry> readSeedEntries(const std::string& file) {
     std::vector<SeedEntry> out;
-    std::ifstream in(std::string(HANDCODE_SOURCE_DIR "/db/seed/") + file);
-    std::string line;
-    while (std::getline(in, line)) {
+    std::ifstream in(std::string(HANDCODE_SOURCE_DIR "/db/seed/") + file, std::ios::binary);
+    const std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    for (const std::string_view line : text::splitLines(content)) {
         if (line.empty() || line[0] == '#')
             continue;
-        std::vector<std::string> fields;
-        std::stringstream s(line);
-        std::string field;
-        while (std::getline(s, field, '\t'))
-            fields.push_back(field);
+        const std::vector<std::string_view> fields = text::splitTabs(line);
         if (fields.size() >= 3)
-            out.push_back({file, fields[0], fields[2]});
+            out.push_back({file, std::string(fields[0]), std::string(fields[2])});
     }
     return out;
 }

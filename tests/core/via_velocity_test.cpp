@@ -1,6 +1,6 @@
 // Planned transitions pass through their via keys (core/notation/fingerspelling.h): over every
-// ordered pair of letters, at a teaching and a fluent speed, the hand is still moving at each via
-// and everywhere between its first via and its last.
+// ordered pair of letters, at a teaching and a fluent rate (letters per second), the hand is
+// still moving at each via and everywhere between its first via and its last.
 #include "fingerspelling.h"
 #include "spelling_path.h"
 

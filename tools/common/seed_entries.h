@@ -4,10 +4,11 @@
 
 #include "motion.h"
 #include "profile.h"
+#include "text.h"
 
 #include <cstdio>
 #include <fstream>
-#include <sstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -24,20 +25,21 @@ struct SeedEntry {
 /// The entries of `file`; false if it cannot be read.
 inline bool readSeedEntries(const std::string& file, std::vector<SeedEntry>& out,
                             const MotionOptions& options = {}) {
-    std::ifstream in(file);
+    std::ifstream in(file, std::ios::binary);
     if (!in)
         return false;
-    std::string text;
-    for (int line = 1; std::getline(in, text); ++line) {
+    const std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    int line = 0;
+    for (const std::string_view text : text::splitLines(content)) {
+        ++line;
         if (text.empty() || text[0] == '#')
             continue;
-        std::stringstream fields(text);
+        const std::vector<std::string_view> fields = text::splitTabs(text);
         SeedEntry e;
         e.line = line;
-        std::string code;
-        std::getline(fields, e.name, '\t');
-        std::getline(fields, e.category, '\t');
-        std::getline(fields, code, '\t');
+        e.name = std::string(fields[0]);
+        e.category = fields.size() > 1 ? std::string(fields[1]) : std::string();
+        const std::string code = fields.size() > 2 ? std::string(fields[2]) : std::string();
         const Result<Motion> motion = parseMotion(code, options);
         if (!motion)
             e.error = motion.error().describe();

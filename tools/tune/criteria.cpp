@@ -12,7 +12,7 @@
 namespace hc::tune {
 namespace {
 
-// Thresholds of tests/core/geometry_test.cpp (explained there).
+// Thresholds of tests/core/paper_shapes_test.cpp (explained there).
 constexpr float kTouch = 20.0f;
 constexpr float kExtended = 0.95f;
 constexpr float kCurled = 0.65f;

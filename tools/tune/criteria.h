@@ -1,6 +1,6 @@
 #pragma once
 // The shape criteria of the paper's codes (core/notation/paper_codes.h) as measured numbers,
-// the same thresholds as tests/core/geometry_test.cpp, so that a parameter set can be scored
+// the same thresholds as tests/core/paper_shapes_test.cpp, so that a parameter set can be scored
 // rather than only passed or failed.
 
 #include "posed_hand.h"
