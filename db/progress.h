@@ -1,5 +1,5 @@
 #pragma once
-// Student progress in the library file (schema 4, db/schema.cpp): student profiles, every
+// Student progress in the library file (schema 6, db/schema.cpp): student profiles, every
 // answer given, finished lessons, and the review queue (Leitner boxes, db/review.h). Several
 // students can share one machine: everything is per student.
 //
@@ -31,22 +31,40 @@ struct Attempt {
     std::string lesson;  ///< the lesson's title
     std::string item;    ///< what was asked: a letter, a word, an entry name
     std::string answer;  ///< as given ("" when skipped or recorded without one)
-    bool right = false;
+    bool ok = false;
     double lettersPerSecond = 0; ///< a word drill's speed, 0 for none
+};
+
+/// A student whose answers were imported from results CSVs of other machines.
+struct ImportedStudent {
+    std::string name;
+    std::string sources; ///< the names of the files they came from, comma-separated
+    int answers = 0;
+};
+
+/// What an import did.
+struct ImportSummary {
+    int answers = 0;                   ///< answers in the file
+    int added = 0;                     ///< of them new (the rest were imported before)
+    std::vector<std::string> students; ///< the students of the file, in order of appearance
 };
 
 /// The finished runs of one lesson.
 struct LessonSummary {
     std::string lesson;
     int runs = 0;
-    int bestRight = 0; ///< of the best run (most right, then fewest asked)
+    int bestOk = 0; ///< of the best run (most right, then fewest asked)
     int bestAsked = 0;
     std::int64_t last = 0; ///< when last finished
 };
 
+/// Counts one finished run of `sum`'s lesson: the best run is the one with the highest share
+/// right, then the most asked.
+void addLessonRun(LessonSummary& sum, int ok, int asked, std::int64_t finished);
+
 class ProgressStore {
 public:
-    /// Opens the progress tables of the library file at `path` (migrating it to schema 4 when
+    /// Opens the progress tables of the library file at `path` (migrating it to schema 6 when
     /// older); "" or ":memory:" keeps progress in memory only (the built-in library).
     static Result<std::unique_ptr<ProgressStore>> open(const std::string& path);
     ~ProgressStore();
@@ -64,7 +82,7 @@ public:
     /// Every answer of a student, oldest first.
     Result<std::vector<Attempt>> attempts(std::int64_t student);
     /// Stores a finished lesson and its score.
-    Status finishLesson(std::int64_t student, std::string_view lesson, int right, int asked,
+    Status finishLesson(std::int64_t student, std::string_view lesson, int ok, int asked,
                         std::int64_t now);
     /// One summary per lesson the student finished, by title.
     Result<std::vector<LessonSummary>> lessonSummaries(std::int64_t student);
@@ -75,9 +93,20 @@ public:
     Result<std::vector<ReviewItem>> dueItems(std::int64_t student, std::int64_t now);
 
     /// The student's answers as CSV for the teacher: a header line, then one line per answer:
-    /// date (UTC, ISO 8601), student, lesson, item, answer, right (yes/no), speed (letters per
+    /// date (UTC, ISO 8601), student, lesson, item, answer, ok (yes/no), speed (letters per
     /// second, empty for none). Fields are quoted as RFC 4180 says.
     Result<std::string> exportCsv(std::int64_t student);
+
+    /// Imports a results CSV exported on another machine (db/results_csv.h), all or nothing:
+    /// a bad line refuses the file, the error giving its line and column. Answers imported before
+    /// (the same student, lesson, item, second and place among such answers in the file) are not
+    /// added again. `source` names the file.
+    Result<ImportSummary> importCsv(std::string_view text, std::string_view source,
+                                    std::int64_t now);
+    /// The imported students, by name (case-insensitive: one student per name).
+    Result<std::vector<ImportedStudent>> importedStudents();
+    /// Every imported answer of `student`, oldest first.
+    Result<std::vector<Attempt>> importedAttempts(std::string_view student);
 
 private:
     ProgressStore(std::unique_ptr<Connection> db, bool inMemory);

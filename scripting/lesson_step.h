@@ -30,27 +30,27 @@ const char* stepName(StepKind kind);
 
 struct Step {
     StepKind kind = StepKind::Finished;
-    std::string text; ///< caption, question, message, view or hand name
+    std::string text;                 ///< caption, question, message, view or hand name
     /// What the step is about, as the lesson wrote it (empty for the other kinds):
     /// Show, Play, Reproduce: the first argument, a library entry's name or else a code (what
     /// it resolved to is in `code`); Spell: the word to fingerspell; Record: the item the
     /// result is for (a letter, a word), stored as the attempt's item (db/progress.h).
     std::string subject;
-    std::string code;                   ///< the code or animation text that was shown / expected
-    Motion motion;                      ///< what to show (Show, Spell, Play)
+    std::string code;                 ///< the code or animation text that was shown / expected
+    Motion motion;                    ///< what to show (Show, Spell, Play)
     std::vector<SpelledLetter> letters; ///< Spell: where each letter sits in `motion`
-    std::vector<std::string> choices;   ///< Choose
-    double lettersPerSecond = 0;        ///< Spell; Record (0 = none)
-    double speed = 1;                   ///< Play: multiple of the animation's own rate
-    double seconds = 0;                 ///< Wait; the duration of Spell and Play
-    double toleranceMm = 0;             ///< Reproduce
-    bool right = false;                 ///< Record
-    Error error;                        ///< Failed: "FILE:LINE: message" and a traceback
+    std::vector<std::string> choices; ///< Choose
+    double lettersPerSecond = 0;      ///< Spell; Record (0 = none)
+    double speed = 1;                 ///< Play: multiple of the animation's own rate
+    double seconds = 0;               ///< Wait; the duration of Spell and Play
+    double toleranceMm = 0;           ///< Reproduce
+    bool ok = false;                  ///< Record
+    Error error;                      ///< Failed: "FILE:LINE: message" and a traceback
 };
 
 /// How the student's answer to the current question was graded.
 struct Grade {
-    bool right = false;
+    bool ok = false;
     bool skipped = false;
     std::string given;     ///< the answer as given ("" when skipped)
     std::string expected;  ///< the right answer as the student would type it
