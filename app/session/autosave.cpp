@@ -4,6 +4,7 @@
 #include "animationauthoring.h"
 #include "code.h"
 #include "profile.h"
+#include "qtext.h"
 #include "session.h"
 
 #include <QDir>
@@ -17,10 +18,6 @@ namespace hc {
 namespace {
 
 constexpr auto kMagic = "# handcode-autosave 1";
-
-std::string utf8(const QString& s) {
-    return s.toUtf8().toStdString();
-}
 
 } // namespace
 

@@ -1,19 +1,12 @@
 #include "bookmarks.h"
 
 #include "bookmarks_text.h"
+#include "qtext.h"
 #include "text.h"
 
 #include <algorithm>
 
 namespace hc {
-
-namespace {
-
-std::string utf8(const QString& s) {
-    return s.toUtf8().toStdString();
-}
-
-} // namespace
 
 Bookmarks::Bookmarks(QObject* parent) : QObject(parent) {}
 
