@@ -1,6 +1,10 @@
 #include "cli_common.h"
 
 #include "library.h"
+#include "spelling_path.h"
+
+#include <charconv>
+#include <cmath>
 
 #include <cstdio>
 #include <memory>
@@ -52,6 +56,39 @@ Result<AslResolver> openResolver(const Args& args) {
             return (*r)(name);
         return builtinAslResolver()(name);
     });
+}
+
+std::optional<double> parseNumber(const std::string& text) {
+    double value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value, std::chars_format::fixed);
+    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
+std::optional<int> readSpellOptions(const Invocation& inv, SpellOptions& options) {
+    for (const char* name : {"lps", "fps"}) {
+        const std::optional<std::string> text = inv.args.get(name);
+        if (!text)
+            continue;
+        const std::optional<double> value = parseNumber(*text);
+        if (!value)
+            return inv.usageError("--" + std::string(name) + " expects a number, not '" + *text +
+                                  "'");
+        (name == std::string("lps") ? options.lettersPerSecond : options.fps) = *value;
+    }
+    if (Status s = checkSpellOptions(options); !s)
+        return inv.fail(s.error(), kExitBadInput);
+    options.planner = builtinTransitionPlanner(); // transitions around finger collisions
+    return std::nullopt;
+}
+
+Result<Spelling> spellWord(const Args& args, const std::string& word, const SpellOptions& options) {
+    auto resolver = openResolver(args);
+    if (!resolver)
+        return resolver.error();
+    return fingerspell(word, letterProviderFrom(std::move(resolver).value()), options);
 }
 
 } // namespace hc::cli

@@ -5,10 +5,7 @@
 
 #include "animation_text.h"
 #include "fingerspelling.h"
-#include "spelling_path.h"
 
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -33,46 +30,17 @@ const char kSpellUsage[] =
     "Exit status: 0 ok, 2 for a character that cannot be spelled (reported with its column)\n"
     "or a bad option.\n";
 
-namespace {
-
-// A finite decimal number such as 2, 0.5 or 29.97 (no exponent); nullopt for anything else.
-std::optional<double> parseNumber(const std::string& text) {
-    double value = 0;
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, value, std::chars_format::fixed);
-    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value))
-        return std::nullopt;
-    return value;
-}
-
-} // namespace
-
 int runSpell(const Invocation& inv) {
     const Args& args = inv.args;
     SpellOptions options;
-    for (const char* name : {"lps", "fps"}) {
-        const std::optional<std::string> text = args.get(name);
-        if (!text)
-            continue;
-        const std::optional<double> value = parseNumber(*text);
-        if (!value)
-            return inv.usageError("--" + std::string(name) + " expects a number, not '" + *text +
-                                  "'");
-        (name == std::string("lps") ? options.lettersPerSecond : options.fps) = *value;
-    }
-    if (Status s = checkSpellOptions(options); !s)
-        return inv.fail(s.error(), kExitBadInput);
-    options.planner = builtinTransitionPlanner(); // transitions around finger collisions
+    if (const std::optional<int> failed = readSpellOptions(inv, options))
+        return *failed;
 
     std::string word;
     for (std::size_t i = 0; i < args.positional.size(); ++i)
         word += (i > 0 ? " " : "") + args.positional[i];
 
-    auto resolver = openResolver(args);
-    if (!resolver)
-        return inv.fail(resolver.error(), kExitBadInput);
-    const LetterProvider provider = letterProviderFrom(std::move(resolver).value());
-    auto spelling = fingerspell(word, provider, options);
+    auto spelling = spellWord(args, word, options);
     if (!spelling)
         return inv.fail(spelling.error(), kExitBadInput);
 

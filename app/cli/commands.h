@@ -13,6 +13,7 @@ extern const char kPoseUsage[];
 extern const char kRenderUsage[];
 extern const char kSheetUsage[];
 extern const char kSpellUsage[];
+extern const char kExportUsage[];
 
 int runCompact(const Invocation& inv); // compact [CODE...]
 int runVector(const Invocation& inv);  // vector CODE
@@ -20,6 +21,7 @@ int runPose(const Invocation& inv);    // pose CODE
 int runRender(const Invocation& inv);  // render CODE -o FILE.png
 int runSheet(const Invocation& inv);   // sheet ... -o FILE.png
 int runSpell(const Invocation& inv);   // spell WORD [--lps N]
+int runExport(const Invocation& inv);  // export --format F SOURCE -o FILE (cli_export.cpp)
 
 // library ACTION: app/cli/cli_library.cpp
 extern const char kLibraryUsage[]; ///< what follows the generated action list
