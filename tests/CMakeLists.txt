@@ -73,6 +73,7 @@ if(TARGET handcode-cli)
     target_compile_definitions(cli_tests PRIVATE HANDCODE_CLI="$<TARGET_FILE:handcode-cli>")
   endif()
 endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/interop/interop.cmake) # glTF and BVH export: interop_tests and third-party readers
 # The Debian package built, validated, installed, run and removed (as root; skipped otherwise,
 # and where handcode is already installed).
 if(TARGET handcode AND TARGET handcode-cli)
