@@ -9,6 +9,7 @@ function(handcode_add_bench module)
   target_link_libraries(${module}_bench PRIVATE ${ARGN} benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 handcode_add_bench(core handcode_core)
+handcode_add_bench(interop handcode_interop) # glTF and BVH export
 # The skinning benchmark reads the shipped shapes as the tests do (tests/core/seed_codes.h), and
 # times the blend loops of core/mesh/internal/mesh_dq_blend.h, a private header of core/mesh.
 target_include_directories(core_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core
