@@ -1,7 +1,7 @@
 # handcode: the desktop application (a thin Qt Widgets shell over handcode_session and
 # handcode_view: layout, and wiring of the widgets to the session).
 # The windows live in a small library so that tests/app can build and drive them.
-add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.cpp
+add_library(handcode_desktop STATIC animationexport.cpp authoringui.cpp bookmarksdock.cpp dofpanel.cpp
             duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
             keyboardreference.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
             librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
@@ -9,6 +9,7 @@ add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.c
             proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_desktop PUBLIC handcode_session handcode_view handcode_db handcode_core Qt6::Widgets)
+target_link_libraries(handcode_desktop PUBLIC handcode_interop) # File > Export animation
 # Tells shared test code (tests/app/gui_fixture.h) that widgets need a QApplication.
 target_compile_definitions(handcode_desktop INTERFACE HANDCODE_WIDGETS=1)
 

@@ -1,4 +1,5 @@
 #include "authoringui.h"
+#include "animationexport.h"
 #include "mainwindow.h"
 
 #include "bookmarksdock.h"
@@ -193,6 +194,9 @@ void AuthoringUi::buildFileMenu() {
     save->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S"))); // Ctrl+S saves the pose
     menu->addSeparator();
     buildLibraryMenu(menu);
+    menu->addSeparator();
+    if (auto* w = qobject_cast<MainWindow*>(m_window))
+        new AnimationExport(w, menu); // Export animation, Export library entry (glTF, BVH)
     menu->addSeparator();
     QAction* quit = menu->addAction(tr("&Quit"), m_window, &QMainWindow::close);
     quit->setShortcut(QKeySequence::Quit);

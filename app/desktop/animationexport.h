@@ -1,0 +1,40 @@
+#pragma once
+// File → Export animation… and Export library entry…: the hand and its motion for other 3D
+// packages (docs/interop.md). The first writes the timeline's keys, else the animation the
+// view plays (a spelled word, an entry), else the pose; the second the library's selected
+// entry. The format is the chosen file's extension, else the file dialog's filter. The hand
+// is the one drawn: its proportions and its handedness.
+
+#include "export_motion.h"
+#include "result.h"
+
+#include <QObject>
+#include <QString>
+
+class QMenu;
+
+namespace hc {
+
+class MainWindow;
+
+class AnimationExport : public QObject {
+    Q_OBJECT
+public:
+    /// Adds the two actions to `menu`, working on `window` (their parent).
+    AnimationExport(MainWindow* window, QMenu* menu);
+
+    /// What Export animation… writes.
+    interop::Clip shownClip() const;
+    /// The selected library entry's clip; an error when none is selected or its code is bad.
+    Result<interop::Clip> entryClip() const;
+    /// Writes `clip` as `path`: the format of its extension, else of `filter` (whose
+    /// extension is then added). Returns the file written.
+    Result<QString> write(const interop::Clip& clip, QString path, const QString& filter) const;
+
+private:
+    void choose(bool entry);
+
+    MainWindow* m_window;
+};
+
+} // namespace hc
