@@ -77,8 +77,8 @@ int runExport(const Invocation& inv) {
         return inv.usageError("unknown format '" + *formatName + "' (gltf, glb or bvh)");
     if (!args.has("output"))
         return inv.usageError("-o FILE is required");
-    const int sources = int(args.positional.size()) + int(args.has("spell")) +
-                        int(args.has("category"));
+    const int sources =
+        int(args.positional.size()) + int(args.has("spell")) + int(args.has("category"));
     if (sources != 1)
         return inv.usageError("give exactly one of SOURCE, --spell WORD and --category C");
     if (args.has("lps") && !args.has("spell"))
@@ -90,8 +90,8 @@ int runExport(const Invocation& inv) {
     if (auto fps = args.get("fps")) {
         const std::optional<double> value = parseNumber(*fps);
         if (!value || !(*value > 0) || *value > kMaxFps)
-            return inv.usageError("--fps expects a number above 0 and at most 1000, not '" +
-                                  *fps + "'");
+            return inv.usageError("--fps expects a number above 0 and at most 1000, not '" + *fps +
+                                  "'");
         input.fps = *value;
     }
 
@@ -109,8 +109,7 @@ int runExport(const Invocation& inv) {
                             "or glb");
         const std::optional<db::Category> category = db::categoryFromName(*name);
         if (!category)
-            return inv.usageError("unknown category '" + *name + "' (" + db::categoryList() +
-                                  ")");
+            return inv.usageError("unknown category '" + *name + "' (" + db::categoryList() + ")");
         auto lib = library(args, true);
         if (!lib)
             return inv.fail(lib.error(), kExitBadInput);
@@ -161,8 +160,8 @@ int runExport(const Invocation& inv) {
         std::fprintf(stderr,
                      "handcode-cli export: %s: %zu vertices, %d animations, %d channels, %zu "
                      "keys, %zu BVH frames, largest weight-sum error %.2g\n",
-                     path.c_str(), report.vertices, report.animations, report.channels,
-                     report.keys, report.frames, report.maxWeightSumError);
+                     path.c_str(), report.vertices, report.animations, report.channels, report.keys,
+                     report.frames, report.maxWeightSumError);
     return kExitOk;
 }
 

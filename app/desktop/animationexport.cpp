@@ -37,7 +37,8 @@ constexpr Filter kFilters[] = {
 AnimationExport::AnimationExport(MainWindow* window, QMenu* menu)
     : QObject(window), m_window(window) {
     menu->addAction(tr("Export &animation..."), this, [this] { choose(false); });
-    QAction* entry = menu->addAction(tr("Export library &entry..."), this, [this] { choose(true); });
+    QAction* entry =
+        menu->addAction(tr("Export library &entry..."), this, [this] { choose(true); });
     connect(menu, &QMenu::aboutToShow, entry,
             [this, entry] { entry->setEnabled(bool(m_window->libraryPanel()->currentEntry())); });
 }

@@ -31,14 +31,15 @@ glm::dvec3 position(const JointTransforms& world, int j) {
 void writeJoint(std::string& out, int j, const JointTransforms& rest, int depth) {
     const std::string indent(std::size_t(depth) * 2, ' ');
     const int parent = jointDef(j).parent;
-    const glm::dvec3 offset = parent < 0 ? glm::dvec3(0) : position(rest, j) - position(rest, parent);
+    const glm::dvec3 offset =
+        parent < 0 ? glm::dvec3(0) : position(rest, j) - position(rest, parent);
     std::vector<int> children;
     for (int c = 0; c < kJointCount; ++c)
         if (jointDef(c).parent == j)
             children.push_back(c);
     if (children.empty()) {
-        out += indent + "End Site\n" + indent + "{\n" + offsetLine(indent + "  ", offset) +
-               indent + "}\n";
+        out += indent + "End Site\n" + indent + "{\n" + offsetLine(indent + "  ", offset) + indent +
+               "}\n";
         return;
     }
     out += indent + (parent < 0 ? "ROOT " : "JOINT ") + std::string(jointDef(j).name) + "\n" +
@@ -122,9 +123,9 @@ Result<std::string> bvhText(const ExportInput& input, ExportReport* report) {
         line = number(root.x) + " " + number(root.y) + " " + number(root.z);
         for (int j : order) {
             const int parent = jointDef(j).parent;
-            const glm::dmat3 local = parent < 0 ? turn[std::size_t(j)]
-                                                : glm::transpose(turn[std::size_t(parent)]) *
-                                                      turn[std::size_t(j)];
+            const glm::dmat3 local =
+                parent < 0 ? turn[std::size_t(j)]
+                           : glm::transpose(turn[std::size_t(parent)]) * turn[std::size_t(j)];
             glm::dvec3 e = eulerZXY(local);
             glm::dvec3& p = previous[std::size_t(j)];
             e = {unwrap(e.x, p.x), unwrap(e.y, p.y), unwrap(e.z, p.z)};

@@ -23,9 +23,9 @@ struct ExportReport {
     /// Largest distance from 1 of a vertex's four stored weights' sum, before they were
     /// renormalised (the mesh keeps at most kMaxInfluences a vertex: nothing else is dropped).
     double maxWeightSumError = 0;
-    int animations = 0;   ///< glTF animations (clips that move, or all clips of a category)
-    int channels = 0;     ///< glTF animation channels over all animations
-    std::size_t keys = 0; ///< samples over all channels after thinning
+    int animations = 0;     ///< glTF animations (clips that move, or all clips of a category)
+    int channels = 0;       ///< glTF animation channels over all animations
+    std::size_t keys = 0;   ///< samples over all channels after thinning
     std::size_t frames = 0; ///< BVH frames
 };
 

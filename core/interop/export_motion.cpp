@@ -61,8 +61,8 @@ Result<SampledClip> sampleClip(const Clip& clip, const HandModel& model, double 
         const double first = std::ceil(keyTimes.front() * out.rate);
         const double last = std::floor(keyTimes.back() * out.rate);
         if (last - first > static_cast<double>(kMaxSamples))
-            return Error{"'" + clip.name + "' would take more than " +
-                         std::to_string(kMaxSamples) + " samples"};
+            return Error{"'" + clip.name + "' would take more than " + std::to_string(kMaxSamples) +
+                         " samples"};
         for (double n = first; n <= last; ++n) {
             const double t = n / out.rate;
             const auto key = std::lower_bound(keyTimes.begin(), keyTimes.end(), t);

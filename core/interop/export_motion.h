@@ -27,7 +27,7 @@ struct Clip {
 
 /// Everything a file is made from.
 struct ExportInput {
-    std::vector<Clip> clips;                  ///< one, or a category's entries (glTF only)
+    std::vector<Clip> clips;                 ///< one, or a category's entries (glTF only)
     HandModel model = HandModel::standard(); ///< proportions and handedness of the hand
     double fps = 0; ///< rate of baked keys and of BVH frames; 0: each animation's own fps
 };
@@ -47,12 +47,12 @@ JointTransforms poseWorld(const HandModel& model, const PoseVector& pose, const 
 
 /// One clip's timeline, sampled for export.
 struct SampledClip {
-    std::vector<double> seconds; ///< ascending sample times (the first key at frame / fps)
+    std::vector<double> seconds;        ///< ascending sample times (the first key at frame / fps)
     std::vector<JointTransforms> world; ///< the hand at each time
     /// Positions in `seconds` of the animation's keys: the segments a writer may thin out.
     std::vector<std::size_t> keys;
     Interpolation mode = Interpolation::Linear; ///< the animation's (a pose: Stepped, one key)
-    double rate = kDefaultFps; ///< the sampling rate used between the keys
+    double rate = kDefaultFps;                  ///< the sampling rate used between the keys
 };
 
 /// The sampling rate of a clip: `fps` when positive, else the animation's own (a pose: 30).

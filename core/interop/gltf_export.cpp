@@ -18,7 +18,7 @@ namespace {
 constexpr double kMetre = 0.001;
 // A channel's samples inside a segment between two keys are left out when LINEAR between
 // the segment's ends reproduces every one of them within these (docs/interop.md, "Keys").
-constexpr double kRotationTolerance = 1e-4; // radians (0.006°)
+constexpr double kRotationTolerance = 1e-4;    // radians (0.006°)
 constexpr double kTranslationTolerance = 1e-4; // millimetres
 // The skin's colour (the app's medium tone, linear RGB) and its roughness.
 constexpr double kSkinColour[4] = {0.62, 0.40, 0.30, 1.0};
@@ -32,8 +32,7 @@ public:
         m_model.buffers.emplace_back();
     }
 
-    template <typename T>
-    int view(const std::vector<T>& data, int target) {
+    template <typename T> int view(const std::vector<T>& data, int target) {
         std::vector<unsigned char>& bytes = m_model.buffers[0].data;
         while (bytes.size() % 4 != 0)
             bytes.push_back(0);
@@ -78,8 +77,8 @@ public:
     int times(const std::vector<float>& seconds) {
         auto [it, added] = m_times.try_emplace(seconds, -1);
         if (added)
-            it->second = accessor(seconds, 1, TINYGLTF_TYPE_SCALAR,
-                                  TINYGLTF_COMPONENT_TYPE_FLOAT, 0, true);
+            it->second =
+                accessor(seconds, 1, TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_FLOAT, 0, true);
         return it->second;
     }
 
@@ -128,18 +127,18 @@ void addMesh(tinygltf::Model& model, BufferWriter& buffer, const HandMesh& mesh,
     p.attributes["POSITION"] =
         buffer.accessor(positions, 3, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT,
                         TINYGLTF_TARGET_ARRAY_BUFFER, true);
-    p.attributes["NORMAL"] = buffer.accessor(normals, 3, TINYGLTF_TYPE_VEC3,
-                                             TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                             TINYGLTF_TARGET_ARRAY_BUFFER);
-    p.attributes["JOINTS_0"] = buffer.accessor(joints, 4, TINYGLTF_TYPE_VEC4,
-                                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                                               TINYGLTF_TARGET_ARRAY_BUFFER);
-    p.attributes["WEIGHTS_0"] = buffer.accessor(weights, 4, TINYGLTF_TYPE_VEC4,
-                                                TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                                TINYGLTF_TARGET_ARRAY_BUFFER);
-    p.indices = buffer.accessor(indices, 1, TINYGLTF_TYPE_SCALAR,
-                                TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                                TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    p.attributes["NORMAL"] =
+        buffer.accessor(normals, 3, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                        TINYGLTF_TARGET_ARRAY_BUFFER);
+    p.attributes["JOINTS_0"] =
+        buffer.accessor(joints, 4, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                        TINYGLTF_TARGET_ARRAY_BUFFER);
+    p.attributes["WEIGHTS_0"] =
+        buffer.accessor(weights, 4, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                        TINYGLTF_TARGET_ARRAY_BUFFER);
+    p.indices =
+        buffer.accessor(indices, 1, TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                        TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     p.material = 0;
 
     tinygltf::Material skin;
@@ -185,8 +184,8 @@ void addSkeleton(tinygltf::Model& model, BufferWriter& buffer, const LocalPose& 
             for (int r = 0; r < 4; ++r)
                 inverseBind.push_back(float(m[c][r]));
     }
-    skin.inverseBindMatrices = buffer.accessor(inverseBind, 16, TINYGLTF_TYPE_MAT4,
-                                               TINYGLTF_COMPONENT_TYPE_FLOAT);
+    skin.inverseBindMatrices =
+        buffer.accessor(inverseBind, 16, TINYGLTF_TYPE_MAT4, TINYGLTF_COMPONENT_TYPE_FLOAT);
     model.skins.push_back(skin);
 
     tinygltf::Node hand;
@@ -210,8 +209,7 @@ struct ClipPoses {
 
 // Which samples of one channel to keep: under STEP all (they are the keys); otherwise the keys,
 // and a segment's inner samples unless LINEAR between its ends reproduces them all.
-template <typename Off>
-std::vector<std::size_t> keptSamples(const SampledClip& s, Off off) {
+template <typename Off> std::vector<std::size_t> keptSamples(const SampledClip& s, Off off) {
     if (s.mode == Interpolation::Stepped || s.keys.size() < 2) {
         std::vector<std::size_t> all(s.seconds.size());
         for (std::size_t i = 0; i < all.size(); ++i)
@@ -231,9 +229,9 @@ std::vector<std::size_t> keptSamples(const SampledClip& s, Off off) {
     return kept;
 }
 
-void addChannel(tinygltf::Model& model, tinygltf::Animation& animation, BufferWriter& buffer,
-                const SampledClip& s, const std::vector<std::size_t>& kept, int node,
-                const std::string& path, std::vector<float>&& values, ExportReport& report) {
+void addChannel(tinygltf::Animation& animation, BufferWriter& buffer, const SampledClip& s,
+                const std::vector<std::size_t>& kept, int node, const std::string& path,
+                std::vector<float>&& values, ExportReport& report) {
     std::vector<float> times;
     for (std::size_t i : kept)
         times.push_back(float(s.seconds[i]));
@@ -252,19 +250,19 @@ void addChannel(tinygltf::Model& model, tinygltf::Animation& animation, BufferWr
     animation.channels.push_back(channel);
     report.channels += 1;
     report.keys += kept.size();
-    (void)model;
 }
 
 // One animation per clip. A channel is written for every joint and path that moves in any
 // clip of the file, so that playing one animation after another leaves nothing behind.
-void addAnimations(tinygltf::Model& model, BufferWriter& buffer, const std::vector<ClipPoses>& clips,
-                   const LocalPose& rest, ExportReport& report) {
+void addAnimations(tinygltf::Model& model, BufferWriter& buffer,
+                   const std::vector<ClipPoses>& clips, const LocalPose& rest,
+                   ExportReport& report) {
     std::array<bool, kJointCount> turns{}, moves{};
     for (const ClipPoses& c : clips)
         for (const LocalPose& p : c.local)
             for (std::size_t j = 0; j < kJointCount; ++j) {
-                turns[j] = turns[j] ||
-                           rotationAngle(p[j].rotation, rest[j].rotation) > kRotationTolerance;
+                turns[j] =
+                    turns[j] || rotationAngle(p[j].rotation, rest[j].rotation) > kRotationTolerance;
                 moves[j] = moves[j] || glm::length(p[j].translation - rest[j].translation) >
                                            kTranslationTolerance;
             }
@@ -278,17 +276,22 @@ void addAnimations(tinygltf::Model& model, BufferWriter& buffer, const std::vect
                 for (const LocalPose& p : c.local)
                     q.push_back(p[j].rotation);
                 makeSignContinuous(q);
+                // Both ways readers interpolate a LINEAR rotation must land on the samples:
+                // slerp (the glTF specification, three.js) and the components' lerp,
+                // normalised (Blender's F-curves).
                 const auto kept = keptSamples(s, [&](std::size_t a, std::size_t b, std::size_t i,
                                                      double u) {
-                    return rotationAngle(glm::slerp(q[a], q[b], u), q[i]) > kRotationTolerance;
+                    const glm::dquat lerp = glm::normalize(q[a] * (1 - u) + q[b] * u);
+                    return rotationAngle(glm::slerp(q[a], q[b], u), q[i]) > kRotationTolerance ||
+                           rotationAngle(lerp, q[i]) > kRotationTolerance;
                 });
                 std::vector<float> values;
                 for (std::size_t i : kept) {
                     const glm::quat f = glm::normalize(glm::quat(q[i]));
                     values.insert(values.end(), {f.x, f.y, f.z, f.w});
                 }
-                addChannel(model, animation, buffer, s, kept, int(j), "rotation",
-                           std::move(values), report);
+                addChannel(animation, buffer, s, kept, int(j), "rotation", std::move(values),
+                           report);
             }
             if (moves[j]) {
                 const auto at = [&](std::size_t i) { return c.local[i][j].translation; };
@@ -300,8 +303,8 @@ void addAnimations(tinygltf::Model& model, BufferWriter& buffer, const std::vect
                 for (std::size_t i : kept)
                     for (double v : metres(at(i)))
                         values.push_back(float(v));
-                addChannel(model, animation, buffer, s, kept, int(j), "translation",
-                           std::move(values), report);
+                addChannel(animation, buffer, s, kept, int(j), "translation", std::move(values),
+                           report);
             }
         }
         model.animations.push_back(animation);
@@ -321,10 +324,9 @@ Result<tinygltf::Model> buildModel(const ExportInput& input, ExportReport& repor
     const LocalPose rest = localPose(bind);
     // One pose alone is the nodes' pose; anything else animates nodes that rest.
     const bool still = input.clips.size() == 1 && !input.clips[0].motion.isAnimation();
-    const LocalPose shown =
-        still ? localPose(poseWorld(input.model, input.clips[0].motion.pose(),
-                                    input.clips[0].profile))
-              : rest;
+    const LocalPose shown = still ? localPose(poseWorld(input.model, input.clips[0].motion.pose(),
+                                                        input.clips[0].profile))
+                                  : rest;
     addMesh(model, buffer, buildHandMesh(input.model), report);
     addSkeleton(model, buffer, shown, bind);
     if (!still) {

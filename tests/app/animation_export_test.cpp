@@ -111,8 +111,8 @@ TEST_F(AnimationExportTest, ExportsTheSelectedEntryAsBvh) {
     ASSERT_TRUE(entry);
     auto motion = parseMotion(entry->code, {&m_window->session()->resolver(), false});
     ASSERT_TRUE(motion && motion->isAnimation());
-    const int frames = int(std::ceil(motion->animation().duration() * motion->animation().fps() -
-                                     1e-9)) + 1;
+    const int frames =
+        int(std::ceil(motion->animation().duration() * motion->animation().fps() - 1e-9)) + 1;
     EXPECT_TRUE(text.contains(QStringLiteral("\nFrames: %1\n").arg(frames))) << frames;
     EXPECT_TRUE(text.contains(QStringLiteral("\n0.000000 -60.000000 0.000000 ")));
 }

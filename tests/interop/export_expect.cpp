@@ -144,7 +144,8 @@ int main(int argc, char** argv) {
             frames.push_back(std::round(last * i / 8));
         if (moves)
             for (const hc::Keyframe& k : clip.motion.animation().keys())
-                frames.push_back(std::max(0.0, std::ceil(k.frame / clip.motion.animation().fps() * rate) - 1));
+                frames.push_back(
+                    std::max(0.0, std::ceil(k.frame / clip.motion.animation().fps() * rate) - 1));
         out += std::string(c ? "," : "") + "\n  {\"name\": " + quoted(clip.name) +
                ", \"animated\": " + (moves ? "true" : "false") + ", \"rate\": " + num(rate) +
                ", \"frames\": [";
@@ -154,8 +155,8 @@ int main(int argc, char** argv) {
                 moves ? clip.motion.animation().sampleAtTime(t, clip.profile)
                       : hc::toAngles(clip.motion.pose(), clip.profile);
             out += std::string(i ? "," : "") + "\n   {\"frame\": " + num(frames[i]) +
-                   ", \"t\": " + num(t) + ", \"joints\": " +
-                   joints(hc::forwardKinematics(model, angles)) + "}";
+                   ", \"t\": " + num(t) +
+                   ", \"joints\": " + joints(hc::forwardKinematics(model, angles)) + "}";
         }
         out += "]}";
     }

@@ -85,7 +85,6 @@ void expectSameWorld(const JointTransforms& got, const JointTransforms& want) {
     }
 }
 
-
 TEST(GltfExport, HoldsTheSkinnedDefaultMeshAndNamedJoints) {
     ExportReport report;
     const tinygltf::Model m = readGlb(glb(inputOf("a4b3c3DhLm4n9o6pq5r9s6T"), &report));
@@ -142,7 +141,8 @@ TEST(GltfExport, APoseIsTheSkeletonsPoseAndTheBindIsNeutral) {
 
 TEST(GltfExport, QuaternionsAreUnitAndSignContinuous) {
     // The wrist rolls through 180° and back: without care, quaternion signs flip on the way.
-    const tinygltf::Model m = readGlb(glb(inputOf("# fps=30 interpolation=flat\n0: 20:u9 40:U9 60:")));
+    const tinygltf::Model m =
+        readGlb(glb(inputOf("# fps=30 interpolation=flat\n0: 20:u9 40:U9 60:")));
     ASSERT_EQ(m.animations.size(), 1u);
     int rotations = 0;
     for (const tinygltf::AnimationChannel& c : m.animations[0].channels) {
@@ -177,23 +177,35 @@ const tinygltf::AnimationSampler* samplerOf(const tinygltf::Animation& a, int no
 
 TEST(GltfExport, MapsTheInterpolationModes) {
     const int pip = idx(JointId::IndexPip);
-    const int wrist = idx(JointId::Wrist);
-    const auto sampler = [&](const std::string& mode, int node) {
-        static tinygltf::Model m;
-        m = readGlb(glb(inputOf("# fps=30 interpolation=" + mode + "\n0: 15:f9v2w2 30:")));
-        const tinygltf::AnimationSampler* s = samplerOf(m.animations.at(0), node, "rotation");
-        EXPECT_TRUE(s);
-        return std::make_pair(s ? s->interpolation : "", s ? m.accessors[std::size_t(s->input)].count : 0);
+    const int forearm = idx(JointId::Forearm);
+    const auto sampler = [&](const std::string& mode, int node, const std::string& path) {
+        const tinygltf::Model m =
+            readGlb(glb(inputOf("# fps=30 interpolation=" + mode + "\n0: 15:f9x3 30:")));
+        const tinygltf::AnimationSampler* s = samplerOf(m.animations.at(0), node, path);
+        EXPECT_TRUE(s) << mode << " " << node << " " << path;
+        return std::make_pair(s ? s->interpolation : "",
+                              s ? m.accessors[std::size_t(s->input)].count : 0);
     };
+    using Keys = std::pair<std::string, std::size_t>;
     // Stepped: STEP at the keys.
-    EXPECT_EQ(sampler("stepped", pip), std::make_pair(std::string("STEP"), std::size_t(3)));
-    // Linear: a one-axis joint needs only its keys; the wrist's pitch and yaw together are not
-    // a slerp, so its segments are baked at the frame rate.
-    EXPECT_EQ(sampler("linear", pip), std::make_pair(std::string("LINEAR"), std::size_t(3)));
-    EXPECT_EQ(sampler("linear", wrist), std::make_pair(std::string("LINEAR"), std::size_t(31)));
+    EXPECT_EQ(sampler("stepped", pip, "rotation"), Keys("STEP", 3));
+    // Linear: LINEAR; a straight slide needs only its keys. A turn is baked at the frame rate
+    // (slerp and a lerp of the components part by up to 0.9° inside a 90° turn).
+    EXPECT_EQ(sampler("linear", forearm, "translation"), Keys("LINEAR", 3));
+    EXPECT_EQ(sampler("linear", pip, "rotation"), Keys("LINEAR", 31));
     // Flat and smooth are eased: baked at the frame rate, as LINEAR keys.
-    EXPECT_EQ(sampler("flat", pip), std::make_pair(std::string("LINEAR"), std::size_t(31)));
-    EXPECT_EQ(sampler("smooth", pip), std::make_pair(std::string("LINEAR"), std::size_t(31)));
+    EXPECT_EQ(sampler("flat", forearm, "translation"), Keys("LINEAR", 31));
+    EXPECT_EQ(sampler("flat", pip, "rotation"), Keys("LINEAR", 31));
+    EXPECT_EQ(sampler("smooth", pip, "rotation"), Keys("LINEAR", 31));
+}
+
+TEST(GltfExport, StillChannelsKeepOnlyTheirKeys) {
+    // The index bends in the first half only: its second segment is two keys, the first baked.
+    const tinygltf::Model m = readGlb(glb(inputOf("0: 10:f9 20:f9")));
+    const tinygltf::AnimationSampler* s =
+        samplerOf(m.animations.at(0), idx(JointId::IndexPip), "rotation");
+    ASSERT_TRUE(s);
+    EXPECT_EQ(m.accessors[std::size_t(s->input)].count, 11u + 1u);
 }
 
 TEST(GltfExport, KeysReproduceForwardKinematics) {
@@ -222,10 +234,9 @@ TEST(GltfExport, KeysReproduceForwardKinematics) {
             const auto at = [&](std::size_t k, std::size_t c) { return double(values[n * k + c]); };
             std::vector<double> value(n);
             if (n == 4) {
-                const glm::dquat q = glm::slerp(glm::dquat(at(i, 3), at(i, 0), at(i, 1), at(i, 2)),
-                                                glm::dquat(at(i + 1, 3), at(i + 1, 0),
-                                                           at(i + 1, 1), at(i + 1, 2)),
-                                                u);
+                const glm::dquat q = glm::slerp(
+                    glm::dquat(at(i, 3), at(i, 0), at(i, 1), at(i, 2)),
+                    glm::dquat(at(i + 1, 3), at(i + 1, 0), at(i + 1, 1), at(i + 1, 2)), u);
                 value = {q.x, q.y, q.z, q.w};
             } else {
                 for (std::size_t c = 0; c < 3; ++c)
@@ -236,8 +247,8 @@ TEST(GltfExport, KeysReproduceForwardKinematics) {
                 value;
         }
         expectSameWorld(nodeWorld(posed),
-                        forwardKinematics(in.model, clip.motion.animation().sample(frame * 1.0,
-                                                                                   paperProfile())));
+                        forwardKinematics(
+                            in.model, clip.motion.animation().sample(frame * 1.0, paperProfile())));
     }
 }
 
