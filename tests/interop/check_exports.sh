@@ -14,6 +14,35 @@ here=$(cd "$(dirname "$0")" && pwd)
 npm_dir=${XDG_CACHE_HOME:-$HOME/.cache}/handcode-tests/npm
 packages=(gltf-validator@2.0.0-dev.3.10 three@0.188.0)
 
+rm -rf "$out" && mkdir -p "$out"
+db=$out/library.sqlite
+failed=0
+
+# Bad input: exit 2, I/O: exit 1, each with a "handcode-cli export: ..." message.
+expect_error() { # STATUS MESSAGE-PART ARGS...
+  local status=$1 part=$2; shift 2
+  local err got=0
+  err=$("$cli" export --db "$db" "$@" 2>&1 >/dev/null) || got=$?
+  if [ "$got" != "$status" ] || [[ "$err" != *"handcode-cli export: "*"$part"* ]]; then
+    echo "FAIL export $*: exit $got, expected $status with '$part'; stderr: $err" >&2
+    failed=1
+  fi
+}
+expect_error 2 "unknown format 'obj'" --format obj a -o "$out/x.obj"
+expect_error 2 "-o FILE is required" --format glb a
+expect_error 2 "exactly one of SOURCE" --format glb a --spell HI -o "$out/x.glb"
+expect_error 2 "column 2: unexpected '#'" --format glb 'a#' -o "$out/x.glb"
+expect_error 2 "line 2, column 5: unexpected '#'" --format glb $'0:a\n10:b#' -o "$out/x.glb"
+expect_error 2 "column 3" --format glb --spell 'HI!' -o "$out/x.glb"
+expect_error 2 "BVH file holds one motion" --format bvh --category number -o "$out/x.bvh"
+expect_error 2 "unknown category 'verbs'" --format glb --category verbs -o "$out/x.glb"
+expect_error 2 "--lps only applies to --spell" --format glb a --lps 3 -o "$out/x.glb"
+expect_error 2 "--fps expects a number" --format glb a --fps 0 -o "$out/x.glb"
+expect_error 1 "cannot open '$out/no/x.glb'" --format glb a -o "$out/no/x.glb"
+expect_error 1 "cannot write '$out/no/x.gltf'" --format gltf a -o "$out/no/x.gltf"
+[ ! -e "$out/x.glb" ] && [ ! -e "$out/x.bvh" ] ||
+  { echo "FAIL a refused export wrote a file" >&2; failed=1; }
+
 for tool in node npm; do
   command -v "$tool" >/dev/null ||
     { echo "check_exports: '$tool' is not installed (Node.js 20 with npm is needed)" >&2; exit 1; }
@@ -36,9 +65,6 @@ if ((${#missing[@]})); then
   }
 fi
 
-rm -rf "$out" && mkdir -p "$out"
-db=$out/library.sqlite
-failed=0
 check() { node "$here/check_readers.mjs" "$npm_dir" "$@" || failed=1; }
 
 # export NAME FORMAT EXPECT-ARGS -- EXPORT-ARGS: one export and its expected values.
