@@ -1,14 +1,15 @@
 """Blender imports handcode-cli's exports and checks their joints against core's kinematics.
 
     blender -b --python tools/blender_check_export.py -- \
-        --expect EXPECTED.json [--glb FILE.glb] [--bvh FILE.bvh]
+        --expect EXPECTED.json [--glb FILE.glb] [--bvh FILE.bvh] [--render PNG]
 
 EXPECTED.json is what tests/interop/export_expect.cpp (the handcode_export_expect program)
 writes for the same source: every joint's world rotation and position at chosen frames. The
 script imports the .glb with Blender's glTF importer and the .bvh with its BVH importer, plays
 each to those frames and compares every bone's world position and its rotation relative to
 its rest pose (a bone's own axes are Blender's choice; its turn from rest is not). Blender's
-Z-up world is turned back to the files' Y-up. Not part of the default tests (Blender is a
+Z-up world is turned back to the files' Y-up. --render draws the imported .glb at the middle
+expected frame, seen from the palm's side, to look at the skinned mesh in another renderer. Not part of the default tests (Blender is a
 600 MB package); docs/interop.md, "Checks", gives the commands. Exit status 1 on a mismatch.
 """
 
@@ -97,6 +98,25 @@ def check(label, expected, clip, frame_of, to_mm, names):
     return failures
 
 
+def render(path, frame):
+    """The imported hand at `frame` (Blender frames), from the palm's side, Workbench."""
+    scene = bpy.context.scene
+    scene.frame_set(int(math.floor(frame)), subframe=frame - math.floor(frame))
+    target = bpy.data.objects.new("target", None)
+    target.location = (0, 0, 0.09)
+    scene.collection.objects.link(target)
+    camera = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
+    camera.location = (0.15, -0.55, 0.2)  # palm toward the viewer: glTF +z is Blender's -y
+    camera.constraints.new("TRACK_TO").target = target
+    scene.collection.objects.link(camera)
+    scene.camera = camera
+    scene.render.engine = "BLENDER_WORKBENCH"
+    scene.render.resolution_x = scene.render.resolution_y = 640
+    scene.render.filepath = path
+    bpy.ops.render.render(write_still=True)
+    print(f"rendered {path} at frame {frame:.2f}")
+
+
 def main():
     options = arguments()
     with open(options["expect"], encoding="utf-8") as f:
@@ -112,6 +132,8 @@ def main():
         # bone after its node.
         failures += check(options["glb"], expected, clip, lambda fr: fr["t"] * fps, 1000,
                           joints)
+        if "render" in options:
+            render(options["render"], clip["frames"][len(clip["frames"]) // 4]["t"] * fps)
     if "bvh" in options:
         clear_scene()
         bpy.ops.import_anim.bvh(filepath=options["bvh"], global_scale=0.001, frame_start=1,
