@@ -36,9 +36,9 @@ constexpr Filter kFilters[] = {
 
 AnimationExport::AnimationExport(MainWindow* window, QMenu* menu)
     : QObject(window), m_window(window) {
-    menu->addAction(tr("Export &animation..."), this, [this] { choose(false); });
+    menu->addAction(tr("Ex&port animation..."), this, [this] { choose(false); });
     QAction* entry =
-        menu->addAction(tr("Export library &entry..."), this, [this] { choose(true); });
+        menu->addAction(tr("Export librar&y entry..."), this, [this] { choose(true); });
     connect(menu, &QMenu::aboutToShow, entry,
             [this, entry] { entry->setEnabled(bool(m_window->libraryPanel()->currentEntry())); });
 }

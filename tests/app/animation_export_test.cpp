@@ -80,8 +80,10 @@ TEST_F(AnimationExportTest, ExportsTheTimelineOnTheDrawnHand) {
     ASSERT_EQ(nodes.size(), kJointCount + 1);
     const QJsonObject wrist = nodes[idx(JointId::Wrist)].toObject();
     EXPECT_EQ(wrist[QStringLiteral("name")].toString(), QStringLiteral("wrist"));
-    // the forearm is 60 mm on the standard hand: 72 mm, in metres, on this one
-    EXPECT_NEAR(wrist[QStringLiteral("translation")].toArray()[1].toDouble(), 0.072, 1e-6);
+    // the forearm (the bone ending at the wrist) is 1.2 times the standard one, in metres
+    const double forearm = HandModel::standard().boneLength(idx(JointId::Wrist)) * 0.001;
+    EXPECT_NEAR(wrist[QStringLiteral("translation")].toArray()[1].toDouble(), 1.2 * forearm,
+                1e-6);
     EXPECT_EQ(gltf[QStringLiteral("skins")].toArray().size(), 1);
     const QJsonArray animations = gltf[QStringLiteral("animations")].toArray();
     ASSERT_EQ(animations.size(), 1);

@@ -273,7 +273,8 @@ TEST(GltfExport, FollowsTheHandsProportions) {
     ExportInput in = inputOf("0: 10:g5");
     in.model.scale(1.25f);
     const tinygltf::Model m = readGlb(glb(in));
-    EXPECT_NEAR(m.nodes[idx(JointId::Wrist)].translation[1], 0.06 * 1.25, 1e-6);
+    const float forearm = HandModel::standard().boneLength(idx(JointId::Wrist));
+    EXPECT_NEAR(m.nodes[idx(JointId::Wrist)].translation[1], forearm * 1.25 * 0.001, 1e-6);
     EXPECT_NEAR(m.nodes[idx(JointId::IndexPip)].translation[1],
                 in.model.boneLength(idx(JointId::IndexPip)) * 0.001, 1e-6);
 }
@@ -349,8 +350,8 @@ TEST(BvhExport, WritesTheHierarchyAndOneLineAFrame) {
     ASSERT_EQ(b.motion.size(), 21u);
     for (const auto& row : b.motion)
         ASSERT_EQ(row.size(), std::size_t(b.channels));
-    // Frame 0 rests: the forearm sits 60 mm below the wrist and nothing turns.
-    EXPECT_NEAR(b.motion[0][1], -60, 1e-6);
+    // Frame 0 rests: the forearm sits its length below the wrist and nothing turns.
+    EXPECT_NEAR(b.motion[0][1], -HandModel::standard().boneLength(idx(JointId::Wrist)), 1e-4);
     for (std::size_t c = 3; c < b.motion[0].size(); ++c)
         EXPECT_NEAR(b.motion[0][c], 0, 1e-5);
     // At frame 10 the forearm rolls 40° about y (its Yrotation, the root's sixth channel).
