@@ -88,6 +88,8 @@ Result<std::string> bvhText(const ExportInput& input, ExportReport* report) {
     const double rate = exportRate(clip, input.fps);
     if (!(rate > 0) || rate > kMaxFps)
         return Error{"the sampling rate must be above 0 and at most 1000 frames per second"};
+    if (Status s = checkSampleCount(clip, rate); !s)
+        return s.error();
     std::vector<JointAngles> frames;
     if (clip.motion.isAnimation()) {
         auto all = clip.motion.animation().sampleAll(rate, clip.profile);

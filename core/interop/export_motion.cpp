@@ -36,6 +36,18 @@ double exportRate(const Clip& clip, double fps) {
     return clip.motion.isAnimation() ? clip.motion.animation().fps() : kDefaultFps;
 }
 
+Status checkSampleCount(const Clip& clip, double rate) {
+    const double seconds = clip.motion.isAnimation() ? clip.motion.animation().duration() : 0;
+    // The frames of the grid and the keys, which may fall between them.
+    const double count = std::ceil(seconds * rate) + 1 +
+                         (clip.motion.isAnimation() ? double(clip.motion.animation().size()) : 0);
+    if (count > static_cast<double>(kMaxExportSamples))
+        return Error{"'" + clip.name + "' is " + std::to_string(seconds) + " s long: at " +
+                     std::to_string(rate) + " frames per second that is more than " +
+                     std::to_string(kMaxExportSamples) + " frames to export"};
+    return Ok{};
+}
+
 Result<SampledClip> sampleClip(const Clip& clip, const HandModel& model, double fps) {
     SampledClip out;
     out.rate = exportRate(clip, fps);
@@ -45,9 +57,11 @@ Result<SampledClip> sampleClip(const Clip& clip, const HandModel& model, double 
         out.mode = Interpolation::Stepped;
         out.seconds = {0.0};
         out.keys = {0};
-        out.world = {poseWorld(model, clip.motion.still(), clip.profile)};
+        out.local = {localPose(poseWorld(model, clip.motion.still(), clip.profile))};
         return out;
     }
+    if (Status s = checkSampleCount(clip, out.rate); !s)
+        return s.error();
     const Animation& a = clip.motion.animation();
     out.mode = a.interpolation();
     std::vector<double> keyTimes;
@@ -60,9 +74,6 @@ Result<SampledClip> sampleClip(const Clip& clip, const HandModel& model, double 
     if (out.mode != Interpolation::Stepped && a.size() > 1) {
         const double first = std::ceil(keyTimes.front() * out.rate);
         const double last = std::floor(keyTimes.back() * out.rate);
-        if (last - first > static_cast<double>(kMaxSamples))
-            return Error{"'" + clip.name + "' would take more than " + std::to_string(kMaxSamples) +
-                         " samples"};
         for (double n = first; n <= last; ++n) {
             const double t = n / out.rate;
             const auto key = std::lower_bound(keyTimes.begin(), keyTimes.end(), t);
@@ -78,11 +89,11 @@ Result<SampledClip> sampleClip(const Clip& clip, const HandModel& model, double 
             out.keys.push_back(out.seconds.size());
         out.seconds.push_back(t);
     }
-    out.world.reserve(out.seconds.size());
+    out.local.reserve(out.seconds.size());
     for (std::size_t i = 0; i < out.seconds.size(); ++i) {
         // A key's own pose exactly (sampleSteps at its frame returns it).
         const double frame = out.seconds[i] * a.fps();
-        out.world.push_back(forwardKinematics(model, a.sample(frame, clip.profile)));
+        out.local.push_back(localPose(forwardKinematics(model, a.sample(frame, clip.profile))));
     }
     return out;
 }

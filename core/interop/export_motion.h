@@ -45,10 +45,14 @@ LocalPose localPose(const JointTransforms& world);
 /// The world transforms of a pose given in step counts.
 JointTransforms poseWorld(const HandModel& model, const PoseVector& pose, const Profile& profile);
 
+/// Most samples one clip may take (half an hour at 30 fps): each holds the whole skeleton's
+/// transforms while a file is made, about 1.5 KB.
+constexpr std::size_t kMaxExportSamples = 54'000;
+
 /// One clip's timeline, sampled for export.
 struct SampledClip {
-    std::vector<double> seconds;        ///< ascending sample times (the first key at frame / fps)
-    std::vector<JointTransforms> world; ///< the hand at each time
+    std::vector<double> seconds;  ///< ascending sample times (the first key at frame / fps)
+    std::vector<LocalPose> local; ///< the hand at each time
     /// Positions in `seconds` of the animation's keys: the segments a writer may thin out.
     std::vector<std::size_t> keys;
     Interpolation mode = Interpolation::Linear; ///< the animation's (a pose: Stepped, one key)
@@ -57,9 +61,11 @@ struct SampledClip {
 
 /// The sampling rate of a clip: `fps` when positive, else the animation's own (a pose: 30).
 double exportRate(const Clip& clip, double fps);
+/// An error naming the clip when sampling it at `rate` would take more than kMaxExportSamples.
+Status checkSampleCount(const Clip& clip, double rate);
 
 /// Samples a clip: a pose is one sample; a stepped animation its keys; any other mode the
-/// keys and every frame at exportRate() between them. Errors past kMaxSamples.
+/// keys and every frame at exportRate() between them. Errors past kMaxExportSamples.
 Result<SampledClip> sampleClip(const Clip& clip, const HandModel& model, double fps);
 
 /// Angle (radians) between two rotations, either sign of either quaternion.

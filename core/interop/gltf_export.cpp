@@ -200,11 +200,10 @@ void addSkeleton(tinygltf::Model& model, BufferWriter& buffer, const LocalPose& 
     model.defaultScene = 0;
 }
 
-// A clip's local poses at its samples.
+// A clip and its samples.
 struct ClipPoses {
     const Clip* clip;
     SampledClip samples;
-    std::vector<LocalPose> local;
 };
 
 // Which samples of one channel to keep: under STEP all (they are the keys); otherwise the keys,
@@ -259,7 +258,7 @@ void addAnimations(tinygltf::Model& model, BufferWriter& buffer,
                    ExportReport& report) {
     std::array<bool, kJointCount> turns{}, moves{};
     for (const ClipPoses& c : clips)
-        for (const LocalPose& p : c.local)
+        for (const LocalPose& p : c.samples.local)
             for (std::size_t j = 0; j < kJointCount; ++j) {
                 turns[j] =
                     turns[j] || rotationAngle(p[j].rotation, rest[j].rotation) > kRotationTolerance;
@@ -273,7 +272,7 @@ void addAnimations(tinygltf::Model& model, BufferWriter& buffer,
         for (std::size_t j = 0; j < kJointCount; ++j) {
             if (turns[j]) {
                 std::vector<glm::dquat> q;
-                for (const LocalPose& p : c.local)
+                for (const LocalPose& p : c.samples.local)
                     q.push_back(p[j].rotation);
                 makeSignContinuous(q);
                 // Both ways readers interpolate a LINEAR rotation must land on the samples:
@@ -294,7 +293,7 @@ void addAnimations(tinygltf::Model& model, BufferWriter& buffer,
                            report);
             }
             if (moves[j]) {
-                const auto at = [&](std::size_t i) { return c.local[i][j].translation; };
+                const auto at = [&](std::size_t i) { return c.samples.local[i][j].translation; };
                 const auto kept = keptSamples(s, [&](std::size_t a, std::size_t b, std::size_t i,
                                                      double u) {
                     return glm::length(glm::mix(at(a), at(b), u) - at(i)) > kTranslationTolerance;
@@ -335,10 +334,7 @@ Result<tinygltf::Model> buildModel(const ExportInput& input, ExportReport& repor
             auto samples = sampleClip(clip, input.model, input.fps);
             if (!samples)
                 return samples.error();
-            ClipPoses c{&clip, std::move(samples).value(), {}};
-            for (const JointTransforms& w : c.samples.world)
-                c.local.push_back(localPose(w));
-            clips.push_back(std::move(c));
+            clips.push_back({&clip, std::move(samples).value()});
         }
         addAnimations(model, buffer, clips, rest, report);
     }

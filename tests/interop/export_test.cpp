@@ -294,6 +294,20 @@ TEST(GltfExport, WritesAGltfWithItsBin) {
     EXPECT_NE(bad.error().message.find("no/such/folder/x.glb"), std::string::npos);
 }
 
+TEST(Export, RefusesMoreFramesThanItCanHold) {
+    // A nine-hour animation at 1000 frames per second: an error naming it, in both formats.
+    ExportInput in = inputOf("# fps=30\n0: 1000000:a");
+    in.fps = 1000;
+    const auto glbFile = glbBytes(in);
+    ASSERT_FALSE(glbFile);
+    EXPECT_NE(glbFile.error().message.find("'clip' is 33333"), std::string::npos)
+        << glbFile.error().message;
+    EXPECT_FALSE(bvhText(in));
+    // Half an hour at 30 fps fits.
+    in = inputOf("# fps=30\n0: 53000:a");
+    EXPECT_TRUE(bvhText(in));
+}
+
 // --- BVH ---------------------------------------------------------------------------------
 
 struct Bvh {
