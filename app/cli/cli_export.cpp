@@ -105,8 +105,7 @@ int runExport(const Invocation& inv) {
         input.clips.push_back({*word, Motion(std::move(spelling->animation)), paperProfile()});
     } else if (auto name = args.get("category")) {
         if (*format == interop::Format::Bvh)
-            return inv.fail("a BVH file holds one motion: export a category with --format gltf "
-                            "or glb");
+            return inv.fail(interop::kBvhHoldsOneClip);
         const std::optional<db::Category> category = db::categoryFromName(*name);
         if (!category)
             return inv.usageError("unknown category '" + *name + "' (" + db::categoryList() + ")");
@@ -148,10 +147,15 @@ int runExport(const Invocation& inv) {
                 e.line = e.line ? e.line : 1; // an argument is line 1 (docs/spec.md §4.2)
                 return inv.fail(e, kExitBadInput);
             }
-            input.clips.push_back({source, std::move(motion).value(), paperProfile()});
+            // The animation's name in the file: a one-line source itself.
+            const bool oneLine = source.find('\n') == std::string::npos && source.size() <= 60;
+            input.clips.push_back({oneLine ? source : std::string("animation"),
+                                   std::move(motion).value(), paperProfile()});
         }
     }
 
+    if (Status s = interop::checkExport(input, *format); !s)
+        return inv.fail(s.error().message);
     interop::ExportReport report;
     const std::string path = *args.get("output");
     if (Status s = interop::writeExport(input, *format, path, &report); !s)

@@ -83,7 +83,7 @@ glm::dvec3 eulerZXY(const glm::dmat3& r) {
 
 Result<std::string> bvhText(const ExportInput& input, ExportReport* report) {
     if (input.clips.size() != 1)
-        return Error{"a BVH file holds one motion; export a category as glTF (gltf or glb)"};
+        return Error{kBvhHoldsOneClip};
     const Clip& clip = input.clips[0];
     const double rate = exportRate(clip, input.fps);
     if (!(rate > 0) || rate > kMaxFps)

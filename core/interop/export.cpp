@@ -32,6 +32,17 @@ std::optional<Format> formatFromName(std::string_view name) {
     return std::nullopt;
 }
 
+Status checkExport(const ExportInput& input, Format format) {
+    if (input.clips.empty())
+        return Error{"nothing to export"};
+    if (format == Format::Bvh && input.clips.size() != 1)
+        return Error{kBvhHoldsOneClip};
+    for (const Clip& clip : input.clips)
+        if (Status s = checkSampleCount(clip, exportRate(clip, input.fps)); !s)
+            return s;
+    return Ok{};
+}
+
 Status writeExport(const ExportInput& input, Format format, const std::string& path,
                    ExportReport* report) {
     switch (format) {

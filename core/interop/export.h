@@ -13,6 +13,10 @@ namespace hc::interop {
 
 enum class Format { Gltf, Glb, Bvh };
 
+/// Why several clips cannot go into one BVH file.
+inline constexpr const char* kBvhHoldsOneClip =
+    "a BVH file holds one motion: export several (a category) as glTF, gltf or glb";
+
 /// The format of a name ("gltf", "glb", "bvh"), or nullopt.
 std::optional<Format> formatFromName(std::string_view name);
 
@@ -29,6 +33,10 @@ struct ExportReport {
     std::size_t frames = 0; ///< BVH frames
 };
 
+/// Whether `input` can be written in `format`: a BVH file holds one clip, and no clip may take
+/// more than kMaxExportSamples. The writers check it too; a front end asks first to tell bad
+/// input from a file it cannot write.
+Status checkExport(const ExportInput& input, Format format);
 /// The .glb bytes of `input`.
 Result<std::string> glbBytes(const ExportInput& input, ExportReport* report = nullptr);
 /// The BVH text of `input`'s one clip.

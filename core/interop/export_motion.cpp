@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace hc::interop {
 
@@ -9,6 +10,12 @@ namespace {
 
 // Two sample times closer than this are one (a key on a frame of the sampling grid).
 constexpr double kSameTime = 1e-9;
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+}
 
 } // namespace
 
@@ -42,9 +49,9 @@ Status checkSampleCount(const Clip& clip, double rate) {
     const double count = std::ceil(seconds * rate) + 1 +
                          (clip.motion.isAnimation() ? double(clip.motion.animation().size()) : 0);
     if (count > static_cast<double>(kMaxExportSamples))
-        return Error{"'" + clip.name + "' is " + std::to_string(seconds) + " s long: at " +
-                     std::to_string(rate) + " frames per second that is more than " +
-                     std::to_string(kMaxExportSamples) + " frames to export"};
+        return Error{"'" + clip.name + "' is " + number(seconds) + " s long: at " + number(rate) +
+                     " frames per second that is more than " + number(kMaxExportSamples) +
+                     " frames to export"};
     return Ok{};
 }
 

@@ -38,6 +38,7 @@ expect_error 2 "BVH file holds one motion" --format bvh --category number -o "$o
 expect_error 2 "unknown category 'verbs'" --format glb --category verbs -o "$out/x.glb"
 expect_error 2 "--lps only applies to --spell" --format glb a --lps 3 -o "$out/x.glb"
 expect_error 2 "--fps expects a number" --format glb a --fps 0 -o "$out/x.glb"
+expect_error 2 "more than 54000 frames" --format bvh $'# fps=30\n0: 1000000:a' --fps 1000 -o "$out/x.bvh"
 expect_error 1 "cannot open '$out/no/x.glb'" --format glb a -o "$out/no/x.glb"
 expect_error 1 "cannot write '$out/no/x.gltf'" --format gltf a -o "$out/no/x.gltf"
 [ ! -e "$out/x.glb" ] && [ ! -e "$out/x.bvh" ] ||
