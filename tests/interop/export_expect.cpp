@@ -11,6 +11,8 @@
 #include "library.h"
 #include "motion.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -146,6 +148,8 @@ int main(int argc, char** argv) {
             for (const hc::Keyframe& k : clip.motion.animation().keys())
                 frames.push_back(
                     std::max(0.0, std::ceil(k.frame / clip.motion.animation().fps() * rate) - 1));
+        std::sort(frames.begin(), frames.end());
+        frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
         out += std::string(c ? "," : "") + "\n  {\"name\": " + quoted(clip.name) +
                ", \"animated\": " + (moves ? "true" : "false") + ", \"rate\": " + num(rate) +
                ", \"frames\": [";
