@@ -5,15 +5,12 @@
 #include "handview.h"
 #include "librarypanel.h"
 #include "mainwindow.h"
-#include "qtext.h"
 #include "session.h"
+#include "statusreport.h"
 
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QMenu>
-#include <QMessageBox>
-#include <QStatusBar>
 
 namespace hc {
 
@@ -34,13 +31,9 @@ constexpr Filter kFilters[] = {
 
 } // namespace
 
-AnimationExport::AnimationExport(MainWindow* window, QMenu* menu)
-    : QObject(window), m_window(window) {
-    menu->addAction(tr("Ex&port animation..."), this, [this] { choose(false); });
-    QAction* entry =
-        menu->addAction(tr("Export librar&y entry..."), this, [this] { choose(true); });
-    connect(menu, &QMenu::aboutToShow, entry,
-            [this, entry] { entry->setEnabled(bool(m_window->libraryPanel()->currentEntry())); });
+void chooseAnimationExport(QMainWindow* window, bool entry) {
+    if (auto* w = qobject_cast<MainWindow*>(window))
+        AnimationExport(w).choose(entry);
 }
 
 interop::Clip AnimationExport::shownClip() const {
@@ -98,7 +91,7 @@ Result<QString> AnimationExport::write(const interop::Clip& clip, QString path,
 void AnimationExport::choose(bool entry) {
     const Result<interop::Clip> clip = entry ? entryClip() : Result<interop::Clip>(shownClip());
     if (!clip) {
-        QMessageBox::warning(m_window, tr("Export"), qstr(clip.error().describe()));
+        reportStatus(m_window, clip.error(), {});
         return;
     }
     QStringList filters;
@@ -111,12 +104,9 @@ void AnimationExport::choose(bool entry) {
         &filter);
     if (path.isEmpty())
         return;
-    auto written = write(*clip, path, filter);
-    if (!written) {
-        QMessageBox::warning(m_window, tr("Export"), qstr(written.error().describe()));
-        return;
-    }
-    m_window->statusBar()->showMessage(tr("Exported %1").arg(*written), 5000);
+    const auto written = write(*clip, path, filter);
+    reportStatus(m_window, written ? Status(Ok{}) : Status(written.error()),
+                 written ? tr("Exported %1").arg(*written) : QString());
 }
 
 } // namespace hc

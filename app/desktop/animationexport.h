@@ -8,20 +8,24 @@
 #include "export_motion.h"
 #include "result.h"
 
-#include <QObject>
+#include <QCoreApplication>
 #include <QString>
 
-class QMenu;
+class QMainWindow;
 
 namespace hc {
 
 class MainWindow;
 
-class AnimationExport : public QObject {
-    Q_OBJECT
+/// Asks for a file and exports: the selected library entry when `entry`, else what
+/// AnimationExport::shownClip() gives (the File menu's rows, app/desktop/appmenus.cpp).
+void chooseAnimationExport(QMainWindow* window, bool entry);
+
+class AnimationExport {
+    Q_DECLARE_TR_FUNCTIONS(AnimationExport)
 public:
-    /// Adds the two actions to `menu`, working on `window` (their parent).
-    AnimationExport(MainWindow* window, QMenu* menu);
+    /// Works on `window` (not owned).
+    explicit AnimationExport(MainWindow* window) : m_window(window) {}
 
     /// What Export animation… writes.
     interop::Clip shownClip() const;
@@ -31,9 +35,10 @@ public:
     /// extension is then added). Returns the file written.
     Result<QString> write(const interop::Clip& clip, QString path, const QString& filter) const;
 
-private:
+    /// The file dialog, then write(); a failure is shown in a message box.
     void choose(bool entry);
 
+private:
     MainWindow* m_window;
 };
 
