@@ -48,7 +48,7 @@ public:
         return static_cast<int>(m_model.bufferViews.size()) - 1;
     }
 
-    // An accessor over a whole new view; `components` floats (or ints) per element.
+    // An accessor over a view of its own; `components` floats (or ints) per element.
     template <typename T>
     int accessor(const std::vector<T>& data, int components, int type, int componentType,
                  int target = 0, bool bounds = false) {

@@ -82,8 +82,7 @@ TEST_F(AnimationExportTest, ExportsTheTimelineOnTheDrawnHand) {
     EXPECT_EQ(wrist[QStringLiteral("name")].toString(), QStringLiteral("wrist"));
     // the forearm (the bone ending at the wrist) is 1.2 times the standard one, in metres
     const double forearm = HandModel::standard().boneLength(idx(JointId::Wrist)) * 0.001;
-    EXPECT_NEAR(wrist[QStringLiteral("translation")].toArray()[1].toDouble(), 1.2 * forearm,
-                1e-6);
+    EXPECT_NEAR(wrist[QStringLiteral("translation")].toArray()[1].toDouble(), 1.2 * forearm, 1e-6);
     EXPECT_EQ(gltf[QStringLiteral("skins")].toArray().size(), 1);
     const QJsonArray animations = gltf[QStringLiteral("animations")].toArray();
     ASSERT_EQ(animations.size(), 1);
@@ -104,7 +103,7 @@ TEST_F(AnimationExportTest, ExportsTheSelectedEntryAsBvh) {
     EXPECT_EQ(driver.unexpected(), 0);
 
     // then the file is BVH with one frame per frame of the entry at its rate, and frame 0 keeps
-    // the forearm 60 mm below the wrist
+    // the forearm its length below the wrist
     QFile f(path);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     const QString text = QString::fromUtf8(f.readAll());
@@ -116,7 +115,8 @@ TEST_F(AnimationExportTest, ExportsTheSelectedEntryAsBvh) {
     const int frames =
         int(std::ceil(motion->animation().duration() * motion->animation().fps() - 1e-9)) + 1;
     EXPECT_TRUE(text.contains(QStringLiteral("\nFrames: %1\n").arg(frames))) << frames;
-    EXPECT_TRUE(text.contains(QStringLiteral("\n0.000000 -60.000000 0.000000 ")));
+    const double forearm = HandModel::standard().boneLength(idx(JointId::Wrist));
+    EXPECT_TRUE(text.contains(QStringLiteral("\n0.000000 %1 0.000000 ").arg(-forearm, 0, 'f', 6)));
 }
 
 } // namespace
