@@ -252,11 +252,13 @@ void addChannel(tinygltf::Animation& animation, BufferWriter& buffer, const Samp
 }
 
 // One animation per clip. A channel is written for every joint and path that moves in any
-// clip of the file, so that playing one animation after another leaves nothing behind.
+// clip of the file, so that playing one animation after another leaves nothing behind, and
+// always for the root: an animation has at least one channel, even one that holds still.
 void addAnimations(tinygltf::Model& model, BufferWriter& buffer,
                    const std::vector<ClipPoses>& clips, const LocalPose& rest,
                    ExportReport& report) {
     std::array<bool, kJointCount> turns{}, moves{};
+    turns[idx(JointId::Forearm)] = moves[idx(JointId::Forearm)] = true;
     for (const ClipPoses& c : clips)
         for (const LocalPose& p : c.samples.local)
             for (std::size_t j = 0; j < kJointCount; ++j) {

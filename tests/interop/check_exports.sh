@@ -91,13 +91,14 @@ export_one linear gltf --text "$out/linear.txt" -- "$(cat "$out/linear.txt")"
 export_one stepped glb --text "$out/stepped.txt" -- "$(cat "$out/stepped.txt")"
 export_one smooth glb --text "$out/smooth.txt" --fps 60 -- "$(cat "$out/smooth.txt")" --fps 60
 export_one numbers glb --category number -- --category number
+export_one still glb --code "0: 10:" -- "0: 10:"
 export_one wave bvh --entry "Wave Hello" -- "Wave Hello"
 export_one hello bvh --text "$out/hello.txt" -- --spell HELLO
 export_one hellol bvh --text "$out/hello.txt" --left -- --spell HELLO --left
 
 numbers=$("$cli" library list --category number --db "$db" | wc -l)
 check validate "$out/pose.gltf" --animations 0
-for f in entry spelled left stepped smooth; do check validate "$out/$f.glb" --animations 1; done
+for f in entry spelled left stepped smooth still; do check validate "$out/$f.glb" --animations 1; done
 check validate "$out/linear.gltf" --animations 1
 check validate "$out/numbers.glb" --animations "$numbers"
 for f in pose linear; do check gltf "$out/$f.json" "$out/$f.gltf"; done

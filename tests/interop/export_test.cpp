@@ -308,6 +308,16 @@ TEST(Export, RefusesMoreFramesThanItCanHold) {
     EXPECT_TRUE(bvhText(in));
 }
 
+TEST(GltfExport, AnAnimationThatHoldsStillStillHasChannels) {
+    // glTF requires one channel an animation: the root's, held at its keys.
+    const tinygltf::Model m = readGlb(glb(inputOf("0: 10:")));
+    ASSERT_EQ(m.animations.size(), 1u);
+    const tinygltf::AnimationSampler* s =
+        samplerOf(m.animations[0], idx(JointId::Forearm), "rotation");
+    ASSERT_TRUE(s);
+    EXPECT_EQ(m.accessors[std::size_t(s->input)].count, 2u);
+}
+
 // --- BVH ---------------------------------------------------------------------------------
 
 struct Bvh {
