@@ -1,6 +1,7 @@
 // File → Export animation… and Export library entry… as a user runs them (the real menu
 // actions and Qt's file dialog, under Xvfb): the timeline's keys on the drawn hand's
-// proportions go to a .glb, the selected library entry to a .bvh (docs/interop.md).
+// proportions go to a .glb, a pose to a .gltf, the selected library entry to a .bvh
+// (docs/interop.md).
 #include "gui_fixture.h"
 #include "modal_driver.h"
 
@@ -15,6 +16,8 @@
 #include <QMenuBar>
 #include <QTemporaryDir>
 #include <QtEndian>
+
+#include <cmath>
 
 namespace hc {
 namespace {
@@ -88,6 +91,29 @@ TEST_F(AnimationExportTest, ExportsTheTimelineOnTheDrawnHand) {
     ASSERT_EQ(animations.size(), 1);
     EXPECT_EQ(animations[0].toObject()[QStringLiteral("name")].toString(),
               QStringLiteral("timeline"));
+}
+
+TEST_F(AnimationExportTest, WithoutKeysOrAnAnimationExportsThePose) {
+    // given a pose and an empty timeline
+    m_window->session()->changePose(poseOf("a4b3c3DhLm4n9o6pq5r9s6T"), QStringLiteral("victory"));
+    const QString path = file("victory.gltf");
+    ModalDriver driver({ModalDriver::chooseFile(path)});
+    fileAction(*m_window, QStringLiteral("Export animation..."))->trigger();
+    EXPECT_EQ(driver.unexpected(), 0);
+
+    // then the .gltf (by its extension) and its .bin hold the posed skeleton, no animation
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QJsonObject gltf = QJsonDocument::fromJson(f.readAll()).object();
+    EXPECT_TRUE(QFile::exists(file("victory.bin")));
+    EXPECT_FALSE(gltf.contains(QStringLiteral("animations")));
+    // n9 bends the ring PIP 90° (from a rest rotation of none): w = cos 45°
+    const QJsonArray q = gltf[QStringLiteral("nodes")]
+                             .toArray()[idx(JointId::RingPip)]
+                             .toObject()[QStringLiteral("rotation")]
+                             .toArray();
+    ASSERT_EQ(q.size(), 4);
+    EXPECT_NEAR(q[3].toDouble(), std::cos(glm::radians(45.0)), 1e-4);
 }
 
 TEST_F(AnimationExportTest, ExportsTheSelectedEntryAsBvh) {
