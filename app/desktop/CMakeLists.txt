@@ -10,6 +10,9 @@ add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.c
 target_sources(handcode_desktop PRIVATE classview.cpp) # Student > Class results
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_desktop PUBLIC handcode_session handcode_view handcode_db handcode_core Qt6::Widgets)
+# File > Export animation (glTF, BVH)
+target_sources(handcode_desktop PRIVATE animationexport.cpp)
+target_link_libraries(handcode_desktop PUBLIC handcode_interop)
 # Tells shared test code (tests/app/gui_fixture.h) that widgets need a QApplication.
 target_compile_definitions(handcode_desktop INTERFACE HANDCODE_WIDGETS=1)
 

@@ -1,6 +1,7 @@
 #include "appmenus.h"
 
 #include "animationauthoring.h"
+#include "animationexport.h"
 #include "appsettings.h"
 #include "authoringui.h"
 #include "lessonpackui.h"
@@ -88,6 +89,10 @@ void AppMenus::buildFileMenu() {
             {tr("E&xport library..."), {}, [library] { library->chooseExport(); }},
             {tr("Export lesson &pack..."), {}, [packs] { packs->chooseExport(); }},
             {tr("Import lesson pac&k..."), {}, [packs] { packs->chooseImport(); }},
+            {},
+            // glTF and BVH for other 3D packages (app/desktop/animationexport.h)
+            {tr("Ex&port animation..."), {}, [window] { chooseAnimationExport(window, false); }},
+            {tr("Export librar&y entry..."), {}, [window] { chooseAnimationExport(window, true); }},
             {},
             {tr("&Quit"), QKeySequence::Quit, [window] { window->close(); }},
         });
