@@ -5,7 +5,7 @@ add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.c
             duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
             keyboardreference.cpp lessonpackui.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
             librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
-            progressview.cpp appmenus.cpp appsettings.cpp closeprompts.cpp statusreport.cpp
+            progressview.cpp appmenus.cpp appsettings.cpp closeprompts.cpp speedbox.cpp statusreport.cpp
             proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)
 target_sources(handcode_desktop PRIVATE classview.cpp) # Student > Class results
 # The lesson editor, Insert into lesson and the drill builder (lessontools.h).
@@ -13,6 +13,9 @@ target_sources(handcode_desktop PRIVATE drillbuilderdialog.cpp lessoneditor.cpp 
                luaeditor.cpp)
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_desktop PUBLIC handcode_session handcode_view handcode_db handcode_core Qt6::Widgets)
+# File > Export animation (glTF, BVH)
+target_sources(handcode_desktop PRIVATE animationexport.cpp)
+target_link_libraries(handcode_desktop PUBLIC handcode_interop)
 # Tells shared test code (tests/app/gui_fixture.h) that widgets need a QApplication.
 target_compile_definitions(handcode_desktop INTERFACE HANDCODE_WIDGETS=1)
 
