@@ -2,11 +2,14 @@
 #   notation  DOF table, codes, profiles, animation and its text formats, fingerspelling (no GLM)
 #   hand      skeleton, forward kinematics, joint limits (GLM)
 #   mesh      mesh generation and skinning; the mesh_* internals are private to the target
+#   rig       rigged glTF hands retargeted to the 26 DOF (handcode_rig, not in the umbrella:
+#             only what loads a third-party hand links it and tinygltf)
 # handcode_core is the umbrella that links all three.
 
 add_subdirectory(notation)
 add_subdirectory(hand)
 add_subdirectory(mesh)
+add_subdirectory(rig)
 
 add_library(handcode_core INTERFACE)
 target_link_libraries(handcode_core INTERFACE handcode_notation handcode_hand handcode_mesh)

@@ -33,6 +33,8 @@ endfunction()
 
 handcode_add_test_suite(core handcode_core)
 handcode_add_test_suite(scripting handcode_scripting handcode_core)
+find_package(TinyGLTF REQUIRED) # the rig tests write their own rigs with it
+handcode_add_test_suite(rig handcode_rig handcode_core TinyGLTF::TinyGLTF)
 if(TARGET handcode_db)
   handcode_add_test_suite(db handcode_db handcode_core)
 endif()
@@ -79,6 +81,9 @@ if(TARGET handcode AND TARGET handcode-cli)
   add_test(NAME package.deb
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(package.deb PROPERTIES LABELS package SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
+if(TARGET rig_tests)
+  target_sources(rig_tests PRIVATE rig/test_rig.cpp)
 endif()
 add_subdirectory(fuzz)
 # tests/core/skin_target_test.cpp tests the offline skin target, a private header of core/mesh.

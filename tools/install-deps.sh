@@ -7,7 +7,7 @@ PACKAGES=(
   qt6-base-dev qt6-3d-dev qt6-qpa-plugins
   qt6-3d-defaultgeometryloader-plugin qt6-3d-gltfsceneio-plugin
   libglm-dev libsqlite3-dev sqlite3 liblua5.4-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libtinygltf-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core xdotool
   clang libclang-rt-14-dev
   dpkg-dev desktop-file-utils appstream
