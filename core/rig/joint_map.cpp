@@ -125,6 +125,12 @@ std::optional<NameMatch> recogniseName(std::string_view name, bool vrm0Thumb) {
     }
     if (stem.rfind("mixamorig", 0) == 0)
         stem.erase(0, 9);
+    // OpenXR's enum spelling: XR_HAND_JOINT_INDEX_PROXIMAL_EXT.
+    if (stem.rfind("xrhandjoint", 0) == 0) {
+        stem.erase(0, 11);
+        if (stem.size() > 3 && stem.compare(stem.size() - 3, 3, "ext") == 0)
+            stem.resize(stem.size() - 3);
+    }
     // Zero-padded numbers ("index_01") read as the plain digit.
     if (stem.size() >= 2 && stem[stem.size() - 2] == '0' && std::isdigit(static_cast<unsigned char>(stem.back())))
         stem.erase(stem.size() - 2, 1);
