@@ -50,6 +50,10 @@ handcode_fuzz_target(code_parser LABEL core LIBS handcode_core
 handcode_fuzz_target(animation_text LABEL core LIBS handcode_core
   READERS core/notation/animation_text.cpp core/notation/animation.cpp core/notation/code.cpp
           core/notation/text.cpp)
+if(TARGET handcode_rig)
+  handcode_fuzz_target(rig_loader LABEL core LIBS handcode_rig
+    READERS core/rig/rig_file.cpp core/rig/joint_map.cpp core/rig/rigged_hand.cpp)
+endif()
 if(TARGET handcode_db)
   handcode_fuzz_target(library_text LABEL db LIBS handcode_db
     READERS db/library_format.cpp db/entry.cpp core/notation/text.cpp

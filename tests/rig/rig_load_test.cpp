@@ -274,3 +274,42 @@ TEST(RigRefused, FilesOverTheSizeLimitAreNotRead) {
 
 } // namespace
 } // namespace hc::rig::test
+
+namespace hc::rig::test {
+namespace {
+
+// The fuzz target's seeds (tests/fuzz/corpus/rig_loader): the built rigs and a few refusals.
+// HANDCODE_WRITE_RIG_SEEDS=DIR writes them again; either way the valid ones must load.
+TEST(RigSeeds, TheFuzzCorpusLoads) {
+    const std::filesystem::path corpus = HANDCODE_SOURCE_DIR "/tests/fuzz/corpus/rig_loader";
+    if (const char* dir = std::getenv("HANDCODE_WRITE_RIG_SEEDS")) {
+        const std::filesystem::path out(dir);
+        const auto put = [&](const char* name, const std::string& bytes) {
+            std::ofstream(out / name, std::ios::binary) << bytes;
+        };
+        const auto glb = [](const tinygltf::Model& m) {
+            const auto b = writeGlb(m);
+            return std::string(b.begin(), b.end());
+        };
+        put("mixamo_right.glb", glb(buildRigModel(Naming::Mixamo, Handedness::Right)));
+        put("webxr_left.glb", glb(buildRigModel(Naming::WebXr, Handedness::Left)));
+        put("vrm_right.gltf", writeGltf(buildRigModel(Naming::Vrm, Handedness::Right)));
+        const std::string whole = glb(buildRigModel(Naming::Mixamo, Handedness::Left));
+        put("error_truncated.glb", whole.substr(0, whole.size() / 2));
+        tinygltf::Model cyclic = buildRigModel(Naming::Vrm, Handedness::Left);
+        cyclic.nodes.back().children.push_back(0);
+        put("error_cycle.gltf", writeGltf(cyclic));
+        tinygltf::Model unnamed = buildRigModel(Naming::Custom, Handedness::Right);
+        put("error_unmapped.gltf", writeGltf(unnamed));
+    }
+    for (const char* valid : {"mixamo_right.glb", "webxr_left.glb", "vrm_right.gltf"}) {
+        auto bytes = readFileBytes((corpus / valid).string(), kMaxFileBytes);
+        ASSERT_TRUE(bytes.ok()) << valid;
+        auto file = parseRig(bytes->data(), bytes->size(), "");
+        ASSERT_TRUE(file.ok()) << valid << ": " << file.error().message;
+        EXPECT_TRUE(RiggedHand::create(std::move(file.value())).ok()) << valid;
+    }
+}
+
+} // namespace
+} // namespace hc::rig::test
