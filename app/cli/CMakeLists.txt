@@ -1,6 +1,6 @@
 file(GLOB HANDCODE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(handcode-cli ${HANDCODE_CLI_SOURCES})
-target_link_libraries(handcode-cli PRIVATE handcode_core handcode_db handcode_scripting
+target_link_libraries(handcode-cli PRIVATE handcode_core handcode_rig handcode_db handcode_scripting
                       handcode_session) # handcode_session: the lesson host (libraryhost.h)
 if(TARGET handcode_view)
   target_link_libraries(handcode-cli PRIVATE handcode_view)

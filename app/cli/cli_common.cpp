@@ -54,4 +54,16 @@ Result<AslResolver> openResolver(const Args& args) {
     });
 }
 
+Result<std::shared_ptr<rig::RiggedHand>> openHand(const Args& args) {
+    const auto file = args.get("hand");
+    if (!file)
+        return std::shared_ptr<rig::RiggedHand>();
+    auto hand = rig::RiggedHand::load(*file);
+    if (!hand)
+        return hand.error();
+    auto out = std::make_shared<rig::RiggedHand>(std::move(hand.value()));
+    out->setMirrored(args.has("left") && out->rigSide() != Handedness::Left);
+    return out;
+}
+
 } // namespace hc::cli

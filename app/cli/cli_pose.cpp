@@ -14,7 +14,7 @@
 namespace hc::cli {
 
 const char kPoseUsage[] =
-    "usage: handcode-cli pose CODE [--left] [--clamp] [--profile NAME] [--db FILE]\n"
+    "usage: handcode-cli pose CODE [--left] [--clamp] [--profile NAME] [--hand FILE] [--db FILE]\n"
     "\n"
     "Prints the pose of CODE as JSON: the compact code, the 26-integer vector, the joint\n"
     "values per letter (degrees, millimetres for x y z) and the world positions (mm) of the\n"
@@ -22,6 +22,8 @@ const char kPoseUsage[] =
     "the wrist joint, +y toward the fingers, +z out of the palm, +x toward the thumb.\n"
     "\n"
     "  --left          a left hand (mirror image; the code is unchanged)\n"
+    "  --hand FILE     the joints of a rigged glTF hand (.gltf, .glb or a mapping file,\n"
+    "                  docs/rigs.md) retargeted to the pose; its own side unless --left\n"
     "  --clamp         clamp every joint into its anatomical range first\n"
     "  --profile NAME  quantization profile: paper (default) or fine\n"
     "  --db FILE       library used to resolve ASL references such as 0B0\n";
@@ -64,17 +66,20 @@ int runPose(const Invocation& inv) {
     if (!parsed)
         return inv.fail(parsed.error(), kExitBadInput);
 
-    HandModel model = HandModel::standard();
-    if (args.has("left"))
-        model.setHandedness(Handedness::Left);
+    auto hand = openHand(args);
+    if (!hand)
+        return inv.fail(hand.error(), kExitBadInput);
+    HandModel model = *hand ? (*hand)->proportions() : HandModel::standard();
+    const bool left = *hand ? (*hand)->side() == Handedness::Left : args.has("left");
+    model.setHandedness(left ? Handedness::Left : Handedness::Right);
     PoseVector v = *parsed;
     if (args.has("clamp"))
         v = clampToLimits(v, *profile, model.bendOrder());
     const JointAngles angles = toAngles(v, *profile);
-    const JointTransforms t = forwardKinematics(model, angles);
+    const JointTransforms t = *hand ? (*hand)->joints(angles) : forwardKinematics(model, angles);
 
     std::string out = "{\n  \"code\": \"" + compact(v) + "\",\n  \"profile\": \"" + profile->name +
-                      "\",\n  \"hand\": \"" + (args.has("left") ? "left" : "right") +
+                      "\",\n  \"hand\": \"" + (left ? "left" : "right") +
                       "\",\n  \"vector\": " + formatVector(v) + ",\n  \"angles\": {";
     for (int i = 0; i < kDofCount; ++i)
         out += std::string(i ? ", " : "") + "\"" + dofInfo(i).letter + "\": " + num(angles[i]);

@@ -31,10 +31,10 @@ namespace hc::cli {
 const char kRenderUsage[] =
     "usage: handcode-cli render CODE -o FILE.png [--size WxH] [--view front|back|side|top]\n"
     "                           [--background COLOR|studio|transparent] [--tone NAME]\n"
-    "                           [--left] [--joints] [--db FILE]\n"
+    "                           [--left] [--joints] [--hand FILE] [--db FILE]\n"
     "\n"
-    "Renders the default hand in the pose of CODE (any typed form, white space ignored)\n"
-    "to a PNG image.\n"
+    "Renders the default hand (or the --hand one) in the pose of CODE (any typed form,\n"
+    "white space ignored) to a PNG image.\n"
     "\n"
     "options:\n"
     "  -o, --output FILE   the PNG file to write (required)\n"
@@ -46,6 +46,8 @@ const char kRenderUsage[] =
     "  --tone NAME         skin tone: light, medium (default), tan, dark, deep\n"
     "  --left              a left hand (the mirror image)\n"
     "  --joints            teaching overlay: skeleton and DOF letters, see-through hand\n"
+    "  --hand FILE         a rigged glTF hand (.gltf, .glb or a mapping file, docs/rigs.md)\n"
+    "                      retargeted to the pose; its own side unless --left\n"
     "  --db FILE           library used to resolve ASL references such as 0B0\n"
     "  --help              show this help\n"
     "\n"
@@ -213,6 +215,11 @@ int runRender(const Invocation& inv) {
     }
     if (!pose)
         return inv.fail(pose.error(), kExitBadInput);
+    auto hand = openHand(args);
+    if (!hand)
+        return inv.fail(hand.error(), kExitBadInput);
+    if (*hand)
+        options.appearance.handedness = (*hand)->side();
 
     prefetchHandMesh();
     stage("code parsed");
@@ -222,6 +229,7 @@ int runRender(const Invocation& inv) {
         return inv.fail(s.error());
     stage("OpenGL checked");
     auto renderer = std::make_unique<PoseRenderer>(options.size, options.supersample);
+    renderer->view().setRiggedHand(*hand);
     stage("window shown");
     auto image = renderer->render(*pose, options.appearance);
     stage("captured (" + std::to_string(renderer->framesCaptured()) + " frames)");

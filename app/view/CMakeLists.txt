@@ -7,6 +7,7 @@ set(HANDCODE_VIEW_SOURCES
   offscreenrender.cpp
   orbitcamera.cpp
   qt3dlifetime.cpp
+  riggedscene.cpp
   scenegeometry.cpp
   scenematerials.cpp
   scenemesh.cpp
@@ -16,5 +17,5 @@ set(HANDCODE_VIEW_SOURCES
 add_library(handcode_view STATIC ${HANDCODE_VIEW_SOURCES})
 target_include_directories(handcode_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handcode_view
-  PUBLIC handcode_core Qt6::Core Qt6::Gui
+  PUBLIC handcode_core handcode_rig Qt6::Core Qt6::Gui
   PRIVATE Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput)

@@ -6,6 +6,7 @@
 #include "kinematics.h"
 #include "labelatlas.h"
 #include "qt3dlifetime.h"
+#include "riggedscene.h"
 #include "scenegeometry.h"
 #include "scenematerials.h"
 #include "scenemesh.h"
@@ -89,6 +90,7 @@ struct HandView::Scene {
     Handedness customMeshHand = Handedness::Right;
     std::shared_ptr<const HandMesh> mesh;
     std::unique_ptr<Skinner> skinner;
+    std::shared_ptr<rig::RiggedHand> rig; ///< setRiggedHand's hand, drawn instead of the mesh
     std::vector<JointLabel> jointLabels;
     bool indicesUploaded = false;
     std::vector<glm::vec3> positions, normals;
@@ -230,6 +232,10 @@ void HandView::rebuildModel() {
     s.skinner = std::make_unique<Skinner>(s.model, *s.mesh);
     s.indicesUploaded = false;
     s.thumbIndices = thumbTriangles(*s.mesh);
+    if (s.rig) {
+        s.rig->setMirrored(s.rig->rigSide() != m_appearance.handedness);
+        s.thumbIndices.clear();
+    }
     s.jointLabels = jointLabels(s.model);
     std::vector<scene::LabelAtlas::Entry> entries;
     for (const JointLabel& l : s.jointLabels) {
@@ -270,6 +276,16 @@ void HandView::setHandModel(const HandModel& model) {
 
 const HandModel& HandView::handModel() const {
     return m_scene->model;
+}
+
+void HandView::setRiggedHand(std::shared_ptr<const rig::RiggedHand> hand) {
+    m_scene->rig = hand ? std::make_shared<rig::RiggedHand>(*hand) : nullptr;
+    if (m_scene->skinner)
+        rebuildModel(); // else ensureModel() builds it
+}
+
+bool HandView::hasRiggedHand() const {
+    return m_scene->rig != nullptr;
 }
 
 void HandView::setPose(const PoseVector& pose) {
@@ -315,18 +331,22 @@ void HandView::applyPose() {
     Scene& s = *m_scene;
     if (!s.skinner)
         return; // applied by ensureModel() once the mesh is ready
-    const JointTransforms t = forwardKinematics(s.model, m_angles);
-    s.skinner->skin(t, s.positions, s.normals,
-                    m_moving && !m_holding ? SkinCorrection::Corrected : SkinCorrection::Untangle,
-                    &m_untangled);
+    const JointTransforms t = s.rig ? s.rig->joints(m_angles) : forwardKinematics(s.model, m_angles);
     const SkinColors colors{rgb(skinToneColor(m_appearance.tone)),
                             rgb(palmColor(m_appearance.tone)), rgb(nailColor(m_appearance.tone))};
-    fillHandVertices(*s.mesh, s.positions, s.normals, colors, s.vertices);
+    if (s.rig) {
+        scene::fillRiggedVertices(*s.rig, m_angles, colors, s.positions, s.normals, s.vertices);
+    } else {
+        s.skinner->skin(t, s.positions, s.normals,
+                        m_moving && !m_holding ? SkinCorrection::Corrected : SkinCorrection::Untangle,
+                        &m_untangled);
+        fillHandVertices(*s.mesh, s.positions, s.normals, colors, s.vertices);
+    }
     const std::size_t bytes = s.vertices.size() * sizeof(ShadedVertex);
     if (s.indicesUploaded) {
         s.hand->setVertices(s.vertices.data(), bytes);
     } else {
-        s.hand->setGeometry(s.vertices.data(), bytes, s.mesh->indices);
+        s.hand->setGeometry(s.vertices.data(), bytes, s.rig ? s.rig->indices() : s.mesh->indices);
         s.indicesUploaded = true;
     }
 
@@ -372,15 +392,21 @@ void HandView::applyTarget() {
         s.target->setEnabled(false);
         return;
     }
-    const JointTransforms t = forwardKinematics(s.model, toAngles(*m_target, paperProfile()));
-    s.skinner->skin(t, s.targetPositions, s.targetNormals, SkinCorrection::Untangle);
+    const JointAngles angles = toAngles(*m_target, paperProfile());
     const glm::vec3 tint(0.35f, 0.55f, 0.95f);
     const SkinColors colors{tint, tint * 0.9f, tint};
-    fillHandVertices(*s.mesh, s.targetPositions, s.targetNormals, colors, s.targetVertices);
+    if (s.rig) {
+        scene::fillRiggedVertices(*s.rig, angles, colors, s.targetPositions, s.targetNormals,
+                                  s.targetVertices);
+    } else {
+        s.skinner->skin(forwardKinematics(s.model, angles), s.targetPositions, s.targetNormals,
+                        SkinCorrection::Untangle);
+        fillHandVertices(*s.mesh, s.targetPositions, s.targetNormals, colors, s.targetVertices);
+    }
     for (ShadedVertex& v : s.targetVertices)
         v.color.a = 0.38f;
     s.target->setGeometry(s.targetVertices.data(), s.targetVertices.size() * sizeof(ShadedVertex),
-                          s.mesh->indices);
+                          s.rig ? s.rig->indices() : s.mesh->indices);
     s.target->setEnabled(true);
 }
 

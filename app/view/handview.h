@@ -17,6 +17,10 @@
 
 class QWindow;
 
+namespace hc::rig {
+class RiggedHand;
+}
+
 namespace hc {
 
 /// True when every pixel of `image` has one colour: a frame that shows only the clear colour.
@@ -89,6 +93,10 @@ public:
     void setHandModel(const HandModel& model);
     /// The hand drawn (HandModel::standard() unless setHandModel was called).
     const HandModel& handModel() const;
+    /// Draws a third-party rigged hand (core/rig, docs/rigs.md) in place of the default one,
+    /// mirrored to the view's side; null for the default hand again.
+    void setRiggedHand(std::shared_ptr<const rig::RiggedHand> hand);
+    bool hasRiggedHand() const;
     /// A second, see-through hand in `target`'s pose drawn over the hand (a shape the student
     /// made, compared with the one asked for); nullopt takes it away.
     void setTargetPose(const std::optional<PoseVector>& target);

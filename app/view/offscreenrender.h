@@ -50,6 +50,8 @@ public:
     Result<MotionPictures> renderMotion(const PoseVector& from, const PoseVector& to,
                                         const Appearance& appearance);
     QSize size() const { return m_size; }
+    /// The view it draws with (to give it another hand: HandView::setRiggedHand).
+    HandView& view() { return *m_view; }
     /// Frames captured so far (the warm-up frame included): what a render costs.
     int framesCaptured() const { return m_frames; }
 

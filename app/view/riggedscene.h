@@ -1,0 +1,19 @@
+#pragma once
+// Internal to HandView: a third-party rigged hand (core/rig, docs/rigs.md) drawn in place of
+// the default hand. It is skinned on the CPU like ours: Qt 3D 6.4's RHI backend never uploads a
+// skinning palette (docs/rendering.md, "CPU skinning").
+
+#include "rigged_hand.h"
+#include "scenegeometry.h"
+
+#include <vector>
+
+namespace hc::scene {
+
+/// The rig posed and skinned into `out` (resized to its mesh) in the skin colour; `positions`
+/// and `normals` receive the skinned mesh.
+void fillRiggedVertices(const rig::RiggedHand& hand, const JointAngles& angles,
+                        const SkinColors& colors, std::vector<glm::vec3>& positions,
+                        std::vector<glm::vec3>& normals, std::vector<ShadedVertex>& out);
+
+} // namespace hc::scene
