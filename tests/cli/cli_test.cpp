@@ -239,3 +239,55 @@ TEST(Cli, NeverCrashesOnArbitraryBytes) {
 }
 
 } // namespace
+
+namespace {
+
+// The fuzz corpus's tiny Mixamo-named rig (written by tests/rig, RigSeeds).
+const std::string kRig = HANDCODE_SOURCE_DIR "/tests/fuzz/corpus/rig_loader/mixamo_right.glb";
+
+// The x of a joint in `pose` JSON.
+double jointX(const std::string& json, const std::string& joint) {
+    const std::size_t at = json.find("\"" + joint + "\": [");
+    return at == std::string::npos ? 0 : std::stod(json.substr(at + joint.size() + 5));
+}
+
+TEST(Cli, PoseWithAHandGivesThatHandsJoints) {
+    CliRun plain = cli({"pose", "0V0"});
+    CliRun rig = cli({"pose", "0V0", "--hand", kRig});
+    ASSERT_EQ(rig.status, 0);
+    EXPECT_NE(rig.out.find("\"hand\": \"right\""), std::string::npos) << rig.out;
+    EXPECT_NE(rig.out.find("\"index_tip\": ["), std::string::npos);
+    // The rig is our own hand rigged, in metres and in a frame of its own: retargeted, it is
+    // our hand again.
+    EXPECT_NEAR(jointX(rig.out, "index_tip"), jointX(plain.out, "index_tip"), 0.01);
+    EXPECT_NEAR(jointX(rig.out, "thumb_tip"), jointX(plain.out, "thumb_tip"), 0.01);
+    CliRun left = cli({"pose", "0V0", "--hand", kRig, "--left"});
+    ASSERT_EQ(left.status, 0);
+    EXPECT_NE(left.out.find("\"hand\": \"left\""), std::string::npos);
+    EXPECT_NEAR(jointX(left.out, "index_tip"), -jointX(rig.out, "index_tip"), 1e-3);
+    EXPECT_GT(jointX(rig.out, "index_tip"), 1.0);
+}
+
+TEST(Cli, ABadHandFileExitsTwoNamingTheProblem) {
+    std::string err;
+    CliRun r = cli({"pose", "0B0", "--hand", "/nonexistent/hand.glb"}, "", &err);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(err.find("cannot open '/nonexistent/hand.glb'"), std::string::npos) << err;
+    const std::string bad = HANDCODE_SOURCE_DIR "/tests/fuzz/corpus/rig_loader/error_truncated.glb";
+    r = cli({"pose", "0B0", "--hand", bad}, "", &err);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(err.find("truncated .glb file"), std::string::npos) << err;
+}
+
+TEST(Cli, RenderDrawsAHandFile) {
+    if (!std::getenv("DISPLAY"))
+        GTEST_SKIP() << "render needs an OpenGL display (run under xvfb-run)";
+    const std::string png = testing::TempDir() + "cli_rig_render.png";
+    std::filesystem::remove(png);
+    std::string err;
+    CliRun r = cli({"render", "0B0", "--hand", kRig, "-o", png, "--size", "64"}, "", &err);
+    EXPECT_EQ(r.status, 0) << err;
+    EXPECT_GT(std::filesystem::file_size(png), 100u);
+}
+
+} // namespace

@@ -167,6 +167,27 @@ TEST_P(Retarget, SkinFollowsTheBones) {
     EXPECT_LT(farthest, 70.0f);
 }
 
+// The built rigs are our own hand, rigged in another frame and other units: retargeted, they
+// are our hand again, joint for joint, in every built-in shape.
+TEST_P(Retarget, ARigOfOurHandIsOurHand) {
+    if (GetParam().naming == Naming::WebXr)
+        GTEST_SKIP() << "the WebXR hand is a hand of its own";
+    for (const auto& [name, code] : builtinAslTable()) {
+        const PoseVector pose = shape(name);
+        const JointTransforms rig = m_hand->joints(toAngles(pose, paperProfile()));
+        HandModel ours = HandModel::standard();
+        ours.setHandedness(GetParam().side);
+        const JointTransforms fk = forwardKinematics(ours, pose);
+        for (int j = idx(JointId::Wrist); j < kJointCount; ++j) {
+            if (!jointDef(j).movable && j != idx(digitJoints(jointDef(j).digit).tip))
+                continue; // (a Mixamo or VRM hand has no metacarpal nodes)
+            EXPECT_LT(glm::length(glm::vec3(rig[std::size_t(j)][3]) - glm::vec3(fk[std::size_t(j)][3])),
+                      0.05f)
+                << name << " " << jointDef(j).name;
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Rigs, Retarget,
                          ::testing::Values(RigCase{"webxr", Naming::WebXr, Handedness::Right},
                                            RigCase{"webxr", Naming::WebXr, Handedness::Left},
