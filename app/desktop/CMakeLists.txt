@@ -2,7 +2,7 @@
 # handcode_view: layout, and wiring of the widgets to the session).
 # The windows live in a small library so that tests/app can build and drive them.
 add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.cpp
-            duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp hotkeys.cpp
+            duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp handmodelmenu.cpp hotkeys.cpp
             keyboardreference.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
             librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
             progressview.cpp

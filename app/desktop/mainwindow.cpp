@@ -1,6 +1,7 @@
 #include "mainwindow.h"
 
 #include "authoringui.h"
+#include "handmodelmenu.h"
 #include "lessonsession.h"
 #include "librarypanel.h"
 #include "qtext.h"
@@ -317,6 +318,7 @@ void MainWindow::buildMenus() {
     connect(joints, &QAction::toggled, m_view, &HandView::setJointsOverlay);
     bar->addAction(joints);
     bar->addSeparator();
+    addHandModelActions(viewMenu, m_view, statusBar(), this);
 
     m_viewMenu = viewMenu;
     QMenu* toneMenu = viewMenu->addMenu(tr("Skin &tone"));

@@ -1,0 +1,95 @@
+// View -> Hand model: a rigged glTF hand drawn in place of the default hand, a refused file
+// leaving the default hand, and back. With HANDCODE_SCREENSHOT_DIR set and the WebXR hand in
+// the tests' cache (tests/rig fetches it), also writes hand_model_webxr.png, the window at
+// 1366x768 signing V with that hand:
+//   HANDCODE_SCREENSHOT_DIR=docs/screenshots xvfb-run -a -s "-screen 0 1366x768x24"
+//       build/tests/app_tests --gtest_filter='HandModel*'   (one command line)
+#include "gui_fixture.h"
+#include "modal_driver.h"
+
+#include "authoringui.h"
+#include "handmodelmenu.h"
+#include "handview.h"
+#include "mainwindow.h"
+
+#include <QMenu>
+#include <QMenuBar>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <filesystem>
+
+namespace hc {
+namespace {
+
+const QString kCorpus = QStringLiteral(HANDCODE_SOURCE_DIR "/tests/fuzz/corpus/rig_loader/");
+
+QAction* viewAction(MainWindow& w, const QString& text) {
+    for (QAction* menu : w.menuBar()->actions())
+        if (menu->text() == QStringLiteral("&View") && menu->menu())
+            for (QAction* a : menu->menu()->actions())
+                if (a->text() == text)
+                    return a;
+    return nullptr;
+}
+
+TEST(HandModel, TheViewMenuOffersAHandModelAndTheDefaultHand) {
+    HC_REQUIRE_RENDERING();
+    MainWindow w;
+    w.authoringUi()->setPromptOnClose(false);
+    ASSERT_NE(viewAction(w, QStringLiteral("Hand &model…")), nullptr);
+    QAction* standard = viewAction(w, QStringLiteral("&Default hand"));
+    ASSERT_NE(standard, nullptr);
+    EXPECT_FALSE(standard->isEnabled()); // the default hand is the one drawn
+}
+
+TEST(HandModel, ARigIsDrawnAndARefusedFileKeepsTheHand) {
+    HC_REQUIRE_RENDERING();
+    HandView view;
+    view.window()->resize(320, 320);
+    view.window()->show();
+    ASSERT_TRUE(view.waitUntilExposed());
+    view.setPose(test::poseOf("0V0"));
+    const QImage standard = view.grabFrame();
+    ASSERT_FALSE(isUniformImage(standard));
+
+    Status refused = loadHandModel(view, kCorpus + QStringLiteral("error_truncated.glb"));
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("truncated"), std::string::npos);
+    EXPECT_FALSE(view.hasRiggedHand());
+
+    ASSERT_TRUE(loadHandModel(view, kCorpus + QStringLiteral("mixamo_right.glb")).ok());
+    EXPECT_TRUE(view.hasRiggedHand());
+    const QImage rigged = view.grabFrame();
+    EXPECT_FALSE(isUniformImage(rigged));
+    EXPECT_NE(rigged, standard); // the rig's boxes, not our skin
+    view.setRiggedHand(nullptr);
+    EXPECT_FALSE(view.hasRiggedHand());
+}
+
+TEST(HandModel, ScreenshotOfTheWebXrHand) {
+    HC_REQUIRE_RENDERING();
+    const char* xdg = std::getenv("XDG_CACHE_HOME");
+    const std::filesystem::path cache =
+        (xdg && *xdg ? std::filesystem::path(xdg)
+                     : std::filesystem::path(std::getenv("HOME") ? std::getenv("HOME") : "/tmp") /
+                           ".cache") /
+        "handcode-tests/webxr/package/dist/profiles/generic-hand/right.glb";
+    if (qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR").isEmpty() || !std::filesystem::exists(cache))
+        GTEST_SKIP() << "only writes a screenshot (HANDCODE_SCREENSHOT_DIR, the WebXR hand cached)";
+    QTemporaryDir dir;
+    MainWindow w;
+    ASSERT_TRUE(w.openLibrary(dir.filePath(QStringLiteral("lib.sqlite")).toStdString()));
+    w.authoringUi()->setPromptOnClose(false);
+    w.resize(1366, 768);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    ASSERT_TRUE(loadHandModel(*w.view(), QString::fromStdString(cache.string())).ok());
+    QTest::keyClicks(w.viewContainer(), QStringLiteral("aaaaaabccccdddhhLLmmmmmmmnnnnnnnnnnooooooooo"
+                                                        "qqqqqqqrrrrrrrrrrsssssssss"));
+    EXPECT_EQ(w.view()->pose(), test::poseOf("0V0"));
+    ASSERT_NO_FATAL_FAILURE(test::saveScreenshot(w, QStringLiteral("hand_model_webxr.png")));
+}
+
+} // namespace
+} // namespace hc
