@@ -20,7 +20,7 @@ namespace hc::rig {
 /// Largest file (and largest external buffer) read, in bytes.
 constexpr std::size_t kMaxFileBytes = std::size_t(64) << 20;
 /// Most elements one accessor may hold (vertices, indices, matrices).
-constexpr std::size_t kMaxAccessorElements = std::size_t(1) << 22;
+constexpr std::size_t kMaxAccessorElements = std::size_t(1) << 20;
 /// Most nodes a file may have.
 constexpr std::size_t kMaxNodes = 4096;
 /// Deepest nesting of the JSON text.

@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace hc::rig {
 namespace {
@@ -16,6 +17,8 @@ constexpr float kCmcFraction = 0.3f;
 // A missing fingertip: the distal bone this long relative to the middle one, when no vertex of
 // the distal bone shows how far the finger reaches.
 constexpr float kDistalFraction = 0.8f;
+// Shorter bones (in the file's metres) give no direction to build a frame from.
+constexpr float kShortestBone = 1e-5f;
 
 // The joint the bone of movable joint `j` points at: the next joint of its digit, or for the
 // wrist the middle finger's knuckle.
@@ -164,6 +167,22 @@ Result<RiggedHand> RiggedHand::create(RigFile file, const MapFile* mapFile) {
         p[std::size_t(idx(dj.tip))] = end + dir * reach;
     }
 
+    // Every bone the frames are built from must have a length, in finite numbers.
+    for (int j = 0; j < kJointCount; ++j) {
+        const glm::vec3 here = p[std::size_t(j)];
+        if (!std::isfinite(here.x) || !std::isfinite(here.y) || !std::isfinite(here.z))
+            return Error{std::string(jointDef(j).name) + " is not at a finite position"};
+        if (!movable(JointId(j)))
+            continue;
+        const JointId c = boneChild(JointId(j));
+        if (glm::length(p[std::size_t(idx(c))] - here) < kShortestBone)
+            return Error{"the bone from " + std::string(jointDef(j).name) + " to " +
+                         std::string(jointDef(idx(c)).name) + " has no length"};
+    }
+    if (glm::length(glm::cross(at(p, JointId::IndexMcp) - at(p, JointId::PinkyMcp),
+                               at(p, JointId::MiddleMcp) - at(p, JointId::Wrist))) <
+        kShortestBone * kShortestBone)
+        return Error{"the knuckles and the wrist are in one line: the palm has no plane"};
     h.m_side = h.m_map.side ? *h.m_map.side : sideFromGeometry(p);
     h.m_model.setHandedness(h.m_side);
     for (Digit d : kDigits) {

@@ -313,3 +313,29 @@ TEST(RigSeeds, TheFuzzCorpusLoads) {
 
 } // namespace
 } // namespace hc::rig::test
+
+namespace hc::rig::test {
+namespace {
+
+TEST(RigRefused, DegenerateSkeletons) {
+    // The index PIP moved onto the MCP: that bone has no direction.
+    tinygltf::Model m = buildRigModel(Naming::Vrm, Handedness::Right);
+    int mcp = -1, pip = -1;
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+        if (m.nodes[i].name == "rightIndexProximal")
+            mcp = int(i);
+        if (m.nodes[i].name == "rightIndexIntermediate")
+            pip = int(i);
+    }
+    ASSERT_GE(mcp, 0);
+    ASSERT_GE(pip, 0);
+    std::vector<double> identity(16, 0.0);
+    for (int k = 0; k < 4; ++k)
+        identity[std::size_t(5 * k)] = 1;
+    m.nodes[std::size_t(pip)].matrix = identity; // at its parent's origin
+    const std::string why = refusal(m);
+    EXPECT_NE(why.find("index_mcp to index_pip has no length"), std::string::npos) << why;
+}
+
+} // namespace
+} // namespace hc::rig::test
