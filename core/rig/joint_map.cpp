@@ -181,10 +181,10 @@ Result<MapFile> parseMapFile(std::string_view text) {
 }
 
 Result<JointMap> mapJoints(const RigFile& rig, const MapFile* file) {
+    // Only VRM 0.x names a thumb bone "Intermediate" (its MCP, in VRM 0.x's table alone).
     bool vrm0 = false;
     for (const RigNode& n : rig.nodes)
-        if (auto m = recogniseName(n.name, true); m && m->joint == JointId::ThumbMcp &&
-                                                   lower(n.name).find("intermediate") != std::string::npos)
+        if (auto m = recogniseName(n.name, true); m && m->joint == JointId::ThumbMcp)
             vrm0 = true;
     // Candidates per side (0 right, 1 left, 2 none): a full-body rig has both hands.
     std::array<JointMap, 3> groups;

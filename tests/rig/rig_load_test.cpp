@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -272,11 +273,6 @@ TEST(RigRefused, FilesOverTheSizeLimitAreNotRead) {
     EXPECT_FALSE(loadRigFile("/nonexistent/hand.glb").ok());
 }
 
-} // namespace
-} // namespace hc::rig::test
-
-namespace hc::rig::test {
-namespace {
 
 // The fuzz target's seeds (tests/fuzz/corpus/rig_loader): the built rigs and a few refusals.
 // HANDCODE_WRITE_RIG_SEEDS=DIR writes them again; either way the valid ones must load.
@@ -311,11 +307,6 @@ TEST(RigSeeds, TheFuzzCorpusLoads) {
     }
 }
 
-} // namespace
-} // namespace hc::rig::test
-
-namespace hc::rig::test {
-namespace {
 
 TEST(RigRefused, DegenerateSkeletons) {
     // The index PIP moved onto the MCP: that bone has no direction.
@@ -335,6 +326,26 @@ TEST(RigRefused, DegenerateSkeletons) {
     m.nodes[std::size_t(pip)].matrix = identity; // at its parent's origin
     const std::string why = refusal(m);
     EXPECT_NE(why.find("index_mcp to index_pip has no length"), std::string::npos) << why;
+}
+
+
+// VRM 0.x calls the thumb's bones Proximal, Intermediate, Distal; VRM 1.0 Metacarpal,
+// Proximal, Distal. The same rig named either way maps the same.
+TEST(RigNames, VrmZeroThumbNames) {
+    tinygltf::Model m = buildRigModel(Naming::Vrm, Handedness::Right);
+    for (tinygltf::Node& n : m.nodes) {
+        if (n.name == "rightThumbProximal")
+            n.name = "rightThumbIntermediate";
+        else if (n.name == "rightThumbMetacarpal")
+            n.name = "rightThumbProximal";
+    }
+    auto hand = parseHand(m);
+    ASSERT_TRUE(hand.ok()) << hand.error().message;
+    const auto name = [&](JointId j) { return hand->file().nodes[std::size_t(hand->map().at(j))].name; };
+    EXPECT_EQ(name(JointId::ThumbCmc), "rightThumbProximal");
+    EXPECT_EQ(name(JointId::ThumbMcp), "rightThumbIntermediate");
+    EXPECT_EQ(name(JointId::ThumbIp), "rightThumbDistal");
+    EXPECT_EQ(name(JointId::IndexMcp), "rightIndexProximal");
 }
 
 } // namespace
