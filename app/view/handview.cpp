@@ -91,6 +91,16 @@ struct HandView::Scene {
     std::shared_ptr<const HandMesh> mesh;
     std::unique_ptr<Skinner> skinner;
     std::shared_ptr<rig::RiggedHand> rig; ///< setRiggedHand's hand, drawn instead of the mesh
+    /// The triangles of the hand drawn, and its skin in a pose (`t`: the pose's FK).
+    const std::vector<std::uint32_t>& indices() const { return rig ? rig->indices() : mesh->indices; }
+    void skin(const JointTransforms& t, const JointAngles& angles, SkinCorrection upTo,
+              const SkinColors& colors, std::vector<glm::vec3>& p, std::vector<glm::vec3>& n,
+              std::vector<ShadedVertex>& out, std::size_t* untangled = nullptr) const {
+        if (rig)
+            return scene::fillRiggedVertices(*rig, angles, colors, p, n, out, untangled);
+        skinner->skin(t, p, n, upTo, untangled);
+        fillHandVertices(*mesh, p, n, colors, out);
+    }
     std::vector<JointLabel> jointLabels;
     bool indicesUploaded = false;
     std::vector<glm::vec3> positions, normals;
@@ -334,19 +344,14 @@ void HandView::applyPose() {
     const JointTransforms t = s.rig ? s.rig->joints(m_angles) : forwardKinematics(s.model, m_angles);
     const SkinColors colors{rgb(skinToneColor(m_appearance.tone)),
                             rgb(palmColor(m_appearance.tone)), rgb(nailColor(m_appearance.tone))};
-    if (s.rig) {
-        scene::fillRiggedVertices(*s.rig, m_angles, colors, s.positions, s.normals, s.vertices);
-    } else {
-        s.skinner->skin(t, s.positions, s.normals,
-                        m_moving && !m_holding ? SkinCorrection::Corrected : SkinCorrection::Untangle,
-                        &m_untangled);
-        fillHandVertices(*s.mesh, s.positions, s.normals, colors, s.vertices);
-    }
+    s.skin(t, m_angles,
+           m_moving && !m_holding ? SkinCorrection::Corrected : SkinCorrection::Untangle, colors,
+           s.positions, s.normals, s.vertices, &m_untangled);
     const std::size_t bytes = s.vertices.size() * sizeof(ShadedVertex);
     if (s.indicesUploaded) {
         s.hand->setVertices(s.vertices.data(), bytes);
     } else {
-        s.hand->setGeometry(s.vertices.data(), bytes, s.rig ? s.rig->indices() : s.mesh->indices);
+        s.hand->setGeometry(s.vertices.data(), bytes, s.indices());
         s.indicesUploaded = true;
     }
 
@@ -395,18 +400,12 @@ void HandView::applyTarget() {
     const JointAngles angles = toAngles(*m_target, paperProfile());
     const glm::vec3 tint(0.35f, 0.55f, 0.95f);
     const SkinColors colors{tint, tint * 0.9f, tint};
-    if (s.rig) {
-        scene::fillRiggedVertices(*s.rig, angles, colors, s.targetPositions, s.targetNormals,
-                                  s.targetVertices);
-    } else {
-        s.skinner->skin(forwardKinematics(s.model, angles), s.targetPositions, s.targetNormals,
-                        SkinCorrection::Untangle);
-        fillHandVertices(*s.mesh, s.targetPositions, s.targetNormals, colors, s.targetVertices);
-    }
+    s.skin(forwardKinematics(s.model, angles), angles, SkinCorrection::Untangle, colors,
+           s.targetPositions, s.targetNormals, s.targetVertices);
     for (ShadedVertex& v : s.targetVertices)
         v.color.a = 0.38f;
     s.target->setGeometry(s.targetVertices.data(), s.targetVertices.size() * sizeof(ShadedVertex),
-                          s.rig ? s.rig->indices() : s.mesh->indices);
+                          s.indices());
     s.target->setEnabled(true);
 }
 

@@ -11,9 +11,11 @@
 namespace hc::scene {
 
 /// The rig posed and skinned into `out` (resized to its mesh) in the skin colour; `positions`
-/// and `normals` receive the skinned mesh.
+/// and `normals` receive the skinned mesh, `untangled` (if given) 0: a rig gets none of our
+/// mesh's corrections (docs/rigs.md, "Skinning").
 void fillRiggedVertices(const rig::RiggedHand& hand, const JointAngles& angles,
                         const SkinColors& colors, std::vector<glm::vec3>& positions,
-                        std::vector<glm::vec3>& normals, std::vector<ShadedVertex>& out);
+                        std::vector<glm::vec3>& normals, std::vector<ShadedVertex>& out,
+                        std::size_t* untangled = nullptr);
 
 } // namespace hc::scene
