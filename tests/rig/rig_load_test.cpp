@@ -262,6 +262,27 @@ TEST(RigRefused, HostileText) {
     EXPECT_NE(rig.error().message.find("refused"), std::string::npos) << rig.error().message;
 }
 
+// A .gltf whose buffer is a file beside it.
+TEST(RigFiles, GltfWithAnExternalBuffer) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handcode-rig-gltf";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    tinygltf::Model m = buildRigModel(Naming::Mixamo, Handedness::Left);
+    m.buffers[0].uri = "hand.bin";
+    tinygltf::TinyGLTF writer;
+    ASSERT_TRUE(writer.WriteGltfSceneToFile(&m, (dir / "hand.gltf").string(), false, false, true, false));
+    ASSERT_TRUE(std::filesystem::exists(dir / "hand.bin"));
+    auto hand = RiggedHand::load((dir / "hand.gltf").string());
+    ASSERT_TRUE(hand.ok()) << hand.error().message;
+    EXPECT_EQ(hand->side(), Handedness::Left);
+    // Without the buffer the file is refused, naming the file.
+    std::filesystem::remove(dir / "hand.bin");
+    auto missing = RiggedHand::load((dir / "hand.gltf").string());
+    ASSERT_FALSE(missing.ok());
+    EXPECT_EQ(missing.error().message.rfind("hand.gltf: ", 0), 0u) << missing.error().message;
+    std::filesystem::remove_all(dir);
+}
+
 TEST(RigRefused, FilesOverTheSizeLimitAreNotRead) {
     const auto path = std::filesystem::temp_directory_path() / "handcode-rig-huge.glb";
     std::ofstream(path).put('g');
