@@ -14,6 +14,8 @@ constexpr float kMetresToMm = 1000;
 // Where a finger's metacarpal starts when the rig has no node for it: this far from the wrist
 // toward the knuckle, as on the default hand (docs/handmodel.md).
 constexpr float kCmcFraction = 0.3f;
+// Our forearm joint lies 60 mm from the wrist, two thirds of the wrist-to-knuckle distance.
+constexpr float kForearmFraction = 0.67f;
 // A missing fingertip: the distal bone this long relative to the middle one, when no vertex of
 // the distal bone shows how far the finger reaches.
 constexpr float kDistalFraction = 0.8f;
@@ -130,6 +132,10 @@ Result<RiggedHand> RiggedHand::create(RigFile file, const MapFile* mapFile) {
     for (int j = 0; j < kJointCount; ++j)
         if (const int n = h.m_map.node[std::size_t(j)]; n >= 0)
             p[std::size_t(j)] = glm::vec3(world[std::size_t(n)][3]);
+    // Our forearm joint (the overlay's first bone) on the line from the knuckles through the
+    // wrist, as far from the wrist as on our hand.
+    p[std::size_t(idx(JointId::Forearm))] =
+        at(p, JointId::Wrist) + kForearmFraction * (at(p, JointId::Wrist) - at(p, JointId::MiddleMcp));
     for (Digit f : kFingers) {
         const auto cmc = std::size_t(idx(fingerCmc(f)));
         if (h.m_map.node[cmc] < 0)
