@@ -34,9 +34,9 @@ void addHandModelActions(QMenu* menu, HandView* view, QStatusBar* status, QWidge
         if (path.isEmpty())
             return;
         if (Status s = loadHandModel(*view, path); !s) {
-            QMessageBox::warning(parent, QObject::tr("Hand model"),
-                                 QObject::tr("This hand cannot be used:\n%1")
-                                     .arg(qstr(s.error().message)));
+            QMessageBox::warning(
+                parent, QObject::tr("Hand model"),
+                QObject::tr("This hand cannot be used:\n%1").arg(qstr(s.error().message)));
             return;
         }
         standard->setEnabled(true);

@@ -92,7 +92,9 @@ struct HandView::Scene {
     std::unique_ptr<Skinner> skinner;
     std::shared_ptr<rig::RiggedHand> rig; ///< setRiggedHand's hand, drawn instead of the mesh
     /// The triangles of the hand drawn, and its skin in a pose (`t`: the pose's FK).
-    const std::vector<std::uint32_t>& indices() const { return rig ? rig->indices() : mesh->indices; }
+    const std::vector<std::uint32_t>& indices() const {
+        return rig ? rig->indices() : mesh->indices;
+    }
     void skin(const JointTransforms& t, const JointAngles& angles, SkinCorrection upTo,
               const SkinColors& colors, std::vector<glm::vec3>& p, std::vector<glm::vec3>& n,
               std::vector<ShadedVertex>& out, std::size_t* untangled = nullptr) const {
@@ -341,7 +343,8 @@ void HandView::applyPose() {
     Scene& s = *m_scene;
     if (!s.skinner)
         return; // applied by ensureModel() once the mesh is ready
-    const JointTransforms t = s.rig ? s.rig->joints(m_angles) : forwardKinematics(s.model, m_angles);
+    const JointTransforms t =
+        s.rig ? s.rig->joints(m_angles) : forwardKinematics(s.model, m_angles);
     const SkinColors colors{rgb(skinToneColor(m_appearance.tone)),
                             rgb(palmColor(m_appearance.tone)), rgb(nailColor(m_appearance.tone))};
     s.skin(t, m_angles,

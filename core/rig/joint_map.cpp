@@ -28,19 +28,24 @@ const Spelling kVrm0ThumbSpelling{{{"proximal"}, {"intermediate"}, {"distal"}, {
 
 std::vector<std::string_view> digitWords(Digit d) {
     switch (d) {
-    case Digit::Thumb: return {"thumb"};
-    case Digit::Index: return {"index"};
-    case Digit::Middle: return {"middle"};
-    case Digit::Ring: return {"ring"};
-    default: return {"pinky", "little"};
+    case Digit::Thumb:
+        return {"thumb"};
+    case Digit::Index:
+        return {"index"};
+    case Digit::Middle:
+        return {"middle"};
+    case Digit::Ring:
+        return {"ring"};
+    default:
+        return {"pinky", "little"};
     }
 }
 
 std::map<std::string, JointId> buildSpellings(bool vrm0) {
     std::map<std::string, JointId> out{{"wrist", JointId::Wrist}, {"hand", JointId::Wrist}};
     for (Digit d : kDigits) {
-        const Spelling& s = d == Digit::Thumb ? (vrm0 ? kVrm0ThumbSpelling : kThumbSpelling)
-                                              : kFingerSpelling;
+        const Spelling& s =
+            d == Digit::Thumb ? (vrm0 ? kVrm0ThumbSpelling : kThumbSpelling) : kFingerSpelling;
         const DigitJoints joints = digitJoints(d);
         for (std::string_view word : digitWords(d))
             for (std::string_view prefix : {"", "hand"})
@@ -53,7 +58,8 @@ std::map<std::string, JointId> buildSpellings(bool vrm0) {
         if (isFinger(d))
             for (std::string_view word : digitWords(d))
                 for (std::string_view infix : {"", "finger"})
-                    out.emplace(std::string(word) + std::string(infix) + "metacarpal", fingerCmc(d));
+                    out.emplace(std::string(word) + std::string(infix) + "metacarpal",
+                                fingerCmc(d));
     }
     return out;
 }
@@ -132,7 +138,8 @@ std::optional<NameMatch> recogniseName(std::string_view name, bool vrm0Thumb) {
             stem.resize(stem.size() - 3);
     }
     // Zero-padded numbers ("index_01") read as the plain digit.
-    if (stem.size() >= 2 && stem[stem.size() - 2] == '0' && std::isdigit(static_cast<unsigned char>(stem.back())))
+    if (stem.size() >= 2 && stem[stem.size() - 2] == '0' &&
+        std::isdigit(static_cast<unsigned char>(stem.back())))
         stem.erase(stem.size() - 2, 1);
     static const std::map<std::string, JointId> vrm1 = buildSpellings(false);
     static const std::map<std::string, JointId> vrm0 = buildSpellings(true);
@@ -173,8 +180,10 @@ Result<MapFile> parseMapFile(std::string_view text) {
                     return Error{"'" + key + "' is mapped twice", line, column};
             out.joints.emplace_back(*joint, std::string(value));
         } else {
-            return Error{"unknown joint '" + key + "' (joints are named as in docs/rigs.md: "
-                         "wrist, thumb_cmc, index_mcp, ...)", line, column};
+            return Error{"unknown joint '" + key +
+                             "' (joints are named as in docs/rigs.md: "
+                             "wrist, thumb_cmc, index_mcp, ...)",
+                         line, column};
         }
     }
     return out;
@@ -227,9 +236,10 @@ Result<JointMap> mapJoints(const RigFile& rig, const MapFile* file) {
         const int n = out.node[std::size_t(j)];
         if (n < 0) {
             missing += std::string(missing.empty() ? "" : ", ") + std::string(jointDef(j).name);
-        } else if (std::find(rig.skinJoints.begin(), rig.skinJoints.end(), n) == rig.skinJoints.end()) {
-            return Error{std::string(jointDef(j).name) + " is node '" + rig.nodes[std::size_t(n)].name +
-                         "', which is not a joint of the skin"};
+        } else if (std::find(rig.skinJoints.begin(), rig.skinJoints.end(), n) ==
+                   rig.skinJoints.end()) {
+            return Error{std::string(jointDef(j).name) + " is node '" +
+                         rig.nodes[std::size_t(n)].name + "', which is not a joint of the skin"};
         }
     }
     if (!missing.empty())
@@ -238,9 +248,11 @@ Result<JointMap> mapJoints(const RigFile& rig, const MapFile* file) {
                      "another rig needs a mapping file, docs/rigs.md)"};
     for (int a = 0; a < kJointCount; ++a)
         for (int b = a + 1; b < kJointCount; ++b)
-            if (out.node[std::size_t(a)] >= 0 && out.node[std::size_t(a)] == out.node[std::size_t(b)])
-                return Error{std::string(jointDef(a).name) + " and " + std::string(jointDef(b).name) +
-                             " are both node '" + rig.nodes[std::size_t(out.node[std::size_t(a)])].name + "'"};
+            if (out.node[std::size_t(a)] >= 0 &&
+                out.node[std::size_t(a)] == out.node[std::size_t(b)])
+                return Error{std::string(jointDef(a).name) + " and " +
+                             std::string(jointDef(b).name) + " are both node '" +
+                             rig.nodes[std::size_t(out.node[std::size_t(a)])].name + "'"};
     return out;
 }
 

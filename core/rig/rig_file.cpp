@@ -142,9 +142,8 @@ Result<std::vector<double>> readAccessor(const tinygltf::Model& m, int index,
     const tinygltf::Accessor& a = m.accessors[std::size_t(index)];
     if (a.sparse.isSparse)
         return fail(name + ": sparse accessors are not read");
-    if (a.type != spec.type ||
-        std::find(spec.componentTypes.begin(), spec.componentTypes.end(), a.componentType) ==
-            spec.componentTypes.end())
+    if (a.type != spec.type || std::find(spec.componentTypes.begin(), spec.componentTypes.end(),
+                                         a.componentType) == spec.componentTypes.end())
         return fail(name + ": wrong element type");
     if (a.count == 0 || a.count > kMaxAccessorElements)
         return fail(name + ": " + std::to_string(a.count) + " elements (at most " +
@@ -165,14 +164,15 @@ Result<std::vector<double>> readAccessor(const tinygltf::Model& m, int index,
     const std::size_t elementSize = std::size_t(components) * std::size_t(componentSize);
     const std::size_t stride = view.byteStride ? view.byteStride : elementSize;
     if (stride < elementSize || stride > 256)
-        return fail(name + ": byte stride " + std::to_string(stride) + " does not fit its elements");
+        return fail(name + ": byte stride " + std::to_string(stride) +
+                    " does not fit its elements");
     // Both factors are capped, so the product cannot overflow.
     if (a.byteOffset > view.byteLength ||
         (a.count - 1) * stride + elementSize > view.byteLength - a.byteOffset)
         return fail(name + ": " + std::to_string(a.count) +
                     " elements run past the end of buffer view " + std::to_string(a.bufferView));
-    const std::uint8_t* base = m.buffers[std::size_t(view.buffer)].data.data() + view.byteOffset +
-                               a.byteOffset;
+    const std::uint8_t* base =
+        m.buffers[std::size_t(view.buffer)].data.data() + view.byteOffset + a.byteOffset;
     std::vector<double> out(a.count * std::size_t(components));
     for (std::size_t e = 0; e < a.count; ++e) {
         for (int c = 0; c < components; ++c) {
@@ -225,11 +225,13 @@ Result<glm::mat4> nodeTransform(const tinygltf::Node& n, std::size_t index) {
         return m;
     }
     if ((!n.translation.empty() && n.translation.size() != 3) ||
-        (!n.rotation.empty() && n.rotation.size() != 4) || (!n.scale.empty() && n.scale.size() != 3))
+        (!n.rotation.empty() && n.rotation.size() != 4) ||
+        (!n.scale.empty() && n.scale.size() != 3))
         return fail(name + ": translation, rotation or scale has the wrong number of values");
     glm::mat4 t(1);
     if (!n.translation.empty())
-        t[3] = glm::vec4(float(n.translation[0]), float(n.translation[1]), float(n.translation[2]), 1);
+        t[3] =
+            glm::vec4(float(n.translation[0]), float(n.translation[1]), float(n.translation[2]), 1);
     if (!n.rotation.empty()) {
         glm::quat q(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]),
                     float(n.rotation[2]));
@@ -238,8 +240,8 @@ Result<glm::mat4> nodeTransform(const tinygltf::Node& n, std::size_t index) {
         t = t * glm::mat4_cast(glm::normalize(q));
     }
     if (!n.scale.empty())
-        t = t * glm::scale(glm::mat4(1), glm::vec3(float(n.scale[0]), float(n.scale[1]),
-                                                     float(n.scale[2])));
+        t = t * glm::scale(glm::mat4(1),
+                           glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2])));
     return t;
 }
 
@@ -299,14 +301,16 @@ Status readSkin(const tinygltf::Model& m, int skinIndex, RigFile& out) {
         return fail(name + ": " + std::to_string(skin.joints.size()) + " joints");
     for (int j : skin.joints)
         if (!inRange(j, m.nodes))
-            return fail(name + ": joint node " + std::to_string(j) + " does not exist (the file has " +
-                        std::to_string(m.nodes.size()) + " nodes)");
+            return fail(name + ": joint node " + std::to_string(j) +
+                        " does not exist (the file has " + std::to_string(m.nodes.size()) +
+                        " nodes)");
     out.skinJoints = skin.joints;
     out.inverseBind.assign(skin.joints.size(), glm::mat4(1));
     if (skin.inverseBindMatrices >= 0) {
         const std::string what = "inverse bind matrices of " + name;
-        auto values = readAccessor(m, skin.inverseBindMatrices,
-                                   {what.c_str(), TINYGLTF_TYPE_MAT4, {TINYGLTF_COMPONENT_TYPE_FLOAT}});
+        auto values =
+            readAccessor(m, skin.inverseBindMatrices,
+                         {what.c_str(), TINYGLTF_TYPE_MAT4, {TINYGLTF_COMPONENT_TYPE_FLOAT}});
         if (!values)
             return values.error();
         if (values->size() < 16 * skin.joints.size())
@@ -322,7 +326,8 @@ Status readSkin(const tinygltf::Model& m, int skinIndex, RigFile& out) {
 Status readPrimitive(const tinygltf::Model& m, int meshIndex, std::size_t p, RigMesh& mesh,
                      std::size_t jointCount) {
     const tinygltf::Primitive& prim = m.meshes[std::size_t(meshIndex)].primitives[p];
-    const std::string where = " of mesh " + std::to_string(meshIndex) + ", primitive " + std::to_string(p);
+    const std::string where =
+        " of mesh " + std::to_string(meshIndex) + ", primitive " + std::to_string(p);
     const auto attribute = [&](const char* key) {
         const auto it = prim.attributes.find(key);
         return it == prim.attributes.end() ? -1 : it->second;
@@ -334,7 +339,8 @@ Status readPrimitive(const tinygltf::Model& m, int meshIndex, std::size_t p, Rig
             return fail(std::string("mesh ") + std::to_string(meshIndex) + ", primitive " +
                         std::to_string(p) + " has no " + key);
     const int f = TINYGLTF_COMPONENT_TYPE_FLOAT, ub = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-              us = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, ui = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+              us = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+              ui = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     auto pos = readAccessor(m, attribute("POSITION"), {pw.c_str(), TINYGLTF_TYPE_VEC3, {f}});
     if (!pos)
         return pos.error();
@@ -342,10 +348,12 @@ Status readPrimitive(const tinygltf::Model& m, int meshIndex, std::size_t p, Rig
     const std::size_t first = mesh.positions.size();
     if (first + count > kMaxAccessorElements)
         return fail("the mesh has more than " + std::to_string(kMaxAccessorElements) + " vertices");
-    auto joints = readAccessor(m, attribute("JOINTS_0"), {jw.c_str(), TINYGLTF_TYPE_VEC4, {ub, us}});
+    auto joints =
+        readAccessor(m, attribute("JOINTS_0"), {jw.c_str(), TINYGLTF_TYPE_VEC4, {ub, us}});
     if (!joints)
         return joints.error();
-    auto weights = readAccessor(m, attribute("WEIGHTS_0"), {ww.c_str(), TINYGLTF_TYPE_VEC4, {f, ub, us}});
+    auto weights =
+        readAccessor(m, attribute("WEIGHTS_0"), {ww.c_str(), TINYGLTF_TYPE_VEC4, {f, ub, us}});
     if (!weights)
         return weights.error();
     std::vector<double> normals;
@@ -357,10 +365,11 @@ Status readPrimitive(const tinygltf::Model& m, int meshIndex, std::size_t p, Rig
     }
     if (joints->size() != 4 * count || weights->size() != 4 * count ||
         (!normals.empty() && normals.size() != 3 * count))
-        return fail("mesh " + std::to_string(meshIndex) + ", primitive " + std::to_string(p) + ": " +
-                    std::to_string(count) + " positions but " + std::to_string(joints->size() / 4) +
-                    " joints, " + std::to_string(weights->size() / 4) + " weights" +
-                    (normals.empty() ? "" : ", " + std::to_string(normals.size() / 3) + " normals"));
+        return fail(
+            "mesh " + std::to_string(meshIndex) + ", primitive " + std::to_string(p) + ": " +
+            std::to_string(count) + " positions but " + std::to_string(joints->size() / 4) +
+            " joints, " + std::to_string(weights->size() / 4) + " weights" +
+            (normals.empty() ? "" : ", " + std::to_string(normals.size() / 3) + " normals"));
     std::vector<double> indices;
     if (prim.indices >= 0) {
         auto i = readAccessor(m, prim.indices, {iw.c_str(), TINYGLTF_TYPE_SCALAR, {ub, us, ui}});
@@ -382,9 +391,9 @@ Status readPrimitive(const tinygltf::Model& m, int meshIndex, std::size_t p, Rig
     }
     for (std::size_t v = 0; v < count; ++v) {
         mesh.positions.emplace_back((*pos)[3 * v], (*pos)[3 * v + 1], (*pos)[3 * v + 2]);
-        mesh.normals.push_back(normals.empty() ? glm::vec3(0)
-                                               : glm::vec3(normals[3 * v], normals[3 * v + 1],
-                                                           normals[3 * v + 2]));
+        mesh.normals.push_back(
+            normals.empty() ? glm::vec3(0)
+                            : glm::vec3(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]));
         std::array<std::uint16_t, 4> j{};
         glm::vec4 w(0);
         for (int k = 0; k < 4; ++k) {
@@ -480,14 +489,15 @@ Result<RigFile> parseRig(const std::uint8_t* bytes, std::size_t size, const std:
     tinygltf::Model model;
     std::string err, warn;
     const bool ok =
-        binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(size), baseDir)
-               : loader.LoadASCIIFromString(&model, &err, &warn,
-                                            reinterpret_cast<const char*>(bytes), unsigned(size),
-                                            baseDir);
+        binary
+            ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(size), baseDir)
+            : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes),
+                                         unsigned(size), baseDir);
     if (!ok) {
         while (!err.empty() && (err.back() == '\n' || err.back() == ' '))
             err.pop_back();
-        return fail("not a readable glTF file: " + (err.empty() ? std::string("parse error") : err));
+        return fail("not a readable glTF file: " +
+                    (err.empty() ? std::string("parse error") : err));
     }
     RigFile out;
     if (Status s = readNodes(model, out); !s)

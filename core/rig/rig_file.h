@@ -35,17 +35,17 @@ struct RigNode {
 /// The skinned mesh, every triangle primitive of it merged.
 struct RigMesh {
     std::vector<glm::vec3> positions, normals;
-    std::vector<std::uint32_t> indices;      ///< triangles
+    std::vector<std::uint32_t> indices;               ///< triangles
     std::vector<std::array<std::uint16_t, 4>> joints; ///< per vertex: indices into skinJoints
-    std::vector<glm::vec4> weights;          ///< per vertex, summing to 1
+    std::vector<glm::vec4> weights;                   ///< per vertex, summing to 1
 };
 
 struct RigFile {
     std::vector<RigNode> nodes;
     /// The nodes in an order that puts every parent before its children.
     std::vector<int> order;
-    std::vector<int> skinJoints;         ///< node index of each joint of the skin
-    std::vector<glm::mat4> inverseBind;  ///< one per skin joint
+    std::vector<int> skinJoints;        ///< node index of each joint of the skin
+    std::vector<glm::mat4> inverseBind; ///< one per skin joint
     RigMesh mesh;
 
     /// World transforms of the nodes in the rest pose (the file's units, metres).

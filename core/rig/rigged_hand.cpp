@@ -83,8 +83,10 @@ std::string directoryOf(const std::string& path) {
 }
 
 bool endsWith(std::string s, std::string_view suffix) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 } // namespace
@@ -102,7 +104,8 @@ Result<RiggedHand> RiggedHand::load(const std::string& path) {
     auto text = readFileBytes(path, std::size_t(1) << 20);
     if (!text)
         return text.error();
-    auto map = parseMapFile(std::string_view(reinterpret_cast<const char*>(text->data()), text->size()));
+    auto map =
+        parseMapFile(std::string_view(reinterpret_cast<const char*>(text->data()), text->size()));
     if (!map)
         return Error{path + ": " + map.error().describe()};
     if (map->model.empty())
@@ -135,7 +138,8 @@ Result<RiggedHand> RiggedHand::create(RigFile file, const MapFile* mapFile) {
     // Our forearm joint (the overlay's first bone) on the line from the knuckles through the
     // wrist, as far from the wrist as on our hand.
     p[std::size_t(idx(JointId::Forearm))] =
-        at(p, JointId::Wrist) + kForearmFraction * (at(p, JointId::Wrist) - at(p, JointId::MiddleMcp));
+        at(p, JointId::Wrist) +
+        kForearmFraction * (at(p, JointId::Wrist) - at(p, JointId::MiddleMcp));
     for (Digit f : kFingers) {
         const auto cmc = std::size_t(idx(fingerCmc(f)));
         if (h.m_map.node[cmc] < 0)
@@ -147,9 +151,9 @@ Result<RiggedHand> RiggedHand::create(RigFile file, const MapFile* mapFile) {
         glm::vec4 sum(0);
         for (int k = 0; k < 4; ++k) {
             const std::size_t joint = h.m_file.mesh.joints[v][std::size_t(k)];
-            sum += h.m_file.mesh.weights[v][k] * (world[std::size_t(h.m_file.skinJoints[joint])] *
-                                                  h.m_file.inverseBind[joint] *
-                                                  glm::vec4(h.m_file.mesh.positions[v], 1));
+            sum += h.m_file.mesh.weights[v][k] *
+                   (world[std::size_t(h.m_file.skinJoints[joint])] * h.m_file.inverseBind[joint] *
+                    glm::vec4(h.m_file.mesh.positions[v], 1));
         }
         rest[v] = glm::vec3(sum);
     }
@@ -194,8 +198,9 @@ Result<RiggedHand> RiggedHand::create(RigFile file, const MapFile* mapFile) {
     for (Digit d : kDigits) {
         const DigitJoints dj = digitJoints(d);
         for (int level = 1; level < 4; ++level)
-            h.m_model.setBoneLength(idx(dj.at(level)), kMetresToMm * glm::length(at(p, dj.at(level)) -
-                                                                                at(p, dj.at(level - 1))));
+            h.m_model.setBoneLength(idx(dj.at(level)),
+                                    kMetresToMm *
+                                        glm::length(at(p, dj.at(level)) - at(p, dj.at(level - 1))));
     }
 
     // The rig's frame to ours: its wrist to the origin, its fingers and palm normal onto our
@@ -204,8 +209,8 @@ Result<RiggedHand> RiggedHand::create(RigFile file, const MapFile* mapFile) {
     Points ours{};
     for (int j = 0; j < kJointCount; ++j)
         ours[std::size_t(j)] = glm::vec3(h.m_ourNeutral[std::size_t(j)][3]);
-    const glm::mat3 rigFrame = boneFrame(at(p, JointId::MiddleMcp) - at(p, JointId::Wrist),
-                                         palmNormal(p, h.m_side));
+    const glm::mat3 rigFrame =
+        boneFrame(at(p, JointId::MiddleMcp) - at(p, JointId::Wrist), palmNormal(p, h.m_side));
     const glm::mat3 ourFrame = boneFrame(at(ours, JointId::MiddleMcp) - at(ours, JointId::Wrist),
                                          palmNormal(ours, h.m_side));
     glm::mat4 toHand(ourFrame * glm::transpose(rigFrame) * kMetresToMm);
@@ -222,7 +227,8 @@ Result<RiggedHand> RiggedHand::create(RigFile file, const MapFile* mapFile) {
         if (!movable(JointId(j)))
             continue;
         const JointId c = boneChild(JointId(j));
-        h.m_boneRest[std::size_t(j)] = boneFrame(at(h.m_restJoint, c) - h.m_restJoint[std::size_t(j)], rigNormal);
+        h.m_boneRest[std::size_t(j)] =
+            boneFrame(at(h.m_restJoint, c) - h.m_restJoint[std::size_t(j)], rigNormal);
         h.m_boneOurs[std::size_t(j)] = boneFrame(at(ours, c) - ours[std::size_t(j)], ourNormal);
     }
     h.m_indices = h.m_file.mesh.indices;
@@ -263,11 +269,13 @@ RiggedHand::Posed RiggedHand::solve(const JointAngles& angles) const {
             motion[js] = inherited;
         } else {
             // The bone turns from its rest frame into the frame our bone has in the pose.
-            const glm::mat3 turn = rotationOf(fk[js]) * glm::transpose(rotationOf(m_ourNeutral[js])) *
-                                   m_boneOurs[js] * glm::transpose(m_boneRest[js]);
+            const glm::mat3 turn = rotationOf(fk[js]) *
+                                   glm::transpose(rotationOf(m_ourNeutral[js])) * m_boneOurs[js] *
+                                   glm::transpose(m_boneRest[js]);
             const glm::vec3 rest = m_restJoint[js];
-            const glm::vec3 posed = JointId(j) == JointId::Wrist ? glm::vec3(fk[js][3])
-                                                                 : glm::vec3(inherited * glm::vec4(rest, 1));
+            const glm::vec3 posed = JointId(j) == JointId::Wrist
+                                        ? glm::vec3(fk[js][3])
+                                        : glm::vec3(inherited * glm::vec4(rest, 1));
             motion[js] = glm::translate(glm::mat4(1), posed) * glm::mat4(turn) *
                          glm::translate(glm::mat4(1), -rest);
         }

@@ -61,7 +61,7 @@ private:
     Handedness m_side = Handedness::Right;
     bool m_mirrored = false;
     HandModel m_model = HandModel::standard();
-    std::vector<glm::mat4> m_restNodes;              // rest world transforms, our frame
+    std::vector<glm::mat4> m_restNodes;               // rest world transforms, our frame
     std::array<glm::vec3, kJointCount> m_restJoint{}; // our joints on the rig at rest
     std::array<glm::mat3, kJointCount> m_boneRest{};  // rest frame of each movable joint's bone
     std::array<glm::mat3, kJointCount> m_boneOurs{};  // the same bone's frame on our neutral hand

@@ -75,7 +75,8 @@ TEST(HandModel, ScreenshotOfTheWebXrHand) {
                      : std::filesystem::path(std::getenv("HOME") ? std::getenv("HOME") : "/tmp") /
                            ".cache") /
         "handcode-tests/webxr/package/dist/profiles/generic-hand/right.glb";
-    if (qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR").isEmpty() || !std::filesystem::exists(cache))
+    if (qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR").isEmpty() ||
+        !std::filesystem::exists(cache))
         GTEST_SKIP() << "only writes a screenshot (HANDCODE_SCREENSHOT_DIR, the WebXR hand cached)";
     QTemporaryDir dir;
     MainWindow w;
@@ -85,8 +86,9 @@ TEST(HandModel, ScreenshotOfTheWebXrHand) {
     w.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     ASSERT_TRUE(loadHandModel(*w.view(), QString::fromStdString(cache.string())).ok());
-    QTest::keyClicks(w.viewContainer(), QStringLiteral("aaaaaabccccdddhhLLmmmmmmmnnnnnnnnnnooooooooo"
-                                                        "qqqqqqqrrrrrrrrrrsssssssss"));
+    QTest::keyClicks(w.viewContainer(),
+                     QStringLiteral("aaaaaabccccdddhhLLmmmmmmmnnnnnnnnnnooooooooo"
+                                    "qqqqqqqrrrrrrrrrrsssssssss"));
     EXPECT_EQ(w.view()->pose(), test::poseOf("0V0"));
     ASSERT_NO_FATAL_FAILURE(test::saveScreenshot(w, QStringLiteral("hand_model_webxr.png")));
 }

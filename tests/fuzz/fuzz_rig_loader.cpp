@@ -6,9 +6,9 @@
 #include "rigged_hand.h"
 
 #include <cmath>
-#include <vector>
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 namespace {
 

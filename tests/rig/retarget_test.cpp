@@ -89,7 +89,8 @@ TEST_P(Retarget, VHasTwoFingersUpAndApart) {
     EXPECT_GT(v.angleBetween(Digit::Index, Digit::Middle), 18.0f);
     // 45 mm on our hand, whose middle finger is 93 mm long: the same share of the rig's.
     const RigPose neutral(*m_hand, PoseVector{});
-    const float middle = glm::length(neutral.at(JointId::MiddleTip) - neutral.at(JointId::MiddleMcp));
+    const float middle =
+        glm::length(neutral.at(JointId::MiddleTip) - neutral.at(JointId::MiddleMcp));
     EXPECT_GT(v.tipDistance(Digit::Index, Digit::Middle), 0.48f * middle);
     // Up: the fingers point along +y.
     EXPECT_GT(v.direction(Digit::Index).y, 0.8f);
@@ -110,9 +111,10 @@ TEST_P(Retarget, EveryBuiltInShapeMatchesOurHand) {
         const RigPose rig(*m_hand, pose);
         const PosedHand ours(pose, m_hand->proportions());
         for (Digit d : kAll) {
-            EXPECT_NEAR(rig.straightness(d), ours.straightness(d), 0.05f) << name << " " << digitName(d);
-            const float angle = glm::degrees(std::acos(std::clamp(
-                glm::dot(rig.direction(d), ours.worldDirection(d)), -1.0f, 1.0f)));
+            EXPECT_NEAR(rig.straightness(d), ours.straightness(d), 0.05f)
+                << name << " " << digitName(d);
+            const float angle = glm::degrees(std::acos(
+                std::clamp(glm::dot(rig.direction(d), ours.worldDirection(d)), -1.0f, 1.0f)));
             EXPECT_LT(angle, 12.0f) << name << " " << digitName(d);
         }
     }
@@ -181,8 +183,9 @@ TEST_P(Retarget, ARigOfOurHandIsOurHand) {
         for (int j = idx(JointId::Wrist); j < kJointCount; ++j) {
             if (!jointDef(j).movable && j != idx(digitJoints(jointDef(j).digit).tip))
                 continue; // (a Mixamo or VRM hand has no metacarpal nodes)
-            EXPECT_LT(glm::length(glm::vec3(rig[std::size_t(j)][3]) - glm::vec3(fk[std::size_t(j)][3])),
-                      0.05f)
+            EXPECT_LT(
+                glm::length(glm::vec3(rig[std::size_t(j)][3]) - glm::vec3(fk[std::size_t(j)][3])),
+                0.05f)
                 << name << " " << jointDef(j).name;
         }
     }

@@ -56,7 +56,7 @@ TEST(RigNames, TheCommonSchemesAreRecognised) {
     is("index-finger-phalanx-proximal", JointId::IndexMcp, std::nullopt);
     is("pinky-finger-tip", JointId::PinkyTip, std::nullopt);
     is("thumb-metacarpal", JointId::ThumbCmc, std::nullopt);
-    is("INDEX_FINGER_PIP", JointId::IndexPip, std::nullopt);          // MediaPipe
+    is("INDEX_FINGER_PIP", JointId::IndexPip, std::nullopt); // MediaPipe
     is("THUMB_IP", JointId::ThumbIp, std::nullopt);
     is("mixamorig:RightHandIndex1", JointId::IndexMcp, Handedness::Right);
     is("mixamorig:LeftHandThumb4", JointId::ThumbTip, Handedness::Left);
@@ -113,9 +113,10 @@ TEST(RigNames, WebXrLeftHandInReverseOrderMapsByName) {
 TEST(RigMapFile, MapsAnyNames) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handcode-rig-map";
     std::filesystem::create_directories(dir);
-    const std::vector<std::uint8_t> glb = writeGlb(buildRigModel(Naming::Custom, Handedness::Right));
-    std::ofstream(dir / "bones.glb", std::ios::binary).write(reinterpret_cast<const char*>(glb.data()),
-                                                               std::streamsize(glb.size()));
+    const std::vector<std::uint8_t> glb =
+        writeGlb(buildRigModel(Naming::Custom, Handedness::Right));
+    std::ofstream(dir / "bones.glb", std::ios::binary)
+        .write(reinterpret_cast<const char*>(glb.data()), std::streamsize(glb.size()));
     // Without a mapping the names mean nothing, and the message says which joints are missing.
     auto plain = RiggedHand::load((dir / "bones.glb").string());
     ASSERT_FALSE(plain.ok());
@@ -160,7 +161,8 @@ TEST(RigRefused, TruncatedFiles) {
     // Every cut of the JSON text is refused as well.
     const std::string text = writeGltf(mixamo());
     for (std::size_t size = 1; size < text.size(); size += 53)
-        EXPECT_FALSE(parseRig(reinterpret_cast<const std::uint8_t*>(text.data()), size, "").ok()) << size;
+        EXPECT_FALSE(parseRig(reinterpret_cast<const std::uint8_t*>(text.data()), size, "").ok())
+            << size;
     EXPECT_TRUE(parseRig(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), "").ok());
 }
 
@@ -246,10 +248,12 @@ TEST(RigRefused, UnmappableSkinNamesTheMissingJoints) {
 TEST(RigRefused, HostileText) {
     std::string deep(100000, '[');
     EXPECT_NE(parseRig(reinterpret_cast<const std::uint8_t*>(deep.data()), deep.size(), "")
-                  .error().message.find("nests deeper"),
+                  .error()
+                  .message.find("nests deeper"),
               std::string::npos);
     for (std::string text : {"{}", "not json", "{\"asset\":{\"version\":\"2.0\"}}", "glTF\x02"})
-        EXPECT_FALSE(parseRig(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), "").ok())
+        EXPECT_FALSE(
+            parseRig(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), "").ok())
             << text;
     // An external buffer outside the .gltf's folder is never read.
     tinygltf::Model m = mixamo();
@@ -270,7 +274,8 @@ TEST(RigFiles, GltfWithAnExternalBuffer) {
     tinygltf::Model m = buildRigModel(Naming::Mixamo, Handedness::Left);
     m.buffers[0].uri = "hand.bin";
     tinygltf::TinyGLTF writer;
-    ASSERT_TRUE(writer.WriteGltfSceneToFile(&m, (dir / "hand.gltf").string(), false, false, true, false));
+    ASSERT_TRUE(
+        writer.WriteGltfSceneToFile(&m, (dir / "hand.gltf").string(), false, false, true, false));
     ASSERT_TRUE(std::filesystem::exists(dir / "hand.bin"));
     auto hand = RiggedHand::load((dir / "hand.gltf").string());
     ASSERT_TRUE(hand.ok()) << hand.error().message;
@@ -293,7 +298,6 @@ TEST(RigRefused, FilesOverTheSizeLimitAreNotRead) {
     EXPECT_NE(rig.error().message.find("at most"), std::string::npos) << rig.error().message;
     EXPECT_FALSE(loadRigFile("/nonexistent/hand.glb").ok());
 }
-
 
 // The fuzz target's seeds (tests/fuzz/corpus/rig_loader): the built rigs and a few refusals.
 // HANDCODE_WRITE_RIG_SEEDS=DIR writes them again; either way the valid ones must load.
@@ -328,7 +332,6 @@ TEST(RigSeeds, TheFuzzCorpusLoads) {
     }
 }
 
-
 TEST(RigRefused, DegenerateSkeletons) {
     // The index PIP moved onto the MCP: that bone has no direction.
     tinygltf::Model m = buildRigModel(Naming::Vrm, Handedness::Right);
@@ -349,7 +352,6 @@ TEST(RigRefused, DegenerateSkeletons) {
     EXPECT_NE(why.find("index_mcp to index_pip has no length"), std::string::npos) << why;
 }
 
-
 // VRM 0.x calls the thumb's bones Proximal, Intermediate, Distal; VRM 1.0 Metacarpal,
 // Proximal, Distal. The same rig named either way maps the same.
 TEST(RigNames, VrmZeroThumbNames) {
@@ -362,7 +364,9 @@ TEST(RigNames, VrmZeroThumbNames) {
     }
     auto hand = parseHand(m);
     ASSERT_TRUE(hand.ok()) << hand.error().message;
-    const auto name = [&](JointId j) { return hand->file().nodes[std::size_t(hand->map().at(j))].name; };
+    const auto name = [&](JointId j) {
+        return hand->file().nodes[std::size_t(hand->map().at(j))].name;
+    };
     EXPECT_EQ(name(JointId::ThumbCmc), "rightThumbProximal");
     EXPECT_EQ(name(JointId::ThumbMcp), "rightThumbIntermediate");
     EXPECT_EQ(name(JointId::ThumbIp), "rightThumbDistal");

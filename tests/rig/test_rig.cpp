@@ -26,9 +26,10 @@ std::string nodeName(Naming naming, Handedness side, JointId j) {
     if (naming == Naming::Custom)
         return "Bone." + std::to_string(idx(j));
     if (j == JointId::Wrist)
-        return naming == Naming::Mixamo ? std::string("mixamorig:") + (right ? "Right" : "Left") + "Hand"
-               : naming == Naming::Vrm  ? std::string(right ? "right" : "left") + "Hand"
-                                        : "wrist";
+        return naming == Naming::Mixamo
+                   ? std::string("mixamorig:") + (right ? "Right" : "Left") + "Hand"
+               : naming == Naming::Vrm ? std::string(right ? "right" : "left") + "Hand"
+                                       : "wrist";
     const int digit = int(def.digit);
     const DigitJoints dj = digitJoints(def.digit);
     int level = -1; // -1: a finger's metacarpal
@@ -39,8 +40,8 @@ std::string nodeName(Naming naming, Handedness side, JointId j) {
     case Naming::Mixamo:
         if (level < 0)
             return "";
-        return std::string("mixamorig:") + (right ? "Right" : "Left") + "Hand" + kMixamoDigit[digit] +
-               std::to_string(level + 1);
+        return std::string("mixamorig:") + (right ? "Right" : "Left") + "Hand" +
+               kMixamoDigit[digit] + std::to_string(level + 1);
     case Naming::Vrm: {
         if (level < 0 || level == 3)
             return "";
@@ -51,9 +52,12 @@ std::string nodeName(Naming naming, Handedness side, JointId j) {
     }
     default: {
         static const char* kThumb[] = {"metacarpal", "phalanx-proximal", "phalanx-distal", "tip"};
-        static const char* kFinger[] = {"phalanx-proximal", "phalanx-intermediate", "phalanx-distal", "tip"};
+        static const char* kFinger[] = {"phalanx-proximal", "phalanx-intermediate",
+                                        "phalanx-distal", "tip"};
         return std::string(kWebXrDigit[digit]) + "-" +
-               (level < 0 ? "metacarpal" : digit == 0 ? kThumb[level] : kFinger[level]);
+               (level < 0    ? "metacarpal"
+                : digit == 0 ? kThumb[level]
+                             : kFinger[level]);
     }
     }
 }
@@ -62,7 +66,8 @@ struct Writer {
     tinygltf::Model model;
     std::vector<unsigned char>& data() { return model.buffers[0].data; }
 
-    int accessor(const void* bytes, std::size_t size, int componentType, int type, std::size_t count) {
+    int accessor(const void* bytes, std::size_t size, int componentType, int type,
+                 std::size_t count) {
         while (data().size() % 4)
             data().push_back(0);
         tinygltf::BufferView view;
@@ -97,8 +102,9 @@ void addBox(glm::vec3 a, glm::vec3 b, float half, glm::vec3 up, std::uint16_t jo
             joints.insert(joints.end(), {joint, 0, 0, 0});
             weights.insert(weights.end(), {1, 0, 0, 0});
         }
-    const std::uint32_t faces[12][3] = {{0, 1, 3}, {0, 3, 2}, {4, 7, 5}, {4, 6, 7}, {0, 4, 5}, {0, 5, 1},
-                                        {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+    const std::uint32_t faces[12][3] = {{0, 1, 3}, {0, 3, 2}, {4, 7, 5}, {4, 6, 7},
+                                        {0, 4, 5}, {0, 5, 1}, {2, 3, 7}, {2, 7, 6},
+                                        {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
     for (const auto& f : faces)
         for (std::uint32_t v : f)
             indices.push_back(first + v);
@@ -147,8 +153,10 @@ tinygltf::Model buildRigModel(Naming naming, Handedness side) {
             for (int a = jointDef(j).parent; a >= 0 && parent == 0; a = jointDef(a).parent)
                 if (node[std::size_t(a)] >= 0)
                     parent = node[std::size_t(a)];
-        const glm::mat4 turn = glm::mat4_cast(glm::angleAxis(0.7f * float(j), glm::normalize(glm::vec3(1, 2, 3))));
-        const glm::mat4 nodeWorld = glm::translate(glm::mat4(1), p[std::size_t(j)]) * armature * turn;
+        const glm::mat4 turn =
+            glm::mat4_cast(glm::angleAxis(0.7f * float(j), glm::normalize(glm::vec3(1, 2, 3))));
+        const glm::mat4 nodeWorld =
+            glm::translate(glm::mat4(1), p[std::size_t(j)]) * armature * turn;
         const glm::mat4 local = glm::inverse(world[std::size_t(parent)]) * nodeWorld;
         tinygltf::Node n;
         n.name = name;
@@ -171,30 +179,33 @@ tinygltf::Model buildRigModel(Naming naming, Handedness side) {
     const auto skinIndex = [&](int j) {
         for (int a = j; a >= 0; a = jointDef(a).parent)
             if (node[std::size_t(a)] >= 0)
-                return std::uint16_t(std::find(skinJoints.begin(), skinJoints.end(), node[std::size_t(a)]) -
-                                     skinJoints.begin());
+                return std::uint16_t(
+                    std::find(skinJoints.begin(), skinJoints.end(), node[std::size_t(a)]) -
+                    skinJoints.begin());
         return std::uint16_t(0);
     };
     const glm::vec3 wrist = p[std::size_t(idx(JointId::Wrist))];
-    addBox(wrist, p[std::size_t(idx(JointId::MiddleMcp))], 0.03f, up, skinIndex(idx(JointId::Wrist)), pos,
-           joints, weights, indices);
+    addBox(wrist, p[std::size_t(idx(JointId::MiddleMcp))], 0.03f, up,
+           skinIndex(idx(JointId::Wrist)), pos, joints, weights, indices);
     for (Digit d : kDigits) {
         const DigitJoints dj = digitJoints(d);
         for (int level = 0; level < 3; ++level)
-            addBox(p[std::size_t(idx(dj.at(level)))], p[std::size_t(idx(dj.at(level + 1)))], 0.007f, up,
-                   skinIndex(idx(dj.at(level))), pos, joints, weights, indices);
+            addBox(p[std::size_t(idx(dj.at(level)))], p[std::size_t(idx(dj.at(level + 1)))], 0.007f,
+                   up, skinIndex(idx(dj.at(level))), pos, joints, weights, indices);
     }
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
-    prim.attributes["POSITION"] = w.accessor(pos.data(), pos.size() * 12, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                             TINYGLTF_TYPE_VEC3, pos.size());
-    prim.attributes["JOINTS_0"] = w.accessor(joints.data(), joints.size() * 2,
-                                             TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4,
-                                             pos.size());
-    prim.attributes["WEIGHTS_0"] = w.accessor(weights.data(), weights.size() * 4,
-                                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, pos.size());
-    prim.indices = w.accessor(indices.data(), indices.size() * 4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                              TINYGLTF_TYPE_SCALAR, indices.size());
+    prim.attributes["POSITION"] = w.accessor(
+        pos.data(), pos.size() * 12, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, pos.size());
+    prim.attributes["JOINTS_0"] =
+        w.accessor(joints.data(), joints.size() * 2, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                   TINYGLTF_TYPE_VEC4, pos.size());
+    prim.attributes["WEIGHTS_0"] =
+        w.accessor(weights.data(), weights.size() * 4, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                   TINYGLTF_TYPE_VEC4, pos.size());
+    prim.indices =
+        w.accessor(indices.data(), indices.size() * 4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                   TINYGLTF_TYPE_SCALAR, indices.size());
     tinygltf::Mesh mesh;
     mesh.primitives.push_back(prim);
     w.model.meshes.push_back(mesh);
@@ -203,9 +214,9 @@ tinygltf::Model buildRigModel(Naming naming, Handedness side) {
         inverseBind.push_back(glm::inverse(world[std::size_t(n)]));
     tinygltf::Skin skin;
     skin.joints = skinJoints;
-    skin.inverseBindMatrices = w.accessor(inverseBind.data(), inverseBind.size() * 64,
-                                          TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4,
-                                          inverseBind.size());
+    skin.inverseBindMatrices =
+        w.accessor(inverseBind.data(), inverseBind.size() * 64, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                   TINYGLTF_TYPE_MAT4, inverseBind.size());
     w.model.skins.push_back(skin);
     w.model.nodes[1].mesh = 0;
     w.model.nodes[1].skin = 0;
@@ -244,8 +255,9 @@ std::optional<std::string> webxrHand(Handedness side, std::string& why) {
     namespace fs = std::filesystem;
     const char* xdg = std::getenv("XDG_CACHE_HOME");
     const char* home = std::getenv("HOME");
-    const fs::path cache = (xdg && *xdg ? fs::path(xdg) : fs::path(home ? home : "/tmp") / ".cache") /
-                           "handcode-tests" / "webxr";
+    const fs::path cache =
+        (xdg && *xdg ? fs::path(xdg) : fs::path(home ? home : "/tmp") / ".cache") /
+        "handcode-tests" / "webxr";
     const fs::path dir = cache / "package" / "dist" / "profiles" / "generic-hand";
     const fs::path file = dir / (side == Handedness::Left ? "left.glb" : "right.glb");
     if (fs::exists(file))
@@ -253,15 +265,17 @@ std::optional<std::string> webxrHand(Handedness side, std::string& why) {
     std::error_code ec;
     fs::create_directories(cache, ec);
     // The package is a 94 MB tarball; only the two hands (and the licence) are kept.
-    const std::string command = "cd '" + cache.string() +
-                                "' && timeout 600 npm pack --silent @webxr-input-profiles/assets@1.0.20 "
-                                ">/dev/null && tar xzf webxr-input-profiles-assets-1.0.20.tgz "
-                                "package/LICENSE.md package/dist/profiles/generic-hand && "
-                                "rm -f webxr-input-profiles-assets-1.0.20.tgz";
+    const std::string command =
+        "cd '" + cache.string() +
+        "' && timeout 600 npm pack --silent @webxr-input-profiles/assets@1.0.20 "
+        ">/dev/null && tar xzf webxr-input-profiles-assets-1.0.20.tgz "
+        "package/LICENSE.md package/dist/profiles/generic-hand && "
+        "rm -f webxr-input-profiles-assets-1.0.20.tgz";
     const int status = std::system(command.c_str());
     if (status != 0 || !fs::exists(file)) {
         why = "cannot fetch the WebXR generic hand (npm pack @webxr-input-profiles/assets@1.0.20 "
-              "into " + cache.string() + " failed with status " + std::to_string(status) +
+              "into " +
+              cache.string() + " failed with status " + std::to_string(status) +
               "): is the npm registry reachable?";
         return std::nullopt;
     }
