@@ -1,19 +1,13 @@
 #include "progress.h"
 
+#include "results_csv.h"
 #include "schema.h"
 #include "sqlite_db.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <ctime>
 
 namespace hc::db {
 namespace {
-
-std::int64_t toMilli(double lettersPerSecond) {
-    return lettersPerSecond > 0 ? std::llround(lettersPerSecond * 1000) : 0;
-}
 
 // Reads every row of a prepared statement through `row`.
 template <class F> Status eachRow(Statement& st, F row) {
@@ -35,36 +29,19 @@ std::vector<ReviewItem> reviewRows(Statement& st, Status& status) {
     return out;
 }
 
-std::string csvField(const std::string& s) {
-    if (s.find_first_of(",\"\r\n") == std::string::npos)
-        return s;
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"')
-            out += '"';
-        out += c;
-    }
-    return out + "\"";
-}
-
-std::string isoDate(std::int64_t at) {
-    const std::time_t t = static_cast<std::time_t>(at);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
-
-std::string speedText(std::int64_t milli) {
-    if (milli <= 0)
-        return "";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", double(milli) / 1000.0);
-    return buf;
-}
-
 } // namespace
+
+void addLessonRun(LessonSummary& sum, int ok, int asked, std::int64_t finished) {
+    ++sum.runs;
+    sum.last = std::max(sum.last, finished);
+    // The best run: the highest share right (compared without division), then more asked.
+    const long long mine = (long long)ok * std::max(sum.bestAsked, 1);
+    const long long best = (long long)sum.bestOk * std::max(asked, 1);
+    if (sum.runs == 1 || mine > best || (mine == best && asked > sum.bestAsked)) {
+        sum.bestOk = ok;
+        sum.bestAsked = asked;
+    }
+}
 
 ProgressStore::ProgressStore(std::unique_ptr<Connection> db, bool inMemory)
     : m_db(std::move(db)), m_inMemory(inMemory) {}
@@ -132,14 +109,14 @@ Status ProgressStore::recordAttempt(std::int64_t student, const Attempt& a) {
     if (!tx)
         return tx.error();
     auto& insert = m_db->cached("INSERT INTO attempt(student_id, at, lesson, item, answer, "
-                                "correct, lps_milli) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+                                "ok, lps_milli) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
     insert.bind(1, student)
         .bind(2, a.at)
         .bind(3, a.lesson)
         .bind(4, a.item)
         .bind(5, a.answer)
-        .bind(6, std::int64_t(a.right))
-        .bind(7, toMilli(a.lettersPerSecond));
+        .bind(6, std::int64_t(a.ok))
+        .bind(7, lettersPerSecondMilli(a.lettersPerSecond));
     if (auto s = insert.run(); !s)
         return s;
     auto& box = m_db->cached("SELECT box FROM review WHERE student_id = ?1 AND item = ?2");
@@ -149,7 +126,7 @@ Status ProgressStore::recordAttempt(std::int64_t student, const Attempt& a) {
         return has.error();
     const int current = *has ? int(box.integer(0)) : 0;
     box.reset();
-    const ReviewItem next = nextReview(a.item, current, a.right, a.at);
+    const ReviewItem next = nextReview(a.item, current, a.ok, a.at);
     auto& upsert = m_db->cached(
         "INSERT INTO review(student_id, item, box, due) VALUES (?1, ?2, ?3, ?4) "
         "ON CONFLICT(student_id, item) DO UPDATE SET box = excluded.box, due = excluded.due");
@@ -160,7 +137,7 @@ Status ProgressStore::recordAttempt(std::int64_t student, const Attempt& a) {
 }
 
 Result<std::vector<Attempt>> ProgressStore::attempts(std::int64_t student) {
-    auto& st = m_db->cached("SELECT at, lesson, item, answer, correct, lps_milli FROM attempt "
+    auto& st = m_db->cached("SELECT at, lesson, item, answer, ok, lps_milli FROM attempt "
                             "WHERE student_id = ?1 ORDER BY at, id");
     st.bind(1, student);
     std::vector<Attempt> out;
@@ -173,38 +150,27 @@ Result<std::vector<Attempt>> ProgressStore::attempts(std::int64_t student) {
     return out;
 }
 
-Status ProgressStore::finishLesson(std::int64_t student, std::string_view lesson, int right,
-                                   int asked, std::int64_t now) {
-    auto& st = m_db->cached("INSERT INTO lesson_run(student_id, lesson, correct, asked, "
+Status ProgressStore::finishLesson(std::int64_t student, std::string_view lesson, int ok, int asked,
+                                   std::int64_t now) {
+    auto& st = m_db->cached("INSERT INTO lesson_run(student_id, lesson, ok, asked, "
                             "finished) VALUES (?1, ?2, ?3, ?4, ?5)");
     st.bind(1, student)
         .bind(2, lesson)
-        .bind(3, std::int64_t(right))
+        .bind(3, std::int64_t(ok))
         .bind(4, std::int64_t(asked))
         .bind(5, now);
     return st.run();
 }
 
 Result<std::vector<LessonSummary>> ProgressStore::lessonSummaries(std::int64_t student) {
-    auto& st = m_db->cached("SELECT lesson, correct, asked, finished FROM lesson_run "
+    auto& st = m_db->cached("SELECT lesson, ok, asked, finished FROM lesson_run "
                             "WHERE student_id = ?1 ORDER BY lesson, id");
     st.bind(1, student);
     std::vector<LessonSummary> out;
     auto s = eachRow(st, [&](Statement& r) {
-        const int right = int(r.integer(1));
-        const int asked = int(r.integer(2));
         if (out.empty() || out.back().lesson != r.text(0))
-            out.push_back(LessonSummary{r.text(0), 0, right, asked, 0});
-        LessonSummary& sum = out.back();
-        ++sum.runs;
-        sum.last = std::max(sum.last, r.integer(3));
-        // The best run: the highest share right (compared without division), then more asked.
-        const long long mine = (long long)right * std::max(sum.bestAsked, 1);
-        const long long best = (long long)sum.bestRight * std::max(asked, 1);
-        if (mine > best || (mine == best && asked > sum.bestAsked)) {
-            sum.bestRight = right;
-            sum.bestAsked = asked;
-        }
+            out.push_back(LessonSummary{r.text(0), 0, 0, 0, 0});
+        addLessonRun(out.back(), int(r.integer(1)), int(r.integer(2)), r.integer(3));
     });
     if (!s)
         return s.error();
@@ -250,14 +216,14 @@ Result<std::string> ProgressStore::exportCsv(std::int64_t student) {
     auto name = studentName(student);
     if (!name)
         return name.error();
-    auto& st = m_db->cached("SELECT at, lesson, item, answer, correct, lps_milli FROM attempt "
+    auto& st = m_db->cached("SELECT at, lesson, item, answer, ok, lps_milli FROM attempt "
                             "WHERE student_id = ?1 ORDER BY at, id");
     st.bind(1, student);
-    std::string csv = "date,student,lesson,item,answer,right,speed\r\n";
+    std::string csv = std::string(kResultsCsvHeader) + "\r\n";
     auto s = eachRow(st, [&](Statement& r) {
-        csv += isoDate(r.integer(0)) + ',' + csvField(*name) + ',' + csvField(r.text(1)) + ',' +
-               csvField(r.text(2)) + ',' + csvField(r.text(3)) + ',' +
-               (r.integer(4) ? "yes" : "no") + ',' + speedText(r.integer(5)) + "\r\n";
+        csv += csvLine({isoDate(r.integer(0)), *name, r.text(1), r.text(2), r.text(3),
+                        r.integer(4) ? "yes" : "no",
+                        lettersPerSecondText(double(r.integer(5)) / 1000.0)});
     });
     if (!s)
         return s.error();

@@ -3,6 +3,7 @@
 #include "animationauthoring.h"
 #include "appsettings.h"
 #include "authoringui.h"
+#include "lessonpackui.h"
 #include "libraryactions.h"
 
 #include <QAction>
@@ -66,6 +67,7 @@ void AppMenus::buildFileMenu() {
     LibraryActions* library = ui->libraryActions();
     AnimationAuthoring* authoring = ui->authoring();
     QMainWindow* window = m_window;
+    auto* packs = new LessonPackUi(window, library); // lesson packs (lessonpackui.h)
     // The File menu, top to bottom: a new action is one row.
     addMenuItems(
         menu, this,
@@ -84,6 +86,8 @@ void AppMenus::buildFileMenu() {
             {},
             {tr("&Import into library..."), {}, [library] { library->chooseImport(); }},
             {tr("E&xport library..."), {}, [library] { library->chooseExport(); }},
+            {tr("Export lesson &pack..."), {}, [packs] { packs->chooseExport(); }},
+            {tr("Import lesson pac&k..."), {}, [packs] { packs->chooseImport(); }},
             {},
             {tr("&Quit"), QKeySequence::Quit, [window] { window->close(); }},
         });

@@ -41,8 +41,11 @@ public:
     void chooseImport();
     void chooseExport();
 
-private:
+    Session* session() const { return m_session; }
+    /// Lists the library anew after it changed (selecting `select` when given).
     void refreshLibrary(const QString& select);
+
+private:
 
     QMainWindow* m_window;
     Session* m_session;

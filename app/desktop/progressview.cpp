@@ -15,13 +15,6 @@ const QColor kGrid(0xe3, 0xe8, 0xed);
 const QColor kMuted(0x7f, 0x8c, 0x8d);
 const QColor kBlue(0x1f, 0x6f, 0xb2);
 
-QColor accuracyColor(double a) {
-    // red (0) through amber to green (1)
-    return a >= 0.8   ? QColor(0x27, 0xae, 0x60)
-           : a >= 0.5 ? QColor(0xf3, 0x9c, 0x12)
-                      : QColor(0xc0, 0x39, 0x2b);
-}
-
 // A chart's frame: its title, and the plot rectangle inside.
 QRectF drawFrame(QPainter& p, const QRectF& r, const QString& title, const QString& note) {
     p.setPen(Qt::NoPen);
@@ -97,6 +90,13 @@ void drawLine(QPainter& p, const QRectF& plot, const std::vector<double>& ys, do
 
 } // namespace
 
+QColor accuracyColor(double a) {
+    // red (0) through amber to green (1)
+    return a >= 0.8   ? QColor(0x27, 0xae, 0x60)
+           : a >= 0.5 ? QColor(0xf3, 0x9c, 0x12)
+                      : QColor(0xc0, 0x39, 0x2b);
+}
+
 ProgressView::ProgressView(QWidget* parent) : QWidget(parent) {
     setMinimumSize(320, 480);
 }
@@ -119,7 +119,7 @@ void ProgressView::paintEvent(QPaintEvent*) {
     QRectF r(all.left(), all.top(), all.width(), h);
     QString note =
         f.answers > 0
-            ? tr("%1 answers, %2% right").arg(f.answers).arg(int(100.0 * f.right / f.answers + 0.5))
+            ? tr("%1 answers, %2% right").arg(f.answers).arg(int(100.0 * f.ok / f.answers + 0.5))
             : QString();
     QRectF plot = drawFrame(p, r, tr("Accuracy per letter"), note);
     if (f.letterAccuracy.empty()) {
