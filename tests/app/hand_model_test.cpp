@@ -7,6 +7,7 @@
 #include "gui_fixture.h"
 #include "modal_driver.h"
 
+#include "../rig/webxr_cache.h"
 #include "authoringui.h"
 #include "handmodelmenu.h"
 #include "handview.h"
@@ -69,12 +70,7 @@ TEST(HandModel, ARigIsDrawnAndARefusedFileKeepsTheHand) {
 
 TEST(HandModel, ScreenshotOfTheWebXrHand) {
     HC_REQUIRE_RENDERING();
-    const char* xdg = std::getenv("XDG_CACHE_HOME");
-    const std::filesystem::path cache =
-        (xdg && *xdg ? std::filesystem::path(xdg)
-                     : std::filesystem::path(std::getenv("HOME") ? std::getenv("HOME") : "/tmp") /
-                           ".cache") /
-        "handcode-tests/webxr/package/dist/profiles/generic-hand/right.glb";
+    const std::filesystem::path cache = rig::test::webxrHandFile(false);
     if (qEnvironmentVariable("HANDCODE_SCREENSHOT_DIR").isEmpty() ||
         !std::filesystem::exists(cache))
         GTEST_SKIP() << "only writes a screenshot (HANDCODE_SCREENSHOT_DIR, the WebXR hand cached)";

@@ -1,5 +1,7 @@
 #include "test_rig.h"
 
+#include "webxr_cache.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -9,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <sys/wait.h>
 
 namespace hc::rig::test {
 namespace {
@@ -253,13 +256,8 @@ RiggedHand buildRig(Naming naming, Handedness side) {
 
 std::optional<std::string> webxrHand(Handedness side, std::string& why) {
     namespace fs = std::filesystem;
-    const char* xdg = std::getenv("XDG_CACHE_HOME");
-    const char* home = std::getenv("HOME");
-    const fs::path cache =
-        (xdg && *xdg ? fs::path(xdg) : fs::path(home ? home : "/tmp") / ".cache") /
-        "handcode-tests" / "webxr";
-    const fs::path dir = cache / "package" / "dist" / "profiles" / "generic-hand";
-    const fs::path file = dir / (side == Handedness::Left ? "left.glb" : "right.glb");
+    const fs::path cache = webxrCache();
+    const fs::path file = webxrHandFile(side == Handedness::Left);
     if (fs::exists(file))
         return file.string();
     std::error_code ec;
@@ -275,7 +273,8 @@ std::optional<std::string> webxrHand(Handedness side, std::string& why) {
     if (status != 0 || !fs::exists(file)) {
         why = "cannot fetch the WebXR generic hand (npm pack @webxr-input-profiles/assets@1.0.20 "
               "into " +
-              cache.string() + " failed with status " + std::to_string(status) +
+              cache.string() + " failed with exit status " +
+              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) +
               "): is the npm registry reachable?";
         return std::nullopt;
     }
