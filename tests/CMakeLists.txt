@@ -36,7 +36,7 @@ handcode_add_test_suite(core handcode_core)
 handcode_add_test_suite(mesh_fit handcode_mesh_fit handcode_core)
 handcode_add_test_suite(scripting handcode_scripting handcode_core)
 find_package(TinyGLTF REQUIRED) # the rig tests write their own rigs with it
-handcode_add_test_suite(rig handcode_rig handcode_core TinyGLTF::TinyGLTF)
+handcode_add_test_suite(rig handcode_rig handcode_interop handcode_core TinyGLTF::TinyGLTF)
 if(TARGET handcode_db)
   handcode_add_test_suite(db handcode_db handcode_core)
 endif()
@@ -56,7 +56,7 @@ endif()
 if(TARGET handcode_view)
   find_package(Qt6 COMPONENTS Test) # QTest drives the desktop widgets with key events
   handcode_add_test_suite(app $<TARGET_NAME_IF_EXISTS:handcode_desktop> handcode_view handcode_core
-    $<TARGET_NAME_IF_EXISTS:Qt6::Test>)
+    $<TARGET_NAME_IF_EXISTS:Qt6::Test> handcode_interop) # interop: our exported hand, reloaded
 endif()
 # The workbench and student mode on the common laptop screens: app_tests' layout tests on Xvfb
 # screens of those sizes, nested in the suite's display (tests/app/*_layout_test.cpp).

@@ -58,8 +58,9 @@ std::map<std::string, JointId> buildSpellings(bool vrm0) {
         if (isFinger(d))
             for (std::string_view word : digitWords(d))
                 for (std::string_view infix : {"", "finger"})
-                    out.emplace(std::string(word) + std::string(infix) + "metacarpal",
-                                fingerCmc(d));
+                    for (std::string_view base : {"metacarpal", "cmc"})
+                        out.emplace(std::string(word) + std::string(infix) + std::string(base),
+                                    fingerCmc(d));
     }
     return out;
 }

@@ -1,7 +1,8 @@
 // View -> Hand model: a rigged glTF hand drawn in place of the default hand, a refused file
-// leaving the default hand, and back. With HANDCODE_SCREENSHOT_DIR set and the WebXR hand in
-// the tests' cache (tests/rig fetches it), also writes hand_model_webxr.png, the window at
-// 1366x768 signing V with that hand:
+// leaving the default hand, and back; our own hand exported as .glb (core/interop) and loaded
+// back. With HANDCODE_SCREENSHOT_DIR set, also writes hand_model_exported.png (that hand) and,
+// with the WebXR hand in the tests' cache (tests/rig fetches it), hand_model_webxr.png: the
+// window at 1366x768 signing V:
 //   HANDCODE_SCREENSHOT_DIR=docs/screenshots xvfb-run -a -s "-screen 0 1366x768x24"
 //       build/tests/app_tests --gtest_filter='HandModel*'   (one command line)
 #include "gui_fixture.h"
@@ -9,12 +10,16 @@
 
 #include "../rig/webxr_cache.h"
 #include "authoringui.h"
+#include "export.h"
 #include "handmodelmenu.h"
 #include "handview.h"
 #include "mainwindow.h"
+#include "motion.h"
 
+#include <QFile>
 #include <QMenu>
 #include <QMenuBar>
+#include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -32,6 +37,13 @@ QAction* viewAction(MainWindow& w, const QString& text) {
                 if (a->text() == text)
                     return a;
     return nullptr;
+}
+
+// The window filling a 1366x768 screen, whatever size an earlier run saved.
+void showOnALaptopScreen(MainWindow& w) {
+    w.resize(1366, 768);
+    w.show();
+    w.fitToScreen(QRect(0, 0, 1366, 768));
 }
 
 TEST(HandModel, TheViewMenuOffersAHandModelAndTheDefaultHand) {
@@ -68,6 +80,36 @@ TEST(HandModel, ARigIsDrawnAndARefusedFileKeepsTheHand) {
     EXPECT_FALSE(view.hasRiggedHand());
 }
 
+TEST(HandModel, OurExportedHandLoadsBack) {
+    HC_REQUIRE_RENDERING();
+    interop::ExportInput in;
+    auto neutral = parseMotion("");
+    ASSERT_TRUE(neutral.ok());
+    in.clips.push_back(interop::Clip{"neutral", *neutral, paperProfile()});
+    auto glb = interop::glbBytes(in);
+    ASSERT_TRUE(glb.ok()) << glb.error().describe();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("handcode-hand.glb"));
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(glb->data(), qint64(glb->size()));
+    file.close();
+    QSettings().remove(QStringLiteral("window"));
+    MainWindow w;
+    ASSERT_TRUE(w.openLibrary(dir.filePath(QStringLiteral("lib.sqlite")).toStdString()));
+    w.authoringUi()->setPromptOnClose(false);
+    showOnALaptopScreen(w);
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    ASSERT_TRUE(loadHandModel(*w.view(), path).ok());
+    EXPECT_TRUE(w.view()->hasRiggedHand());
+    QTest::keyClicks(w.viewContainer(),
+                     QStringLiteral("aaaaaabccccdddhhLLmmmmmmmnnnnnnnnnnooooooooo"
+                                    "qqqqqqqrrrrrrrrrrsssssssss"));
+    EXPECT_EQ(w.view()->pose(), test::poseOf("0V0"));
+    EXPECT_FALSE(isUniformImage(w.view()->grabFrame()));
+    ASSERT_NO_FATAL_FAILURE(test::saveScreenshot(w, QStringLiteral("hand_model_exported.png")));
+}
+
 TEST(HandModel, ScreenshotOfTheWebXrHand) {
     HC_REQUIRE_RENDERING();
     const std::filesystem::path cache = rig::test::webxrHandFile(false);
@@ -75,11 +117,11 @@ TEST(HandModel, ScreenshotOfTheWebXrHand) {
         !std::filesystem::exists(cache))
         GTEST_SKIP() << "only writes a screenshot (HANDCODE_SCREENSHOT_DIR, the WebXR hand cached)";
     QTemporaryDir dir;
+    QSettings().remove(QStringLiteral("window"));
     MainWindow w;
     ASSERT_TRUE(w.openLibrary(dir.filePath(QStringLiteral("lib.sqlite")).toStdString()));
     w.authoringUi()->setPromptOnClose(false);
-    w.resize(1366, 768);
-    w.show();
+    showOnALaptopScreen(w);
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     ASSERT_TRUE(loadHandModel(*w.view(), QString::fromStdString(cache.string())).ok());
     QTest::keyClicks(w.viewContainer(),

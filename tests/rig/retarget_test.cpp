@@ -6,6 +6,8 @@
 
 #include "asl_builtin.h"
 #include "code.h"
+#include "export.h"
+#include "motion.h"
 #include "paper_codes.h"
 #include "posed_hand.h"
 #include "test_rig.h"
@@ -202,6 +204,44 @@ INSTANTIATE_TEST_SUITE_P(Rigs, Retarget,
                              return std::string(info.param.name) +
                                     (info.param.side == Handedness::Left ? "Left" : "Right");
                          });
+
+} // namespace
+} // namespace hc::rig::test
+
+namespace hc::rig::test {
+namespace {
+
+// Our own hand exported as glTF (core/interop) and read back as a rigged hand: its joints are
+// found by our names, and retargeted it is our hand again in every built-in shape.
+TEST(ExportedHand, RetargetsToOurHand) {
+    for (Handedness side : {Handedness::Right, Handedness::Left}) {
+        interop::ExportInput in;
+        auto motion = parseMotion("");
+        ASSERT_TRUE(motion.ok());
+        in.clips.push_back(interop::Clip{"neutral", *motion, paperProfile()});
+        in.model.setHandedness(side);
+        auto glb = interop::glbBytes(in);
+        ASSERT_TRUE(glb.ok()) << glb.error().describe();
+        auto file = parseRig(reinterpret_cast<const std::uint8_t*>(glb->data()), glb->size(), "");
+        ASSERT_TRUE(file.ok()) << file.error().message;
+        auto hand = RiggedHand::create(std::move(file.value()));
+        ASSERT_TRUE(hand.ok()) << hand.error().message;
+        EXPECT_EQ(hand->side(), side);
+        EXPECT_GE(hand->map().at(JointId::IndexCmc), 0); // "index_cmc"
+        HandModel ours = HandModel::standard();
+        ours.setHandedness(side);
+        for (const auto& [name, code] : builtinAslTable()) {
+            const PoseVector pose = *builtinAslPose(name);
+            const JointTransforms rig = hand->joints(toAngles(pose, paperProfile()));
+            const JointTransforms fk = forwardKinematics(ours, pose);
+            for (int j = idx(JointId::Wrist); j < kJointCount; ++j)
+                EXPECT_LT(glm::length(glm::vec3(rig[std::size_t(j)][3]) -
+                                      glm::vec3(fk[std::size_t(j)][3])),
+                          0.05f)
+                    << name << " " << jointDef(j).name;
+        }
+    }
+}
 
 } // namespace
 } // namespace hc::rig::test
