@@ -5,7 +5,7 @@ add_library(handcode_desktop STATIC authoringui.cpp bookmarksdock.cpp dofpanel.c
             duplicatesdialog.cpp entrydialog.cpp handconfigdock.cpp handmodelmenu.cpp hotkeys.cpp
             keyboardreference.cpp lessonpackui.cpp lessonpicker.cpp lessonplayer.cpp libraryactions.cpp
             librarypanel.cpp mainwindow.cpp mainwindow_authoring.cpp mainwindow_student.cpp
-            progressview.cpp appmenus.cpp appsettings.cpp closeprompts.cpp statusreport.cpp
+            progressview.cpp appmenus.cpp appsettings.cpp closeprompts.cpp speedbox.cpp statusreport.cpp
             proportionsdialog.cpp studentmode.cpp timelinedock.cpp timelinewidget.cpp)
 target_sources(handcode_desktop PRIVATE classview.cpp) # Student > Class results
 target_include_directories(handcode_desktop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
