@@ -14,7 +14,7 @@
 namespace hc {
 
 Status loadHandModel(HandView& view, const QString& path) {
-    auto hand = rig::RiggedHand::load(path.toStdString());
+    auto hand = rig::RiggedHand::load(utf8(path));
     if (!hand)
         return hand.error();
     view.setRiggedHand(std::make_shared<const rig::RiggedHand>(std::move(hand.value())));
