@@ -91,4 +91,16 @@ Result<Spelling> spellWord(const Args& args, const std::string& word, const Spel
     return fingerspell(word, letterProviderFrom(std::move(resolver).value()), options);
 }
 
+Result<std::shared_ptr<rig::RiggedHand>> openHand(const Args& args) {
+    const auto file = args.get("hand");
+    if (!file)
+        return std::shared_ptr<rig::RiggedHand>();
+    auto hand = rig::RiggedHand::load(*file);
+    if (!hand)
+        return hand.error();
+    auto out = std::make_shared<rig::RiggedHand>(std::move(hand.value()));
+    out->setMirrored(args.has("left") && out->rigSide() != Handedness::Left);
+    return out;
+}
+
 } // namespace hc::cli

@@ -6,6 +6,9 @@
 #include "code.h"
 #include "fingerspelling.h"
 #include "result.h"
+#include "rigged_hand.h"
+
+#include <memory>
 
 namespace hc::cli {
 
@@ -21,5 +24,9 @@ std::optional<double> parseNumber(const std::string& text);
 std::optional<int> readSpellOptions(const Invocation& inv, SpellOptions& options);
 /// Fingerspells `word` with the letters of the library of --db (openResolver()).
 Result<Spelling> spellWord(const Args& args, const std::string& word, const SpellOptions& options);
+
+/// The rigged hand of --hand FILE (a .gltf, .glb or mapping file, docs/rigs.md), on the side
+/// --left asks for or else its own; null without the option.
+Result<std::shared_ptr<rig::RiggedHand>> openHand(const Args& args);
 
 } // namespace hc::cli

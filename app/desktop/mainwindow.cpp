@@ -2,6 +2,7 @@
 
 #include "appmenus.h"
 #include "authoringui.h"
+#include "handmodelmenu.h"
 #include "lessonsession.h"
 #include "lessontools.h"
 #include "librarypanel.h"
@@ -317,6 +318,7 @@ void MainWindow::buildViewMenu() {
                  },
                  bar);
     bar->addSeparator();
+    addHandModelActions(viewMenu, m_view, statusBar(), this);
 
     m_viewMenu = viewMenu;
     QMenu* toneMenu = viewMenu->addMenu(tr("Skin &tone"));

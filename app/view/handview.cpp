@@ -6,6 +6,7 @@
 #include "kinematics.h"
 #include "labelatlas.h"
 #include "qt3dlifetime.h"
+#include "riggedscene.h"
 #include "scenegeometry.h"
 #include "scenematerials.h"
 #include "scenemesh.h"
@@ -89,6 +90,19 @@ struct HandView::Scene {
     Handedness customMeshHand = Handedness::Right;
     std::shared_ptr<const HandMesh> mesh;
     std::unique_ptr<Skinner> skinner;
+    std::shared_ptr<rig::RiggedHand> rig; ///< setRiggedHand's hand, drawn instead of the mesh
+    /// The triangles of the hand drawn, and its skin in a pose (`t`: the pose's FK).
+    const std::vector<std::uint32_t>& indices() const {
+        return rig ? rig->indices() : mesh->indices;
+    }
+    void skin(const JointTransforms& t, const JointAngles& angles, SkinCorrection upTo,
+              const SkinColors& colors, std::vector<glm::vec3>& p, std::vector<glm::vec3>& n,
+              std::vector<ShadedVertex>& out, std::size_t* untangled = nullptr) const {
+        if (rig)
+            return scene::fillRiggedVertices(*rig, angles, colors, p, n, out, untangled);
+        skinner->skin(t, p, n, upTo, untangled);
+        fillHandVertices(*mesh, p, n, colors, out);
+    }
     std::vector<JointLabel> jointLabels;
     bool indicesUploaded = false;
     std::vector<glm::vec3> positions, normals;
@@ -230,6 +244,10 @@ void HandView::rebuildModel() {
     s.skinner = std::make_unique<Skinner>(s.model, *s.mesh);
     s.indicesUploaded = false;
     s.thumbIndices = thumbTriangles(*s.mesh);
+    if (s.rig) {
+        s.rig->setMirrored(s.rig->rigSide() != m_appearance.handedness);
+        s.thumbIndices.clear();
+    }
     s.jointLabels = jointLabels(s.model);
     std::vector<scene::LabelAtlas::Entry> entries;
     for (const JointLabel& l : s.jointLabels) {
@@ -270,6 +288,16 @@ void HandView::setHandModel(const HandModel& model) {
 
 const HandModel& HandView::handModel() const {
     return m_scene->model;
+}
+
+void HandView::setRiggedHand(std::shared_ptr<const rig::RiggedHand> hand) {
+    m_scene->rig = hand ? std::make_shared<rig::RiggedHand>(*hand) : nullptr;
+    if (m_scene->skinner)
+        rebuildModel(); // else ensureModel() builds it
+}
+
+bool HandView::hasRiggedHand() const {
+    return m_scene->rig != nullptr;
 }
 
 void HandView::setPose(const PoseVector& pose) {
@@ -315,18 +343,18 @@ void HandView::applyPose() {
     Scene& s = *m_scene;
     if (!s.skinner)
         return; // applied by ensureModel() once the mesh is ready
-    const JointTransforms t = forwardKinematics(s.model, m_angles);
-    s.skinner->skin(t, s.positions, s.normals,
-                    m_moving && !m_holding ? SkinCorrection::Corrected : SkinCorrection::Untangle,
-                    &m_untangled);
+    const JointTransforms t =
+        s.rig ? s.rig->joints(m_angles) : forwardKinematics(s.model, m_angles);
     const SkinColors colors{rgb(skinToneColor(m_appearance.tone)),
                             rgb(palmColor(m_appearance.tone)), rgb(nailColor(m_appearance.tone))};
-    fillHandVertices(*s.mesh, s.positions, s.normals, colors, s.vertices);
+    s.skin(t, m_angles,
+           m_moving && !m_holding ? SkinCorrection::Corrected : SkinCorrection::Untangle, colors,
+           s.positions, s.normals, s.vertices, &m_untangled);
     const std::size_t bytes = s.vertices.size() * sizeof(ShadedVertex);
     if (s.indicesUploaded) {
         s.hand->setVertices(s.vertices.data(), bytes);
     } else {
-        s.hand->setGeometry(s.vertices.data(), bytes, s.mesh->indices);
+        s.hand->setGeometry(s.vertices.data(), bytes, s.indices());
         s.indicesUploaded = true;
     }
 
@@ -372,15 +400,15 @@ void HandView::applyTarget() {
         s.target->setEnabled(false);
         return;
     }
-    const JointTransforms t = forwardKinematics(s.model, toAngles(*m_target, paperProfile()));
-    s.skinner->skin(t, s.targetPositions, s.targetNormals, SkinCorrection::Untangle);
+    const JointAngles angles = toAngles(*m_target, paperProfile());
     const glm::vec3 tint(0.35f, 0.55f, 0.95f);
     const SkinColors colors{tint, tint * 0.9f, tint};
-    fillHandVertices(*s.mesh, s.targetPositions, s.targetNormals, colors, s.targetVertices);
+    s.skin(forwardKinematics(s.model, angles), angles, SkinCorrection::Untangle, colors,
+           s.targetPositions, s.targetNormals, s.targetVertices);
     for (ShadedVertex& v : s.targetVertices)
         v.color.a = 0.38f;
     s.target->setGeometry(s.targetVertices.data(), s.targetVertices.size() * sizeof(ShadedVertex),
-                          s.mesh->indices);
+                          s.indices());
     s.target->setEnabled(true);
 }
 
