@@ -4,6 +4,7 @@
 #include "commands.h"
 
 #include "code.h"
+#include "forearm.h"
 #include "joint_limits.h"
 #include "kinematics.h"
 #include "skeleton.h"
@@ -18,8 +19,9 @@ const char kPoseUsage[] =
     "\n"
     "Prints the pose of CODE as JSON: the compact code, the 26-integer vector, the joint\n"
     "values per letter (degrees, millimetres for x y z) and the world positions (mm) of the\n"
-    "wrist and of base, mid, end and tip of every digit. Frame: neutral right hand, origin at\n"
-    "the wrist joint, +y toward the fingers, +z out of the palm, +x toward the thumb.\n"
+    "wrist and of base, mid, end and tip of every digit, and the point of the drawn forearm's\n"
+    "axis 100 mm from the wrist (\"forearm\"). Frame: neutral right hand, origin at the\n"
+    "wrist joint, +y toward the fingers, +z out of the palm, +x toward the thumb.\n"
     "\n"
     "  --left          a left hand (mirror image; the code is unchanged)\n"
     "  --clamp         clamp every joint into its anatomical range first\n"
@@ -41,10 +43,16 @@ std::string num(double v) {
     return s;
 }
 
-std::string point(const JointTransforms& t, JointId joint) {
-    const glm::vec3 p(t[static_cast<std::size_t>(idx(joint))][3]);
+std::string point(glm::vec3 p) {
     return "[" + num(p.x) + "," + num(p.y) + "," + num(p.z) + "]";
 }
+
+std::string point(const JointTransforms& t, JointId joint) {
+    return point(glm::vec3(t[static_cast<std::size_t>(idx(joint))][3]));
+}
+
+// docs/spec.md §4.4: the point of the drawn forearm's axis that `pose` reports.
+constexpr float kForearmPointMm = 100;
 
 } // namespace
 
@@ -90,7 +98,7 @@ int runPose(const Invocation& inv) {
         for (const auto& [name, joint] : points)
             out += ",\n    \"" + std::string(digitName(d)) + "_" + name + "\": " + point(t, joint);
     }
-    out += "\n  }\n}\n";
+    out += "\n  },\n  \"forearm\": " + point(forearmPoint(t, kForearmPointMm)) + "\n}\n";
     std::fputs(out.c_str(), stdout);
     return kExitOk;
 }

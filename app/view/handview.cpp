@@ -1,6 +1,7 @@
 #include "handview.h"
 
 #include "capture.h"
+#include "forearm.h"
 
 #include "handmesh.h"
 #include "kinematics.h"
@@ -211,7 +212,7 @@ void HandView::ensureModel() {
         return;
     rebuildModel();
     if (!m_scene->cameraMoved)
-        setViewPreset(m_appearance.view);
+        setViewPreset(m_appearance.view, neutralBounds());
 }
 
 void HandView::rebuildModel() {
@@ -331,7 +332,7 @@ void HandView::applyPose() {
     }
 
     if (!s.positions.empty())
-        boundingBall(s.positions, s.centre, s.radius);
+        framingBall(s.positions, t, s.centre, s.radius);
 
     if (m_appearance.thumbThrough && !m_appearance.joints) {
         // Tinted toward the thumb's colour of the overlay, so that it reads as the thumb
@@ -348,8 +349,10 @@ void HandView::applyPose() {
         s.skeleton->setGeometry(overlay.vertices.data(),
                                 overlay.vertices.size() * sizeof(ShadedVertex), overlay.indices);
         std::vector<glm::vec3> anchors;
+        // The forearm's label (the translations) on its framed part, not at its far end.
         for (const JointLabel& l : s.jointLabels)
-            anchors.push_back(jointPosition(t, l.joint));
+            anchors.push_back(l.joint == JointId::Forearm ? forearmPoint(t, 0.5f * kFramedForearm)
+                                                          : jointPosition(t, l.joint));
         std::vector<float> v;
         std::vector<std::uint32_t> idx;
         s.atlas->billboards(anchors, 10.5f * s.model.overallScale(), 5.0f * s.model.overallScale(),
@@ -414,7 +417,8 @@ HandView::Sphere HandView::poseBounds() const {
 }
 
 HandView::Sphere HandView::neutralBounds() const {
-    return {m_scene->neutralCentre, m_scene->neutralRadius};
+    constexpr float kSpelledWristReach = 20; // mm: Z's strokes translate the wrist 20 mm
+    return {m_scene->neutralCentre, m_scene->neutralRadius + kSpelledWristReach};
 }
 
 void HandView::setSkinTone(SkinTone tone) {

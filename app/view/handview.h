@@ -76,8 +76,10 @@ public:
     };
     /// The ball around the hand as posed now (once its mesh is built).
     Sphere poseBounds() const;
-    /// The ball around the neutral, open hand: framing it keeps every letter of a spelled
-    /// word in view, whatever the pose when the camera moves.
+    /// The ball around the neutral, open hand and the start of its forearm, grown by the
+    /// furthest a spelled letter moves the wrist (Z's strokes, 20 mm): framing it keeps every
+    /// letter of a spelled word in view, fingers included, whatever the pose when the camera
+    /// moves.
     Sphere neutralBounds() const;
     /// Moves the camera to a preset, framing `bounds` (e.g. the hand in two poses).
     void setViewPreset(ViewPreset view, const Sphere& bounds);

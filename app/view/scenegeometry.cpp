@@ -1,5 +1,6 @@
 #include "scenegeometry.h"
 
+#include "forearm.h"
 #include "handview.h"
 
 #include <algorithm>
@@ -128,6 +129,18 @@ void boundingBall(const std::vector<glm::vec3>& points, glm::vec3& centre, float
     radius = 0;
     for (const glm::vec3& p : points)
         radius = std::max(radius, glm::length(p - centre));
+}
+
+void framingBall(const std::vector<glm::vec3>& points, const JointTransforms& t, glm::vec3& centre,
+                 float& radius) {
+    const glm::vec3 wrist = jointPosition(t, JointId::Wrist);
+    const glm::vec3 toElbow = -forearmDirection(t);
+    std::vector<glm::vec3> framed;
+    framed.reserve(points.size());
+    for (const glm::vec3& p : points)
+        if (glm::dot(p - wrist, toElbow) <= kFramedForearm)
+            framed.push_back(p);
+    boundingBall(framed.empty() ? points : framed, centre, radius);
 }
 
 std::vector<std::uint32_t> thumbTriangles(const HandMesh& mesh) {

@@ -52,6 +52,13 @@ void fillHandVertices(const HandMesh& mesh, const std::vector<glm::vec3>& positi
 
 /// The ball around the middle of the bounding box of `points` (not empty) that holds them all.
 void boundingBall(const std::vector<glm::vec3>& points, glm::vec3& centre, float& radius);
+/// How much of the drawn forearm a view frames, mm from the wrist: enough that its direction
+/// reads; the rest runs out of the picture as an arm does.
+constexpr float kFramedForearm = 100;
+/// boundingBall of the posed skin `points` of the pose `t` but the forearm's part beyond
+/// kFramedForearm: the hand and the start of its forearm.
+void framingBall(const std::vector<glm::vec3>& points, const JointTransforms& t, glm::vec3& centre,
+                 float& radius);
 
 /// The thumb from its MCP on (not the thenar, which is palm): the triangles of `mesh` whose
 /// corners all follow the thumb's MCP, IP or tip most.

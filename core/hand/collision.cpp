@@ -55,6 +55,8 @@ bool skipPair(JointId a, JointId b) {
 }
 
 std::string boneName(JointId j) {
+    if (j == JointId::Forearm)
+        return "forearm";
     const JointDef& d = jointDef(idx(j));
     const JointDef& parent = jointDef(d.parent);
     std::string from(parent.name), to(d.name);
@@ -136,6 +138,17 @@ std::vector<BoneCapsule> boneCapsules(const HandModel& model, const JointTransfo
     return out;
 }
 
+BoneCapsule forearmCapsule(const HandModel& model, const JointTransforms& pose) {
+    constexpr float kBelowWrist = 30;
+    BoneCapsule c;
+    c.joint = JointId::Forearm;
+    c.b = position(pose, JointId::Forearm);
+    const glm::vec3 wrist = position(pose, JointId::Wrist);
+    c.a = wrist + glm::normalize(c.b - wrist) * kBelowWrist;
+    c.radius = 0.68f * model.boneRadius(idx(JointId::Wrist));
+    return c;
+}
+
 std::string Interpenetration::describe() const {
     if (depth <= 0)
         return {};
@@ -182,6 +195,14 @@ CollisionMeasure::CollisionMeasure(const HandModel& model) : m_model(model) {
                 m_blocks.push_back(block);
             }
         }
+    const BoneCapsule restForearm =
+        forearmCapsule(model, forwardKinematics(model, JointAngles{}));
+    for (const BoneCapsule& c : rest) {
+        const bool neighbour = isPalm(c.joint) || isThumbMetacarpal(c.joint);
+        const float overlap = c.radius + restForearm.radius -
+                              segmentDistance(c.a, c.b, restForearm.a, restForearm.b);
+        m_forearmRest.push_back(neighbour ? -1.0f : std::max(0.0f, overlap));
+    }
     for (unsigned set = 0; set < m_moving.size(); ++set) {
         Moving& moving = m_moving[set];
         const auto moves = [set](int digit) { return ((set >> unsigned(digit)) & 1u) != 0; };
@@ -300,6 +321,21 @@ Interpenetration CollisionMeasure::worst(const JointTransforms& pose, float floo
     for (int d = 0; d < kDigitCount; ++d)
         box(d, bones.data(), boxes);
     return result(deepest(m_allBlocks, bones.data(), boxes, floor));
+}
+
+Interpenetration CollisionMeasure::forearm(const JointTransforms& pose) const {
+    const BoneCapsule f = forearmCapsule(m_model, pose);
+    Interpenetration out;
+    for (std::size_t i = 0; i < m_bones.size(); ++i) {
+        if (m_forearmRest[i] < 0)
+            continue;
+        const BoneCapsule c = bounded(i, pose).capsule;
+        const float depth =
+            c.radius + f.radius - segmentDistance(c.a, c.b, f.a, f.b) - m_forearmRest[i];
+        if (depth > out.depth)
+            out = {depth, JointId::Forearm, c.joint};
+    }
+    return out;
 }
 
 CollisionMeasure::Run::Run(const CollisionMeasure& measure, unsigned moving)

@@ -46,6 +46,10 @@ public:
     /// searches that only care about what goes deeper than a bound.
     Interpenetration worst(const JointTransforms& pose, float floor) const;
     Interpenetration worst(const JointAngles& angles, float floor) const;
+    /// The deepest digit bone into the drawn forearm (forearmCapsule()), beyond the same pair's
+    /// overlap in the neutral pose (`first` is JointId::Forearm). The bones that start at the
+    /// wrist (the metacarpals) are its neighbours and not measured.
+    Interpenetration forearm(const JointTransforms& pose) const;
     const HandModel& model() const { return m_model; }
 
     class Run;
@@ -110,6 +114,7 @@ private:
     std::vector<Block> m_blocks;
     std::vector<int> m_allBlocks;
     std::array<Moving, 1u << kDigitCount> m_moving; ///< by the set of moving digits
+    std::vector<float> m_forearmRest; ///< each bone's overlap with the forearm at neutral (-1: not measured)
 };
 
 /// CollisionMeasure::worst(pose, floor) for a run of poses that agree, bit for bit, on the wrist
@@ -132,6 +137,11 @@ private:
     Deepest m_still;          // the deepest still pair, exact when deeper than m_stillFloor
     float m_stillFloor = 0;
 };
+
+/// The drawn forearm as a capsule (world, mm): its axis from 30 mm below the wrist joint (the
+/// skin's blend with the hand lies above) to its far end, the radius the flattened forearm's
+/// half-thickness at the wrist (the side the curled digits come from).
+BoneCapsule forearmCapsule(const HandModel& model, const JointTransforms& pose);
 
 /// Shortest distance between segments [p0,p1] and [q0,q1].
 float segmentDistance(glm::vec3 p0, glm::vec3 p1, glm::vec3 q0, glm::vec3 q1);

@@ -1,5 +1,7 @@
 #include "kinematics.h"
 
+#include "forearm.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace hc {
@@ -55,12 +57,15 @@ void solve(const HandModel& m, const JointAngles& a, unsigned digits, JointTrans
            bool wristSolved) {
     const BendOrder order = m.bendOrder();
     // Wrist: world translation, then roll about the forearm, then pitch, then yaw - one fixed
-    // order so that the pose depends on the values only.
+    // order so that the pose depends on the values only. The drawn forearm rolls with the
+    // hand and takes what of the pitch and yaw lies beyond the wrist's comfortable range
+    // (forearm.h); the hand's frame is the same either way.
     if (!wristSolved) {
         const glm::vec3 shift(a[translationDof(0)], a[translationDof(1)], a[translationDof(2)]);
         glm::mat4 root = glm::translate(glm::mat4(1), shift) * rotY(a[kWristRollDof]);
         w[idx(JointId::Forearm)] =
-            glm::translate(root, glm::vec3(0, -m.boneLength(idx(JointId::Wrist)), 0));
+            glm::translate(root * forearmTurn(a[kWristPitchDof], a[kWristYawDof]),
+                           glm::vec3(0, -m.boneLength(idx(JointId::Wrist)), 0));
         w[idx(JointId::Wrist)] = root * rotX(a[kWristPitchDof]) * rotZ(-a[kWristYawDof]);
     }
     const glm::mat4& wrist = w[idx(JointId::Wrist)];

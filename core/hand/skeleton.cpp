@@ -55,7 +55,10 @@ const FingerGeometry kFingerGeometry[4] = {
 // palm.
 constexpr glm::vec3 kThumbCmc{32, 11, 1};
 constexpr float kThumbRadius[3] = {12.5f, 11, 10};
-constexpr float kForearmLength = 60;
+// The drawn forearm, wrist to its far end (the elbow's side): long enough that its direction
+// reads (docs/handmodel.md, "The forearm"); it tapers from kForearmRadius to the wrist's.
+constexpr float kForearmLength = 200;
+constexpr float kForearmRadius = 33;
 
 glm::vec3 obliqueAxis(float degrees) {
     const float t = glm::radians(degrees);
@@ -107,7 +110,7 @@ HandModel HandModel::fromParameters(const HandParameters& p) {
     const glm::quat id(1, 0, 0, 0);
     const glm::vec3 up(0, 1, 0);
     m.m_flexAxis.fill(glm::vec3(1, 0, 0));
-    set(idx(JointId::Forearm), up, 0, id, 30);
+    set(idx(JointId::Forearm), up, 0, id, kForearmRadius);
     set(idx(JointId::Wrist), up, kForearmLength, id, 28);
 
     for (int f = 0; f < 4; ++f) {

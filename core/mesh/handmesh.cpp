@@ -80,7 +80,14 @@ HandMesh generateHandMesh(const HandModel& model) {
 
     const mesh::HandShape shape(right, meshing);
     const mesh::Field field = [&shape](const glm::vec3& p) { return shape.distance(p); };
-    mesh::TriMesh tri = mesh::polygonize(field, shape.boundsMin(), shape.boundsMax(), kCell);
+    // The box of the hand, grown down the forearm (along -y in the meshing pose) by whole
+    // blocks of the polygoniser: the grid round the hand is the same whatever the forearm's
+    // length.
+    const float below = shape.boundsMin().y - (shape.forearmEnd().y - 3);
+    const int blocksBelow =
+        below > 0 ? int(std::ceil(below / (mesh::kPolygonizeBlock * kCell))) : 0;
+    mesh::TriMesh tri =
+        mesh::polygonize(field, shape.boundsMin(), shape.boundsMax(), kCell, blocksBelow);
     mesh::remesh(tri, field, kEdge, kRemeshRounds);
 
     HandMesh out;

@@ -154,6 +154,26 @@ TEST(LetterShape, BHasStraightClosedFingersAndTheThumbAcrossThePalm) {
         // middle's 14 mm beyond the index's), not because the tips part.
         const Digit shorter = h.tip(d).y < h.tip(n).y ? d : n;
         EXPECT_LT(tipGapTo(h, shorter, shorter == d ? n : d), 3.0f) << d;
+        // Literally: the centre of the shorter fingertip's pad (its tip point a radius back
+        // along the distal phalanx) within the two fingertips' radii plus 3 mm of the longer
+        // finger's axis. (Centre to centre of the two pads the pairs measure 20, 19 and 31 mm
+        // against bounds of 18.5, 18.5 and 17: the length differences alone, 14, 11 and
+        // 28 mm, leave no straight B within them.)
+        const Digit longer = shorter == d ? n : d;
+        const JointId shortTip = digitJoints(shorter).tip, longTip = digitJoints(longer).tip;
+        const float rShort = h.model().boneRadius(idx(shortTip));
+        const float rLong = h.model().boneRadius(idx(longTip));
+        const glm::vec3 pad =
+            h.tip(shorter) + glm::normalize(h.at(digitJoints(shorter).end) - h.tip(shorter)) * rShort;
+        float toAxis = 1e9f;
+        for (int level = 0; level < kBendLevels; ++level) {
+            const glm::vec3 q0 = h.at(digitJoints(longer).at(level));
+            const glm::vec3 q1 = h.at(digitJoints(longer).at(level + 1));
+            const float u = std::clamp(glm::dot(pad - q0, q1 - q0) / glm::dot(q1 - q0, q1 - q0),
+                                       0.0f, 1.0f);
+            toAxis = std::min(toAxis, glm::length(pad - (q0 + u * (q1 - q0))));
+        }
+        EXPECT_LE(toAxis, rShort + rLong + 3.0f) << d;
     }
     // The thumb lies across the palm: in front of it but not standing off it, its tip past the
     // ring finger's line, below the knuckles.
@@ -216,7 +236,7 @@ TEST(LetterShape, GPointsIndexAndThumbSidewaysInParallel) {
     expectExtended(h, {Index, Thumb});
     expectCurled(h, {Middle, Ring, Pinky});
     EXPECT_LT(h.angleBetween(Thumb, Index), 30.0f);
-    // Sideways: nearly horizontal in the world (the forearm stays upright, the wrist bends).
+    // Sideways: nearly horizontal in the world (the wrist and the drawn forearm share the bend).
     EXPECT_LT(std::abs(h.worldDirection(Index).y), 0.3f);
     EXPECT_GT(std::abs(h.worldDirection(Index).x), 0.9f);
 }

@@ -147,9 +147,12 @@ TEST(HandMesh, EnclosesTheBonesAndNothingFarAway) {
         EXPECT_NEAR(windingNumber(m, mid), 1.0, 1e-3) << jointDef(j).name;
     }
     EXPECT_NEAR(windingNumber(m, {0, 40, 2}), 1.0, 1e-3);
-    EXPECT_NEAR(windingNumber(m, {0, -30, 0}), 1.0, 1e-3); // forearm stub
-    EXPECT_NEAR(windingNumber(m, {0, 40, 60}), 0.0, 1e-3); // in front of the palm
-    EXPECT_NEAR(windingNumber(m, {0, -90, 0}), 0.0, 1e-3); // beyond the forearm cap
+    EXPECT_NEAR(windingNumber(m, {0, -30, 0}), 1.0, 1e-3);  // forearm at the wrist
+    EXPECT_NEAR(windingNumber(m, {0, -60, 0}), 1.0, 1e-3);  // where its two parts join
+    EXPECT_NEAR(windingNumber(m, {0, -190, 0}), 1.0, 1e-3); // near its far end
+    EXPECT_NEAR(windingNumber(m, {0, 40, 60}), 0.0, 1e-3);  // in front of the palm
+    EXPECT_NEAR(windingNumber(m, {0, -210, 0}), 0.0, 1e-3); // beyond the forearm cap
+    EXPECT_NEAR(windingNumber(m, {0, -120, 40}), 0.0, 1e-3); // in front of the forearm
 }
 
 TEST(HandMesh, WeightsAreNonNegativeAndSumToOne) {

@@ -11,6 +11,7 @@
 #include "skin_quality.h"
 #include "skinning.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -221,13 +222,25 @@ TEST(SkinQuality, ThumbIndexWebKeepsItsDihedralAngles) {
 }
 
 // The web is the skin between the thumb and the index: the ring around the thumb's base at the
-// wrist joint, which shares the forearm's blend, is measured beside it (Ten (paper) deviates
-// the wrist toward the thumb and creases that ring, not the web).
+// wrist joint, which shares the forearm's blend, is measured beside it. Ten (paper) deviates
+// the wrist toward the thumb; the drawn forearm takes what lies beyond the wrist's comfortable
+// range (core/hand/forearm.h), so its ring stays smooth. Held straight instead (the
+// forearm's transform set by hand), the wrist takes the whole deviation and creases that
+// ring, not the web.
 TEST(SkinQuality, TheWebLeavesOutTheRingAtTheWrist) {
     const ShippedSkin& f = shippedSkin();
-    const JointTransforms pose = forwardKinematics(
-        f.model, toAngles(test::shippedPose("Ten (paper) @0"), paperProfile()));
+    const JointAngles a = toAngles(test::shippedPose("Ten (paper) @0"), paperProfile());
+    JointTransforms pose = forwardKinematics(f.model, a);
     std::vector<glm::vec3> positions, normals;
+    f.skinner.skin(pose, positions, normals);
+    EXPECT_LE(f.measure.measure(pose, positions).thumbWristDihedralChange,
+              kMaxWebDihedralChange);
+
+    const glm::vec3 shift(a[translationDof(0)], a[translationDof(1)], a[translationDof(2)]);
+    pose[static_cast<std::size_t>(idx(JointId::Forearm))] = glm::translate(
+        glm::rotate(glm::translate(glm::mat4(1), shift), glm::radians(float(a[kWristRollDof])),
+                    glm::vec3(0, 1, 0)),
+        glm::vec3(0, -f.model.boneLength(idx(JointId::Wrist)), 0));
     f.skinner.skin(pose, positions, normals);
     const SkinQuality q = f.measure.measure(pose, positions);
     EXPECT_LE(q.webDihedralChange, kMaxWebDihedralChange);

@@ -148,19 +148,31 @@ TEST(Skinner, MovesTheWholeHandRigidlyWithTheWristTranslation) {
                     1e-3f);
 }
 
-TEST(Skinner, WristPitchLeavesTheForearmAlone) {
-    JointAngles a{};
-    a[kWristPitchDof] = 60;
-    const Skinned s = skin(a);
-    const HandMesh& m = mesh(Handedness::Right);
-    std::size_t forearm = 0;
-    for (std::size_t i = 0; i < m.positions.size(); ++i)
-        if (m.joints[i][0] == idx(JointId::Forearm) && m.weights[i][0] == 1.0f) {
-            ++forearm;
-            ASSERT_NEAR(glm::length(s.positions[i] - m.positions[i]), 0.0f, 1e-3f);
-        }
-    EXPECT_GT(forearm, 500u);
-    expectSaneDeformation(a, "wrist pitch");
+TEST(Skinner, TheForearmTurnsRigidlyWithItsJoint) {
+    // Within half the wrist's comfortable range (core/hand/forearm.h) a pitch leaves the
+    // forearm where it is; beyond it, the forearm's skin turns rigidly with its joint.
+    for (double pitch : {20.0, 80.0}) {
+        JointAngles a{};
+        a[kWristPitchDof] = pitch;
+        const Skinned s = skin(a);
+        const HandMesh& m = mesh(Handedness::Right);
+        const glm::mat4 forearm =
+            forwardKinematics(baseToTip(Handedness::Right), a)[idx(JointId::Forearm)] *
+            glm::inverse(forwardKinematics(baseToTip(Handedness::Right),
+                                           JointAngles{})[idx(JointId::Forearm)]);
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < m.positions.size(); ++i)
+            if (m.joints[i][0] == idx(JointId::Forearm) && m.weights[i][0] == 1.0f) {
+                ++count;
+                const glm::vec3 moved(forearm * glm::vec4(m.positions[i], 1));
+                ASSERT_NEAR(glm::length(s.positions[i] - moved), 0.0f, 1e-3f) << pitch;
+                if (pitch < 30) {
+                    ASSERT_NEAR(glm::length(s.positions[i] - m.positions[i]), 0.0f, 1e-3f);
+                }
+            }
+        EXPECT_GT(count, 2000u);
+        expectSaneDeformation(a, "wrist pitch");
+    }
 }
 
 TEST(Skinner, FistBendsWithoutTearingOrNaN) {

@@ -1,6 +1,6 @@
-// No shipped handshape drives one bone through another (core/hand/collision.h): every entry of
-// every db/seed/*.tsv, each key of an animation, stays within kSoftTissue of the neutral
-// overlap of each capsule pair. paper.tsv is the paper's reference data, kept verbatim: its
+// No shipped handshape drives one bone through another, nor into the drawn forearm
+// (core/hand/collision.h): every entry of every db/seed/*.tsv, each key of an animation, stays
+// within kSoftTissue of the neutral overlap of each capsule pair. paper.tsv is the paper's reference data, kept verbatim: its
 // figures are printed, not judged.
 
 #include "collision.h"
@@ -61,6 +61,10 @@ TEST(StaticCollision, NoShippedShapeGoesDeeperThanSoftTissue) {
             const Interpenetration r = measure.worst(forwardKinematics(measure.model(), p));
             EXPECT_LE(r.depth, kSoftTissue)
                 << e.file << ": " << e.name << " key " << key << ": " << r.describe();
+            // The drawn forearm (core/hand/forearm.h) too: no digit reaches it.
+            const Interpenetration f = measure.forearm(forwardKinematics(measure.model(), p));
+            EXPECT_LE(f.depth, kSoftTissue)
+                << e.file << ": " << e.name << " key " << key << ": " << f.describe();
             ++key;
         }
     }

@@ -12,14 +12,17 @@ struct Grid {
     int nx = 0, ny = 0, nz = 0;
     glm::vec3 lo{0};
     float cell = 1;
+    int rowsBelow = 0; // rows j below lo.y: point j is lo.y + (j - rowsBelow) cells
     std::size_t index(int i, int j, int k) const {
         return (std::size_t(k) * std::size_t(ny) + std::size_t(j)) * std::size_t(nx) +
                std::size_t(i);
     }
-    glm::vec3 point(int i, int j, int k) const { return lo + glm::vec3(i, j, k) * cell; }
+    glm::vec3 point(int i, int j, int k) const {
+        return lo + glm::vec3(i, j - rowsBelow, k) * cell;
+    }
 };
 
-constexpr int kBlock = 4; // coarse blocks of 4^3 cells skip the space far from the surface
+constexpr int kBlock = kPolygonizeBlock; // coarse blocks of cells skip the space far from the surface
 
 // Samples f on the grid; blocks that are clearly far from the surface only get a sign.
 std::vector<float> sample(const Field& f, const Grid& g) {
@@ -81,16 +84,17 @@ double det3(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
 
 } // namespace
 
-TriMesh polygonize(const Field& f, glm::vec3 lo, glm::vec3 hi, float cell) {
+TriMesh polygonize(const Field& f, glm::vec3 lo, glm::vec3 hi, float cell, int blocksBelow) {
     Grid g;
     g.cell = cell;
     g.lo = lo;
+    g.rowsBelow = std::max(0, blocksBelow) * kBlock;
     auto count = [&](float extent) {
         const int cells = std::max(1, int(std::ceil(extent / cell)));
         return (cells + kBlock - 1) / kBlock * kBlock + 1;
     };
     g.nx = count(hi.x - lo.x);
-    g.ny = count(hi.y - lo.y);
+    g.ny = count(hi.y - lo.y) + g.rowsBelow;
     g.nz = count(hi.z - lo.z);
     const std::vector<float> value = sample(f, g);
 

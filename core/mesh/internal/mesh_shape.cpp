@@ -206,14 +206,28 @@ HandShape::HandShape(const HandModel& model, const JointTransforms& f) {
     const glm::vec3 wx = axis(wrist, 0), wy = axis(wrist, 1), wz = axis(wrist, 2);
     auto toWrist = [&](glm::vec3 p) { return wristLocal * (p - pos(wrist)); };
 
-    // Forearm stub: a flattened tapered cylinder from just past the cap to the wrist.
+    // Forearm: a flattened cylinder tapering from its far end to the wrist, in two parts. The
+    // stub, the 60 mm at the wrist (kStub), is the field round the hand the rest of the shape
+    // was tuned against; the rest of the forearm joins it inside, its end sphere within the
+    // stub, blended over kJoinBlend so that no seam shows, and round the hand the field is
+    // the stub's alone.
     const float rForearm = radius(JointId::Forearm), rWrist = radius(JointId::Wrist);
     {
+        constexpr float kStub = 60, kStubRadius = 30, kJoinRadius = 29, kJoinBlend = 0;
         const glm::mat4& fa = F(JointId::Forearm);
         const glm::vec3 y = axis(fa, 1);
-        const float r0 = rForearm, r1 = 0.95f * rWrist;
-        const float len = glm::length(pos(wrist) - pos(fa));
-        add(cone(frameRotation(fa), pos(fa) - y * r0, len + r0, r0, r1, 0.68f, 0));
+        const glm::mat3 local = frameRotation(fa);
+        const glm::vec3 stubEnd = pos(wrist) - y * kStub;
+        add(cone(local, stubEnd - y * kStubRadius, kStub + kStubRadius, kStubRadius,
+                 0.95f * rWrist, 0.68f, 0));
+        const float len = glm::length(stubEnd - pos(fa));
+        if (len > 1) {
+            m_forearmBeyondStub = m_primitives.size();
+            add(cone(local, pos(fa) - y * rForearm, len + rForearm, rForearm, kJoinRadius, 0.68f,
+                     kJoinBlend));
+        }
+        m_forearmEnd = pos(fa);
+        m_forearmEndRadius = rForearm;
     }
 
     // Palm: a rounded slab over the polygon wrist - knuckles, in the wrist frame.
@@ -379,7 +393,7 @@ HandShape::HandShape(const HandModel& model, const JointTransforms& f) {
         }
     }
 
-    // Flat, slightly rounded cap that closes the forearm stub.
+    // Flat, slightly rounded cap that closes the forearm at its far end.
     {
         const glm::mat4& fa = F(JointId::Forearm);
         Primitive p;
@@ -393,8 +407,9 @@ HandShape::HandShape(const HandModel& model, const JointTransforms& f) {
 
     m_lo = glm::vec3(1e30f);
     m_hi = glm::vec3(-1e30f);
-    for (const Primitive& p : m_primitives) {
-        if (p.kind == Kind::HalfSpace)
+    for (std::size_t i = 0; i < m_primitives.size(); ++i) {
+        const Primitive& p = m_primitives[i];
+        if (p.kind == Kind::HalfSpace || (m_forearmBeyondStub && i == m_forearmBeyondStub))
             continue;
         m_lo = glm::min(m_lo, p.boundCenter - glm::vec3(p.boundRadius));
         m_hi = glm::max(m_hi, p.boundCenter + glm::vec3(p.boundRadius));

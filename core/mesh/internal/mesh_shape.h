@@ -20,9 +20,14 @@ public:
     float distance(const glm::vec3& p) const;
     /// Central-difference gradient of distance() (not normalised).
     glm::vec3 gradient(const glm::vec3& p) const;
-    /// Axis-aligned box that contains the whole surface with a margin.
+    /// Axis-aligned box that contains the surface of the hand and the forearm's stub at the
+    /// wrist, with a margin.
     glm::vec3 boundsMin() const { return m_lo; }
     glm::vec3 boundsMax() const { return m_hi; }
+    /// The far end of the forearm (the centre of its flat cap) and its radius there: the rest
+    /// of the forearm lies between the box and this end, the box's x and z extent round it.
+    glm::vec3 forearmEnd() const { return m_forearmEnd; }
+    float forearmEndRadius() const { return m_forearmEndRadius; }
 
     enum class Kind { Cone, Ellipsoid, Slab, Triangle, HalfSpace };
     struct Primitive {
@@ -46,6 +51,9 @@ private:
     void add(Primitive p);
     std::vector<Primitive> m_primitives;
     glm::vec3 m_lo{0}, m_hi{0};
+    glm::vec3 m_forearmEnd{0};
+    float m_forearmEndRadius = 0;
+    std::size_t m_forearmBeyondStub = 0; ///< index of the primitive the box leaves out
 };
 
 } // namespace hc::mesh
