@@ -213,7 +213,7 @@ HandShape::HandShape(const HandModel& model, const JointTransforms& f) {
     // the stub's alone.
     const float rForearm = radius(JointId::Forearm), rWrist = radius(JointId::Wrist);
     {
-        constexpr float kStub = 60, kStubRadius = 30, kJoinRadius = 29, kJoinBlend = 0;
+        constexpr float kStub = 60, kStubRadius = 30, kJoinRadius = 29, kJoinBlend = 6;
         const glm::mat4& fa = F(JointId::Forearm);
         const glm::vec3 y = axis(fa, 1);
         const glm::mat3 local = frameRotation(fa);
