@@ -43,7 +43,8 @@ namespace {
 
 // Opens the lesson API and seeds math.random; runs under lua_pcall.
 int openApi(lua_State* L) {
-    for (lua_CFunction open : {luaopenLesson, luaopenDisplay, luaopenQuiz, luaopenPick}) {
+    for (lua_CFunction open :
+         {luaopenLesson, luaopenDisplay, luaopenQuiz, luaopenPick, luaopenRequire}) {
         lua_pushcfunction(L, open);
         lua_call(L, 0, 0);
     }
@@ -67,6 +68,8 @@ LessonRun::LessonRun(LessonHost& host, const RunOptions& options, std::string fi
       m_sandbox(std::make_unique<Sandbox>(options.limits, std::move(fileName))),
       m_random(options.seed) {
     m_sandbox->owner = this;
+    m_moduleDirs = options.moduleDirs ? *options.moduleDirs
+                                      : moduleFolders(m_sandbox->chunkName());
 }
 
 LessonRun::~LessonRun() = default;
@@ -188,6 +191,13 @@ bool LessonRun::resolveInto(Step& step, std::string_view what) {
     return true;
 }
 
+std::optional<bool> LessonRun::moves(std::string_view what) {
+    Step step;
+    if (!resolveInto(step, what))
+        return std::nullopt;
+    return step.motion.isAnimation();
+}
+
 std::optional<Grade> LessonRun::answer(std::string_view text) {
     if (!m_question)
         return std::nullopt;
@@ -229,7 +239,7 @@ Grade LessonRun::grade(std::string_view text, bool skipped, const PoseVector* po
         if (made) {
             const ShapeDistance d = compareShapes(q.target, *made);
             g.distanceMm = d.worstMm;
-            g.right = d.worstMm <= q.toleranceMm;
+            g.ok = d.worstMm <= q.toleranceMm;
             if (d.worstMm >= 0.5)
                 g.hint = d.hint();
         }
@@ -246,16 +256,27 @@ Grade LessonRun::grade(std::string_view text, bool skipped, const PoseVector* po
         }
         if (!skipped)
             for (const std::string& a : q.accepted)
-                g.right = g.right || sameAnswer(g.given, a);
+                g.ok = g.ok || sameAnswer(g.given, a);
     }
     ++m_asked;
-    m_right += g.right ? 1 : 0;
+    m_ok += g.ok ? 1 : 0;
     m_grade = g;
     return g;
 }
 
 Result<LessonInfo> readLessonInfo(std::string_view source, const std::string& fileName,
                                   const SandboxLimits& limits) {
+    auto header = readLessonHeader(source, fileName, limits);
+    if (!header)
+        return header.error();
+    if (!*header)
+        return Error{fileName + ":1: no lesson{...} header (a lesson begins with one)", 1};
+    return **header;
+}
+
+Result<std::optional<LessonInfo>> readLessonHeader(std::string_view source,
+                                                   const std::string& fileName,
+                                                   const SandboxLimits& limits) {
     EmptyHost host;
     RunOptions options;
     options.limits = limits;
@@ -266,9 +287,7 @@ Result<LessonInfo> readLessonInfo(std::string_view source, const std::string& fi
     const Step step = (*run)->next();
     if (step.kind == StepKind::Failed)
         return step.error;
-    if (!(*run)->info())
-        return Error{fileName + ":1: no lesson{...} header (a lesson begins with one)", 1};
-    return *(*run)->info();
+    return (*run)->info();
 }
 
 } // namespace hc::scripting
