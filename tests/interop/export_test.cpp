@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 
@@ -398,8 +399,12 @@ TEST(BvhExport, OffsetsFollowTheBoneLengths) {
     in.model.scale(2);
     auto text = bvhText(in);
     ASSERT_TRUE(text);
-    EXPECT_NE(text->find("JOINT wrist\n  {\n    OFFSET 0.000000 120.000000 0.000000"),
-              std::string::npos);
+    // The wrist hangs its forearm's length (200 mm, scaled) above the root.
+    char offset[96];
+    std::snprintf(offset, sizeof offset, "JOINT wrist\n  {\n    OFFSET 0.000000 %.6f 0.000000",
+                  double(in.model.boneLength(idx(JointId::Wrist))));
+    EXPECT_DOUBLE_EQ(in.model.boneLength(idx(JointId::Wrist)), 400.0);
+    EXPECT_NE(text->find(offset), std::string::npos);
 }
 
 } // namespace
