@@ -13,14 +13,14 @@ enum class StepKind {
     Say,       ///< show `text` to the student
     View,      ///< set the camera: `text` is front, back, side or top
     Hand,      ///< show a right or left hand: `text`
-    Show,      ///< pose the hand: `motion` (a still or an animation) from `name`, with `text`
-    Spell,     ///< play `motion`, the fingerspelled `name`, at `lettersPerSecond`
-    Play,      ///< play the animation `motion` of `name` at `speed` times its rate
+    Show,      ///< pose the hand: `motion` (a still or an animation) from `subject`, with `text`
+    Spell,     ///< play `motion`, the fingerspelled `subject`, at `lettersPerSecond`
+    Play,      ///< play the animation `motion` of `subject` at `speed` times its rate
     Wait,      ///< pause for `seconds`
     Ask,       ///< typed question `text`: call answer()
     Choose,    ///< multiple choice `text` among `choices`: call answer() with one of them
-    Reproduce, ///< make the hand shape `name` with the keyboard: call reproduced() or answer()
-    Record,    ///< store a result: `name` right or not, optional `lettersPerSecond`
+    Reproduce, ///< make the hand shape `subject` with the keyboard: call reproduced() or answer()
+    Record,    ///< store a result: `subject` right or not, optional `lettersPerSecond`
     Finished,  ///< the script ended
     Failed,    ///< the script failed or broke a limit: `error`
 };
@@ -35,7 +35,7 @@ struct Step {
     /// Show, Play, Reproduce: the first argument, a library entry's name or else a code (what
     /// it resolved to is in `code`); Spell: the word to fingerspell; Record: the item the
     /// result is for (a letter, a word), stored as the attempt's item (db/progress.h).
-    std::string name;
+    std::string subject;
     std::string code;                 ///< the code or animation text that was shown / expected
     Motion motion;                    ///< what to show (Show, Spell, Play)
     std::vector<SpelledLetter> letters; ///< Spell: where each letter sits in `motion`
