@@ -62,12 +62,12 @@ DrillBuilderDialog::DrillBuilderDialog(db::Library* library, QWidget* parent)
     m_title = new QLineEdit(how);
     m_title->setPlaceholderText(tr("Drill: the items"));
     form->addRow(tr("Title:"), m_title);
-    m_speeds = new QLineEdit(QStringLiteral("1.5, 2.5"), how);
-    m_speeds->setToolTip(tr("Letters per second of the spelled items, %1 to %2; every round "
+    m_lettersPerSecond = new QLineEdit(QStringLiteral("1.5, 2.5"), how);
+    m_lettersPerSecond->setToolTip(tr("Letters per second of the spelled items, %1 to %2; every round "
                             "runs once at each speed")
                              .arg(kLessonMinLettersPerSecond)
                              .arg(kLessonMaxLettersPerSecond));
-    form->addRow(tr("Speeds (letters/s):"), m_speeds);
+    form->addRow(tr("Speeds (letters/s):"), m_lettersPerSecond);
     m_rounds = new QSpinBox(how);
     m_rounds->setRange(1, kMaxDrillRounds);
     m_rounds->setValue(1);
@@ -119,7 +119,7 @@ DrillBuilderDialog::DrillBuilderDialog(db::Library* library, QWidget* parent)
             m_checked << item->text();
         update();
     });
-    for (QLineEdit* e : {m_items, m_title, m_speeds})
+    for (QLineEdit* e : {m_items, m_title, m_lettersPerSecond})
         connect(e, &QLineEdit::textChanged, this, &DrillBuilderDialog::update);
     for (QSpinBox* s : {m_rounds, m_level})
         connect(s, &QSpinBox::valueChanged, this, &DrillBuilderDialog::update);
@@ -176,7 +176,7 @@ DrillSpec DrillBuilderDialog::spec() const {
         spec.items.push_back({name.toStdString(), display});
     }
     spec.lettersPerSecond.clear();
-    for (const QString& s : m_speeds->text().split(QRegularExpression(QStringLiteral("[,;\\s]+")),
+    for (const QString& s : m_lettersPerSecond->text().split(QRegularExpression(QStringLiteral("[,;\\s]+")),
                                                    Qt::SkipEmptyParts)) {
         bool ok = false;
         const double v = s.toDouble(&ok);
@@ -199,7 +199,7 @@ QString DrillBuilderDialog::errorText() const {
 }
 
 void DrillBuilderDialog::update() {
-    m_speeds->setEnabled(!m_reproduce->isChecked());
+    m_lettersPerSecond->setEnabled(!m_reproduce->isChecked());
     const auto lua = lesson();
     if (lua) {
         m_preview->setPlainText(qstr(*lua));

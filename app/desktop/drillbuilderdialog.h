@@ -39,7 +39,7 @@ public:
     QLineEdit* itemsBox() const { return m_items; }
     QComboBox* categoryBox() const { return m_category; }
     QListWidget* entryList() const { return m_entries; }
-    QLineEdit* speedsBox() const { return m_speeds; }
+    QLineEdit* lettersPerSecondBox() const { return m_lettersPerSecond; }
     QSpinBox* roundsBox() const { return m_rounds; }
     /// Type the answer, multiple choice among look-alikes, reproduce with the keyboard.
     QRadioButton* questionButton(DrillQuestion q) const;
@@ -56,7 +56,7 @@ private:
     QLineEdit* m_items;
     QComboBox* m_category;
     QListWidget* m_entries;
-    QLineEdit* m_speeds;
+    QLineEdit* m_lettersPerSecond;
     QSpinBox* m_rounds;
     QSpinBox* m_level;
     QRadioButton* m_type;

@@ -131,15 +131,15 @@ void ProgressView::paintEvent(QPaintEvent*) {
 
     // 2. speed reached over time
     r.translate(0, h + gap);
-    const double best = f.speeds.empty() ? 0 : *std::max_element(f.speeds.begin(), f.speeds.end());
+    const double best = f.lettersPerSecond.empty() ? 0 : *std::max_element(f.lettersPerSecond.begin(), f.lettersPerSecond.end());
     plot = drawFrame(p, r, tr("Fingerspelling speed read right"),
-                     f.speeds.empty() ? QString() : tr("best %1 letters/s").arg(best, 0, 'g', 3));
-    if (f.speeds.empty()) {
+                     f.lettersPerSecond.empty() ? QString() : tr("best %1 letters/s").arg(best, 0, 'g', 3));
+    if (f.lettersPerSecond.empty()) {
         drawEmpty(p, plot, tr("Read spelled words right to see your speed grow."));
     } else {
         const double max = std::max(2.0, std::ceil(best));
         drawGrid(p, plot, max, int(max), "");
-        drawLine(p, plot, f.speeds, max);
+        drawLine(p, plot, f.lettersPerSecond, max);
     }
 
     // 3. the review queue

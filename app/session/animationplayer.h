@@ -16,7 +16,7 @@ class AnimationPlayer : public QObject {
     Q_OBJECT
 public:
     static constexpr double kMinSpeed = 0.25;
-    static constexpr double kMaxSpeed = 2.0;
+    static constexpr double kMaxSpeed = 4.0;
     /// The speeds a front end offers, slowest first; 1 (the animation's own rate) among them.
     static constexpr double kSpeedChoices[] = {0.25, 0.5, 0.75, 1.0, 1.5, 2.0};
     /// Wall-clock seconds the last pose is held before a looping animation starts again.

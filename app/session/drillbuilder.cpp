@@ -116,11 +116,12 @@ Status check(const DrillSpec& spec) {
         return Error{"rounds must be from 1 to " + std::to_string(kMaxDrillRounds)};
     if (spec.level < 0 || spec.level > 99)
         return Error{"the level must be from 0 to 99"};
-    if (spec.lettersPerSecond.empty() || int(spec.lettersPerSecond.size()) > kMaxDrillSpeeds)
-        return Error{"give 1 to " + std::to_string(kMaxDrillSpeeds) + " speeds"};
-    for (double lps : spec.lettersPerSecond)
-        if (!(lps >= kLessonMinLettersPerSecond && lps <= kLessonMaxLettersPerSecond))
-            return Error{"speed " + number(lps) + ": letters per second must be from " +
+    const int values = int(spec.lettersPerSecond.size());
+    if (values < 1 || values > kMaxDrillLettersPerSecondValues)
+        return Error{"give 1 to " + std::to_string(kMaxDrillLettersPerSecondValues) + " speeds"};
+    for (double value : spec.lettersPerSecond)
+        if (!(value >= kLessonMinLettersPerSecond && value <= kLessonMaxLettersPerSecond))
+            return Error{"speed " + number(value) + ": letters per second must be from " +
                          number(kLessonMinLettersPerSecond) + " to " +
                          number(kLessonMaxLettersPerSecond)};
     for (const DrillItem& item : spec.items) {
@@ -257,8 +258,8 @@ Result<std::string> drillLesson(const DrillSpec& spec) {
     w.line("local items = " + list(names));
     if (speeds) {
         std::vector<std::string> values;
-        for (double lps : spec.lettersPerSecond)
-            values.push_back(number(lps));
+        for (double value : spec.lettersPerSecond)
+            values.push_back(number(value));
         w.line("-- Letters per second: each round runs once at every speed.");
         w.line("local speeds = {" + joined(values, ", ") + "}");
     }

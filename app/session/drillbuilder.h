@@ -48,7 +48,7 @@ struct DrillSpec {
 /// Limits of a drill (what the dialog offers).
 constexpr int kMaxDrillItems = 60;
 constexpr int kMaxDrillRounds = 20;
-constexpr int kMaxDrillSpeeds = 6;
+constexpr int kMaxDrillLettersPerSecondValues = 6;
 /// The longest item, in characters (a word or a short phrase to read, not a text).
 constexpr int kMaxDrillItemLength = 40;
 /// At most this many choices in a multiple-choice question (the item and its look-alikes).

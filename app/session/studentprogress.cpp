@@ -23,7 +23,7 @@ ProgressFigures progressFigures(const std::vector<db::Attempt>& attempts,
         }
         // Word drills: a word (more than one character) answered right at a known speed.
         if (a.ok && a.lettersPerSecond > 0 && a.item.size() > 1)
-            f.speeds.push_back(a.lettersPerSecond);
+            f.lettersPerSecond.push_back(a.lettersPerSecond);
     }
     for (int i = 0; i < 26; ++i)
         if (asked[i] > 0)

@@ -24,7 +24,7 @@ struct ProgressFigures {
         int count = 0;    ///< answers behind an accuracy
     };
     std::vector<Bar> letterAccuracy; ///< A..Z, letters answered at least once
-    std::vector<double> speeds;      ///< letters/s of word drills answered right, in order
+    std::vector<double> lettersPerSecond; ///< of the word drills answered right, in order
     std::vector<Bar> boxes;          ///< items per Leitner box
     int due = 0;                     ///< items due now
     int answers = 0;

@@ -43,19 +43,7 @@ QJsonObject glbJson(const QByteArray& glb) {
     return QJsonDocument::fromJson(glb.mid(20, qsizetype(length))).object();
 }
 
-class AnimationExportTest : public ::testing::Test {
-protected:
-    void SetUp() override {
-        HC_REQUIRE_RENDERING();
-        test::useTestSettings();
-        ASSERT_TRUE(m_dir.isValid());
-        ASSERT_NO_FATAL_FAILURE(test::openMainWindow(m_dir, m_window, false));
-    }
-    QString file(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
-
-    QTemporaryDir m_dir;
-    std::unique_ptr<MainWindow> m_window;
-};
+class AnimationExportTest : public test::WindowTest {};
 
 TEST_F(AnimationExportTest, ExportsTheTimelineOnTheDrawnHand) {
     // given two keys on the timeline and a hand 1.2 times the standard size

@@ -34,13 +34,12 @@ AuthoringState leftWork() {
     return s;
 }
 
-class AutosaveRestore : public ::testing::Test {
+class AutosaveRestore : public test::WindowTest {
 protected:
     void SetUp() override {
-        HC_REQUIRE_RENDERING();
-        test::useTestSettings();
-        ASSERT_TRUE(m_dir.isValid());
-        ASSERT_NO_FATAL_FAILURE(test::openMainWindow(m_dir, m_window, false));
+        WindowTest::SetUp();
+        if (!windowOpen())
+            return;
         m_path = ui()->autosave()->path();
         QFile::remove(m_path + QStringLiteral(".unreadable"));
     }
@@ -49,7 +48,6 @@ protected:
         if (!m_path.isEmpty())
             QFile::remove(m_path + QStringLiteral(".unreadable"));
     }
-    AuthoringUi* ui() const { return m_window->authoringUi(); }
     AnimationAuthoring* authoring() const { return ui()->authoring(); }
     // The file a crashed run would have left.
     void leave(const QByteArray& bytes) {
@@ -59,8 +57,6 @@ protected:
         f.write(bytes);
     }
 
-    QTemporaryDir m_dir;
-    std::unique_ptr<MainWindow> m_window;
     QString m_path;
 };
 

@@ -33,13 +33,12 @@ std::string answerLine(std::int64_t at, const std::string& student, const std::s
     return db::csvLine({db::isoDate(at), student, kAlphabet, item, item, ok ? "yes" : "no", ""});
 }
 
-class ClassViewTest : public ::testing::Test {
+class ClassViewTest : public test::WindowTest {
 protected:
     void SetUp() override {
-        HC_REQUIRE_RENDERING();
-        test::useTestSettings();
-        ASSERT_TRUE(m_dir.isValid());
-        ASSERT_NO_FATAL_FAILURE(test::openMainWindow(m_dir, m_window, false));
+        WindowTest::SetUp();
+        if (!windowOpen())
+            return;
         // this machine: Maya finished the first alphabet lesson with 2 of 3 right
         StudentMode* mode = m_window->studentMode();
         ASSERT_TRUE(mode->addStudent(QStringLiteral("Maya")).ok());
@@ -99,9 +98,6 @@ protected:
     void clickImport(ClassView* view) {
         view->findChild<QPushButton*>(QStringLiteral("importButton"))->click();
     }
-
-    QTemporaryDir m_dir;
-    std::unique_ptr<MainWindow> m_window;
 };
 
 TEST_F(ClassViewTest, ImportsACsvAndShowsTheWholeClass) {

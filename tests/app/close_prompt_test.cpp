@@ -35,13 +35,13 @@ ModalDriver::Answer saveEntryAs(const QString& name) {
     };
 }
 
-class ClosePrompt : public ::testing::Test {
+class ClosePrompt : public test::WindowTest {
 protected:
+    ClosePrompt() : WindowTest(true) {}
     void SetUp() override {
-        HC_REQUIRE_RENDERING();
-        test::useTestSettings();
-        ASSERT_TRUE(m_dir.isValid());
-        ASSERT_NO_FATAL_FAILURE(test::openMainWindow(m_dir, m_window, true));
+        WindowTest::SetUp();
+        if (!windowOpen())
+            return;
         // given a bookmark and two keys at 12 fps, smooth, none of them saved
         authoring()->bookmarks()->insert(-1, {QStringLiteral("a4b3"), true});
         ASSERT_TRUE(authoring()->setKey(0, poseOf("a4b3")));
@@ -54,12 +54,7 @@ protected:
         if (m_window)
             ui()->setPromptOnClose(false);
     }
-    AuthoringUi* ui() const { return m_window->authoringUi(); }
     AnimationAuthoring* authoring() const { return ui()->authoring(); }
-    QString file(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
-
-    QTemporaryDir m_dir;
-    std::unique_ptr<MainWindow> m_window;
 };
 
 TEST_F(ClosePrompt, CancelKeepsTheWindowAndTheWork) {

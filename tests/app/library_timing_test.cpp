@@ -31,15 +31,8 @@ using test::ModalDriver;
 
 using test::poseOf;
 
-class LibraryTiming : public ::testing::Test {
+class LibraryTiming : public test::WindowTest {
 protected:
-    void SetUp() override {
-        HC_REQUIRE_RENDERING();
-        test::useTestSettings();
-        ASSERT_TRUE(m_dir.isValid());
-        ASSERT_NO_FATAL_FAILURE(test::openMainWindow(m_dir, m_window, false));
-    }
-    AuthoringUi* ui() const { return m_window->authoringUi(); }
     // Saves `authored` to the library as the gesture "Timed wave".
     void saveTimedWave(const Animation& authored) {
         db::Entry e;
@@ -70,9 +63,6 @@ protected:
         ASSERT_EQ(authoring()->animation().fps(), 24);
         ASSERT_EQ(authoring()->animation().interpolation(), Interpolation::Smooth);
     }
-
-    QTemporaryDir m_dir;
-    std::unique_ptr<MainWindow> m_window;
 };
 
 TEST_F(LibraryTiming, SavedThroughTheMenuAndEditedAgainTheAnimationKeepsItsTiming) {

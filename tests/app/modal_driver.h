@@ -175,6 +175,31 @@ inline void openMainWindow(const QTemporaryDir& dir, std::unique_ptr<MainWindow>
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
 }
 
+/// A test with a main window on a new library in its own folder: SetUp skips without OpenGL
+/// rendering, uses the tests' settings and opens the window (openMainWindow). A fixture that
+/// does more calls WindowTest::SetUp() first and returns when it skipped or failed.
+class WindowTest : public ::testing::Test {
+protected:
+    explicit WindowTest(bool promptOnClose = false) : m_promptOnClose(promptOnClose) {}
+    void SetUp() override {
+        HC_REQUIRE_RENDERING();
+        useTestSettings();
+        ASSERT_TRUE(m_dir.isValid());
+        ASSERT_NO_FATAL_FAILURE(openMainWindow(m_dir, m_window, m_promptOnClose));
+    }
+    /// SetUp() ran to its end: the window is open.
+    bool windowOpen() const { return m_window && !IsSkipped() && !HasFatalFailure(); }
+    AuthoringUi* ui() const { return m_window->authoringUi(); }
+    /// A file in the test's folder.
+    QString file(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
+
+    QTemporaryDir m_dir;
+    std::unique_ptr<MainWindow> m_window;
+
+private:
+    bool m_promptOnClose;
+};
+
 /// Saves a screenshot of `window` (with its frame and the 3D view in it) as `name` in the
 /// folder HANDCODE_SCREENSHOT_DIR names, after letting the view render for a few seconds.
 /// Does nothing without the variable.

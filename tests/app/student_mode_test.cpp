@@ -233,7 +233,7 @@ TEST(ProgressFigures, AccuracyPerLetterAndSpeedOfWordsReadRight) {
     ASSERT_EQ(f.letterAccuracy.size(), 1u);
     EXPECT_EQ(f.letterAccuracy[0].label, "A");
     EXPECT_DOUBLE_EQ(f.letterAccuracy[0].value, 0.5);
-    EXPECT_EQ(f.speeds, (std::vector<double>{2, 4}));
+    EXPECT_EQ(f.lettersPerSecond, (std::vector<double>{2, 4}));
     EXPECT_EQ(f.due, 1);
     EXPECT_DOUBLE_EQ(f.boxes[0].value, 1);
     EXPECT_DOUBLE_EQ(f.boxes[2].value, 1);
