@@ -17,7 +17,8 @@ namespace {
 // glTF's unit is the metre, the hand's the millimetre.
 constexpr double kMetre = 0.001;
 // A channel's samples inside a segment between two keys are left out when LINEAR between
-// the segment's ends reproduces every one of them within these (docs/interop.md, "Interpolation and keys").
+// the segment's ends reproduces every one of them within these (docs/interop.md,
+// "Interpolation and keys").
 constexpr double kRotationTolerance = 1e-4;    // radians (0.006°)
 constexpr double kTranslationTolerance = 1e-4; // millimetres
 // The skin's colour (the app's medium tone, linear RGB) and its roughness.
