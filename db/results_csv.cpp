@@ -69,6 +69,8 @@ Result<std::vector<Record>> splitRecords(std::string_view text) {
             }
         }
         const int column = int(record.fields.size()) + 1;
+        if (c == '\0') // refused in a quoted field too: the export would not quote it
+            return at(line, column, "a NUL byte (is this a text file?)");
         if (quoted) {
             if (c == '"') {
                 if (i + 1 < text.size() && text[i + 1] == '"') {
@@ -101,8 +103,6 @@ Result<std::vector<Record>> splitRecords(std::string_view text) {
             return at(line, column, "text after a quoted field's closing quote");
         if (c == '"')
             return at(line, column, "a quote inside a field that does not start with one");
-        if (c == '\0')
-            return at(line, column, "a NUL byte (is this a text file?)");
         field.text += c;
     }
     if (quoted)

@@ -152,6 +152,11 @@ TEST(ResultsCsv, NamesTheLineAndColumnOfEveryKindOfProblem) {
               "file");
     EXPECT_EQ(problem("2023-11-14T22:13:20Z,Ann,L,A,\"A\"x,yes,\n"),
               "line 2, column 5: answer field: text after a quoted field's closing quote");
+    // a NUL byte is refused quoted or not (the export would write it unquoted)
+    EXPECT_EQ(problem(std::string("2023-11-14T22:13:20Z,Ann,L,A,\"a\0b\",yes,\n", 40)),
+              "line 2, column 5: answer field: a NUL byte (is this a text file?)");
+    EXPECT_EQ(problem(std::string("2023-11-14T22:13:20Z,Ann,L,A,a\0b,yes,\n", 38)),
+              "line 2, column 5: answer field: a NUL byte (is this a text file?)");
     EXPECT_EQ(problem("", "date,name,lesson,item,answer,ok,speed"),
               "line 1, column 2: student field: expected the header "
               "date,student,lesson,item,answer,ok,speed, found 'name' (is this a file of Export "
