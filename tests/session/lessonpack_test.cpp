@@ -250,7 +250,7 @@ TEST_F(LessonPackTest, ALibraryProblemFoundLateLeavesTheFolderAsItWas) {
 }
 
 TEST_F(LessonPackTest, PathsThatLeaveTheFolderAreRefused) {
-    for (const char* path : {"../evil.lua", "/tmp/evil.lua", "lessons/../../evil.lua",
+    for (const char* path : {"../evil.lua", "/etc/evil.lua", "lessons/../../evil.lua",
                              "lessons/..\\evil.lua", "lessons/sub/evil.lua", "C:/evil.lua"}) {
         SCOPED_TRACE(path);
         expectRefused(makeArchive({{"lessons/ok.lua", kLesson}, {path, kLesson}}), "entry 2");
