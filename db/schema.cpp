@@ -157,8 +157,8 @@ constexpr const char* kRequiredObjects[kSchemaVersion + 1] = {
     "'meta','entry','entry_fts','removed_builtin'",
     "'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run'",
     "'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run'",
-    "'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run',"
-    "'imported_attempt'"};
+    ("'meta','entry','entry_fts','removed_builtin','student','attempt','review','lesson_run',"
+     "'imported_attempt'")};
 constexpr int kRequiredCount[kSchemaVersion + 1] = {0, 2, 3, 4, 8, 8, 9};
 
 std::string hex(std::int64_t v) {
