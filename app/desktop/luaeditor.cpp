@@ -73,29 +73,30 @@ void LuaHighlighter::highlightBlock(const QString& text) {
     int i = 0;
     const int n = int(text.size());
     setCurrentBlockState(kNormal);
-    if (previousBlockState() == kLongString || previousBlockState() == kLongComment) {
-        const int close = int(text.indexOf(QLatin1String("]]")));
-        const QTextCharFormat& f = previousBlockState() == kLongString ? m_string : m_comment;
+    // Formats a long bracket from `start` to its "]]" (searched from `from`); without one, to
+    // the end of the block, which then carries `state` on to the next. Returns where the text
+    // goes on, or -1 when the block ends inside the bracket.
+    const auto longBracket = [&](int start, int from, const QTextCharFormat& f, int state) {
+        const int close = int(text.indexOf(QLatin1String("]]"), from));
         if (close < 0) {
-            setFormat(0, n, f);
-            setCurrentBlockState(previousBlockState());
-            return;
+            setFormat(start, n - start, f);
+            setCurrentBlockState(state);
+            return -1;
         }
-        setFormat(0, close + 2, f);
-        i = close + 2;
+        setFormat(start, close + 2 - start, f);
+        return close + 2;
+    };
+    if (previousBlockState() == kLongString || previousBlockState() == kLongComment) {
+        const QTextCharFormat& f = previousBlockState() == kLongString ? m_string : m_comment;
+        if ((i = longBracket(0, 0, f, previousBlockState())) < 0)
+            return;
     }
     while (i < n) {
         const QChar c = text[i];
         if (c == '-' && text.mid(i, 2) == QLatin1String("--")) {
             if (text.mid(i + 2, 2) == QLatin1String("[[")) {
-                const int close = int(text.indexOf(QLatin1String("]]"), i + 4));
-                if (close < 0) {
-                    setFormat(i, n - i, m_comment);
-                    setCurrentBlockState(kLongComment);
+                if ((i = longBracket(i, i + 4, m_comment, kLongComment)) < 0)
                     return;
-                }
-                setFormat(i, close + 2 - i, m_comment);
-                i = close + 2;
                 continue;
             }
             setFormat(i, n - i, m_comment);
@@ -110,14 +111,8 @@ void LuaHighlighter::highlightBlock(const QString& text) {
             continue;
         }
         if (c == '[' && text.mid(i, 2) == QLatin1String("[[")) {
-            const int close = int(text.indexOf(QLatin1String("]]"), i + 2));
-            if (close < 0) {
-                setFormat(i, n - i, m_string);
-                setCurrentBlockState(kLongString);
+            if ((i = longBracket(i, i + 2, m_string, kLongString)) < 0)
                 return;
-            }
-            setFormat(i, close + 2 - i, m_string);
-            i = close + 2;
             continue;
         }
         ++i;

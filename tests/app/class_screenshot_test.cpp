@@ -5,6 +5,7 @@
 //       build/tests/app_tests --gtest_filter='ClassScreenshot.*'
 #include "gui_fixture.h"
 #include "modal_driver.h"
+#include "window_shot.h"
 
 #include "classview.h"
 #include "mainwindow.h"
@@ -110,9 +111,7 @@ TEST(ClassScreenshot, ClassResults) {
     QSettings().remove(QStringLiteral("window"));
     MainWindow w;
     ASSERT_TRUE(w.openLibrary(library).ok());
-    w.resize(1366, 768);
-    w.show();
-    w.fitToScreen(QRect(0, 0, 1366, 768));
+    test::showOnALaptopScreen(w);
     auto* action = w.findChild<QAction*>(QStringLiteral("classResults"));
     ASSERT_TRUE(action);
     action->trigger();

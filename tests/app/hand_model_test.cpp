@@ -7,6 +7,7 @@
 //       build/tests/app_tests --gtest_filter='HandModel*'   (one command line)
 #include "gui_fixture.h"
 #include "modal_driver.h"
+#include "window_shot.h"
 
 #include "../rig/webxr_cache.h"
 #include "authoringui.h"
@@ -37,13 +38,6 @@ QAction* viewAction(MainWindow& w, const QString& text) {
                 if (a->text() == text)
                     return a;
     return nullptr;
-}
-
-// The window filling a 1366x768 screen, whatever size an earlier run saved.
-void showOnALaptopScreen(MainWindow& w) {
-    w.resize(1366, 768);
-    w.show();
-    w.fitToScreen(QRect(0, 0, 1366, 768));
 }
 
 TEST(HandModel, TheViewMenuOffersAHandModelAndTheDefaultHand) {
@@ -98,7 +92,7 @@ TEST(HandModel, OurExportedHandLoadsBack) {
     MainWindow w;
     ASSERT_TRUE(w.openLibrary(dir.filePath(QStringLiteral("lib.sqlite")).toStdString()));
     w.authoringUi()->setPromptOnClose(false);
-    showOnALaptopScreen(w);
+    test::showOnALaptopScreen(w);
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     ASSERT_TRUE(loadHandModel(*w.view(), path).ok());
     EXPECT_TRUE(w.view()->hasRiggedHand());
@@ -121,7 +115,7 @@ TEST(HandModel, ScreenshotOfTheWebXrHand) {
     MainWindow w;
     ASSERT_TRUE(w.openLibrary(dir.filePath(QStringLiteral("lib.sqlite")).toStdString()));
     w.authoringUi()->setPromptOnClose(false);
-    showOnALaptopScreen(w);
+    test::showOnALaptopScreen(w);
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     ASSERT_TRUE(loadHandModel(*w.view(), QString::fromStdString(cache.string())).ok());
     QTest::keyClicks(w.viewContainer(),

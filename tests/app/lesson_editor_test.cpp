@@ -34,6 +34,9 @@
 #include <QRadioButton>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTextBlock>
+#include <QTextDocument>
+#include <QTextLayout>
 #include <QTest>
 
 namespace hc {
@@ -329,6 +332,30 @@ TEST_F(LessonEditorTest, DrillBuilderOpensItsLessonInTheEditor) {
     EXPECT_TRUE(editor().isModified());
     ASSERT_TRUE(editor().check()) << editor().statusText().toStdString();
     EXPECT_EQ(transcript().back(), "score: 0/4"); // 2 items at 2 speeds
+}
+
+// Long strings and comments run on over lines to their "]]", and what follows is code again.
+TEST(LuaHighlighting, LongStringsAndCommentsSpanLines) {
+    QTextDocument doc;
+    LuaHighlighter highlighter(&doc);
+    doc.setPlainText(QStringLiteral("s = [[one\ntwo]] x = 1 --[[three\nfour]] y\n-- end"));
+    highlighter.rehighlight();
+    const auto colourAt = [&doc](int block, int at) {
+        const QTextBlock b = doc.findBlockByNumber(block);
+        for (const QTextLayout::FormatRange& r : b.layout()->formats())
+            if (at >= r.start && at < r.start + r.length)
+                return r.format.foreground().color();
+        return QColor();
+    };
+    const QColor string = colourAt(0, 4), comment = colourAt(3, 0);
+    ASSERT_TRUE(string.isValid() && comment.isValid());
+    EXPECT_NE(string, comment);
+    EXPECT_EQ(colourAt(1, 0), string);   // "two]]" closes the string
+    EXPECT_NE(colourAt(1, 6), string);   // x
+    EXPECT_NE(colourAt(1, 6), comment);
+    EXPECT_EQ(colourAt(1, 12), comment); // --[[ opens a long comment
+    EXPECT_EQ(colourAt(2, 0), comment);  // "four]]" closes it
+    EXPECT_NE(colourAt(2, 7), comment);  // y
 }
 
 } // namespace

@@ -42,9 +42,7 @@ TEST(SpelledWordView, EveryLetterStaysInsideTheWorkbenchView) {
     QSettings().remove(QStringLiteral("window")); // the default layout, not a saved one
     MainWindow w;
     ASSERT_TRUE(w.openLibrary(dir.filePath("library.sqlite").toStdString()).ok());
-    w.resize(1366, 768);
-    w.show();
-    w.fitToScreen(QRect(0, 0, 1366, 768));
+    test::showOnALaptopScreen(w);
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     test::settle(1500); // the hand built, the camera framing it
     const QWidget* container = w.viewContainer();

@@ -85,9 +85,7 @@ TEST(StudentScreenshots, LessonQuizAndProgress) {
     QSettings().remove(QStringLiteral("window")); // the default layout, not a saved one
     MainWindow w;
     ASSERT_TRUE(w.openLibrary(dir.filePath("library.sqlite").toStdString()).ok());
-    w.resize(1366, 768);
-    w.show();
-    w.fitToScreen(QRect(0, 0, 1366, 768));
+    test::showOnALaptopScreen(w);
     ASSERT_TRUE(w.startStudent("Maya").ok());
     StudentMode* mode = w.studentMode();
     seedHistory(*mode->store(), mode->currentStudent());

@@ -10,6 +10,13 @@
 
 namespace hc::test {
 
+/// Shows `w` filling a 1366x768 laptop screen, whatever size an earlier run saved.
+inline void showOnALaptopScreen(MainWindow& w) {
+    w.resize(1366, 768);
+    w.show();
+    w.fitToScreen(QRect(0, 0, 1366, 768));
+}
+
 inline QImage windowShot(MainWindow& w) {
     const QImage frame = w.view()->grabFrame();
     QImage image = w.grab().toImage().convertToFormat(QImage::Format_ARGB32);
